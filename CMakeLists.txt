@@ -60,6 +60,7 @@ target_link_libraries(gsm_mesh PUBLIC gsm_robust CGAL::CGAL CGAL::Eigen3_support
 file(GLOB cli_sources CONFIGURE_DEPENDS robust/cli/*.cpp)
 add_executable(gsm ${cli_sources})
 target_link_libraries(gsm PRIVATE gsm_mesh CLI11::CLI11)
+target_compile_definitions(gsm PRIVATE GSM_VERSION="${PROJECT_VERSION}")
 
 # Tests: one executable per oracle_tests/test_*.cpp so a suite compiles and runs on its own.
 enable_testing()

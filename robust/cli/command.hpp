@@ -1,0 +1,35 @@
+#pragma once
+// Subcommand registry of the gsm CLI. Each robust/cli/cmd_*.cpp registers itself:
+//   GSM_REGISTER_COMMAND(medial, "Transition points of a closed B-spline", setup_medial);
+// where setup_medial(CLI::App& sub) declares the options and returns the action to run after parsing.
+// The action returns the exit code; it throws gsm::InputError for bad input (main prints "error: ..." and exits 2).
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace gsm::cli {
+
+using Action = std::function<int()>;
+using Setup = std::function<Action(CLI::App&)>;
+
+struct CommandSpec {
+  std::string name, description;
+  Setup setup;
+};
+
+std::vector<CommandSpec>& command_registry();
+
+struct CommandRegistrar {
+  CommandRegistrar(std::string name, std::string description, Setup setup) {
+    command_registry().push_back({std::move(name), std::move(description), std::move(setup)});
+  }
+};
+
+// Writes text to the file at path, or to stdout when path is empty; an unwritable path is an InputError.
+void write_output(const std::string& path, const std::string& text);
+
+}  // namespace gsm::cli
+
+#define GSM_REGISTER_COMMAND(name, description, setup) \
+  static ::gsm::cli::CommandRegistrar gsm_command_registrar_##name(#name, description, setup)

@@ -1,0 +1,66 @@
+// gsm: the Generalized Swept Mid-structure tool. Subcommands register themselves (see command.hpp).
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include "reference/input_error.hpp"
+#include "robust/cli/command.hpp"
+
+namespace gsm::cli {
+
+std::vector<CommandSpec>& command_registry() {
+  static std::vector<CommandSpec> registry;
+  return registry;
+}
+
+void write_output(const std::string& path, const std::string& text) {
+  if (path.empty()) {
+    std::cout << text;
+    std::cout.flush();
+    return;
+  }
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw InputError(path + ": cannot write output file");
+  out << text;
+  if (!out) throw InputError(path + ": cannot write output file");
+}
+
+}  // namespace gsm::cli
+
+int main(int argc, char** argv) {
+  CLI::App app{"gsm: Generalized Swept Mid-structure of closed meshes; exact reference and fast paths"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(GSM_VERSION));
+  auto& registry = gsm::cli::command_registry();
+  std::sort(registry.begin(), registry.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+  std::map<CLI::App*, gsm::cli::Action> actions;
+  for (const auto& spec : registry) {
+    CLI::App* sub = app.add_subcommand(spec.name, spec.description);
+    actions[sub] = spec.setup(*sub);
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::string what = e.what();
+    std::replace(what.begin(), what.end(), '\n', ' ');
+    std::cerr << "error: " << what << " (see gsm --help)\n";
+    return 2;
+  }
+  try {
+    for (auto& [sub, action] : actions)
+      if (sub->parsed()) return action();
+  } catch (const gsm::InputError& e) {
+    std::string what = e.what();
+    std::replace(what.begin(), what.end(), '\n', ' ');
+    std::cerr << "error: " << what << "\n";
+    return 2;
+  }
+  return 2;
+}
