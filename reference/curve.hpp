@@ -1,0 +1,39 @@
+#pragma once
+// The shared curve vocabulary of both paths: a closed (periodic) B-spline of schema gsm.curve/1.
+// Templated on the number type: mpq_class on the exact path, double on the fast path.
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace gsm {
+
+template <class T>
+struct BSplineCurve {
+  int degree = 3;
+  std::vector<std::array<T, 2>> control_points;  // n points P_0..P_{n-1}, used periodically
+  std::vector<T> knots;                          // n+1 strictly increasing knots t_0..t_n: n spans
+
+  std::size_t span_count() const { return control_points.size(); }
+  T period() const { return knots.back() - knots.front(); }
+  // Periodic extension t_{i+n} = t_i + (t_n - t_0), for any integer i.
+  T knot(long i) const {
+    const long n = static_cast<long>(span_count());
+    long q = i / n, r = i % n;
+    if (r < 0) { r += n; --q; }
+    return knots[static_cast<std::size_t>(r)] + T(q) * period();
+  }
+  const std::array<T, 2>& control(long i) const {
+    const long n = static_cast<long>(span_count());
+    return control_points[static_cast<std::size_t>(((i % n) + n) % n)];
+  }
+};
+
+// One span [t0, t1) in power form over the local parameter s in [0, 1], u = t0 + s (t1 - t0):
+// x(s) = sum_k x[k] s^k, y likewise; degree p coefficients each.
+template <class T>
+struct PowerSpan {
+  T t0, t1;
+  std::array<std::vector<T>, 2> coeff;
+};
+
+}  // namespace gsm

@@ -1,0 +1,147 @@
+#include "reference/curve_input.hpp"
+
+#include <cmath>
+
+#include "reference/bspline_spans.hpp"
+#include "reference/input_error.hpp"
+#include "reference/qpoly.hpp"
+#include "reference/simplicity.hpp"
+
+namespace gsm {
+
+namespace {
+
+[[noreturn]] void refuse(const std::string& origin, const std::string& what) { throw InputError(origin + ": " + what); }
+
+// A JSON number (exact decimal) or a string "p/q"; it must also be finite once rounded to double.
+Rational coordinate(const JsonValue& v, const std::string& origin, const std::string& field) {
+  Rational q;
+  const bool ok = (v.is_number() && parse_rational(v.text, false, q)) || (v.is_string() && parse_rational(v.text, true, q));
+  if (!ok) {
+    const std::string shown = v.is_string() ? "\"" + v.text + "\"" : v.is_number() ? v.text : "a non-number";
+    refuse(origin, field + ": " + shown + " is not a finite number (a JSON number or a string \"p/q\")");
+  }
+  if (!std::isfinite(to_double(q))) refuse(origin, field + ": " + v.text + " is beyond double range");
+  return q;
+}
+
+QPoly poly(const std::vector<Rational>& c) { return QPoly(c); }
+
+}  // namespace
+
+RationalCurve parse_curve(const JsonValue& doc, const std::string& origin) {
+  if (!doc.is_object()) refuse(origin, "not a JSON object (expected a gsm.curve/1 document)");
+  const JsonValue* schema = doc.find("schema");
+  if (!schema) refuse(origin, "schema: missing (expected \"gsm.curve/1\")");
+  if (!schema->is_string() || schema->text != "gsm.curve/1")
+    refuse(origin, "schema: expected \"gsm.curve/1\", found " + (schema->is_string() ? "\"" + schema->text + "\"" : "a non-string"));
+
+  RationalCurve curve;
+  const JsonValue* degree = doc.find("degree");
+  if (!degree) refuse(origin, "degree: missing");
+  Rational d;
+  if (!degree->is_number() || !parse_rational(degree->text, false, d) || d.get_den() != 1)
+    refuse(origin, "degree: " + degree->text + " is not an integer");
+  if (d < 2) refuse(origin, "degree: " + degree->text + " is below 2");
+  if (d > 12) refuse(origin, "degree: " + degree->text + " is above the supported maximum 12");
+  curve.degree = static_cast<int>(d.get_num().get_si());
+
+  const JsonValue* points = doc.find("control_points");
+  if (!points) refuse(origin, "control_points: missing");
+  if (!points->is_array()) refuse(origin, "control_points: not an array");
+  for (std::size_t i = 0; i < points->items.size(); ++i) {
+    const JsonValue& pt = points->items[i];
+    const std::string field = "control_points[" + std::to_string(i) + "]";
+    if (!pt.is_array() || pt.items.size() != 2) refuse(origin, field + ": not a pair [x, y]");
+    curve.control_points.push_back(
+        {coordinate(pt.items[0], origin, field + "[0]"), coordinate(pt.items[1], origin, field + "[1]")});
+  }
+  const std::size_t n = curve.control_points.size();
+  if (n < static_cast<std::size_t>(curve.degree) + 1)
+    refuse(origin, "control_points: " + std::to_string(n) + " points; degree " + std::to_string(curve.degree) +
+                       " needs at least " + std::to_string(curve.degree + 1));
+
+  if (const JsonValue* knots = doc.find("knots")) {
+    if (!knots->is_array()) refuse(origin, "knots: not an array");
+    if (knots->items.size() != n + 1)
+      refuse(origin, "knots: " + std::to_string(knots->items.size()) + " values; " + std::to_string(n) +
+                         " control points need " + std::to_string(n + 1));
+    for (std::size_t i = 0; i < knots->items.size(); ++i) {
+      const std::string field = "knots[" + std::to_string(i) + "]";
+      curve.knots.push_back(coordinate(knots->items[i], origin, field));
+      if (i > 0 && !(curve.knots[i] > curve.knots[i - 1]))
+        refuse(origin, field + ": " + knots->items[i].text + " is not greater than knots[" + std::to_string(i - 1) +
+                           "] (knots must be strictly increasing)");
+    }
+  } else {
+    for (std::size_t i = 0; i <= n; ++i) curve.knots.push_back(Rational(static_cast<long>(i)));
+  }
+  return curve;
+}
+
+RationalCurve reversed_curve(const RationalCurve& curve) {
+  // Under u -> a - u (a = t_0 + t_n) the support [t_i, t_{i+p+1}) of N_i becomes that of N'_m, m = n-p-1-i.
+  const long n = static_cast<long>(curve.span_count());
+  const Rational a = curve.knots.front() + curve.knots.back();
+  RationalCurve r;
+  r.degree = curve.degree;
+  for (long k = 0; k <= n; ++k) r.knots.push_back(a - curve.knots[static_cast<std::size_t>(n - k)]);
+  for (long m = 0; m < n; ++m) r.control_points.push_back(curve.control(n - curve.degree - 1 - m));
+  return r;
+}
+
+Rational signed_area(const std::vector<RationalSpan>& spans) {
+  // Green: A = 1/2 ∮ (x y' - y x') ds, integrated exactly per span over s in [0, 1].
+  Rational twice_area = 0;
+  for (const auto& span : spans) {
+    const QPoly x = poly(span.coeff[0]), y = poly(span.coeff[1]);
+    const QPoly integrand = x * y.derivative() - y * x.derivative();
+    for (std::size_t k = 0; k < integrand.c.size(); ++k) twice_area += integrand.c[k] / Rational(static_cast<long>(k + 1));
+  }
+  return twice_area / 2;
+}
+
+LoadedCurve load_curve(const JsonValue& doc, const std::string& origin) {
+  LoadedCurve loaded;
+  loaded.origin = origin;
+  RationalCurve input = parse_curve(doc, origin);
+  std::vector<RationalSpan> spans = power_spans(input);
+
+  for (std::size_t j = 0; j < spans.size(); ++j) {
+    const QPoly dx = poly(spans[j].coeff[0]).derivative(), dy = poly(spans[j].coeff[1]).derivative();
+    const QPoly common = monic_gcd(dx, dy);
+    if (common.is_zero() || (common.degree() >= 1 && count_roots(common, 0, 1) > 0))
+      refuse(origin, "zero speed on span " + std::to_string(j) + " (u in [" + spans[j].t0.get_str() + ", " +
+                         spans[j].t1.get_str() + "]): the curve stops there (repeated control points do this)");
+  }
+
+  loaded.area = signed_area(spans);
+  if (loaded.area == 0) refuse(origin, "the curve encloses zero area");
+  require_simple(spans, origin);
+
+  loaded.reversed = loaded.area < 0;
+  loaded.reversal_sum = input.knots.front() + input.knots.back();
+  if (loaded.reversed) {
+    input = reversed_curve(input);
+    spans = power_spans(input);
+  }
+  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+  loaded.fast.degree = input.degree;
+  for (const auto& p : input.control_points) {
+    std::array<double, 2> q{to_double(p[0]), to_double(p[1])};
+    for (int a = 0; a < 2; ++a) {
+      lo[a] = std::min(lo[a], q[a]);
+      hi[a] = std::max(hi[a], q[a]);
+    }
+    loaded.fast.control_points.push_back(q);
+  }
+  for (const auto& t : input.knots) loaded.fast.knots.push_back(to_double(t));
+  loaded.diagonal = std::hypot(hi[0] - lo[0], hi[1] - lo[1]);
+  loaded.exact = std::move(input);
+  loaded.spans = std::move(spans);
+  return loaded;
+}
+
+LoadedCurve load_curve_file(const std::string& path) { return load_curve(parse_json_file(path), path); }
+
+}  // namespace gsm

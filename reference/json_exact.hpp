@@ -1,0 +1,27 @@
+#pragma once
+// A JSON tree that keeps every number as the text it was written in, so that 0.1 can be read as exactly 1/10.
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace gsm {
+
+struct JsonValue {
+  enum class Kind { null, boolean, number, string, array, object };
+  Kind kind = Kind::null;
+  std::string text;  // number: its literal text; string: its value; boolean: "true"/"false"
+  std::vector<JsonValue> items;                           // array
+  std::vector<std::pair<std::string, JsonValue>> members;  // object, in file order
+
+  const JsonValue* find(const std::string& key) const;
+  bool is_number() const { return kind == Kind::number; }
+  bool is_array() const { return kind == Kind::array; }
+  bool is_object() const { return kind == Kind::object; }
+  bool is_string() const { return kind == Kind::string; }
+};
+
+// Reads and parses a whole file; throws InputError naming the file when it is unreadable or not JSON.
+JsonValue parse_json_file(const std::string& path);
+JsonValue parse_json_text(const std::string& text, const std::string& origin);
+
+}  // namespace gsm

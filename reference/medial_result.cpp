@@ -1,0 +1,206 @@
+#include "reference/medial_result.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "reference/input_error.hpp"
+
+namespace gsm {
+
+const char* to_string(PointType t) {
+  switch (t) {
+    case PointType::end: return "end";
+    case PointType::distance_critical: return "distance_critical";
+    case PointType::junction: return "junction";
+  }
+  return "";
+}
+const char* to_string(EndKind k) { return k == EndKind::smooth ? "smooth" : "knot"; }
+const char* to_string(Role r) { return r == Role::source ? "source" : "sink"; }
+const char* to_string(Status s) { return s == Status::certified ? "certified" : "degenerate"; }
+
+void canonicalize(MedialResult& result) {
+  auto key = [](const TransitionPoint& p) {
+    std::vector<double> us;
+    for (const auto& f : p.feet) us.push_back(f.u);
+    return std::make_tuple(static_cast<int>(p.type), us, p.center[0], p.center[1]);
+  };
+  for (auto& p : result.points)
+    std::sort(p.feet.begin(), p.feet.end(), [](const Foot& a, const Foot& b) { return a.u < b.u; });
+  std::stable_sort(result.points.begin(), result.points.end(),
+                   [&](const TransitionPoint& a, const TransitionPoint& b) { return key(a) < key(b); });
+  int counts[3] = {0, 0, 0};
+  const char prefix[3] = {'E', 'D', 'J'};
+  for (auto& p : result.points) {
+    const int t = static_cast<int>(p.type);
+    p.id = std::string(1, prefix[t]) + std::to_string(counts[t]++);
+  }
+}
+
+namespace {
+using nlohmann::ordered_json;
+
+ordered_json interval_json(const DecimalInterval& i) { return ordered_json::array({i.lo, i.hi}); }
+
+ordered_json point_json(const TransitionPoint& p) {
+  ordered_json j;
+  j["id"] = p.id;
+  j["type"] = to_string(p.type);
+  if (p.kind) j["kind"] = to_string(*p.kind);
+  if (p.role) j["role"] = to_string(*p.role);
+  j["center"] = {p.center[0], p.center[1]};
+  j["radius"] = p.radius;
+  j["feet"] = ordered_json::array();
+  for (const auto& f : p.feet) j["feet"].push_back({{"u", f.u}, {"point", {f.point[0], f.point[1]}}});
+  if (p.enclosure) {
+    ordered_json e;
+    e["center"] = {interval_json(p.enclosure->center[0]), interval_json(p.enclosure->center[1])};
+    e["radius"] = interval_json(p.enclosure->radius);
+    e["feet"] = ordered_json::array();
+    for (const auto& f : p.enclosure->feet)
+      e["feet"].push_back({{"u", interval_json(f.u)}, {"point", {interval_json(f.point[0]), interval_json(f.point[1])}}});
+    j["enclosure"] = e;
+  }
+  j["status"] = to_string(p.status);
+  if (p.status == Status::degenerate) j["reason"] = p.reason;
+  return j;
+}
+
+[[noreturn]] void bad(const std::string& origin, const std::string& field, const std::string& what) {
+  throw InputError(origin + ": " + field + ": " + what);
+}
+
+const nlohmann::json& require(const nlohmann::json& j, const char* key, const std::string& origin,
+                              const std::string& where) {
+  if (!j.is_object() || !j.contains(key)) bad(origin, where + key, "missing");
+  return j.at(key);
+}
+
+double number(const nlohmann::json& j, const std::string& origin, const std::string& field) {
+  if (!j.is_number()) bad(origin, field, "not a number");
+  const double v = j.get<double>();
+  if (!std::isfinite(v)) bad(origin, field, "not finite");
+  return v;
+}
+
+Vec2 pair(const nlohmann::json& j, const std::string& origin, const std::string& field) {
+  if (!j.is_array() || j.size() != 2) bad(origin, field, "not a pair [x, y]");
+  return {number(j[0], origin, field + "[0]"), number(j[1], origin, field + "[1]")};
+}
+
+DecimalInterval interval(const nlohmann::json& j, const std::string& origin, const std::string& field) {
+  if (!j.is_array() || j.size() != 2 || !j[0].is_string() || !j[1].is_string())
+    bad(origin, field, "not an interval [\"lo\", \"hi\"]");
+  return {j[0].get<std::string>(), j[1].get<std::string>()};
+}
+}  // namespace
+
+std::string to_json_text(const MedialResult& result) {
+  ordered_json j;
+  j["schema"] = "gsm.medial/1";
+  j["mode"] = result.mode;
+  j["reversed"] = result.reversed;
+  j["diagonal"] = result.diagonal;
+  j["points"] = ordered_json::array();
+  for (const auto& p : result.points) j["points"].push_back(point_json(p));
+  return j.dump(1) + "\n";
+}
+
+MedialResult medial_result_from_json_text(const std::string& text, const std::string& origin) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(origin + ": not JSON (" + e.what() + ")");
+  }
+  if (!j.is_object()) throw InputError(origin + ": not a JSON object");
+  const auto& schema = require(j, "schema", origin, "");
+  if (!schema.is_string() || schema.get<std::string>() != "gsm.medial/1")
+    bad(origin, "schema", "expected \"gsm.medial/1\", found " + schema.dump());
+  MedialResult r;
+  if (j.contains("mode")) {
+    if (!j["mode"].is_string()) bad(origin, "mode", "not a string");
+    r.mode = j["mode"].get<std::string>();
+  }
+  if (j.contains("reversed")) {
+    if (!j["reversed"].is_boolean()) bad(origin, "reversed", "not a boolean");
+    r.reversed = j["reversed"].get<bool>();
+  }
+  if (j.contains("diagonal")) r.diagonal = number(j["diagonal"], origin, "diagonal");
+  const auto& points = require(j, "points", origin, "");
+  if (!points.is_array()) bad(origin, "points", "not an array");
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const std::string where = "points[" + std::to_string(i) + "].";
+    const auto& pj = points[i];
+    if (!pj.is_object()) bad(origin, "points[" + std::to_string(i) + "]", "not an object");
+    TransitionPoint p;
+    if (pj.contains("id")) {
+      if (!pj["id"].is_string()) bad(origin, where + "id", "not a string");
+      p.id = pj["id"].get<std::string>();
+    }
+    const auto& type = require(pj, "type", origin, where);
+    const std::string t = type.is_string() ? type.get<std::string>() : type.dump();
+    if (t == "end") p.type = PointType::end;
+    else if (t == "distance_critical") p.type = PointType::distance_critical;
+    else if (t == "junction") p.type = PointType::junction;
+    else bad(origin, where + "type", "unknown type " + type.dump());
+    if (pj.contains("kind")) {
+      const auto k = pj["kind"].is_string() ? pj["kind"].get<std::string>() : "";
+      if (k == "smooth") p.kind = EndKind::smooth;
+      else if (k == "knot") p.kind = EndKind::knot;
+      else bad(origin, where + "kind", "expected \"smooth\" or \"knot\", found " + pj["kind"].dump());
+    }
+    if (pj.contains("role")) {
+      const auto k = pj["role"].is_string() ? pj["role"].get<std::string>() : "";
+      if (k == "source") p.role = Role::source;
+      else if (k == "sink") p.role = Role::sink;
+      else bad(origin, where + "role", "expected \"source\" or \"sink\", found " + pj["role"].dump());
+    }
+    p.center = pair(require(pj, "center", origin, where), origin, where + "center");
+    p.radius = number(require(pj, "radius", origin, where), origin, where + "radius");
+    if (pj.contains("feet")) {
+      if (!pj["feet"].is_array()) bad(origin, where + "feet", "not an array");
+      for (std::size_t k = 0; k < pj["feet"].size(); ++k) {
+        const std::string fw = where + "feet[" + std::to_string(k) + "].";
+        const auto& fj = pj["feet"][k];
+        Foot f;
+        f.u = number(require(fj, "u", origin, fw), origin, fw + "u");
+        if (fj.contains("point")) f.point = pair(fj["point"], origin, fw + "point");
+        p.feet.push_back(f);
+      }
+    }
+    if (pj.contains("enclosure")) {
+      const auto& ej = pj["enclosure"];
+      const std::string ew = where + "enclosure.";
+      Enclosure e;
+      const auto& c = require(ej, "center", origin, ew);
+      if (!c.is_array() || c.size() != 2) bad(origin, ew + "center", "not a pair of intervals");
+      e.center = {interval(c[0], origin, ew + "center[0]"), interval(c[1], origin, ew + "center[1]")};
+      e.radius = interval(require(ej, "radius", origin, ew), origin, ew + "radius");
+      if (ej.contains("feet") && ej["feet"].is_array())
+        for (std::size_t k = 0; k < ej["feet"].size(); ++k) {
+          const std::string fw = ew + "feet[" + std::to_string(k) + "].";
+          const auto& fj = ej["feet"][k];
+          FootEnclosure f;
+          f.u = interval(require(fj, "u", origin, fw), origin, fw + "u");
+          const auto& pt = require(fj, "point", origin, fw);
+          if (!pt.is_array() || pt.size() != 2) bad(origin, fw + "point", "not a pair of intervals");
+          f.point = {interval(pt[0], origin, fw + "point[0]"), interval(pt[1], origin, fw + "point[1]")};
+          e.feet.push_back(f);
+        }
+      p.enclosure = e;
+    }
+    if (pj.contains("status")) {
+      const auto s = pj["status"].is_string() ? pj["status"].get<std::string>() : "";
+      if (s == "certified") p.status = Status::certified;
+      else if (s == "degenerate") p.status = Status::degenerate;
+      else bad(origin, where + "status", "expected \"certified\" or \"degenerate\", found " + pj["status"].dump());
+    }
+    if (pj.contains("reason") && pj["reason"].is_string()) p.reason = pj["reason"].get<std::string>();
+    r.points.push_back(std::move(p));
+  }
+  return r;
+}
+
+}  // namespace gsm

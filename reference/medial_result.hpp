@@ -1,0 +1,70 @@
+#pragma once
+// The result vocabulary of both paths: transition points of a medial axis, schema gsm.medial/1.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gsm {
+
+using Vec2 = std::array<double, 2>;
+
+enum class PointType { end, distance_critical, junction };
+enum class EndKind { smooth, knot };  // knot: curvature peaks on a knot where dκ/du jumps sign (or κ jumps, p = 2)
+enum class Role { source, sink };     // radius has a local minimum (source) / maximum (sink) along the medial axis
+enum class Status { certified, degenerate };
+
+// A closed interval as outward-rounded decimal strings: lo <= true value <= hi.
+struct DecimalInterval {
+  std::string lo, hi;
+};
+
+struct FootEnclosure {
+  DecimalInterval u;
+  std::array<DecimalInterval, 2> point;
+};
+
+struct Enclosure {
+  std::array<DecimalInterval, 2> center;
+  DecimalInterval radius;
+  std::vector<FootEnclosure> feet;
+};
+
+struct Foot {
+  double u = 0;  // parameter in the input curve's own parametrization (also when the curve was reversed)
+  Vec2 point{};
+};
+
+struct TransitionPoint {
+  std::string id;  // E0.., D0.., J0.. in the deterministic order of the result
+  PointType type = PointType::end;
+  std::optional<EndKind> kind;  // end points only
+  std::optional<Role> role;     // distance-critical points only
+  Vec2 center{};
+  double radius = 0;
+  std::vector<Foot> feet;  // sorted by u
+  std::optional<Enclosure> enclosure;  // exact mode only
+  Status status = Status::certified;
+  std::string reason;  // why a point is degenerate
+};
+
+struct MedialResult {
+  std::string mode;  // "exact" or "fast"
+  bool reversed = false;  // the input was clockwise and was reversed before solving
+  double diagonal = 0;    // bounding-box diagonal of the control polygon
+  std::vector<TransitionPoint> points;
+};
+
+const char* to_string(PointType t);
+const char* to_string(EndKind k);
+const char* to_string(Role r);
+const char* to_string(Status s);
+
+// Sorts points by type (end, distance_critical, junction), then by feet, and assigns ids E0.., D0.., J0...
+void canonicalize(MedialResult& result);
+
+std::string to_json_text(const MedialResult& result);
+// Reads a gsm.medial/1 document; throws InputError naming the origin and the offending field.
+MedialResult medial_result_from_json_text(const std::string& text, const std::string& origin);
+
+}  // namespace gsm

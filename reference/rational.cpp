@@ -1,0 +1,113 @@
+#include "reference/rational.hpp"
+
+#include <mpfr.h>
+
+#include <cctype>
+#include <vector>
+
+namespace gsm {
+
+namespace {
+bool all_digits(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!std::isdigit(static_cast<unsigned char>(c))) return false;
+  return true;
+}
+
+// Exponents beyond this leave double range; refusing them also keeps 1e999999999 from exhausting memory.
+constexpr long max_decimal_exponent = 400;
+
+bool parse_decimal(const std::string& text, Rational& out) {
+  std::size_t i = 0;
+  bool negative = false;
+  if (i < text.size() && (text[i] == '-' || text[i] == '+')) negative = text[i++] == '-';
+  std::string digits, fraction;
+  while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) digits += text[i++];
+  if (i < text.size() && text[i] == '.') {
+    ++i;
+    while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) fraction += text[i++];
+    if (fraction.empty()) return false;
+  }
+  if (digits.empty()) return false;
+  long exponent = 0;
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    bool exp_negative = false;
+    if (i < text.size() && (text[i] == '-' || text[i] == '+')) exp_negative = text[i++] == '-';
+    std::string exp_digits;
+    while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) exp_digits += text[i++];
+    if (exp_digits.empty() || exp_digits.size() > 6) return false;
+    exponent = std::stol(exp_digits) * (exp_negative ? -1 : 1);
+  }
+  if (i != text.size()) return false;
+  exponent -= static_cast<long>(fraction.size());
+  mpz_class mantissa(digits + fraction, 10);
+  if (mantissa != 0) {
+    const long magnitude = static_cast<long>(mpz_sizeinbase(mantissa.get_mpz_t(), 10)) + exponent;
+    if (magnitude > max_decimal_exponent || magnitude < -max_decimal_exponent) return false;
+  }
+  mpz_class power;
+  mpz_ui_pow_ui(power.get_mpz_t(), 10, static_cast<unsigned long>(exponent < 0 ? -exponent : exponent));
+  out = exponent < 0 ? Rational(mantissa, power) : Rational(mantissa * power);
+  out.canonicalize();
+  if (negative) out = -out;
+  return true;
+}
+
+double to_double_rounded(const Rational& q, mpfr_rnd_t mode) {
+  mpfr_t x;
+  mpfr_init2(x, 53);
+  mpfr_set_q(x, q.get_mpq_t(), mode);
+  const double d = mpfr_get_d(x, mode);
+  mpfr_clear(x);
+  return d;
+}
+
+std::string to_decimal(const Rational& q, int digits, mpfr_rnd_t mode) {
+  if (q == 0) return "0";
+  // Enough binary precision that rounding to `digits` decimals is decided by the second, directed rounding.
+  mpfr_t x;
+  mpfr_init2(x, static_cast<mpfr_prec_t>(digits * 3.33) + 64);
+  mpfr_set_q(x, q.get_mpq_t(), mode);
+  mpfr_exp_t exp10 = 0;
+  char* raw = mpfr_get_str(nullptr, &exp10, 10, static_cast<std::size_t>(digits), x, mode);
+  std::string m(raw);
+  mpfr_free_str(raw);
+  mpfr_clear(x);
+  std::string sign;
+  if (m[0] == '-') {
+    sign = "-";
+    m.erase(0, 1);
+  }
+  // m = d1 d2 ... : value 0.d1d2... * 10^exp10; write as d1.d2...e(exp10-1)
+  while (m.size() > 1 && m.back() == '0') m.pop_back();
+  std::string s = sign + m.substr(0, 1);
+  if (m.size() > 1) s += "." + m.substr(1);
+  if (exp10 - 1 != 0) s += "e" + std::to_string(static_cast<long>(exp10) - 1);
+  return s;
+}
+}  // namespace
+
+bool parse_rational(const std::string& text, bool from_string, Rational& out) {
+  if (!from_string) return parse_decimal(text, out);
+  const auto slash = text.find('/');
+  std::string num = text.substr(0, slash), den = slash == std::string::npos ? "1" : text.substr(slash + 1);
+  std::string num_digits = (!num.empty() && (num[0] == '-' || num[0] == '+')) ? num.substr(1) : num;
+  if (!all_digits(num_digits) || !all_digits(den)) return parse_decimal(text, out) && slash == std::string::npos;
+  if (num_digits.size() > max_decimal_exponent || den.size() > max_decimal_exponent) return false;
+  mpz_class d(den, 10);
+  if (d == 0) return false;
+  out = Rational(mpz_class(num_digits, 10), d);
+  out.canonicalize();
+  if (!num.empty() && num[0] == '-') out = -out;
+  return true;
+}
+
+double to_double(const Rational& q) { return to_double_rounded(q, MPFR_RNDN); }
+double to_double_down(const Rational& q) { return to_double_rounded(q, MPFR_RNDD); }
+double to_double_up(const Rational& q) { return to_double_rounded(q, MPFR_RNDU); }
+std::string to_decimal_down(const Rational& q, int digits) { return to_decimal(q, digits, MPFR_RNDD); }
+std::string to_decimal_up(const Rational& q, int digits) { return to_decimal(q, digits, MPFR_RNDU); }
+
+}  // namespace gsm
