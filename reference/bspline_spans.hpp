@@ -35,7 +35,7 @@ std::vector<PowerSpan<T>> power_spans(const BSplineCurve<T>& curve) {
   spans.reserve(static_cast<std::size_t>(n));
   for (long j = 0; j < n; ++j) {
     const T t0 = curve.knot(j), h = curve.knot(j + 1) - t0;
-    auto tau = [&](long k) { return (curve.knot(k) - t0) / h; };  // knots in the local parameter s
+    auto tau = [&](long k) -> T { return (curve.knot(k) - t0) / h; };  // knots in the local parameter s
     // basis[k - (j - d)] = N_{k,d}(s) on this span for k = j-d..j.
     std::vector<std::vector<T>> basis{{T(1)}};
     for (int d = 1; d <= p; ++d) {
