@@ -1,5 +1,6 @@
 // gsm: the Generalized Swept Mid-structure tool. Subcommands register themselves (see command.hpp).
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -20,10 +21,22 @@ void write_output(const std::string& path, const std::string& text) {
     std::cout.flush();
     return;
   }
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw InputError(path + ": cannot write output file");
-  out << text;
-  if (!out) throw InputError(path + ": cannot write output file");
+  // Write beside the target and rename, so a failed run never leaves a half-written file in place of the old one.
+  const std::string temporary = path + ".partial";
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    if (!out) throw InputError(path + ": cannot write output file");
+    out << text;
+    out.close();
+    if (!out) {
+      std::remove(temporary.c_str());
+      throw InputError(path + ": cannot write output file");
+    }
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    std::remove(temporary.c_str());
+    throw InputError(path + ": cannot write output file");
+  }
 }
 
 }  // namespace gsm::cli
