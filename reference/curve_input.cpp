@@ -101,10 +101,11 @@ Rational signed_area(const std::vector<RationalSpan>& spans) {
   return twice_area / 2;
 }
 
-LoadedCurve load_curve(const JsonValue& doc, const std::string& origin) {
+LoadedCurve load_curve(const JsonValue& doc, const std::string& origin) { return load_curve(parse_curve(doc, origin), origin); }
+
+LoadedCurve load_curve(RationalCurve input, const std::string& origin) {
   LoadedCurve loaded;
   loaded.origin = origin;
-  RationalCurve input = parse_curve(doc, origin);
   std::vector<RationalSpan> spans = power_spans(input);
 
   for (std::size_t j = 0; j < spans.size(); ++j) {
@@ -135,7 +136,12 @@ LoadedCurve load_curve(const JsonValue& doc, const std::string& origin) {
     }
     loaded.fast.control_points.push_back(q);
   }
-  for (const auto& t : input.knots) loaded.fast.knots.push_back(to_double(t));
+  for (std::size_t i = 0; i < input.knots.size(); ++i) {
+    loaded.fast.knots.push_back(to_double(input.knots[i]));
+    if (i > 0 && !(loaded.fast.knots[i] > loaded.fast.knots[i - 1]))
+      refuse(origin, "knots: values " + std::to_string(i - 1) + " and " + std::to_string(i) +
+                         " coincide once rounded to double (the fast path could not use them)");
+  }
   loaded.diagonal = std::hypot(hi[0] - lo[0], hi[1] - lo[1]);
   loaded.exact = std::move(input);
   loaded.spans = std::move(spans);

@@ -26,6 +26,7 @@ struct LoadedCurve {
 RationalCurve parse_curve(const JsonValue& document, const std::string& origin);
 // parse_curve, then the exact geometric checks: zero speed, zero area, orientation, simplicity.
 LoadedCurve load_curve(const JsonValue& document, const std::string& origin);
+LoadedCurve load_curve(RationalCurve input, const std::string& origin);
 LoadedCurve load_curve_file(const std::string& path);
 
 // The same curve traversed backwards, parametrized over the same [t_0, t_n]: C'(t_0 + t_n - u) = C(u).
