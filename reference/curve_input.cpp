@@ -107,6 +107,9 @@ LoadedCurve load_curve(RationalCurve input, const std::string& origin) {
   LoadedCurve loaded;
   loaded.origin = origin;
   std::vector<RationalSpan> spans = power_spans(input);
+  // Zero area first: a curve along a line also stops where it turns, but "zero area" says more.
+  loaded.area = signed_area(spans);
+  if (loaded.area == 0) refuse(origin, "the curve encloses zero area");
 
   for (std::size_t j = 0; j < spans.size(); ++j) {
     const QPoly dx = poly(spans[j].coeff[0]).derivative(), dy = poly(spans[j].coeff[1]).derivative();
@@ -116,8 +119,6 @@ LoadedCurve load_curve(RationalCurve input, const std::string& origin) {
                          spans[j].t1.get_str() + "]): the curve stops there (repeated control points do this)");
   }
 
-  loaded.area = signed_area(spans);
-  if (loaded.area == 0) refuse(origin, "the curve encloses zero area");
   require_simple(spans, origin);
 
   loaded.reversed = loaded.area < 0;
