@@ -104,6 +104,14 @@ std::string to_json_text(const MedialResult& result) {
   j["diagonal"] = result.diagonal;
   j["points"] = ordered_json::array();
   for (const auto& p : result.points) j["points"].push_back(point_json(p));
+  if (!result.edges.empty()) {
+    j["edges"] = ordered_json::array();
+    for (const auto& e : result.edges) {
+      ordered_json samples = ordered_json::array();
+      for (const auto& s : e.samples) samples.push_back(s);
+      j["edges"].push_back({{"from", e.from}, {"to", e.to}, {"samples", samples}});
+    }
+  }
   return j.dump(1) + "\n";
 }
 
@@ -199,6 +207,32 @@ MedialResult medial_result_from_json_text(const std::string& text, const std::st
     }
     if (pj.contains("reason") && pj["reason"].is_string()) p.reason = pj["reason"].get<std::string>();
     r.points.push_back(std::move(p));
+  }
+  if (j.contains("edges")) {
+    if (!j["edges"].is_array()) bad(origin, "edges", "not an array");
+    for (std::size_t i = 0; i < j["edges"].size(); ++i) {
+      const std::string where = "edges[" + std::to_string(i) + "].";
+      const auto& ej = j["edges"][i];
+      MedialEdge e;
+      const auto& from = require(ej, "from", origin, where);
+      const auto& to = require(ej, "to", origin, where);
+      if (!from.is_string()) bad(origin, where + "from", "not a point id");
+      if (!to.is_string()) bad(origin, where + "to", "not a point id");
+      e.from = from.get<std::string>();
+      e.to = to.get<std::string>();
+      if (ej.contains("samples")) {
+        if (!ej["samples"].is_array()) bad(origin, where + "samples", "not an array");
+        for (std::size_t k = 0; k < ej["samples"].size(); ++k) {
+          const auto& sj = ej["samples"][k];
+          const std::string sw = where + "samples[" + std::to_string(k) + "]";
+          if (!sj.is_array() || sj.size() != 5) bad(origin, sw, "not [x, y, r, u1, u2]");
+          std::array<double, 5> sample{};
+          for (int c = 0; c < 5; ++c) sample[c] = number(sj[c], origin, sw + "[" + std::to_string(c) + "]");
+          e.samples.push_back(sample);
+        }
+      }
+      r.edges.push_back(std::move(e));
+    }
   }
   return r;
 }

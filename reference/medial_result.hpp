@@ -48,11 +48,19 @@ struct TransitionPoint {
   std::string reason;  // why a point is degenerate
 };
 
+// One medial curve between two transition points; samples carry the medial axis transform [x, y, r, u1, u2]
+// (center, radius, both feet in the input's parametrization), from `from` to `to`.
+struct MedialEdge {
+  std::string from, to;
+  std::vector<std::array<double, 5>> samples;
+};
+
 struct MedialResult {
   std::string mode;  // "exact" or "fast"
   bool reversed = false;  // the input was clockwise and was reversed before solving
   double diagonal = 0;    // bounding-box diagonal of the control polygon
   std::vector<TransitionPoint> points;
+  std::vector<MedialEdge> edges;  // empty when not computed; written only when present
 };
 
 const char* to_string(PointType t);
