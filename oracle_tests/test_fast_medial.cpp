@@ -1,0 +1,213 @@
+// Fast (double) medial transition points: outside oracle examples, an ellipse, metamorphic invariances and the
+// tree property on random curves. Inputs are literals (no dependency on ../shared).
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "robust/fast_medial.hpp"
+
+using namespace gsm;
+
+namespace {
+
+using Pts = std::vector<std::array<double, 2>>;
+
+BSplineCurve<double> make_curve(int degree, const Pts& pts, std::vector<double> knots = {}) {
+  BSplineCurve<double> c;
+  c.degree = degree;
+  c.control_points = pts;
+  if (knots.empty())
+    for (std::size_t i = 0; i <= pts.size(); ++i) knots.push_back(static_cast<double>(i));
+  c.knots = knots;
+  return c;
+}
+
+struct Expected {
+  PointType type;
+  std::array<double, 2> center;
+  double radius;
+  std::vector<double> feet;
+};
+
+std::string describe(const MedialResult& r) {
+  std::string s;
+  char buf[256];
+  for (const auto& p : r.points) {
+    std::snprintf(buf, sizeof buf, "%s %s c=(%.15g, %.15g) r=%.15g %s feet:", p.id.c_str(), to_string(p.type),
+                  p.center[0], p.center[1], p.radius, to_string(p.status));
+    s += buf;
+    for (const auto& f : p.feet) {
+      std::snprintf(buf, sizeof buf, " %.12g", f.u);
+      s += buf;
+    }
+    s += "\n";
+  }
+  return s;
+}
+
+int count(const MedialResult& r, PointType t) {
+  int n = 0;
+  for (const auto& p : r.points) n += p.type == t;
+  return n;
+}
+
+double cyclic(double a, double b, double period) {
+  double d = std::fmod(std::fabs(a - b), period);
+  return std::min(d, period - d);
+}
+
+// Every expected point has one fast point of the same type within tol * diagonal; nothing extra.
+void check_against(const MedialResult& r, const std::vector<Expected>& expected, double period, double tol = 1e-9) {
+  INFO(describe(r));
+  CHECK(r.points.size() == expected.size());
+  for (const auto& e : expected) {
+    int matches = 0;
+    for (const auto& p : r.points) {
+      if (p.type != e.type) continue;
+      if (std::hypot(p.center[0] - e.center[0], p.center[1] - e.center[1]) > tol * r.diagonal) continue;
+      if (std::fabs(p.radius - e.radius) > tol * r.diagonal) continue;
+      ++matches;
+      CHECK(p.status == Status::certified);
+      REQUIRE(p.feet.size() == e.feet.size());
+      std::vector<double> fu;
+      for (const auto& f : p.feet) fu.push_back(f.u);
+      for (double u : e.feet) {
+        double best = 1e300;
+        for (double v : fu) best = std::min(best, cyclic(u, v, period));
+        CHECK(best < 1e-7);
+      }
+    }
+    CHECK_MESSAGE(matches == 1, "expected point at (" << e.center[0] << ", " << e.center[1] << ") r=" << e.radius);
+  }
+}
+
+// Same points (type, center, radius) up to the similarity `map` of centers and scale of radii.
+template <class Map>
+void check_same(const MedialResult& a, const MedialResult& b, Map map, double scale, double tol = 1e-9) {
+  INFO("original:\n" << describe(a) << "transformed:\n" << describe(b));
+  REQUIRE(a.points.size() == b.points.size());
+  for (const auto& p : a.points) {
+    const auto c = map(p.center);
+    int matches = 0;
+    for (const auto& q : b.points)
+      if (q.type == p.type && std::hypot(q.center[0] - c[0], q.center[1] - c[1]) <= tol * b.diagonal &&
+          std::fabs(q.radius - scale * p.radius) <= tol * b.diagonal && q.status == p.status &&
+          q.role == p.role && q.kind == p.kind)
+        ++matches;
+    CHECK(matches == 1);
+  }
+}
+
+void check_tree(const MedialResult& r) {
+  INFO(describe(r));
+  CHECK(count(r, PointType::end) - count(r, PointType::junction) == 2);
+}
+
+BSplineCurve<double> transformed(const BSplineCurve<double>& c, double angle, double scale, double tx, double ty) {
+  BSplineCurve<double> t = c;
+  const double cs = std::cos(angle), sn = std::sin(angle);
+  for (auto& p : t.control_points) {
+    const double x = p[0], y = p[1];
+    p = {scale * (cs * x - sn * y) + tx, scale * (sn * x + cs * y) + ty};
+  }
+  return t;
+}
+
+BSplineCurve<double> reversed_curve(const BSplineCurve<double>& c) {
+  const long n = static_cast<long>(c.span_count());
+  BSplineCurve<double> r;
+  r.degree = c.degree;
+  const double a = c.knots.front() + c.knots.back();
+  for (long k = 0; k <= n; ++k) r.knots.push_back(a - c.knots[static_cast<std::size_t>(n - k)]);
+  for (long m = 0; m < n; ++m) r.control_points.push_back(c.control(n - c.degree - 1 - m));
+  return r;
+}
+
+// Start the parametrization `s` spans later: control points and knots shifted cyclically.
+BSplineCurve<double> shifted_curve(const BSplineCurve<double>& c, long s) {
+  const long n = static_cast<long>(c.span_count());
+  BSplineCurve<double> r;
+  r.degree = c.degree;
+  for (long k = 0; k <= n; ++k) r.knots.push_back(c.knot(k + s));
+  for (long m = 0; m < n; ++m) r.control_points.push_back(c.control(m + s));
+  return r;
+}
+
+BSplineCurve<double> random_star(std::mt19937& rng, int degree, int n) {
+  std::uniform_real_distribution<double> rad(0.55, 1.0), gap(0.5, 1.5), jitter(-0.3, 0.3);
+  Pts pts;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * (i + jitter(rng)) / n, r = rad(rng);
+    pts.push_back({r * std::cos(a), r * std::sin(a)});
+  }
+  std::vector<double> knots{0.0};
+  for (int i = 0; i < n; ++i) knots.push_back(knots.back() + gap(rng));
+  return make_curve(degree, pts, knots);
+}
+
+const Pts kEllipse{{4, 0}, {2.8, 1.6}, {0, 2}, {-2.8, 1.6}, {-4, 0}, {-2.8, -1.6}, {0, -2}, {2.8, -1.6}};
+const Pts kStar{{2.389, 0.0},     {1.965, 0.946},   {1.734, 2.174},   {0.464, 2.035},  {-0.588, 2.577},
+                {-1.521, 1.907},  {-1.865, 0.898},  {-2.609, 0.0},    {-1.842, -0.887}, {-1.571, -1.971},
+                {-0.464, -2.032}, {0.469, -2.056},  {1.565, -1.962},  {2.696, -1.298}};
+const Pts kDumbbell{{4, 0},   {3.5, 2},   {1.5, 2},   {0, 0.6},  {-1.5, 2},  {-3.5, 2},
+                    {-4, 0},  {-3.5, -2}, {-1.5, -2}, {0, -0.6}, {1.5, -2},  {3.5, -2}};
+
+}  // namespace
+
+TEST_CASE("oracle example: ellipse") {
+  const auto r = solve_fast(make_curve(3, kEllipse));
+  CHECK(r.mode == "fast");
+  CHECK(!r.reversed);
+  CHECK(r.diagonal == doctest::Approx(std::hypot(8.0, 4.0)).epsilon(1e-14));  // control polygon's box
+  check_against(r,
+                {{PointType::end, {-2.533333333333333, 0}, 1.0666666666666667, {6.0}},
+                 {PointType::end, {2.533333333333333, 0}, 1.0666666666666667, {2.0}},
+                 {PointType::distance_critical, {0, 0}, 1.8666666666666667, {0.0, 4.0}}},
+                8);
+  for (const auto& p : r.points) {
+    if (p.type == PointType::end) CHECK(p.kind == EndKind::knot);
+    if (p.type == PointType::distance_critical) CHECK(p.role == Role::sink);
+  }
+}
+
+TEST_CASE("oracle example: star") {
+  const auto r = solve_fast(make_curve(3, kStar));
+  CHECK(r.diagonal == doctest::Approx(std::hypot(2.389 + 2.609, 2.577 + 2.056)).epsilon(1e-14));
+  check_against(r,
+                {{PointType::end, {1.2667249117645272, 1.5407885759643911}, 0.500830470378068, {4.0}},
+                 {PointType::end, {-0.515870603632911, 1.5640024599843372}, 0.8126819107869246, {6.0}},
+                 {PointType::end, {-1.8299570207054627, 0.00862651084431801}, 0.5272534097141846, {9.0}},
+                 {PointType::end, {-1.0434664822704445, -1.3333036208751141}, 0.6074305226383221, {11.0}},
+                 {PointType::end, {1.7920565794159016, -0.9133506395372254}, 0.7204824420017557, {1.0}},
+                 {PointType::junction, {0.07016247953852205, 0.0753276742800101}, 2.1167785944268047,
+                  {2.789097266633224, 5.028843713165052, 12.54705824035611}},
+                 {PointType::junction, {-0.10359143794948077, 0.0033342953586062533}, 2.0415708371374617,
+                  {7.9367727322789605, 10.015393468241012, 12.337546426348919}},
+                 {PointType::junction, {0.026424076901728846, 0.079855992279474}, 2.1207540476219755,
+                  {5.047669285336786, 7.8590231558145, 12.492545375287365}}},
+                14);
+  for (const auto& p : r.points)
+    if (p.type == PointType::end) CHECK(p.kind == EndKind::knot);
+  check_tree(r);
+}
+
+TEST_CASE("oracle example: dumbbell") {
+  const auto r = solve_fast(make_curve(3, kDumbbell));
+  CHECK(r.diagonal == doctest::Approx(std::hypot(8.0, 4.0)).epsilon(1e-14));
+  check_against(r,
+                {{PointType::end, {2.609375, 0.8658854166666666}, 1.0255003661513546, {3.0}},
+                 {PointType::end, {-2.609375, 0.8658854166666666}, 1.0255003661513546, {7.0}},
+                 {PointType::end, {-2.609375, -0.8658854166666666}, 1.0255003661513546, {9.0}},
+                 {PointType::end, {2.609375, -0.8658854166666666}, 1.0255003661513546, {1.0}},
+                 {PointType::junction, {2.042240361410937, 0}, 1.7910929719223965, {2.0, 4.244333102160286, 11.755666897839715}},
+                 {PointType::junction, {-2.042240361410937, 0}, 1.7910929719223965, {5.755666897839714, 8.0, 10.244333102160287}},
+                 {PointType::distance_critical, {0, 0}, 1.0666666666666667, {5.0, 11.0}}},
+                12);
+  for (const auto& p : r.points)
+    if (p.type == PointType::distance_critical) CHECK(p.role == Role::source);
+  check_tree(r);
+}

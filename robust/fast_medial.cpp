@@ -1,0 +1,727 @@
+// Fast path for medial-axis transition points, all in double precision.
+//
+// Method (CCW curve, inward normal N = rot90(C')):
+//  * End points: per span, the roots of the dκ/ds numerator (paper Eq. 2, a polynomial of degree 4p-6 in the
+//    local parameter) isolated by recursive derivative splitting; at knots, the one-sided signs of dκ/du
+//    (and one-sided κ for p = 2). Candidates are osculating disks, kept when they are inscribed.
+//  * Shrinking-ball seeding: the curve is sampled (FastOptions::samples_per_span per span); every sample foot
+//    gets its maximal tangent disk, radius min_v rho(u, v), rho = |C(v)-C(u)|^2 / (2 <C(v)-C(u), N(u)>), over all
+//    samples, with the minimizing sample v (the partner). Along u the partner is continuous except at junction
+//    feet (two local minima of rho(u, .) tie) and the chord direction crosses the foot's normal at
+//    distance-critical feet. Jumps are located by bisection on u and refined by Newton on (u1, u2, u3, r);
+//    sign changes of <C(v)-C(u), T(u)> seed Newton on Eq. 3 in (u1, u2).
+//  * Every candidate disk is checked against the curve (all samples, then local minimization of the distance
+//    to the center near the close ones): rejected when a curve point is strictly inside, degenerate when a
+//    further contact (not a foot) touches it.
+#include "robust/fast_medial.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <utility>
+
+#include "reference/bspline_spans.hpp"
+
+namespace gsm {
+namespace {
+
+using V = std::array<double, 2>;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kBig = 1e300;
+
+inline V operator+(V a, V b) { return {a[0] + b[0], a[1] + b[1]}; }
+inline V operator-(V a, V b) { return {a[0] - b[0], a[1] - b[1]}; }
+inline V operator*(double s, V a) { return {s * a[0], s * a[1]}; }
+inline double dot(V a, V b) { return a[0] * b[0] + a[1] * b[1]; }
+inline double cross(V a, V b) { return a[0] * b[1] - a[1] * b[0]; }
+inline double norm(V a) { return std::hypot(a[0], a[1]); }
+inline V rot90(V a) { return {-a[1], a[0]}; }
+
+using Poly = std::vector<double>;  // power basis, c[k] s^k
+
+double peval(const Poly& p, double s) {
+  double r = 0;
+  for (std::size_t k = p.size(); k-- > 0;) r = r * s + p[k];
+  return r;
+}
+Poly pderiv(const Poly& p) {
+  Poly r;
+  for (std::size_t k = 1; k < p.size(); ++k) r.push_back(p[k] * static_cast<double>(k));
+  if (r.empty()) r.push_back(0);
+  return r;
+}
+Poly pmul(const Poly& a, const Poly& b) {
+  Poly r(a.size() + b.size() - 1, 0.0);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < b.size(); ++j) r[i + j] += a[i] * b[j];
+  return r;
+}
+Poly psub(const Poly& a, const Poly& b) {
+  Poly r(std::max(a.size(), b.size()), 0.0);
+  for (std::size_t i = 0; i < a.size(); ++i) r[i] += a[i];
+  for (std::size_t i = 0; i < b.size(); ++i) r[i] -= b[i];
+  return r;
+}
+Poly pscale(const Poly& a, double s) {
+  Poly r = a;
+  for (auto& c : r) c *= s;
+  return r;
+}
+double pmagnitude(const Poly& p) {
+  double m = 0;
+  for (double c : p) m += std::fabs(c);
+  return m;
+}
+
+// Root of p in [a, b] where p(a), p(b) have opposite signs (Illinois regula falsi with bisection fallback).
+double bracket_root(const Poly& p, double a, double b, double fa, double fb) {
+  int side = 0;
+  for (int it = 0; it < 100 && b - a > 1e-16; ++it) {
+    double m = (a * fb - b * fa) / (fb - fa);
+    if (!(m > a && m < b) || it % 8 == 7) m = 0.5 * (a + b);
+    const double fm = peval(p, m);
+    if (fm == 0) return m;
+    if ((fm > 0) == (fa > 0)) {
+      a = m, fa = fm;
+      if (side == -1) fb *= 0.5;
+      side = -1;
+    } else {
+      b = m, fb = fm;
+      if (side == 1) fa *= 0.5;
+      side = 1;
+    }
+  }
+  return 0.5 * (a + b);
+}
+
+// Sign-changing roots of p in the open interval (a, b), by recursion on the derivative's roots.
+struct Root {
+  double s;
+  int left_sign;  // sign of p just left of s
+};
+void poly_roots(const Poly& p, double a, double b, std::vector<Root>& out) {
+  std::size_t deg = p.size() - 1;
+  while (deg > 0 && p[deg] == 0) --deg;
+  if (deg == 0) return;
+  std::vector<double> pts{a};
+  if (deg >= 2) {
+    std::vector<Root> crit;
+    poly_roots(pderiv(Poly(p.begin(), p.begin() + static_cast<long>(deg) + 1)), a, b, crit);
+    for (const auto& c : crit) pts.push_back(c.s);
+  }
+  pts.push_back(b);
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    const double x = pts[i], y = pts[i + 1];
+    const double fx = peval(p, x), fy = peval(p, y);
+    if ((fx < 0 && fy > 0) || (fx > 0 && fy < 0)) out.push_back({bracket_root(p, x, y, fx, fy), fx > 0 ? 1 : -1});
+  }
+}
+
+struct Jet {
+  V c, d1, d2, d3;
+};
+
+class Geometry {
+ public:
+  explicit Geometry(const BSplineCurve<double>& curve) : p_(curve.degree), spans_(power_spans(curve)) {
+    knots_ = curve.knots;
+    t0_ = knots_.front();
+    period_ = knots_.back() - knots_.front();
+  }
+  int degree() const { return p_; }
+  std::size_t spans() const { return spans_.size(); }
+  double t0() const { return t0_; }
+  double period() const { return period_; }
+  double knot(std::size_t j) const { return knots_[j]; }
+  const PowerSpan<double>& span(std::size_t j) const { return spans_[j]; }
+
+  double wrap(double u) const {
+    double w = std::fmod(u - t0_, period_);
+    if (w < 0) w += period_;
+    if (w >= period_) w = 0;
+    return t0_ + w;
+  }
+  // Signed cyclic parameter difference b - a in (-T/2, T/2].
+  double cyclic_diff(double a, double b) const {
+    double d = std::fmod(b - a, period_);
+    if (d > 0.5 * period_) d -= period_;
+    if (d <= -0.5 * period_) d += period_;
+    return d;
+  }
+  std::size_t span_of(double u) const {
+    const auto it = std::upper_bound(knots_.begin(), knots_.end(), u);
+    long j = static_cast<long>(it - knots_.begin()) - 1;
+    j = std::clamp(j, 0L, static_cast<long>(spans_.size()) - 1);
+    return static_cast<std::size_t>(j);
+  }
+  // Derivatives with respect to u on span j at local parameter s (s may be 0 or 1 for one-sided limits).
+  Jet eval_span(std::size_t j, double s) const {
+    const auto& sp = spans_[j];
+    const double h = sp.t1 - sp.t0;
+    Jet r{};
+    for (int a = 0; a < 2; ++a) {
+      const auto& c = sp.coeff[a];
+      double f0 = c.back(), f1 = 0, f2 = 0, f3 = 0;
+      for (std::size_t k = c.size() - 1; k-- > 0;) {
+        f3 = f3 * s + f2;
+        f2 = f2 * s + f1;
+        f1 = f1 * s + f0;
+        f0 = f0 * s + c[k];
+      }
+      r.c[a] = f0;
+      r.d1[a] = f1 / h;
+      r.d2[a] = 2 * f2 / (h * h);
+      r.d3[a] = 6 * f3 / (h * h * h);
+    }
+    return r;
+  }
+  Jet eval(double u) const {
+    u = wrap(u);
+    const std::size_t j = span_of(u);
+    const auto& sp = spans_[j];
+    return eval_span(j, (u - sp.t0) / (sp.t1 - sp.t0));
+  }
+  V point(double u) const { return eval(u).c; }
+
+ private:
+  int p_;
+  std::vector<PowerSpan<double>> spans_;
+  std::vector<double> knots_;
+  double t0_ = 0, period_ = 1;
+};
+
+inline double curvature(const Jet& j) {
+  const double sp = norm(j.d1);
+  return cross(j.d1, j.d2) / (sp * sp * sp);
+}
+inline V unit_normal(const Jet& j) { return (1.0 / norm(j.d1)) * rot90(j.d1); }
+
+double signed_area(const Geometry& g) {
+  double twice = 0;
+  for (std::size_t j = 0; j < g.spans(); ++j) {
+    const auto& sp = g.span(j);
+    const Poly x = sp.coeff[0], y = sp.coeff[1];
+    const Poly integrand = psub(pmul(x, pderiv(y)), pmul(y, pderiv(x)));
+    for (std::size_t k = 0; k < integrand.size(); ++k) twice += integrand[k] / static_cast<double>(k + 1);
+  }
+  return twice / 2;
+}
+
+// Brent minimization of f on [a, b] starting at x.
+template <class F>
+std::pair<double, double> brent_min(F&& f, double a, double b, double x, double tol, int max_iter = 60) {
+  const double cgold = 0.3819660112501051;
+  if (!(x > a && x < b)) x = 0.5 * (a + b);
+  double w = x, v = x, fx = f(x), fw = fx, fv = fx, d = 0, e = 0;
+  for (int it = 0; it < max_iter; ++it) {
+    const double xm = 0.5 * (a + b);
+    const double tol1 = tol * std::fabs(x) + 1e-300 + tol, tol2 = 2 * tol1;
+    if (std::fabs(x - xm) <= tol2 - 0.5 * (b - a)) break;
+    bool golden = true;
+    if (std::fabs(e) > tol1) {
+      double r = (x - w) * (fx - fv), q = (x - v) * (fx - fw), pp = (x - v) * q - (x - w) * r;
+      q = 2 * (q - r);
+      if (q > 0) pp = -pp;
+      q = std::fabs(q);
+      const double etemp = e;
+      e = d;
+      if (!(std::fabs(pp) >= std::fabs(0.5 * q * etemp) || pp <= q * (a - x) || pp >= q * (b - x))) {
+        d = pp / q;
+        const double u = x + d;
+        if (u - a < tol2 || b - u < tol2) d = (xm - x >= 0 ? tol1 : -tol1);
+        golden = false;
+      }
+    }
+    if (golden) {
+      e = (x >= xm ? a - x : b - x);
+      d = cgold * e;
+    }
+    const double u = (std::fabs(d) >= tol1 ? x + d : x + (d >= 0 ? tol1 : -tol1));
+    const double fu = f(u);
+    if (fu <= fx) {
+      if (u >= x) a = x; else b = x;
+      v = w, fv = fw, w = x, fw = fx, x = u, fx = fu;
+    } else {
+      if (u < x) a = u; else b = u;
+      if (fu <= fw || w == x) {
+        v = w, fv = fw, w = u, fw = fu;
+      } else if (fu <= fv || v == x || v == w) {
+        v = u, fv = fu;
+      }
+    }
+  }
+  return {x, fx};
+}
+
+// Solves A x = b (n <= 4) by Gaussian elimination with partial pivoting; false when singular.
+template <int n>
+bool solve_linear(std::array<std::array<double, n>, n> A, std::array<double, n> b, std::array<double, n>& x) {
+  for (int c = 0; c < n; ++c) {
+    int piv = c;
+    for (int r = c + 1; r < n; ++r)
+      if (std::fabs(A[r][c]) > std::fabs(A[piv][c])) piv = r;
+    if (A[piv][c] == 0 || !std::isfinite(A[piv][c])) return false;
+    std::swap(A[piv], A[c]);
+    std::swap(b[piv], b[c]);
+    for (int r = c + 1; r < n; ++r) {
+      const double f = A[r][c] / A[c][c];
+      for (int k = c; k < n; ++k) A[r][k] -= f * A[c][k];
+      b[r] -= f * b[c];
+    }
+  }
+  for (int r = n - 1; r >= 0; --r) {
+    double s = b[r];
+    for (int k = r + 1; k < n; ++k) s -= A[r][k] * x[k];
+    x[r] = s / A[r][r];
+  }
+  for (double v : x)
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+
+struct Sample {
+  double u;
+  V c, t, n;  // point, unit tangent, unit inward normal
+  double kappa;
+};
+
+struct Candidate {
+  PointType type;
+  std::optional<EndKind> kind;
+  V center;
+  double radius;
+  std::vector<double> feet;
+  bool degenerate = false;
+  std::string reason;
+  double role_s = 0;  // distance-critical: S = κ1/(1-rκ1) + κ2/(1-rκ2), > 0 sink
+};
+
+class Solver {
+ public:
+  Solver(const BSplineCurve<double>& curve, const FastOptions& options, double diagonal)
+      : g_(curve), opt_(options), diag_(diagonal) {
+    const int m = std::max(options.samples_per_span, 4 * g_.degree());
+    for (std::size_t j = 0; j < g_.spans(); ++j)
+      for (int k = 0; k < m; ++k) {
+        const double s = static_cast<double>(k) / m;
+        const Jet jt = g_.eval_span(j, s);
+        const auto& sp = g_.span(j);
+        const double sp_len = norm(jt.d1);
+        samples_.push_back({sp.t0 + s * (sp.t1 - sp.t0), jt.c, (1.0 / sp_len) * jt.d1, unit_normal(jt), curvature(jt)});
+      }
+    const std::size_t n = samples_.size();
+    for (std::size_t i = 0; i < n; ++i)
+      max_chord_ = std::max(max_chord_, norm(samples_[(i + 1) % n].c - samples_[i].c));
+    tiny2_ = (1e-9 * diag_) * (1e-9 * diag_);
+  }
+
+  std::vector<Candidate> run() {
+    end_points();
+    shrinking_balls();
+    return std::move(found_);
+  }
+
+ private:
+  Geometry g_;
+  FastOptions opt_;
+  double diag_;
+  std::vector<Sample> samples_;
+  double max_chord_ = 0, tiny2_ = 0;
+  std::vector<Candidate> found_;
+
+  std::size_t ns() const { return samples_.size(); }
+  std::size_t idx(long i) const {
+    const long n = static_cast<long>(ns());
+    return static_cast<std::size_t>(((i % n) + n) % n);
+  }
+  // Sample parameter extended periodically: u of sample i (any integer i).
+  double su(long i) const {
+    const long n = static_cast<long>(ns());
+    long q = i / n, r = i % n;
+    if (r < 0) r += n, --q;
+    return samples_[static_cast<std::size_t>(r)].u + static_cast<double>(q) * g_.period();
+  }
+
+  // ---------------------------------------------------------------- disk test
+  enum class Disk { rejected, ok, extra_contact };
+  Disk check_disk(V center, double r, const std::vector<double>& feet) const {
+    const double tol = opt_.containment_tolerance * diag_;
+    const double contact_tol = 1e3 * tol;
+    std::vector<V> foot_pts;
+    for (double f : feet) foot_pts.push_back(g_.point(f));
+    const std::size_t n = ns();
+    std::vector<double> d(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      d[i] = norm(samples_[i].c - center);
+      if (d[i] < r - tol) return Disk::rejected;
+    }
+    bool extra = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double di = d[i];
+      if (di > r + max_chord_) continue;
+      if (di > d[idx(static_cast<long>(i) - 1)] || di > d[idx(static_cast<long>(i) + 1)]) continue;
+      const double a = su(static_cast<long>(i) - 1), b = su(static_cast<long>(i) + 1);
+      auto f = [&](double u) { return norm(g_.point(u) - center); };
+      const auto [um, dm] = brent_min(f, a, b, samples_[i].u, 1e-12);
+      if (dm < r - tol) return Disk::rejected;
+      if (dm < r + contact_tol) {
+        const V q = g_.point(um);
+        bool near_foot = false;
+        for (const V& fp : foot_pts)
+          if (norm(q - fp) <= 2 * max_chord_) near_foot = true;
+        if (!near_foot) extra = true;
+      }
+    }
+    return extra ? Disk::extra_contact : Disk::ok;
+  }
+
+  void add(Candidate c) {
+    const double tol = 1e-7 * diag_;
+    for (const auto& f : found_)
+      if (f.type == c.type && norm(f.center - c.center) < tol && std::fabs(f.radius - c.radius) < tol) return;
+    const Disk d = check_disk(c.center, c.radius, c.feet);
+    if (d == Disk::rejected) return;
+    if (d == Disk::extra_contact && !c.degenerate) {
+      c.degenerate = true;
+      c.reason = "further contact of the disk besides the feet";
+    }
+    found_.push_back(std::move(c));
+  }
+
+  // ---------------------------------------------------------------- end points
+  void add_end(double u, const Jet& jt, double kappa, EndKind kind, bool degenerate, std::string reason) {
+    Candidate c{PointType::end, kind, jt.c + (1.0 / kappa) * unit_normal(jt), 1.0 / kappa, {g_.wrap(u)},
+                degenerate, std::move(reason)};
+    add(std::move(c));
+  }
+
+  void end_points() {
+    const int p = g_.degree();
+    const std::size_t n = g_.spans();
+    std::vector<Poly> f(n);
+    for (std::size_t j = 0; j < n; ++j) {
+      const auto& sp = g_.span(j);
+      const Poly x1 = pderiv(sp.coeff[0]), y1 = pderiv(sp.coeff[1]);
+      const Poly x2 = pderiv(x1), y2 = pderiv(y1), x3 = pderiv(x2), y3 = pderiv(y2);
+      const Poly c13 = psub(pmul(x1, y3), pmul(y1, x3));
+      const Poly speed2 = psub(pmul(x1, x1), pscale(pmul(y1, y1), -1));
+      const Poly c12 = psub(pmul(x1, y2), pmul(y1, x2));
+      const Poly d12 = psub(pmul(x1, x2), pscale(pmul(y1, y2), -1));
+      f[j] = psub(pmul(c13, speed2), pscale(pmul(c12, d12), 3));
+    }
+    // Interior roots: local maxima where dκ/ds goes + -> -.
+    for (std::size_t j = 0; j < n; ++j) {
+      std::vector<Root> roots;
+      poly_roots(f[j], 0, 1, roots);
+      const double scale1 = pmagnitude(pderiv(f[j]));
+      for (const auto& r : roots) {
+        if (r.left_sign < 0 || r.s <= 1e-12 || r.s >= 1 - 1e-12) continue;
+        const Jet jt = g_.eval_span(j, r.s);
+        const double kappa = curvature(jt);
+        if (!(kappa > 0)) continue;
+        const auto& sp = g_.span(j);
+        const bool flat = std::fabs(peval(pderiv(f[j]), r.s)) <= 1e-9 * scale1;
+        add_end(sp.t0 + r.s * (sp.t1 - sp.t0), jt, kappa, EndKind::smooth, flat,
+                flat ? "dκ/du and d²κ/du² both vanish (higher-order contact)" : "");
+      }
+    }
+    // Knots: one-sided signs of dκ/du (and one-sided κ for p = 2).
+    auto side_sign = [](const Poly& q, double s, double dir) {
+      const double v = peval(q, s), tiny = 1e-13 * pmagnitude(q);
+      if (std::fabs(v) > tiny) return v > 0 ? 1 : -1;
+      const double d = dir * peval(pderiv(q), s);
+      return d > 0 ? 1 : (d < 0 ? -1 : 0);
+    };
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t jl = (k + n - 1) % n, jr = k;
+      const int sl = side_sign(f[jl], 1.0, -1.0), sr = side_sign(f[jr], 0.0, 1.0);
+      const Jet L = g_.eval_span(jl, 1.0), R = g_.eval_span(jr, 0.0);
+      const double kl = curvature(L), kr = curvature(R);
+      const double u = g_.knot(k);
+      if (p == 2 && std::fabs(kl - kr) > 1e-12 * std::max(std::fabs(kl), std::fabs(kr))) {
+        const bool max_left = kl > kr && sl > 0, max_right = kr > kl && sr < 0;
+        if (max_left && kl > 0) add_end(u, L, kl, EndKind::knot, true, "degree-2 curvature jump at knot");
+        if (max_right && kr > 0) add_end(u, R, kr, EndKind::knot, true, "degree-2 curvature jump at knot");
+        continue;
+      }
+      if (sl > 0 && sr < 0 && kr > 0) add_end(u, R, kr, p <= 3 ? EndKind::knot : EndKind::smooth, false, "");
+    }
+  }
+
+  // ---------------------------------------------------------------- shrinking balls
+  struct Foot {
+    double u;
+    V c, n;
+    double kappa;
+    long self;  // sample index of the foot, or -1
+  };
+  Foot foot_at(double u) const {
+    const Jet jt = g_.eval(u);
+    return {u, jt.c, unit_normal(jt), curvature(jt), -1};
+  }
+  Foot foot_of_sample(std::size_t i) const {
+    const auto& s = samples_[i];
+    return {s.u, s.c, s.n, s.kappa, static_cast<long>(i)};
+  }
+  double rho(const Foot& f, V q) const {
+    const V d = q - f.c;
+    const double d2 = dot(d, d);
+    if (d2 < tiny2_) return f.kappa > 0 ? 1.0 / f.kappa : kBig;
+    const double den = 2 * dot(d, f.n);
+    return den > 0 ? d2 / den : kBig;
+  }
+  // Fills row[j] = rho(foot, sample j); returns the argmin.
+  std::size_t fill_row(const Foot& f, std::vector<double>& row) const {
+    const std::size_t n = ns();
+    row.resize(n);
+    std::size_t best = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      row[j] = (static_cast<long>(j) == f.self) ? (f.kappa > 0 ? 1.0 / f.kappa : kBig) : rho(f, samples_[j].c);
+      if (row[j] < row[best]) best = j;
+    }
+    return best;
+  }
+  // Discrete local minimum reached by walking downhill from j.
+  std::size_t walk(const std::vector<double>& row, std::size_t j) const {
+    for (int guard = 0; guard < static_cast<int>(ns()); ++guard) {
+      const std::size_t l = idx(static_cast<long>(j) - 1), r = idx(static_cast<long>(j) + 1);
+      if (row[l] < row[j] && row[l] <= row[r]) j = l;
+      else if (row[r] < row[j]) j = r;
+      else break;
+    }
+    return j;
+  }
+  bool same_basin(const std::vector<double>& row, std::size_t from, std::size_t target) const {
+    if (row[from] >= kBig) return false;
+    const std::size_t w = walk(row, from);
+    const long n = static_cast<long>(ns());
+    long d = std::labs(static_cast<long>(w) - static_cast<long>(target)) % n;
+    d = std::min(d, n - d);
+    return d <= 1 || row[w] <= row[target] * (1 + 1e-12);
+  }
+  // Refined partner in the basin of sample j: (v, rho).
+  std::pair<double, double> refine_partner(const Foot& f, std::size_t j) const {
+    const double a = su(static_cast<long>(j) - 1), b = su(static_cast<long>(j) + 1);
+    auto fun = [&](double v) { return rho(f, g_.point(v)); };
+    const auto r = brent_min(fun, a, b, samples_[j].u, 1e-11);
+    return {g_.wrap(r.first), r.second};
+  }
+
+  void shrinking_balls() {
+    const std::size_t n = ns();
+    std::vector<std::size_t> arg(n);
+    std::vector<std::vector<double>> rows(n);
+    for (std::size_t i = 0; i < n; ++i) arg[i] = fill_row(foot_of_sample(i), rows[i]);
+    // Partner refinement and the chord-vs-tangent sine g for distance-critical seeds.
+    std::vector<double> v(n), gsin(n), r(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Foot f = foot_of_sample(i);
+      std::tie(v[i], r[i]) = refine_partner(f, arg[i]);
+      const V d = g_.point(v[i]) - f.c;
+      const double dl = norm(d);
+      gsin[i] = dl > 0 ? dot(d, samples_[i].t) / dl : 0;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t k = (i + 1) % n;
+      const bool cont = same_basin(rows[k], arg[i], arg[k]) && same_basin(rows[i], arg[k], arg[i]);
+      if (cont) {
+        if (r[i] >= kBig || r[k] >= kBig) continue;
+        if (gsin[i] * gsin[k] <= 0 && !(std::fabs(gsin[i]) > 0.5 && std::fabs(gsin[k]) > 0.5)) {
+          if (!try_dc(samples_[i].u, v[i])) try_dc(samples_[k].u, v[k]);
+        }
+      } else {
+        const double ul = samples_[i].u, ur = (k == 0 ? samples_[0].u + g_.period() : samples_[k].u);
+        locate_jump(ul, ur, arg[i], arg[k], 0);
+      }
+    }
+  }
+
+  // A partner jump in (ul, ur): the left basin contains sample jl, the right one jr.
+  void locate_jump(double ul, double ur, std::size_t jl, std::size_t jr, int depth) {
+    std::vector<double> row;
+    while (depth < opt_.junction_bisections) {
+      const double um = 0.5 * (ul + ur);
+      const Foot fm = foot_at(um);
+      const std::size_t jm = fill_row(fm, row);
+      const bool from_left = same_basin(row, jl, jm), from_right = same_basin(row, jr, jm);
+      ++depth;
+      if (from_left && !from_right) {
+        ul = um, jl = walk(row, jl);
+      } else if (from_right && !from_left) {
+        ur = um, jr = walk(row, jr);
+      } else if (!from_left && !from_right) {
+        locate_jump(ul, um, jl, jm, depth);
+        locate_jump(um, ur, jm, jr, depth);
+        return;
+      } else {
+        break;  // both basins merged: no clean jump here
+      }
+    }
+    const double um = 0.5 * (ul + ur);
+    const Foot fm = foot_at(um);
+    fill_row(fm, row);
+    const std::size_t a = walk(row, jl), b = walk(row, jr);
+    if (a == b) return;
+    const auto [va, ra] = refine_partner(fm, a);
+    const auto [vb, rb] = refine_partner(fm, b);
+    if (ra >= kBig || rb >= kBig) return;
+    try_junction(um, va, vb, 0.5 * (ra + rb));
+  }
+
+  // ---------------------------------------------------------------- Newton
+  bool try_dc(double a, double b) {
+    for (int it = 0; it < 40; ++it) {
+      const Jet A = g_.eval(a), B = g_.eval(b);
+      const V D = A.c - B.c;
+      const std::array<double, 2> F{dot(D, A.d1), dot(D, B.d1)};
+      const std::array<std::array<double, 2>, 2> J{{{dot(A.d1, A.d1) + dot(D, A.d2), -dot(B.d1, A.d1)},
+                                                    {dot(A.d1, B.d1), -dot(B.d1, B.d1) + dot(D, B.d2)}}};
+      std::array<double, 2> dx{};
+      if (!solve_linear<2>(J, {-F[0], -F[1]}, dx)) return false;
+      const double lim = 0.25 * g_.period();
+      const double m = std::max(std::fabs(dx[0]), std::fabs(dx[1]));
+      if (m > lim) dx = {dx[0] * lim / m, dx[1] * lim / m};
+      a += dx[0], b += dx[1];
+      if (m < 1e-15 * g_.period()) break;
+    }
+    a = g_.wrap(a), b = g_.wrap(b);
+    const Jet A = g_.eval(a), B = g_.eval(b);
+    const V D = A.c - B.c;
+    const double dl = norm(D);
+    if (dl < 1e-8 * diag_ || std::fabs(g_.cyclic_diff(a, b)) < 1e-9 * g_.period()) return false;
+    if (std::fabs(dot(D, A.d1)) > 1e-9 * dl * norm(A.d1) || std::fabs(dot(D, B.d1)) > 1e-9 * dl * norm(B.d1))
+      return false;
+    const double r = 0.5 * dl;
+    const V c = 0.5 * (A.c + B.c);
+    // Inside: the center lies on the inward side of both feet.
+    if (dot(c - A.c, unit_normal(A)) <= 0 || dot(c - B.c, unit_normal(B)) <= 0) return false;
+    const double k1 = curvature(A), k2 = curvature(B);
+    const double S = k1 / (1 - r * k1) + k2 / (1 - r * k2);
+    Candidate cand{PointType::distance_critical, std::nullopt, c, r, {a, b}, false, "", S};
+    if (!std::isfinite(S) || std::fabs(S) * r < 1e-9) {
+      cand.degenerate = true;
+      cand.reason = "radius is stationary to second order along the medial axis (role undecided)";
+    }
+    add(std::move(cand));
+    return true;
+  }
+
+  bool try_junction(double u1, double u2, double u3, double r) {
+    for (int it = 0; it < 40; ++it) {
+      const Jet J1 = g_.eval(u1), J2 = g_.eval(u2), J3 = g_.eval(u3);
+      const V n1 = unit_normal(J1), n2 = unit_normal(J2), n3 = unit_normal(J3);
+      const V c1 = J1.c + r * n1, c2 = J2.c + r * n2, c3 = J3.c + r * n3;
+      const V e1 = c1 - c2, e2 = c1 - c3;
+      // d/du (C + r N) = C' (1 - r κ).
+      const double k1 = curvature(J1), k2 = curvature(J2), k3 = curvature(J3);
+      const V a1 = (1 - r * k1) * J1.d1, a2 = (1 - r * k2) * J2.d1, a3 = (1 - r * k3) * J3.d1;
+      const V dn12 = n1 - n2, dn13 = n1 - n3;
+      std::array<std::array<double, 4>, 4> M{{{a1[0], -a2[0], 0, dn12[0]},
+                                              {a1[1], -a2[1], 0, dn12[1]},
+                                              {a1[0], 0, -a3[0], dn13[0]},
+                                              {a1[1], 0, -a3[1], dn13[1]}}};
+      std::array<double, 4> dx{};
+      if (!solve_linear<4>(M, {-e1[0], -e1[1], -e2[0], -e2[1]}, dx)) return false;
+      const double lim = 0.25 * g_.period();
+      double m = std::max({std::fabs(dx[0]), std::fabs(dx[1]), std::fabs(dx[2])});
+      if (m > lim) {
+        for (auto& x : dx) x *= lim / m;
+        m = lim;
+      }
+      u1 += dx[0], u2 += dx[1], u3 += dx[2], r += dx[3];
+      if (m < 1e-15 * g_.period() && std::fabs(dx[3]) < 1e-15 * diag_) break;
+    }
+    u1 = g_.wrap(u1), u2 = g_.wrap(u2), u3 = g_.wrap(u3);
+    if (!(r > 0) || !std::isfinite(r)) return false;
+    const Jet J1 = g_.eval(u1), J2 = g_.eval(u2), J3 = g_.eval(u3);
+    const V c1 = J1.c + r * unit_normal(J1), c2 = J2.c + r * unit_normal(J2), c3 = J3.c + r * unit_normal(J3);
+    if (norm(c1 - c2) > 1e-9 * diag_ || norm(c1 - c3) > 1e-9 * diag_) return false;
+    const double sep = 1e-7 * diag_;
+    if (norm(J1.c - J2.c) < sep || norm(J1.c - J3.c) < sep || norm(J2.c - J3.c) < sep) return false;
+    const V c = (1.0 / 3) * (c1 + c2 + c3);
+    add({PointType::junction, std::nullopt, c, r, {u1, u2, u3}, false, ""});
+    return true;
+  }
+};
+
+double control_diagonal(const BSplineCurve<double>& c) {
+  double lo[2] = {kInf, kInf}, hi[2] = {-kInf, -kInf};
+  for (const auto& p : c.control_points)
+    for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
+  return std::hypot(hi[0] - lo[0], hi[1] - lo[1]);
+}
+
+BSplineCurve<double> reversed(const BSplineCurve<double>& c) {
+  const long n = static_cast<long>(c.span_count());
+  BSplineCurve<double> r;
+  r.degree = c.degree;
+  const double a = c.knots.front() + c.knots.back();
+  for (long k = 0; k <= n; ++k) r.knots.push_back(a - c.knots[static_cast<std::size_t>(n - k)]);
+  for (long m = 0; m < n; ++m) r.control_points.push_back(c.control(n - c.degree - 1 - m));
+  return r;
+}
+
+MedialResult solve_ccw(const BSplineCurve<double>& curve, const FastOptions& options, double diagonal) {
+  Solver solver(curve, options, diagonal);
+  std::vector<Candidate> cands = solver.run();
+  Geometry g(curve);
+  MedialResult result;
+  result.mode = "fast";
+  result.diagonal = diagonal;
+  for (std::size_t i = 0; i < cands.size(); ++i) {
+    const auto& c = cands[i];
+    TransitionPoint p;
+    p.type = c.type;
+    p.kind = c.kind;
+    if (c.type == PointType::distance_critical) p.role = c.role_s > 0 ? Role::sink : Role::source;
+    p.center = c.center;
+    p.radius = c.radius;
+    for (double u : c.feet) p.feet.push_back({u, g.point(u)});
+    p.status = c.degenerate ? Status::degenerate : Status::certified;
+    p.reason = c.reason;
+    result.points.push_back(std::move(p));
+  }
+  return result;
+}
+
+}  // namespace
+
+MedialResult solve_fast(const BSplineCurve<double>& curve, const FastOptions& options) {
+  const double diagonal = control_diagonal(curve);
+  const Geometry g(curve);
+  MedialResult result;
+  if (signed_area(g) < 0) {
+    result = solve_ccw(reversed(curve), options, diagonal);
+    result.reversed = true;
+    const double a = curve.knots.front() + curve.knots.back();
+    for (auto& p : result.points)
+      for (auto& f : p.feet) f.u = g.wrap(a - f.u);
+  } else {
+    result = solve_ccw(curve, options, diagonal);
+  }
+  canonicalize(result);
+  return result;
+}
+
+MedialResult solve_fast(const LoadedCurve& curve, const FastOptions& options) {
+  MedialResult result = solve_fast(curve.fast, options);  // curve.fast is counter-clockwise
+  if (curve.reversed) {
+    const double a = to_double(curve.reversal_sum);
+    const double t0 = curve.fast.knots.front(), tn = curve.fast.knots.back();
+    for (auto& p : result.points)
+      for (auto& f : p.feet) {
+        f.u = a - f.u;  // input parameter; kept in [t_0, t_n)
+        if (f.u >= tn) f.u -= tn - t0;
+        if (f.u < t0) f.u += tn - t0;
+      }
+  }
+  result.reversed = curve.reversed;
+  result.diagonal = curve.diagonal;
+  canonicalize(result);
+  return result;
+}
+
+}  // namespace gsm

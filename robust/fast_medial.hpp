@@ -1,0 +1,28 @@
+#pragma once
+// Fast double-precision medial-axis transition points of a closed planar B-spline (GSM paper Sec. 5.2):
+// end points (curvature maxima), distance-critical points (bitangent chords perpendicular at both feet) and
+// junctions (three-contact maximal disks). No exact arithmetic, no enclosures; mode "fast".
+#include "reference/curve.hpp"
+#include "reference/curve_input.hpp"
+#include "reference/medial_result.hpp"
+
+namespace gsm {
+
+struct FastOptions {
+  // Foot samples per span for the shrinking-ball seeding (each sample gets its maximal disk against all samples).
+  // Raised to at least 4 * degree internally.
+  int samples_per_span = 16;
+  // Bisection steps locating a partner jump (junction foot) between two samples before Newton.
+  int junction_bisections = 10;
+  // A curve point closer to the center than radius - containment_tolerance * diagonal rejects a disk as
+  // not inscribed; another contact within that tolerance (not one of the feet) makes the point degenerate.
+  double containment_tolerance = 1e-10;
+};
+
+// `ccw_curve` should be counter-clockwise; a clockwise curve is reversed internally (u -> t_0 + t_n - u) and
+// the result says reversed = true with feet in the given curve's parameter. Feet u lie in [t_0, t_n).
+MedialResult solve_fast(const BSplineCurve<double>& ccw_curve, const FastOptions& options = {});
+// Solves curve.fast, then maps feet to the input's parametrization (reversal_sum - u when reversed).
+MedialResult solve_fast(const LoadedCurve& curve, const FastOptions& options = {});
+
+}  // namespace gsm
