@@ -2,7 +2,10 @@
 // the boundary-walk topology and the optimal assignment.
 #include <doctest/doctest.h>
 
+#include <map>
+
 #include "reference/checker.hpp"
+#include "reference/input_error.hpp"
 #include "reference/json_exact.hpp"
 #include "reference/medial_topology.hpp"
 #include "reference/rational.hpp"
