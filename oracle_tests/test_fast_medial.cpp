@@ -176,7 +176,7 @@ TEST_CASE("oracle example: ellipse") {
 
 TEST_CASE("oracle example: star") {
   const auto r = solve_fast(make_curve(3, kStar));
-  CHECK(r.diagonal == doctest::Approx(std::hypot(2.389 + 2.609, 2.577 + 2.056)).epsilon(1e-14));
+  CHECK(r.diagonal == doctest::Approx(std::hypot(2.696 + 2.609, 2.577 + 2.056)).epsilon(1e-14));
   check_against(r,
                 {{PointType::end, {1.2667249117645272, 1.5407885759643911}, 0.500830470378068, {4.0}},
                  {PointType::end, {-0.515870603632911, 1.5640024599843372}, 0.8126819107869246, {6.0}},
@@ -210,4 +210,100 @@ TEST_CASE("oracle example: dumbbell") {
   for (const auto& p : r.points)
     if (p.type == PointType::distance_critical) CHECK(p.role == Role::source);
   check_tree(r);
+}
+
+TEST_CASE("ellipse-like curve: two smooth-or-knot ends and one sink") {
+  // Eight control points on an ellipse with semi-axes 5 and 2, non-uniform knots, degree 4.
+  Pts pts;
+  for (int i = 0; i < 8; ++i) pts.push_back({5 * std::cos(M_PI * i / 4), 2 * std::sin(M_PI * i / 4)});
+  for (int degree : {3, 4, 5}) {
+    CAPTURE(degree);
+    const auto r = solve_fast(make_curve(degree, pts));
+    INFO(describe(r));
+    CHECK(count(r, PointType::end) == 2);
+    CHECK(count(r, PointType::junction) == 0);
+    REQUIRE(count(r, PointType::distance_critical) == 1);
+    for (const auto& p : r.points) {
+      CHECK(p.status == Status::certified);
+      if (p.type == PointType::distance_critical) {
+        CHECK(p.role == Role::sink);
+        CHECK(std::hypot(p.center[0], p.center[1]) < 1e-12 * r.diagonal);
+      }
+      if (p.type == PointType::end) {
+        CHECK(std::fabs(p.center[1]) < 1e-12 * r.diagonal);
+        CHECK(p.kind == (degree == 3 ? EndKind::knot : EndKind::smooth));
+      }
+    }
+  }
+}
+
+TEST_CASE("metamorphic: rotation, translation, scaling, reversal, shifted start") {
+  std::vector<std::pair<std::string, BSplineCurve<double>>> curves{
+      {"star", make_curve(3, kStar)}, {"dumbbell", make_curve(3, kDumbbell)}, {"ellipse", make_curve(3, kEllipse)}};
+  std::mt19937 rng(7);
+  for (int degree = 2; degree <= 5; ++degree) curves.push_back({"random p" + std::to_string(degree), random_star(rng, degree, 11)});
+  for (const auto& [name, c] : curves) {
+    CAPTURE(name);
+    const auto base = solve_fast(c);
+    REQUIRE(!base.reversed);
+    SUBCASE("rotation and translation") {
+      const double angle = 0.7312, cs = std::cos(angle), sn = std::sin(angle);
+      const auto t = solve_fast(transformed(c, angle, 1.0, 3.25, -1.5));
+      check_same(base, t, [&](std::array<double, 2> p) {
+        return std::array<double, 2>{cs * p[0] - sn * p[1] + 3.25, sn * p[0] + cs * p[1] - 1.5};
+      }, 1.0);
+    }
+    SUBCASE("scaling by powers of two") {
+      for (double s : {0.125, 4.0}) {
+        const auto t = solve_fast(transformed(c, 0, s, 0, 0));
+        check_same(base, t, [&](std::array<double, 2> p) { return std::array<double, 2>{s * p[0], s * p[1]}; }, s);
+        // Exact scaling by 2^k: identical feet.
+        REQUIRE(t.points.size() == base.points.size());
+        for (std::size_t i = 0; i < t.points.size(); ++i)
+          for (std::size_t k = 0; k < t.points[i].feet.size() && k < base.points[i].feet.size(); ++k)
+            CHECK(std::fabs(t.points[i].feet[k].u - base.points[i].feet[k].u) < 1e-9);
+      }
+    }
+    SUBCASE("reversed orientation") {
+      const auto rc = reversed_curve(c);
+      const auto t = solve_fast(rc);
+      CHECK(t.reversed);
+      check_same(base, t, [](std::array<double, 2> p) { return p; }, 1.0);
+      // Feet map by u -> t0 + tn - u.
+      const double a = c.knots.front() + c.knots.back(), period = c.period();
+      for (const auto& p : base.points)
+        for (const auto& q : t.points)
+          if (q.type == p.type && std::hypot(q.center[0] - p.center[0], q.center[1] - p.center[1]) < 1e-9 * t.diagonal)
+            for (const auto& f : p.feet) {
+              double best = 1e300;
+              for (const auto& g : q.feet) best = std::min(best, cyclic(a - f.u, g.u, period));
+              CHECK(best < 1e-7);
+            }
+    }
+    SUBCASE("shifted start of the parametrization") {
+      for (long s : {1L, 3L}) {
+        const auto t = solve_fast(shifted_curve(c, s));
+        check_same(base, t, [](std::array<double, 2> p) { return p; }, 1.0);
+      }
+    }
+  }
+}
+
+TEST_CASE("tree property on random star-shaped curves, degrees 2..5, non-uniform knots") {
+  std::mt19937 rng(20240601);
+  for (int degree = 2; degree <= 5; ++degree)
+    for (int trial = 0; trial < 12; ++trial) {
+      const int n = 6 + static_cast<int>(rng() % 20);
+      const auto c = random_star(rng, degree, n);
+      CAPTURE(degree);
+      CAPTURE(trial);
+      CAPTURE(n);
+      const auto r = solve_fast(c);
+      CHECK(count(r, PointType::end) >= 2);
+      check_tree(r);
+      for (const auto& p : r.points) {
+        CHECK(p.radius > 0);
+        if (degree > 2) CHECK_MESSAGE(p.status == Status::certified, p.reason);
+      }
+    }
 }

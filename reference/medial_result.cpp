@@ -55,11 +55,13 @@ ordered_json point_json(const TransitionPoint& p) {
   for (const auto& f : p.feet) j["feet"].push_back({{"u", f.u}, {"point", {f.point[0], f.point[1]}}});
   if (p.enclosure) {
     ordered_json e;
-    e["center"] = {interval_json(p.enclosure->center[0]), interval_json(p.enclosure->center[1])};
+    // explicit arrays: nlohmann would read a braced list of [string, x] pairs as an object
+    e["center"] = ordered_json::array({interval_json(p.enclosure->center[0]), interval_json(p.enclosure->center[1])});
     e["radius"] = interval_json(p.enclosure->radius);
     e["feet"] = ordered_json::array();
     for (const auto& f : p.enclosure->feet)
-      e["feet"].push_back({{"u", interval_json(f.u)}, {"point", {interval_json(f.point[0]), interval_json(f.point[1])}}});
+      e["feet"].push_back(
+          {{"u", interval_json(f.u)}, {"point", ordered_json::array({interval_json(f.point[0]), interval_json(f.point[1])})}});
     j["enclosure"] = e;
   }
   j["status"] = to_string(p.status);
