@@ -1,0 +1,260 @@
+#include "robust/fit/periodic_fit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "reference/input_error.hpp"
+
+namespace gsm::fit {
+namespace {
+
+using Vec2 = std::array<double, 2>;
+
+// Uniform cubic B-spline basis on one span, local parameter s in [0, 1): weights of P_{k-3..k}.
+void basis(double s, double b[4], double d[4]) {
+  const double t = 1 - s;
+  b[0] = t * t * t / 6;
+  b[1] = (3 * s * s * s - 6 * s * s + 4) / 6;
+  b[2] = (-3 * s * s * s + 3 * s * s + 3 * s + 1) / 6;
+  b[3] = s * s * s / 6;
+  if (d) {
+    d[0] = -t * t / 2;
+    d[1] = (3 * s * s - 4 * s) / 2;
+    d[2] = (-3 * s * s + 2 * s + 1) / 2;
+    d[3] = s * s / 2;
+  }
+}
+
+// Splits u into span k in [0, n) and local s.
+void locate(double u, int n, int& k, double& s) {
+  const double w = u - n * std::floor(u / n);
+  k = std::min(static_cast<int>(w), n - 1);
+  s = w - k;
+}
+
+// Cholesky solve of a symmetric positive definite cyclic-banded matrix (half-bandwidth 3) with two right-hand
+// sides. Stored as a skyline: row i keeps columns first(i)..i, first(i) = 0 for the last three rows (the wrap),
+// so the factor has no fill outside this profile and the cost is O(n).
+class CyclicBandCholesky {
+ public:
+  explicit CyclicBandCholesky(int n) : n_(n), first_(n), rows_(n) {
+    for (int i = 0; i < n; ++i) {
+      first_[i] = i >= n - 3 ? 0 : std::max(0, i - 3);
+      rows_[i].assign(i - first_[i] + 1, 0.0);
+    }
+  }
+  // Adds v to A(i, j) for cyclic indices; the symmetric entry is implied.
+  void add(int i, int j, double v) {
+    i = ((i % n_) + n_) % n_, j = ((j % n_) + n_) % n_;
+    if (j > i) std::swap(i, j);
+    rows_[i][j - first_[i]] += v;
+  }
+  bool factor() {
+    for (int i = 0; i < n_; ++i)
+      for (int j = first_[i]; j <= i; ++j) {
+        double sum = at(i, j);
+        for (int k = std::max(first_[i], first_[j]); k < j; ++k) sum -= at(i, k) * at(j, k);
+        if (i == j) {
+          if (!(sum > 0)) return false;
+          at(i, i) = std::sqrt(sum);
+        } else {
+          at(i, j) = sum / at(j, j);
+        }
+      }
+    return true;
+  }
+  void solve(std::vector<Vec2>& x) const {
+    for (int i = 0; i < n_; ++i) {
+      for (int k = first_[i]; k < i; ++k)
+        for (int c = 0; c < 2; ++c) x[i][c] -= at(i, k) * x[k][c];
+      for (int c = 0; c < 2; ++c) x[i][c] /= at(i, i);
+    }
+    for (int i = n_ - 1; i >= 0; --i) {
+      for (int c = 0; c < 2; ++c) x[i][c] /= at(i, i);
+      for (int k = first_[i]; k < i; ++k)
+        for (int c = 0; c < 2; ++c) x[k][c] -= at(i, k) * x[i][c];
+    }
+  }
+
+ private:
+  double& at(int i, int j) { return rows_[i][j - first_[i]]; }
+  double at(int i, int j) const { return rows_[i][j - first_[i]]; }
+  int n_;
+  std::vector<int> first_;
+  std::vector<std::vector<double>> rows_;
+};
+
+double cross(const Vec2& a, const Vec2& b, const Vec2& c) {
+  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+}
+
+bool segments_cross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  const double d1 = cross(a, b, c), d2 = cross(a, b, d), d3 = cross(c, d, a), d4 = cross(c, d, b);
+  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 && d4 != 0;
+}
+
+// Polygon self-intersection test between non-adjacent edges, sweeping edges sorted by their min x.
+bool polygon_is_simple(const std::vector<Vec2>& p) {
+  const int m = static_cast<int>(p.size());
+  std::vector<int> order(m);
+  for (int i = 0; i < m; ++i) order[i] = i;
+  auto lo = [&](int e) { return std::min(p[e][0], p[(e + 1) % m][0]); };
+  auto hi = [&](int e) { return std::max(p[e][0], p[(e + 1) % m][0]); };
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return lo(a) < lo(b); });
+  for (int a = 0; a < m; ++a)
+    for (int b = a + 1; b < m && lo(order[b]) <= hi(order[a]); ++b) {
+      const int e = order[a], f = order[b];
+      if ((e + 1) % m == f || (f + 1) % m == e) continue;
+      if (segments_cross(p[e], p[(e + 1) % m], p[f], p[(f + 1) % m])) return false;
+    }
+  return true;
+}
+
+struct Attempt {
+  std::vector<Vec2> control;
+  double max_error = 0;
+};
+
+// Least squares with bending penalty at a fixed control count, alternating with reparameterization.
+Attempt fit_fixed(const std::vector<Vec2>& pts, std::vector<double> u, int n, double smoothing, int iterations) {
+  const int m = static_cast<int>(pts.size());
+  Attempt at;
+  std::vector<double> dist(m);
+  for (int iter = 0; iter <= iterations; ++iter) {
+    CyclicBandCholesky A(n);
+    std::vector<Vec2> rhs(n, Vec2{0, 0});
+    double b[4];
+    for (int j = 0; j < m; ++j) {
+      int k;
+      double s;
+      locate(u[j], n, k, s);
+      basis(s, b, nullptr);
+      for (int a = 0; a < 4; ++a) {
+        for (int c = 0; c <= a; ++c) A.add(k - 3 + a, k - 3 + c, b[a] * b[c] / m);
+        for (int x = 0; x < 2; ++x) rhs[((k - 3 + a) % n + n) % n][x] += b[a] * pts[j][x] / m;
+      }
+    }
+    // Bending: w * sum_i |P_{i-1} - 2 P_i + P_{i+1}|^2 with w = smoothing * n^3, which makes the term
+    // independent of n for a given shape (second differences scale as n^-2, their count as n).
+    const double w = smoothing * double(n) * n * n;
+    const double stencil[3] = {1, -2, 1};
+    for (int i = 0; i < n; ++i)
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c <= a; ++c) A.add(i - 1 + a, i - 1 + c, w * stencil[a] * stencil[c]);
+    if (!A.factor()) break;
+    A.solve(rhs);
+    at.control = rhs;
+    // Project every point onto the curve by Newton on (C(u) - p) . C'(u), starting at its current parameter.
+    BSplineCurve<double> curve;
+    curve.control_points = at.control;
+    at.max_error = 0;
+    for (int j = 0; j < m; ++j) {
+      double best_u = u[j];
+      Vec2 d;
+      Vec2 c = evaluate(curve, best_u, &d);
+      double best = std::hypot(c[0] - pts[j][0], c[1] - pts[j][1]);
+      double uu = best_u;
+      for (int it = 0; it < 6; ++it) {
+        const Vec2 e{c[0] - pts[j][0], c[1] - pts[j][1]};
+        const double g = e[0] * d[0] + e[1] * d[1], h = d[0] * d[0] + d[1] * d[1];
+        if (!(h > 0)) break;
+        uu -= std::clamp(g / h, -0.5, 0.5);
+        c = evaluate(curve, uu, &d);
+        const double dd = std::hypot(c[0] - pts[j][0], c[1] - pts[j][1]);
+        if (dd < best) best = dd, best_u = uu;
+      }
+      u[j] = best_u;
+      at.max_error = std::max(at.max_error, best);
+    }
+  }
+  return at;
+}
+
+}  // namespace
+
+std::array<double, 2> evaluate(const BSplineCurve<double>& curve, double u, std::array<double, 2>* derivative) {
+  const int n = static_cast<int>(curve.control_points.size());
+  int k;
+  double s, b[4], d[4];
+  locate(u, n, k, s);
+  basis(s, b, d);
+  Vec2 p{0, 0}, dp{0, 0};
+  for (int a = 0; a < 4; ++a) {
+    const auto& P = curve.control(k - 3 + a);
+    for (int x = 0; x < 2; ++x) p[x] += b[a] * P[x], dp[x] += d[a] * P[x];
+  }
+  if (derivative) *derivative = dp;
+  return p;
+}
+
+FitResult fit_periodic_cubic(const std::vector<std::array<double, 2>>& closed_polyline, const FitOptions& options) {
+  std::vector<Vec2> pts;
+  for (const auto& p : closed_polyline) {
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1])) throw InputError("polyline: non-finite coordinate");
+    if (pts.empty() || p != pts.back()) pts.push_back(p);
+  }
+  while (pts.size() > 1 && pts.back() == pts.front()) pts.pop_back();
+  if (pts.size() < 3) throw InputError("polyline: fewer than 3 distinct points");
+  double area = 0, lo[2] = {pts[0][0], pts[0][1]}, hi[2] = {pts[0][0], pts[0][1]};
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    area += cross({0, 0}, pts[i], pts[(i + 1) % pts.size()]);
+    for (int x = 0; x < 2; ++x) lo[x] = std::min(lo[x], pts[i][x]), hi[x] = std::max(hi[x], pts[i][x]);
+  }
+  if (!(area != 0)) throw InputError("polyline: encloses zero area");
+  if (area < 0) std::reverse(pts.begin(), pts.end());
+  const int m = static_cast<int>(pts.size());
+  std::vector<double> arc(m, 0.0);
+  for (int j = 1; j < m; ++j) arc[j] = arc[j - 1] + std::hypot(pts[j][0] - pts[j - 1][0], pts[j][1] - pts[j - 1][1]);
+  const double length = arc.back() + std::hypot(pts[0][0] - pts[m - 1][0], pts[0][1] - pts[m - 1][1]);
+
+  FitResult result;
+  result.tolerance = options.tolerance > 0 ? options.tolerance
+                                           : options.relative_tolerance * std::hypot(hi[0] - lo[0], hi[1] - lo[1]);
+  // At least 8 control points keeps the cyclic band (half-width 3) from overlapping itself.
+  const int first = std::max(options.min_control_points, 8);
+  const int cap = std::max(first, std::min(options.max_control_points, m));
+  for (int n = first;;) {
+    std::vector<double> u(m);
+    for (int j = 0; j < m; ++j) u[j] = n * arc[j] / length;  // chord-length parameters
+    const Attempt at = fit_fixed(pts, u, n, options.smoothing, options.parameter_iterations);
+    if (!at.control.empty()) {
+      result.curve.degree = 3;
+      result.curve.control_points = at.control;
+      result.curve.knots.resize(n + 1);
+      for (int i = 0; i <= n; ++i) result.curve.knots[i] = i;
+      result.control_points = n;
+      result.max_error = at.max_error;
+      // Dense sampling: 16 points per span for the simplicity and speed checks.
+      std::vector<Vec2> samples(16 * n);
+      result.min_speed = INFINITY;
+      for (int i = 0; i < 16 * n; ++i) {
+        Vec2 d;
+        samples[i] = evaluate(result.curve, i / 16.0, &d);
+        result.min_speed = std::min(result.min_speed, std::hypot(d[0], d[1]));
+      }
+      result.simple = polygon_is_simple(samples);
+      result.converged = result.max_error <= result.tolerance && result.simple && result.min_speed > 1e-12 * length;
+      if (result.converged) break;
+    }
+    if (n >= cap) break;
+    n = std::min(cap, static_cast<int>(std::ceil(n * 1.5)));
+  }
+  return result;
+}
+
+void write_curve_json(const std::string& path, const FitResult& fit) {
+  nlohmann::json j;
+  j["schema"] = "gsm.curve/1";
+  j["degree"] = fit.curve.degree;
+  j["control_points"] = fit.curve.control_points;
+  j["knots"] = fit.curve.knots;
+  j["fit_error"] = fit.max_error;
+  std::ofstream out(path);
+  // nlohmann writes doubles in the shortest form that reads back to the same value.
+  out << j.dump() << '\n';
+  if (!out) throw InputError(path + ": cannot write");
+}
+
+}  // namespace gsm::fit

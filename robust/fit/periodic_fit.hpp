@@ -1,0 +1,42 @@
+#pragma once
+// Least-squares fit of a closed periodic cubic B-spline to a closed polyline (slice boundaries, silhouettes).
+#include <array>
+#include <string>
+#include <vector>
+
+#include "reference/curve.hpp"
+
+namespace gsm::fit {
+
+struct FitOptions {
+  double tolerance = 0;              // max distance from polyline points to the curve; <= 0: relative_tolerance
+  double relative_tolerance = 2e-3;  // times the polyline's bounding-box diagonal
+  double smoothing = 1e-7;           // weight of the bending term, scale- and control-count-invariant
+  int min_control_points = 8;
+  int max_control_points = 400;
+  int parameter_iterations = 4;      // point-to-curve reparameterization rounds per control-point count
+};
+
+struct FitResult {
+  BSplineCurve<double> curve;  // degree 3, uniform knots t_i = i, counter-clockwise
+  double max_error = 0;        // max over polyline points of the distance to the curve (upper bound)
+  double tolerance = 0;        // the absolute tolerance that was used
+  int control_points = 0;
+  bool converged = false;      // max_error <= tolerance with a simple curve of positive speed
+  bool simple = false;         // no self-intersection found on a dense sampling
+  double min_speed = 0;        // min |C'(u)| on that sampling
+};
+
+// `closed_polyline`: at least 3 distinct points, implicitly closed (a repeated first point at the end is
+// ignored), either orientation. Grows the control-point count from min_control_points by factors of 1.5 until
+// converged or max_control_points (or the point count) is reached, and returns the last fit tried.
+// Throws gsm::InputError for fewer than 3 distinct points, non-finite coordinates or zero enclosed area.
+FitResult fit_periodic_cubic(const std::vector<std::array<double, 2>>& closed_polyline, const FitOptions& options);
+
+// Point and first derivative of a degree-3 uniform periodic curve (knots t_i = i) at parameter u.
+std::array<double, 2> evaluate(const BSplineCurve<double>& curve, double u, std::array<double, 2>* derivative = nullptr);
+
+// gsm.curve/1 JSON with an extra "fit_error" field; throws InputError when the file cannot be written.
+void write_curve_json(const std::string& path, const FitResult& fit);
+
+}  // namespace gsm::fit

@@ -1,0 +1,20 @@
+#pragma once
+// --auto constraints from the extremities of CGAL's mean-curvature-flow skeleton (the paper's hint).
+#include <string>
+
+#include "robust/mesh/mesh_types.hpp"
+
+namespace gsm::mesh {
+
+struct AutoConstraints {
+  int min_vertex = -1, max_vertex = -1;  // surface vertex ids
+  std::string reason;                    // what was chosen and why, for the report
+};
+
+// Takes the two skeleton end points farthest apart along the skeleton and, for each, the surface vertex in
+// its correspondence set farthest from the adjacent skeleton node (the tip). Skeletons without two end points
+// (sphere, torus) fall back to a diameter pair: the vertex farthest from the centroid and the one farthest
+// from it. Vertices not used by any triangle are ignored.
+AutoConstraints auto_constraints(const SurfaceMesh& surface);
+
+}  // namespace gsm::mesh

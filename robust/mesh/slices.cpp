@@ -1,0 +1,398 @@
+#include "robust/mesh/slices.hpp"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "reference/input_error.hpp"
+#include "robust/mesh/skeleton.hpp"
+#include "robust/mesh/surface_io.hpp"
+#include "robust/mesh/tet.hpp"
+
+namespace gsm::mesh {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+double dist2(const Point3& a, const Point3& b) {
+  return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
+}
+
+void write_ply(const std::string& path, const SliceMesh& m, const std::vector<Point2>& uv) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw InputError(path + ": cannot write");
+  std::fprintf(f, "ply\nformat ascii 1.0\ncomment gsm slice component: x y z in mesh space%s\n",
+               uv.empty() ? "" : "; u v its LSCM flattening, the plane of the fitted curve");
+  std::fprintf(f, "element vertex %zu\nproperty double x\nproperty double y\nproperty double z\n", m.points.size());
+  if (!uv.empty()) std::fprintf(f, "property double u\nproperty double v\n");
+  std::fprintf(f, "element face %zu\nproperty list uchar int vertex_indices\nend_header\n", m.triangles.size());
+  for (std::size_t i = 0; i < m.points.size(); ++i) {
+    const auto& p = m.points[i];
+    if (uv.empty()) std::fprintf(f, "%.17g %.17g %.17g\n", p[0], p[1], p[2]);
+    else std::fprintf(f, "%.17g %.17g %.17g %.17g %.17g\n", p[0], p[1], p[2], uv[i][0], uv[i][1]);
+  }
+  for (const auto& t : m.triangles) std::fprintf(f, "3 %d %d %d\n", t[0], t[1], t[2]);
+  if (std::fclose(f) != 0) throw InputError(path + ": cannot write");
+}
+
+nlohmann::json point_json(const Point3& p) { return nlohmann::json::array({p[0], p[1], p[2]}); }
+
+}  // namespace
+
+TetMesh load_tet_mesh(const std::string& path, const std::string& tetgen_switches, SurfaceMesh& surface, LoadTimes* times) {
+  LoadTimes local;
+  LoadTimes& t = times ? *times : local;
+  auto start = Clock::now();
+  if (lower_extension(path) == ".mesh") {
+    TetMesh mesh = read_medit(path);
+    surface = boundary_surface(mesh);
+    t.read = seconds_since(start);
+    return mesh;
+  }
+  surface = parse_surface(path);
+  t.read = seconds_since(start);
+  start = Clock::now();
+  validate_surface(surface, path);
+  t.validate = seconds_since(start);
+  start = Clock::now();
+  TetMesh mesh = tetrahedralize(surface, tetgen_switches);
+  t.tetrahedralize = seconds_since(start);
+  return mesh;
+}
+
+std::vector<int> resolve_constraints(const std::vector<std::string>& specs, const TetMesh& mesh,
+                                     const SurfaceMesh& surface, const std::string& option) {
+  std::vector<char> on_surface(mesh.points.size(), 0);
+  for (const auto& t : surface.triangles)
+    for (int v : t) on_surface[v] = 1;
+  std::vector<int> ids;
+  for (const auto& spec : specs) {
+    const std::string bad = option + ": '" + spec + "' is neither a vertex id nor a point x,y,z";
+    if (spec.find(',') == std::string::npos) {
+      std::size_t used = 0;
+      long long id = 0;
+      try {
+        id = std::stoll(spec, &used);
+      } catch (const std::exception&) {
+        throw InputError(bad);
+      }
+      if (used != spec.size()) throw InputError(bad);
+      if (id < 0 || id >= static_cast<long long>(mesh.points.size()))
+        throw InputError(option + ": vertex id " + spec + " out of range (the mesh has " +
+                         std::to_string(mesh.points.size()) + " vertices)");
+      ids.push_back(static_cast<int>(id));
+      continue;
+    }
+    Point3 p;
+    std::istringstream in(spec);
+    char c1 = 0, c2 = 0;
+    std::string rest;
+    if (!(in >> p[0] >> c1 >> p[1] >> c2 >> p[2]) || c1 != ',' || c2 != ',' || (in >> rest) ||
+        !std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      throw InputError(bad);
+    int best = -1;
+    for (std::size_t v = 0; v < mesh.points.size(); ++v)
+      if (on_surface[v] && (best < 0 || dist2(mesh.points[v], p) < dist2(mesh.points[best], p))) best = static_cast<int>(v);
+    ids.push_back(best);
+  }
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  return ids;
+}
+
+FlowProfile::FlowProfile(const TetMesh& mesh, const std::vector<double>& f, int bins)
+    : rho_(bins, 0.0), cumulative_(bins + 1, 0.0) {
+  const std::vector<double> grad = tet_gradient_norms(mesh, f);
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+    double lo = 1, hi = 0;
+    for (int v : mesh.tets[t]) lo = std::min(lo, f[v]), hi = std::max(hi, f[v]);
+    if (!(hi > lo) || !(grad[t] > 0)) continue;  // a level crosses a tet only if f varies on it
+    const int b0 = std::clamp(static_cast<int>(std::max(lo, 0.0) * bins), 0, bins - 1);
+    const int b1 = std::clamp(static_cast<int>(std::min(hi, 1.0) * bins), 0, bins - 1);
+    for (int b = b0; b <= b1; ++b) rho_[b] = std::max(rho_[b], 1.0 / grad[t]);
+  }
+  for (int b = 0; b < bins; ++b) cumulative_[b + 1] = cumulative_[b] + rho_[b] / bins;
+}
+
+double FlowProfile::length(double a, double b) const {
+  const int bins = static_cast<int>(rho_.size());
+  auto F = [&](double u) {
+    const double x = std::clamp(u, 0.0, 1.0) * bins;
+    const int k = std::min(static_cast<int>(x), bins - 1);
+    return cumulative_[k] + (x - k) * rho_[k] / bins;
+  };
+  return F(b) - F(a);
+}
+
+double FlowProfile::level_at(double target) const {
+  const int bins = static_cast<int>(rho_.size());
+  const auto it = std::lower_bound(cumulative_.begin(), cumulative_.end(), target);
+  const int k = std::clamp(static_cast<int>(it - cumulative_.begin()) - 1, 0, bins - 1);
+  const double inside = rho_[k] > 0 ? (target - cumulative_[k]) * bins / rho_[k] : 0.0;
+  return (k + std::clamp(inside, 0.0, 1.0)) / bins;
+}
+
+std::vector<double> uniform_levels(int count) {
+  std::vector<double> levels;
+  for (int i = 1; i <= count; ++i) levels.push_back(double(i) / (count + 1));
+  return levels;
+}
+
+std::vector<double> epsilon_levels(const FlowProfile& profile, double epsilon) {
+  const double total = profile.total();
+  const long parts = std::max(2L, static_cast<long>(std::ceil(total / epsilon)));
+  std::vector<double> levels;
+  for (long k = 1; k < parts; ++k) levels.push_back(profile.level_at(total * k / parts));
+  return levels;
+}
+
+double separate_level(const std::vector<double>& sorted_f, double c, double delta) {
+  auto clear = [&](double x) {
+    const auto it = std::lower_bound(sorted_f.begin(), sorted_f.end(), x - delta);
+    return it == sorted_f.end() || *it > x + delta;
+  };
+  for (int k = 0; k < 200; ++k) {
+    const double up = c + k * delta, down = c - k * delta;
+    if (up < 1 && clear(up)) return up;
+    if (down > 0 && clear(down)) return down;
+  }
+  return c;
+}
+
+ProcessedComponent process_component(SliceComponent component, const fit::FitOptions& fit_options) {
+  ProcessedComponent out;
+  out.component = std::move(component);
+  const auto& comp = out.component;
+  if (comp.genus > 0) {
+    out.note = "genus " + std::to_string(comp.genus) + ": not flattened";
+    return out;
+  }
+  auto start = Clock::now();
+  out.flat = flatten_lscm(comp.mesh);
+  out.flatten_seconds = seconds_since(start);
+  if (!out.flat.failure.empty()) {
+    out.note = "LSCM failed: " + out.flat.failure;
+    out.flat.uv.clear();
+    return out;
+  }
+  if (out.flat.flipped > 0) {
+    out.note = "LSCM flipped " + std::to_string(out.flat.flipped) + " triangles: rejected";
+    return out;
+  }
+  // The outer boundary is the uv loop enclosing the largest area; the others bound holes.
+  const std::vector<int>* outer = nullptr;
+  double best = -1;
+  for (const auto& loop : comp.boundary_loops) {
+    double area = 0;
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      const auto &a = out.flat.uv[loop[i]], &b = out.flat.uv[loop[(i + 1) % loop.size()]];
+      area += a[0] * b[1] - a[1] * b[0];
+    }
+    if (std::abs(area) > best) best = std::abs(area), outer = &loop;
+  }
+  std::vector<std::array<double, 2>> polyline;
+  for (int v : *outer) polyline.push_back(out.flat.uv[v]);
+  start = Clock::now();
+  try {
+    out.fit = fit::fit_periodic_cubic(polyline, fit_options);
+    out.has_curve = true;
+    if (!out.fit.converged) out.note = "fit did not reach the tolerance with a simple curve";
+  } catch (const InputError& e) {
+    out.note = std::string("boundary cannot be fitted: ") + e.what();
+  }
+  out.fit_seconds = seconds_since(start);
+  return out;
+}
+
+int run_slices(const SlicesOptions& o, std::ostream& report) {
+  if (o.automatic == (!o.min_specs.empty() || !o.max_specs.empty()))
+    throw InputError("constraints: give either --auto or both --min and --max");
+  if (!o.automatic && (o.min_specs.empty() || o.max_specs.empty()))
+    throw InputError("constraints: --min and --max each need at least one vertex id or point");
+  if ((o.slices > 0) == (o.epsilon > 0)) throw InputError("spacing: give exactly one of --slices N (N >= 1) or --epsilon E (E > 0)");
+  if (o.output_dir.empty()) throw InputError("-o: an output directory is required");
+  std::error_code ec;
+  if (fs::exists(o.output_dir, ec)) {
+    if (!fs::is_directory(o.output_dir, ec)) throw InputError(o.output_dir + ": exists and is not a directory");
+    if (!fs::is_empty(o.output_dir, ec) && !o.force)
+      throw InputError(o.output_dir + ": output directory is not empty (use --force to overwrite)");
+  }
+
+  const auto wall = Clock::now();
+  LoadTimes load;
+  SurfaceMesh surface;
+  const TetMesh mesh = load_tet_mesh(o.input, o.tetgen, surface, &load);
+  report << "tet mesh: " << mesh.points.size() << " vertices, " << mesh.tets.size() << " tets, "
+         << mesh.boundary_faces.size() << " boundary faces\n";
+
+  std::vector<int> zero, one;
+  nlohmann::json constraints;
+  if (o.automatic) {
+    const AutoConstraints a = auto_constraints(surface);
+    zero = {a.min_vertex};
+    one = {a.max_vertex};
+    constraints["mode"] = "auto";
+    constraints["reason"] = a.reason;
+    report << "auto: " << a.reason << "\n";
+  } else {
+    zero = resolve_constraints(o.min_specs, mesh, surface, "--min");
+    one = resolve_constraints(o.max_specs, mesh, surface, "--max");
+    constraints["mode"] = "manual";
+  }
+  for (int v : zero)
+    if (std::binary_search(one.begin(), one.end(), v))
+      throw InputError("--min/--max: vertex " + std::to_string(v) + " is in both sets");
+  for (const char* key : {"min", "max"}) {
+    nlohmann::json list = nlohmann::json::array();
+    for (int v : (key[1] == 'i' ? zero : one)) list.push_back({{"vertex", v}, {"point", point_json(mesh.points[v])}});
+    constraints[key] = list;
+    report << key << " (f = " << (key[1] == 'i' ? 0 : 1) << "): vertices";
+    for (int v : (key[1] == 'i' ? zero : one)) report << " " << v;
+    report << "\n";
+  }
+
+  auto start = Clock::now();
+  HarmonicOptions hopt;
+  hopt.solver = o.solver;
+  const HarmonicResult harmonic = solve_harmonic(mesh, zero, one, hopt);
+  const double solve_seconds = seconds_since(start);
+  report << "harmonic: residual " << harmonic.residual << ", free values in [" << harmonic.min_free << ", "
+         << harmonic.max_free << "], " << harmonic.outside_range << " outside [0, 1], " << harmonic.interior_extrema
+         << " interior local extrema";
+  if (o.solver == Solver::cg) report << ", " << harmonic.iterations << " CG iterations";
+  report << "\n";
+
+  const FlowProfile profile(mesh, harmonic.values);
+  std::vector<double> levels = o.slices > 0 ? uniform_levels(o.slices) : epsilon_levels(profile, o.epsilon);
+  if (static_cast<int>(levels.size()) > o.max_slices)
+    throw InputError("--epsilon: " + std::to_string(o.epsilon) + " needs " + std::to_string(levels.size()) +
+                     " slices, more than --max-slices " + std::to_string(o.max_slices));
+  std::vector<double> sorted_f = harmonic.values;
+  std::sort(sorted_f.begin(), sorted_f.end());
+  for (auto& c : levels) c = separate_level(sorted_f, c);
+
+  fs::create_directories(o.output_dir, ec);
+  if (ec) throw InputError(o.output_dir + ": cannot create directory (" + ec.message() + ")");
+  if (o.force)  // remove what an earlier run wrote, so no stale slice stays behind
+    for (const auto& entry : fs::directory_iterator(o.output_dir)) {
+      const std::string name = entry.path().filename().string();
+      if (name == "manifest.json" || name.rfind("slice_", 0) == 0) fs::remove(entry.path(), ec);
+    }
+
+  const int n = static_cast<int>(levels.size());
+  std::vector<nlohmann::json> slice_json(n);
+  std::atomic<int> done{0};
+  std::atomic<int> problems{0};
+  std::mutex progress_mutex;
+  std::vector<double> slice_seconds(n), flatten_seconds(n), fit_seconds(n), write_seconds(n);
+  const bool bar = o.progress || isatty(2);
+  auto work = [&](int i) {
+    auto t0 = Clock::now();
+    std::vector<SliceComponent> comps = split_components(level_set(mesh, harmonic.values, levels[i]));
+    slice_seconds[i] = seconds_since(t0);
+    nlohmann::json sj;
+    sj["index"] = i;
+    sj["value"] = levels[i];
+    sj["epsilon"] = profile.length(levels[i], i + 1 < n ? levels[i + 1] : 1.0);
+    sj["components"] = nlohmann::json::array();
+    for (std::size_t j = 0; j < comps.size(); ++j) {
+      ProcessedComponent pc = process_component(std::move(comps[j]), o.fit);
+      flatten_seconds[i] += pc.flatten_seconds;
+      fit_seconds[i] += pc.fit_seconds;
+      t0 = Clock::now();
+      char stem[64];
+      std::snprintf(stem, sizeof stem, "slice_%04d_c%zu", i, j);
+      write_ply((fs::path(o.output_dir) / (std::string(stem) + ".ply")).string(), pc.component.mesh, pc.flat.uv);
+      nlohmann::json cj;
+      cj["mesh"] = std::string(stem) + ".ply";
+      cj["genus"] = pc.component.genus;
+      cj["holes"] = pc.component.holes();
+      cj["flattened"] = !pc.flat.uv.empty();
+      cj["flipped"] = pc.flat.flipped;
+      if (pc.has_curve) {
+        fit::write_curve_json((fs::path(o.output_dir) / (std::string(stem) + ".json")).string(), pc.fit);
+        cj["curve"] = std::string(stem) + ".json";
+        cj["fit_error"] = pc.fit.max_error;
+        cj["fit_tolerance"] = pc.fit.tolerance;
+        cj["control_points"] = pc.fit.control_points;
+      } else {
+        cj["curve"] = nullptr;
+        cj["fit_error"] = nullptr;
+      }
+      if (!pc.note.empty()) {
+        cj["note"] = pc.note;
+        ++problems;
+      }
+      sj["components"].push_back(cj);
+      write_seconds[i] += seconds_since(t0);
+    }
+    slice_json[i] = std::move(sj);
+    const int finished = ++done;
+    if (bar) {
+      std::lock_guard lock(progress_mutex);
+      const int width = 40, filled = finished * width / n;
+      std::fprintf(stderr, "\r[%s%s] %d/%d slices", std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(),
+                   finished, n);
+      if (finished == n) std::fprintf(stderr, "\n");
+    }
+  };
+  start = Clock::now();
+  tbb::task_arena arena(o.threads > 0 ? o.threads : tbb::task_arena::automatic);
+  arena.execute([&] { tbb::parallel_for(0, n, work); });
+  const double parallel_seconds = seconds_since(start);
+
+  nlohmann::json manifest;
+  manifest["schema"] = "gsm.slices/1";
+  manifest["input"] = o.input;
+  manifest["constraints"] = constraints;
+  manifest["tet_mesh"] = {{"vertices", mesh.points.size()}, {"tets", mesh.tets.size()},
+                          {"tetgen", lower_extension(o.input) == ".mesh" ? "" : o.tetgen}};
+  manifest["harmonic"] = {{"solver", o.solver == Solver::cg ? "cg" : "cholmod"}, {"residual", harmonic.residual},
+                          {"min_free", harmonic.min_free}, {"max_free", harmonic.max_free},
+                          {"outside_range", harmonic.outside_range}, {"interior_extrema", harmonic.interior_extrema}};
+  manifest["spacing"] = o.slices > 0 ? nlohmann::json{{"mode", "slices"}, {"count", o.slices}}
+                                     : nlohmann::json{{"mode", "epsilon"}, {"target", o.epsilon}, {"total", profile.total()}};
+  manifest["slices"] = slice_json;
+  {
+    const std::string path = (fs::path(o.output_dir) / "manifest.json").string();
+    std::ofstream out(path);
+    out << manifest.dump(1) << '\n';
+    if (!out) throw InputError(path + ": cannot write");
+  }
+
+  std::size_t components = 0;
+  for (const auto& sj : slice_json) components += sj["components"].size();
+  report << "slices: " << n << " levels, " << components << " components, " << problems << " without a fitted curve or with a note\n";
+  if (o.timings) {
+    auto sum = [](const std::vector<double>& v) { double s = 0; for (double x : v) s += x; return s; };
+    report << "timing read " << load.read << "\ntiming validate " << load.validate << "\ntiming tetrahedralize "
+           << load.tetrahedralize << "\ntiming solve " << solve_seconds << "\ntiming slice " << sum(slice_seconds)
+           << "\ntiming flatten " << sum(flatten_seconds) << "\ntiming fit " << sum(fit_seconds) << "\ntiming write "
+           << sum(write_seconds) << "\ntiming slices_wall " << parallel_seconds << "\ntiming total_wall " << seconds_since(wall)
+           << "\n";
+  }
+  return problems;
+}
+
+}  // namespace gsm::mesh

@@ -1,0 +1,80 @@
+#pragma once
+// The `gsm slices` pipeline: closed mesh -> tet mesh -> harmonic function -> level-set slices -> LSCM -> fitted
+// boundary curves, written as a gsm.slices/1 directory (see docs/slices.md).
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "robust/fit/periodic_fit.hpp"
+#include "robust/mesh/harmonic.hpp"
+#include "robust/mesh/level_set.hpp"
+#include "robust/mesh/lscm.hpp"
+#include "robust/mesh/mesh_types.hpp"
+
+namespace gsm::mesh {
+
+// A surface file (OFF/OBJ/PLY/STL: validated, then TetGen with `tetgen_switches`) or a Medit .mesh tet mesh.
+// `surface` receives the surface whose vertex ids the constraints use (the boundary of a .mesh).
+struct LoadTimes {
+  double read = 0, validate = 0, tetrahedralize = 0;
+};
+TetMesh load_tet_mesh(const std::string& path, const std::string& tetgen_switches, SurfaceMesh& surface, LoadTimes* times = nullptr);
+
+// Each spec is a vertex id (0-based, tet-mesh numbering = input file numbering) or a point "x,y,z" that picks
+// the nearest surface vertex. `option` names the option in error messages. Result sorted, duplicates removed.
+std::vector<int> resolve_constraints(const std::vector<std::string>& specs, const TetMesh& mesh,
+                                     const SurfaceMesh& surface, const std::string& option);
+
+// Longest gradient-flow path between two levels, bounded above per level by the max of 1/|grad f| over the
+// tets that the level crosses: eps(a, b) = integral_a^b rho(u) du (interior flow lines, per-tet gradients).
+class FlowProfile {
+ public:
+  FlowProfile(const TetMesh& mesh, const std::vector<double>& f, int bins = 2048);
+  double length(double a, double b) const;  // eps between levels a < b
+  double level_at(double target) const;     // u with length(0, u) = target
+  double total() const { return cumulative_.back(); }
+
+ private:
+  std::vector<double> rho_, cumulative_;
+};
+
+// Levels i/(N+1), i = 1..N.
+std::vector<double> uniform_levels(int count);
+// Levels that split [0, 1] into K = ceil(total / E) parts of equal flow length total / K <= E.
+std::vector<double> epsilon_levels(const FlowProfile& profile, double epsilon);
+
+// Moves c by small steps until no value of f is within delta of it, so no slice vertex sits on (or within a
+// relative delta of) a tet vertex; `sorted_f` is f sorted. Returns c when no such level is found nearby.
+double separate_level(const std::vector<double>& sorted_f, double c, double delta = 1e-7);
+
+struct ProcessedComponent {
+  SliceComponent component;
+  Flattening flat;               // empty uv when not flattened
+  fit::FitResult fit;            // valid when has_curve
+  bool has_curve = false;
+  std::string note;              // why no curve, when there is none
+  double flatten_seconds = 0, fit_seconds = 0;
+};
+// Flattens a genus-0 component and fits its outer boundary (the uv loop of largest area) in uv.
+ProcessedComponent process_component(SliceComponent component, const fit::FitOptions& fit_options);
+
+struct SlicesOptions {
+  std::string input, output_dir;
+  std::string tetgen = "pq1.5Y";
+  std::vector<std::string> min_specs, max_specs;
+  bool automatic = false;
+  int slices = 0;        // > 0: uniform levels
+  double epsilon = 0;    // > 0: flow-length spacing
+  int max_slices = 2000; // an --epsilon that needs more levels is an input error
+  Solver solver = Solver::cg;
+  fit::FitOptions fit;
+  int threads = 0;       // 0: all cores
+  bool force = false, progress = false, timings = false;
+};
+
+// Runs everything and writes DIR; a human-readable report goes to `report`. Throws InputError for bad input,
+// before writing anything when the input or output directory is at fault. Returns the number of components
+// without a curve (0 when every component was flattened without flips and fitted within tolerance).
+int run_slices(const SlicesOptions& options, std::ostream& report);
+
+}  // namespace gsm::mesh

@@ -1,0 +1,27 @@
+#pragma once
+// Tetrahedral meshes: TetGen on a validated surface, or a Medit .mesh file.
+#include <string>
+
+#include "robust/mesh/mesh_types.hpp"
+
+namespace gsm::mesh {
+
+// Default TetGen switches: PLC input (p), radius-edge quality bound 1.5 (q), boundary triangles kept exactly (Y),
+// so the input vertices come back as the first nodes with the same indices.
+inline constexpr const char* default_tetgen_switches = "pq1.5Y";
+
+// `switches` are TetGen's command-line switches (letters from "pqaYAOST0123456789./"); Q (quiet) and z
+// (zero-based) are added. The surface must have passed validate_surface (TetGen aborts the process on some
+// invalid surfaces). Throws InputError when TetGen reports an error.
+TetMesh tetrahedralize(const SurfaceMesh& surface, const std::string& switches);
+
+// Medit ASCII .mesh: Vertices and Tetrahedra blocks (1-based); other blocks are skipped.
+TetMesh read_medit(const std::string& path);
+
+// Orients every tet positively (throws on a flat tet) and fills boundary_faces, oriented outward.
+void finish_tet_mesh(TetMesh& mesh, const std::string& origin);
+
+// The boundary surface of a tet mesh, over the tet mesh's vertex ids (unused ids keep their position).
+SurfaceMesh boundary_surface(const TetMesh& mesh);
+
+}  // namespace gsm::mesh
