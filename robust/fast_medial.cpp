@@ -17,6 +17,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <optional>
 #include <string>
@@ -303,15 +305,30 @@ class Solver {
  public:
   Solver(const BSplineCurve<double>& curve, const FastOptions& options, double diagonal)
       : g_(curve), opt_(options), diag_(diagonal) {
+    end_points();  // candidates first: the sampling is refined geometrically around their feet
     const int m = std::max(options.samples_per_span, 4 * g_.degree());
-    for (std::size_t j = 0; j < g_.spans(); ++j)
-      for (int k = 0; k < m; ++k) {
-        const double s = static_cast<double>(k) / m;
-        const Jet jt = g_.eval_span(j, s);
-        const auto& sp = g_.span(j);
-        const double sp_len = norm(jt.d1);
-        samples_.push_back({sp.t0 + s * (sp.t1 - sp.t0), jt.c, (1.0 / sp_len) * jt.d1, unit_normal(jt), curvature(jt)});
+    std::vector<double> us;
+    for (std::size_t j = 0; j < g_.spans(); ++j) {
+      const auto& sp = g_.span(j);
+      for (int k = 0; k < m; ++k) us.push_back(sp.t0 + (sp.t1 - sp.t0) * k / m);
+    }
+    // Short medial branches ending at an end point have both feet close to its foot: sample densely there.
+    for (const auto& c : pending_ends_) {
+      const double e = c.feet[0];
+      const auto& sp = g_.span(g_.span_of(e));
+      double h = (sp.t1 - sp.t0) / m;
+      for (int k = 0; k < opt_.end_refinement; ++k) {
+        h *= 0.5;
+        us.push_back(g_.wrap(e - h));
+        us.push_back(g_.wrap(e + h));
       }
+    }
+    std::sort(us.begin(), us.end());
+    us.erase(std::unique(us.begin(), us.end()), us.end());
+    for (double u : us) {
+      const Jet jt = g_.eval(u);
+      samples_.push_back({u, jt.c, (1.0 / norm(jt.d1)) * jt.d1, unit_normal(jt), curvature(jt)});
+    }
     const std::size_t n = samples_.size();
     for (std::size_t i = 0; i < n; ++i)
       max_chord_ = std::max(max_chord_, norm(samples_[(i + 1) % n].c - samples_[i].c));
@@ -319,7 +336,7 @@ class Solver {
   }
 
   std::vector<Candidate> run() {
-    end_points();
+    for (auto& c : pending_ends_) add(std::move(c));
     shrinking_balls();
     return std::move(found_);
   }
@@ -330,7 +347,7 @@ class Solver {
   double diag_;
   std::vector<Sample> samples_;
   double max_chord_ = 0, tiny2_ = 0;
-  std::vector<Candidate> found_;
+  std::vector<Candidate> found_, pending_ends_;
 
   std::size_t ns() const { return samples_.size(); }
   std::size_t idx(long i) const {
@@ -393,9 +410,8 @@ class Solver {
 
   // ---------------------------------------------------------------- end points
   void add_end(double u, const Jet& jt, double kappa, EndKind kind, bool degenerate, std::string reason) {
-    Candidate c{PointType::end, kind, jt.c + (1.0 / kappa) * unit_normal(jt), 1.0 / kappa, {g_.wrap(u)},
-                degenerate, std::move(reason)};
-    add(std::move(c));
+    pending_ends_.push_back({PointType::end, kind, jt.c + (1.0 / kappa) * unit_normal(jt), 1.0 / kappa,
+                             {g_.wrap(u)}, degenerate, std::move(reason)});
   }
 
   void end_points() {
@@ -527,6 +543,7 @@ class Solver {
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t k = (i + 1) % n;
       const bool cont = same_basin(rows[k], arg[i], arg[k]) && same_basin(rows[i], arg[k], arg[i]);
+      if (getenv("GSM_DEBUG")) fprintf(stderr, "u=%.5f arg=%zu v=%.5f r=%.6f g=%.4f cont=%d\n", samples_[i].u, arg[i], v[i], r[i], gsin[i], cont);
       if (cont) {
         if (r[i] >= kBig || r[k] >= kBig) continue;
         if (gsin[i] * gsin[k] <= 0 && !(std::fabs(gsin[i]) > 0.5 && std::fabs(gsin[k]) > 0.5)) {
@@ -568,7 +585,8 @@ class Solver {
     const auto [va, ra] = refine_partner(fm, a);
     const auto [vb, rb] = refine_partner(fm, b);
     if (ra >= kBig || rb >= kBig) return;
-    try_junction(um, va, vb, 0.5 * (ra + rb));
+    const bool ok = try_junction(um, va, vb, 0.5 * (ra + rb));
+    if (getenv("GSM_DEBUG")) fprintf(stderr, "junction seed %g %g %g r=%g -> %d\n", um, va, vb, 0.5 * (ra + rb), ok);
   }
 
   // ---------------------------------------------------------------- Newton

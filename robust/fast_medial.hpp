@@ -14,6 +14,8 @@ struct FastOptions {
   int samples_per_span = 16;
   // Bisection steps locating a partner jump (junction foot) between two samples before Newton.
   int junction_bisections = 10;
+  // Extra samples at foot ± h/2, h/4, ... (h = sample spacing) around every curvature maximum, this many levels.
+  int end_refinement = 6;
   // A curve point closer to the center than radius - containment_tolerance * diagonal rejects a disk as
   // not inscribed; another contact within that tolerance (not one of the feet) makes the point degenerate.
   double containment_tolerance = 1e-10;
