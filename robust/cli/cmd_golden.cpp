@@ -1,0 +1,90 @@
+// gsm golden CURVE... -o DIR [--force]: per curve, the curve, its exact result and provenance metadata, for other
+// projects to use as fixtures. This project's own fixtures come from this command (scripts/regenerate-golden).
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "reference/curve_input.hpp"
+#include "reference/exact_medial.hpp"
+#include "reference/input_error.hpp"
+#include "reference/sha256.hpp"
+#include "robust/cli/command.hpp"
+
+namespace {
+
+struct GoldenArgs {
+  std::vector<std::string> curves;
+  std::string directory;
+  bool force = false;
+  int digits = 0;
+};
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw gsm::InputError(path + ": cannot read file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// NAME of NAME.curve.json (or of NAME.json).
+std::string stem(const std::string& path) {
+  std::string name = std::filesystem::path(path).filename().string();
+  for (const std::string suffix : {".curve.json", ".json"})
+    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      return name.substr(0, name.size() - suffix.size());
+  return name;
+}
+
+gsm::cli::Action setup_golden(CLI::App& sub) {
+  auto args = std::make_shared<GoldenArgs>();
+  sub.add_option("curves", args->curves, "curves in gsm.curve/1")->required();
+  sub.add_option("-o,--output", args->directory, "directory for NAME.curve.json, NAME.expected.json, NAME.golden.json")
+      ->required();
+  sub.add_flag("--force", args->force, "replace golden files that already exist");
+  sub.add_option("--digits", args->digits, "significant digits of the enclosures (default: width <= 1e-30 x diagonal)")
+      ->check(CLI::Range(0, 1000));
+  return [args]() {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::create_directories(args->directory, ec);
+    if (!fs::is_directory(args->directory)) throw gsm::InputError(args->directory + ": cannot create output directory");
+    // Everything is computed before anything is written, so a bad curve leaves the directory as it was.
+    struct Output {
+      std::string path, text;
+    };
+    std::vector<Output> outputs;
+    for (const auto& path : args->curves) {
+      const std::string input = read_text(path);
+      const gsm::LoadedCurve curve = gsm::load_curve(gsm::parse_json_text(input, path), path);
+      gsm::ExactOptions options;
+      options.digits = args->digits;
+      const gsm::MedialResult result = gsm::solve_exact(curve, options);
+      const std::string name = stem(path);
+      const fs::path dir(args->directory);
+      nlohmann::ordered_json meta;
+      meta["schema"] = "gsm.golden/1";
+      meta["tool"] = "gsm " GSM_VERSION;
+      meta["schemas"] = {{"curve", "gsm.curve/1"}, {"result", "gsm.medial/1"}};
+      meta["curve"] = name + ".curve.json";
+      meta["result"] = name + ".expected.json";
+      meta["curve_sha256"] = gsm::sha256_hex(input);
+      meta["mode"] = "exact";
+      meta["digits"] = args->digits;
+      if (!fs::equivalent(path, dir / (name + ".curve.json"), ec)) outputs.push_back({(dir / (name + ".curve.json")).string(), input});
+      outputs.push_back({(dir / (name + ".expected.json")).string(), gsm::to_json_text(result)});
+      outputs.push_back({(dir / (name + ".golden.json")).string(), meta.dump(1) + "\n"});
+    }
+    if (!args->force)
+      for (const auto& o : outputs)
+        if (fs::exists(o.path)) throw gsm::InputError(o.path + ": exists; pass --force to replace golden files");
+    for (const auto& o : outputs) gsm::cli::write_output(o.path, o.text);
+    return 0;
+  };
+}
+
+}  // namespace
+
+GSM_REGISTER_COMMAND(golden, "Golden data: curves with their exact results and provenance (SHA-256 of the input)",
+                     setup_golden);
