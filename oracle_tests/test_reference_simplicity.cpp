@@ -1,0 +1,62 @@
+// Certified simplicity (reference/simplicity.cpp): accepts simple curves, refuses crossings and touchings.
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "reference/bspline_spans.hpp"
+#include "reference/curve_input.hpp"
+#include "reference/input_error.hpp"
+#include "reference/simplicity.hpp"
+
+using namespace gsm;
+
+namespace {
+std::vector<RationalSpan> spans_of(const std::string& points) {
+  const std::string doc = R"({"schema": "gsm.curve/1", "degree": 3, "control_points": )" + points + "}";
+  return power_spans(parse_curve(parse_json_text(doc, "test"), "test"));
+}
+std::string refusal(const std::vector<RationalSpan>& spans) {
+  try {
+    require_simple(spans, "test.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+const char* ellipse = "[[4, 0], [2.8, 1.6], [0, 2], [-2.8, 1.6], [-4, 0], [-2.8, -1.6], [0, -2], [2.8, -1.6]]";
+const char* dumbbell =
+    "[[4, 0], [3.5, 2], [1.5, 2], [0, 0.6], [-1.5, 2], [-3.5, 2], [-4, 0], [-3.5, -2], [-1.5, -2], [0, -0.6], "
+    "[1.5, -2], [3.5, -2]]";
+}  // namespace
+
+TEST_CASE("simplicity accepts simple curves") {
+  CHECK(refusal(spans_of(ellipse)) == "");
+  CHECK(refusal(spans_of(dumbbell)) == "");
+  // A thin hairpin whose two sides come within 0.02 of each other without meeting.
+  CHECK(refusal(spans_of("[[0, 0], [4, 0], [8, 0], [8, 0.3], [4, 0.3], [0, 0.3], [-1, 0.15]]")) == "");
+  // Through load_curve as the CLI does it (clockwise input is reversed after the check).
+  const std::string cw = R"({"schema": "gsm.curve/1", "degree": 3, "control_points": [[0, 0], [0, 2], [2, 2], [2, 0]]})";
+  CHECK_NOTHROW(load_curve(parse_json_text(cw, "cw"), "cw"));
+}
+
+TEST_CASE("simplicity refuses a figure-eight with a proven crossing") {
+  // Lobes of different sizes so the signed area is not zero.
+  const std::string r = refusal(spans_of("[[1, 1], [3, 0], [1, -1], [-1, 1.5], [-2, 0], [-1, -1.5]]"));
+  CHECK(r.find("test.json: curve self-intersects near u = ") == 0);
+}
+
+TEST_CASE("simplicity refuses a small loop inside one region of the curve") {
+  // A curl: the control polygon doubles back so the curve makes a little loop.
+  const std::string r =
+      refusal(spans_of("[[0, 0], [4, 0], [6, 0], [5, 1.2], [4.2, -0.6], [7, 0.5], [8, 3], [0, 3]]"));
+  CHECK(r.find("self-intersects") != std::string::npos);
+}
+
+TEST_CASE("simplicity refuses a self-touching curve") {
+  // Dumbbell whose neck closes: by symmetry the top and bottom arcs touch tangentially at the origin
+  // (C(knot) = (P2 + 4 P3 + P4) / 6 = (0, 0) for both, both arcs horizontal there, top above, bottom below).
+  const std::string r = refusal(spans_of(
+      "[[4, 0], [3.5, 2], [1.5, 2], [0, -1], [-1.5, 2], [-3.5, 2], [-4, 0], [-3.5, -2], [-1.5, -2], [0, 1], "
+      "[1.5, -2], [3.5, -2]]"));
+  CHECK(r.find("test.json: curve self-touches or nearly does near u = ") == 0);
+}

@@ -1,0 +1,159 @@
+#pragma once
+// Interval evaluation of a closed piecewise-polynomial curve in a global span parameter w in R (periodic with
+// period n = span count): span j = floor(w) mod n, local s = w - floor(w), u = t_j + s h_j.
+//
+// Derivatives with respect to u (C_u, C_uu) are used for tangents: C_u is continuous across knots (degree >= 2),
+// so every function of (C, C_u) is continuous in w. Over an interval of w crossing knots, the evaluation splits
+// at the knots and takes the hull of the pieces; values and w-derivatives (Dual) are then valid enclosures over
+// the whole interval, which is what the mean-value form behind Krawczyk needs (a continuous, piecewise-C1 map
+// whose Jacobian enclosure contains every piece's Jacobian).
+#include <cmath>
+#include <vector>
+
+#include "reference/interval.hpp"
+#include "reference/rational.hpp"
+
+namespace gsm {
+
+template <class I>
+struct CurveTable {
+  int n = 0, p = 0;
+  // Per span, per axis, power coefficients in s of C, C_u = C_s / h and C_uu = C_ss / h^2.
+  std::vector<std::array<std::vector<I>, 2>> pos, du, duu;
+};
+
+// Exact rational per-span polynomials (the same three), from which the interval tables are rounded.
+struct ExactTable {
+  int n = 0, p = 0;
+  std::vector<Rational> t0, h;
+  Rational period;
+  std::vector<std::array<std::vector<Rational>, 2>> pos, du, duu;
+};
+ExactTable make_exact_table(const std::vector<RationalSpan>& spans);
+CurveTable<Ivl> make_ivl_table(const ExactTable& exact);
+CurveTable<Mp> make_mp_table(const ExactTable& exact);  // at the current mp_precision()
+
+template <class T, class I>
+T horner(const std::vector<I>& c, const T& s) {
+  T r(c.back());
+  for (std::size_t k = c.size() - 1; k-- > 0;) r = r * s + c[k];
+  return r;
+}
+
+template <class T>
+struct CurvePoint {
+  T x, y;    // C
+  T tx, ty;  // C_u
+};
+template <class T>
+struct CurvePoint2 {
+  T x, y, tx, ty, ax, ay;  // C, C_u, C_uu
+};
+
+template <class T>
+CurvePoint<T> hull(const CurvePoint<T>& a, const CurvePoint<T>& b) {
+  return {hull(a.x, b.x), hull(a.y, b.y), hull(a.tx, b.tx), hull(a.ty, b.ty)};
+}
+template <class T>
+CurvePoint2<T> hull(const CurvePoint2<T>& a, const CurvePoint2<T>& b) {
+  return {hull(a.x, b.x), hull(a.y, b.y), hull(a.tx, b.tx), hull(a.ty, b.ty), hull(a.ax, b.ax), hull(a.ay, b.ay)};
+}
+
+inline int span_of(long k, int n) { return static_cast<int>(((k % n) + n) % n); }
+
+// Calls piece(j, s) for every span piece of the interval value of w (s = w - k restricted to [k, k+1]).
+template <class I, class T, class Piece>
+void for_each_piece(const T& w, int n, Piece&& piece) {
+  const I& v = value(w);
+  const double lo = lower(v), hi = upper(v);
+  long k0 = static_cast<long>(std::floor(lo));
+  long k1 = static_cast<long>(std::ceil(hi)) - 1;
+  if (k1 < k0) k1 = k0;  // a point exactly on an integer
+  for (long k = k0; k <= k1; ++k) {
+    I part = v;
+    if (k1 > k0) {
+      I cell(static_cast<double>(k));
+      cell = hull(cell, I(static_cast<double>(k + 1)));
+      if (!intersect(v, cell, part)) continue;
+    }
+    const T s = with_value(w, part - I(static_cast<double>(k)));
+    piece(span_of(k, n), k, s);
+  }
+}
+
+template <class I, class T>
+CurvePoint<T> eval_point(const CurveTable<I>& tab, const T& w) {
+  bool first = true;
+  CurvePoint<T> out;
+  for_each_piece<I>(w, tab.n, [&](int j, long, const T& s) {
+    CurvePoint<T> c{horner(tab.pos[j][0], s), horner(tab.pos[j][1], s), horner(tab.du[j][0], s),
+                    horner(tab.du[j][1], s)};
+    out = first ? c : hull(out, c);
+    first = false;
+  });
+  return out;
+}
+
+template <class I, class T>
+CurvePoint2<T> eval_point2(const CurveTable<I>& tab, const T& w) {
+  bool first = true;
+  CurvePoint2<T> out;
+  for_each_piece<I>(w, tab.n, [&](int j, long, const T& s) {
+    CurvePoint2<T> c{horner(tab.pos[j][0], s), horner(tab.pos[j][1], s), horner(tab.du[j][0], s),
+                     horner(tab.du[j][1], s),  horner(tab.duu[j][0], s), horner(tab.duu[j][1], s)};
+    out = first ? c : hull(out, c);
+    first = false;
+  });
+  return out;
+}
+
+// Position only (cheaper).
+template <class I, class T>
+void eval_position(const CurveTable<I>& tab, const T& w, T& x, T& y) {
+  bool first = true;
+  for_each_piece<I>(w, tab.n, [&](int j, long, const T& s) {
+    T a = horner(tab.pos[j][0], s), b = horner(tab.pos[j][1], s);
+    if (first) {
+      x = a;
+      y = b;
+    } else {
+      x = hull(x, a);
+      y = hull(y, b);
+    }
+    first = false;
+  });
+}
+
+// Tangent C_u only.
+template <class I, class T>
+void eval_tangent(const CurveTable<I>& tab, const T& w, T& tx, T& ty) {
+  bool first = true;
+  for_each_piece<I>(w, tab.n, [&](int j, long, const T& s) {
+    T a = horner(tab.du[j][0], s), b = horner(tab.du[j][1], s);
+    if (first) {
+      tx = a;
+      ty = b;
+    } else {
+      tx = hull(tx, a);
+      ty = hull(ty, b);
+    }
+    first = false;
+  });
+}
+
+// The curve parameter u of a global parameter w, as an interval (exact table for t0, h).
+template <class I>
+I parameter_u(const ExactTable& ex, const I& w, I (*from_rational)(const Rational&)) {
+  bool first = true;
+  I out;
+  for_each_piece<I>(w, ex.n, [&](int j, long k, const I& s) {
+    // u = t0_j + s h_j, plus whole periods for pieces outside [0, n).
+    const long q = (k - j) / ex.n;
+    I u = from_rational(ex.t0[j] + Rational(q) * ex.period) + s * from_rational(ex.h[j]);
+    out = first ? u : hull(out, u);
+    first = false;
+  });
+  return out;
+}
+
+}  // namespace gsm
