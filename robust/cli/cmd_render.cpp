@@ -1,0 +1,46 @@
+// gsm render CURVE.json [--result RESULT.json] -o OUT.svg: the slice debugger's picture.
+#include <fstream>
+#include <sstream>
+
+#include "reference/curve_input.hpp"
+#include "reference/exact_medial.hpp"
+#include "reference/input_error.hpp"
+#include "robust/cli/command.hpp"
+#include "robust/render_svg.hpp"
+
+namespace {
+
+struct RenderArgs {
+  std::string curve, result, output;
+  bool no_circles = false;
+};
+
+gsm::cli::Action setup_render(CLI::App& sub) {
+  auto args = std::make_shared<RenderArgs>();
+  sub.add_option("curve", args->curve, "closed B-spline in gsm.curve/1")->required();
+  sub.add_option("--result", args->result, "a gsm.medial/1 result to draw (default: compute the exact one)");
+  sub.add_option("-o,--output", args->output, "the SVG file to write")->required();
+  sub.add_flag("--no-circles", args->no_circles, "leave out the maximal circles");
+  return [args]() {
+    const gsm::LoadedCurve curve = gsm::load_curve_file(args->curve);
+    gsm::MedialResult result;
+    if (args->result.empty()) {
+      result = gsm::solve_exact(curve);
+    } else {
+      std::ifstream in(args->result, std::ios::binary);
+      if (!in) throw gsm::InputError(args->result + ": cannot read file");
+      std::ostringstream text;
+      text << in.rdbuf();
+      result = gsm::medial_result_from_json_text(text.str(), args->result);
+    }
+    gsm::RenderOptions options;
+    options.circles = !args->no_circles;
+    gsm::cli::write_output(args->output, gsm::render_svg(curve.fast, result, options));
+    return 0;
+  };
+}
+
+}  // namespace
+
+GSM_REGISTER_COMMAND(render, "Draw a curve with its medial axis, transition points, maximal circles and feet (SVG)",
+                     setup_render);
