@@ -1,0 +1,51 @@
+// gsm fit SHAPE -o CURVE.json: least-squares periodic cubic B-spline through a silhouette (.ctx) or a polygon
+// (gsm.polygon/1), control-point count chosen from a tolerance so pixel staircases do not become spurious ends.
+#include <cstdio>
+#include <filesystem>
+
+#include "reference/input_error.hpp"
+#include "robust/cli/command.hpp"
+#include "robust/fit/periodic_fit.hpp"
+#include "robust/shape_input.hpp"
+
+namespace {
+
+struct FitArgs {
+  std::string shape, output;
+  gsm::fit::FitOptions options;
+};
+
+gsm::cli::Action setup_fit(CLI::App& sub) {
+  auto args = std::make_shared<FitArgs>();
+  sub.add_option("shape", args->shape, "an MPEG-7 .ctx contour file (its largest outer contour) or a gsm.polygon/1 file")
+      ->required();
+  sub.add_option("-o,--output", args->output, "the gsm.curve/1 file to write")->required();
+  sub.add_option("--tolerance", args->options.tolerance, "max distance of the shape's points to the curve (absolute)")
+      ->check(CLI::PositiveNumber);
+  sub.add_option("--relative-tolerance", args->options.relative_tolerance,
+                 "the same relative to the shape's bounding-box diagonal (used without --tolerance)")
+      ->check(CLI::PositiveNumber);
+  sub.add_option("--smoothing", args->options.smoothing, "weight of the bending energy")->check(CLI::NonNegativeNumber);
+  sub.add_option("--max-control-points", args->options.max_control_points, "upper bound of the control-point count")
+      ->check(CLI::Range(4, 100000));
+  return [args]() {
+    std::error_code ec;
+    if (std::filesystem::equivalent(args->shape, args->output, ec))
+      throw gsm::InputError(args->output + ": is the input shape; refusing to overwrite it");
+    const gsm::Shape shape = gsm::read_shape(args->shape);
+    const gsm::fit::FitResult fit = gsm::fit::fit_periodic_cubic(shape.polygon, args->options);
+    if (!fit.converged)
+      throw gsm::InputError(args->shape + ": no simple fit within tolerance " + std::to_string(fit.tolerance) + " up to " +
+                            std::to_string(fit.control_points) + " control points (max error " +
+                            std::to_string(fit.max_error) + ")");
+    gsm::fit::write_curve_json(args->output, fit);
+    std::fprintf(stderr, "fit: %s: %zu points -> %d control points, max error %.4g (tolerance %.4g)%s%s\n",
+                 args->shape.c_str(), shape.polygon.size(), fit.control_points, fit.max_error, fit.tolerance,
+                 shape.note.empty() ? "" : ", ", shape.note.c_str());
+    return 0;
+  };
+}
+
+}  // namespace
+
+GSM_REGISTER_COMMAND(fit, "Fit a periodic cubic B-spline to a silhouette (.ctx) or polygon (gsm.polygon/1)", setup_fit);

@@ -1,0 +1,131 @@
+#include "robust/shape_input.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "reference/input_error.hpp"
+
+namespace gsm {
+
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot read file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Value of attribute `name` inside the tag text, or "" when absent.
+std::string attribute(const std::string& tag, const std::string& name) {
+  const std::string key = " " + name + "=\"";
+  const auto at = tag.find(key);
+  if (at == std::string::npos) return "";
+  const auto start = at + key.size(), end = tag.find('"', start);
+  return end == std::string::npos ? "" : tag.substr(start, end - start);
+}
+
+std::vector<std::string> tags(const std::string& xml, const std::string& name) {
+  std::vector<std::string> out;
+  for (std::size_t at = xml.find("<" + name + " "); at != std::string::npos; at = xml.find("<" + name + " ", at + 1))
+    out.push_back(xml.substr(at, xml.find('>', at) - at));
+  return out;
+}
+
+double shoelace(const std::vector<std::array<double, 2>>& p) {
+  double a = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto& q = p[i];
+    const auto& r = p[(i + 1) % p.size()];
+    a += q[0] * r[1] - q[1] * r[0];
+  }
+  return a / 2;
+}
+
+}  // namespace
+
+Shape read_ctx_outer_contour(const std::string& path) {
+  const std::string xml = read_text(path);
+  const auto silhouettes = tags(xml, "silhouette");
+  if (silhouettes.empty()) throw InputError(path + ": no <silhouette> element (not an MPEG-7 .ctx contour file)");
+  std::set<std::string> outer;
+  std::istringstream list(attribute(silhouettes[0], "outer-contour-list"));
+  for (std::string id; list >> id;) outer.insert(id);
+  // The contour tags and their <path> tags alternate; pair each path with the contour before it.
+  std::vector<std::pair<std::string, std::string>> contours;  // id, chain
+  std::size_t at = 0;
+  while ((at = xml.find("<contour ", at)) != std::string::npos) {
+    const std::string contour_tag = xml.substr(at, xml.find('>', at) - at);
+    const auto path_at = xml.find("<path ", at);
+    if (path_at == std::string::npos) throw InputError(path + ": contour " + attribute(contour_tag, "id") + " has no <path>");
+    const std::string path_tag = xml.substr(path_at, xml.find('>', path_at) - path_at);
+    contours.emplace_back(attribute(contour_tag, "id"), attribute(path_tag, "chain"));
+    at = path_at;
+  }
+  if (contours.empty()) throw InputError(path + ": no <contour> with a <path chain=...>");
+  Shape best;
+  double best_area = -1;
+  int outer_count = 0;
+  for (const auto& [id, chain] : contours) {
+    if (!outer.empty() && !outer.count(id)) continue;  // a hole
+    ++outer_count;
+    std::istringstream codes(chain);
+    long x = 0, y = 0;
+    if (!(codes >> x >> y)) throw InputError(path + ": contour " + id + ": chain has no start pixel");
+    static const int dx[8] = {1, 1, 0, -1, -1, -1, 0, 1}, dy[8] = {0, 1, 1, 1, 0, -1, -1, -1};
+    std::vector<std::array<double, 2>> polygon{{double(x), -double(y)}};
+    for (int c; codes >> c;) {
+      if (c < 0 || c > 7) throw InputError(path + ": contour " + id + ": chain code " + std::to_string(c) + " is not 0..7");
+      x += dx[c];
+      y += dy[c];
+      polygon.push_back({double(x), -double(y)});  // image rows grow downwards; flip so the shape stands upright
+    }
+    if (!codes.eof()) throw InputError(path + ": contour " + id + ": chain has a non-numeric code");
+    if (polygon.size() > 1 && polygon.back() == polygon.front()) polygon.pop_back();
+    const double area = std::abs(shoelace(polygon));
+    if (area > best_area) {
+      best_area = area;
+      best.polygon = std::move(polygon);
+      best.note = "outer contour " + id;
+    }
+  }
+  if (outer_count > 1) best.note += " (the largest of " + std::to_string(outer_count) + " outer contours)";
+  if (best.polygon.size() < 3) throw InputError(path + ": the outer contour has fewer than 3 pixels");
+  return best;
+}
+
+Shape read_polygon_json(const std::string& path) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_text(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path + ": not JSON (" + e.what() + ")");
+  }
+  if (!j.is_object() || !j.contains("schema")) throw InputError(path + ": schema: missing (expected \"gsm.polygon/1\")");
+  if (j["schema"] != "gsm.polygon/1") throw InputError(path + ": schema: expected \"gsm.polygon/1\", found " + j["schema"].dump());
+  if (!j.contains("points") || !j["points"].is_array()) throw InputError(path + ": points: missing or not an array");
+  Shape shape;
+  for (std::size_t i = 0; i < j["points"].size(); ++i) {
+    const auto& p = j["points"][i];
+    const std::string field = path + ": points[" + std::to_string(i) + "]";
+    if (!p.is_array() || p.size() != 2) throw InputError(field + ": not a pair [x, y]");
+    if (!p[0].is_number() || !p[1].is_number()) throw InputError(field + ": not numeric");
+    const std::array<double, 2> q{p[0].get<double>(), p[1].get<double>()};
+    if (!std::isfinite(q[0]) || !std::isfinite(q[1])) throw InputError(field + ": not finite");
+    shape.polygon.push_back(q);
+  }
+  if (shape.polygon.size() < 3) throw InputError(path + ": points: fewer than 3");
+  return shape;
+}
+
+Shape read_shape(const std::string& path) {
+  const bool ctx = path.size() > 4 && path.compare(path.size() - 4, 4, ".ctx") == 0;
+  return ctx ? read_ctx_outer_contour(path) : read_polygon_json(path);
+}
+
+}  // namespace gsm

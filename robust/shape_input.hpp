@@ -1,0 +1,21 @@
+#pragma once
+// Planar shapes to fit: MPEG-7 CE-Shape-1 contour files (.ctx, Freeman chain codes) and polygons in gsm.polygon/1:
+//   {"schema":"gsm.polygon/1","points":[[x,y],...]}   (closed implicitly; either orientation)
+#include <array>
+#include <string>
+#include <vector>
+
+namespace gsm {
+
+struct Shape {
+  std::vector<std::array<double, 2>> polygon;  // closed implicitly
+  std::string note;                            // e.g. which contour of several was taken
+};
+
+// The largest outer contour of a .ctx file, pixel coordinates with y pointing up.
+Shape read_ctx_outer_contour(const std::string& path);
+Shape read_polygon_json(const std::string& path);
+// Dispatches on the extension (.ctx, otherwise gsm.polygon/1).
+Shape read_shape(const std::string& path);
+
+}  // namespace gsm
