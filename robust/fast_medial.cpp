@@ -17,8 +17,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <optional>
 #include <string>
@@ -333,6 +331,7 @@ class Solver {
     for (std::size_t i = 0; i < n; ++i)
       max_chord_ = std::max(max_chord_, norm(samples_[(i + 1) % n].c - samples_[i].c));
     tiny2_ = (1e-9 * diag_) * (1e-9 * diag_);
+    for (const auto& smp : samples_) xs_.push_back(smp.c[0]), ys_.push_back(smp.c[1]);
   }
 
   std::vector<Candidate> run() {
@@ -346,6 +345,8 @@ class Solver {
   FastOptions opt_;
   double diag_;
   std::vector<Sample> samples_;
+  std::vector<double> xs_, ys_;  // sample points, structure of arrays
+  mutable std::vector<double> scratch_;
   double max_chord_ = 0, tiny2_ = 0;
   std::vector<Candidate> found_, pending_ends_;
 
@@ -363,47 +364,71 @@ class Solver {
   }
 
   // ---------------------------------------------------------------- disk test
-  enum class Disk { rejected, ok, extra_contact };
-  Disk check_disk(V center, double r, const std::vector<double>& feet) const {
+  // A disk is inscribed when no curve point is closer to the center than r - tol. Contacts within contact_tol
+  // of the circle that are not near a foot are returned in `extra` (a further contact: degenerate).
+  bool inscribed(V center, double r, const std::vector<double>& feet, std::vector<double>& extra) const {
     const double tol = opt_.containment_tolerance * diag_;
-    const double contact_tol = 1e3 * tol;
+    const double contact_tol = 10 * tol;
+    const double in2 = (r - tol) * (r - tol), near2 = (r + max_chord_) * (r + max_chord_);
+    const std::size_t n = ns();
+    std::vector<double>& d = scratch_;
+    d.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dx = xs_[i] - center[0], dy = ys_[i] - center[1];
+      d[i] = dx * dx + dy * dy;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      if (d[i] < in2) return false;
     std::vector<V> foot_pts;
     for (double f : feet) foot_pts.push_back(g_.point(f));
-    const std::size_t n = ns();
-    std::vector<double> d(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      d[i] = norm(samples_[i].c - center);
-      if (d[i] < r - tol) return Disk::rejected;
-    }
-    bool extra = false;
     for (std::size_t i = 0; i < n; ++i) {
       const double di = d[i];
-      if (di > r + max_chord_) continue;
+      if (di > near2) continue;
       if (di > d[idx(static_cast<long>(i) - 1)] || di > d[idx(static_cast<long>(i) + 1)]) continue;
       const double a = su(static_cast<long>(i) - 1), b = su(static_cast<long>(i) + 1);
-      auto f = [&](double u) { return norm(g_.point(u) - center); };
-      const auto [um, dm] = brent_min(f, a, b, samples_[i].u, 1e-12);
-      if (dm < r - tol) return Disk::rejected;
+      auto f = [&](double u) {
+        const V q = g_.point(u) - center;
+        return dot(q, q);
+      };
+      const auto [um, dm2] = brent_min(f, a, b, samples_[i].u, 1e-12);
+      const double dm = std::sqrt(dm2);
+      if (dm < r - tol) return false;
       if (dm < r + contact_tol) {
         const V q = g_.point(um);
         bool near_foot = false;
         for (const V& fp : foot_pts)
           if (norm(q - fp) <= 2 * max_chord_) near_foot = true;
-        if (!near_foot) extra = true;
+        for (double e : extra)
+          if (norm(q - g_.point(e)) <= 2 * max_chord_) near_foot = true;
+        if (!near_foot) extra.push_back(g_.wrap(um));
       }
     }
-    return extra ? Disk::extra_contact : Disk::ok;
+    return true;
+  }
+
+  bool same_candidate(const Candidate& a, const Candidate& b) const {
+    const double tol = 1e-7 * diag_;
+    if (a.type != b.type || norm(a.center - b.center) > tol || std::fabs(a.radius - b.radius) > tol) return false;
+    if (a.feet.size() != b.feet.size()) return false;
+    for (double u : a.feet) {
+      bool hit = false;
+      for (double v : b.feet) hit = hit || std::fabs(g_.cyclic_diff(u, v)) < 1e-6 * g_.period();
+      if (!hit) return false;
+    }
+    return true;
   }
 
   void add(Candidate c) {
-    const double tol = 1e-7 * diag_;
     for (const auto& f : found_)
-      if (f.type == c.type && norm(f.center - c.center) < tol && std::fabs(f.radius - c.radius) < tol) return;
-    const Disk d = check_disk(c.center, c.radius, c.feet);
-    if (d == Disk::rejected) return;
-    if (d == Disk::extra_contact && !c.degenerate) {
+      if (same_candidate(f, c)) return;
+    std::vector<double> extra;
+    if (!inscribed(c.center, c.radius, c.feet, extra)) return;
+    if (!extra.empty()) {
+      if (!c.degenerate) c.reason = "further contact of the disk besides the feet";
       c.degenerate = true;
-      c.reason = "further contact of the disk besides the feet";
+      c.feet.insert(c.feet.end(), extra.begin(), extra.end());
+      for (const auto& f : found_)
+        if (same_candidate(f, c)) return;
     }
     found_.push_back(std::move(c));
   }
@@ -493,12 +518,18 @@ class Solver {
   std::size_t fill_row(const Foot& f, std::vector<double>& row) const {
     const std::size_t n = ns();
     row.resize(n);
-    std::size_t best = 0;
+    const double qx = f.c[0], qy = f.c[1], nx = f.n[0], ny = f.n[1], self_value = f.kappa > 0 ? 1.0 / f.kappa : kBig;
+    const double* xs = xs_.data();
+    const double* ys = ys_.data();
+    double* out = row.data();
     for (std::size_t j = 0; j < n; ++j) {
-      row[j] = (static_cast<long>(j) == f.self) ? (f.kappa > 0 ? 1.0 / f.kappa : kBig) : rho(f, samples_[j].c);
-      if (row[j] < row[best]) best = j;
+      const double dx = xs[j] - qx, dy = ys[j] - qy;
+      const double d2 = dx * dx + dy * dy, den = 2 * (dx * nx + dy * ny);
+      out[j] = den > 0 ? d2 / den : kBig;
+      if (d2 < tiny2_) out[j] = self_value;
     }
-    return best;
+    if (f.self >= 0) out[f.self] = self_value;
+    return static_cast<std::size_t>(std::min_element(row.begin(), row.end()) - row.begin());
   }
   // Discrete local minimum reached by walking downhill from j.
   std::size_t walk(const std::vector<double>& row, std::size_t j) const {
@@ -526,33 +557,54 @@ class Solver {
     return {g_.wrap(r.first), r.second};
   }
 
+  // Partner parameter from the parabola through the row's values at j-1, j, j+1 (no curve evaluation).
+  double parabolic_partner(const std::vector<double>& row, std::size_t j) const {
+    const long jl = static_cast<long>(j);
+    const double a = su(jl - 1), b = su(jl), c = su(jl + 1);
+    const double fa = row[idx(jl - 1)], fb = row[j], fc = row[idx(jl + 1)];
+    if (fa >= kBig || fc >= kBig) return g_.wrap(b);
+    const double p = (b - a) * (fb - fc), q = (b - c) * (fb - fa), den = 2 * (p - q);
+    double x = b;
+    if (den != 0) x = b - ((b - a) * p - (b - c) * q) / den;
+    return g_.wrap(std::clamp(x, a, c));
+  }
+
   void shrinking_balls() {
     const std::size_t n = ns();
-    std::vector<std::size_t> arg(n);
-    std::vector<std::vector<double>> rows(n);
-    for (std::size_t i = 0; i < n; ++i) arg[i] = fill_row(foot_of_sample(i), rows[i]);
-    // Partner refinement and the chord-vs-tangent sine g for distance-critical seeds.
-    std::vector<double> v(n), gsin(n), r(n);
-    for (std::size_t i = 0; i < n; ++i) {
+    std::vector<double> first, prev, cur;
+    std::size_t arg_first = 0, arg_prev = 0;
+    double g_first = 0, g_prev = 0, v_first = 0, v_prev = 0;
+    auto analyse = [&](std::size_t i, std::vector<double>& row, std::size_t& arg, double& v, double& gs) {
       const Foot f = foot_of_sample(i);
-      std::tie(v[i], r[i]) = refine_partner(f, arg[i]);
-      const V d = g_.point(v[i]) - f.c;
+      arg = fill_row(f, row);
+      v = parabolic_partner(row, arg);
+      const V d = g_.point(v) - f.c;
       const double dl = norm(d);
-      gsin[i] = dl > 0 ? dot(d, samples_[i].t) / dl : 0;
-    }
+      gs = dl > 0 ? dot(d, samples_[i].t) / dl : 0;
+    };
+    analyse(0, first, arg_first, v_first, g_first);
+    prev = first, arg_prev = arg_first, g_prev = g_first, v_prev = v_first;
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t k = (i + 1) % n;
-      const bool cont = same_basin(rows[k], arg[i], arg[k]) && same_basin(rows[i], arg[k], arg[i]);
-      if (getenv("GSM_DEBUG")) fprintf(stderr, "u=%.5f arg=%zu v=%.5f r=%.6f g=%.4f cont=%d\n", samples_[i].u, arg[i], v[i], r[i], gsin[i], cont);
+      std::size_t arg_k;
+      double v_k, g_k;
+      if (k == 0) {
+        cur = first, arg_k = arg_first, v_k = v_first, g_k = g_first;
+      } else {
+        analyse(k, cur, arg_k, v_k, g_k);
+      }
+      const bool cont = same_basin(cur, arg_prev, arg_k) && same_basin(prev, arg_k, arg_prev);
       if (cont) {
-        if (r[i] >= kBig || r[k] >= kBig) continue;
-        if (gsin[i] * gsin[k] <= 0 && !(std::fabs(gsin[i]) > 0.5 && std::fabs(gsin[k]) > 0.5)) {
-          if (!try_dc(samples_[i].u, v[i])) try_dc(samples_[k].u, v[k]);
+        if (prev[arg_prev] < kBig && cur[arg_k] < kBig && g_prev * g_k <= 0 &&
+            !(std::fabs(g_prev) > 0.5 && std::fabs(g_k) > 0.5)) {
+          if (!try_dc(samples_[i].u, v_prev)) try_dc(samples_[k].u, v_k);
         }
       } else {
         const double ul = samples_[i].u, ur = (k == 0 ? samples_[0].u + g_.period() : samples_[k].u);
-        locate_jump(ul, ur, arg[i], arg[k], 0);
+        locate_jump(ul, ur, arg_prev, arg_k, 0);
       }
+      std::swap(prev, cur);
+      arg_prev = arg_k, v_prev = v_k, g_prev = g_k;
     }
   }
 
@@ -585,8 +637,7 @@ class Solver {
     const auto [va, ra] = refine_partner(fm, a);
     const auto [vb, rb] = refine_partner(fm, b);
     if (ra >= kBig || rb >= kBig) return;
-    const bool ok = try_junction(um, va, vb, 0.5 * (ra + rb));
-    if (getenv("GSM_DEBUG")) fprintf(stderr, "junction seed %g %g %g r=%g -> %d\n", um, va, vb, 0.5 * (ra + rb), ok);
+    try_junction(um, va, vb, 0.5 * (ra + rb));
   }
 
   // ---------------------------------------------------------------- Newton
