@@ -64,8 +64,9 @@ std::vector<EndPointCandidate> end_point_candidates(const std::vector<RationalSp
     const bool positive = sign(jump < 0 ? here.cross(0) : before.cross(1)) > 0;
     if (left_ok && right_ok && positive) {
       EndPointCandidate c;
-      c.span = j;
-      c.s = {Rational(0), Rational(0)};
+      // The top of the curvature belongs to the side it is reached from: the circle is that side's osculating one.
+      c.span = jump > 0 ? (j + n - 1) % n : j;
+      c.s = jump > 0 ? IsolatingInterval{Rational(1), Rational(1)} : IsolatingInterval{Rational(0), Rational(0)};
       const bool smooth = jump == 0 && before.g(1) == 0 && here.g(0) == 0;
       c.kind = smooth ? EndKind::smooth : EndKind::knot;
       if (jump != 0) {

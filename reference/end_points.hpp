@@ -11,7 +11,7 @@ namespace gsm {
 
 struct EndPointCandidate {
   std::size_t span = 0;     // index into the spans; the foot is at local parameter s of that span
-  IsolatingInterval s;      // exact rational [lo, hi] isolating the foot (lo == hi: exact, e.g. s = 0 on a knot)
+  IsolatingInterval s;      // exact rational [lo, hi] isolating the foot (lo == hi: exact, e.g. s = 0 or 1 on a knot)
   QPoly dkappa;             // square-free polynomial whose root s isolates (for refinement); zero when s is exact
   EndKind kind = EndKind::smooth;
   bool degenerate = false;  // e.g. degree 2: κ jumps at the knot
