@@ -2,11 +2,11 @@
 // golden file and the shape's own expectations, fast path against exact path.
 #include <doctest/doctest.h>
 
-#include <array>
 #include <map>
 #include <sstream>
 #include <utility>
 
+#include "oracle_tests/dynamic_cases.hpp"
 #include "oracle_tests/oracle_compare.hpp"
 #include "reference/curve_input.hpp"
 #include "reference/exact_medial.hpp"
@@ -75,18 +75,10 @@ void run_case(std::size_t index) {
   gsm::oracle::check_fast_against_exact(fast, exact);
 }
 
-// doctest takes plain function pointers: one instantiation per corpus slot.
-constexpr std::size_t max_cases = 64;
-template <std::size_t I>
-void run_slot() {
-  run_case(I);
+std::vector<std::string>& case_names() {
+  static std::vector<std::string> names;
+  return names;
 }
-template <std::size_t... I>
-constexpr std::array<void (*)(), sizeof...(I)> make_slots(std::index_sequence<I...>) {
-  return {&run_slot<I>...};
-}
-
-void corpus_is_missing() { FAIL("fixtures/curves/corpus.txt is missing, empty or too long: no corpus case ran"); }
 
 int register_corpus() {
   std::ifstream in(std::string(GSM_FIXTURES) + "/curves/corpus.txt");
@@ -98,18 +90,10 @@ int register_corpus() {
     std::getline(fields, exercises, '|');
     std::getline(fields, expectations);
     corpus().push_back({trim(name), trim(exercises), trim(expectations)});
+    case_names().push_back(trim(name));
   }
-  static const auto slots = make_slots(std::make_index_sequence<max_cases>{});
-  // Fail loudly rather than silently registering no tests.
-  if (corpus().empty() || corpus().size() > max_cases) {
-    doctest::detail::regTest(doctest::detail::TestCase(corpus_is_missing, __FILE__, 1, doctest_detail_test_suite_ns::getCurrentTestSuite()) * "corpus");
-    return 0;
-  }
-  for (std::size_t i = 0; i < corpus().size(); ++i)
-    doctest::detail::regTest(doctest::detail::TestCase(slots[i], __FILE__, static_cast<unsigned>(i + 1),
-                                                       doctest_detail_test_suite_ns::getCurrentTestSuite()) *
-                             corpus()[i].name.c_str());
-  return static_cast<int>(corpus().size());
+  return gsm::testing::register_cases(case_names(), run_case, __FILE__,
+                                      "fixtures/curves/corpus.txt is missing or empty: no corpus case ran");
 }
 
 const int registered_cases = register_corpus();
