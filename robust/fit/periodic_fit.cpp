@@ -51,6 +51,11 @@ class CyclicBandCholesky {
     if (j > i) std::swap(i, j);
     rows_[i][j - first_[i]] += v;
   }
+  double trace() const {
+    double t = 0;
+    for (int i = 0; i < n_; ++i) t += rows_[i].back();
+    return t;
+  }
   bool factor() {
     for (int i = 0; i < n_; ++i)
       for (int j = first_[i]; j <= i; ++j) {
@@ -136,9 +141,9 @@ Attempt fit_fixed(const std::vector<Vec2>& pts, std::vector<double> u, int n, do
         for (int x = 0; x < 2; ++x) rhs[((k - 3 + a) % n + n) % n][x] += b[a] * pts[j][x] / m;
       }
     }
-    // Bending: w * sum_i |P_{i-1} - 2 P_i + P_{i+1}|^2 with w = smoothing * n^3, which makes the term
-    // independent of n for a given shape (second differences scale as n^-2, their count as n).
-    const double w = smoothing * double(n) * n * n;
+    // Bending: w * sum_i |P_{i-1} - 2 P_i + P_{i+1}|^2, with w relative to the mean diagonal of the data term so
+    // the weight is independent of scale, point count and control count; it only regularizes spans with few points.
+    const double w = smoothing * A.trace() / n;
     const double stencil[3] = {1, -2, 1};
     for (int i = 0; i < n; ++i)
       for (int a = 0; a < 3; ++a)
@@ -214,7 +219,7 @@ FitResult fit_periodic_cubic(const std::vector<std::array<double, 2>>& closed_po
                                            : options.relative_tolerance * std::hypot(hi[0] - lo[0], hi[1] - lo[1]);
   // At least 8 control points keeps the cyclic band (half-width 3) from overlapping itself.
   const int first = std::max(options.min_control_points, 8);
-  const int cap = std::max(first, std::min(options.max_control_points, m));
+  const int cap = std::max(first, std::min(options.max_control_points, 2 * m));
   for (int n = first;;) {
     std::vector<double> u(m);
     for (int j = 0; j < m; ++j) u[j] = n * arc[j] / length;  // chord-length parameters

@@ -11,7 +11,7 @@ namespace gsm::fit {
 struct FitOptions {
   double tolerance = 0;              // max distance from polyline points to the curve; <= 0: relative_tolerance
   double relative_tolerance = 2e-3;  // times the polyline's bounding-box diagonal
-  double smoothing = 1e-7;           // weight of the bending term, scale- and control-count-invariant
+  double smoothing = 1e-4;           // bending weight relative to the data term (scale-invariant)
   int min_control_points = 8;
   int max_control_points = 400;
   int parameter_iterations = 4;      // point-to-curve reparameterization rounds per control-point count

@@ -39,7 +39,11 @@ SliceMesh level_set(const TetMesh& mesh, const std::vector<double>& f, double c)
     int inversions = 0;
     for (int i = 0; i < 4; ++i)
       for (int j = i + 1; j < 4; ++j) inversions += order[i] > order[j];
-    if (inversions % 2) std::swap(order[2], order[3]);
+    // Restore even parity by swapping two corners on the same side.
+    if (inversions % 2) {
+      if (above == 3) std::swap(order[0], order[1]);
+      else std::swap(order[2], order[3]);
+    }
     const int a = tet[order[0]], b = tet[order[1]], cc = tet[order[2]], d = tet[order[3]];
     if (above == 1) {
       out.triangles.push_back({vertex(a, b), vertex(a, d), vertex(a, cc)});

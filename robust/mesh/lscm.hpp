@@ -1,5 +1,5 @@
 #pragma once
-// LSCM flattening of one slice component (CGAL Surface_mesh_parameterization).
+// LSCM flattening of one slice component.
 #include <string>
 
 #include "robust/mesh/level_set.hpp"

@@ -217,7 +217,13 @@ ProcessedComponent process_component(SliceComponent component, const fit::FitOpt
   try {
     out.fit = fit::fit_periodic_cubic(polyline, fit_options);
     out.has_curve = true;
-    if (!out.fit.converged) out.note = "fit did not reach the tolerance with a simple curve";
+    if (!out.fit.converged) {
+      std::ostringstream why;
+      why << "fit not converged at " << out.fit.control_points << " control points: error " << out.fit.max_error
+          << (out.fit.max_error > out.fit.tolerance ? " > " : " <= ") << "tolerance " << out.fit.tolerance
+          << (out.fit.simple ? "" : ", self-intersecting");
+      out.note = why.str();
+    }
   } catch (const InputError& e) {
     out.note = std::string("boundary cannot be fitted: ") + e.what();
   }
@@ -246,6 +252,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   report << "tet mesh: " << mesh.points.size() << " vertices, " << mesh.tets.size() << " tets, "
          << mesh.boundary_faces.size() << " boundary faces\n";
 
+  auto constraints_start = Clock::now();
   std::vector<int> zero, one;
   nlohmann::json constraints;
   if (o.automatic) {
@@ -272,6 +279,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     report << "\n";
   }
 
+  const double constraint_seconds = seconds_since(constraints_start);
   auto start = Clock::now();
   HarmonicOptions hopt;
   hopt.solver = o.solver;

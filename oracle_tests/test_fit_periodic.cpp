@@ -1,0 +1,118 @@
+// Periodic cubic B-spline fit: tolerance, orientation, simplicity, evaluation against power_spans, JSON, invariance.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "reference/bspline_spans.hpp"
+#include "reference/input_error.hpp"
+#include "robust/fit/periodic_fit.hpp"
+
+using gsm::fit::FitOptions;
+using gsm::fit::fit_periodic_cubic;
+using Poly = std::vector<std::array<double, 2>>;
+
+namespace {
+Poly flower(int m, double a = 0.3, int petals = 5) {
+  Poly p;
+  for (int i = 0; i < m; ++i) {
+    const double t = 2 * M_PI * i / m, r = 1 + a * std::cos(petals * t);
+    p.push_back({r * std::cos(t), r * std::sin(t)});
+  }
+  return p;
+}
+double sampled_area(const gsm::BSplineCurve<double>& c) {
+  double area = 0;
+  const int k = 64 * static_cast<int>(c.span_count());
+  for (int i = 0; i < k; ++i) {
+    const auto a = gsm::fit::evaluate(c, c.period() * i / k), b = gsm::fit::evaluate(c, c.period() * (i + 1) / k);
+    area += a[0] * b[1] - a[1] * b[0];
+  }
+  return area / 2;
+}
+}  // namespace
+
+TEST_CASE("circle and flower fit within tolerance, counter-clockwise, simple, positive speed") {
+  for (const Poly& p : {flower(200, 0.0), flower(300), flower(400, 0.45, 7)}) {
+    const auto r = fit_periodic_cubic(p, FitOptions{});
+    CHECK(r.converged);
+    CHECK(r.max_error <= r.tolerance);
+    CHECK(r.simple);
+    CHECK(r.min_speed > 0);
+    CHECK(sampled_area(r.curve) > 0);
+    CHECK(r.control_points == static_cast<int>(r.curve.control_points.size()));
+    CHECK(r.curve.knots.size() == r.curve.control_points.size() + 1);
+  }
+  // A wavier shape needs more control points than a circle at the same relative tolerance.
+  CHECK(fit_periodic_cubic(flower(400, 0.45, 7), {}).control_points > fit_periodic_cubic(flower(200, 0.0), {}).control_points);
+}
+
+TEST_CASE("a clockwise polyline gives a counter-clockwise curve") {
+  Poly p = flower(300);
+  std::reverse(p.begin(), p.end());
+  const auto r = fit_periodic_cubic(p, {});
+  CHECK(r.converged);
+  CHECK(sampled_area(r.curve) > 0);
+}
+
+TEST_CASE("tighter tolerance: more control points, smaller error") {
+  FitOptions loose, tight;
+  loose.relative_tolerance = 1e-2;
+  tight.relative_tolerance = 1e-4;
+  const auto a = fit_periodic_cubic(flower(500), loose), b = fit_periodic_cubic(flower(500), tight);
+  CHECK(a.converged);
+  CHECK(b.converged);
+  CHECK(b.control_points > a.control_points);
+  CHECK(b.max_error < a.max_error);
+}
+
+TEST_CASE("evaluate agrees with the shared power-form spans (gsm.curve/1 convention)") {
+  const auto r = fit_periodic_cubic(flower(300), {});
+  const auto spans = gsm::power_spans(r.curve);
+  for (std::size_t j = 0; j < spans.size(); ++j)
+    for (double s : {0.0, 0.25, 0.7}) {
+      const auto p = gsm::fit::evaluate(r.curve, spans[j].t0 + s * (spans[j].t1 - spans[j].t0));
+      for (int axis = 0; axis < 2; ++axis) {
+        double v = 0, x = 1;
+        for (double c : spans[j].coeff[axis]) v += c * x, x *= s;
+        CHECK(p[axis] == doctest::Approx(v).epsilon(1e-12));
+      }
+    }
+}
+
+TEST_CASE("rigid motion and uniform scaling: same control points, error scales") {
+  const Poly p = flower(300);
+  const auto base = fit_periodic_cubic(p, {});
+  Poly q;
+  const double c = std::cos(0.7), s = std::sin(0.7), k = 37.5;
+  for (const auto& x : p) q.push_back({k * (c * x[0] - s * x[1]) + 100, k * (s * x[0] + c * x[1]) - 3});
+  const auto moved = fit_periodic_cubic(q, {});
+  CHECK(moved.control_points == base.control_points);
+  CHECK(moved.max_error == doctest::Approx(k * base.max_error).epsilon(1e-3));
+}
+
+TEST_CASE("bad polylines are input errors") {
+  CHECK_THROWS_AS(fit_periodic_cubic(Poly{{0, 0}, {1, 0}}, {}), gsm::InputError);
+  CHECK_THROWS_AS(fit_periodic_cubic(Poly{{0, 0}, {1, 0}, {2, 0}, {3, 0}}, {}), gsm::InputError);
+  CHECK_THROWS_AS(fit_periodic_cubic(Poly{{0, 0}, {1, NAN}, {0, 1}}, {}), gsm::InputError);
+}
+
+TEST_CASE("gsm.curve/1 JSON round trip with exact doubles") {
+  const auto r = fit_periodic_cubic(flower(300), {});
+  const auto path = (std::filesystem::temp_directory_path() / "gsm_fit_curve_test.json").string();
+  gsm::fit::write_curve_json(path, r);
+  std::ifstream in(path);
+  const auto j = nlohmann::json::parse(in);
+  CHECK(j["schema"] == "gsm.curve/1");
+  CHECK(j["degree"] == 3);
+  REQUIRE(j["control_points"].size() == r.curve.control_points.size());
+  for (std::size_t i = 0; i < r.curve.control_points.size(); ++i) {
+    CHECK(j["control_points"][i][0].get<double>() == r.curve.control_points[i][0]);
+    CHECK(j["control_points"][i][1].get<double>() == r.curve.control_points[i][1]);
+  }
+  CHECK(j["knots"].size() == r.curve.control_points.size() + 1);
+  CHECK(j["fit_error"].get<double>() == r.max_error);
+  std::filesystem::remove(path);
+}
