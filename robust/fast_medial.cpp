@@ -315,7 +315,8 @@ class Solver {
       const double e = c.feet[0];
       const auto& sp = g_.span(g_.span_of(e));
       double h = (sp.t1 - sp.t0) / m;
-      for (int k = 0; k < opt_.end_refinement; ++k) {
+      // Capped at 1e-4 of the span: closer samples make rho near the foot cancellation noise.
+      for (int k = 0; k < opt_.end_refinement && 0.5 * h >= 1e-4 * (sp.t1 - sp.t0); ++k) {
         h *= 0.5;
         us.push_back(g_.wrap(e - h));
         us.push_back(g_.wrap(e + h));
@@ -337,6 +338,7 @@ class Solver {
   std::vector<Candidate> run() {
     for (auto& c : pending_ends_) add(std::move(c));
     shrinking_balls();
+    branch_distance_critical();
     return std::move(found_);
   }
 
@@ -418,19 +420,21 @@ class Solver {
     return true;
   }
 
-  void add(Candidate c) {
+  // True when the candidate is (or duplicates) an accepted point.
+  bool add(Candidate c) {
     for (const auto& f : found_)
-      if (same_candidate(f, c)) return;
+      if (same_candidate(f, c)) return true;
     std::vector<double> extra;
-    if (!inscribed(c.center, c.radius, c.feet, extra)) return;
+    if (!inscribed(c.center, c.radius, c.feet, extra)) return false;
     if (!extra.empty()) {
       if (!c.degenerate) c.reason = "further contact of the disk besides the feet";
       c.degenerate = true;
       c.feet.insert(c.feet.end(), extra.begin(), extra.end());
       for (const auto& f : found_)
-        if (same_candidate(f, c)) return;
+        if (same_candidate(f, c)) return true;
     }
     found_.push_back(std::move(c));
+    return true;
   }
 
   // ---------------------------------------------------------------- end points
@@ -608,6 +612,59 @@ class Solver {
     }
   }
 
+  // Distance-critical points on short branches (feet between two samples) are invisible to the sampled sign
+  // test. Every branch leaving a junction J through the arc between two consecutive feet (x, y) ends at the point
+  // owning the nearest feet x' after x and y' before y inside that arc. The chord-vs-tangent sine
+  // g(x, y) = <C(y) - C(x), T(x)> / |C(y) - C(x)| changes sign an odd number of times along the branch when
+  // the two ends disagree (at an end point g -> +1); then Newton is seeded along the branch.
+  void branch_distance_critical() {
+    struct FootRef {
+      double u;
+      std::size_t point;
+    };
+    const std::vector<Candidate> points = found_;
+    std::vector<FootRef> feet;
+    for (std::size_t i = 0; i < points.size(); ++i)
+      for (double u : points[i].feet) feet.push_back({u, i});
+    std::sort(feet.begin(), feet.end(), [](const FootRef& a, const FootRef& b) { return a.u < b.u; });
+    const double T = g_.period();
+    auto gsine = [&](double x, double y) {
+      const Jet jx = g_.eval(x);
+      const V d = g_.point(y) - jx.c;
+      const double dl = norm(d);
+      return dl > 0 ? dot(d, jx.d1) / (dl * norm(jx.d1)) : 1.0;
+    };
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (points[i].type != PointType::junction) continue;
+      std::vector<double> jf = points[i].feet;
+      std::sort(jf.begin(), jf.end());
+      for (std::size_t k = 0; k < jf.size(); ++k) {
+        const double x = jf[k], y = k + 1 < jf.size() ? jf[k + 1] : jf[0] + T;
+        // Nearest foot of another point after x and before y, in the arc (x, y).
+        const FootRef* first = nullptr;
+        const FootRef* last = nullptr;
+        double first_off = kInf, last_off = kInf;
+        for (const auto& f : feet) {
+          if (f.point == i) continue;
+          double off = f.u - x;
+          off -= T * std::floor(off / T);
+          if (off <= 0 || off >= y - x) continue;
+          if (off < first_off) first_off = off, first = &f;
+          if (y - x - off < last_off) last_off = y - x - off, last = &f;
+        }
+        if (!first || first->point != last->point) continue;
+        const Candidate& other = points[first->point];
+        if (other.type == PointType::distance_critical) continue;
+        const double x2 = x + first_off, y2 = y - last_off;
+        const double g_start = gsine(x, y);
+        const double g_end = other.type == PointType::end ? 1.0 : gsine(x2, y2);
+        if (g_start * g_end > 0) continue;
+        for (double t : {0.5, 0.25, 0.75, 0.1, 0.9})
+          if (try_dc(x + t * (x2 - x), y + t * (y2 - y))) break;
+      }
+    }
+  }
+
   // A partner jump in (ul, ur): the left basin contains sample jl, the right one jr.
   void locate_jump(double ul, double ur, std::size_t jl, std::size_t jr, int depth) {
     std::vector<double> row;
@@ -674,8 +731,7 @@ class Solver {
       cand.degenerate = true;
       cand.reason = "radius is stationary to second order along the medial axis (role undecided)";
     }
-    add(std::move(cand));
-    return true;
+    return add(std::move(cand));
   }
 
   bool try_junction(double u1, double u2, double u3, double r) {
@@ -711,8 +767,7 @@ class Solver {
     const double sep = 1e-7 * diag_;
     if (norm(J1.c - J2.c) < sep || norm(J1.c - J3.c) < sep || norm(J2.c - J3.c) < sep) return false;
     const V c = (1.0 / 3) * (c1 + c2 + c3);
-    add({PointType::junction, std::nullopt, c, r, {u1, u2, u3}, false, ""});
-    return true;
+    return add({PointType::junction, std::nullopt, c, r, {u1, u2, u3}, false, ""});
   }
 };
 
