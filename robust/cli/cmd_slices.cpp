@@ -20,18 +20,18 @@ gsm::cli::Action setup_slices(CLI::App& sub) {
   sub.add_option("--slices", o->slices, "number of levels, uniform in f")->check(CLI::PositiveNumber);
   sub.add_option("--epsilon", o->epsilon, "target longest gradient-flow path between consecutive slices")
       ->check(CLI::PositiveNumber);
-  sub.add_option("--max-slices", o->max_slices, "refuse an --epsilon that needs more levels", true)->check(CLI::PositiveNumber);
+  sub.add_option("--max-slices", o->max_slices, "refuse an --epsilon that needs more levels")->capture_default_str()->check(CLI::PositiveNumber);
   sub.add_option("-o,--output", o->output_dir, "output directory (must be empty or absent unless --force)")->required();
   sub.add_flag("--force", o->force, "write into a non-empty output directory (replaces its manifest.json and slice_* files)");
-  sub.add_option("--threads", o->threads, "worker threads for slicing, flattening and fitting (0: all cores)", true)
+  sub.add_option("--threads", o->threads, "worker threads for slicing, flattening and fitting (0: all cores)")->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  sub.add_option("--tetgen", o->tetgen, "TetGen switches (p q a Y A O S T and numbers; Q and z are added)", true);
-  sub.add_option("--solver", *solver, "linear solver for the harmonic function: cg or cholmod", true)
+  sub.add_option("--tetgen", o->tetgen, "TetGen switches (p q a Y A O S T and numbers; Q and z are added)")->capture_default_str();
+  sub.add_option("--solver", *solver, "linear solver for the harmonic function: cg or cholmod")->capture_default_str()
       ->check(CLI::IsMember({"cg", "cholmod"}));
   sub.add_option("--fit-tol", o->fit.relative_tolerance,
-                 "curve fit tolerance relative to the boundary's bounding-box diagonal", true)->check(CLI::PositiveNumber);
-  sub.add_option("--smoothing", o->fit.smoothing, "bending weight of the curve fit", true)->check(CLI::NonNegativeNumber);
-  sub.add_option("--max-control-points", o->fit.max_control_points, "cap on control points per curve", true)
+                 "curve fit tolerance relative to the boundary's bounding-box diagonal")->capture_default_str()->check(CLI::PositiveNumber);
+  sub.add_option("--smoothing", o->fit.smoothing, "bending weight of the curve fit")->capture_default_str()->check(CLI::NonNegativeNumber);
+  sub.add_option("--max-control-points", o->fit.max_control_points, "cap on control points per curve")->capture_default_str()
       ->check(CLI::Range(8, 100000));
   sub.add_flag("--timings", o->timings, "print per-stage times (seconds) as 'timing STAGE S' lines");
   sub.add_flag("--progress", o->progress, "progress bar on stderr even when it is not a terminal");

@@ -220,10 +220,11 @@ FitResult fit_periodic_cubic(const std::vector<std::array<double, 2>>& closed_po
   // At least 8 control points keeps the cyclic band (half-width 3) from overlapping itself.
   const int first = std::max(options.min_control_points, 8);
   const int cap = std::max(first, std::min(options.max_control_points, 2 * m));
+  double smoothing = options.smoothing;
   for (int n = first;;) {
     std::vector<double> u(m);
     for (int j = 0; j < m; ++j) u[j] = n * arc[j] / length;  // chord-length parameters
-    const Attempt at = fit_fixed(pts, u, n, options.smoothing, options.parameter_iterations);
+    const Attempt at = fit_fixed(pts, u, n, smoothing, options.parameter_iterations);
     if (!at.control.empty()) {
       result.curve.degree = 3;
       result.curve.control_points = at.control;
@@ -242,6 +243,11 @@ FitResult fit_periodic_cubic(const std::vector<std::array<double, 2>>& closed_po
       result.simple = polygon_is_simple(samples);
       result.converged = result.max_error <= result.tolerance && result.simple && result.min_speed > 1e-12 * length;
       if (result.converged) break;
+      // Within tolerance but looped: more control points would wiggle more, so smooth harder at this count.
+      if (result.max_error <= result.tolerance && smoothing < 1e3 * options.smoothing + 1e-6) {
+        smoothing = std::max(10 * smoothing, 1e-6);
+        continue;
+      }
     }
     if (n >= cap) break;
     n = std::min(cap, static_cast<int>(std::ceil(n * 1.5)));

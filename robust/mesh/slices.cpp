@@ -395,7 +395,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   if (o.timings) {
     auto sum = [](const std::vector<double>& v) { double s = 0; for (double x : v) s += x; return s; };
     report << "timing read " << load.read << "\ntiming validate " << load.validate << "\ntiming tetrahedralize "
-           << load.tetrahedralize << "\ntiming solve " << solve_seconds << "\ntiming slice " << sum(slice_seconds)
+           << load.tetrahedralize << "\ntiming constraints " << constraint_seconds << "\ntiming solve " << solve_seconds << "\ntiming slice " << sum(slice_seconds)
            << "\ntiming flatten " << sum(flatten_seconds) << "\ntiming fit " << sum(fit_seconds) << "\ntiming write "
            << sum(write_seconds) << "\ntiming slices_wall " << parallel_seconds << "\ntiming total_wall " << seconds_since(wall)
            << "\n";
