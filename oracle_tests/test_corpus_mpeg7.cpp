@@ -11,8 +11,7 @@
 #include "reference/curve_input.hpp"
 #include "reference/exact_medial.hpp"
 #include "robust/fast_medial.hpp"
-#include "robust/fit/periodic_fit.hpp"
-#include "robust/shape_input.hpp"
+#include "robust/shape_fit.hpp"
 
 namespace {
 
@@ -49,8 +48,7 @@ void run_shape(std::size_t index) {
   }
   const fs::path& file = shape_files().at(index - 1);
   INFO("shape " << file.string());
-  const Shape shape = read_shape(file.string());
-  const fit::FitResult fitted = fit::fit_periodic_cubic(shape.polygon, fit::FitOptions{});
+  const fit::FitResult fitted = fit_shape(file.string()).fit;
   REQUIRE_MESSAGE(fitted.converged, "fit did not converge: max error " << fitted.max_error << " > " << fitted.tolerance);
   const LoadedCurve curve = load_curve(exact_copy(fitted.curve), file.string());
   const MedialResult exact = solve_exact(curve);

@@ -1,5 +1,6 @@
 #include "robust/shape_input.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -121,6 +122,33 @@ Shape read_polygon_json(const std::string& path) {
   }
   if (shape.polygon.size() < 3) throw InputError(path + ": points: fewer than 3");
   return shape;
+}
+
+std::vector<std::array<double, 2>> smooth_closed_polygon(const std::vector<std::array<double, 2>>& p, double sigma) {
+  if (sigma <= 0 || p.size() < 3) return p;
+  const long n = static_cast<long>(p.size()), w = std::min<long>(static_cast<long>(std::ceil(3 * sigma)), (n - 1) / 2);
+  std::vector<double> g(static_cast<std::size_t>(2 * w + 1));
+  double total = 0;
+  for (long k = -w; k <= w; ++k) total += g[static_cast<std::size_t>(k + w)] = std::exp(-0.5 * k * k / (sigma * sigma));
+  std::vector<std::array<double, 2>> out(p.size(), {0, 0});
+  for (long i = 0; i < n; ++i)
+    for (long k = -w; k <= w; ++k) {
+      const auto& q = p[static_cast<std::size_t>(((i + k) % n + n) % n)];
+      const double weight = g[static_cast<std::size_t>(k + w)] / total;
+      out[static_cast<std::size_t>(i)][0] += weight * q[0];
+      out[static_cast<std::size_t>(i)][1] += weight * q[1];
+    }
+  return out;
+}
+
+double max_vertex_deviation(const std::vector<std::array<double, 2>>& a, const std::vector<std::array<double, 2>>& b) {
+  double worst = 0;
+  for (const auto& p : a) {
+    double best = INFINITY;
+    for (const auto& q : b) best = std::min(best, std::hypot(p[0] - q[0], p[1] - q[1]));
+    worst = std::max(worst, best);
+  }
+  return worst;
 }
 
 Shape read_shape(const std::string& path) {

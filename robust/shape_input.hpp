@@ -18,4 +18,10 @@ Shape read_polygon_json(const std::string& path);
 // Dispatches on the extension (.ctx, otherwise gsm.polygon/1).
 Shape read_shape(const std::string& path);
 
+// Gaussian smoothing along a closed polygon (σ in vertices): takes pixel staircases down to the shape they
+// sample before a fit, so steps do not become curvature wiggles and spurious medial branches.
+std::vector<std::array<double, 2>> smooth_closed_polygon(const std::vector<std::array<double, 2>>& polygon, double sigma);
+// Largest distance from a vertex of `a` to the nearest vertex of `b` (both dense): how far smoothing moved it.
+double max_vertex_deviation(const std::vector<std::array<double, 2>>& a, const std::vector<std::array<double, 2>>& b);
+
 }  // namespace gsm

@@ -5,14 +5,13 @@
 
 #include "reference/input_error.hpp"
 #include "robust/cli/command.hpp"
-#include "robust/fit/periodic_fit.hpp"
-#include "robust/shape_input.hpp"
+#include "robust/shape_fit.hpp"
 
 namespace {
 
 struct FitArgs {
   std::string shape, output;
-  gsm::fit::FitOptions options;
+  gsm::ShapeFitOptions options;
 };
 
 gsm::cli::Action setup_fit(CLI::App& sub) {
@@ -20,28 +19,35 @@ gsm::cli::Action setup_fit(CLI::App& sub) {
   sub.add_option("shape", args->shape, "an MPEG-7 .ctx contour file (its largest outer contour) or a gsm.polygon/1 file")
       ->required();
   sub.add_option("-o,--output", args->output, "the gsm.curve/1 file to write")->required();
-  sub.add_option("--tolerance", args->options.tolerance, "max distance of the shape's points to the curve (absolute)")
+  sub.add_option("--tolerance", args->options.fit.tolerance,
+                 "max distance of the (smoothed) contour to the curve; default 1 for .ctx pixels")
       ->check(CLI::PositiveNumber);
-  sub.add_option("--relative-tolerance", args->options.relative_tolerance,
-                 "the same relative to the shape's bounding-box diagonal (used without --tolerance)")
+  sub.add_option("--relative-tolerance", args->options.fit.relative_tolerance,
+                 "the same relative to the bounding-box diagonal (polygons, without --tolerance)")
       ->check(CLI::PositiveNumber);
-  sub.add_option("--smoothing", args->options.smoothing, "weight of the bending energy")->check(CLI::NonNegativeNumber);
-  sub.add_option("--max-control-points", args->options.max_control_points, "upper bound of the control-point count")
+  sub.add_option("--presmooth", args->options.presmooth,
+                 "Gaussian smoothing of the contour before fitting, sigma in vertices (default 3 for .ctx, 0 otherwise)")
+      ->check(CLI::NonNegativeNumber);
+  sub.add_option("--smoothing", args->options.fit.smoothing, "weight of the bending energy")->check(CLI::NonNegativeNumber);
+  sub.add_option("--max-control-points", args->options.fit.max_control_points, "upper bound of the control-point count")
       ->check(CLI::Range(4, 100000));
   return [args]() {
     std::error_code ec;
     if (std::filesystem::equivalent(args->shape, args->output, ec))
       throw gsm::InputError(args->output + ": is the input shape; refusing to overwrite it");
-    const gsm::Shape shape = gsm::read_shape(args->shape);
-    const gsm::fit::FitResult fit = gsm::fit::fit_periodic_cubic(shape.polygon, args->options);
+    const gsm::ShapeFit result = gsm::fit_shape(args->shape, args->options);
+    const auto& fit = result.fit;
     if (!fit.converged)
       throw gsm::InputError(args->shape + ": no simple fit within tolerance " + std::to_string(fit.tolerance) + " up to " +
                             std::to_string(fit.control_points) + " control points (max error " +
                             std::to_string(fit.max_error) + ")");
     gsm::fit::write_curve_json(args->output, fit);
-    std::fprintf(stderr, "fit: %s: %zu points -> %d control points, max error %.4g (tolerance %.4g)%s%s\n",
-                 args->shape.c_str(), shape.polygon.size(), fit.control_points, fit.max_error, fit.tolerance,
-                 shape.note.empty() ? "" : ", ", shape.note.c_str());
+    std::fprintf(stderr,
+                 "fit: %s: %zu points -> %d control points, max error %.4g (tolerance %.4g); smoothing sigma %g moved "
+                 "the contour by at most %.4g%s%s\n",
+                 args->shape.c_str(), result.shape.polygon.size(), fit.control_points, fit.max_error, fit.tolerance,
+                 result.sigma, result.smoothing_deviation, result.shape.note.empty() ? "" : ", ",
+                 result.shape.note.c_str());
     return 0;
   };
 }
