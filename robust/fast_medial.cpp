@@ -303,15 +303,37 @@ class Solver {
  public:
   Solver(const BSplineCurve<double>& curve, const FastOptions& options, double diagonal)
       : g_(curve), opt_(options), diag_(diagonal) {
-    end_points();  // candidates first: the sampling is refined geometrically around their feet
+    end_points();
     const int m = std::max(options.samples_per_span, 4 * g_.degree());
-    std::vector<double> us;
     for (std::size_t j = 0; j < g_.spans(); ++j) {
       const auto& sp = g_.span(j);
-      for (int k = 0; k < m; ++k) us.push_back(sp.t0 + (sp.t1 - sp.t0) * k / m);
+      for (int k = 0; k < m; ++k) base_us_.push_back(sp.t0 + (sp.t1 - sp.t0) * k / m);
     }
-    // Short medial branches ending at an end point have both feet close to its foot: sample densely there.
-    for (const auto& c : pending_ends_) {
+    set_samples(base_us_);
+  }
+
+  void set_samples(std::vector<double> us) {
+    std::sort(us.begin(), us.end());
+    us.erase(std::unique(us.begin(), us.end()), us.end());
+    samples_.clear(), xs_.clear(), ys_.clear();
+    for (double u : us) {
+      const Jet jt = g_.eval(u);
+      samples_.push_back({u, jt.c, (1.0 / norm(jt.d1)) * jt.d1, unit_normal(jt), curvature(jt)});
+    }
+    const std::size_t n = samples_.size();
+    max_chord_ = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      max_chord_ = std::max(max_chord_, norm(samples_[(i + 1) % n].c - samples_[i].c));
+    tiny2_ = (1e-9 * diag_) * (1e-9 * diag_);
+    for (const auto& smp : samples_) xs_.push_back(smp.c[0]), ys_.push_back(smp.c[1]);
+  }
+
+  // Short medial branches ending at an end point have both feet close to its foot: sample densely there.
+  void refine_around_ends() {
+    const int m = std::max(opt_.samples_per_span, 4 * g_.degree());
+    std::vector<double> us = base_us_;
+    for (const auto& c : found_) {
+      if (c.type != PointType::end) continue;
       const double e = c.feet[0];
       const auto& sp = g_.span(g_.span_of(e));
       double h = (sp.t1 - sp.t0) / m;
@@ -322,21 +344,12 @@ class Solver {
         us.push_back(g_.wrap(e + h));
       }
     }
-    std::sort(us.begin(), us.end());
-    us.erase(std::unique(us.begin(), us.end()), us.end());
-    for (double u : us) {
-      const Jet jt = g_.eval(u);
-      samples_.push_back({u, jt.c, (1.0 / norm(jt.d1)) * jt.d1, unit_normal(jt), curvature(jt)});
-    }
-    const std::size_t n = samples_.size();
-    for (std::size_t i = 0; i < n; ++i)
-      max_chord_ = std::max(max_chord_, norm(samples_[(i + 1) % n].c - samples_[i].c));
-    tiny2_ = (1e-9 * diag_) * (1e-9 * diag_);
-    for (const auto& smp : samples_) xs_.push_back(smp.c[0]), ys_.push_back(smp.c[1]);
+    set_samples(std::move(us));
   }
 
   std::vector<Candidate> run() {
     for (auto& c : pending_ends_) add(std::move(c));
+    refine_around_ends();
     shrinking_balls();
     branch_distance_critical();
     return std::move(found_);
@@ -347,6 +360,7 @@ class Solver {
   FastOptions opt_;
   double diag_;
   std::vector<Sample> samples_;
+  std::vector<double> base_us_;
   std::vector<double> xs_, ys_;  // sample points, structure of arrays
   mutable std::vector<double> scratch_;
   double max_chord_ = 0, tiny2_ = 0;
@@ -671,9 +685,10 @@ class Solver {
     while (depth < opt_.junction_bisections) {
       const double um = 0.5 * (ul + ur);
       const Foot fm = foot_at(um);
+      ++depth;
+      // Full rows at every step: a third basin winning inside the interval means two jumps (two junctions).
       const std::size_t jm = fill_row(fm, row);
       const bool from_left = same_basin(row, jl, jm), from_right = same_basin(row, jr, jm);
-      ++depth;
       if (from_left && !from_right) {
         ul = um, jl = walk(row, jl);
       } else if (from_right && !from_left) {
@@ -688,13 +703,29 @@ class Solver {
     }
     const double um = 0.5 * (ul + ur);
     const Foot fm = foot_at(um);
-    fill_row(fm, row);
-    const std::size_t a = walk(row, jl), b = walk(row, jr);
+    const std::size_t a = walk_lazy(fm, jl), b = walk_lazy(fm, jr);
     if (a == b) return;
     const auto [va, ra] = refine_partner(fm, a);
     const auto [vb, rb] = refine_partner(fm, b);
     if (ra >= kBig || rb >= kBig) return;
     try_junction(um, va, vb, 0.5 * (ra + rb));
+  }
+
+  double rho_at(const Foot& f, std::size_t j) const {
+    if (static_cast<long>(j) == f.self) return f.kappa > 0 ? 1.0 / f.kappa : kBig;
+    return rho(f, samples_[j].c);
+  }
+  // walk() without a precomputed row.
+  std::size_t walk_lazy(const Foot& f, std::size_t j) const {
+    double fj = rho_at(f, j);
+    for (int guard = 0; guard < static_cast<int>(ns()); ++guard) {
+      const std::size_t l = idx(static_cast<long>(j) - 1), r = idx(static_cast<long>(j) + 1);
+      const double fl = rho_at(f, l), fr = rho_at(f, r);
+      if (fl < fj && fl <= fr) j = l, fj = fl;
+      else if (fr < fj) j = r, fj = fr;
+      else break;
+    }
+    return j;
   }
 
   // ---------------------------------------------------------------- Newton
