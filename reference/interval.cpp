@@ -106,6 +106,14 @@ Mp mp_interval_of(double lo, double hi) {
   return r;
 }
 
+void bisect(const Mp& x, Mp& a, Mp& b) {
+  const Mp m = mid_point(x);
+  a = x;
+  b = x;
+  mpfr_set(&a.v->right, &m.v->left, MPFR_RNDU);
+  mpfr_set(&b.v->left, &m.v->left, MPFR_RNDD);
+}
+
 namespace {
 std::string decimal(mpfr_srcptr x, int digits, mpfr_rnd_t mode) {
   if (mpfr_zero_p(x)) return "0";

@@ -104,6 +104,12 @@ inline Ivl mid_point(const Ivl& a) {
 }
 inline double mid(const Ivl& a) { return mid_point(a).lo; }
 inline Ivl interval_of(double lo, double hi) { return {lo, hi}; }
+// Splits at an exact middle point: a = [lo, m], b = [m, hi].
+inline void bisect(const Ivl& x, Ivl& a, Ivl& b) {
+  const double m = mid(x);
+  a = {x.lo, m};
+  b = {m, x.hi};
+}
 
 // ---------------------------------------------------------------- Mp (MPFI)
 // Working precision for newly created Mp values (per thread).
@@ -115,6 +121,10 @@ struct Mp {
   Mp(double d) {  // NOLINT
     mpfi_init2(v, mp_precision());
     mpfi_set_d(v, d);
+  }
+  Mp(double lo, double hi) {
+    mpfi_init2(v, mp_precision());
+    mpfi_interv_d(v, lo, hi);
   }
   Mp(const Ivl& a) {  // NOLINT
     mpfi_init2(v, mp_precision());
@@ -168,6 +178,7 @@ bool disjoint(const Mp& a, const Mp& b);
 Mp mid_point(const Mp& a);
 double mid(const Mp& a);  // nearest double to the midpoint
 Mp mp_interval_of(double lo, double hi);
+void bisect(const Mp& x, Mp& a, Mp& b);
 // Outward-rounded decimal endpoints with `digits` significant digits.
 std::string decimal_down(const Mp& a, int digits);
 std::string decimal_up(const Mp& a, int digits);

@@ -1,5 +1,7 @@
 #include "reference/interval_curve.hpp"
 
+#include "reference/qpoly.hpp"
+
 namespace gsm {
 
 namespace {
@@ -25,6 +27,14 @@ CurveTable<I> make_table(const ExactTable& ex, From from) {
   convert(ex.pos, t.pos);
   convert(ex.du, t.du);
   convert(ex.duu, t.duu);
+  auto convert1 = [&](const std::vector<std::vector<Rational>>& src, std::vector<std::vector<I>>& dst) {
+    dst.resize(src.size());
+    for (std::size_t j = 0; j < src.size(); ++j)
+      for (const auto& q : src[j]) dst[j].push_back(from(q));
+  };
+  convert1(ex.kcross, t.kcross);
+  convert1(ex.kM, t.kM);
+  convert1(ex.kMs, t.kMs);
   return t;
 }
 }  // namespace
@@ -48,6 +58,15 @@ ExactTable make_exact_table(const std::vector<RationalSpan>& spans) {
     ex.pos.push_back(pos);
     ex.du.push_back(du);
     ex.duu.push_back(duu);
+    const QPoly x(pos[0]), y(pos[1]);
+    const QPoly x1 = x.derivative(), y1 = y.derivative(), x2 = x1.derivative(), y2 = y1.derivative();
+    const QPoly x3 = x2.derivative(), y3 = y2.derivative();
+    const QPoly cross = x1 * y2 - y1 * x2;
+    const QPoly M = (x1 * y3 - y1 * x3) * (x1 * x1 + y1 * y1) - Rational(3) * cross * (x1 * x2 + y1 * y2);
+    auto coeffs = [](const QPoly& q) { return q.c.empty() ? std::vector<Rational>{Rational(0)} : q.c; };
+    ex.kcross.push_back(coeffs(cross));
+    ex.kM.push_back(coeffs(M));
+    ex.kMs.push_back(coeffs(M.derivative()));
   }
   return ex;
 }

@@ -20,6 +20,8 @@ struct CurveTable {
   int n = 0, p = 0;
   // Per span, per axis, power coefficients in s of C, C_u = C_s / h and C_uu = C_ss / h^2.
   std::vector<std::array<std::vector<I>, 2>> pos, du, duu;
+  // Per span, in s: cross = x'y'' - y'x'' (sign of κ), M = numerator of dκ/ds (sign of κ'), Ms = dM/ds.
+  std::vector<std::vector<I>> kcross, kM, kMs;
 };
 
 // Exact rational per-span polynomials (the same three), from which the interval tables are rounded.
@@ -28,6 +30,7 @@ struct ExactTable {
   std::vector<Rational> t0, h;
   Rational period;
   std::vector<std::array<std::vector<Rational>, 2>> pos, du, duu;
+  std::vector<std::vector<Rational>> kcross, kM, kMs;
 };
 ExactTable make_exact_table(const std::vector<RationalSpan>& spans);
 CurveTable<Ivl> make_ivl_table(const ExactTable& exact);
@@ -139,6 +142,61 @@ void eval_tangent(const CurveTable<I>& tab, const T& w, T& tx, T& ty) {
     }
     first = false;
   });
+}
+
+// A scalar per-span polynomial table over an interval of w (hull over the pieces).
+template <class I, class T>
+T eval_scalar(const std::vector<std::vector<I>>& table, int n, const T& w) {
+  bool first = true;
+  T out;
+  for_each_piece<I>(w, n, [&](int j, long, const T& s) {
+    T v = horner(table[j], s);
+    out = first ? v : hull(out, v);
+    first = false;
+  });
+  return out;
+}
+
+// At most one critical point of the curvature on the stretch H, and κ > 0 there (sign changes of κ' counted over
+// the knot pieces, each piece either of constant sign or strictly monotone κ'). Returns the number of sign changes
+// of κ' (0 or 1), or -1 when this cannot be certified.
+template <class I>
+int kappa_sign_changes(const CurveTable<I>& tab, const I& H) {
+  int signs[64];
+  int count = 0;
+  bool ok = true;
+  for_each_piece<I>(H, tab.n, [&](int j, long, const I& S) {
+    if (!ok) return;
+    if (lower(horner(tab.kcross[j], S)) <= 0) {
+      ok = false;
+      return;
+    }
+    const I m = horner(tab.kM[j], S);
+    if (count > 60) {
+      ok = false;
+      return;
+    }
+    if (!has_zero(m)) {
+      signs[count++] = lower(m) > 0 ? 1 : -1;
+      return;
+    }
+    if (has_zero(horner(tab.kMs[j], S))) {
+      ok = false;
+      return;
+    }
+    const I ml = horner(tab.kM[j], I(lower(S))), mh = horner(tab.kM[j], I(upper(S)));
+    if (has_zero(ml) || has_zero(mh)) {
+      ok = false;
+      return;
+    }
+    signs[count++] = lower(ml) > 0 ? 1 : -1;
+    signs[count++] = lower(mh) > 0 ? 1 : -1;
+  });
+  if (!ok || count == 0) return -1;
+  int changes = 0;
+  for (int i = 1; i < count; ++i)
+    if (signs[i] != signs[i - 1]) ++changes;
+  return changes <= 1 ? changes : -1;
 }
 
 // The curve parameter u of a global parameter w, as an interval (exact table for t0, h).

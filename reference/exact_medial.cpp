@@ -1,0 +1,361 @@
+#include "reference/exact_medial.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "reference/distance_critical.hpp"
+#include "reference/end_points.hpp"
+#include "reference/junctions.hpp"
+#include "reference/maximality.hpp"
+
+namespace gsm {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+struct Precision {
+  int digits = 30;        // target: width <= 10^-digits x diagonal
+  mpfr_prec_t bits = 0;   // MPFI working precision
+  int print_digits = 0;   // significant digits of the decimal endpoints
+  double rel() const { return std::pow(10.0, -digits); }
+};
+
+// Scoped MPFI working precision.
+struct PrecisionScope {
+  mpfr_prec_t saved;
+  explicit PrecisionScope(mpfr_prec_t p) : saved(mp_precision()) { mp_precision() = p; }
+  ~PrecisionScope() { mp_precision() = saved; }
+};
+
+Mp at_precision(const Mp& a) {
+  Mp r;  // current precision
+  mpfi_set(r.v, a.v);
+  return r;
+}
+
+DecimalInterval decimal(const Mp& a, int digits) { return {decimal_down(a, digits), decimal_up(a, digits)}; }
+
+// Krawczyk iterations in MPFI starting from a box known to hold exactly one root: K(X) ∩ X always holds it.
+template <int N, class Sys>
+bool tighten(RootRecord& r, Sys&& sys, double target, ExactStats& st) {
+  Box<Mp, N> X;
+  for (int i = 0; i < N; ++i) X[i] = at_precision(r.K[i]);
+  for (int it = 0; it < 12; ++it) {
+    double w = 0;
+    for (int i = 0; i < N; ++i) w = std::max(w, width(X[i]));
+    if (w <= target) break;
+    ++st.tightening_iterations;
+    const auto k = krawczyk_step<Mp, N>(X, sys);
+    if (k.status == KStatus::excluded) return false;  // impossible for a proven root: refuse to guess
+    double w2 = 0;
+    for (int i = 0; i < N; ++i) w2 = std::max(w2, width(k.K[i]));
+    X = k.K;
+    if (!(w2 < 0.5 * w) && it > 2) break;  // no more progress at this precision
+  }
+  for (int i = 0; i < N; ++i) r.K[i] = X[i];
+  return true;
+}
+
+struct Assembler {
+  const LoadedCurve& curve;
+  SolverContext& ctx;
+  Precision prec;
+  MedialResult result;
+
+  Mp input_u(const Mp& w) {
+    Mp u = parameter_u<Mp>(ctx.ex, w, [](const Rational& q) { return Mp::of(q); });
+    if (curve.reversed) u = Mp::of(curve.reversal_sum) - u;
+    return u;
+  }
+
+  void fill(TransitionPoint& p, const Mp& cx, const Mp& cy, const Mp& r, const std::vector<Mp>& feet_w,
+            const std::vector<CurvePoint<Mp>>& feet_p) {
+    p.center = {mid(cx), mid(cy)};
+    p.radius = mid(r);
+    Enclosure e;
+    e.center = {decimal(cx, prec.print_digits), decimal(cy, prec.print_digits)};
+    e.radius = decimal(r, prec.print_digits);
+    std::vector<std::pair<double, std::size_t>> order;
+    std::vector<Mp> us;
+    for (std::size_t i = 0; i < feet_w.size(); ++i) {
+      us.push_back(input_u(feet_w[i]));
+      order.push_back({mid(us.back()), i});
+    }
+    std::sort(order.begin(), order.end());
+    for (const auto& [um, i] : order) {
+      p.feet.push_back({um, {mid(feet_p[i].x), mid(feet_p[i].y)}});
+      e.feet.push_back({decimal(us[i], prec.print_digits),
+                        {decimal(feet_p[i].x, prec.print_digits), decimal(feet_p[i].y, prec.print_digits)}});
+    }
+    p.enclosure = e;
+  }
+
+  // ------------------------------------------------------------ distance-critical points
+  void distance_critical(RootRecord root) {
+    PrecisionScope scope(prec.bits);
+    const CurveTable<Mp>& tab = ctx.mp_table(prec.bits);
+    auto sys = [&](const Box<Mp, 2>& B, Box<Mp, 2>& F, IMat<Mp, 2>* J) { dc_system<Mp>(tab, B, F, J); };
+    TransitionPoint p;
+    p.type = PointType::distance_critical;
+    const double target = prec.rel() * 1e-3;
+    if (!tighten<2>(root, sys, target, ctx.stats)) return degenerate_dc(root, "tightening failed");
+    const CurvePoint2<Mp> a = eval_point2(tab, root.K[0]), b = eval_point2(tab, root.K[1]);
+    const Mp half(0.5);
+    const Mp cx = (a.x + b.x) * half, cy = (a.y + b.y) * half;
+    const Mp dx = b.x - a.x, dy = b.y - a.y;
+    const Mp r2 = (sqr(dx) + sqr(dy)) * Mp(0.25);
+    const Mp r = sqrt(r2);
+    const Mp s1 = dy * a.tx - dx * a.ty, s2 = dx * b.ty - dy * b.tx;
+    const std::vector<CurvePoint<Mp>> fp{{a.x, a.y, a.tx, a.ty}, {b.x, b.y, b.tx, b.ty}};
+    fill(p, cx, cy, r, {root.K[0], root.K[1]}, fp);
+    if (upper(s1) <= 0 || upper(s2) <= 0) return;  // the disk is outside: not a medial point
+    if (lower(s1) <= 0 || lower(s2) <= 0) {
+      p.status = Status::degenerate;
+      p.reason = "cannot decide on which side of the curve the disk lies";
+      result.points.push_back(p);
+      return;
+    }
+    const MaximalityResult m =
+        certify_contact_disk(ctx, to_ivl(cx), to_ivl(cy), to_ivl(r2), {to_ivl(root.K[0]), to_ivl(root.K[1])});
+    if (m.status == Maximality::not_maximal) {
+      ++ctx.stats.maximality_rejected;
+      return;
+    }
+    if (m.status == Maximality::undecided) {
+      ++ctx.stats.maximality_undecided;
+      p.status = Status::degenerate;
+      p.reason = m.reason;
+      result.points.push_back(p);
+      return;
+    }
+    ++ctx.stats.maximality_certified;
+    // Role from the local model: S = sum κi / (1 - r κi).
+    Mp S(0.0);
+    for (const CurvePoint2<Mp>* f : {&a, &b}) {
+      const Mp sp2 = sqr(f->tx) + sqr(f->ty);
+      const Mp kappa = (f->tx * f->ay - f->ty * f->ax) / (sp2 * sqrt(sp2));
+      const Mp q = Mp(1.0) - r * kappa;
+      if (lower(q) <= 0) {
+        p.status = Status::degenerate;
+        p.reason = "1 - r κ is not certainly positive at a foot (the disk is not smaller than osculating)";
+        result.points.push_back(p);
+        return;
+      }
+      S = S + kappa / q;
+    }
+    if (lower(S) > 0) p.role = Role::sink;
+    else if (upper(S) < 0) p.role = Role::source;
+    else {
+      p.status = Status::degenerate;
+      p.reason = "role undecided: S = κ1/(1 - rκ1) + κ2/(1 - rκ2) not separable from 0 (radius critical to higher order)";
+    }
+    result.points.push_back(p);
+  }
+
+  void degenerate_dc(const RootRecord& root, const std::string& reason) {
+    TransitionPoint p;
+    p.type = PointType::distance_critical;
+    approximate(p, root.K_out);
+    p.status = Status::degenerate;
+    p.reason = reason;
+    result.points.push_back(p);
+  }
+
+  // Plain-double description of a degenerate box (center: midpoint of the feet pair / circumcenter).
+  void approximate(TransitionPoint& p, const std::vector<Ivl>& w) {
+    std::vector<std::array<double, 2>> pts;
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      Ivl x, y;
+      eval_position(ctx.ivl, mid_point(w[i]), x, y);
+      pts.push_back({mid(x), mid(y)});
+      const Ivl u = parameter_u<Ivl>(ctx.ex, mid_point(w[i]), [](const Rational& q) { return Ivl::of(q); });
+      double um = mid(u);
+      if (curve.reversed) um = to_double(curve.reversal_sum) - um;
+      p.feet.push_back({um, {mid(x), mid(y)}});
+    }
+    std::sort(p.feet.begin(), p.feet.end(), [](const Foot& a, const Foot& b) { return a.u < b.u; });
+    if (pts.size() == 2) {
+      p.center = {(pts[0][0] + pts[1][0]) / 2, (pts[0][1] + pts[1][1]) / 2};
+      p.radius = std::hypot(pts[0][0] - pts[1][0], pts[0][1] - pts[1][1]) / 2;
+    } else if (pts.size() == 3) {
+      const double ax = pts[0][0], ay = pts[0][1], bx = pts[1][0], by = pts[1][1], cx = pts[2][0], cy = pts[2][1];
+      const double d = 2 * (ax * (by - cy) + bx * (cy - ay) + cx * (ay - by));
+      const double a2 = ax * ax + ay * ay, b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+      p.center = {(a2 * (by - cy) + b2 * (cy - ay) + c2 * (ay - by)) / d,
+                  (a2 * (cx - bx) + b2 * (ax - cx) + c2 * (bx - ax)) / d};
+      p.radius = std::hypot(ax - p.center[0], ay - p.center[1]);
+    }
+  }
+
+  // ------------------------------------------------------------ junctions
+  void junction(RootRecord root) {
+    PrecisionScope scope(prec.bits);
+    const CurveTable<Mp>& tab = ctx.mp_table(prec.bits);
+    auto sys = [&](const Box<Mp, 4>& B, Box<Mp, 4>& F, IMat<Mp, 4>* J) { junction_system<Mp>(tab, B, F, J); };
+    TransitionPoint p;
+    p.type = PointType::junction;
+    const double target = prec.rel() * 1e-3;
+    if (!tighten<4>(root, sys, target, ctx.stats)) {
+      approximate(p, root.K_out);
+      p.status = Status::degenerate;
+      p.reason = "tightening failed";
+      result.points.push_back(p);
+      return;
+    }
+    const Mp& r = root.K[3];
+    std::vector<CurvePoint<Mp>> fp;
+    Mp cx, cy;
+    for (int i = 0; i < 3; ++i) {
+      const CurvePoint<Mp> f = eval_point(tab, root.K[i]);
+      const Mp len = sqrt(sqr(f.tx) + sqr(f.ty));
+      const Mp x = f.x - r * f.ty / len, y = f.y + r * f.tx / len;  // each encloses the center
+      if (i == 0) {
+        cx = x;
+        cy = y;
+      } else {
+        Mp t;
+        if (intersect(cx, x, t)) cx = t;
+        if (intersect(cy, y, t)) cy = t;
+      }
+      fp.push_back(f);
+    }
+    fill(p, cx, cy, r, {root.K[0], root.K[1], root.K[2]}, fp);
+    if (upper(r) <= 0) return;
+    if (lower(r) <= 0) {
+      p.status = Status::degenerate;
+      p.reason = "radius not certainly positive";
+      result.points.push_back(p);
+      return;
+    }
+    const MaximalityResult m = certify_contact_disk(ctx, to_ivl(cx), to_ivl(cy), to_ivl(sqr(r)),
+                                                    {to_ivl(root.K[0]), to_ivl(root.K[1]), to_ivl(root.K[2])});
+    if (m.status == Maximality::not_maximal) {
+      ++ctx.stats.maximality_rejected;
+      return;
+    }
+    if (m.status == Maximality::undecided) {
+      ++ctx.stats.maximality_undecided;
+      p.status = Status::degenerate;
+      p.reason = m.reason;
+    } else {
+      ++ctx.stats.maximality_certified;
+    }
+    result.points.push_back(p);
+  }
+
+  // ------------------------------------------------------------ end points
+  void end_point(EndPointCandidate cand) {
+    PrecisionScope scope(prec.bits);
+    const CurveTable<Mp>& tab = ctx.mp_table(prec.bits);
+    TransitionPoint p;
+    p.type = PointType::end;
+    p.kind = cand.kind;
+    const int j = static_cast<int>(cand.span);
+    if (cand.s.lo != cand.s.hi) refine(cand, Rational(mpz_class(1), mpz_class(1) << static_cast<unsigned>(prec.bits - 8)));
+    Mp w;
+    mpfi_interv_q(w.v, Rational(Rational(j) + cand.s.lo).get_mpq_t(), Rational(Rational(j) + cand.s.hi).get_mpq_t());
+    const CurvePoint2<Mp> f = eval_point2(tab, w);
+    const Mp sp2 = sqr(f.tx) + sqr(f.ty);
+    const Mp cr = f.tx * f.ay - f.ty * f.ax;
+    const Mp k = sp2 / cr;
+    const Mp cx = f.x - f.ty * k, cy = f.y + f.tx * k;
+    const Mp rho2 = sqr(sp2) * sp2 / sqr(cr);
+    const Mp rho = sp2 * sqrt(sp2) / cr;
+    fill(p, cx, cy, rho, {w}, {{f.x, f.y, f.tx, f.ty}});
+    if (cand.degenerate) {
+      // Still drop it when the disk is certainly not maximal.
+      const MaximalityResult m = certify_outside(ctx, to_ivl(cx), to_ivl(cy), to_ivl(rho2), {to_ivl(w) + Ivl(-1e-3, 1e-3)});
+      if (m.status == Maximality::not_maximal) return;
+      p.status = Status::degenerate;
+      p.reason = cand.reason;
+      result.points.push_back(p);
+      return;
+    }
+    Rational wl, wh;
+    std::string why;
+    if (!end_point_zone(ctx.ex, j, cand.s, wl, wh, why)) {
+      const MaximalityResult m = certify_outside(ctx, to_ivl(cx), to_ivl(cy), to_ivl(rho2), {to_ivl(w) + Ivl(-1e-3, 1e-3)});
+      if (m.status == Maximality::not_maximal) return;
+      p.status = Status::degenerate;
+      p.reason = why;
+      result.points.push_back(p);
+      return;
+    }
+    const Ivl zone(to_double_up(wl), to_double_down(wh));  // inward: stays inside the proven stretch
+    const MaximalityResult m = certify_outside(ctx, to_ivl(cx), to_ivl(cy), to_ivl(rho2), {zone});
+    if (m.status == Maximality::not_maximal) {
+      ++ctx.stats.maximality_rejected;
+      return;
+    }
+    if (m.status == Maximality::undecided) {
+      ++ctx.stats.maximality_undecided;
+      p.status = Status::degenerate;
+      p.reason = m.reason;
+    } else {
+      ++ctx.stats.maximality_certified;
+    }
+    result.points.push_back(p);
+  }
+};
+
+}  // namespace
+
+MedialResult solve_exact(const LoadedCurve& curve, const ExactOptions& options, ExactStats* stats) {
+  const auto t_start = Clock::now();
+  SolverContext ctx(curve.spans, curve.diagonal);
+  Assembler as{curve, ctx, {}, {}};
+  as.prec.digits = options.digits > 0 ? options.digits : 30;
+  as.prec.bits = static_cast<mpfr_prec_t>(std::ceil(as.prec.digits * 3.33)) + 96;
+  as.prec.print_digits = as.prec.digits + 12;
+  as.result.mode = "exact";
+  as.result.reversed = curve.reversed;
+  as.result.diagonal = curve.diagonal;
+
+  // Span pairs admitting a maximal bitangent disk (prunes DC pairs and junction triples).
+  auto t = Clock::now();
+  const PairPass pairs = bitangent_pairs(ctx);
+  ctx.stats.seconds_pairs = seconds_since(t);
+
+  t = Clock::now();
+  const SearchResult dc = find_distance_critical(ctx, pairs.admitted);
+  ctx.stats.seconds_dc = seconds_since(t);
+
+  t = Clock::now();
+  const SearchResult jn = find_junctions(ctx, pairs);
+  ctx.stats.seconds_junctions = seconds_since(t);
+
+  t = Clock::now();
+  for (const auto& r : dc.roots) as.distance_critical(r);
+  for (const auto& d : dc.degenerate) {
+    TransitionPoint p;
+    p.type = PointType::distance_critical;
+    as.approximate(p, d.w);
+    p.status = Status::degenerate;
+    p.reason = d.reason;
+    as.result.points.push_back(p);
+  }
+  for (const auto& r : jn.roots) as.junction(r);
+  for (const auto& d : jn.degenerate) {
+    TransitionPoint p;
+    p.type = PointType::junction;
+    as.approximate(p, d.w);
+    p.status = Status::degenerate;
+    p.reason = d.reason;
+    as.result.points.push_back(p);
+  }
+  ctx.stats.seconds_certify = seconds_since(t);
+
+  t = Clock::now();
+  for (auto& c : end_point_candidates(curve.spans)) as.end_point(c);
+  ctx.stats.seconds_end_points = seconds_since(t);
+
+  canonicalize(as.result);
+  ctx.stats.seconds_total = seconds_since(t_start);
+  if (stats) *stats = ctx.stats;
+  return as.result;
+}
+
+}  // namespace gsm

@@ -1,0 +1,18 @@
+#pragma once
+// The exact path's medial-axis transition points: every answer is `certified` (proven by interval arithmetic
+// under rigorous rounding, Krawczyk uniqueness and a maximality certificate) or `degenerate` with a reason.
+#include "reference/curve_input.hpp"
+#include "reference/interval_solver.hpp"
+#include "reference/medial_result.hpp"
+
+namespace gsm {
+
+struct ExactOptions {
+  int digits = 0;  // 0: enclosure width <= 1e-30 x diagonal; else width <= 10^-digits x diagonal
+};
+
+// All transition points of the medial axis of the region bounded by `curve` (validated, counter-clockwise).
+// `stats`, when given, receives the solver's counters.
+MedialResult solve_exact(const LoadedCurve& curve, const ExactOptions& options = {}, ExactStats* stats = nullptr);
+
+}  // namespace gsm

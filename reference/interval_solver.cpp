@@ -1,0 +1,149 @@
+#include "reference/interval_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace gsm {
+
+namespace {
+Rational horner_q(const std::vector<Rational>& c, const Rational& s) {
+  Rational r = 0;
+  for (auto it = c.rbegin(); it != c.rend(); ++it) r = r * s + *it;
+  return r;
+}
+}  // namespace
+
+SolverContext::SolverContext(const std::vector<RationalSpan>& spans, double diag) : diagonal(diag) {
+  ex = make_exact_table(spans);
+  ivl = make_ivl_table(ex);
+  const int per_span = 8;
+  for (int j = 0; j < ex.n; ++j)
+    for (int m = 0; m < per_span; ++m) {
+      const Rational s(m, per_span);
+      std::array<Rational, 2> q{horner_q(ex.pos[j][0], s), horner_q(ex.pos[j][1], s)};
+      samples_exact.push_back(q);
+      samples_ivl.push_back({Ivl::of(q[0]), Ivl::of(q[1])});
+      sample_approx.push_back({to_double(q[0]), to_double(q[1])});
+    }
+  // Any inscribed disk lies in the bounding box of the samples... of the curve; the control polygon's diagonal
+  // bounds the curve's (convex hull property), so r <= diagonal / 2. Keep a margin.
+  rmax = diagonal;
+}
+
+const CurveTable<Mp>& SolverContext::mp_table(mpfr_prec_t precision) {
+  auto& slot = mp_tables_[static_cast<long>(precision)];
+  if (!slot) {
+    const mpfr_prec_t saved = mp_precision();
+    mp_precision() = precision;
+    slot = std::make_unique<CurveTable<Mp>>(make_mp_table(ex));
+    mp_precision() = saved;
+  }
+  return *slot;
+}
+
+const std::vector<std::array<Mp, 2>>& SolverContext::mp_samples(mpfr_prec_t precision) {
+  auto& slot = mp_samples_[static_cast<long>(precision)];
+  if (!slot) {
+    const mpfr_prec_t saved = mp_precision();
+    mp_precision() = precision;
+    slot = std::make_unique<std::vector<std::array<Mp, 2>>>();
+    for (const auto& q : samples_exact) slot->push_back({Mp::of(q[0]), Mp::of(q[1])});
+    mp_precision() = saved;
+  }
+  return *slot;
+}
+
+std::vector<int> nearest_samples(const SolverContext& c, double x, double y, int k) {
+  std::vector<int> best;
+  std::vector<double> dist;
+  for (int i = 0; i < static_cast<int>(c.sample_approx.size()); ++i) {
+    const double dx = c.sample_approx[i][0] - x, dy = c.sample_approx[i][1] - y, d = dx * dx + dy * dy;
+    if (static_cast<int>(best.size()) < k) {
+      best.push_back(i);
+      dist.push_back(d);
+    } else {
+      int worst = 0;
+      for (int j = 1; j < k; ++j)
+        if (dist[j] > dist[worst]) worst = j;
+      if (d < dist[worst]) {
+        best[worst] = i;
+        dist[worst] = d;
+      }
+    }
+  }
+  return best;
+}
+
+Ivl inner_ivl(const Mp& a) {
+  return {mpfr_get_d(&a.v->left, MPFR_RNDU), mpfr_get_d(&a.v->right, MPFR_RNDD)};
+}
+
+RootRecord make_root(int feet, const std::vector<Ivl>& K, const std::vector<Ivl>& X) {
+  RootRecord r;
+  r.feet = feet;
+  for (const auto& k : K) r.K.emplace_back(k);
+  for (const auto& x : X) r.X.emplace_back(x);
+  r.K_out = K;
+  r.X_in = X;
+  return r;
+}
+RootRecord make_root(int feet, const std::vector<Mp>& K, const std::vector<Mp>& X) {
+  RootRecord r;
+  r.feet = feet;
+  r.K = K;
+  r.X = X;
+  for (const auto& k : K) r.K_out.push_back(to_ivl(k));
+  for (const auto& x : X) r.X_in.push_back(inner_ivl(x));
+  return r;
+}
+
+namespace {
+// Order of the feet of a box by their midpoints reduced to [0, n).
+std::vector<int> foot_order(const std::vector<Ivl>& box, int feet, int n) {
+  std::vector<int> idx(static_cast<std::size_t>(feet));
+  std::iota(idx.begin(), idx.end(), 0);
+  auto key = [&](int i) {
+    double m = std::fmod(mid(box[i]), static_cast<double>(n));
+    if (m < 0) m += n;
+    return m;
+  };
+  std::sort(idx.begin(), idx.end(), [&](int a, int b) { return key(a) < key(b); });
+  return idx;
+}
+bool inside_mod(const Ivl& a, const Ivl& b, int n) {
+  for (int k = -1; k <= 1; ++k) {
+    const double s = static_cast<double>(k) * n;
+    if (b.lo <= a.lo + s && a.hi + s <= b.hi && b.lo <= b.hi) return true;
+  }
+  return false;
+}
+// a inside b up to a cyclic rotation of the sorted feet (feet sorted mod n may start at a different foot when a
+// foot sits near w = 0).
+bool contained(const std::vector<Ivl>& a, const std::vector<Ivl>& b, int feet, int n) {
+  const auto oa = foot_order(a, feet, n), ob = foot_order(b, feet, n);
+  for (int rot = 0; rot < feet; ++rot) {
+    bool ok = true;
+    for (int i = 0; i < feet && ok; ++i) ok = inside_mod(a[oa[i]], b[ob[(i + rot) % feet]], n);
+    for (std::size_t i = feet; i < a.size() && ok; ++i) ok = b[i].lo <= a[i].lo && a[i].hi <= b[i].hi;
+    if (ok) return true;
+  }
+  return false;
+}
+}  // namespace
+
+bool covered_by(const std::vector<Ivl>& box, const RootRecord& root, int n) {
+  return contained(box, root.X_in, root.feet, n);
+}
+
+bool add_root(std::vector<RootRecord>& roots, RootRecord root, int n, ExactStats& stats) {
+  for (const auto& r : roots)
+    if (contained(root.K_out, r.X_in, root.feet, n) || contained(r.K_out, root.X_in, root.feet, n)) {
+      ++stats.duplicate_roots;
+      return false;
+    }
+  roots.push_back(std::move(root));
+  return true;
+}
+
+}  // namespace gsm

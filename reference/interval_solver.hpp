@@ -1,0 +1,112 @@
+#pragma once
+// Shared machinery of the exact solver: the curve in interval tables (double and MPFI), sample points for the
+// "a curve point is certainly inside the disk" exclusion, counters, root records and their deduplication.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "reference/interval_curve.hpp"
+#include "reference/krawczyk.hpp"
+
+namespace gsm {
+
+// Counters of the exact solver (all searches together).
+struct ExactStats {
+  long boxes = 0;                 // boxes examined in all subdivisions
+  long excluded_equations = 0;    // 0 not in F(box)
+  long excluded_side = 0;         // the disk would be on the wrong (outer) side
+  long excluded_inside = 0;       // a sample curve point certainly strictly inside every candidate disk
+  long excluded_radius = 0;       // junction: the radii seen from the feet cannot agree
+  long excluded_tangent_cone = 0; // near the diagonal: tangent cone / divided-difference test
+  long excluded_monotone_curvature = 0;  // junction feet on a stretch of monotone curvature (Tait–Kneser)
+  long excluded_krawczyk = 0;     // K(X) misses X
+  long excluded_order = 0;        // same-span boxes below the diagonal (mirror images)
+  long krawczyk_attempts = 0;
+  long krawczyk_proofs = 0;       // K(X) inside int(X): exactly one root
+  long duplicate_roots = 0;       // proofs of an already known root (neighbouring boxes, feet on knots)
+  long mpfi_fallbacks = 0;        // boxes the double filter could not decide, handed to MPFI subdivision
+  long degenerate_boxes = 0;
+  long pairs_total = 0, pairs_admitted = 0;      // span pairs of the bitangent pre-pass
+  long triples_total = 0, triples_considered = 0;
+  long maximality_certified = 0, maximality_rejected = 0, maximality_undecided = 0;
+  long tightening_iterations = 0;
+  double seconds_simplicity = 0, seconds_pairs = 0, seconds_dc = 0, seconds_junctions = 0, seconds_end_points = 0,
+         seconds_certify = 0, seconds_total = 0;
+};
+
+struct SolverContext {
+  ExactTable ex;
+  CurveTable<Ivl> ivl;
+  std::vector<std::array<double, 2>> sample_approx;
+  std::vector<std::array<Ivl, 2>> samples_ivl;
+  std::vector<std::array<Rational, 2>> samples_exact;
+  double diagonal = 0;
+  double rmax = 0;  // an upper bound of any inscribed radius
+  ExactStats stats;
+
+  explicit SolverContext(const std::vector<RationalSpan>& spans, double diagonal);
+  // MPFI tables per precision (built on first use).
+  const CurveTable<Mp>& mp_table(mpfr_prec_t precision);
+  const std::vector<std::array<Mp, 2>>& mp_samples(mpfr_prec_t precision);
+
+ private:
+  std::map<long, std::unique_ptr<CurveTable<Mp>>> mp_tables_;
+  std::map<long, std::unique_ptr<std::vector<std::array<Mp, 2>>>> mp_samples_;
+};
+
+// Precision of the MPFI subdivision fallback.
+constexpr mpfr_prec_t fallback_precision = 128;
+
+template <class I>
+struct Tables;
+template <>
+struct Tables<Ivl> {
+  static const CurveTable<Ivl>& curve(SolverContext& c) { return c.ivl; }
+  static const std::vector<std::array<Ivl, 2>>& samples(SolverContext& c) { return c.samples_ivl; }
+};
+template <>
+struct Tables<Mp> {
+  static const CurveTable<Mp>& curve(SolverContext& c) { return c.mp_table(mp_precision()); }
+  static const std::vector<std::array<Mp, 2>>& samples(SolverContext& c) { return c.mp_samples(mp_precision()); }
+};
+
+// Indices of the k samples nearest to an approximate point (plain doubles: only chooses which samples to try).
+std::vector<int> nearest_samples(const SolverContext& c, double x, double y, int k);
+
+// Hull of two parameter intervals along the shorter way around the period (b possibly shifted by -n).
+template <class I>
+I cyclic_hull(const I& a, const I& b, int n) {
+  const I direct = hull(a, b);
+  const I shifted = b - I(static_cast<double>(n));
+  const I wrapped = hull(a, shifted);
+  const I shifted2 = b + I(static_cast<double>(n));
+  const I wrapped2 = hull(a, shifted2);
+  const double wd = width(direct), ww = width(wrapped), ww2 = width(wrapped2);
+  if (ww < wd && ww <= ww2) return wrapped;
+  if (ww2 < wd) return wrapped2;
+  return direct;
+}
+
+// A certified root of a square system whose first `feet` unknowns are foot parameters w (symmetric under
+// permutations of the feet and shifts by the period): exactly one solution in X, and it lies in K.
+struct RootRecord {
+  int feet = 0;
+  std::vector<Mp> K, X;          // MPFI boxes (N unknowns)
+  std::vector<Ivl> K_out, X_in;  // K rounded outward, X rounded inward (X_in may be empty: lo > hi)
+};
+
+// Inward rounding of an MPFI interval to doubles (may be empty for tiny boxes: then lo > hi).
+Ivl inner_ivl(const Mp& a);
+
+// Builds a record from Krawczyk boxes of either interval type.
+RootRecord make_root(int feet, const std::vector<Ivl>& K, const std::vector<Ivl>& X);
+RootRecord make_root(int feet, const std::vector<Mp>& K, const std::vector<Mp>& X);
+
+// True when `box` (a double box over the same unknowns, feet in any order/shift) lies inside the X of `root`
+// up to the symmetry of the system: then every solution in `box` is that root's solution.
+bool covered_by(const std::vector<Ivl>& box, const RootRecord& root, int n);
+// Adds `root` unless it is a known one (its K inside another's X or vice versa); returns true when added.
+bool add_root(std::vector<RootRecord>& roots, RootRecord root, int n, ExactStats& stats);
+
+}  // namespace gsm

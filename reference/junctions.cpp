@@ -1,0 +1,361 @@
+#include "reference/junctions.hpp"
+
+#include <type_traits>
+
+namespace gsm {
+
+template <class I>
+void junction_system(const CurveTable<I>& tab, const Box<I, 4>& X, Box<I, 4>& F, IMat<I, 4>* J) {
+  if (!J) {
+    I fx[3], fy[3];
+    for (int i = 0; i < 3; ++i) {
+      const CurvePoint<I> p = eval_point(tab, X[i]);
+      const I len = sqrt(sqr(p.tx) + sqr(p.ty));
+      fx[i] = p.x - X[3] * p.ty / len;
+      fy[i] = p.y + X[3] * p.tx / len;
+    }
+    F = {fx[0] - fx[1], fy[0] - fy[1], fx[0] - fx[2], fy[0] - fy[2]};
+    return;
+  }
+  using D = Dual<4, I>;
+  const D r = D::variable(X[3], 3);
+  D fx[3], fy[3];
+  for (int i = 0; i < 3; ++i) {
+    const CurvePoint<D> p = eval_point(tab, D::variable(X[i], i));
+    const D len = sqrt(sqr(p.tx) + sqr(p.ty));
+    fx[i] = p.x - r * p.ty / len;
+    fy[i] = p.y + r * p.tx / len;
+  }
+  const D f[4] = {fx[0] - fx[1], fy[0] - fy[1], fx[0] - fx[2], fy[0] - fy[2]};
+  for (int i = 0; i < 4; ++i) {
+    F[i] = f[i].v;
+    for (int j = 0; j < 4; ++j) (*J)[i][j] = f[i].d[j];
+  }
+}
+template void junction_system<Ivl>(const CurveTable<Ivl>&, const Box<Ivl, 4>&, Box<Ivl, 4>&, IMat<Ivl, 4>*);
+template void junction_system<Mp>(const CurveTable<Mp>&, const Box<Mp, 4>&, Box<Mp, 4>&, IMat<Mp, 4>*);
+
+namespace {
+
+enum class Why { keep, equations, side, inside, radius, cone, monotone };
+
+// Foot data over an interval: point, tangent and unit inward normal.
+template <class I>
+struct FootBox {
+  CurvePoint<I> p;
+  I nx, ny;
+};
+template <class I>
+FootBox<I> foot_box(const CurveTable<I>& tab, const I& W) {
+  FootBox<I> f;
+  f.p = eval_point(tab, W);
+  const I len = sqrt(sqr(f.p.tx) + sqr(f.p.ty));
+  f.nx = -f.p.ty / len;
+  f.ny = f.p.tx / len;
+  return f;
+}
+
+template <class I>
+bool near_pair(const I& a, const I& b, int n) {
+  return width(cyclic_hull(a, b, n)) <= 1.0;
+}
+
+// Narrows R by the radius of the circle tangent at foot i through foot j (and vice versa); side test.
+template <class I>
+Why pair_radius(const FootBox<I>& fi, const FootBox<I>& fj, I& R) {
+  const I dx = fj.p.x - fi.p.x, dy = fj.p.y - fi.p.y;
+  const I si = dx * fi.nx + dy * fi.ny, sj = -(dx * fj.nx + dy * fj.ny);
+  if (upper(si) <= 0 || upper(sj) <= 0) return Why::side;
+  const I d2 = sqr(dx) + sqr(dy);
+  const I two(2.0);
+  if (lower(si) > 0 && !intersect(R, d2 / (two * si), R)) return Why::radius;
+  if (lower(sj) > 0 && !intersect(R, d2 / (two * sj), R)) return Why::radius;
+  return Why::keep;
+}
+
+// q strictly inside the disk tangent at foot f (center f + R N̂) for every R in the interval.
+template <class I>
+bool sample_inside(SolverContext& ctx, const FootBox<I>& f, const I& R) {
+  const double cx = mid(f.p.x) + mid(R) * mid(f.nx), cy = mid(f.p.y) + mid(R) * mid(f.ny);
+  const auto& samples = Tables<I>::samples(ctx);
+  for (int idx : nearest_samples(ctx, cx, cy, 3)) {
+    const auto& q = samples[static_cast<std::size_t>(idx)];
+    const I ex = q[0] - f.p.x, ey = q[1] - f.p.y;
+    const I v = sqr(ex) + sqr(ey) - I(2.0) * R * (ex * f.nx + ey * f.ny);
+    if (upper(v) < 0) return true;
+  }
+  return false;
+}
+
+// Near the diagonal: f(wj) - f(wi) = integral of df/dw, df/du = C_u + r N̂_u; 0 must be in its enclosure.
+template <class I>
+bool divided_difference_excludes(const CurveTable<I>& tab, const I& Wa, const I& Wb, const I& R) {
+  const I H = cyclic_hull(Wa, Wb, tab.n);
+  const CurvePoint2<I> q = eval_point2(tab, H);
+  const I sp2 = sqr(q.tx) + sqr(q.ty);
+  const I len = sqrt(sp2);
+  const I dot = q.tx * q.ax + q.ty * q.ay;
+  const I len3 = sp2 * len;
+  // N̂ = (-ty, tx) / |T|;  N̂_u = (-ay, ax) / |T| - (-ty, tx) <T, A> / |T|^3
+  const I nux = -q.ay / len + q.ty * dot / len3;
+  const I nuy = q.ax / len - q.tx * dot / len3;
+  return !has_zero(q.tx + R * nux) || !has_zero(q.ty + R * nuy);
+}
+
+// Two feet wi != wj in H with f(wi) = f(wj), f = C + r N̂: for a fixed direction e, g = <f, e> has equal values,
+// so 0 = g_u(ξ) = |C_u| (1 - r κ(ξ)) <T̂(ξ), e> for some ξ in H (N̂_u = -κ |C_u| T̂). When <T̂, e> > 0 on H this
+// forces r = 1 / κ(ξ): R narrows to 1 / κ(H). Returns false when R becomes empty.
+template <class I>
+bool osculating_radius(const CurveTable<I>& tab, const I& H, I& R) {
+  const CurvePoint2<I> q = eval_point2(tab, H);
+  const double ex = mid(q.tx), ey = mid(q.ty);
+  if (!(lower(q.tx * I(ex) + q.ty * I(ey)) > 0)) return true;  // tangent turns too much: no information
+  const I sp2 = sqr(q.tx) + sqr(q.ty);
+  const I kappa = (q.tx * q.ay - q.ty * q.ax) / (sp2 * sqrt(sp2));
+  if (upper(kappa) <= 0) return false;  // r κ(ξ) = 1 needs κ > 0
+  if (lower(kappa) <= 0) return true;
+  return intersect(R, I(1.0) / kappa, R);
+}
+
+// ------------------------------------------------------------------------- pair pre-pass
+template <class I>
+Why pair_exclude(SolverContext& ctx, const I& W1, const I& W2) {
+  const CurveTable<I>& tab = Tables<I>::curve(ctx);
+  const FootBox<I> f1 = foot_box(tab, W1), f2 = foot_box(tab, W2);
+  I R(0.0, ctx.rmax);
+  const Why w = pair_radius(f1, f2, R);
+  if (w != Why::keep) return w;
+  if (sample_inside(ctx, f1, R) || sample_inside(ctx, f2, R)) return Why::inside;
+  return Why::keep;
+}
+
+void count(ExactStats& st, Why w) {
+  switch (w) {
+    case Why::equations: ++st.excluded_equations; break;
+    case Why::side: ++st.excluded_side; break;
+    case Why::inside: ++st.excluded_inside; break;
+    case Why::radius: ++st.excluded_radius; break;
+    case Why::cone: ++st.excluded_tangent_cone; break;
+    case Why::monotone: ++st.excluded_monotone_curvature; break;
+    case Why::keep: break;
+  }
+}
+
+// ------------------------------------------------------------------------- triple search
+template <class I>
+Why triple_exclude(SolverContext& ctx, const Box<I, 3>& W, I& R) {
+  const CurveTable<I>& tab = Tables<I>::curve(ctx);
+  const int n = tab.n;
+  FootBox<I> f[3];
+  for (int i = 0; i < 3; ++i) f[i] = foot_box(tab, W[i]);
+  R = I(0.0, ctx.rmax);
+  // Every test below is valid for any box; the divided-difference ones only help near the diagonal.
+  for (int i = 0; i < 3; ++i)
+    for (int j = i + 1; j < 3; ++j) {
+      const Why w = pair_radius(f[i], f[j], R);
+      if (w != Why::keep) return w;
+      if (near_pair(W[i], W[j], n) && !osculating_radius(tab, cyclic_hull(W[i], W[j], n), R)) return Why::radius;
+    }
+  for (int i = 0; i < 3; ++i)
+    for (int j = i + 1; j < 3; ++j) {
+      if (near_pair(W[i], W[j], n)) {
+        if (divided_difference_excludes(tab, W[i], W[j], R)) return Why::cone;
+        // No maximal disk touches a stretch of strictly monotone curvature (κ > 0) twice (Tait–Kneser: the
+        // osculating circles there are nested, the disk lies in the smaller one and would have to reach the larger).
+        if (kappa_sign_changes(tab, cyclic_hull(W[i], W[j], n)) == 0) return Why::monotone;
+      }
+      const I ex = f[i].p.x + R * f[i].nx - f[j].p.x - R * f[j].nx;
+      const I ey = f[i].p.y + R * f[i].ny - f[j].p.y - R * f[j].ny;
+      if (!has_zero(ex) || !has_zero(ey)) return Why::equations;
+    }
+  // All three feet on a stretch with at most one curvature extremum: two of them share a monotone side.
+  if (near_pair(W[0], W[1], n) && near_pair(W[1], W[2], n) && near_pair(W[0], W[2], n)) {
+    const I H = cyclic_hull(cyclic_hull(W[0], W[1], n), W[2], n);
+    if (width(H) <= 1.5 && kappa_sign_changes(tab, H) >= 0) return Why::monotone;
+  }
+  if (upper(R) < ctx.rmax)
+    for (int i = 0; i < 3; ++i)
+      if (sample_inside(ctx, f[i], R)) return Why::inside;
+  return Why::keep;
+}
+
+template <class I>
+double cap_width();
+template <>
+double cap_width<Ivl>() {
+  return 1.0 / (1 << 28);
+}
+template <>
+double cap_width<Mp>() {
+  return 1e-22;
+}
+
+const char* const degenerate_reason =
+    "junction not isolated at the precision cap (a fourth contact point, non-isolated roots or two solutions not "
+    "separable)";
+
+template <class I>
+bool junction_search(SolverContext& ctx, const Box<I, 3>& start, int start_depth, const bool same[2],
+                     SearchResult& out, long& budget) {
+  struct Item {
+    Box<I, 3> w;
+    int depth;
+  };
+  std::vector<Item> stack{{start, start_depth}};
+  ExactStats& st = ctx.stats;
+  const int n = ctx.ex.n;
+  const auto& tab = Tables<I>::curve(ctx);
+  while (!stack.empty()) {
+    Item it = std::move(stack.back());
+    stack.pop_back();
+    ++st.boxes;
+    const Box<I, 3>& W = it.w;
+    if ((same[0] && lower(W[0]) >= upper(W[1])) || (same[1] && lower(W[1]) >= upper(W[2]))) {
+      ++st.excluded_order;
+      continue;
+    }
+    I R;
+    const Why why = triple_exclude<I>(ctx, W, R);
+    if (why != Why::keep) {
+      count(st, why);
+      continue;
+    }
+    {
+      const std::vector<Ivl> b{to_ivl(W[0]), to_ivl(W[1]), to_ivl(W[2]), to_ivl(R)};
+      bool covered = false;
+      for (const auto& r : out.roots)
+        if (covered_by(b, r, n)) covered = true;
+      if (covered) {
+        ++st.duplicate_roots;
+        continue;
+      }
+    }
+    const double wmax = std::max(std::max(width(W[0]), width(W[1])), width(W[2]));
+    if (it.depth >= 2 && upper(R) < ctx.rmax && lower(R) > 0) {
+      Box<I, 4> X;
+      for (int i = 0; i < 3; ++i) X[i] = W[i] + (W[i] - mid_point(W[i])) * I(0.1);
+      X[3] = R + (R - mid_point(R)) * I(0.1);
+      ++st.krawczyk_attempts;
+      const auto k = krawczyk_step<I, 4>(
+          X, [&](const Box<I, 4>& B, Box<I, 4>& F, IMat<I, 4>* J) { junction_system<I>(tab, B, F, J); });
+      if (k.status == KStatus::proven) {
+        ++st.krawczyk_proofs;
+        add_root(out.roots,
+                 make_root(3, std::vector<I>{k.K[0], k.K[1], k.K[2], k.K[3]}, std::vector<I>{X[0], X[1], X[2], X[3]}),
+                 n, st);
+        continue;
+      }
+      if (k.status == KStatus::excluded) {
+        ++st.excluded_krawczyk;
+        continue;
+      }
+    }
+    if (--budget < 0 || wmax < cap_width<I>()) {
+      if constexpr (std::is_same_v<I, Ivl>) {
+        if (budget >= 0) {
+          ++st.mpfi_fallbacks;
+          const mpfr_prec_t saved = mp_precision();
+          mp_precision() = fallback_precision;
+          const Box<Mp, 3> b{Mp(W[0]), Mp(W[1]), Mp(W[2])};
+          const bool ok = junction_search<Mp>(ctx, b, it.depth, same, out, budget);
+          mp_precision() = saved;
+          if (ok) continue;
+        }
+        ++st.degenerate_boxes;
+        out.degenerate.push_back({{W[0], W[1], W[2]}, degenerate_reason});
+        if (out.degenerate.size() > 64) return false;
+        continue;
+      } else {
+        return false;
+      }
+    }
+    // Split the widest foot intervals (all of those within a factor 2 of the widest).
+    I parts[3][2];
+    int count_split[3];
+    for (int i = 0; i < 3; ++i) {
+      if (width(W[i]) * 2 >= wmax) {
+        bisect(W[i], parts[i][0], parts[i][1]);
+        count_split[i] = 2;
+      } else {
+        parts[i][0] = W[i];
+        count_split[i] = 1;
+      }
+    }
+    for (int a = 0; a < count_split[0]; ++a)
+      for (int b = 0; b < count_split[1]; ++b)
+        for (int c = 0; c < count_split[2]; ++c)
+          stack.push_back({{parts[0][a], parts[1][b], parts[2][c]}, it.depth + 1});
+  }
+  return true;
+}
+
+}  // namespace
+
+PairPass bitangent_pairs(SolverContext& ctx) {
+  PairPass pp;
+  const int n = ctx.ex.n;
+  pp.n = n;
+  pp.admit.assign(static_cast<std::size_t>(n * n), 0);
+  const int depth_max = 3;
+  for (int a = 0; a < n; ++a)
+    for (int b = a; b < n; ++b) {
+      ++ctx.stats.pairs_total;
+      bool ok = false;
+      if (near_pair(Ivl(a, a + 1), Ivl(b, b + 1), n)) {
+        ok = true;
+      } else {
+        struct Item {
+          Ivl w1, w2;
+          int depth;
+        };
+        std::vector<Item> stack{{Ivl(a, a + 1), Ivl(b, b + 1), 0}};
+        while (!stack.empty() && !ok) {
+          const Item it = stack.back();
+          stack.pop_back();
+          ++ctx.stats.boxes;
+          const Why w = pair_exclude<Ivl>(ctx, it.w1, it.w2);
+          if (w != Why::keep) {
+            count(ctx.stats, w);
+            continue;
+          }
+          if (it.depth >= depth_max) {
+            ok = true;
+            break;
+          }
+          Ivl a1, b1, a2, b2;
+          bisect(it.w1, a1, b1);
+          bisect(it.w2, a2, b2);
+          stack.push_back({a1, a2, it.depth + 1});
+          stack.push_back({a1, b2, it.depth + 1});
+          stack.push_back({b1, a2, it.depth + 1});
+          stack.push_back({b1, b2, it.depth + 1});
+        }
+      }
+      if (ok) {
+        ++ctx.stats.pairs_admitted;
+        pp.admit[static_cast<std::size_t>(a * n + b)] = pp.admit[static_cast<std::size_t>(b * n + a)] = 1;
+        pp.admitted.push_back({a, b});
+      }
+    }
+  return pp;
+}
+
+SearchResult find_junctions(SolverContext& ctx, const PairPass& pairs) {
+  SearchResult out;
+  const int n = ctx.ex.n;
+  for (int a = 0; a < n; ++a)
+    for (int b = a; b < n; ++b)
+      for (int c = b; c < n; ++c) {
+        ++ctx.stats.triples_total;
+        if (!pairs.admits(a, b) || !pairs.admits(b, c) || !pairs.admits(a, c)) continue;
+        ++ctx.stats.triples_considered;
+        const bool same[2] = {a == b, b == c};
+        long budget = 400000;
+        const Box<Ivl, 3> start{Ivl(a, a + 1), Ivl(b, b + 1), Ivl(c, c + 1)};
+        if (!junction_search<Ivl>(ctx, start, 0, same, out, budget))
+          out.degenerate.push_back({{start[0], start[1], start[2]}, degenerate_reason});
+      }
+  return out;
+}
+
+}  // namespace gsm

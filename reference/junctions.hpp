@@ -1,0 +1,30 @@
+#pragma once
+// Junctions (paper Eqs. 4-5): three feet w1 < w2 < w3 and a radius r with C(wi) + r N̂(wi) equal for all three.
+// Square system in (w1, w2, w3, r): F = (f1 - f2, f1 - f3), f = C + r N̂ (N̂ the unit inward normal).
+// Exhaustive 3D subdivision over span triples whose three span pairs each admit a maximal bitangent disk
+// (a 2D pre-pass over span pairs), with certified exclusion and Krawczyk proofs in 4D.
+#include <utility>
+#include <vector>
+
+#include "reference/distance_critical.hpp"
+
+namespace gsm {
+
+struct PairPass {
+  int n = 0;
+  std::vector<char> admit;                      // n x n, symmetric
+  std::vector<std::pair<int, int>> admitted;    // a <= b
+  bool admits(int a, int b) const { return admit[static_cast<std::size_t>(a * n + b)] != 0; }
+};
+
+// Span pairs that may carry the two feet of a maximal inscribed bitangent disk (certified exclusion of the rest:
+// no candidate disk, disk on the wrong side, radii seen from the two feet disjoint, or a sample point certainly
+// inside every candidate disk). Pairs of the same or adjacent spans are always admitted.
+PairPass bitangent_pairs(SolverContext& ctx);
+
+template <class I>
+void junction_system(const CurveTable<I>& tab, const Box<I, 4>& X, Box<I, 4>& F, IMat<I, 4>* J);
+
+SearchResult find_junctions(SolverContext& ctx, const PairPass& pairs);
+
+}  // namespace gsm
