@@ -34,7 +34,7 @@ double sampled_area(const gsm::BSplineCurve<double>& c) {
 }
 }  // namespace
 
-TEST_CASE("circle and flower fit within tolerance, counter-clockwise, simple, positive speed") {
+TEST_CASE("circle and flowers fit within tolerance as simple counter-clockwise curves of positive speed") {
   for (const Poly& p : {flower(200, 0.0), flower(300), flower(400, 0.45, 7)}) {
     const auto r = fit_periodic_cubic(p, FitOptions{});
     CHECK(r.converged);
@@ -57,7 +57,7 @@ TEST_CASE("a clockwise polyline gives a counter-clockwise curve") {
   CHECK(sampled_area(r.curve) > 0);
 }
 
-TEST_CASE("tighter tolerance: more control points, smaller error") {
+TEST_CASE("tighter tolerance gives more control points and smaller error") {
   FitOptions loose, tight;
   loose.relative_tolerance = 1e-2;
   tight.relative_tolerance = 1e-4;
@@ -82,7 +82,7 @@ TEST_CASE("evaluate agrees with the shared power-form spans (gsm.curve/1 convent
     }
 }
 
-TEST_CASE("rigid motion and uniform scaling: same control points, error scales") {
+TEST_CASE("rigid motion and uniform scaling keep the control count and scale the error") {
   const Poly p = flower(300);
   const auto base = fit_periodic_cubic(p, {});
   Poly q;

@@ -17,10 +17,10 @@ struct Run {
   int code;
   std::string err;
 };
-Run gsm(const std::string& args) {
+Run gsm(const std::string& args, const std::string& tag) {
   REQUIRE_MESSAGE(fs::exists(GSM_CLI), "gsm binary missing at " GSM_CLI " (build target gsm first)");
   fs::create_directories(scratch);
-  const std::string err = (scratch / "stderr.txt").string();
+  const std::string err = (scratch / (tag + ".stderr")).string();
   const int status = std::system((std::string(GSM_CLI) + " slices " + args + " > /dev/null 2> " + err).c_str());
   std::ifstream in(err);
   std::stringstream s;
@@ -35,11 +35,11 @@ void check_one_error_line(const Run& r, const std::string& what) {
 }
 }  // namespace
 
-TEST_CASE("torus: manifest, meshes with uv, curves; refuses a non-empty directory without --force") {
+TEST_CASE("torus run writes manifest and meshes with uv and curves and refuses a non-empty directory without --force") {
   const fs::path dir = scratch / "torus";
   fs::remove_all(dir);
   const std::string args = meshes + "torus.off --min=-2,0,0 --max 2,0,0 --slices 3 -o " + dir.string();
-  REQUIRE(gsm(args).code == 0);
+  REQUIRE(gsm(args, "torus").code == 0);
   std::ifstream in(dir / "manifest.json");
   const auto m = nlohmann::json::parse(in);
   CHECK(m["schema"] == "gsm.slices/1");
@@ -65,8 +65,8 @@ TEST_CASE("torus: manifest, meshes with uv, curves; refuses a non-empty director
     }
   }
   CHECK(counts == std::vector<std::size_t>{1, 2, 1});
-  check_one_error_line(gsm(args), "not empty");
-  CHECK(gsm(args + " --force").code == 0);
+  check_one_error_line(gsm(args, "torus"), "not empty");
+  CHECK(gsm(args + " --force", "torus").code == 0);
 }
 
 TEST_CASE("bad input files: exit 2 with one error line naming the file") {
@@ -75,7 +75,7 @@ TEST_CASE("bad input files: exit 2 with one error line naming the file") {
     CAPTURE(file);
     const fs::path dir = scratch / "bad";
     fs::remove_all(dir);
-    check_one_error_line(gsm(meshes + "bad/" + file + " --min 0 --max 1 --slices 2 -o " + dir.string()), file);
+    check_one_error_line(gsm(meshes + "bad/" + file + " --min 0 --max 1 --slices 2 -o " + dir.string(), "bad"), file);
     CHECK(!fs::exists(dir));
   }
 }
@@ -84,21 +84,21 @@ TEST_CASE("bad constraints and options") {
   const fs::path dir = scratch / "bad_args";
   fs::remove_all(dir);
   const std::string torus = meshes + "torus.off ";
-  check_one_error_line(gsm(torus + "--min 0 --max 99999 --slices 2 -o " + dir.string()), "out of range");
-  check_one_error_line(gsm(torus + "--min 3 --min 7 --max 7 --slices 2 -o " + dir.string()), "in both sets");
-  check_one_error_line(gsm(torus + "--min 0 --max 1 -o " + dir.string()), "--slices");
-  check_one_error_line(gsm(torus + "--min 0 --slices 2 -o " + dir.string()), "--max");
-  check_one_error_line(gsm(torus + "--min 0,x,1 --max 1 --slices 2 -o " + dir.string()), "0,x,1");
+  check_one_error_line(gsm(torus + "--min 0 --max 99999 --slices 2 -o " + dir.string(), "args"), "out of range");
+  check_one_error_line(gsm(torus + "--min 3 --min 7 --max 7 --slices 2 -o " + dir.string(), "args"), "in both sets");
+  check_one_error_line(gsm(torus + "--min 0 --max 1 -o " + dir.string(), "args"), "--slices");
+  check_one_error_line(gsm(torus + "--min 0 --slices 2 -o " + dir.string(), "args"), "--max");
+  check_one_error_line(gsm(torus + "--min 0,x,1 --max 1 --slices 2 -o " + dir.string(), "args"), "0,x,1");
 }
 
 TEST_CASE("--auto chooses and reports its constraints") {
   const fs::path dir = scratch / "auto";
   fs::remove_all(dir);
-  REQUIRE(gsm(meshes + "eight.off --auto --slices 2 -o " + dir.string()).code == 0);
+  REQUIRE(gsm(meshes + "eight.off --auto --slices 2 -o " + dir.string(), "auto").code == 0);
   std::ifstream in(dir / "manifest.json");
   const auto m = nlohmann::json::parse(in);
   CHECK(m["constraints"]["mode"] == "auto");
   CHECK(!m["constraints"]["reason"].get<std::string>().empty());
   CHECK(m["constraints"]["min"][0]["vertex"] != m["constraints"]["max"][0]["vertex"]);
-  fs::remove_all(scratch);
+  fs::remove_all(dir);
 }

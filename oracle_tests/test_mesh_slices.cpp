@@ -60,7 +60,7 @@ std::vector<int> component_counts(const Setup& s, const std::vector<double>& lev
 }
 }  // namespace
 
-TEST_CASE("TetGen keeps the input vertices and the boundary; tets are positive") {
+TEST_CASE("TetGen keeps the input vertices and the boundary") {
   SurfaceMesh surface;
   const TetMesh m = load_tet_mesh(meshes + "torus.off", "pq1.5Y", surface);
   for (std::size_t i = 0; i < surface.points.size(); ++i) CHECK(m.points[i] == surface.points[i]);
@@ -94,7 +94,7 @@ TEST_CASE("Medit .mesh input: a cube of five tets") {
   std::filesystem::remove(path);
 }
 
-TEST_CASE("harmonic function: values in [0, 1], maximum principle, small residual, CG = CHOLMOD") {
+TEST_CASE("harmonic function obeys the maximum principle with small residual and CG agrees with CHOLMOD") {
   const Setup cg = solve("sphere.off", sphere_switches, "0,0,-1", "0,0,1");
   const Setup ch = solve("sphere.off", sphere_switches, "0,0,-1", "0,0,1", Solver::cholmod);
   CHECK(cg.harmonic.outside_range == 0);
@@ -109,7 +109,7 @@ TEST_CASE("harmonic function: values in [0, 1], maximum principle, small residua
   CHECK(torus.harmonic.interior_extrema == 0);
 }
 
-TEST_CASE("constraint resolution: ids, points, range and syntax errors") {
+TEST_CASE("constraint resolution of ids and points with range and syntax errors") {
   SurfaceMesh surface;
   const TetMesh m = load_tet_mesh(meshes + "torus.off", "pq1.5Y", surface);
   CHECK(resolve_constraints({"5", "3", "5"}, m, surface, "--min") == std::vector<int>{3, 5});
@@ -122,12 +122,12 @@ TEST_CASE("constraint resolution: ids, points, range and syntax errors") {
   CHECK_THROWS_AS(resolve_constraints({"abc"}, m, surface, "--max"), gsm::InputError);
 }
 
-TEST_CASE("sphere: one flattened, fitted disk per slice") {
+TEST_CASE("sphere gives one flattened and fitted disk per slice") {
   const Setup s = solve("sphere.off", sphere_switches, "0,0,-1", "0,0,1");
   for (int n : component_counts(s, uniform_levels(9))) CHECK(n == 1);
 }
 
-TEST_CASE("torus swept across its hole: one component at the ends, two in the middle") {
+TEST_CASE("torus swept across its hole has one component at the ends and two in the middle") {
   const Setup s = solve("torus.off", "pq1.5Y", "-2,0,0", "2,0,0");
   const auto counts = component_counts(s, {0.1, 0.5, 0.9});
   CHECK(counts == std::vector<int>{1, 2, 1});
@@ -190,7 +190,7 @@ TEST_CASE("metamorphic: rigid motion and uniform scaling keep slice and componen
   }
 }
 
-TEST_CASE("epsilon spacing: more levels for a smaller epsilon, each gap at most epsilon") {
+TEST_CASE("epsilon spacing gives more levels for a smaller epsilon and each gap at most epsilon") {
   const Setup s = solve("torus.off", "pq1.5Y", "-2,0,0", "2,0,0");
   const FlowProfile profile(s.mesh, s.harmonic.values);
   const auto coarse = epsilon_levels(profile, profile.total() / 4), fine = epsilon_levels(profile, profile.total() / 16);

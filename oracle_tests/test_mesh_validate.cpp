@@ -58,7 +58,7 @@ TEST_CASE("bad surfaces are rejected with the problem named") {
   }
 }
 
-TEST_CASE("OBJ, PLY and STL copies of the sphere read back to the same mesh") {
+TEST_CASE("OBJ and PLY and STL copies of the sphere read back to the same mesh") {
   const auto off = read_surface(meshes + "sphere.off");
   const auto dir = std::filesystem::temp_directory_path() / "gsm_mesh_formats";
   std::filesystem::create_directories(dir);
