@@ -7,6 +7,7 @@
 #include "oracle_tests/oracle_compare.hpp"
 #include "reference/curve_input.hpp"
 #include "reference/exact_medial.hpp"
+#include "reference/input_error.hpp"
 #include "robust/fast_medial.hpp"
 
 using namespace gsm;
