@@ -93,6 +93,7 @@ bool dc_search(SolverContext& ctx, const Box<I, 2>& start, int start_depth, bool
     Item it = std::move(stack.back());
     stack.pop_back();
     ++st.boxes;
+    if (--budget < 0) return false;
     const I& W1 = it.w[0];
     const I& W2 = it.w[1];
     if (same_span && lower(W1) >= upper(W2)) {
@@ -134,9 +135,9 @@ bool dc_search(SolverContext& ctx, const Box<I, 2>& start, int start_depth, bool
         continue;
       }
     }
-    if (--budget < 0 || std::max(width(W1), width(W2)) < cap_width<I>()) {
+    if (std::max(width(W1), width(W2)) < cap_width<I>()) {
       if constexpr (std::is_same_v<I, Ivl>) {
-        if (budget >= 0) {
+        {
           ++st.mpfi_fallbacks;
           const mpfr_prec_t saved = mp_precision();
           mp_precision() = fallback_precision;
@@ -144,6 +145,7 @@ bool dc_search(SolverContext& ctx, const Box<I, 2>& start, int start_depth, bool
           const bool ok = dc_search<Mp>(ctx, b, it.depth, same_span, out, budget);
           mp_precision() = saved;
           if (ok) continue;
+          if (budget < 0) return false;
         }
         ++st.degenerate_boxes;
         out.degenerate.push_back({as_ivl(it.w), degenerate_reason});

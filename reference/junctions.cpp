@@ -1,5 +1,7 @@
 #include "reference/junctions.hpp"
 
+#include <cstdio>
+#include <cstdlib>
 #include <type_traits>
 
 namespace gsm {
@@ -113,7 +115,12 @@ bool osculating_radius(const CurveTable<I>& tab, const I& H, I& R) {
   const I sp2 = sqr(q.tx) + sqr(q.ty);
   const I kappa = (q.tx * q.ay - q.ty * q.ax) / (sp2 * sqrt(sp2));
   if (upper(kappa) <= 0) return false;  // r κ(ξ) = 1 needs κ > 0
-  if (lower(kappa) <= 0) return true;
+  if (lower(kappa) <= 0) {
+    // Only κ(ξ) <= max κ is known: r >= 1 / max κ.
+    const double rmin = lower(I(1.0) / I(upper(kappa)));
+    if (rmin > upper(R)) return false;
+    return intersect(R, I(rmin, upper(R)), R);
+  }
   return intersect(R, I(1.0) / kappa, R);
 }
 
@@ -125,6 +132,8 @@ Why pair_exclude(SolverContext& ctx, const I& W1, const I& W2) {
   I R(0.0, ctx.rmax);
   const Why w = pair_radius(f1, f2, R);
   if (w != Why::keep) return w;
+  const int n = tab.n;
+  if (near_pair(W1, W2, n) && !osculating_radius(tab, cyclic_hull(W1, W2, n), R)) return Why::radius;
   if (sample_inside(ctx, f1, R) || sample_inside(ctx, f2, R)) return Why::inside;
   return Why::keep;
 }
@@ -209,6 +218,7 @@ bool junction_search(SolverContext& ctx, const Box<I, 3>& start, int start_depth
     Item it = std::move(stack.back());
     stack.pop_back();
     ++st.boxes;
+    if (--budget < 0) return false;
     const Box<I, 3>& W = it.w;
     if ((same[0] && lower(W[0]) >= upper(W[1])) || (same[1] && lower(W[1]) >= upper(W[2]))) {
       ++st.excluded_order;
@@ -250,9 +260,9 @@ bool junction_search(SolverContext& ctx, const Box<I, 3>& start, int start_depth
         continue;
       }
     }
-    if (--budget < 0 || wmax < cap_width<I>()) {
+    if (wmax < cap_width<I>()) {
       if constexpr (std::is_same_v<I, Ivl>) {
-        if (budget >= 0) {
+        {
           ++st.mpfi_fallbacks;
           const mpfr_prec_t saved = mp_precision();
           mp_precision() = fallback_precision;
@@ -260,10 +270,11 @@ bool junction_search(SolverContext& ctx, const Box<I, 3>& start, int start_depth
           const bool ok = junction_search<Mp>(ctx, b, it.depth, same, out, budget);
           mp_precision() = saved;
           if (ok) continue;
+          if (budget < 0) return false;
         }
         ++st.degenerate_boxes;
         out.degenerate.push_back({{W[0], W[1], W[2]}, degenerate_reason});
-        if (out.degenerate.size() > 64) return false;
+        if (out.degenerate.size() > 4096) return false;
         continue;
       } else {
         return false;
@@ -294,47 +305,44 @@ bool junction_search(SolverContext& ctx, const Box<I, 3>& start, int start_depth
 PairPass bitangent_pairs(SolverContext& ctx) {
   PairPass pp;
   const int n = ctx.ex.n;
+  const int cells = PairPass::cells;
   pp.n = n;
   pp.admit.assign(static_cast<std::size_t>(n * n), 0);
-  const int depth_max = 3;
+  pp.live.assign(static_cast<std::size_t>(n * n), {});
   for (int a = 0; a < n; ++a)
     for (int b = a; b < n; ++b) {
       ++ctx.stats.pairs_total;
+      std::vector<char> live(static_cast<std::size_t>(cells * cells), 0);
       bool ok = false;
-      if (near_pair(Ivl(a, a + 1), Ivl(b, b + 1), n)) {
-        ok = true;
-      } else {
-        struct Item {
-          Ivl w1, w2;
-          int depth;
-        };
-        std::vector<Item> stack{{Ivl(a, a + 1), Ivl(b, b + 1), 0}};
-        while (!stack.empty() && !ok) {
-          const Item it = stack.back();
-          stack.pop_back();
-          ++ctx.stats.boxes;
-          const Why w = pair_exclude<Ivl>(ctx, it.w1, it.w2);
-          if (w != Why::keep) {
-            count(ctx.stats, w);
-            continue;
-          }
-          if (it.depth >= depth_max) {
-            ok = true;
-            break;
-          }
-          Ivl a1, b1, a2, b2;
-          bisect(it.w1, a1, b1);
-          bisect(it.w2, a2, b2);
-          stack.push_back({a1, a2, it.depth + 1});
-          stack.push_back({a1, b2, it.depth + 1});
-          stack.push_back({b1, a2, it.depth + 1});
-          stack.push_back({b1, b2, it.depth + 1});
+      struct Item {
+        int c1, c2, depth;  // cell indices at this depth
+      };
+      std::vector<Item> stack{{0, 0, 0}};
+      while (!stack.empty()) {
+        const Item it = stack.back();
+        stack.pop_back();
+        const double size = 1.0 / (1 << it.depth);
+        const Ivl w1(a + it.c1 * size, a + (it.c1 + 1) * size), w2(b + it.c2 * size, b + (it.c2 + 1) * size);
+        if (a == b && w1.lo >= w2.hi) continue;  // mirror image
+        ++ctx.stats.boxes;
+        const Why w = pair_exclude<Ivl>(ctx, w1, w2);
+        if (w != Why::keep) {
+          count(ctx.stats, w);
+          continue;
         }
+        if (it.depth == PairPass::depth) {
+          ok = true;
+          live[static_cast<std::size_t>(it.c1 * cells + it.c2)] = 1;
+          continue;
+        }
+        for (int i = 0; i < 2; ++i)
+          for (int j = 0; j < 2; ++j) stack.push_back({2 * it.c1 + i, 2 * it.c2 + j, it.depth + 1});
       }
       if (ok) {
         ++ctx.stats.pairs_admitted;
         pp.admit[static_cast<std::size_t>(a * n + b)] = pp.admit[static_cast<std::size_t>(b * n + a)] = 1;
         pp.admitted.push_back({a, b});
+        pp.live[static_cast<std::size_t>(a * n + b)] = std::move(live);
       }
     }
   return pp;
@@ -343,6 +351,8 @@ PairPass bitangent_pairs(SolverContext& ctx) {
 SearchResult find_junctions(SolverContext& ctx, const PairPass& pairs) {
   SearchResult out;
   const int n = ctx.ex.n;
+  const int cells = PairPass::cells;
+  const double size = 1.0 / cells;
   for (int a = 0; a < n; ++a)
     for (int b = a; b < n; ++b)
       for (int c = b; c < n; ++c) {
@@ -350,10 +360,32 @@ SearchResult find_junctions(SolverContext& ctx, const PairPass& pairs) {
         if (!pairs.admits(a, b) || !pairs.admits(b, c) || !pairs.admits(a, c)) continue;
         ++ctx.stats.triples_considered;
         const bool same[2] = {a == b, b == c};
-        long budget = 400000;
-        const Box<Ivl, 3> start{Ivl(a, a + 1), Ivl(b, b + 1), Ivl(c, c + 1)};
-        if (!junction_search<Ivl>(ctx, start, 0, same, out, budget))
-          out.degenerate.push_back({{start[0], start[1], start[2]}, degenerate_reason});
+        long budget = 60000;
+        const std::size_t degenerate_before = out.degenerate.size();
+        const long boxes_before = ctx.stats.boxes;
+        bool degenerate = false;
+        // Seeds: cell triples whose three cell pairs all survived the pair pass.
+        for (int c1 = 0; c1 < cells && !degenerate; ++c1)
+          for (int c2 = 0; c2 < cells && !degenerate; ++c2) {
+            if (!pairs.cell_live(a, c1, b, c2)) continue;
+            for (int c3 = 0; c3 < cells && !degenerate; ++c3) {
+              if (!pairs.cell_live(a, c1, c, c3) || !pairs.cell_live(b, c2, c, c3)) continue;
+              const Box<Ivl, 3> start{Ivl(a + c1 * size, a + (c1 + 1) * size), Ivl(b + c2 * size, b + (c2 + 1) * size),
+                                      Ivl(c + c3 * size, c + (c3 + 1) * size)};
+              if (!junction_search<Ivl>(ctx, start, PairPass::depth, same, out, budget)) {
+                out.degenerate.push_back(
+                    {{start[0], start[1], start[2]},
+                     budget < 0 ? "junction search budget exhausted on this span triple (nearly circular stretch?): "
+                                  "junctions with feet there are not decided"
+                                : degenerate_reason});
+                degenerate = true;
+              }
+            }
+          }
+        // Keep at most a few degenerate boxes per span triple (they describe one unresolved cluster).
+        if (out.degenerate.size() > degenerate_before + 4) out.degenerate.resize(degenerate_before + 4);
+        if (std::getenv("GSM_DEBUG_TRIPLES"))
+          std::fprintf(stderr, "triple %d %d %d: %ld boxes\n", a, b, c, ctx.stats.boxes - boxes_before);
       }
   return out;
 }

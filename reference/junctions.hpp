@@ -11,15 +11,26 @@
 namespace gsm {
 
 struct PairPass {
+  static constexpr int depth = 4;
+  static constexpr int cells = 1 << depth;  // each span cut into this many cells
   int n = 0;
   std::vector<char> admit;                      // n x n, symmetric
   std::vector<std::pair<int, int>> admitted;    // a <= b
+  // For a <= b: surviving cell pairs, bit (ca * cells + cb) of live[a * n + b] (ca a cell of span a).
+  std::vector<std::vector<char>> live;
   bool admits(int a, int b) const { return admit[static_cast<std::size_t>(a * n + b)] != 0; }
+  bool cell_live(int a, int ca, int b, int cb) const {
+    if (a > b) return cell_live(b, cb, a, ca);
+    const auto& v = live[static_cast<std::size_t>(a * n + b)];
+    if (v.empty()) return false;
+    if (a == b && ca > cb) std::swap(ca, cb);
+    return v[static_cast<std::size_t>(ca * cells + cb)] != 0;
+  }
 };
 
 // Span pairs that may carry the two feet of a maximal inscribed bitangent disk (certified exclusion of the rest:
 // no candidate disk, disk on the wrong side, radii seen from the two feet disjoint, or a sample point certainly
-// inside every candidate disk). Pairs of the same or adjacent spans are always admitted.
+// inside every candidate disk), down to cells of 1/PairPass::cells span.
 PairPass bitangent_pairs(SolverContext& ctx);
 
 template <class I>

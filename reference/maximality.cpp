@@ -104,9 +104,15 @@ MaximalityResult certify_contact_disk(SolverContext& ctx, const Ivl& cx, const I
   std::vector<Ivl> zones;
   for (const Ivl& f : feet) {
     Ivl z;
-    if (!convex_zone(ctx, f, cx, cy, z))
+    if (!convex_zone(ctx, f, cx, cy, z)) {
+      // Usually the disk is larger than osculating at that foot: the curve enters it right there.
+      std::vector<Ivl> small;
+      for (const Ivl& g : feet) small.push_back(Ivl(g.lo - 1e-4, g.hi + 1e-4));
+      if (certify_outside(ctx, cx, cy, R2, small).status == Maximality::not_maximal)
+        return {Maximality::not_maximal, "curve point strictly inside near a foot"};
       return {Maximality::undecided,
               "contact of higher order: the squared distance to the center is not certainly convex at a foot"};
+    }
     zones.push_back(z);
   }
   return certify_outside(ctx, cx, cy, R2, zones);

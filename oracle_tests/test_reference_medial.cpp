@@ -1,0 +1,146 @@
+// Modules of the exact solver: tangent-cone exclusion, maximality certificates, end-point zones, output mapping.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "reference/bspline_spans.hpp"
+#include "reference/curve_input.hpp"
+#include "reference/distance_critical.hpp"
+#include "reference/exact_medial.hpp"
+#include "reference/maximality.hpp"
+
+using namespace gsm;
+
+namespace {
+const char* ellipse_points = "[[4, 0], [2.8, 1.6], [0, 2], [-2.8, 1.6], [-4, 0], [-2.8, -1.6], [0, -2], [2.8, -1.6]]";
+LoadedCurve curve_of(const std::string& points) {
+  const std::string doc = R"({"schema": "gsm.curve/1", "degree": 3, "control_points": )" + points + "}";
+  return load_curve(parse_json_text(doc, "test"), "test");
+}
+// The input curve evaluated in doubles at its own parameter u (uniform knots 0..n).
+std::array<double, 2> input_point(const std::string& points, double u) {
+  const std::string doc = R"({"schema": "gsm.curve/1", "degree": 3, "control_points": )" + points + "}";
+  const auto spans = power_spans(parse_curve(parse_json_text(doc, "test"), "test"));
+  const double n = static_cast<double>(spans.size());
+  u = std::fmod(std::fmod(u, n) + n, n);
+  const std::size_t j = std::min(spans.size() - 1, static_cast<std::size_t>(u));
+  const double s = u - static_cast<double>(j);
+  std::array<double, 2> p{};
+  for (int a = 0; a < 2; ++a) {
+    double r = 0;
+    for (std::size_t k = spans[j].coeff[a].size(); k-- > 0;) r = r * s + to_double(spans[j].coeff[a][k]);
+    p[a] = r;
+  }
+  return p;
+}
+}  // namespace
+
+TEST_CASE("tangent-cone exclusion clears the diagonal of same and adjacent spans") {
+  const LoadedCurve c = curve_of(ellipse_points);
+  SolverContext ctx(c.spans, c.diagonal);
+  const SearchResult r = find_distance_critical(ctx, {{0, 0}, {0, 1}, {3, 4}});
+  CHECK(r.roots.empty());
+  CHECK(r.degenerate.empty());
+  CHECK(ctx.stats.excluded_tangent_cone > 0);
+}
+
+TEST_CASE("the DC search proves the ellipse's two axis chords and nothing else") {
+  const LoadedCurve c = curve_of(ellipse_points);
+  SolverContext ctx(c.spans, c.diagonal);
+  std::vector<std::pair<int, int>> all;
+  for (int a = 0; a < 8; ++a)
+    for (int b = a; b < 8; ++b) all.push_back({a, b});
+  const SearchResult r = find_distance_critical(ctx, all);
+  CHECK(r.degenerate.empty());
+  // Minor-axis chord (feet at knots 0 and 4); the major-axis chord (knots 2, 6) is non-maximal and is already
+  // excluded by the sample test (a point of the curve is certainly inside its disk).
+  REQUIRE(r.roots.size() == 1);
+  CHECK(ctx.stats.krawczyk_proofs >= 1);
+  CHECK(ctx.stats.excluded_inside > 0);
+}
+
+TEST_CASE("maximality certifies the minor-axis disk and rejects the major-axis one") {
+  const LoadedCurve c = curve_of(ellipse_points);
+  SolverContext ctx(c.spans, c.diagonal);
+  // C(0) = (0, -28/15), C(4) = (0, 28/15): the disk of radius 28/15 about the origin.
+  const Ivl r2 = sqr(Ivl::of(Rational(28, 15)));
+  CHECK(certify_contact_disk(ctx, Ivl(0.0), Ivl(0.0), r2, {Ivl(0.0), Ivl(4.0)}).status == Maximality::certified);
+  // C(2) = (3.6, 0), C(6) = (-3.6, 0): also distance-critical, but the disk of radius 3.6 holds most of the curve.
+  const Ivl big = sqr(Ivl::of(Rational(18, 5)));
+  CHECK(certify_contact_disk(ctx, Ivl(0.0), Ivl(0.0), big, {Ivl(2.0), Ivl(6.0)}).status == Maximality::not_maximal);
+  // (certify_contact_disk presumes the true disk passes through the true feet.) A disk slightly too big around the
+  // true center: outside small zones at the feet, the curve is found strictly inside.
+  const Ivl bigger = sqr(Ivl::of(Rational(28, 15) + Rational(1, 1000)));
+  CHECK(certify_outside(ctx, Ivl(0.0), Ivl(0.0), bigger, {Ivl(-1e-3, 1e-3), Ivl(4 - 1e-3, 4 + 1e-3)}).status ==
+        Maximality::not_maximal);
+  CHECK(certify_outside(ctx, Ivl(0.0), Ivl(0.0), r2, {Ivl(-1e-3, 1e-3), Ivl(4 - 1e-3, 4 + 1e-3)}).status ==
+        Maximality::certified);
+}
+
+TEST_CASE("end-point zone: curvature strictly monotone on both sides of the ellipse vertex") {
+  const LoadedCurve c = curve_of(ellipse_points);
+  const ExactTable ex = make_exact_table(c.spans);
+  Rational lo, hi;
+  std::string why;
+  REQUIRE(end_point_zone(ex, 2, {Rational(0), Rational(0)}, lo, hi, why));
+  CHECK(lo < 2);
+  CHECK(hi > 2);
+  // The minor-axis vertex is a curvature minimum: no zone.
+  CHECK_FALSE(end_point_zone(ex, 0, {Rational(0), Rational(0)}, lo, hi, why));
+}
+
+TEST_CASE("solve_exact output: clockwise input, feet in the input's parameters, enclosures") {
+  const std::string cw = "[[4, 0], [2.8, -1.6], [0, -2], [-2.8, -1.6], [-4, 0], [-2.8, 1.6], [0, 2], [2.8, 1.6]]";
+  const LoadedCurve c = curve_of(cw);
+  REQUIRE(c.reversed);
+  ExactStats st;
+  const MedialResult r = solve_exact(c, {}, &st);
+  CHECK(r.mode == "exact");
+  CHECK(r.reversed);
+  CHECK(r.diagonal == c.diagonal);
+  REQUIRE(r.points.size() == 3);
+  CHECK(st.krawczyk_proofs >= 1);
+  CHECK(st.maximality_certified == 3);
+  for (const auto& p : r.points) {
+    CHECK(p.status == Status::certified);
+    REQUIRE(p.enclosure);
+    for (std::size_t i = 0; i + 1 < p.feet.size(); ++i) CHECK(p.feet[i].u <= p.feet[i + 1].u);
+    for (const auto& f : p.feet) {
+      const auto q = input_point(cw, f.u);
+      CHECK(std::hypot(q[0] - f.point[0], q[1] - f.point[1]) < 1e-12);
+    }
+    // Enclosures: outward decimals around the reported doubles, width <= 1e-30 x diagonal.
+    for (int a = 0; a < 2; ++a) {
+      Rational lo, hi;
+      REQUIRE(parse_rational(p.enclosure->center[a].lo, false, lo));
+      REQUIRE(parse_rational(p.enclosure->center[a].hi, false, hi));
+      CHECK(lo <= hi);
+      CHECK(to_double(hi - lo) <= 1e-30 * r.diagonal);
+      CHECK(std::fabs(p.center[a] - to_double((lo + hi) / 2)) <= 1e-15);
+    }
+    Rational rlo, rhi;
+    REQUIRE(parse_rational(p.enclosure->radius.lo, false, rlo));
+    REQUIRE(parse_rational(p.enclosure->radius.hi, false, rhi));
+    CHECK(to_double(rhi - rlo) <= 1e-30 * r.diagonal);
+  }
+  // The sink: the disk about the origin of radius 28/15, with rational endpoints around it.
+  const auto& d = r.points[2];
+  CHECK(d.type == PointType::distance_critical);
+  REQUIRE(d.role);
+  CHECK(*d.role == Role::sink);
+  Rational rlo, rhi;
+  REQUIRE(parse_rational(d.enclosure->radius.lo, false, rlo));
+  REQUIRE(parse_rational(d.enclosure->radius.hi, false, rhi));
+  CHECK(rlo <= Rational(28, 15));
+  CHECK(Rational(28, 15) <= rhi);
+}
+
+TEST_CASE("digits option: coarser enclosures") {
+  const LoadedCurve c = curve_of(ellipse_points);
+  const MedialResult r = solve_exact(c, {10});
+  REQUIRE(r.points.size() == 3);
+  Rational lo, hi;
+  REQUIRE(parse_rational(r.points[0].enclosure->radius.lo, false, lo));
+  REQUIRE(parse_rational(r.points[0].enclosure->radius.hi, false, hi));
+  CHECK(to_double(hi - lo) <= 1e-10 * r.diagonal);
+}
