@@ -749,7 +749,7 @@ class Solver {
     const V D = A.c - B.c;
     const double dl = norm(D);
     if (dl < 1e-8 * diag_ || std::fabs(g_.cyclic_diff(a, b)) < 1e-9 * g_.period()) return false;
-    if (std::fabs(dot(D, A.d1)) > 1e-9 * dl * norm(A.d1) || std::fabs(dot(D, B.d1)) > 1e-9 * dl * norm(B.d1))
+    if (std::fabs(dot(D, A.d1)) > 1e-12 * dl * norm(A.d1) || std::fabs(dot(D, B.d1)) > 1e-12 * dl * norm(B.d1))
       return false;
     const double r = 0.5 * dl;
     const V c = 0.5 * (A.c + B.c);
@@ -794,7 +794,7 @@ class Solver {
     if (!(r > 0) || !std::isfinite(r)) return false;
     const Jet J1 = g_.eval(u1), J2 = g_.eval(u2), J3 = g_.eval(u3);
     const V c1 = J1.c + r * unit_normal(J1), c2 = J2.c + r * unit_normal(J2), c3 = J3.c + r * unit_normal(J3);
-    if (norm(c1 - c2) > 1e-9 * diag_ || norm(c1 - c3) > 1e-9 * diag_) return false;
+    if (norm(c1 - c2) > 1e-12 * diag_ || norm(c1 - c3) > 1e-12 * diag_) return false;
     const double sep = 1e-7 * diag_;
     if (norm(J1.c - J2.c) < sep || norm(J1.c - J3.c) < sep || norm(J2.c - J3.c) < sep) return false;
     const V c = (1.0 / 3) * (c1 + c2 + c3);
