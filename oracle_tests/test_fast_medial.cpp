@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "reference/curve_input.hpp"
 #include "robust/fast_medial.hpp"
 
 using namespace gsm;
@@ -241,7 +242,7 @@ TEST_CASE("metamorphic: rotation, translation, scaling, reversal, shifted start"
   std::vector<std::pair<std::string, BSplineCurve<double>>> curves{
       {"star", make_curve(3, kStar)}, {"dumbbell", make_curve(3, kDumbbell)}, {"ellipse", make_curve(3, kEllipse)}};
   std::mt19937 rng(7);
-  for (int degree = 2; degree <= 5; ++degree) curves.push_back({"random p" + std::to_string(degree), random_star(rng, degree, 11)});
+  for (int degree = 2; degree <= 5; ++degree) curves.push_back({std::string("random p") += std::to_string(degree), random_star(rng, degree, 11)});
   for (const auto& [name, c] : curves) {
     CAPTURE(name);
     const auto base = solve_fast(c);
@@ -306,4 +307,46 @@ TEST_CASE("tree property on random star-shaped curves, degrees 2..5, non-uniform
         if (degree > 2) CHECK_MESSAGE(p.status == Status::certified, p.reason);
       }
     }
+}
+
+TEST_CASE("LoadedCurve overload: clockwise input, feet in the input's parametrization") {
+  // The dumbbell traversed clockwise, with non-uniform knots starting at 2.
+  const std::vector<double> knots{2, 3, 4.5, 5, 6, 7.25, 8, 9, 10, 11.5, 12, 13, 14};
+  const auto ccw = make_curve(3, kDumbbell, knots);
+  const auto cw = reversed_curve(ccw);
+  RationalCurve input;
+  input.degree = 3;
+  for (const auto& p : cw.control_points) input.control_points.push_back({Rational(p[0]), Rational(p[1])});
+  for (double k : cw.knots) input.knots.push_back(Rational(k));
+  const LoadedCurve loaded = load_curve(input, "cw-dumbbell");
+  REQUIRE(loaded.reversed);
+  const auto r = solve_fast(loaded);
+  CHECK(r.reversed);
+  CHECK(r.diagonal == loaded.diagonal);
+  const auto base = solve_fast(ccw);
+  check_same(base, r, [](std::array<double, 2> p) { return p; }, 1.0);
+  // Each foot's u evaluates (on the clockwise input) to the foot's point.
+  const auto direct = solve_fast(cw);  // reversed internally: same parametrization as the loaded input
+  REQUIRE(direct.points.size() == r.points.size());
+  for (std::size_t i = 0; i < r.points.size(); ++i) {
+    REQUIRE(r.points[i].feet.size() == direct.points[i].feet.size());
+    for (std::size_t k = 0; k < r.points[i].feet.size(); ++k) {
+      CHECK(std::fabs(r.points[i].feet[k].u - direct.points[i].feet[k].u) < 1e-9);
+      CHECK(r.points[i].feet[k].u >= 2.0);
+      CHECK(r.points[i].feet[k].u < 14.0);
+    }
+  }
+}
+
+TEST_CASE("sampling density does not change the result") {
+  std::mt19937 rng(99);
+  FastOptions dense;
+  dense.samples_per_span = 64;
+  dense.junction_bisections = 16;
+  for (int trial = 0; trial < 16; ++trial) {
+    const int degree = 2 + trial % 4;
+    const auto c = random_star(rng, degree, 8 + trial * 2);
+    CAPTURE(trial);
+    check_same(solve_fast(c), solve_fast(c, dense), [](std::array<double, 2> p) { return p; }, 1.0);
+  }
 }
