@@ -9,7 +9,9 @@
 //    samples, with the minimizing sample v (the partner). Along u the partner is continuous except at junction
 //    feet (two local minima of rho(u, .) tie) and the chord direction crosses the foot's normal at
 //    distance-critical feet. Jumps are located by bisection on u and refined by Newton on (u1, u2, u3, r);
-//    sign changes of <C(v)-C(u), T(u)> seed Newton on Eq. 3 in (u1, u2).
+//    sign changes of <C(v)-C(u), T(u)> seed Newton on Eq. 3 in (u1, u2). Samples are refined geometrically
+//    around accepted end points (short end branches), and every branch leaving a junction is checked for a
+//    sign change of that sine between its two ends (distance-critical points on branches shorter than a sample).
 //  * Every candidate disk is checked against the curve (all samples, then local minimization of the distance
 //    to the center near the close ones): rejected when a curve point is strictly inside, degenerate when a
 //    further contact (not a foot) touches it.
