@@ -32,7 +32,7 @@ TEST_CASE("every bad curve is refused with exit 2 and one error line naming the 
       {"degree-not-integer", "degree: 2.5 is not an integer"},
       {"too-few-control-points", "control_points: 3 points; degree 3 needs at least 4"},
       {"coordinate-not-numeric", "control_points[1][1]: \"x\" is not a finite number"},
-      {"coordinate-beyond-double", "control_points[2][1]: 1e400"},
+      {"coordinate-beyond-double", "number 1e400 is beyond double range"},
       {"point-not-a-pair", "control_points[1]: not a pair"},
       {"knots-not-increasing", "knots[3]: 2 is not greater than knots[2]"},
       {"knots-wrong-count", "knots: 8 values; 8 control points need 9"},

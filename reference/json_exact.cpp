@@ -37,10 +37,13 @@ class ExactSax : public nlohmann::json_sax<nlohmann::json> {
   bool end_object() override { return close(); }
   bool start_array(std::size_t) override { return open(JsonValue::Kind::array); }
   bool end_array() override { return close(); }
-  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& ex) override {
-    error = ex.what();
+  bool parse_error(std::size_t, const std::string& last_token, const nlohmann::detail::exception& ex) override {
+    // 406: a valid JSON number too large for a double; say which instead of calling the file not JSON.
+    error = ex.id == 406 ? "number " + last_token + " is beyond double range" : ex.what();
+    overflow = ex.id == 406;
     return false;
   }
+  bool overflow = false;
   std::string error;
 
  private:
@@ -93,6 +96,7 @@ class ExactSax : public nlohmann::json_sax<nlohmann::json> {
 JsonValue parse_json_text(const std::string& text, const std::string& origin) {
   ExactSax sax;
   if (!nlohmann::json::sax_parse(text, &sax) || !sax.error.empty()) {
+    if (sax.overflow) throw InputError(origin + ": " + sax.error);
     std::string why = sax.error.empty() ? "malformed" : sax.error;
     throw InputError(origin + ": not JSON (" + why + ")");
   }

@@ -61,6 +61,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    if (argc > 1 && argv[1][0] != '-' && std::none_of(registry.begin(), registry.end(), [&](const auto& spec) {
+          return spec.name == argv[1];
+        })) {
+      std::cerr << "error: unknown subcommand '" << argv[1] << "' (see gsm --help)\n";
+      return 2;
+    }
     std::string what = e.what();
     std::replace(what.begin(), what.end(), '\n', ' ');
     std::cerr << "error: " << what << " (see gsm --help)\n";
