@@ -214,7 +214,7 @@ TEST_CASE("oracle example: dumbbell") {
 }
 
 TEST_CASE("ellipse-like curve: two smooth-or-knot ends and one sink") {
-  // Eight control points on an ellipse with semi-axes 5 and 2, non-uniform knots, degree 4.
+  // Eight control points on an ellipse with semi-axes 5 and 2, uniform knots, degrees 3..5.
   Pts pts;
   for (int i = 0; i < 8; ++i) pts.push_back({5 * std::cos(M_PI * i / 4), 2 * std::sin(M_PI * i / 4)});
   for (int degree : {3, 4, 5}) {
