@@ -106,6 +106,7 @@ std::string to_json_text(const MedialResult& result) {
   j["diagonal"] = result.diagonal;
   j["points"] = ordered_json::array();
   for (const auto& p : result.points) j["points"].push_back(point_json(p));
+  if (!result.notes.empty()) j["notes"] = result.notes;
   if (!result.edges.empty()) {
     j["edges"] = ordered_json::array();
     for (const auto& e : result.edges) {
@@ -210,6 +211,9 @@ MedialResult medial_result_from_json_text(const std::string& text, const std::st
     if (pj.contains("reason") && pj["reason"].is_string()) p.reason = pj["reason"].get<std::string>();
     r.points.push_back(std::move(p));
   }
+  if (j.contains("notes") && j["notes"].is_array())
+    for (const auto& n : j["notes"])
+      if (n.is_string()) r.notes.push_back(n.get<std::string>());
   if (j.contains("edges")) {
     if (!j["edges"].is_array()) bad(origin, "edges", "not an array");
     for (std::size_t i = 0; i < j["edges"].size(); ++i) {

@@ -61,6 +61,7 @@ struct MedialResult {
   double diagonal = 0;    // bounding-box diagonal of the control polygon
   std::vector<TransitionPoint> points;
   std::vector<MedialEdge> edges;  // empty when not computed; written only when present
+  std::vector<std::string> notes;  // what the result's producer wants a reader to know (e.g. unconfirmed edges)
 };
 
 const char* to_string(PointType t);

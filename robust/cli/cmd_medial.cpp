@@ -6,12 +6,14 @@
 #include "reference/input_error.hpp"
 #include "robust/cli/command.hpp"
 #include "robust/fast_medial.hpp"
+#include "robust/medial_graph.hpp"
 
 namespace {
 
 struct MedialArgs {
   std::string curve, output, mode = "exact";
   int digits = 0;
+  bool edges = false;
 };
 
 gsm::cli::Action setup_medial(CLI::App& sub) {
@@ -22,6 +24,8 @@ gsm::cli::Action setup_medial(CLI::App& sub) {
   sub.add_option("--digits", args->digits,
                  "exact mode: significant digits of the enclosures (default: width <= 1e-30 x diagonal)")
       ->check(CLI::Range(0, 1000));
+  sub.add_flag("--edges", args->edges,
+               "also the medial curves between the points (exact: the boundary walk's topology, confirmed by tracing)");
   sub.add_option("-o,--output", args->output, "write the result here instead of stdout");
   return [args]() {
     namespace fs = std::filesystem;
@@ -36,6 +40,10 @@ gsm::cli::Action setup_medial(CLI::App& sub) {
       gsm::ExactOptions options;
       options.digits = args->digits;
       result = gsm::solve_exact(curve, options);
+    }
+    if (args->edges) {
+      const gsm::GraphReport graph = gsm::add_medial_edges(curve, result);
+      for (const auto& note : graph.notes) result.notes.push_back(note);
     }
     gsm::cli::write_output(args->output, gsm::to_json_text(result));
     return 0;

@@ -1,0 +1,46 @@
+// gsm midstructure CURVE.json --epsilon E [--mode exact|fast] [-o OUT.json]: the slice's mid-structure M_i.
+#include "reference/curve_input.hpp"
+#include "reference/exact_medial.hpp"
+#include "reference/input_error.hpp"
+#include "robust/cli/command.hpp"
+#include "robust/fast_medial.hpp"
+#include "robust/medial_graph.hpp"
+#include "robust/midstructure.hpp"
+
+namespace {
+
+struct MidArgs {
+  std::string curve, output, mode = "fast";
+  double epsilon = 0;
+};
+
+gsm::cli::Action setup_midstructure(CLI::App& sub) {
+  auto args = std::make_shared<MidArgs>();
+  sub.add_option("curve", args->curve, "closed B-spline in gsm.curve/1")->required();
+  sub.add_option("--epsilon", args->epsilon, "edges shorter than this are simplified away (curve units)")
+      ->required()
+      ->check(CLI::NonNegativeNumber);
+  sub.add_option("--mode", args->mode, "fast (default) or exact transition points")->check(CLI::IsMember({"exact", "fast"}));
+  sub.add_option("-o,--output", args->output, "write gsm.midstructure/1 here instead of stdout");
+  return [args]() {
+    const gsm::LoadedCurve curve = gsm::load_curve_file(args->curve);
+    gsm::MedialResult result = args->mode == "fast" ? gsm::solve_fast(curve) : gsm::solve_exact(curve);
+    const gsm::GraphReport graph = gsm::add_medial_edges(curve, result);
+    if (!graph.complete && result.points.size() > 1 && result.edges.empty())
+      throw gsm::InputError(args->curve + ": no medial curves could be traced (" +
+                            (graph.notes.empty() ? std::string("no reason recorded") : graph.notes.front()) + ")");
+    const gsm::Vec2 centroid = gsm::region_centroid(curve.fast);
+    // The centroid node's radius: the largest transition-point radius is a lower bound of the inradius.
+    double radius = 0;
+    for (const auto& p : result.points) radius = std::max(radius, p.radius);
+    gsm::MidStructure m = gsm::simplify_medial_graph(result, args->epsilon, centroid, radius);
+    std::string text = gsm::to_json_text(m);
+    gsm::cli::write_output(args->output, text);
+    return 0;
+  };
+}
+
+}  // namespace
+
+GSM_REGISTER_COMMAND(midstructure, "The slice's mid-structure: the medial graph simplified with a threshold epsilon",
+                     setup_midstructure);
