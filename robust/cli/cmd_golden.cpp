@@ -10,6 +10,7 @@
 #include "reference/input_error.hpp"
 #include "reference/sha256.hpp"
 #include "robust/cli/command.hpp"
+#include "robust/medial_graph.hpp"
 
 namespace {
 
@@ -60,7 +61,9 @@ gsm::cli::Action setup_golden(CLI::App& sub) {
       const gsm::LoadedCurve curve = gsm::load_curve(gsm::parse_json_text(input, path), path);
       gsm::ExactOptions options;
       options.digits = args->digits;
-      const gsm::MedialResult result = gsm::solve_exact(curve, options);
+      gsm::MedialResult result = gsm::solve_exact(curve, options);
+      // Edges: the boundary walk's exact topology, each confirmed by tracing; samples traced in double.
+      for (const auto& note : gsm::add_medial_edges(curve, result).notes) result.notes.push_back(note);
       const std::string name = stem(path);
       const fs::path dir(args->directory);
       nlohmann::ordered_json meta;
