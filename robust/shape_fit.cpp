@@ -3,8 +3,9 @@
 namespace gsm {
 
 namespace {
-// Pixel contours: smooth the staircase over a few pixels and fit within a pixel.
-constexpr double pixel_presmooth = 3, pixel_tolerance = 1;
+// Pixel contours: smooth the staircase over a few pixels and fit within two pixels (a tighter fit only adds
+// spans that chase the smoothed steps, and spans are what the exact path pays for).
+constexpr double pixel_presmooth = 3, pixel_tolerance = 2;
 }  // namespace
 
 ShapeFit fit_shape(const std::string& path, const ShapeFitOptions& options) {

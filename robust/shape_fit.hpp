@@ -8,7 +8,7 @@
 namespace gsm {
 
 struct ShapeFitOptions {
-  fit::FitOptions fit;   // fit.tolerance <= 0: 1 pixel for .ctx, else fit.relative_tolerance
+  fit::FitOptions fit;   // fit.tolerance <= 0: 2 pixels for .ctx, else fit.relative_tolerance
   double presmooth = -1;  // Gaussian sigma in vertices; < 0: 3 for .ctx (pixel staircases), 0 otherwise
 };
 

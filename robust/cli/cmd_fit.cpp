@@ -20,7 +20,7 @@ gsm::cli::Action setup_fit(CLI::App& sub) {
       ->required();
   sub.add_option("-o,--output", args->output, "the gsm.curve/1 file to write")->required();
   sub.add_option("--tolerance", args->options.fit.tolerance,
-                 "max distance of the (smoothed) contour to the curve; default 1 for .ctx pixels")
+                 "max distance of the (smoothed) contour to the curve; default 2 for .ctx pixels")
       ->check(CLI::PositiveNumber);
   sub.add_option("--relative-tolerance", args->options.fit.relative_tolerance,
                  "the same relative to the bounding-box diagonal (polygons, without --tolerance)")
