@@ -1,12 +1,16 @@
-// gsm bench CURVE... [--repeat N]: in-process median times of the fast and exact paths (used by scripts/bench).
+// gsm bench CURVE... [--repeat N]: in-process median times of the fast and exact paths, tracing, the boundary
+// walk and the checker (used by scripts/bench).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 
+#include "reference/checker.hpp"
 #include "reference/curve_input.hpp"
+#include "reference/medial_topology.hpp"
 #include "reference/exact_medial.hpp"
 #include "robust/cli/command.hpp"
 #include "robust/fast_medial.hpp"
+#include "robust/medial_trace.hpp"
 
 namespace {
 
@@ -32,14 +36,25 @@ gsm::cli::Action setup_bench(CLI::App& sub) {
   sub.add_option("curves", args->curves, "curves in gsm.curve/1")->required();
   sub.add_option("--repeat", args->repeat, "runs per curve and path (the median is printed)")->check(CLI::Range(1, 1000));
   return [args]() {
-    std::printf("%-44s %6s %6s %12s %12s\n", "curve", "spans", "points", "fast ms", "exact ms");
+    std::printf("%-40s %5s %6s %9s %9s %9s %9s %9s\n", "curve", "spans", "points", "fast ms", "exact ms", "trace ms",
+                "walk ms", "check ms");
     for (const auto& path : args->curves) {
       const gsm::LoadedCurve curve = gsm::load_curve_file(path);
-      std::size_t points = 0;
-      const double fast = median_ms(args->repeat, [&] { points = gsm::solve_fast(curve).points.size(); });
-      const double exact = median_ms(args->repeat, [&] { gsm::solve_exact(curve); });
+      gsm::MedialResult fast, exact;
+      const double fast_ms = median_ms(args->repeat, [&] { fast = gsm::solve_fast(curve); });
+      const double exact_ms = median_ms(args->repeat, [&] { exact = gsm::solve_exact(curve); });
+      const double trace_ms = median_ms(args->repeat, [&] {
+        gsm::MedialResult traced = fast;
+        gsm::trace_medial_edges(curve, traced);
+      });
+      gsm::TourTopology walk;
+      const double walk_ms = median_ms(args->repeat, [&] { walk = gsm::tour_topology(exact, curve.exact.period()); });
+      gsm::trace_medial_edges(curve, fast);
+      // The checker's own work, the exact solve it starts with excluded (that is the exact column).
+      const double check_ms = median_ms(args->repeat, [&] { gsm::check_candidate(exact, walk, fast, 1e-9); });
       const std::string name = path.substr(path.find_last_of('/') + 1);
-      std::printf("%-44s %6zu %6zu %12.3f %12.1f\n", name.c_str(), curve.spans.size(), points, fast, exact);
+      std::printf("%-40s %5zu %6zu %9.3f %9.1f %9.3f %9.3f %9.3f\n", name.c_str(), curve.spans.size(),
+                  exact.points.size(), fast_ms, exact_ms, trace_ms, walk_ms, check_ms);
     }
     return 0;
   };
