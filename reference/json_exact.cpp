@@ -103,7 +103,7 @@ JsonValue parse_json_text(const std::string& text, const std::string& origin) {
   return std::move(sax.root);
 }
 
-JsonValue parse_json_file(const std::string& path) {
+std::string read_text_file(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": cannot read file (no such regular file)");
   std::ifstream in(path, std::ios::binary);
@@ -111,7 +111,9 @@ JsonValue parse_json_file(const std::string& path) {
   std::ostringstream buffer;
   buffer << in.rdbuf();
   if (in.bad()) throw InputError(path + ": cannot read file");
-  return parse_json_text(buffer.str(), path);
+  return buffer.str();
 }
+
+JsonValue parse_json_file(const std::string& path) { return parse_json_text(read_text_file(path), path); }
 
 }  // namespace gsm

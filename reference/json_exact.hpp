@@ -20,6 +20,8 @@ struct JsonValue {
   bool is_string() const { return kind == Kind::string; }
 };
 
+// The whole file as bytes; throws InputError naming the file when it is not a readable regular file.
+std::string read_text_file(const std::string& path);
 // Reads and parses a whole file; throws InputError naming the file when it is unreadable or not JSON.
 JsonValue parse_json_file(const std::string& path);
 JsonValue parse_json_text(const std::string& text, const std::string& origin);

@@ -9,18 +9,11 @@
 #include <sstream>
 
 #include "reference/input_error.hpp"
+#include "reference/json_exact.hpp"
 
 namespace gsm {
 
 namespace {
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Value of attribute `name` inside the tag text, or "" when absent.
 std::string attribute(const std::string& tag, const std::string& name) {
@@ -51,7 +44,7 @@ double shoelace(const std::vector<std::array<double, 2>>& p) {
 }  // namespace
 
 Shape read_ctx_outer_contour(const std::string& path) {
-  const std::string xml = read_text(path);
+  const std::string xml = read_text_file(path);
   const auto silhouettes = tags(xml, "silhouette");
   if (silhouettes.empty()) throw InputError(path + ": no <silhouette> element (not an MPEG-7 .ctx contour file)");
   std::set<std::string> outer;
@@ -103,7 +96,7 @@ Shape read_ctx_outer_contour(const std::string& path) {
 Shape read_polygon_json(const std::string& path) {
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(read_text(path));
+    j = nlohmann::json::parse(read_text_file(path));
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path + ": not JSON (" + e.what() + ")");
   }

@@ -1,13 +1,12 @@
 // gsm check --curve CURVE.json CANDIDATE.json [--tol T] [-o REPORT.json]: another implementation's gsm.medial/1
 // result against the exact one. Exit 0 agree, 1 disagree, 2 bad input.
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "reference/checker.hpp"
 #include "reference/curve_input.hpp"
 #include "reference/exact_medial.hpp"
 #include "reference/input_error.hpp"
+#include "reference/json_exact.hpp"
 #include "robust/cli/command.hpp"
 
 namespace {
@@ -20,14 +19,6 @@ struct CheckArgs {
   double tolerance = default_tolerance;
 };
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw gsm::InputError(path + ": cannot read file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 gsm::cli::Action setup_check(CLI::App& sub) {
   auto args = std::make_shared<CheckArgs>();
   sub.add_option("--curve", args->curve, "the curve the candidate was computed for (gsm.curve/1)")->required();
@@ -37,7 +28,7 @@ gsm::cli::Action setup_check(CLI::App& sub) {
   sub.add_option("-o,--output", args->output, "write the JSON report (gsm.check/1) here");
   return [args]() {
     const gsm::LoadedCurve curve = gsm::load_curve_file(args->curve);
-    const gsm::MedialResult candidate = gsm::medial_result_from_json_text(read_text(args->candidate), args->candidate);
+    const gsm::MedialResult candidate = gsm::medial_result_from_json_text(gsm::read_text_file(args->candidate), args->candidate);
     const gsm::MedialResult exact = gsm::solve_exact(curve);
     const gsm::TourTopology topology = gsm::tour_topology(exact, curve.exact.period());
     const gsm::CheckReport report = gsm::check_candidate(exact, topology, candidate, args->tolerance);

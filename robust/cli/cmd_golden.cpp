@@ -1,13 +1,12 @@
 // gsm golden CURVE... -o DIR [--force]: per curve, the curve, its exact result and provenance metadata, for other
 // projects to use as fixtures. This project's own fixtures come from this command (scripts/regenerate-golden).
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "reference/curve_input.hpp"
 #include "reference/exact_medial.hpp"
 #include "reference/input_error.hpp"
+#include "reference/json_exact.hpp"
 #include "reference/sha256.hpp"
 #include "robust/cli/command.hpp"
 #include "robust/medial_graph.hpp"
@@ -20,14 +19,6 @@ struct GoldenArgs {
   bool force = false;
   int digits = 0;
 };
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw gsm::InputError(path + ": cannot read file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // NAME of NAME.curve.json (or of NAME.json).
 std::string stem(const std::string& path) {
@@ -57,7 +48,7 @@ gsm::cli::Action setup_golden(CLI::App& sub) {
     };
     std::vector<Output> outputs;
     for (const auto& path : args->curves) {
-      const std::string input = read_text(path);
+      const std::string input = gsm::read_text_file(path);
       const gsm::LoadedCurve curve = gsm::load_curve(gsm::parse_json_text(input, path), path);
       gsm::ExactOptions options;
       options.digits = args->digits;

@@ -1,10 +1,8 @@
 // gsm render CURVE.json [--result RESULT.json] -o OUT.svg: the slice debugger's picture.
-#include <fstream>
-#include <sstream>
-
 #include "reference/curve_input.hpp"
 #include "reference/exact_medial.hpp"
 #include "reference/input_error.hpp"
+#include "reference/json_exact.hpp"
 #include "robust/cli/command.hpp"
 #include "robust/render_svg.hpp"
 
@@ -27,11 +25,7 @@ gsm::cli::Action setup_render(CLI::App& sub) {
     if (args->result.empty()) {
       result = gsm::solve_exact(curve);
     } else {
-      std::ifstream in(args->result, std::ios::binary);
-      if (!in) throw gsm::InputError(args->result + ": cannot read file");
-      std::ostringstream text;
-      text << in.rdbuf();
-      result = gsm::medial_result_from_json_text(text.str(), args->result);
+      result = gsm::medial_result_from_json_text(gsm::read_text_file(args->result), args->result);
     }
     gsm::RenderOptions options;
     options.circles = !args->no_circles;
