@@ -35,6 +35,12 @@ CurveTable<I> make_table(const ExactTable& ex, From from) {
   convert1(ex.kcross, t.kcross);
   convert1(ex.kM, t.kM);
   convert1(ex.kMs, t.kMs);
+  t.kjump = ex.kjump;
+  t.kM_in = ex.kM_in;
+  t.kM_exact = std::make_shared<const std::vector<std::vector<Rational>>>(ex.kM);
+  t.kM_changes = ex.kM_changes;
+  t.kcross_roots = ex.kcross_roots;
+  t.kcross_in = ex.kcross_in;
   return t;
 }
 }  // namespace
@@ -67,6 +73,56 @@ ExactTable make_exact_table(const std::vector<RationalSpan>& spans) {
     ex.kcross.push_back(coeffs(cross));
     ex.kM.push_back(coeffs(M));
     ex.kMs.push_back(coeffs(M.derivative()));
+    ex.kM_in.push_back({M.is_zero() ? 0 : sign_right_of(M, Rational(0)), M.is_zero() ? 0 : sign_left_of(M, Rational(1))});
+    ex.kcross_in.push_back(cross.is_zero() ? 0 : sign_right_of(cross, Rational(0)));
+    // Isolated roots in (0, 1), refined to about 2^-70, rounded outward to doubles.
+    const Rational fine(mpz_class(1), mpz_class(1) << 70);
+    auto enclose = [&](const QPoly& sf, IsolatingInterval r) {
+      refine(sf, r, fine);
+      return std::array<double, 2>{to_double_down(r.lo), to_double_up(r.hi)};
+    };
+    std::vector<std::array<double, 2>> changes, croots;
+    if (!M.is_zero() && M.degree() >= 1) {
+      const QPoly sf = square_free(M);
+      for (const auto& r : isolate_roots(sf, Rational(0), Rational(1))) {
+        const int before = r.lo == r.hi ? sign_left_of(M, r.lo) : sign(M(r.lo));
+        const int after = r.lo == r.hi ? sign_right_of(M, r.hi) : sign(M(r.hi));
+        if (before != after) changes.push_back(enclose(sf, r));
+      }
+    }
+    if (!cross.is_zero() && cross.degree() >= 1) {
+      const QPoly sf = square_free(cross);
+      for (const auto& r : isolate_roots(sf, Rational(0), Rational(1))) croots.push_back(enclose(sf, r));
+    }
+    ex.kM_changes.push_back(std::move(changes));
+    ex.kcross_roots.push_back(std::move(croots));
+  }
+  // Curvature jumps at the knots: κ^2 = cross^2 / speed2^3 is rational, signs and squares decide.
+  for (int j = 0; j < ex.n; ++j) {
+    const int i = (j + ex.n - 1) % ex.n;
+    auto at = [](const std::vector<Rational>& c, const Rational& s) -> Rational {
+      Rational r = 0;
+      for (auto it = c.rbegin(); it != c.rend(); ++it) r = r * s + *it;
+      return r;
+    };
+    auto speed2 = [&](int k, const Rational& s) -> Rational {
+      const Rational a = at(ex.du[k][0], s), b = at(ex.du[k][1], s);
+      return a * a + b * b;
+    };
+    // cross of C_s divided by h^3 gives the cross of C_u: κ = cross_u / |C_u|^3.
+    const Rational cl = at(ex.kcross[i], Rational(1)) / (ex.h[i] * ex.h[i] * ex.h[i]);
+    const Rational cr = at(ex.kcross[j], Rational(0)) / (ex.h[j] * ex.h[j] * ex.h[j]);
+    const Rational vl = speed2(i, Rational(1)), vr = speed2(j, Rational(0));
+    const int sl = sign(cl), sr = sign(cr);
+    int jump;
+    if (sl != sr) jump = sl < sr ? 1 : -1;
+    else if (sl == 0) jump = 0;
+    else {
+      const Rational kl2 = cl * cl / (vl * vl * vl), kr2 = cr * cr / (vr * vr * vr);
+      const int mag = kr2 > kl2 ? 1 : (kr2 < kl2 ? -1 : 0);
+      jump = sl > 0 ? mag : -mag;
+    }
+    ex.kjump.push_back(jump);
   }
   return ex;
 }

@@ -8,6 +8,7 @@
 // the whole interval, which is what the mean-value form behind Krawczyk needs (a continuous, piecewise-C1 map
 // whose Jacobian enclosure contains every piece's Jacobian).
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "reference/interval.hpp"
@@ -22,6 +23,16 @@ struct CurveTable {
   std::vector<std::array<std::vector<I>, 2>> pos, du, duu;
   // Per span, in s: cross = x'y'' - y'x'' (sign of κ), M = numerator of dκ/ds (sign of κ'), Ms = dM/ds.
   std::vector<std::vector<I>> kcross, kM, kMs;
+  // Exact signs: kjump[j] = sign(κ_j(0+) - κ_{j-1}(1-)) (the curvature jump at knot j: non-zero only when the
+  // curve is not C2 there, e.g. degree 2); kM_in[j] = signs of M_j on (0, δ) and on (1 - δ, 1).
+  std::vector<int> kjump;
+  std::vector<std::array<int, 2>> kM_in;
+  std::shared_ptr<const std::vector<std::vector<Rational>>> kM_exact;  // the same M, exact (for sign decisions)
+  // Exact root data per span, as outward-rounded double enclosures of isolated roots in the open (0, 1):
+  // kM_changes: the roots where M changes sign; kcross_roots: every root of cross (κ = 0); kcross_in[j]: sign of
+  // cross on (0, δ) (0 when cross vanishes identically).
+  std::vector<std::vector<std::array<double, 2>>> kM_changes, kcross_roots;
+  std::vector<int> kcross_in;
 };
 
 // Exact rational per-span polynomials (the same three), from which the interval tables are rounded.
@@ -31,6 +42,10 @@ struct ExactTable {
   Rational period;
   std::vector<std::array<std::vector<Rational>, 2>> pos, du, duu;
   std::vector<std::vector<Rational>> kcross, kM, kMs;
+  std::vector<int> kjump;
+  std::vector<std::array<int, 2>> kM_in;
+  std::vector<std::vector<std::array<double, 2>>> kM_changes, kcross_roots;
+  std::vector<int> kcross_in;
 };
 ExactTable make_exact_table(const std::vector<RationalSpan>& spans);
 CurveTable<Ivl> make_ivl_table(const ExactTable& exact);
@@ -164,20 +179,65 @@ template <class I>
 int kappa_sign_changes(const CurveTable<I>& tab, const I& H) {
   int signs[64];
   int count = 0;
-  bool ok = true;
+  bool ok = true, first = true;
+  auto push = [&](int sg) {
+    if (count >= 60) {
+      ok = false;
+      return;
+    }
+    if (count == 0 || signs[count - 1] != sg) signs[count++] = sg;
+  };
+  const bool exact = !tab.kM_changes.empty();
   for_each_piece<I>(H, tab.n, [&](int j, long, const I& S) {
     if (!ok) return;
+    // Entering span j across its knot: a curvature jump counts like a stretch of κ' of its sign.
+    if (!first && !tab.kjump.empty() && tab.kjump[j] != 0) push(tab.kjump[j]);
+    first = false;
+    if (exact) {
+      // Exact root data: κ > 0 on [a, b] and the sign pattern of κ' there.
+      const double a = lower(S), b = upper(S);
+      for (const auto& r : tab.kcross_roots[j])
+        if (!(r[1] < a || r[0] > b)) {
+          ok = false;  // κ = 0 in [a, b] (or not separable from it)
+          return;
+        }
+      // No root of cross in [a, b]: its sign there is the sign at any point.
+      if (!(lower(horner(tab.kcross[j], mid_point(S))) > 0)) {
+        ok = false;
+        return;
+      }
+      int sg = tab.kM_in[j][0];
+      if (sg == 0) {
+        ok = false;
+        return;
+      }
+      for (const auto& r : tab.kM_changes[j]) {
+        if (r[1] <= a) {
+          sg = -sg;  // a sign change before a
+          continue;
+        }
+        if (r[0] < a) {
+          ok = false;  // straddles a
+          return;
+        }
+        if (r[0] >= b) break;
+        if (r[1] > b) {
+          ok = false;  // straddles b
+          return;
+        }
+        push(sg);  // a sign change strictly inside (a, b)
+        sg = -sg;
+      }
+      push(sg);
+      return;
+    }
     if (lower(horner(tab.kcross[j], S)) <= 0) {
       ok = false;
       return;
     }
     const I m = horner(tab.kM[j], S);
-    if (count > 60) {
-      ok = false;
-      return;
-    }
     if (!has_zero(m)) {
-      signs[count++] = lower(m) > 0 ? 1 : -1;
+      push(lower(m) > 0 ? 1 : -1);
       return;
     }
     if (has_zero(horner(tab.kMs[j], S))) {
@@ -189,14 +249,11 @@ int kappa_sign_changes(const CurveTable<I>& tab, const I& H) {
       ok = false;
       return;
     }
-    signs[count++] = lower(ml) > 0 ? 1 : -1;
-    signs[count++] = lower(mh) > 0 ? 1 : -1;
+    push(lower(ml) > 0 ? 1 : -1);
+    push(lower(mh) > 0 ? 1 : -1);
   });
   if (!ok || count == 0) return -1;
-  int changes = 0;
-  for (int i = 1; i < count; ++i)
-    if (signs[i] != signs[i - 1]) ++changes;
-  return changes <= 1 ? changes : -1;
+  return count - 1 <= 1 ? count - 1 : -1;
 }
 
 // The curve parameter u of a global parameter w, as an interval (exact table for t0, h).

@@ -26,9 +26,40 @@ SolverContext::SolverContext(const std::vector<RationalSpan>& spans, double diag
       samples_ivl.push_back({Ivl::of(q[0]), Ivl::of(q[1])});
       sample_approx.push_back({to_double(q[0]), to_double(q[1])});
     }
-  // Any inscribed disk lies in the bounding box of the samples... of the curve; the control polygon's diagonal
-  // bounds the curve's (convex hull property), so r <= diagonal / 2. Keep a margin.
+  // An inscribed disk lies inside the curve's convex hull, so its diameter is at most the hull's width in any
+  // direction d. Each span lies in the hull of its Bernstein coefficients; widths are exact rationals.
   rmax = diagonal;
+  std::vector<std::array<Rational, 2>> bez;
+  for (int j = 0; j < ex.n; ++j) {
+    const int p = static_cast<int>(ex.pos[j][0].size()) - 1;
+    for (int i = 0; i <= p; ++i) {
+      std::array<Rational, 2> b{Rational(0), Rational(0)};
+      // b_i = sum_{k <= i} C(i, k) / C(p, k) a_k
+      mpz_class cik = 1, cpk = 1;
+      for (int k = 0; k <= i; ++k) {
+        if (k > 0) {
+          cik = cik * (i - k + 1) / k;
+          cpk = cpk * (p - k + 1) / k;
+        }
+        for (int a = 0; a < 2; ++a)
+          if (k < static_cast<int>(ex.pos[j][a].size())) b[a] += Rational(cik, cpk) * ex.pos[j][a][k];
+      }
+      bez.push_back(b);
+    }
+  }
+  const int dirs[8][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}, {1, 2}, {2, 1}, {1, -2}, {2, -1}};
+  for (const auto& d : dirs) {
+    Rational lo, hi;
+    for (std::size_t i = 0; i < bez.size(); ++i) {
+      const Rational v = bez[i][0] * d[0] + bez[i][1] * d[1];
+      if (i == 0 || v < lo) lo = v;
+      if (i == 0 || v > hi) hi = v;
+    }
+    const Rational w = hi - lo;
+    const Rational r2 = w * w / Rational(4 * (d[0] * d[0] + d[1] * d[1]));
+    const double bound = next_up(std::sqrt(to_double_up(r2)));  // sqrt correctly rounded, one ulp up
+    if (bound < rmax) rmax = bound;
+  }
 }
 
 const CurveTable<Mp>& SolverContext::mp_table(mpfr_prec_t precision) {

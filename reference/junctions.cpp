@@ -78,7 +78,8 @@ Why pair_radius(const FootBox<I>& fi, const FootBox<I>& fj, I& R) {
 // q strictly inside the disk tangent at foot f (center f + R N̂) for every R in the interval.
 template <class I>
 bool sample_inside(SolverContext& ctx, const FootBox<I>& f, const I& R) {
-  const double cx = mid(f.p.x) + mid(R) * mid(f.nx), cy = mid(f.p.y) + mid(R) * mid(f.ny);
+  // The disk of the smallest radius lies in all the others (same tangent point and side): try near its center.
+  const double cx = mid(f.p.x) + lower(R) * mid(f.nx), cy = mid(f.p.y) + lower(R) * mid(f.ny);
   const auto& samples = Tables<I>::samples(ctx);
   for (int idx : nearest_samples(ctx, cx, cy, 3)) {
     const auto& q = samples[static_cast<std::size_t>(idx)];
@@ -182,8 +183,7 @@ Why triple_exclude(SolverContext& ctx, const Box<I, 3>& W, I& R) {
     const I H = cyclic_hull(cyclic_hull(W[0], W[1], n), W[2], n);
     if (width(H) <= 1.5 && kappa_sign_changes(tab, H) >= 0) return Why::monotone;
   }
-  if (upper(R) < ctx.rmax)
-    for (int i = 0; i < 3; ++i)
+  for (int i = 0; i < 3; ++i)
       if (sample_inside(ctx, f[i], R)) return Why::inside;
   return Why::keep;
 }
@@ -220,6 +220,11 @@ bool junction_search(SolverContext& ctx, const Box<I, 3>& start, int start_depth
     ++st.boxes;
     if (--budget < 0) return false;
     const Box<I, 3>& W = it.w;
+    if (budget < 12 && std::getenv("GSM_DEBUG_BOXES")) {
+      I Rd; const Why wy = triple_exclude<I>(ctx, W, Rd);
+      const I H = cyclic_hull(cyclic_hull(W[0], W[1], n), W[2], n);
+      std::fprintf(stderr, "  box d=%d [%.12g %.3g] [%.12g %.3g] [%.12g %.3g] R [%.6g %.6g] why %d ksc %d\n", it.depth, lower(W[0]), width(W[0]), lower(W[1]), width(W[1]), lower(W[2]), width(W[2]), lower(Rd), upper(Rd), (int)wy, kappa_sign_changes(tab, H));
+    }
     if ((same[0] && lower(W[0]) >= upper(W[1])) || (same[1] && lower(W[1]) >= upper(W[2]))) {
       ++st.excluded_order;
       continue;
@@ -273,6 +278,10 @@ bool junction_search(SolverContext& ctx, const Box<I, 3>& start, int start_depth
           if (budget < 0) return false;
         }
         ++st.degenerate_boxes;
+        if (std::getenv("GSM_DEBUG_BOXES")) {
+          const I H = cyclic_hull(cyclic_hull(W[0], W[1], n), W[2], n);
+          std::fprintf(stderr, "  cap box [%.17g %.3g] [%.17g %.3g] [%.17g %.3g] R [%.6g %.6g] ksc %d\n", lower(W[0]), width(W[0]), lower(W[1]), width(W[1]), lower(W[2]), width(W[2]), lower(R), upper(R), kappa_sign_changes(tab, H));
+        }
         out.degenerate.push_back({{W[0], W[1], W[2]}, degenerate_reason});
         if (out.degenerate.size() > 4096) return false;
         continue;
