@@ -24,6 +24,7 @@ struct ExactStats {
   long excluded_order = 0;        // same-span boxes below the diagonal (mirror images)
   long krawczyk_attempts = 0;
   long krawczyk_proofs = 0;       // K(X) inside int(X): exactly one root
+  long krawczyk_contractions = 0; // K(X) ∩ X markedly smaller than the box: searched instead of it
   long duplicate_roots = 0;       // proofs of an already known root (neighbouring boxes, feet on knots)
   long mpfi_fallbacks = 0;        // boxes the double filter could not decide, handed to MPFI subdivision
   long degenerate_boxes = 0;

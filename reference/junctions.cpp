@@ -125,6 +125,53 @@ bool osculating_radius(const CurveTable<I>& tab, const I& H, I& R) {
   return intersect(R, I(1.0) / kappa, R);
 }
 
+// Centered forms of the two radii of a foot pair: ρ_ij = |d|^2 / (2 <d, N̂_i>) (the circle tangent at foot i
+// through foot j) and ρ_ji, both equal to r at a solution. g(m) + ∇g(box) (W - m) encloses g over the box (mean
+// value theorem; ρ is continuous and piecewise C1 in w where <d, N̂> stays away from 0). Narrows R and returns
+// false when ρ_ij - ρ_ji cannot vanish or R becomes empty.
+template <int N, class I>
+struct PairRadii {
+  Dual<N, I> rij, rji;
+};
+template <int N, class I>
+bool radii_of(const CurvePoint<Dual<N, I>>& a, const CurvePoint<Dual<N, I>>& b, PairRadii<N, I>& out) {
+  using D = Dual<N, I>;
+  const D dx = b.x - a.x, dy = b.y - a.y;
+  const D si = dy * a.tx - dx * a.ty, sj = dx * b.ty - dy * b.tx;  // <d, N_i> |T_i|, -<d, N_j> |T_j|
+  if (!(lower(si.v) > 0) || !(lower(sj.v) > 0)) return false;
+  const D d2 = sqr(dx) + sqr(dy);
+  const D li = sqrt(sqr(a.tx) + sqr(a.ty)), lj = sqrt(sqr(b.tx) + sqr(b.ty));
+  out.rij = d2 * li / (si * I(2.0));
+  out.rji = d2 * lj / (sj * I(2.0));
+  return true;
+}
+template <int N, class I>
+I centered(const Dual<N, I>& over_box, const I& at_mid, const std::array<I, N>& W, const std::array<I, N>& m) {
+  I acc = at_mid;
+  for (int k = 0; k < N; ++k) acc = acc + over_box.d[k] * (W[k] - m[k]);
+  I out;
+  if (!intersect(acc, over_box.v, out)) return acc;  // cannot happen for true enclosures; keep the valid one
+  return out;
+}
+// feet_box: the feet evaluated as dual variables over the box; feet_mid: at the midpoints (plain values as duals).
+template <int N, class I>
+Why centered_pair(const CurvePoint<Dual<N, I>>& ai, const CurvePoint<Dual<N, I>>& aj,
+                  const CurvePoint<Dual<N, I>>& mi, const CurvePoint<Dual<N, I>>& mj, const std::array<I, N>& W,
+                  const std::array<I, N>& m, I& R) {
+  PairRadii<N, I> box, mid;
+  if (!radii_of(ai, aj, box) || !radii_of(mi, mj, mid)) return Why::keep;
+  const I rij = centered<N, I>(box.rij, mid.rij.v, W, m), rji = centered<N, I>(box.rji, mid.rji.v, W, m);
+  const Dual<N, I> g = box.rij - box.rji;
+  const I gc = centered<N, I>(g, mid.rij.v - mid.rji.v, W, m);
+  if (!has_zero(gc)) return Why::radius;
+  if (!intersect(R, rij, R) || !intersect(R, rji, R)) return Why::radius;
+  return Why::keep;
+}
+template <int N, class I>
+CurvePoint<Dual<N, I>> const_point(const CurvePoint<I>& p) {
+  return {Dual<N, I>(p.x), Dual<N, I>(p.y), Dual<N, I>(p.tx), Dual<N, I>(p.ty)};
+}
+
 // ------------------------------------------------------------------------- pair pre-pass
 template <class I>
 Why pair_exclude(SolverContext& ctx, const I& W1, const I& W2) {
@@ -135,6 +182,14 @@ Why pair_exclude(SolverContext& ctx, const I& W1, const I& W2) {
   if (w != Why::keep) return w;
   const int n = tab.n;
   if (near_pair(W1, W2, n) && !osculating_radius(tab, cyclic_hull(W1, W2, n), R)) return Why::radius;
+  {
+    using D = Dual<2, I>;
+    const std::array<I, 2> W{W1, W2}, m{mid_point(W1), mid_point(W2)};
+    const auto a = eval_point(tab, D::variable(W1, 0)), b = eval_point(tab, D::variable(W2, 1));
+    const auto ma = const_point<2, I>(eval_point(tab, m[0])), mb = const_point<2, I>(eval_point(tab, m[1]));
+    const Why c = centered_pair<2, I>(a, b, ma, mb, W, m, R);
+    if (c != Why::keep) return c;
+  }
   if (sample_inside(ctx, f1, R) || sample_inside(ctx, f2, R)) return Why::inside;
   return Why::keep;
 }
@@ -178,6 +233,22 @@ Why triple_exclude(SolverContext& ctx, const Box<I, 3>& W, I& R) {
       const I ey = f[i].p.y + R * f[i].ny - f[j].p.y - R * f[j].ny;
       if (!has_zero(ex) || !has_zero(ey)) return Why::equations;
     }
+  // Centered forms of the pair radii (much tighter than the natural extension on small boxes).
+  {
+    using D = Dual<3, I>;
+    const std::array<I, 3> WW{W[0], W[1], W[2]}, m{mid_point(W[0]), mid_point(W[1]), mid_point(W[2])};
+    CurvePoint<D> a[3], mp[3];
+    for (int i = 0; i < 3; ++i) {
+      a[i] = eval_point(tab, D::variable(W[i], i));
+      mp[i] = const_point<3, I>(eval_point(tab, m[i]));
+    }
+    for (int i = 0; i < 3; ++i)
+      for (int j = i + 1; j < 3; ++j) {
+        if (near_pair(W[i], W[j], n) && has_zero(W[i] - W[j])) continue;
+        const Why c = centered_pair<3, I>(a[i], a[j], mp[i], mp[j], WW, m, R);
+        if (c != Why::keep) return c;
+      }
+  }
   // All three feet on a stretch with at most one curvature extremum: two of them share a monotone side.
   if (near_pair(W[0], W[1], n) && near_pair(W[1], W[2], n) && near_pair(W[0], W[2], n)) {
     const I H = cyclic_hull(cyclic_hull(W[0], W[1], n), W[2], n);
@@ -262,6 +333,20 @@ bool junction_search(SolverContext& ctx, const Box<I, 3>& start, int start_depth
       }
       if (k.status == KStatus::excluded) {
         ++st.excluded_krawczyk;
+        continue;
+      }
+      // Unknown: every root of the box lies in K(X) ∩ X; shrink the box to it and look again while that pays.
+      Box<I, 3> Wc;
+      bool empty = false;
+      for (int i = 0; i < 3 && !empty; ++i) empty = !intersect(W[i], k.K[i], Wc[i]);
+      if (empty) {
+        ++st.excluded_krawczyk;
+        continue;
+      }
+      const double wc = std::max(std::max(width(Wc[0]), width(Wc[1])), width(Wc[2]));
+      if (wc < 0.7 * wmax) {
+        ++st.krawczyk_contractions;
+        stack.push_back({Wc, it.depth});
         continue;
       }
     }
