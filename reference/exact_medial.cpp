@@ -64,6 +64,9 @@ struct Assembler {
   SolverContext& ctx;
   Precision prec;
   MedialResult result;
+  // The input's parameter period [t0, t0 + T) (the same for a reversed curve: t0 + tn - [t0, tn] = [t0, tn]).
+  Rational period_q = curve.exact.knots.back() - curve.exact.knots.front();
+  double t_first = to_double_up(curve.exact.knots.front());
 
   Mp input_u(const Mp& w) {
     Mp u = parameter_u<Mp>(ctx.ex, w, [](const Rational& q) { return Mp::of(q); });
@@ -81,11 +84,19 @@ struct Assembler {
     std::vector<std::pair<double, std::size_t>> order;
     std::vector<Mp> us;
     for (std::size_t i = 0; i < feet_w.size(); ++i) {
-      us.push_back(input_u(feet_w[i]));
+      Mp u = input_u(feet_w[i]);
+      // Shift whole periods so the enclosure's midpoint lies in [t0, t0 + T).
+      const Mp T = Mp::of(period_q);
+      for (int guard = 0; guard < 4 && mid(u) < t_first; ++guard) u = u + T;
+      for (int guard = 0; guard < 4 && mid(u) >= t_first + to_double(period_q); ++guard) u = u - T;
+      us.push_back(u);
       order.push_back({mid(us.back()), i});
     }
     std::sort(order.begin(), order.end());
-    for (const auto& [um, i] : order) {
+    for (auto [um, i] : order) {
+      // Feet are reported in [t0, t0 + T): an enclosure straddling t0 keeps its (valid) endpoints, and the
+      // reported double is clamped into the half-open period (t0 lies inside the enclosure then).
+      if (um < t_first) um = t_first;
       p.feet.push_back({um, {mid(feet_p[i].x), mid(feet_p[i].y)}});
       e.feet.push_back({decimal(us[i], prec.print_digits),
                         {decimal(feet_p[i].x, prec.print_digits), decimal(feet_p[i].y, prec.print_digits)}});
@@ -174,6 +185,9 @@ struct Assembler {
       const Ivl u = parameter_u<Ivl>(ctx.ex, mid_point(w[i]), [](const Rational& q) { return Ivl::of(q); });
       double um = mid(u);
       if (curve.reversed) um = to_double(curve.reversal_sum) - um;
+      const double T = to_double(period_q);
+      for (int guard = 0; guard < 4 && um < t_first; ++guard) um += T;
+      for (int guard = 0; guard < 4 && um >= t_first + T; ++guard) um -= T;
       p.feet.push_back({um, {mid(x), mid(y)}});
     }
     std::sort(p.feet.begin(), p.feet.end(), [](const Foot& a, const Foot& b) { return a.u < b.u; });
@@ -301,12 +315,95 @@ struct Assembler {
   }
 };
 
+// Feet of a box sorted by their midpoints reduced to [0, n).
+std::vector<Ivl> sorted_feet(const std::vector<Ivl>& w, int n) {
+  std::vector<Ivl> f = w;
+  for (Ivl& x : f) {
+    const double k = std::floor(mid(x) / n) * n;
+    x = Ivl(next_down(x.lo - k), next_up(x.hi - k));
+  }
+  std::sort(f.begin(), f.end(), [](const Ivl& a, const Ivl& b) { return a.lo < b.lo; });
+  return f;
+}
+double cyclic_gap(const Ivl& a, const Ivl& b, int n) {
+  double best = INFINITY;
+  for (int k = -1; k <= 1; ++k) {
+    const double s = static_cast<double>(k) * n;
+    const double gap = std::max(b.lo + s - a.hi, a.lo - (b.hi + s));
+    best = std::min(best, std::max(gap, 0.0));
+  }
+  return best;
+}
+// Two undecided boxes are connected when, for some cyclic matching of their sorted feet, every pair of foot
+// intervals overlaps or nearly touches (gap <= half the wider one).
+bool connected(const std::vector<Ivl>& a, const std::vector<Ivl>& b, int n) {
+  if (a.size() != b.size()) return false;
+  const std::size_t k = a.size();
+  for (std::size_t rot = 0; rot < k; ++rot) {
+    bool ok = true;
+    for (std::size_t i = 0; i < k && ok; ++i) {
+      const Ivl& x = a[i];
+      const Ivl& y = b[(i + rot) % k];
+      ok = cyclic_gap(x, y, n) <= 0.5 * std::max(width(x), width(y));
+    }
+    if (ok) return true;
+  }
+  return false;
+}
+
+// Merges connected undecided boxes into one per cluster: one degenerate point per unresolved configuration.
+std::vector<DegenerateBox> cluster_degenerate(const std::vector<DegenerateBox>& boxes, int n) {
+  const std::size_t m = boxes.size();
+  std::vector<std::size_t> parent(m);
+  for (std::size_t i = 0; i < m; ++i) parent[i] = i;
+  auto find = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  std::vector<std::vector<Ivl>> feet;
+  for (const auto& b : boxes) feet.push_back(sorted_feet(b.w, n));
+  for (std::size_t i = 0; i < m; ++i)
+    for (std::size_t j = i + 1; j < m; ++j)
+      if (find(i) != find(j) && connected(feet[i], feet[j], n)) parent[find(i)] = find(j);
+  std::vector<DegenerateBox> out;
+  std::vector<std::size_t> root_of_out;
+  std::vector<int> sizes;
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t r = find(i);
+    std::size_t slot = out.size();
+    for (std::size_t k = 0; k < root_of_out.size(); ++k)
+      if (root_of_out[k] == r) slot = k;
+    if (slot == out.size()) {
+      root_of_out.push_back(r);
+      out.push_back({feet[i], boxes[i].reason});
+      sizes.push_back(1);
+      continue;
+    }
+    // Hull per foot slot, matched to the nearest foot of the cluster's box so far.
+    ++sizes[slot];
+    for (const Ivl& f : feet[i]) {
+      std::size_t best = 0;
+      double gap = INFINITY;
+      for (std::size_t q = 0; q < out[slot].w.size(); ++q)
+        if (const double g = cyclic_gap(out[slot].w[q], f, n); g < gap) {
+          gap = g;
+          best = q;
+        }
+      out[slot].w[best] = cyclic_hull(out[slot].w[best], f, n);
+    }
+  }
+  for (std::size_t k = 0; k < out.size(); ++k)
+    if (sizes[k] > 1)
+      out[k].reason += " (" + std::to_string(sizes[k]) + " connected undecided boxes merged; feet in their hulls)";
+  return out;
+}
+
 }  // namespace
 
 MedialResult solve_exact(const LoadedCurve& curve, const ExactOptions& options, ExactStats* stats) {
   const auto t_start = Clock::now();
   SolverContext ctx(curve.spans, curve.diagonal);
-  Assembler as{curve, ctx, {}, {}};
+  Assembler as{curve, ctx};
   as.prec.digits = options.digits > 0 ? options.digits : 30;
   as.prec.bits = static_cast<mpfr_prec_t>(std::ceil(as.prec.digits * 3.33)) + 96;
   as.prec.print_digits = as.prec.digits + 12;
@@ -329,7 +426,7 @@ MedialResult solve_exact(const LoadedCurve& curve, const ExactOptions& options, 
 
   t = Clock::now();
   for (const auto& r : dc.roots) as.distance_critical(r);
-  for (const auto& d : dc.degenerate) {
+  for (const auto& d : cluster_degenerate(dc.degenerate, ctx.ex.n)) {
     TransitionPoint p;
     p.type = PointType::distance_critical;
     as.approximate(p, d.w);
@@ -338,7 +435,7 @@ MedialResult solve_exact(const LoadedCurve& curve, const ExactOptions& options, 
     as.result.points.push_back(p);
   }
   for (const auto& r : jn.roots) as.junction(r);
-  for (const auto& d : jn.degenerate) {
+  for (const auto& d : cluster_degenerate(jn.degenerate, ctx.ex.n)) {
     TransitionPoint p;
     p.type = PointType::junction;
     as.approximate(p, d.w);

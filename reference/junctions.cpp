@@ -447,6 +447,7 @@ SearchResult find_junctions(SolverContext& ctx, const PairPass& pairs) {
   const int n = ctx.ex.n;
   const int cells = PairPass::cells;
   const double size = 1.0 / cells;
+  const long boxes_at_start = ctx.stats.boxes;
   for (int a = 0; a < n; ++a)
     for (int b = a; b < n; ++b)
       for (int c = b; c < n; ++c) {
@@ -454,7 +455,10 @@ SearchResult find_junctions(SolverContext& ctx, const PairPass& pairs) {
         if (!pairs.admits(a, b) || !pairs.admits(b, c) || !pairs.admits(a, c)) continue;
         ++ctx.stats.triples_considered;
         const bool same[2] = {a == b, b == c};
-        long budget = 60000;
+        // Per-triple budget; once the whole search has spent a lot, later triples get a small one (an undecided
+        // triple is reported degenerate, never dropped).
+        const long spent = ctx.stats.boxes - boxes_at_start;
+        long budget = spent < 1500000 ? 60000 : 4000;
         const std::size_t degenerate_before = out.degenerate.size();
         const long boxes_before = ctx.stats.boxes;
         bool degenerate = false;
@@ -476,8 +480,8 @@ SearchResult find_junctions(SolverContext& ctx, const PairPass& pairs) {
               }
             }
           }
-        // Keep at most a few degenerate boxes per span triple (they describe one unresolved cluster).
-        if (out.degenerate.size() > degenerate_before + 4) out.degenerate.resize(degenerate_before + 4);
+        // Keep a bounded number of degenerate boxes per span triple (solve_exact merges connected ones).
+        if (out.degenerate.size() > degenerate_before + 64) out.degenerate.resize(degenerate_before + 64);
         if (std::getenv("GSM_DEBUG_TRIPLES"))
           std::fprintf(stderr, "triple %d %d %d: %ld boxes\n", a, b, c, ctx.stats.boxes - boxes_before);
       }
