@@ -190,14 +190,23 @@ TEST_CASE("metamorphic: rigid motion and uniform scaling keep slice and componen
   }
 }
 
-TEST_CASE("epsilon spacing gives more levels for a smaller epsilon and each gap at most epsilon") {
+TEST_CASE("epsilon spacing on the torus: more levels for a smaller epsilon, every gap but the last at epsilon") {
   const Setup s = solve("torus.off", "pq1.5Y", "-2,0,0", "2,0,0");
-  const FlowProfile profile(s.mesh, s.harmonic.values);
-  const auto coarse = epsilon_levels(profile, profile.total() / 4), fine = epsilon_levels(profile, profile.total() / 16);
-  CHECK(coarse.size() == 3);
-  CHECK(fine.size() == 15);
+  const FlowTracer tracer(s.mesh, s.harmonic.values);
+  const double total = tracer.gap(1e-6, 1.0, default_flow_seeds).epsilon;  // the longest line from f = 0 to the top
+  // Every flow line from near the f = 0 vertex to the top is at least about as long as the straight distance.
+  const Point3 a = s.mesh.points[resolve_constraints({"-2,0,0"}, s.mesh, s.surface, "--min")[0]];
+  const Point3 b = s.mesh.points[resolve_constraints({"2,0,0"}, s.mesh, s.surface, "--max")[0]];
+  CHECK(total > 0.95 * std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));
+  const auto coarse = epsilon_spacing(tracer, total / 4, 100, default_flow_seeds).levels;
+  const auto fine = epsilon_spacing(tracer, total / 12, 100, default_flow_seeds).levels;
+  CHECK(coarse.size() >= 3);
+  CHECK(fine.size() > coarse.size());
   for (std::size_t i = 0; i + 1 < fine.size(); ++i) {
-    CHECK(fine[i] < fine[i + 1]);
-    CHECK(profile.length(fine[i], fine[i + 1]) <= profile.total() / 16 * (1 + 1e-9));
+    CAPTURE(i);
+    REQUIRE(fine[i] < fine[i + 1]);
+    CHECK(tracer.gap(fine[i], fine[i + 1], default_flow_seeds).epsilon == doctest::Approx(total / 12).epsilon(1e-6));
   }
+  CHECK(tracer.gap(fine.back(), 1.0, default_flow_seeds).epsilon <= total / 12 * (1 + 1e-9));
+  CHECK_THROWS_AS(epsilon_spacing(tracer, total / 12, 5, default_flow_seeds), gsm::InputError);
 }

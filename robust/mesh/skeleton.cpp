@@ -3,6 +3,8 @@
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
+#include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 #include <CGAL/extract_mean_curvature_flow_skeleton.h>
 
 #include <cmath>
@@ -39,6 +41,25 @@ AutoConstraints auto_constraints(const SurfaceMesh& surface) {
   for (const auto& t : surface.triangles)
     sm.add_face(SM::Vertex_index(local[t[0]]), SM::Vertex_index(local[t[1]]), SM::Vertex_index(local[t[2]]));
 
+  // Large surfaces: the skeleton of an edge-collapsed copy (Lindstrom-Turk cost and placement) is nearly the same
+  // and much cheaper; its vertices are mapped back to the nearest original surface vertex.
+  const bool simplified = sm.number_of_faces() > skeleton_full_faces;
+  if (simplified) {
+    namespace SMS = CGAL::Surface_mesh_simplification;
+    SMS::Count_stop_predicate<SM> stop(skeleton_simplified_faces * 3 / 2);  // edges = 3/2 faces on a closed mesh
+    SMS::edge_collapse(sm, stop);
+    sm.collect_garbage();
+  }
+  auto original = [&](SM::Vertex_index sv) {
+    if (!simplified) return global[std::size_t(sv)];
+    const auto& q = sm.point(sv);
+    const Point3 p{q.x(), q.y(), q.z()};
+    int best = global[0];
+    for (int g : global)
+      if (dist(surface.points[g], p) < dist(surface.points[best], p)) best = g;
+    return best;
+  };
+
   Skeleton skel;
   CGAL::extract_mean_curvature_flow_skeleton(sm, skel);
   auto pt = [&](Skeleton::vertex_descriptor v) { return Point3{skel[v].point.x(), skel[v].point.y(), skel[v].point.z()}; };
@@ -74,10 +95,13 @@ AutoConstraints auto_constraints(const SurfaceMesh& surface) {
       const Point3 inner = pt(*boost::adjacent_vertices(e, skel).first);
       int chosen = -1;
       double far = -1;
+      SM::Vertex_index tip_vertex;
       for (auto sv : skel[e].vertices) {
-        const int g = global[std::size_t(sv)];
-        if (dist(surface.points[g], inner) > far) far = dist(surface.points[g], inner), chosen = g;
+        const auto& q = sm.point(sv);
+        const double d = dist(Point3{q.x(), q.y(), q.z()}, inner);
+        if (d > far) far = d, tip_vertex = sv, chosen = 0;
       }
+      if (chosen == 0) chosen = original(tip_vertex);
       if (chosen < 0)  // an end without correspondences: the surface vertex nearest to it
         for (std::size_t k = 0; k < global.size(); ++k)
           if (chosen < 0 || dist(surface.points[global[k]], pt(e)) < dist(surface.points[chosen], pt(e))) chosen = global[k];
@@ -86,7 +110,8 @@ AutoConstraints auto_constraints(const SurfaceMesh& surface) {
     if (best >= 0) {
       out.min_vertex = tip(ends[bi]);
       out.max_vertex = tip(ends[bj]);
-      out.reason = "skeleton has " + std::to_string(ends.size()) + " end points; the two farthest apart along it (" +
+      out.reason = std::string(simplified ? "skeleton of a copy simplified to " + std::to_string(sm.number_of_faces()) + " faces" : "skeleton") +
+                   " has " + std::to_string(ends.size()) + " end points; the two farthest apart along it (" +
                    std::to_string(best) + ") are at " + point_text(pt(ends[bi])) + " and " + point_text(pt(ends[bj]));
     }
   }

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <iostream>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -121,49 +122,9 @@ std::vector<int> resolve_constraints(const std::vector<std::string>& specs, cons
   return ids;
 }
 
-FlowProfile::FlowProfile(const TetMesh& mesh, const std::vector<double>& f, int bins)
-    : rho_(bins, 0.0), cumulative_(bins + 1, 0.0) {
-  const std::vector<double> grad = tet_gradient_norms(mesh, f);
-  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
-    double lo = 1, hi = 0;
-    for (int v : mesh.tets[t]) lo = std::min(lo, f[v]), hi = std::max(hi, f[v]);
-    if (!(hi > lo) || !(grad[t] > 0)) continue;  // a level crosses a tet only if f varies on it
-    const int b0 = std::clamp(static_cast<int>(std::max(lo, 0.0) * bins), 0, bins - 1);
-    const int b1 = std::clamp(static_cast<int>(std::min(hi, 1.0) * bins), 0, bins - 1);
-    for (int b = b0; b <= b1; ++b) rho_[b] = std::max(rho_[b], 1.0 / grad[t]);
-  }
-  for (int b = 0; b < bins; ++b) cumulative_[b + 1] = cumulative_[b] + rho_[b] / bins;
-}
-
-double FlowProfile::length(double a, double b) const {
-  const int bins = static_cast<int>(rho_.size());
-  auto F = [&](double u) {
-    const double x = std::clamp(u, 0.0, 1.0) * bins;
-    const int k = std::min(static_cast<int>(x), bins - 1);
-    return cumulative_[k] + (x - k) * rho_[k] / bins;
-  };
-  return F(b) - F(a);
-}
-
-double FlowProfile::level_at(double target) const {
-  const int bins = static_cast<int>(rho_.size());
-  const auto it = std::lower_bound(cumulative_.begin(), cumulative_.end(), target);
-  const int k = std::clamp(static_cast<int>(it - cumulative_.begin()) - 1, 0, bins - 1);
-  const double inside = rho_[k] > 0 ? (target - cumulative_[k]) * bins / rho_[k] : 0.0;
-  return (k + std::clamp(inside, 0.0, 1.0)) / bins;
-}
-
 std::vector<double> uniform_levels(int count) {
   std::vector<double> levels;
   for (int i = 1; i <= count; ++i) levels.push_back(double(i) / (count + 1));
-  return levels;
-}
-
-std::vector<double> epsilon_levels(const FlowProfile& profile, double epsilon) {
-  const double total = profile.total();
-  const long parts = std::max(2L, static_cast<long>(std::ceil(total / epsilon)));
-  std::vector<double> levels;
-  for (long k = 1; k < parts; ++k) levels.push_back(profile.level_at(total * k / parts));
   return levels;
 }
 
@@ -190,14 +151,22 @@ ProcessedComponent process_component(SliceComponent component, const fit::FitOpt
   }
   auto start = Clock::now();
   out.flat = flatten_lscm(comp.mesh);
+  if (!out.flat.ok()) {
+    // Flips (or no LSCM map at all): the convex-combination map is injective by construction.
+    const Flattening lscm = std::move(out.flat);
+    out.lscm_flipped = lscm.flipped;
+    out.lscm_failure = lscm.failure;
+    out.flat = flatten_convex(comp.mesh, comp.boundary_loops, lscm.failure.empty() ? &lscm : nullptr);
+  }
   out.flatten_seconds = seconds_since(start);
   if (!out.flat.failure.empty()) {
-    out.note = "LSCM failed: " + out.flat.failure;
+    out.note = "flattening failed: " + out.flat.failure + (out.lscm_failure.empty() ? "" : " (LSCM: " + out.lscm_failure + ")");
     out.flat.uv.clear();
     return out;
   }
   if (out.flat.flipped > 0) {
-    out.note = "LSCM flipped " + std::to_string(out.flat.flipped) + " triangles: rejected";
+    out.note = out.flat.method + " map flipped " + std::to_string(out.flat.flipped) + " triangles: rejected";
+    out.flat.uv.clear();
     return out;
   }
   // The outer boundary is the uv loop enclosing the largest area; the others bound holes.
@@ -248,24 +217,48 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   const auto wall = Clock::now();
   LoadTimes load;
   SurfaceMesh surface;
-  const TetMesh mesh = load_tet_mesh(o.input, o.tetgen, surface, &load);
+  TetMesh mesh;
+  // --auto needs only the surface, so the skeleton runs on its own thread while TetGen meshes the volume.
+  std::future<AutoConstraints> automatic;
+  double constraint_seconds = 0;
+  auto run_auto = [&] {
+    const auto t0 = Clock::now();
+    AutoConstraints a = auto_constraints(surface);
+    constraint_seconds = seconds_since(t0);
+    return a;
+  };
+  if (lower_extension(o.input) == ".mesh") {
+    mesh = load_tet_mesh(o.input, o.tetgen, surface, &load);
+  } else {
+    auto t0 = Clock::now();
+    surface = parse_surface(o.input);
+    load.read = seconds_since(t0);
+    t0 = Clock::now();
+    validate_surface(surface, o.input);
+    load.validate = seconds_since(t0);
+    if (o.automatic) automatic = std::async(std::launch::async, run_auto);
+    t0 = Clock::now();
+    mesh = tetrahedralize(surface, o.tetgen);
+    load.tetrahedralize = seconds_since(t0);
+  }
   report << "tet mesh: " << mesh.points.size() << " vertices, " << mesh.tets.size() << " tets, "
          << mesh.boundary_faces.size() << " boundary faces\n";
 
-  auto constraints_start = Clock::now();
   std::vector<int> zero, one;
   nlohmann::json constraints;
   if (o.automatic) {
-    const AutoConstraints a = auto_constraints(surface);
+    const AutoConstraints a = automatic.valid() ? automatic.get() : run_auto();
     zero = {a.min_vertex};
     one = {a.max_vertex};
     constraints["mode"] = "auto";
     constraints["reason"] = a.reason;
     report << "auto: " << a.reason << "\n";
   } else {
+    const auto t0 = Clock::now();
     zero = resolve_constraints(o.min_specs, mesh, surface, "--min");
     one = resolve_constraints(o.max_specs, mesh, surface, "--max");
     constraints["mode"] = "manual";
+    constraint_seconds = seconds_since(t0);
   }
   for (int v : zero)
     if (std::binary_search(one.begin(), one.end(), v))
@@ -279,7 +272,6 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     report << "\n";
   }
 
-  const double constraint_seconds = seconds_since(constraints_start);
   auto start = Clock::now();
   HarmonicOptions hopt;
   hopt.solver = o.solver;
@@ -291,14 +283,38 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   if (o.solver == Solver::cg) report << ", " << harmonic.iterations << " CG iterations";
   report << "\n";
 
-  const FlowProfile profile(mesh, harmonic.values);
-  std::vector<double> levels = o.slices > 0 ? uniform_levels(o.slices) : epsilon_levels(profile, o.epsilon);
-  if (static_cast<int>(levels.size()) > o.max_slices)
-    throw InputError("--epsilon: " + std::to_string(o.epsilon) + " needs " + std::to_string(levels.size()) +
-                     " slices, more than --max-slices " + std::to_string(o.max_slices));
+  start = Clock::now();
+  const FlowTracer tracer(mesh, harmonic.values);
+  const std::size_t seeds = std::max<std::size_t>(1, o.flow_seeds);
+  EpsilonSpacing spacing;
+  if (o.slices > 0) {
+    spacing.levels = uniform_levels(o.slices);
+    if (static_cast<int>(spacing.levels.size()) > o.max_slices)
+      throw InputError("--slices: " + std::to_string(o.slices) + " is more than --max-slices " + std::to_string(o.max_slices));
+  } else {
+    spacing = epsilon_spacing(tracer, o.epsilon, o.max_slices, seeds);
+    if (spacing.levels.empty()) spacing.levels = {0.5};  // E longer than every flow line: one slice still
+  }
+  std::vector<double> levels = spacing.levels;
   std::vector<double> sorted_f = harmonic.values;
   std::sort(sorted_f.begin(), sorted_f.end());
   for (auto& c : levels) c = separate_level(sorted_f, c);
+  // eps_i for the levels actually used: slice i to slice i+1, the last one to the top, and f = 0 to the first.
+  const int n = static_cast<int>(levels.size());
+  std::vector<FlowGap> gaps(n);
+  tbb::task_arena flow_arena(o.threads > 0 ? o.threads : tbb::task_arena::automatic);
+  flow_arena.execute([&] {
+    tbb::parallel_for(0, n, [&](int i) { gaps[i] = tracer.gap(levels[i], i + 1 < n ? levels[i + 1] : 1.0, seeds); });
+  });
+  const FlowGap first_gap = tracer.gap(std::min(1e-6, levels[0] / 2), levels[0], seeds);
+  const double flow_seconds = seconds_since(start);
+  double eps_min = first_gap.epsilon, eps_max = first_gap.epsilon;
+  std::size_t stalled = first_gap.stalled;
+  for (const auto& g : gaps) eps_min = std::min(eps_min, g.epsilon), eps_max = std::max(eps_max, g.epsilon), stalled += g.stalled;
+  report << "spacing: " << n << " levels, eps from f = 0 to the first " << first_gap.epsilon << ", eps_i in [" << eps_min
+         << ", " << eps_max << "]";
+  if (o.epsilon > 0) report << " (target " << o.epsilon << ")";
+  report << ", " << stalled << " of the traced flow lines stalled\n";
 
   fs::create_directories(o.output_dir, ec);
   if (ec) throw InputError(o.output_dir + ": cannot create directory (" + ec.message() + ")");
@@ -308,7 +324,6 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
       if (name == "manifest.json" || name.rfind("slice_", 0) == 0) fs::remove(entry.path(), ec);
     }
 
-  const int n = static_cast<int>(levels.size());
   std::vector<nlohmann::json> slice_json(n);
   std::atomic<int> done{0};
   std::atomic<int> problems{0};
@@ -322,7 +337,9 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     nlohmann::json sj;
     sj["index"] = i;
     sj["value"] = levels[i];
-    sj["epsilon"] = profile.length(levels[i], i + 1 < n ? levels[i + 1] : 1.0);
+    sj["epsilon"] = gaps[i].epsilon;
+    sj["epsilon_seeds"] = gaps[i].seeds;
+    sj["epsilon_stalled"] = gaps[i].stalled;
     sj["components"] = nlohmann::json::array();
     for (std::size_t j = 0; j < comps.size(); ++j) {
       ProcessedComponent pc = process_component(std::move(comps[j]), o.fit);
@@ -338,6 +355,12 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
       cj["holes"] = pc.component.holes();
       cj["flattened"] = !pc.flat.uv.empty();
       cj["flipped"] = pc.flat.flipped;
+      if (!pc.flat.uv.empty()) cj["flatten_method"] = pc.flat.method;
+      if (pc.flat.method != "lscm") {
+        cj["lscm_flipped"] = pc.lscm_flipped;
+        cj["lscm_blend"] = pc.flat.lscm_blend;
+        if (!pc.lscm_failure.empty()) cj["lscm_failure"] = pc.lscm_failure;
+      }
       if (pc.has_curve) {
         fit::write_curve_json((fs::path(o.output_dir) / (std::string(stem) + ".json")).string(), pc.fit);
         cj["curve"] = std::string(stem) + ".json";
@@ -379,8 +402,15 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   manifest["harmonic"] = {{"solver", o.solver == Solver::cg ? "cg" : "cholmod"}, {"residual", harmonic.residual},
                           {"min_free", harmonic.min_free}, {"max_free", harmonic.max_free},
                           {"outside_range", harmonic.outside_range}, {"interior_extrema", harmonic.interior_extrema}};
-  manifest["spacing"] = o.slices > 0 ? nlohmann::json{{"mode", "slices"}, {"count", o.slices}}
-                                     : nlohmann::json{{"mode", "epsilon"}, {"target", o.epsilon}, {"total", profile.total()}};
+  manifest["spacing"] = {{"mode", o.slices > 0 ? "slices" : "epsilon"},
+                         {"epsilon_definition", "longest traced gradient-flow line from slice i to slice i+1 (docs/slices.md)"},
+                         {"seeds_per_level", seeds},
+                         {"epsilon_first", first_gap.epsilon},
+                         {"epsilon_min", eps_min},
+                         {"epsilon_max", eps_max},
+                         {"stalled_lines", stalled}};
+  if (o.slices > 0) manifest["spacing"]["count"] = o.slices;
+  else manifest["spacing"]["target"] = o.epsilon;
   manifest["slices"] = slice_json;
   {
     const std::string path = (fs::path(o.output_dir) / "manifest.json").string();
@@ -395,7 +425,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   if (o.timings) {
     auto sum = [](const std::vector<double>& v) { double s = 0; for (double x : v) s += x; return s; };
     report << "timing read " << load.read << "\ntiming validate " << load.validate << "\ntiming tetrahedralize "
-           << load.tetrahedralize << "\ntiming constraints " << constraint_seconds << "\ntiming solve " << solve_seconds << "\ntiming slice " << sum(slice_seconds)
+           << load.tetrahedralize << "\ntiming constraints " << constraint_seconds << "\ntiming solve " << solve_seconds << "\ntiming flow " << flow_seconds << "\ntiming slice " << sum(slice_seconds)
            << "\ntiming flatten " << sum(flatten_seconds) << "\ntiming fit " << sum(fit_seconds) << "\ntiming write "
            << sum(write_seconds) << "\ntiming slices_wall " << parallel_seconds << "\ntiming total_wall " << seconds_since(wall)
            << "\n";

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "robust/fit/periodic_fit.hpp"
+#include "robust/mesh/flow.hpp"
 #include "robust/mesh/harmonic.hpp"
 #include "robust/mesh/level_set.hpp"
 #include "robust/mesh/lscm.hpp"
@@ -25,23 +26,8 @@ TetMesh load_tet_mesh(const std::string& path, const std::string& tetgen_switche
 std::vector<int> resolve_constraints(const std::vector<std::string>& specs, const TetMesh& mesh,
                                      const SurfaceMesh& surface, const std::string& option);
 
-// Longest gradient-flow path between two levels, bounded above per level by the max of 1/|grad f| over the
-// tets that the level crosses: eps(a, b) = integral_a^b rho(u) du (interior flow lines, per-tet gradients).
-class FlowProfile {
- public:
-  FlowProfile(const TetMesh& mesh, const std::vector<double>& f, int bins = 2048);
-  double length(double a, double b) const;  // eps between levels a < b
-  double level_at(double target) const;     // u with length(0, u) = target
-  double total() const { return cumulative_.back(); }
-
- private:
-  std::vector<double> rho_, cumulative_;
-};
-
 // Levels i/(N+1), i = 1..N.
 std::vector<double> uniform_levels(int count);
-// Levels that split [0, 1] into K = ceil(total / E) parts of equal flow length total / K <= E.
-std::vector<double> epsilon_levels(const FlowProfile& profile, double epsilon);
 
 // Moves c by small steps until no value of f is within delta of it, so no slice vertex sits on (or within a
 // relative delta of) a tet vertex; `sorted_f` is f sorted. Returns c when no such level is found nearby.
@@ -49,22 +35,25 @@ double separate_level(const std::vector<double>& sorted_f, double c, double delt
 
 struct ProcessedComponent {
   SliceComponent component;
-  Flattening flat;               // empty uv when not flattened
+  Flattening flat;               // empty uv when not flattened; flat.method says which map was kept
+  std::size_t lscm_flipped = 0;  // flips of the LSCM map when the convex fallback replaced it
+  std::string lscm_failure;      // why LSCM gave no map, when it did not
   fit::FitResult fit;            // valid when has_curve
   bool has_curve = false;
   std::string note;              // why no curve, when there is none
   double flatten_seconds = 0, fit_seconds = 0;
 };
-// Flattens a genus-0 component and fits its outer boundary (the uv loop of largest area) in uv.
+// Flattens a genus-0 component (LSCM; flatten_convex when LSCM flips or fails) and fits its outer boundary (the uv loop of largest area) in uv.
 ProcessedComponent process_component(SliceComponent component, const fit::FitOptions& fit_options);
 
 struct SlicesOptions {
   std::string input, output_dir;
-  std::string tetgen = "pq1.5Y";
+  std::string tetgen = "pq2Y";
   std::vector<std::string> min_specs, max_specs;
   bool automatic = false;
   int slices = 0;        // > 0: uniform levels
-  double epsilon = 0;    // > 0: flow-length spacing
+  double epsilon = 0;    // > 0: flow-length spacing (epsilon_spacing in flow.hpp)
+  std::size_t flow_seeds = 2000;  // flow lines traced per level for eps_i
   int max_slices = 2000; // an --epsilon that needs more levels is an input error
   Solver solver = Solver::cg;
   fit::FitOptions fit;

@@ -6,9 +6,9 @@
 
 namespace gsm::mesh {
 
-// Default TetGen switches: PLC input (p), radius-edge quality bound 1.5 (q), boundary triangles kept exactly (Y),
+// Default TetGen switches: PLC input (p), radius-edge quality bound 2 (q), boundary triangles kept exactly (Y),
 // so the input vertices come back as the first nodes with the same indices.
-inline constexpr const char* default_tetgen_switches = "pq1.5Y";
+inline constexpr const char* default_tetgen_switches = "pq2Y";
 
 // `switches` are TetGen's command-line switches (letters from "pqaYAOST0123456789./"); Q (quiet) and z
 // (zero-based) are added. The surface must have passed validate_surface (TetGen aborts the process on some
