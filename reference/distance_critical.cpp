@@ -1,5 +1,7 @@
 #include "reference/distance_critical.hpp"
 
+#include "reference/explain_log.hpp"
+
 #include <type_traits>
 
 namespace gsm {
@@ -56,6 +58,35 @@ Why dc_exclude(SolverContext& ctx, const I& W1, const I& W2) {
     if (upper(v) < 0) return Why::inside;
   }
   return Why::keep;
+}
+
+template <class I>
+void log_dc_box(SolverContext& ctx, const I& W1, const I& W2, ExplainOutcome o, const char* reason) {
+  const CurveTable<I>& tab = Tables<I>::curve(ctx);
+  I x1, y1, x2, y2;
+  eval_position(tab, W1, x1, y1);
+  eval_position(tab, W2, x2, y2);
+  const I cx = (x1 + x2) * I(0.5), cy = (y1 + y2) * I(0.5);
+  ExplainRecord r;
+  r.stage = "distance-critical search";
+  r.outcome = o;
+  r.reason = reason;
+  r.center = {mid(cx), mid(cy)};
+  r.center_halfwidth = 0.5 * std::max(width(cx), width(cy));
+  r.radius = 0.5 * std::hypot(mid(x2) - mid(x1), mid(y2) - mid(y1));
+  r.feet = {mid(W1), mid(W2)};
+  ctx.explain->add(std::move(r), true);
+}
+
+const char* dc_why_text(Why w) {
+  switch (w) {
+    case Why::equations: return "0 not in F: the chord is not perpendicular to both tangents";
+    case Why::side: return "disk on the wrong side (outside the curve at a foot)";
+    case Why::inside: return "curve point certainly inside the disk (sample point)";
+    case Why::cone: return "tangent cone: two close feet cannot be distance-critical";
+    case Why::keep: break;
+  }
+  return "kept";
 }
 
 template <class I>
@@ -116,6 +147,7 @@ bool dc_search(SolverContext& ctx, const Box<I, 2>& start, int start_depth, bool
       else if (why == Why::side) ++st.excluded_side;
       else if (why == Why::inside) ++st.excluded_inside;
       else ++st.excluded_tangent_cone;
+      if (ctx.explain) log_dc_box<I>(ctx, W1, W2, ExplainOutcome::rejected, dc_why_text(why));
       continue;
     }
     if (it.depth >= 1) {
@@ -127,11 +159,14 @@ bool dc_search(SolverContext& ctx, const Box<I, 2>& start, int start_depth, bool
           X, [&](const Box<I, 2>& B, Box<I, 2>& F, IMat<I, 2>* J) { dc_system<I>(tab, B, F, J); });
       if (k.status == KStatus::proven) {
         ++st.krawczyk_proofs;
+        if (ctx.explain)
+          log_dc_box<I>(ctx, W1, W2, ExplainOutcome::certified, "Krawczyk: K(X) inside X, exactly one root");
         add_root(out.roots, make_root(2, std::vector<I>{k.K[0], k.K[1]}, std::vector<I>{X[0], X[1]}), n, st);
         continue;
       }
       if (k.status == KStatus::excluded) {
         ++st.excluded_krawczyk;
+        if (ctx.explain) log_dc_box<I>(ctx, W1, W2, ExplainOutcome::rejected, "Krawczyk: K(X) misses X, no root");
         continue;
       }
     }

@@ -104,6 +104,24 @@ struct Assembler {
     p.enclosure = e;
   }
 
+  void log(const TransitionPoint& p, const char* stage, ExplainOutcome o, const std::string& reason) {
+    if (!ctx.explain) return;
+    ExplainRecord r;
+    r.stage = stage;
+    r.outcome = o;
+    r.reason = reason;
+    r.center = p.center;
+    r.radius = p.radius;
+    for (const auto& f : p.feet) r.feet.push_back(f.u);
+    ctx.explain->add(std::move(r));
+  }
+  // Pushes a final point and logs it.
+  void keep(TransitionPoint& p, const char* stage, const std::string& certificate) {
+    log(p, stage, p.status == Status::certified ? ExplainOutcome::certified : ExplainOutcome::degenerate,
+        p.status == Status::certified ? certificate : p.reason);
+    result.points.push_back(p);
+  }
+
   // ------------------------------------------------------------ distance-critical points
   void distance_critical(RootRecord root) {
     PrecisionScope scope(prec.bits);
@@ -122,24 +140,29 @@ struct Assembler {
     const Mp s1 = dy * a.tx - dx * a.ty, s2 = dx * b.ty - dy * b.tx;
     const std::vector<CurvePoint<Mp>> fp{{a.x, a.y, a.tx, a.ty}, {b.x, b.y, b.tx, b.ty}};
     fill(p, cx, cy, r, {root.K[0], root.K[1]}, fp);
-    if (upper(s1) <= 0 || upper(s2) <= 0) return;  // the disk is outside: not a medial point
+    const char* stage = "distance-critical";
+    if (upper(s1) <= 0 || upper(s2) <= 0) {  // the disk is outside: not a medial point
+      log(p, stage, ExplainOutcome::rejected, "Krawczyk-proven root, but the disk is on the wrong (outer) side");
+      return;
+    }
     if (lower(s1) <= 0 || lower(s2) <= 0) {
       p.status = Status::degenerate;
       p.reason = "cannot decide on which side of the curve the disk lies";
-      result.points.push_back(p);
+      keep(p, stage, "");
       return;
     }
     const MaximalityResult m =
         certify_contact_disk(ctx, to_ivl(cx), to_ivl(cy), to_ivl(r2), {to_ivl(root.K[0]), to_ivl(root.K[1])});
     if (m.status == Maximality::not_maximal) {
       ++ctx.stats.maximality_rejected;
+      log(p, stage, ExplainOutcome::rejected, "Krawczyk-proven root, not maximal: " + m.reason);
       return;
     }
     if (m.status == Maximality::undecided) {
       ++ctx.stats.maximality_undecided;
       p.status = Status::degenerate;
       p.reason = m.reason;
-      result.points.push_back(p);
+      keep(p, stage, "");
       return;
     }
     ++ctx.stats.maximality_certified;
@@ -152,7 +175,7 @@ struct Assembler {
       if (lower(q) <= 0) {
         p.status = Status::degenerate;
         p.reason = "1 - r κ is not certainly positive at a foot (the disk is not smaller than osculating)";
-        result.points.push_back(p);
+        keep(p, stage, "");
         return;
       }
       S = S + kappa / q;
@@ -163,7 +186,10 @@ struct Assembler {
       p.status = Status::degenerate;
       p.reason = "role undecided: S = κ1/(1 - rκ1) + κ2/(1 - rκ2) not separable from 0 (radius critical to higher order)";
     }
-    result.points.push_back(p);
+    keep(p, stage,
+         std::string("Krawczyk: exactly one root; inner side; maximality certified (convex zones at the feet, no curve "
+                     "point inside elsewhere); role ") +
+             (p.role ? to_string(*p.role) : "?"));
   }
 
   void degenerate_dc(const RootRecord& root, const std::string& reason) {
@@ -172,7 +198,7 @@ struct Assembler {
     approximate(p, root.K_out);
     p.status = Status::degenerate;
     p.reason = reason;
-    result.points.push_back(p);
+    keep(p, "distance-critical", "");
   }
 
   // Plain-double description of a degenerate box (center: midpoint of the feet pair / circumcenter).
@@ -237,17 +263,22 @@ struct Assembler {
       fp.push_back(f);
     }
     fill(p, cx, cy, r, {root.K[0], root.K[1], root.K[2]}, fp);
-    if (upper(r) <= 0) return;
+    const char* stage = "junction";
+    if (upper(r) <= 0) {
+      log(p, stage, ExplainOutcome::rejected, "Krawczyk-proven root with a radius <= 0 (disk on the wrong side)");
+      return;
+    }
     if (lower(r) <= 0) {
       p.status = Status::degenerate;
       p.reason = "radius not certainly positive";
-      result.points.push_back(p);
+      keep(p, stage, "");
       return;
     }
     const MaximalityResult m = certify_contact_disk(ctx, to_ivl(cx), to_ivl(cy), to_ivl(sqr(r)),
                                                     {to_ivl(root.K[0]), to_ivl(root.K[1]), to_ivl(root.K[2])});
     if (m.status == Maximality::not_maximal) {
       ++ctx.stats.maximality_rejected;
+      log(p, stage, ExplainOutcome::rejected, "Krawczyk-proven root, not maximal: " + m.reason);
       return;
     }
     if (m.status == Maximality::undecided) {
@@ -257,7 +288,9 @@ struct Assembler {
     } else {
       ++ctx.stats.maximality_certified;
     }
-    result.points.push_back(p);
+    keep(p, stage,
+         "Krawczyk: exactly one root (w1, w2, w3, r); maximality certified (convex zones at the feet, no curve point "
+         "inside elsewhere)");
   }
 
   // ------------------------------------------------------------ end points
@@ -282,26 +315,33 @@ struct Assembler {
     if (cand.degenerate) {
       // Still drop it when the disk is certainly not maximal.
       const MaximalityResult m = certify_outside(ctx, to_ivl(cx), to_ivl(cy), to_ivl(rho2), {to_ivl(w) + Ivl(-1e-3, 1e-3)});
-      if (m.status == Maximality::not_maximal) return;
+      if (m.status == Maximality::not_maximal) {
+        log(p, "end point", ExplainOutcome::rejected, "osculating disk not maximal: " + m.reason);
+        return;
+      }
       p.status = Status::degenerate;
       p.reason = cand.reason;
-      result.points.push_back(p);
+      keep(p, "end point", "");
       return;
     }
     Rational wl, wh;
     std::string why;
     if (!end_point_zone(ctx.ex, j, cand.s, wl, wh, why)) {
       const MaximalityResult m = certify_outside(ctx, to_ivl(cx), to_ivl(cy), to_ivl(rho2), {to_ivl(w) + Ivl(-1e-3, 1e-3)});
-      if (m.status == Maximality::not_maximal) return;
+      if (m.status == Maximality::not_maximal) {
+        log(p, "end point", ExplainOutcome::rejected, "osculating disk not maximal: " + m.reason);
+        return;
+      }
       p.status = Status::degenerate;
       p.reason = why;
-      result.points.push_back(p);
+      keep(p, "end point", "");
       return;
     }
     const Ivl zone(to_double_up(wl), to_double_down(wh));  // inward: stays inside the proven stretch
     const MaximalityResult m = certify_outside(ctx, to_ivl(cx), to_ivl(cy), to_ivl(rho2), {zone});
     if (m.status == Maximality::not_maximal) {
       ++ctx.stats.maximality_rejected;
+      log(p, "end point", ExplainOutcome::rejected, "curvature maximum, but the osculating disk is not maximal: " + m.reason);
       return;
     }
     if (m.status == Maximality::undecided) {
@@ -311,7 +351,9 @@ struct Assembler {
     } else {
       ++ctx.stats.maximality_certified;
     }
-    result.points.push_back(p);
+    keep(p, "end point",
+         "exact curvature maximum (Sturm); Tait–Kneser zone around the foot, no curve point inside the osculating disk "
+         "elsewhere");
   }
 };
 
@@ -403,6 +445,8 @@ std::vector<DegenerateBox> cluster_degenerate(const std::vector<DegenerateBox>& 
 MedialResult solve_exact(const LoadedCurve& curve, const ExactOptions& options, ExactStats* stats) {
   const auto t_start = Clock::now();
   SolverContext ctx(curve.spans, curve.diagonal);
+  ctx.explain = options.explain;
+  if (ctx.explain && ctx.explain->radius == 0) ctx.explain->radius = 0.02 * curve.diagonal;
   Assembler as{curve, ctx};
   as.prec.digits = options.digits > 0 ? options.digits : 30;
   as.prec.bits = static_cast<mpfr_prec_t>(std::ceil(as.prec.digits * 3.33)) + 96;
@@ -432,7 +476,7 @@ MedialResult solve_exact(const LoadedCurve& curve, const ExactOptions& options, 
     as.approximate(p, d.w);
     p.status = Status::degenerate;
     p.reason = d.reason;
-    as.result.points.push_back(p);
+    as.keep(p, "distance-critical", "");
   }
   for (const auto& r : jn.roots) as.junction(r);
   for (const auto& d : cluster_degenerate(jn.degenerate, ctx.ex.n)) {
@@ -441,7 +485,7 @@ MedialResult solve_exact(const LoadedCurve& curve, const ExactOptions& options, 
     as.approximate(p, d.w);
     p.status = Status::degenerate;
     p.reason = d.reason;
-    as.result.points.push_back(p);
+    as.keep(p, "junction", "");
   }
   ctx.stats.seconds_certify = seconds_since(t);
 

@@ -2,6 +2,7 @@
 // The exact path's medial-axis transition points: every answer is `certified` (proven by interval arithmetic
 // under rigorous rounding, Krawczyk uniqueness and a maximality certificate) or `degenerate` with a reason.
 #include "reference/curve_input.hpp"
+#include "reference/explain_log.hpp"
 #include "reference/interval_solver.hpp"
 #include "reference/medial_result.hpp"
 
@@ -9,6 +10,7 @@ namespace gsm {
 
 struct ExactOptions {
   int digits = 0;  // 0: enclosure width <= 1e-30 x diagonal; else width <= 10^-digits x diagonal
+  ExplainLog* explain = nullptr;  // when set, candidates near explain->at are recorded with their outcome
 };
 
 // All transition points of the medial axis of the region bounded by `curve` (validated, counter-clockwise).

@@ -11,6 +11,8 @@
 
 namespace gsm {
 
+struct ExplainLog;
+
 // Counters of the exact solver (all searches together).
 struct ExactStats {
   long boxes = 0;                 // boxes examined in all subdivisions
@@ -45,6 +47,7 @@ struct SolverContext {
   double diagonal = 0;
   double rmax = 0;  // an upper bound of any inscribed radius
   ExactStats stats;
+  ExplainLog* explain = nullptr;  // candidate log (gsm explain); null: nothing recorded
 
   explicit SolverContext(const std::vector<RationalSpan>& spans, double diagonal);
   // MPFI tables per precision (built on first use).

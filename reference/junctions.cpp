@@ -1,5 +1,7 @@
 #include "reference/junctions.hpp"
 
+#include "reference/explain_log.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <type_traits>
@@ -206,6 +208,36 @@ void count(ExactStats& st, Why w) {
   }
 }
 
+const char* why_text(Why w) {
+  switch (w) {
+    case Why::equations: return "0 not in F: the centers seen from two feet cannot coincide";
+    case Why::side: return "disk on the wrong side (a foot lies behind the other foot's tangent line)";
+    case Why::inside: return "curve point certainly inside the disk (sample point)";
+    case Why::radius: return "radii seen from the feet cannot agree (pair radii, osculating radius)";
+    case Why::cone: return "tangent cone: two close feet admit no common disk";
+    case Why::monotone: return "feet on a stretch of monotone curvature (Tait–Kneser: nested osculating circles)";
+    case Why::keep: break;
+  }
+  return "kept";
+}
+
+// Search-box record for the candidate log: the center enclosure seen from the first foot.
+template <class I>
+void log_box(SolverContext& ctx, const Box<I, 3>& W, const I& R, ExplainOutcome o, const char* reason) {
+  if (!ctx.explain || !(upper(R) < ctx.rmax)) return;
+  const FootBox<I> f = foot_box(Tables<I>::curve(ctx), W[0]);
+  const I cx = f.p.x + R * f.nx, cy = f.p.y + R * f.ny;
+  ExplainRecord r;
+  r.stage = "junction search";
+  r.outcome = o;
+  r.reason = reason;
+  r.center = {mid(cx), mid(cy)};
+  r.center_halfwidth = 0.5 * std::max(width(cx), width(cy));
+  r.radius = mid(R);
+  for (int i = 0; i < 3; ++i) r.feet.push_back(mid(W[i]));
+  ctx.explain->add(std::move(r), true);
+}
+
 // ------------------------------------------------------------------------- triple search
 template <class I>
 Why triple_exclude(SolverContext& ctx, const Box<I, 3>& W, I& R) {
@@ -304,6 +336,7 @@ bool junction_search(SolverContext& ctx, const Box<I, 3>& start, int start_depth
     const Why why = triple_exclude<I>(ctx, W, R);
     if (why != Why::keep) {
       count(st, why);
+      if (ctx.explain) log_box<I>(ctx, W, R, ExplainOutcome::rejected, why_text(why));
       continue;
     }
     {
@@ -326,6 +359,7 @@ bool junction_search(SolverContext& ctx, const Box<I, 3>& start, int start_depth
           X, [&](const Box<I, 4>& B, Box<I, 4>& F, IMat<I, 4>* J) { junction_system<I>(tab, B, F, J); });
       if (k.status == KStatus::proven) {
         ++st.krawczyk_proofs;
+        if (ctx.explain) log_box<I>(ctx, W, R, ExplainOutcome::certified, "Krawczyk: K(X) inside X, exactly one root");
         add_root(out.roots,
                  make_root(3, std::vector<I>{k.K[0], k.K[1], k.K[2], k.K[3]}, std::vector<I>{X[0], X[1], X[2], X[3]}),
                  n, st);
@@ -333,6 +367,7 @@ bool junction_search(SolverContext& ctx, const Box<I, 3>& start, int start_depth
       }
       if (k.status == KStatus::excluded) {
         ++st.excluded_krawczyk;
+        if (ctx.explain) log_box<I>(ctx, W, R, ExplainOutcome::rejected, "Krawczyk: K(X) misses X, no root");
         continue;
       }
       // Unknown: every root of the box lies in K(X) ∩ X; shrink the box to it and look again while that pays.
@@ -363,6 +398,7 @@ bool junction_search(SolverContext& ctx, const Box<I, 3>& start, int start_depth
           if (budget < 0) return false;
         }
         ++st.degenerate_boxes;
+        if (ctx.explain) log_box<I>(ctx, W, R, ExplainOutcome::degenerate, degenerate_reason);
         if (std::getenv("GSM_DEBUG_BOXES")) {
           const I H = cyclic_hull(cyclic_hull(W[0], W[1], n), W[2], n);
           std::fprintf(stderr, "  cap box [%.17g %.3g] [%.17g %.3g] [%.17g %.3g] R [%.6g %.6g] ksc %d\n", lower(W[0]), width(W[0]), lower(W[1]), width(W[1]), lower(W[2]), width(W[2]), lower(R), upper(R), kappa_sign_changes(tab, H));
