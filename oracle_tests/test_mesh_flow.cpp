@@ -7,7 +7,6 @@
 
 #include "robust/mesh/flow.hpp"
 #include "robust/mesh/lscm.hpp"
-#include "robust/mesh/skeleton.hpp"
 #include "robust/mesh/slices.hpp"
 #include "robust/mesh/surface_io.hpp"
 #include "robust/mesh/tet.hpp"
@@ -113,12 +112,12 @@ TEST_CASE("a flow line leaving the boundary slides along the face, and along the
 }
 
 TEST_CASE("slices where LSCM flips triangles are flattened flip-free by the convex fallback") {
-  // couplingdown with its --auto constraints and the default TetGen switches of the first implementation: these
-  // levels gave LSCM flips (rejected before the fallback existed).
+  // couplingdown with the constraints `gsm slices --auto` picks (fixed here: CGAL's skeleton orders sets by handle
+  // address, so a second call in one process can pick others) and the first implementation's TetGen switches:
+  // these levels gave LSCM flips (rejected before the fallback existed).
   SurfaceMesh surface;
   const TetMesh m = load_tet_mesh(meshes + "couplingdown.off", "pq1.5Y", surface);
-  const AutoConstraints a = auto_constraints(surface);
-  const HarmonicResult h = solve_harmonic(m, {a.min_vertex}, {a.max_vertex}, {});
+  const HarmonicResult h = solve_harmonic(m, {1562}, {1486}, {});
   std::vector<double> sorted = h.values;
   std::sort(sorted.begin(), sorted.end());
   int lscm_flipped = 0, fallbacks = 0;

@@ -1,0 +1,208 @@
+// Every closed mesh through `gsm slices --auto --slices 24`, each mesh its own test: the bundled fixtures/meshes
+// always, and the surfaces (.off) and the Medit tet mesh (.mesh) of ../shared/meshes when that folder is present
+// (the test "shared corpus present" says plainly when it is not). Checks on the written output: harmonic values
+// in [0, 1] with the maximum-principle counts reported, eps_i reported, every slice boundary closed, no flipped uv
+// triangle, every genus-0 component flattened, and every curve within tolerance or carrying a note.
+#include <doctest/doctest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "oracle_tests/dynamic_cases.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path bundled = fs::path(GSM_FIXTURES) / "meshes";
+const fs::path shared = fs::path(GSM_SHARED) / "meshes";
+constexpr int slice_count = 24;
+
+std::vector<fs::path>& mesh_files() {
+  static std::vector<fs::path> files;
+  return files;
+}
+std::vector<std::string>& case_names() {
+  static std::vector<std::string> names;
+  return names;
+}
+
+struct Ply {
+  std::vector<std::array<double, 5>> vertices;  // x y z [u v]
+  std::vector<std::array<int, 3>> triangles;
+  bool has_uv = false;
+};
+
+Ply read_ply(const fs::path& path) {
+  std::ifstream in(path);
+  REQUIRE_MESSAGE(in, "cannot open " << path.string());
+  Ply ply;
+  std::string line;
+  std::size_t nv = 0, nf = 0;
+  while (std::getline(in, line) && line != "end_header") {
+    std::istringstream s(line);
+    std::string a, b, c;
+    s >> a >> b >> c;
+    if (a == "element" && b == "vertex") nv = std::stoul(c);
+    if (a == "element" && b == "face") nf = std::stoul(c);
+    if (a == "property" && c == "u") ply.has_uv = true;
+  }
+  ply.vertices.resize(nv);
+  for (auto& v : ply.vertices)
+    for (int k = 0; k < (ply.has_uv ? 5 : 3); ++k) in >> v[k];
+  ply.triangles.resize(nf);
+  for (auto& t : ply.triangles) {
+    int three = 0;
+    in >> three >> t[0] >> t[1] >> t[2];
+    REQUIRE(three == 3);
+  }
+  REQUIRE_MESSAGE(in, "truncated " << path.string());
+  return ply;
+}
+
+// Boundary edges (directed edges without their twin) must form closed loops: at every vertex as many boundary
+// edges leave as arrive, at most one each (the slices are manifold). Returns the number of loops, -1 if not closed.
+int closed_boundary_loops(const Ply& ply) {
+  std::set<std::pair<int, int>> directed;
+  for (const auto& t : ply.triangles)
+    for (int k = 0; k < 3; ++k) directed.insert({t[k], t[(k + 1) % 3]});
+  std::map<int, int> next, in_degree;
+  for (const auto& [a, b] : directed)
+    if (!directed.count({b, a})) {
+      if (!next.emplace(a, b).second) return -1;
+      if (++in_degree[b] > 1) return -1;
+    }
+  for (const auto& [a, b] : next)
+    if (!next.count(b)) return -1;
+  int loops = 0;
+  std::set<int> seen;
+  for (const auto& [start, b] : next) {
+    if (seen.count(start)) continue;
+    ++loops;
+    for (int v = start; !seen.count(v); v = next.at(v)) seen.insert(v);
+  }
+  return loops;
+}
+
+void run_mesh(std::size_t index) {
+  if (index == 0) {
+    if (!fs::is_directory(shared))
+      MESSAGE(shared.string() << " is not present: only the bundled meshes of fixtures/meshes were run through gsm slices");
+    else
+      MESSAGE(shared.string() << " is present: its meshes are run too");
+    CHECK(fs::is_directory(bundled));
+    return;
+  }
+  const fs::path& file = mesh_files().at(index - 1);
+  INFO("mesh " << file.string());
+  REQUIRE_MESSAGE(fs::exists(GSM_CLI), "gsm binary missing at " GSM_CLI " (build target gsm first)");
+  const fs::path dir = fs::temp_directory_path() / ("gsm_mesh_corpus_" + std::to_string(::getpid())) / file.filename();
+  fs::remove_all(dir);
+  fs::create_directories(dir.parent_path());
+  const std::string log = dir.string() + ".log", err = dir.string() + ".err";
+  const std::string command = std::string(GSM_CLI) + " slices '" + file.string() + "' --auto --slices " +
+                              std::to_string(slice_count) + " -o '" + dir.string() + "' > '" + log + "' 2> '" + err + "'";
+  const int status = std::system(command.c_str());
+  std::ifstream err_in(err);
+  std::stringstream err_text;
+  err_text << err_in.rdbuf();
+  REQUIRE_MESSAGE(WIFEXITED(status), "gsm slices died: " << err_text.str());
+  REQUIRE_MESSAGE(WEXITSTATUS(status) == 0, "gsm slices exit " << WEXITSTATUS(status) << ": " << err_text.str());
+  std::ifstream manifest_in(dir / "manifest.json");
+  const auto m = nlohmann::json::parse(manifest_in);
+
+  const auto& h = m["harmonic"];
+  CHECK(h["residual"].get<double>() < 1e-8);
+  CHECK(h["min_free"].get<double>() >= 0);
+  CHECK(h["max_free"].get<double>() <= 1);
+  CHECK(h["outside_range"].get<long>() == 0);
+  REQUIRE(h.contains("interior_extrema"));
+  const auto& spacing = m["spacing"];
+  REQUIRE(m["slices"].size() == slice_count);
+
+  int components = 0, notes = 0, fallbacks = 0, not_flattened = 0;
+  double eps_max = 0;
+  for (const auto& s : m["slices"]) {
+    CAPTURE(s["index"].get<int>());
+    const double eps = s["epsilon"].get<double>();
+    CHECK(std::isfinite(eps));
+    CHECK(eps > 0);
+    eps_max = std::max(eps_max, eps);
+    CHECK(!s["components"].empty());
+    for (const auto& c : s["components"]) {
+      ++components;
+      CAPTURE(c["mesh"].get<std::string>());
+      const Ply ply = read_ply(dir / c["mesh"].get<std::string>());
+      REQUIRE(!ply.triangles.empty());
+      const int loops = closed_boundary_loops(ply);
+      CHECK(loops >= 1);  // closed, and every slice reaches the surface
+      CHECK(loops == c["holes"].get<int>() + 1);
+      const bool flattened = c["flattened"].get<bool>();
+      CHECK(flattened == ply.has_uv);
+      if (c["genus"].get<int>() == 0) CHECK_MESSAGE(flattened, "genus-0 component not flattened: " << c.value("note", ""));
+      else ++not_flattened;
+      if (flattened) {
+        CHECK(c["flipped"].get<int>() == 0);
+        std::size_t flipped = 0;
+        for (const auto& t : ply.triangles) {
+          const auto &a = ply.vertices[t[0]], &b = ply.vertices[t[1]], &q = ply.vertices[t[2]];
+          flipped += !((b[3] - a[3]) * (q[4] - a[4]) - (b[4] - a[4]) * (q[3] - a[3]) > 0);
+        }
+        CHECK(flipped == 0);
+        const std::string method = c["flatten_method"].get<std::string>();
+        CHECK((method == "lscm" || method == "mean_value" || method == "tutte"));
+        fallbacks += method != "lscm";
+      }
+      if (c.contains("note")) ++notes;
+      else {
+        REQUIRE(!c["curve"].is_null());
+        CHECK(c["fit_error"].get<double>() <= c["fit_tolerance"].get<double>());
+        CHECK(fs::exists(dir / c["curve"].get<std::string>()));
+      }
+    }
+  }
+  MESSAGE(file.filename().string() << ": " << m["tet_mesh"]["tets"] << " tets; harmonic in [" << h["min_free"] << ", "
+                                   << h["max_free"] << "], " << h["outside_range"] << " outside [0, 1], "
+                                   << h["interior_extrema"] << " free vertices without a lower or higher neighbour; "
+                                   << components << " components, " << fallbacks << " flattened by the convex fallback, "
+                                   << not_flattened << " of genus > 0, " << notes << " with a note; eps_i up to "
+                                   << eps_max << ", " << spacing["stalled_lines"] << " stalled flow lines");
+  fs::remove_all(dir);
+  fs::remove(log);
+  fs::remove(err);
+}
+
+int register_meshes() {
+  std::vector<fs::path> found;
+  std::set<std::string> bundled_names;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(bundled, ec))
+    if (entry.path().extension() == ".off") found.push_back(entry.path()), bundled_names.insert(entry.path().filename());
+  std::vector<fs::path> more;
+  for (const auto& entry : fs::directory_iterator(shared, ec)) {
+    const auto ext = entry.path().extension();
+    if ((ext == ".off" || ext == ".mesh") && !bundled_names.count(entry.path().filename())) more.push_back(entry.path());
+  }
+  std::sort(found.begin(), found.end());
+  std::sort(more.begin(), more.end());
+  found.insert(found.end(), more.begin(), more.end());
+  case_names().push_back("shared corpus present");
+  for (const auto& f : found) {
+    mesh_files().push_back(f);
+    case_names().push_back((f.parent_path() == bundled ? "bundled " : "shared ") + f.filename().string());
+  }
+  if (found.empty()) case_names().clear();
+  return gsm::testing::register_cases(case_names(), run_mesh, __FILE__, "no .off mesh found in fixtures/meshes");
+}
+
+const int registered_meshes = register_meshes();
+
+}  // namespace
