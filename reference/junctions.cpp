@@ -323,11 +323,6 @@ bool junction_search(SolverContext& ctx, const Box<I, 3>& start, int start_depth
     ++st.boxes;
     if (--budget < 0) return false;
     const Box<I, 3>& W = it.w;
-    if (budget < 12 && std::getenv("GSM_DEBUG_BOXES")) {
-      I Rd; const Why wy = triple_exclude<I>(ctx, W, Rd);
-      const I H = cyclic_hull(cyclic_hull(W[0], W[1], n), W[2], n);
-      std::fprintf(stderr, "  box d=%d [%.12g %.3g] [%.12g %.3g] [%.12g %.3g] R [%.6g %.6g] why %d ksc %d\n", it.depth, lower(W[0]), width(W[0]), lower(W[1]), width(W[1]), lower(W[2]), width(W[2]), lower(Rd), upper(Rd), (int)wy, kappa_sign_changes(tab, H));
-    }
     if ((same[0] && lower(W[0]) >= upper(W[1])) || (same[1] && lower(W[1]) >= upper(W[2]))) {
       ++st.excluded_order;
       continue;
@@ -399,10 +394,6 @@ bool junction_search(SolverContext& ctx, const Box<I, 3>& start, int start_depth
         }
         ++st.degenerate_boxes;
         if (ctx.explain) log_box<I>(ctx, W, R, ExplainOutcome::degenerate, degenerate_reason);
-        if (std::getenv("GSM_DEBUG_BOXES")) {
-          const I H = cyclic_hull(cyclic_hull(W[0], W[1], n), W[2], n);
-          std::fprintf(stderr, "  cap box [%.17g %.3g] [%.17g %.3g] [%.17g %.3g] R [%.6g %.6g] ksc %d\n", lower(W[0]), width(W[0]), lower(W[1]), width(W[1]), lower(W[2]), width(W[2]), lower(R), upper(R), kappa_sign_changes(tab, H));
-        }
         out.degenerate.push_back({{W[0], W[1], W[2]}, degenerate_reason});
         if (out.degenerate.size() > 4096) return false;
         continue;
