@@ -304,7 +304,12 @@ struct Assembler {
     if (cand.s.lo != cand.s.hi) refine(cand, Rational(mpz_class(1), mpz_class(1) << static_cast<unsigned>(prec.bits - 8)));
     Mp w;
     mpfi_interv_q(w.v, Rational(Rational(j) + cand.s.lo).get_mpq_t(), Rational(Rational(j) + cand.s.hi).get_mpq_t());
-    const CurvePoint2<Mp> f = eval_point2(tab, w);
+    // Evaluate on the candidate's own span: at a knot where degree 2 has a curvature jump, the osculating circle is
+    // the one of the side the curvature maximum is reached from (eval_point2 at an integer w takes the right side).
+    Mp s;
+    mpfi_interv_q(s.v, cand.s.lo.get_mpq_t(), cand.s.hi.get_mpq_t());
+    const CurvePoint2<Mp> f{horner(tab.pos[j][0], s), horner(tab.pos[j][1], s), horner(tab.du[j][0], s),
+                            horner(tab.du[j][1], s),  horner(tab.duu[j][0], s), horner(tab.duu[j][1], s)};
     const Mp sp2 = sqr(f.tx) + sqr(f.ty);
     const Mp cr = f.tx * f.ay - f.ty * f.ax;
     const Mp k = sp2 / cr;
