@@ -20,6 +20,9 @@ gsm::cli::Action setup_slices(CLI::App& sub) {
   sub.add_option("--slices", o->slices, "number of levels, uniform in f")->check(CLI::PositiveNumber);
   sub.add_option("--epsilon", o->epsilon, "target longest gradient-flow path between consecutive slices")
       ->check(CLI::PositiveNumber);
+  sub.add_option("--flow-seeds", o->flow_seeds,
+                 "flow lines traced per level for eps_i (one per crossed tet up to this many; see docs/slices.md)")
+      ->capture_default_str()->check(CLI::PositiveNumber);
   sub.add_option("--max-slices", o->max_slices, "refuse an --epsilon that needs more levels")->capture_default_str()->check(CLI::PositiveNumber);
   sub.add_option("-o,--output", o->output_dir, "output directory (must be empty or absent unless --force)")->required();
   sub.add_flag("--force", o->force, "write into a non-empty output directory (replaces its manifest.json and slice_* files)");

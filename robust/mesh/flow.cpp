@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <string>
@@ -224,10 +225,14 @@ std::vector<std::pair<int, Point3>> FlowTracer::seeds(double c, std::size_t max_
                       [&](int x, int y) { return dot(grad_[x], grad_[x]) < dot(grad_[y], grad_[y]); });
     chosen.assign(order.begin(), order.begin() + slow);
     std::sort(chosen.begin(), chosen.end());
-    const std::size_t rest = max_seeds - slow;
-    for (std::size_t i = 0; i < rest; ++i) {
-      const int t = crossed[i * crossed.size() / rest];
-      if (!std::binary_search(chosen.begin(), chosen.begin() + slow, t)) chosen.push_back(t);
+    // The others by a fixed pseudo-random priority per tet, so nearby levels share most of their sample (a
+    // stride would pick a different set whenever one tet enters or leaves the crossed list).
+    const double keep = double(max_seeds - slow) / double(crossed.size());
+    for (int t : crossed) {
+      std::uint64_t h = std::uint64_t(t) * 0x9E3779B97F4A7C15ull;
+      h ^= h >> 31, h *= 0xBF58476D1CE4E5B9ull, h ^= h >> 29;
+      if (double(h >> 11) * 0x1.0p-53 < keep && !std::binary_search(chosen.begin(), chosen.begin() + slow, t))
+        chosen.push_back(t);
     }
   }
   std::vector<std::pair<int, Point3>> out;

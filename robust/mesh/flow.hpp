@@ -40,7 +40,8 @@ class FlowTracer {
 
   // Seed points on level c: one per tet that the level crosses (f_min < c <= f_max), at the centroid of the level
   // polygon in that tet (a point of the slice inside the tet). When there are more than max_seeds, keeps the
-  // max_seeds / 4 tets with the smallest |grad f| (where flow lines are longest) and an even stride of the rest.
+  // max_seeds / 4 tets with the smallest |grad f| (where flow lines are longest) and about 3 max_seeds / 4 of the rest,
+  // chosen by a fixed pseudo-random priority per tet (so nearby levels share most of their seeds).
   std::vector<std::pair<int, Point3>> seeds(double c, std::size_t max_seeds) const;
 
   // Longest flow path from level a to level b (b >= 1 means up to the top: lines end where they stall near the
@@ -85,6 +86,6 @@ struct EpsilonSpacing {
 EpsilonSpacing epsilon_spacing(const FlowTracer& tracer, double E, int max_levels, std::size_t max_seeds);
 
 // Default number of seed lines per level.
-inline constexpr std::size_t default_flow_seeds = 2000;
+inline constexpr std::size_t default_flow_seeds = 20000;
 
 }  // namespace gsm::mesh

@@ -298,7 +298,17 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   std::vector<double> levels = spacing.levels;
   std::vector<double> sorted_f = harmonic.values;
   std::sort(sorted_f.begin(), sorted_f.end());
-  for (auto& c : levels) c = separate_level(sorted_f, c);
+  // Keep the levels' order and spacing: in flat regions of f (e.g. a big body between point constraints) --epsilon
+  // levels can be 1e-5 apart, so each may move by at most a tenth of the distance to its neighbours.
+  {
+    const std::vector<double> planned = levels;
+    for (std::size_t i = 0; i < levels.size(); ++i) {
+      const double lo = i > 0 ? planned[i] - planned[i - 1] : planned[i];
+      const double hi = i + 1 < planned.size() ? planned[i + 1] - planned[i] : 1 - planned[i];
+      const double room = 0.1 * std::min(lo, hi);
+      levels[i] = separate_level(sorted_f, planned[i], std::min(1e-7, room / 200));
+    }
+  }
   // eps_i for the levels actually used: slice i to slice i+1, the last one to the top, and f = 0 to the first.
   const int n = static_cast<int>(levels.size());
   std::vector<FlowGap> gaps(n);

@@ -53,7 +53,7 @@ struct SlicesOptions {
   bool automatic = false;
   int slices = 0;        // > 0: uniform levels
   double epsilon = 0;    // > 0: flow-length spacing (epsilon_spacing in flow.hpp)
-  std::size_t flow_seeds = 2000;  // flow lines traced per level for eps_i
+  std::size_t flow_seeds = default_flow_seeds;  // flow lines traced per level for eps_i
   int max_slices = 2000; // an --epsilon that needs more levels is an input error
   Solver solver = Solver::cg;
   fit::FitOptions fit;
