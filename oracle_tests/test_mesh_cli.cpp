@@ -102,3 +102,28 @@ TEST_CASE("--auto chooses and reports its constraints") {
   CHECK(m["constraints"]["min"][0]["vertex"] != m["constraints"]["max"][0]["vertex"]);
   fs::remove_all(dir);
 }
+
+TEST_CASE("--epsilon: every eps_i at E but the last, reported in the manifest; too many levels is an input error") {
+  const fs::path dir = scratch / "epsilon";
+  fs::remove_all(dir);
+  const std::string torus = meshes + "torus.off --min=-2,0,0 --max 2,0,0 ";
+  REQUIRE(gsm(torus + "--epsilon 0.5 -o " + dir.string(), "epsilon").code == 0);
+  std::ifstream in(dir / "manifest.json");
+  const auto m = nlohmann::json::parse(in);
+  CHECK(m["spacing"]["mode"] == "epsilon");
+  CHECK(m["spacing"]["target"] == 0.5);
+  CHECK(m["spacing"]["epsilon_first"].get<double>() == doctest::Approx(0.5).epsilon(0.02));
+  const auto& slices = m["slices"];
+  REQUIRE(slices.size() >= 3);
+  for (std::size_t i = 0; i < slices.size(); ++i) {
+    CAPTURE(i);
+    const double eps = slices[i]["epsilon"].get<double>();
+    if (i + 1 < slices.size()) CHECK(eps == doctest::Approx(0.5).epsilon(0.02));
+    else CHECK(eps <= 0.5 * 1.02);
+    CHECK(slices[i]["epsilon_seeds"].get<int>() > 0);
+    for (const auto& c : slices[i]["components"]) CHECK(c["flatten_method"] == "lscm");
+  }
+  fs::remove_all(dir);
+  check_one_error_line(gsm(torus + "--epsilon 0.05 --max-slices 3 -o " + dir.string(), "epsilon"), "--max-slices");
+  CHECK(!fs::exists(dir));
+}

@@ -2,7 +2,8 @@
 // always, and the surfaces (.off) and the Medit tet mesh (.mesh) of ../shared/meshes when that folder is present
 // (the test "shared corpus present" says plainly when it is not). Checks on the written output: harmonic values
 // in [0, 1] with the maximum-principle counts reported, eps_i reported, every slice boundary closed, no flipped uv
-// triangle, every genus-0 component flattened, and every curve within tolerance or carrying a note.
+// triangle, every genus-0 component flattened, and every curve within tolerance or carrying a note. Then
+// --epsilon E with E a third of the largest eps_i of that run: increasing levels, every eps_i at E within 2% but the last (<= E).
 #include <doctest/doctest.h>
 #include <sys/wait.h>
 
@@ -169,7 +170,36 @@ void run_mesh(std::size_t index) {
       }
     }
   }
-  MESSAGE(file.filename().string() << ": " << m["tet_mesh"]["tets"] << " tets; harmonic in [" << h["min_free"] << ", "
+  // --epsilon with E = a third of the largest eps_i of the uniform run (so at least two levels are needed): every
+  // gap but the last at E, the last at most E.
+  const double E = eps_max / 3;
+  const fs::path edir = dir.string() + "_eps";
+  fs::remove_all(edir);
+  std::ostringstream eps_arg;
+  eps_arg.precision(17);
+  eps_arg << E;
+  const std::string eps_command = std::string(GSM_CLI) + " slices '" + file.string() + "' --auto --epsilon " + eps_arg.str() +
+                                  " -o '" + edir.string() + "' > '" + log + "' 2> '" + err + "'";
+  const int eps_status = std::system(eps_command.c_str());
+  REQUIRE_MESSAGE((WIFEXITED(eps_status) && WEXITSTATUS(eps_status) == 0), "gsm slices --epsilon failed");
+  std::ifstream eps_in(edir / "manifest.json");
+  const auto em = nlohmann::json::parse(eps_in);
+  const auto& es = em["slices"];
+  REQUIRE(!es.empty());
+  CHECK(em["spacing"]["epsilon_first"].get<double>() == doctest::Approx(E).epsilon(0.02));
+  for (std::size_t i = 0; i < es.size(); ++i) {
+    CAPTURE(i);
+    const double eps = es[i]["epsilon"].get<double>();
+    if (i + 1 < es.size()) {
+      CHECK(es[i]["value"].get<double>() < es[i + 1]["value"].get<double>());
+      CHECK(eps == doctest::Approx(E).epsilon(0.02));
+    } else {
+      CHECK(eps <= E * 1.02);
+    }
+  }
+  fs::remove_all(edir);
+
+  MESSAGE(file.filename().string() << ": " << es.size() << " levels for --epsilon " << E << "; " << m["tet_mesh"]["tets"] << " tets; harmonic in [" << h["min_free"] << ", "
                                    << h["max_free"] << "], " << h["outside_range"] << " outside [0, 1], "
                                    << h["interior_extrema"] << " free vertices without a lower or higher neighbour; "
                                    << components << " components, " << fallbacks << " flattened by the convex fallback, "
