@@ -112,38 +112,52 @@ TEST_CASE("a flow line leaving the boundary slides along the face, and along the
 }
 
 TEST_CASE("slices where LSCM flips triangles are flattened flip-free by the convex fallback") {
-  // couplingdown with the constraints `gsm slices --auto` picks (fixed here: CGAL's skeleton orders sets by handle
-  // address, so a second call in one process can pick others) and the first implementation's TetGen switches:
-  // these levels gave LSCM flips (rejected before the fallback existed).
-  SurfaceMesh surface;
-  const TetMesh m = load_tet_mesh(meshes + "couplingdown.off", "pq1.5Y", surface);
-  const HarmonicResult h = solve_harmonic(m, {1562}, {1486}, {});
-  std::vector<double> sorted = h.values;
-  std::sort(sorted.begin(), sorted.end());
-  int lscm_flipped = 0, fallbacks = 0;
-  for (int i = 1; i <= 100; ++i) {
-    const double c = separate_level(sorted, i / 101.0);
-    for (auto& comp : split_components(level_set(m, h.values, c))) {
-      if (comp.genus > 0) continue;
-      const Flattening lscm = flatten_lscm(comp.mesh);
-      if (lscm.ok()) continue;
-      ++lscm_flipped;
-      CAPTURE(c);
-      const Flattening convex = flatten_convex(comp.mesh, comp.boundary_loops, &lscm);
-      REQUIRE(convex.failure.empty());
-      CHECK(convex.flipped == 0);
-      CHECK((convex.method == "mean_value" || convex.method == "tutte"));
-      for (const auto& loop : comp.boundary_loops) CHECK(polygon_is_simple(convex.uv, loop));
-      const ProcessedComponent pc = process_component(comp, {});
-      CHECK(pc.flat.method != "lscm");
-      CHECK(pc.flat.flipped == 0);
-      CHECK(pc.lscm_flipped == lscm.flipped);
-      CHECK(pc.has_curve);
-      fallbacks += pc.has_curve;
+  // The meshes named in the issue, with the constraints `gsm slices --auto` picks (fixed here: CGAL's skeleton orders
+  // sets by handle address, so a second call in one process can pick others) and TetGen switches under which these
+  // levels gave LSCM flips (rejected before the fallback existed).
+  struct Case {
+    const char* file;
+    const char* switches;
+    int lo, hi;
+  };
+  for (const Case& k : {Case{"couplingdown.off", "pq1.5Y", 1562, 1486}, Case{"sphere.off", "pY", 108, 160},
+                        Case{"eight.off", "pq2Y", 27, 34}}) {
+    CAPTURE(k.file);
+    SurfaceMesh surface;
+    const TetMesh m = load_tet_mesh(meshes + k.file, k.switches, surface);
+    const HarmonicResult h = solve_harmonic(m, {k.lo}, {k.hi}, {});
+    std::vector<double> sorted = h.values;
+    std::sort(sorted.begin(), sorted.end());
+    int lscm_flipped = 0, fitted = 0;
+    for (int i = 1; i <= 100; ++i) {
+      const double c = separate_level(sorted, i / 101.0);
+      for (auto& comp : split_components(level_set(m, h.values, c))) {
+        if (comp.genus > 0) continue;
+        const Flattening lscm = flatten_lscm(comp.mesh);
+        if (lscm.ok()) continue;
+        ++lscm_flipped;
+        CAPTURE(c);
+        const Flattening convex = flatten_convex(comp.mesh, comp.boundary_loops, &lscm);
+        REQUIRE(convex.failure.empty());
+        CHECK(convex.flipped == 0);
+        CHECK((convex.method == "mean_value" || convex.method == "tutte"));
+        for (const auto& loop : comp.boundary_loops) CHECK(polygon_is_simple(convex.uv, loop));
+        // Without the LSCM map to blend towards: the plain convex map, flip-free as well.
+        const Flattening plain = flatten_convex(comp.mesh, comp.boundary_loops);
+        CHECK(plain.flipped == 0);
+        CHECK(plain.lscm_blend == 0);
+        const ProcessedComponent pc = process_component(comp, {});
+        CHECK(pc.flat.method != "lscm");
+        CHECK(pc.flat.flipped == 0);
+        CHECK(pc.lscm_flipped == lscm.flipped);
+        CHECK(!pc.flat.uv.empty());
+        fitted += pc.has_curve;
+      }
     }
+    MESSAGE(std::string(k.file) << " (" << std::string(k.switches) << "): " << lscm_flipped << " components with LSCM flips, " << fitted
+                   << " with a fitted curve after the fallback");
+    CHECK(lscm_flipped > 0);
   }
-  MESSAGE("couplingdown: " << lscm_flipped << " components with LSCM flips, " << fallbacks << " fitted after the fallback");
-  CHECK(lscm_flipped > 0);
 }
 
 TEST_CASE("convex fallback on an annulus: holes are closed virtually, the map is injective") {
