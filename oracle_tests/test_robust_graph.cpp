@@ -9,6 +9,7 @@
 #include "reference/curve_input.hpp"
 #include "reference/exact_medial.hpp"
 #include "reference/medial_topology.hpp"
+#include "robust/curve_eval.hpp"
 #include "robust/fast_medial.hpp"
 #include "robust/medial_graph.hpp"
 
@@ -79,7 +80,22 @@ TEST_CASE("exact results: every boundary-walk edge is confirmed by tracing") {
   CHECK(graph.complete);
   CHECK(graph.notes.empty());
   CHECK(exact.edges.size() == 6);
-  for (const auto& e : exact.edges) CHECK(e.samples.size() > 3);
+  // Refined samples lie on the bitangent locus to double precision: |C(u1) + r N1 - C(u2) - r N2| ~ 1e-16.
+  const CurveEvaluator eval(curve.fast);
+  double worst = 0;
+  for (const auto& e : exact.edges) {
+    CHECK(e.samples.size() > 3);
+    for (std::size_t k = 1; k + 1 < e.samples.size(); ++k) {
+      const auto& s = e.samples[k];
+      const CurveJet a = eval.jet(s[3]), b = eval.jet(s[4]);
+      const double la = std::hypot(a.d1[0], a.d1[1]), lb = std::hypot(b.d1[0], b.d1[1]);
+      const double fx = a.p[0] - s[2] * a.d1[1] / la - b.p[0] + s[2] * b.d1[1] / lb;
+      const double fy = a.p[1] + s[2] * a.d1[0] / la - b.p[1] - s[2] * b.d1[0] / lb;
+      worst = std::max(worst, std::hypot(fx, fy));
+      CHECK(std::hypot(s[0] - (a.p[0] - s[2] * a.d1[1] / la), s[1] - (a.p[1] + s[2] * a.d1[0] / la)) < 1e-13 * exact.diagonal);
+    }
+  }
+  CHECK(worst < 1e-13 * exact.diagonal);
 }
 
 TEST_CASE("the checker agrees with the exact result itself and catches planted errors") {

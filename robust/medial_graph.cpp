@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 
+#include "reference/edge_refinement.hpp"
 #include "reference/medial_topology.hpp"
 
 namespace gsm {
@@ -56,6 +57,10 @@ GraphReport add_medial_edges(const LoadedCurve& curve, MedialResult& result, con
     }
   result.edges = std::move(edges);
   report.complete = confirmed && traced.complete();
+  const RefinementReport refined = refine_edge_samples(curve, result);
+  if (refined.kept)
+    report.notes.push_back(std::to_string(refined.kept) + " of " + std::to_string(refined.kept + refined.refined) +
+                           " edge samples kept at double precision (refinement singular next to end points)");
   return report;
 }
 

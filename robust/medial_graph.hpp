@@ -1,7 +1,8 @@
 #pragma once
 // Medial edges for either path's result. Fast results get their topology from tracing alone; exact results get it
 // from the boundary walk (reference/medial_topology.hpp), and tracing, an independent construction, must confirm
-// every edge: the traced curve leaving one end of each walk edge arrives at its other end.
+// every edge: the traced curve leaving one end of each walk edge arrives at its other end. Exact results' samples
+// are then refined on the exact curve in MPFR (reference/edge_refinement.hpp).
 #include <string>
 #include <vector>
 
