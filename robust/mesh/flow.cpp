@@ -21,7 +21,7 @@ Vec axpy(double s, const Vec& x, const Vec& y) { return {y[0] + s * x[0], y[1] +
 double norm(const Vec& a) { return std::sqrt(dot(a, a)); }
 
 constexpr double on_face_tol = 1e-9;   // barycentric coordinate below which a point counts as on the face
-constexpr int max_steps = 200000;
+constexpr int max_steps = 20000;     // per line; a line crossing the kitten (186k tets) takes a few hundred
 
 }  // namespace
 
