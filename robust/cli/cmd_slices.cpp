@@ -22,7 +22,7 @@ gsm::cli::Action setup_slices(CLI::App& sub) {
       ->check(CLI::PositiveNumber);
   sub.add_option("--flow-seeds", o->flow_seeds,
                  "flow lines traced per level for eps_i (one per crossed tet up to this many; see docs/slices.md)")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()->check(CLI::Range(1, 100000000));
   sub.add_option("--max-slices", o->max_slices, "refuse an --epsilon that needs more levels")->capture_default_str()->check(CLI::PositiveNumber);
   sub.add_option("-o,--output", o->output_dir, "output directory (must be empty or absent unless --force)")->required();
   sub.add_flag("--force", o->force, "write into a non-empty output directory (replaces its manifest.json and slice_* files)");
