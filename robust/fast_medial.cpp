@@ -670,13 +670,36 @@ class Solver {
         }
         if (!first || first->point != last->point) continue;
         const Candidate& other = points[first->point];
-        if (other.type == PointType::distance_critical) continue;
         const double x2 = x + first_off, y2 = y - last_off;
+        auto g_at = [&](double t) { return gsine(x + t * (x2 - x), y + t * (y2 - y)); };
+        // g vanishes at a distance-critical end, so that end is judged just before it: a further one (e.g. a sink
+        // a hair from the junction on the way to a source) flips the sign in between.
+        const double t_end = other.type == PointType::distance_critical ? 1 - 1e-6 : 1;
         const double g_start = gsine(x, y);
-        const double g_end = other.type == PointType::end ? 1.0 : gsine(x2, y2);
+        const double g_end = other.type == PointType::end ? 1.0 : g_at(t_end);
         if (g_start * g_end > 0) continue;
+        // Locate the sign change of g along the straight path between the branch's end feet, with samples dense
+        // near both ends: a distance-critical point can sit a hair from the junction on a long branch.
+        static const double ts[] = {0, 1e-5, 1e-4, 1e-3, 1e-2, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8,
+                                    0.9, 0.95, 0.99, 0.999, 0.9999, 0.99999, 1};
+        bool found = false;
+        double t_prev = ts[0], g_prev = g_start;
+        for (std::size_t q = 1; q < std::size(ts) && !found && t_prev < t_end; ++q) {
+          const double t_next = std::min(ts[q], t_end), g_next = t_next == t_end ? g_end : g_at(t_next);
+          if (g_prev * g_next <= 0) {
+            double lo = t_prev, hi = t_next, g_lo = g_prev;
+            for (int it = 0; it < 40; ++it) {
+              const double mid = 0.5 * (lo + hi), g_mid = g_at(mid);
+              if (g_mid * g_lo <= 0) hi = mid;
+              else lo = mid, g_lo = g_mid;
+            }
+            const double t = 0.5 * (lo + hi);
+            found = try_dc(x + t * (x2 - x), y + t * (y2 - y));
+          }
+          t_prev = t_next, g_prev = g_next;
+        }
         for (double t : {0.5, 0.25, 0.75, 0.1, 0.9})
-          if (try_dc(x + t * (x2 - x), y + t * (y2 - y))) break;
+          if (!found && try_dc(x + t * (x2 - x), y + t * (y2 - y))) found = true;
       }
     }
   }
