@@ -7,6 +7,7 @@
 #include "reference/curve_input.hpp"
 #include "reference/distance_critical.hpp"
 #include "reference/exact_medial.hpp"
+#include "reference/junctions.hpp"
 #include "reference/maximality.hpp"
 
 using namespace gsm;
@@ -143,4 +144,71 @@ TEST_CASE("digits option: coarser enclosures") {
   REQUIRE(parse_rational(r.points[0].enclosure->radius.lo, false, lo));
   REQUIRE(parse_rational(r.points[0].enclosure->radius.hi, false, hi));
   CHECK(to_double(hi - lo) <= 1e-10 * r.diagonal);
+}
+
+namespace {
+bool all_finite(const MedialResult& r) {
+  for (const auto& p : r.points) {
+    if (!std::isfinite(p.center[0]) || !std::isfinite(p.center[1]) || !std::isfinite(p.radius)) return false;
+    for (const auto& f : p.feet)
+      if (!std::isfinite(f.u) || !std::isfinite(f.point[0]) || !std::isfinite(f.point[1])) return false;
+  }
+  return true;
+}
+LoadedCurve fixture_curve(const std::string& name) {
+  return load_curve_file(std::string(GSM_FIXTURES) + "/curves/" + name);
+}
+}  // namespace
+
+TEST_CASE("make_finite: a point with NaN/inf doubles gets a finite representative and is never certified") {
+  TransitionPoint p;
+  p.type = PointType::junction;
+  p.status = Status::certified;
+  p.center = {NAN, INFINITY};
+  p.radius = -INFINITY;
+  p.feet = {{0.5, {1.0, 0.0}}, {NAN, {-1.0, 0.0}}, {2.5, {NAN, 3.0}}};
+  make_finite(p);
+  MedialResult r;
+  r.points.push_back(p);
+  CHECK(all_finite(r));
+  CHECK(p.status == Status::degenerate);
+  CHECK(p.reason.find("finite representative") != std::string::npos);
+  CHECK(p.center[0] == doctest::Approx(0.0));
+  CHECK(p.radius == doctest::Approx(1.0));
+}
+
+TEST_CASE("rounded square: the degenerate clusters of the one central disk merge into one point with its 4 feet") {
+  const LoadedCurve c = fixture_curve("rounded-square-center-four-contacts.curve.json");
+  const MedialResult r = solve_exact(c);
+  CHECK(all_finite(r));
+  int degenerate = 0;
+  for (const auto& p : r.points) {
+    if (p.status != Status::degenerate) continue;
+    ++degenerate;
+    CHECK(p.type == PointType::junction);
+    CHECK(p.feet.size() == 4);
+    CHECK(p.reason.find("4 contact points") != std::string::npos);
+    CHECK(std::hypot(p.center[0], p.center[1]) < 1e-6);
+  }
+  CHECK(degenerate == 1);
+}
+
+TEST_CASE("radius caps: every cell's cap bounds the inscribed radius and the ellipse's ends are capped tightly") {
+  const LoadedCurve c = curve_of(ellipse_points);
+  SolverContext ctx(c.spans, c.diagonal);
+  (void)bitangent_pairs(ctx);
+  REQUIRE(ctx.cell_rcap.size() == static_cast<std::size_t>(ctx.ex.n * SolverContext::rcap_cells));
+  double lo = INFINITY;
+  for (double cap : ctx.cell_rcap) {
+    CHECK(cap <= ctx.rmax);
+    CHECK(cap > 0);
+    lo = std::min(lo, cap);
+  }
+  // The largest inscribed disk of this ellipse-like curve has radius < 2; near the ends of the major axis the
+  // tangent disks reach the opposite flank early.
+  CHECK(lo < 1.5);
+  // All results finite and decided as before.
+  const MedialResult r = solve_exact(c);
+  CHECK(all_finite(r));
+  for (const auto& p : r.points) CHECK(p.status == Status::certified);
 }

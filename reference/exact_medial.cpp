@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "reference/distance_critical.hpp"
 #include "reference/end_points.hpp"
@@ -10,6 +12,44 @@
 #include "reference/maximality.hpp"
 
 namespace gsm {
+
+// No NaN or inf in any double of a result: a degenerate point without a finite estimate gets a finite
+// representative (center: centroid of its finite feet, else 0; radius: mean distance to those feet, else 0).
+// Certified points are finite by construction (enclosures of bounded boxes); they are checked all the same.
+void make_finite(TransitionPoint& p) {
+  auto fin = [](const Vec2& v) { return std::isfinite(v[0]) && std::isfinite(v[1]); };
+  double sx = 0, sy = 0;
+  int k = 0;
+  for (auto& f : p.feet) {
+    if (!std::isfinite(f.u)) f.u = 0;
+    if (!fin(f.point)) {
+      f.point = {0, 0};
+      continue;
+    }
+    sx += f.point[0];
+    sy += f.point[1];
+    ++k;
+  }
+  bool changed = false;
+  if (!fin(p.center)) {
+    p.center = k > 0 ? Vec2{sx / k, sy / k} : Vec2{0, 0};
+    changed = true;
+  }
+  if (!std::isfinite(p.radius) || changed) {
+    double r = 0;
+    for (const auto& f : p.feet) r += std::hypot(f.point[0] - p.center[0], f.point[1] - p.center[1]);
+    p.radius = k > 0 ? r / k : 0;
+    if (!std::isfinite(p.radius)) p.radius = 0;
+    changed = true;
+  }
+  if (changed && p.status == Status::certified) {  // never expected: refuse to call a non-finite estimate certified
+    p.status = Status::degenerate;
+    p.reason = "double estimate not finite";
+  }
+  if (changed && p.reason.find("finite representative") == std::string::npos)
+    p.reason += " (no finite estimate of the disk: center and radius are a finite representative from the feet)";
+}
+
 
 namespace {
 
@@ -228,6 +268,7 @@ struct Assembler {
                   (a2 * (cx - bx) + b2 * (ax - cx) + c2 * (bx - ax)) / d};
       p.radius = std::hypot(ax - p.center[0], ay - p.center[1]);
     }
+    make_finite(p);
   }
 
   // ------------------------------------------------------------ junctions
@@ -445,6 +486,127 @@ std::vector<DegenerateBox> cluster_degenerate(const std::vector<DegenerateBox>& 
   return out;
 }
 
+// A degenerate cluster with an interval enclosure of its possible disks (valid when `disk`).
+struct DegCluster {
+  PointType type;
+  std::vector<Ivl> w;
+  std::string reason;
+  bool disk = false;
+  Ivl cx, cy, r;
+  int merged = 1;
+};
+
+// Center and radius enclosures of every candidate disk of a box: DC feet (disk = the feet's diametral circle),
+// junction feet (r from the pair radii |d|^2 / (2 <d, N̂i>), center Ci + r N̂i for every foot).
+bool disk_enclosure(SolverContext& ctx, DegCluster& c) {
+  std::vector<CurvePoint<Ivl>> f;
+  for (const Ivl& w : c.w) f.push_back(eval_point(ctx.ivl, w));
+  auto finite = [](const Ivl& a) { return std::isfinite(a.lo) && std::isfinite(a.hi); };
+  if (f.size() == 2) {
+    const Ivl half(0.5);
+    c.cx = (f[0].x + f[1].x) * half;
+    c.cy = (f[0].y + f[1].y) * half;
+    c.r = sqrt(sqr(f[1].x - f[0].x) + sqr(f[1].y - f[0].y)) * half;
+  } else if (f.size() == 3) {
+    Ivl R(0.0, ctx.rmax);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        if (i == j) continue;
+        const Ivl dx = f[j].x - f[i].x, dy = f[j].y - f[i].y;
+        const Ivl len = sqrt(sqr(f[i].tx) + sqr(f[i].ty));
+        const Ivl s = (dy * f[i].tx - dx * f[i].ty) / len;  // <d, N̂i>
+        if (!(lower(s) > 0)) continue;
+        if (!intersect(R, (sqr(dx) + sqr(dy)) / (Ivl(2.0) * s), R)) return false;
+      }
+    for (int i = 0; i < 3; ++i) {
+      const Ivl len = sqrt(sqr(f[i].tx) + sqr(f[i].ty));
+      const Ivl x = f[i].x - R * f[i].ty / len, y = f[i].y + R * f[i].tx / len;
+      if (i == 0) {
+        c.cx = x;
+        c.cy = y;
+      } else if (!intersect(c.cx, x, c.cx) || !intersect(c.cy, y, c.cy)) {
+        return false;
+      }
+    }
+    c.r = R;
+  } else {
+    return false;
+  }
+  if (!finite(c.cx) || !finite(c.cy) || !finite(c.r)) return false;
+  if (std::getenv("GSM_DEBUG_DISK"))
+    std::fprintf(stderr, "disk enclosure: c [%g, %g] x [%g, %g], r [%g, %g]\n", c.cx.lo, c.cx.hi, c.cy.lo, c.cy.hi,
+                 c.r.lo, c.r.hi);
+  // A whole-shape enclosure says nothing: such a cluster stays on its own.
+  const double tol = 0.25 * ctx.diagonal;
+  return width(c.cx) <= tol && width(c.cy) <= tol && width(c.r) <= tol;
+}
+
+bool overlaps(const Ivl& a, const Ivl& b) { return a.lo <= b.hi && b.lo <= a.hi; }
+
+// Merges degenerate clusters (any type, any span triple) whose disk enclosures overlap: one degenerate point per
+// unresolved disk, listing all its distinct feet.
+std::vector<DegCluster> merge_same_disk(std::vector<DegCluster> cs, int n, double diagonal) {
+  const std::size_t m = cs.size();
+  std::vector<std::size_t> parent(m);
+  for (std::size_t i = 0; i < m; ++i) parent[i] = i;
+  auto find = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (std::size_t i = 0; i < m; ++i)
+    for (std::size_t j = i + 1; j < m; ++j)
+      if (cs[i].disk && cs[j].disk && overlaps(cs[i].cx, cs[j].cx) && overlaps(cs[i].cy, cs[j].cy) &&
+          overlaps(cs[i].r, cs[j].r))
+        parent[find(i)] = find(j);
+  std::vector<DegCluster> out;
+  std::vector<std::size_t> roots;
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t r = find(i);
+    std::size_t slot = out.size();
+    for (std::size_t k = 0; k < roots.size(); ++k)
+      if (roots[k] == r) slot = k;
+    if (slot == out.size()) {
+      roots.push_back(r);
+      out.push_back(cs[i]);
+      continue;
+    }
+    DegCluster& o = out[slot];
+    o.merged += cs[i].merged;
+    if (cs[i].type == PointType::junction) o.type = PointType::junction;
+    o.cx = hull(o.cx, cs[i].cx);
+    o.cy = hull(o.cy, cs[i].cy);
+    o.r = hull(o.r, cs[i].r);
+    for (const Ivl& f : cs[i].w) {
+      bool same = false;
+      for (Ivl& g : o.w)
+        if (cyclic_gap(g, f, n) <= 0.5 * std::max(width(g), width(f))) {
+          g = cyclic_hull(g, f, n);
+          same = true;
+          break;
+        }
+      if (!same) o.w.push_back(f);
+    }
+  }
+  const double tight = 0.02 * diagonal;
+  for (auto& o : out)
+    if (o.merged > 1) {
+      const bool one_disk = width(o.cx) <= tight && width(o.cy) <= tight && width(o.r) <= tight;
+      char box[200];
+      std::snprintf(box, sizeof box, "center in [%.6g, %.6g] x [%.6g, %.6g], radius in [%.6g, %.6g]", o.cx.lo,
+                    o.cx.hi, o.cy.lo, o.cy.hi, o.r.lo, o.r.hi);
+      o.reason = (one_disk ? "one undecided disk with " + std::to_string(o.w.size()) + " contact points (" + box +
+                                 "; "
+                           : "undecided region of candidate disks (" + std::string(box) +
+                                 "; it may hold no, one or several transition points; " + std::to_string(o.w.size()) +
+                                 " candidate foot intervals; ") +
+                 std::to_string(o.merged) +
+                 " degenerate clusters of distance-critical/junction boxes with overlapping center and radius "
+                 "enclosures merged): " +
+                 o.reason;
+    }
+  return out;
+}
+
 }  // namespace
 
 MedialResult solve_exact(const LoadedCurve& curve, const ExactOptions& options, ExactStats* stats) {
@@ -475,22 +637,27 @@ MedialResult solve_exact(const LoadedCurve& curve, const ExactOptions& options, 
 
   t = Clock::now();
   for (const auto& r : dc.roots) as.distance_critical(r);
-  for (const auto& d : cluster_degenerate(dc.degenerate, ctx.ex.n)) {
-    TransitionPoint p;
-    p.type = PointType::distance_critical;
-    as.approximate(p, d.w);
-    p.status = Status::degenerate;
-    p.reason = d.reason;
-    as.keep(p, "distance-critical", "");
-  }
   for (const auto& r : jn.roots) as.junction(r);
-  for (const auto& d : cluster_degenerate(jn.degenerate, ctx.ex.n)) {
-    TransitionPoint p;
-    p.type = PointType::junction;
-    as.approximate(p, d.w);
-    p.status = Status::degenerate;
-    p.reason = d.reason;
-    as.keep(p, "junction", "");
+  {
+    std::vector<DegCluster> cs;
+    for (const auto& d : cluster_degenerate(dc.degenerate, ctx.ex.n))
+      cs.push_back({PointType::distance_critical, d.w, d.reason});
+    for (const auto& d : cluster_degenerate(jn.degenerate, ctx.ex.n))
+      cs.push_back({PointType::junction, d.w, d.reason});
+    for (auto& c : cs) c.disk = disk_enclosure(ctx, c);
+    for (const auto& c : merge_same_disk(std::move(cs), ctx.ex.n, ctx.diagonal)) {
+      TransitionPoint p;
+      p.type = c.type;
+      as.approximate(p, c.w);
+      if (c.merged > 1 && c.disk) {
+        p.center = {mid(c.cx), mid(c.cy)};
+        p.radius = mid(c.r);
+        make_finite(p);
+      }
+      p.status = Status::degenerate;
+      p.reason = c.reason;
+      as.keep(p, c.type == PointType::junction ? "junction" : "distance-critical", "");
+    }
   }
   ctx.stats.seconds_certify = seconds_since(t);
 
@@ -498,6 +665,7 @@ MedialResult solve_exact(const LoadedCurve& curve, const ExactOptions& options, 
   for (auto& c : end_point_candidates(curve.spans)) as.end_point(c);
   ctx.stats.seconds_end_points = seconds_since(t);
 
+  for (auto& p : as.result.points) make_finite(p);
   canonicalize(as.result);
   ctx.stats.seconds_total = seconds_since(t_start);
   if (stats) *stats = ctx.stats;

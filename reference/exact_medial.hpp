@@ -15,6 +15,11 @@ struct ExactOptions {
 
 // All transition points of the medial axis of the region bounded by `curve` (validated, counter-clockwise).
 // `stats`, when given, receives the solver's counters.
+// Replaces every NaN/inf double of a point (center, radius, feet) by a finite representative: center the centroid of
+// its finite foot points (else 0), radius their mean distance (else 0); a degenerate point's reason says so.
+// solve_exact applies it to every point it returns.
+void make_finite(TransitionPoint& p);
+
 MedialResult solve_exact(const LoadedCurve& curve, const ExactOptions& options = {}, ExactStats* stats = nullptr);
 
 }  // namespace gsm

@@ -46,6 +46,17 @@ struct SolverContext {
   std::vector<std::array<Rational, 2>> samples_exact;
   double diagonal = 0;
   double rmax = 0;  // an upper bound of any inscribed radius
+  // Per foot cell (1/rcap_cells of a span, index span * rcap_cells + cell): an upper bound of the radius of any
+  // disk tangent inside at a foot of that cell with no sample curve point strictly inside (r <= |q - f|^2 /
+  // (2 <q - f, N̂>) for every sample q with <q - f, N̂> > 0), and the sample giving it. Empty until computed.
+  // The samples are enclosures of true curve points at rcap_samples_per_span parameters per span; each cell keeps
+  // its rcap_keep best samples (-1: none).
+  static constexpr int rcap_cells = 16;
+  static constexpr int rcap_samples_per_span = 32;
+  static constexpr int rcap_keep = 3;
+  std::vector<double> cell_rcap;
+  std::vector<int> cell_rcap_sample;  // rcap_keep per cell
+  std::vector<std::array<Ivl, 2>> rcap_samples;
   ExactStats stats;
   ExplainLog* explain = nullptr;  // candidate log (gsm explain); null: nothing recorded
 

@@ -2,6 +2,8 @@
 
 #include "reference/explain_log.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <type_traits>
@@ -92,6 +94,95 @@ bool sample_inside(SolverContext& ctx, const FootBox<I>& f, const I& R) {
   return false;
 }
 
+// Radius cap of a maximal disk tangent at foot f: every sample q with <q - f, N̂> > 0 certainly gives
+// r <= |q - f|^2 / (2 <q - f, N̂>) (else q would be strictly inside). Returns +inf when q gives nothing.
+template <class I>
+double cap_from_sample(const FootBox<I>& f, const I& qx, const I& qy) {
+  const I ex = qx - f.p.x, ey = qy - f.p.y;
+  const I s = ex * f.nx + ey * f.ny;
+  if (!(lower(s) > 0)) return INFINITY;
+  const double b = upper((sqr(ex) + sqr(ey)) / (I(2.0) * s));
+  return std::isfinite(b) ? b : INFINITY;
+}
+
+// Upper radius bound for feet in W from the per-cell caps (rmax when W is not inside two adjacent cells).
+double cell_cap(const SolverContext& ctx, double lo, double hi) {
+  if (ctx.cell_rcap.empty() || !(lo >= 0) || !(hi <= ctx.ex.n)) return ctx.rmax;
+  const int cells = SolverContext::rcap_cells;
+  const int total = ctx.ex.n * cells;
+  const int a = std::clamp(static_cast<int>(std::floor(lo * cells)), 0, total - 1);
+  const int b = std::clamp(static_cast<int>(std::floor(hi * cells)), 0, total - 1);
+  if (b - a > 1) return ctx.rmax;
+  // hi exactly on a cell border belongs to cell b - 1 as well; the max over both is valid either way
+  return std::min(ctx.rmax, std::max(ctx.cell_rcap[a], ctx.cell_rcap[b]));
+}
+
+template <class I>
+I as_type(const Ivl& a);
+template <>
+Ivl as_type<Ivl>(const Ivl& a) {
+  return a;
+}
+template <>
+Mp as_type<Mp>(const Ivl& a) {
+  return Mp(a);
+}
+
+// Narrows R from above by the cell caps of the feet and by the cells' best samples re-evaluated on the box.
+template <class I>
+bool cap_radius(SolverContext& ctx, const FootBox<I>* f, const I* W, int k, I& R) {
+  double cap = upper(R);
+  const int cells = SolverContext::rcap_cells, keep = SolverContext::rcap_keep;
+  const int total = ctx.ex.n * cells;
+  for (int i = 0; i < k; ++i) {
+    cap = std::min(cap, cell_cap(ctx, lower(W[i]), upper(W[i])));
+    if (ctx.cell_rcap_sample.empty()) continue;
+    const double m = mid(W[i]);
+    if (!(m >= 0 && m < ctx.ex.n)) continue;
+    const int c = std::clamp(static_cast<int>(std::floor(m * cells)), 0, total - 1);
+    for (int t = 0; t < keep; ++t) {
+      const int q = ctx.cell_rcap_sample[static_cast<std::size_t>(c * keep + t)];
+      if (q < 0) continue;
+      const auto& s = ctx.rcap_samples[static_cast<std::size_t>(q)];
+      cap = std::min(cap, cap_from_sample(f[i], as_type<I>(s[0]), as_type<I>(s[1])));
+    }
+  }
+  if (cap < lower(R)) return false;
+  if (cap < upper(R)) R = I(lower(R), cap);
+  return true;
+}
+
+void compute_cell_caps(SolverContext& ctx) {
+  const int cells = SolverContext::rcap_cells, keep = SolverContext::rcap_keep;
+  const int per = SolverContext::rcap_samples_per_span;
+  const int total = ctx.ex.n * cells;
+  ctx.rcap_samples.clear();
+  for (int j = 0; j < ctx.ex.n; ++j)
+    for (int m = 0; m < per; ++m) {
+      // An enclosure of the curve point at the exact double parameter j + m / per.
+      Ivl x, y;
+      eval_position(ctx.ivl, Ivl(j + static_cast<double>(m) / per), x, y);
+      if (std::isfinite(x.lo) && std::isfinite(x.hi) && std::isfinite(y.lo) && std::isfinite(y.hi))
+        ctx.rcap_samples.push_back({x, y});
+    }
+  ctx.cell_rcap.assign(static_cast<std::size_t>(total), ctx.rmax);
+  ctx.cell_rcap_sample.assign(static_cast<std::size_t>(total * keep), -1);
+  std::vector<std::pair<double, int>> best;
+  for (int c = 0; c < total; ++c) {
+    const Ivl W(static_cast<double>(c) / cells, static_cast<double>(c + 1) / cells);
+    const FootBox<Ivl> f = foot_box(ctx.ivl, W);
+    best.clear();
+    for (std::size_t q = 0; q < ctx.rcap_samples.size(); ++q) {
+      const double b = cap_from_sample(f, ctx.rcap_samples[q][0], ctx.rcap_samples[q][1]);
+      if (b < ctx.rmax) best.push_back({b, static_cast<int>(q)});
+    }
+    const std::size_t kk = std::min<std::size_t>(best.size(), keep);
+    std::partial_sort(best.begin(), best.begin() + static_cast<long>(kk), best.end());
+    for (std::size_t t = 0; t < kk; ++t) ctx.cell_rcap_sample[static_cast<std::size_t>(c * keep) + t] = best[t].second;
+    if (kk > 0) ctx.cell_rcap[static_cast<std::size_t>(c)] = best[0].first;
+  }
+}
+
 // Near the diagonal: f(wj) - f(wi) = integral of df/dw, df/du = C_u + r N̂_u; 0 must be in its enclosure.
 template <class I>
 bool divided_difference_excludes(const CurveTable<I>& tab, const I& Wa, const I& Wb, const I& R) {
@@ -180,6 +271,11 @@ Why pair_exclude(SolverContext& ctx, const I& W1, const I& W2) {
   const CurveTable<I>& tab = Tables<I>::curve(ctx);
   const FootBox<I> f1 = foot_box(tab, W1), f2 = foot_box(tab, W2);
   I R(0.0, ctx.rmax);
+  {
+    const FootBox<I> ff[2] = {f1, f2};
+    const I WW[2] = {W1, W2};
+    if (!cap_radius<I>(ctx, ff, WW, 2, R)) return Why::inside;
+  }
   const Why w = pair_radius(f1, f2, R);
   if (w != Why::keep) return w;
   const int n = tab.n;
@@ -246,6 +342,10 @@ Why triple_exclude(SolverContext& ctx, const Box<I, 3>& W, I& R) {
   FootBox<I> f[3];
   for (int i = 0; i < 3; ++i) f[i] = foot_box(tab, W[i]);
   R = I(0.0, ctx.rmax);
+  {
+    const I WW[3] = {W[0], W[1], W[2]};
+    if (!cap_radius<I>(ctx, f, WW, 3, R)) return Why::inside;
+  }
   // Every test below is valid for any box; the divided-difference ones only help near the diagonal.
   for (int i = 0; i < 3; ++i)
     for (int j = i + 1; j < 3; ++j) {
@@ -428,6 +528,7 @@ PairPass bitangent_pairs(SolverContext& ctx) {
   const int n = ctx.ex.n;
   const int cells = PairPass::cells;
   pp.n = n;
+  if (ctx.cell_rcap.empty()) compute_cell_caps(ctx);
   pp.admit.assign(static_cast<std::size_t>(n * n), 0);
   pp.live.assign(static_cast<std::size_t>(n * n), {});
   for (int a = 0; a < n; ++a)
