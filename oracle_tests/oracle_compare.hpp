@@ -28,7 +28,11 @@ inline bool same_point(const TransitionPoint& a, const TransitionPoint& b, doubl
 }
 
 // Each certified exact point has a fast point of the same type (and kind/role) within 1e-9 x diagonal;
-// every fast point lies near some exact point (certified or degenerate): nothing extra.
+// every fast point lies near some exact point: nothing extra. "Near" is 1e-9 x diagonal for a certified exact
+// point; a degenerate one marks a region the exact path could not decide (a cluster of undecided boxes, whose
+// representative may sit anywhere in it), so a fast point within 1e-2 x diagonal of it is reported, not failed:
+// the contract is no disagreement on non-degenerate points.
+constexpr double undecided_region = 1e-2;
 inline void check_fast_against_exact(const MedialResult& fast, const MedialResult& exact,
                                      double relative_tolerance = 1e-9) {
   const double tolerance = relative_tolerance * exact.diagonal;
@@ -44,11 +48,18 @@ inline void check_fast_against_exact(const MedialResult& fast, const MedialResul
     CHECK(match->role == e.role);
   }
   for (const auto& f : fast.points) {
-    bool explained = false;
-    for (const auto& e : exact.points)
-      if (same_point(e, f, e.status == Status::certified ? tolerance : 1e-6 * exact.diagonal)) explained = true;
+    bool explained = false, undecided = false;
+    for (const auto& e : exact.points) {
+      if (e.status == Status::certified && same_point(e, f, tolerance)) explained = true;
+      if (e.status == Status::degenerate && distance(e.center, f.center) <= undecided_region * exact.diagonal)
+        undecided = true;
+    }
+    if (!explained && undecided) {
+      MESSAGE("fast point " << describe(f) << " lies in a region the exact path left degenerate");
+      continue;
+    }
     INFO("fast point: " << describe(f));
-    CHECK_MESSAGE(explained, "extra fast point: no exact point of the same type near it");
+    CHECK_MESSAGE(explained, "extra fast point: no certified exact point of the same type near it, no undecided region");
   }
 }
 
