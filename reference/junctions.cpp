@@ -160,10 +160,10 @@ void compute_cell_caps(SolverContext& ctx) {
   for (int j = 0; j < ctx.ex.n; ++j)
     for (int m = 0; m < per; ++m) {
       // An enclosure of the curve point at the exact double parameter j + m / per.
+      // (index j * per + m; a non-finite enclosure never certifies anything: its comparisons fail)
       Ivl x, y;
       eval_position(ctx.ivl, Ivl(j + static_cast<double>(m) / per), x, y);
-      if (std::isfinite(x.lo) && std::isfinite(x.hi) && std::isfinite(y.lo) && std::isfinite(y.hi))
-        ctx.rcap_samples.push_back({x, y});
+      ctx.rcap_samples.push_back({x, y});
     }
   ctx.cell_rcap.assign(static_cast<std::size_t>(total), ctx.rmax);
   ctx.cell_rcap_sample.assign(static_cast<std::size_t>(total * keep), -1);
@@ -181,6 +181,29 @@ void compute_cell_caps(SolverContext& ctx) {
     for (std::size_t t = 0; t < kk; ++t) ctx.cell_rcap_sample[static_cast<std::size_t>(c * keep) + t] = best[t].second;
     if (kk > 0) ctx.cell_rcap[static_cast<std::size_t>(c)] = best[0].first;
   }
+}
+
+// Three close feet (a short, possibly wiggly stretch): a curve point strictly inside the smallest candidate disk
+// tangent at one of the feet excludes the box; tries the dense samples of the stretch spanned by the feet.
+template <class I>
+bool stretch_inside(SolverContext& ctx, const Box<I, 3>& W, const FootBox<I>* f, const I& R) {
+  const int n = ctx.ex.n, per = SolverContext::rcap_samples_per_span;
+  if (ctx.rcap_samples.empty() || !(lower(R) > 0)) return false;
+  const I H = cyclic_hull(cyclic_hull(W[0], W[1], n), W[2], n);
+  if (!(width(H) <= 3.0)) return false;
+  const long k0 = static_cast<long>(std::floor(lower(H) * per)) - 1, k1 = static_cast<long>(std::ceil(upper(H) * per)) + 1;
+  const long stride = std::max<long>(1, (k1 - k0) / 24);
+  const long total = static_cast<long>(n) * per;
+  for (long k = k0; k <= k1; k += stride) {
+    const auto& q = ctx.rcap_samples[static_cast<std::size_t>(((k % total) + total) % total)];
+    const I qx = as_type<I>(q[0]), qy = as_type<I>(q[1]);
+    for (int i = 0; i < 3; ++i) {
+      const I ex = qx - f[i].p.x, ey = qy - f[i].p.y;
+      const I v = sqr(ex) + sqr(ey) - I(2.0) * R * (ex * f[i].nx + ey * f[i].ny);
+      if (upper(v) < 0) return true;
+    }
+  }
+  return false;
 }
 
 // Near the diagonal: f(wj) - f(wi) = integral of df/dw, df/du = C_u + r N̂_u; 0 must be in its enclosure.
@@ -388,6 +411,7 @@ Why triple_exclude(SolverContext& ctx, const Box<I, 3>& W, I& R) {
   }
   for (int i = 0; i < 3; ++i)
       if (sample_inside(ctx, f[i], R)) return Why::inside;
+  if (stretch_inside<I>(ctx, W, f, R)) return Why::inside;
   return Why::keep;
 }
 
