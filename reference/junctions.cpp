@@ -74,6 +74,12 @@ Why pair_radius(const FootBox<I>& fi, const FootBox<I>& fj, I& R) {
   if (upper(si) <= 0 || upper(sj) <= 0) return Why::side;
   const I d2 = sqr(dx) + sqr(dy);
   const I two(2.0);
+  // At a solution <d, N̂i> = |d|^2 / (2 r) >= |d|^2 / (2 max R) (and the same for foot j): on a nearly straight or
+  // parallel stretch the feet lie too close to each other's tangent lines for any disk of an admissible radius.
+  if (upper(R) > 0 && std::isfinite(upper(R)) && lower(d2) > 0) {
+    const double least = lower(I(lower(d2)) / (two * I(upper(R))));
+    if (upper(si) < least || upper(sj) < least) return Why::radius;
+  }
   if (lower(si) > 0 && !intersect(R, d2 / (two * si), R)) return Why::radius;
   if (lower(sj) > 0 && !intersect(R, d2 / (two * sj), R)) return Why::radius;
   return Why::keep;
