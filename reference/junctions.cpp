@@ -189,6 +189,17 @@ void compute_cell_caps(SolverContext& ctx) {
   }
 }
 
+// A maximal disk of radius r tangent at a foot needs r κ(foot) <= 1 there (a foot where the curve turns more tightly
+// than the disk would put nearby curve points strictly inside). True when that fails for every r in R.
+template <class I>
+bool too_curved(const CurveTable<I>& tab, const I& W, const I& R) {
+  if (!(lower(R) > 0)) return false;
+  const CurvePoint2<I> q = eval_point2(tab, W);
+  const I sp2 = sqr(q.tx) + sqr(q.ty);
+  const I kappa = (q.tx * q.ay - q.ty * q.ax) / (sp2 * sqrt(sp2));
+  return lower(I(lower(R)) * kappa) > 1.0;
+}
+
 // Three close feet (a short, possibly wiggly stretch): a curve point strictly inside the smallest candidate disk
 // tangent at one of the feet excludes the box; tries the dense samples of the stretch spanned by the feet.
 template <class I>
@@ -318,6 +329,7 @@ Why pair_exclude(SolverContext& ctx, const I& W1, const I& W2) {
     if (c != Why::keep) return c;
   }
   if (sample_inside(ctx, f1, R) || sample_inside(ctx, f2, R)) return Why::inside;
+  if (too_curved<I>(tab, W1, R) || too_curved<I>(tab, W2, R)) return Why::inside;
   return Why::keep;
 }
 
@@ -418,6 +430,8 @@ Why triple_exclude(SolverContext& ctx, const Box<I, 3>& W, I& R) {
   for (int i = 0; i < 3; ++i)
       if (sample_inside(ctx, f[i], R)) return Why::inside;
   if (stretch_inside<I>(ctx, W, f, R)) return Why::inside;
+  for (int i = 0; i < 3; ++i)
+    if (too_curved<I>(tab, W[i], R)) return Why::inside;
   return Why::keep;
 }
 
