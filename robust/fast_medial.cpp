@@ -672,19 +672,33 @@ class Solver {
         const Candidate& other = points[first->point];
         const double x2 = x + first_off, y2 = y - last_off;
         auto g_at = [&](double t) { return gsine(x + t * (x2 - x), y + t * (y2 - y)); };
-        // g vanishes at a distance-critical end, so that end is judged just before it: a further one (e.g. a sink
-        // a hair from the junction on the way to a source) flips the sign in between.
-        const double t_end = other.type == PointType::distance_critical ? 1 - 1e-6 : 1;
+        // g vanishes at a distance-critical end, so that end is judged just off it along the medial branch towards
+        // the junction (the straight path in (u1, u2) meets g = 0 at another angle): a further distance-critical
+        // point in between (e.g. a sink a hair from the junction on the way to a source) flips the sign.
+        auto g_off_distance_critical = [&]() {
+          const Jet A = g_.eval(x2), B = g_.eval(y2);
+          const double r = other.radius;
+          const V a1 = (1 - r * curvature(A)) * A.d1, a2 = (-(1 - r * curvature(B))) * B.d1;
+          const V a3 = unit_normal(A) - unit_normal(B);
+          // Null vector of the 2x3 Jacobian [a1 a2 a3] of C(u1) + r N(u1) - C(u2) - r N(u2), its (u1, u2) part.
+          double du1 = a2[0] * a3[1] - a3[0] * a2[1], du2 = a3[0] * a1[1] - a1[0] * a3[1];
+          if (du1 * (x - x2) + du2 * (y - y2) < 0) du1 = -du1, du2 = -du2;
+          const double m = std::hypot(du1, du2), step = 1e-7 * (std::fabs(x2 - x) + std::fabs(y2 - y));
+          return m > 0 ? gsine(x2 + step * du1 / m, y2 + step * du2 / m) : 0.0;
+        };
+        const bool dc_end = other.type == PointType::distance_critical;
+        const double t_end = dc_end ? 1 - 1e-6 : 1;
         const double g_start = gsine(x, y);
-        const double g_end = other.type == PointType::end ? 1.0 : g_at(t_end);
+        const double g_end = other.type == PointType::end ? 1.0 : dc_end ? g_off_distance_critical() : g_at(1);
         if (g_start * g_end > 0) continue;
         // Locate the sign change of g along the straight path between the branch's end feet, with samples dense
         // near both ends: a distance-critical point can sit a hair from the junction on a long branch.
         static const double ts[] = {0, 1e-5, 1e-4, 1e-3, 1e-2, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8,
                                     0.9, 0.95, 0.99, 0.999, 0.9999, 0.99999, 1};
-        bool found = false;
+        const std::size_t before = found_.size();
+        auto found_new = [&] { return found_.size() > before; };
         double t_prev = ts[0], g_prev = g_start;
-        for (std::size_t q = 1; q < std::size(ts) && !found && t_prev < t_end; ++q) {
+        for (std::size_t q = 1; q < std::size(ts) && !found_new() && t_prev < t_end; ++q) {
           const double t_next = std::min(ts[q], t_end), g_next = t_next == t_end ? g_end : g_at(t_next);
           if (g_prev * g_next <= 0) {
             double lo = t_prev, hi = t_next, g_lo = g_prev;
@@ -694,12 +708,14 @@ class Solver {
               else lo = mid, g_lo = g_mid;
             }
             const double t = 0.5 * (lo + hi);
-            found = try_dc(x + t * (x2 - x), y + t * (y2 - y));
+            try_dc(x + t * (x2 - x), y + t * (y2 - y));  // may converge to the known end instead: then go on
           }
           t_prev = t_next, g_prev = g_next;
         }
-        for (double t : {0.5, 0.25, 0.75, 0.1, 0.9})
-          if (!found && try_dc(x + t * (x2 - x), y + t * (y2 - y))) found = true;
+        // The straight path can miss the sign change of the branch itself: seed Newton along it, densest at the
+        // junction, where hidden distance-critical points have been seen.
+        for (double t : {1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.25, 0.5, 0.75, 0.9})
+          if (!found_new()) try_dc(x + t * (x2 - x), y + t * (y2 - y));
       }
     }
   }
