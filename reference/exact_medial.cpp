@@ -494,6 +494,9 @@ struct DegCluster {
   bool disk = false;
   Ivl cx, cy, r;
   int merged = 1;
+  Vec2 approx{};        // the cluster's own plain-double estimate of its center and radius (before merging)
+  double approx_r = 0;
+  bool one_disk = true; // the merged enclosure is tight (<= 2% of the diagonal)
 };
 
 // Center and radius enclosures of every candidate disk of a box: DC feet (disk = the feet's diametral circle),
@@ -546,27 +549,24 @@ bool overlaps(const Ivl& a, const Ivl& b) { return a.lo <= b.hi && b.lo <= a.hi;
 // Merges degenerate clusters (any type, any span triple) whose disk enclosures overlap: one degenerate point per
 // unresolved disk, listing all its distinct feet.
 std::vector<DegCluster> merge_same_disk(std::vector<DegCluster> cs, int n, double diagonal) {
+  // Greedy grouping around seeds (in the deterministic search order): a cluster joins the first group whose seed's
+  // disk enclosure overlaps its own and whose seed's estimated center is within 0.5% of the diagonal of its own, so
+  // a group's representative (the seed's estimate) stays near every member's.
   const std::size_t m = cs.size();
-  std::vector<std::size_t> parent(m);
-  for (std::size_t i = 0; i < m; ++i) parent[i] = i;
-  auto find = [&](std::size_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
-  for (std::size_t i = 0; i < m; ++i)
-    for (std::size_t j = i + 1; j < m; ++j)
-      if (cs[i].disk && cs[j].disk && overlaps(cs[i].cx, cs[j].cx) && overlaps(cs[i].cy, cs[j].cy) &&
-          overlaps(cs[i].r, cs[j].r))
-        parent[find(i)] = find(j);
+  const double near = 0.005 * diagonal;
   std::vector<DegCluster> out;
-  std::vector<std::size_t> roots;
+  std::vector<std::size_t> seeds;
   for (std::size_t i = 0; i < m; ++i) {
-    const std::size_t r = find(i);
     std::size_t slot = out.size();
-    for (std::size_t k = 0; k < roots.size(); ++k)
-      if (roots[k] == r) slot = k;
+    for (std::size_t k = 0; k < seeds.size() && slot == out.size(); ++k) {
+      const DegCluster& a = cs[seeds[k]];
+      const DegCluster& b = cs[i];
+      if (a.disk && b.disk && overlaps(a.cx, b.cx) && overlaps(a.cy, b.cy) && overlaps(a.r, b.r) &&
+          std::hypot(a.approx[0] - b.approx[0], a.approx[1] - b.approx[1]) <= near)
+        slot = k;
+    }
     if (slot == out.size()) {
-      roots.push_back(r);
+      seeds.push_back(i);
       out.push_back(cs[i]);
       continue;
     }
@@ -591,6 +591,7 @@ std::vector<DegCluster> merge_same_disk(std::vector<DegCluster> cs, int n, doubl
   for (auto& o : out)
     if (o.merged > 1) {
       const bool one_disk = width(o.cx) <= tight && width(o.cy) <= tight && width(o.r) <= tight;
+      o.one_disk = one_disk;
       char box[200];
       std::snprintf(box, sizeof box, "center in [%.6g, %.6g] x [%.6g, %.6g], radius in [%.6g, %.6g]", o.cx.lo,
                     o.cx.hi, o.cy.lo, o.cy.hi, o.r.lo, o.r.hi);
@@ -644,14 +645,24 @@ MedialResult solve_exact(const LoadedCurve& curve, const ExactOptions& options, 
       cs.push_back({PointType::distance_critical, d.w, d.reason});
     for (const auto& d : cluster_degenerate(jn.degenerate, ctx.ex.n))
       cs.push_back({PointType::junction, d.w, d.reason});
-    for (auto& c : cs) c.disk = disk_enclosure(ctx, c);
+    for (auto& c : cs) {
+      c.disk = disk_enclosure(ctx, c);
+      TransitionPoint p;
+      as.approximate(p, c.w);
+      c.approx = p.center;
+      c.approx_r = p.radius;
+    }
     for (const auto& c : merge_same_disk(std::move(cs), ctx.ex.n, ctx.diagonal)) {
       TransitionPoint p;
       p.type = c.type;
       as.approximate(p, c.w);
-      if (c.merged > 1 && c.disk) {
+      if (c.merged > 1 && c.disk && c.one_disk) {
         p.center = {mid(c.cx), mid(c.cy)};
         p.radius = mid(c.r);
+        make_finite(p);
+      } else if (c.merged > 1) {  // a wider region: the seed's own estimate (near every member's)
+        p.center = c.approx;
+        p.radius = c.approx_r;
         make_finite(p);
       }
       p.status = Status::degenerate;
