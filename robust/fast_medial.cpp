@@ -618,6 +618,10 @@ class Solver {
         if (prev[arg_prev] < kBig && cur[arg_k] < kBig && g_prev * g_k <= 0 &&
             !(std::fabs(g_prev) > 0.5 && std::fabs(g_k) > 0.5)) {
           if (!try_dc(samples_[i].u, v_prev)) try_dc(samples_[k].u, v_k);
+        } else if (prev[arg_prev] < kBig && cur[arg_k] < kBig && std::fabs(g_prev) < near_parallel &&
+                   std::fabs(g_k) < near_parallel) {
+          subdivide_distance_critical(samples_[i].u, v_prev, g_prev,
+                                      k == 0 ? samples_[0].u + g_.period() : samples_[k].u, v_k, g_k, arg_prev);
         }
       } else {
         const double ul = samples_[i].u, ur = (k == 0 ? samples_[0].u + g_.period() : samples_[k].u);
@@ -625,6 +629,28 @@ class Solver {
       }
       std::swap(prev, cur);
       arg_prev = arg_k, v_prev = v_k, g_prev = g_k;
+    }
+  }
+
+  // Where the chord is nearly perpendicular at both samples (a tube of nearly constant width), a source and a sink
+  // can fall between two samples and cancel in the sign test: look between them at finer spacing.
+  static constexpr double near_parallel = 0.05;
+  static constexpr int subdivisions = 8;
+  void subdivide_distance_critical(double ul, double vl, double gl, double ur, double vr, double gr,
+                                   std::size_t partner_sample) {
+    double u_prev = ul, v_prev = vl, g_prev = gl;
+    for (int m = 1; m <= subdivisions + 1; ++m) {
+      double u = ur, v = vr, g = gr;
+      if (m <= subdivisions) {
+        u = ul + (ur - ul) * m / (subdivisions + 1);
+        const Foot f = foot_at(u);
+        v = refine_partner(f, partner_sample).first;
+        const V d = g_.point(v) - f.c;
+        const V t{f.n[1], -f.n[0]};  // n = rot90(t)
+        g = norm(d) > 0 ? dot(d, t) / norm(d) : 1.0;
+      }
+      if (g_prev * g <= 0 && !try_dc(u_prev, v_prev)) try_dc(u, v);
+      u_prev = u, v_prev = v, g_prev = g;
     }
   }
 
@@ -671,10 +697,35 @@ class Solver {
         if (!first || first->point != last->point) continue;
         const Candidate& other = points[first->point];
         const double x2 = x + first_off, y2 = y - last_off;
-        auto g_at = [&](double t) { return gsine(x + t * (x2 - x), y + t * (y2 - y)); };
+        // Points of the branch itself: u1 walks the straight path, (u2, r) are projected onto the bitangent locus
+        // C(u1) + r N(u1) = C(u2) + r N(u2) by Newton (the straight path alone can hide a pair of
+        // distance-critical points, or meet g = 0 at the wrong angle).
+        const double r_start = points[i].radius, r_end = other.radius;
+        auto on_branch = [&](double t) -> std::pair<double, double> {
+          const double a = x + t * (x2 - x);
+          double b = y + t * (y2 - y), r = r_start + t * (r_end - r_start);
+          const Jet A = g_.eval(a);
+          const V na = unit_normal(A);
+          for (int it = 0; it < 12; ++it) {
+            const Jet B = g_.eval(b);
+            const V nb = unit_normal(B);
+            const V f = A.c + r * na - B.c - r * nb;
+            const V c_b = (-(1 - r * curvature(B))) * B.d1, c_r = na - nb;
+            const double det = cross(c_b, c_r);
+            if (!(std::fabs(det) > 1e-300)) return {a, y + t * (y2 - y)};
+            const double db = cross(-1.0 * f, c_r) / det, dr = cross(c_b, -1.0 * f) / det;
+            b += std::clamp(db, -0.05 * T, 0.05 * T);
+            r += dr;
+            if (std::fabs(db) < 1e-13 * T) return {a, b};
+          }
+          return {a, y + t * (y2 - y)};
+        };
+        auto g_at = [&](double t) {
+          const auto [a, b] = on_branch(t);
+          return gsine(a, b);
+        };
         // g vanishes at a distance-critical end, so that end is judged just off it along the medial branch towards
-        // the junction (the straight path in (u1, u2) meets g = 0 at another angle): a further distance-critical
-        // point in between (e.g. a sink a hair from the junction on the way to a source) flips the sign.
+        // the junction: a further distance-critical point in between flips the sign.
         auto g_off_distance_critical = [&]() {
           const Jet A = g_.eval(x2), B = g_.eval(y2);
           const double r = other.radius;
@@ -690,15 +741,14 @@ class Solver {
         const double t_end = dc_end ? 1 - 1e-6 : 1;
         const double g_start = gsine(x, y);
         const double g_end = other.type == PointType::end ? 1.0 : dc_end ? g_off_distance_critical() : g_at(1);
-        if (g_start * g_end > 0) continue;
-        // Locate the sign change of g along the straight path between the branch's end feet, with samples dense
-        // near both ends: a distance-critical point can sit a hair from the junction on a long branch.
-        static const double ts[] = {0, 1e-5, 1e-4, 1e-3, 1e-2, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8,
-                                    0.9, 0.95, 0.99, 0.999, 0.9999, 0.99999, 1};
+        // Every sign change of g along the branch is a distance-critical point (a pair cancels in the ends' signs,
+        // so the whole branch is scanned), densest at both ends.
+        static const double ts[] = {0,    1e-5, 1e-4, 1e-3, 1e-2, 0.03, 0.06, 0.1,   0.15,   0.2,    0.25, 0.3, 0.35,
+                                    0.4,  0.45, 0.5,  0.55, 0.6,  0.65, 0.7,  0.75,  0.8,    0.85,   0.9,  0.94, 0.97,
+                                    0.99, 0.999, 0.9999, 0.99999, 1};
         const std::size_t before = found_.size();
-        auto found_new = [&] { return found_.size() > before; };
         double t_prev = ts[0], g_prev = g_start;
-        for (std::size_t q = 1; q < std::size(ts) && !found_new() && t_prev < t_end; ++q) {
+        for (std::size_t q = 1; q < std::size(ts) && t_prev < t_end; ++q) {
           const double t_next = std::min(ts[q], t_end), g_next = t_next == t_end ? g_end : g_at(t_next);
           if (g_prev * g_next <= 0) {
             double lo = t_prev, hi = t_next, g_lo = g_prev;
@@ -707,15 +757,19 @@ class Solver {
               if (g_mid * g_lo <= 0) hi = mid;
               else lo = mid, g_lo = g_mid;
             }
-            const double t = 0.5 * (lo + hi);
-            try_dc(x + t * (x2 - x), y + t * (y2 - y));  // may converge to the known end instead: then go on
+            const auto [a, b] = on_branch(0.5 * (lo + hi));
+            try_dc(a, b);  // may converge to a known point instead: then go on
           }
           t_prev = t_next, g_prev = g_next;
         }
-        // The straight path can miss the sign change of the branch itself: seed Newton along it, densest at the
-        // junction, where hidden distance-critical points have been seen.
-        for (double t : {1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.25, 0.5, 0.75, 0.9})
-          if (!found_new()) try_dc(x + t * (x2 - x), y + t * (y2 - y));
+        // When the ends' signs say one is hidden and the scan missed it, seed Newton along the branch, densest at
+        // the junction, where hidden distance-critical points have been seen.
+        if (g_start * g_end <= 0)
+          for (double t : {1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.25, 0.5, 0.75, 0.9})
+            if (found_.size() == before) {
+              const auto [a, b] = on_branch(t);
+              try_dc(a, b);
+            }
       }
     }
   }
