@@ -1,5 +1,7 @@
 #include "reference/interval.hpp"
 
+#include "reference/decimal.hpp"
+
 #include <mpfr.h>
 
 namespace gsm {
@@ -114,28 +116,8 @@ void bisect(const Mp& x, Mp& a, Mp& b) {
   mpfr_set(&b.v->left, &m.v->left, MPFR_RNDD);
 }
 
-namespace {
-std::string decimal(mpfr_srcptr x, int digits, mpfr_rnd_t mode) {
-  if (mpfr_zero_p(x)) return "0";
-  if (mpfr_inf_p(x)) return mpfr_sgn(x) > 0 ? "inf" : "-inf";
-  mpfr_exp_t exp10 = 0;
-  char* raw = mpfr_get_str(nullptr, &exp10, 10, static_cast<std::size_t>(digits), x, mode);
-  std::string m(raw);
-  mpfr_free_str(raw);
-  std::string sign;
-  if (m[0] == '-') {
-    sign = "-";
-    m.erase(0, 1);
-  }
-  while (m.size() > 1 && m.back() == '0') m.pop_back();
-  std::string s = sign + m.substr(0, 1);
-  if (m.size() > 1) s += "." + m.substr(1);
-  if (exp10 - 1 != 0) s += "e" + std::to_string(static_cast<long>(exp10) - 1);
-  return s;
-}
-}  // namespace
 
-std::string decimal_down(const Mp& a, int digits) { return decimal(&a.v->left, digits, MPFR_RNDD); }
-std::string decimal_up(const Mp& a, int digits) { return decimal(&a.v->right, digits, MPFR_RNDU); }
+std::string decimal_down(const Mp& a, int digits) { return mpfr_decimal(&a.v->left, digits, MPFR_RNDD); }
+std::string decimal_up(const Mp& a, int digits) { return mpfr_decimal(&a.v->right, digits, MPFR_RNDU); }
 
 }  // namespace gsm

@@ -1,5 +1,7 @@
 #include "reference/rational.hpp"
 
+#include "reference/decimal.hpp"
+
 #include <mpfr.h>
 
 #include <cctype>
@@ -65,16 +67,23 @@ double to_double_rounded(const Rational& q, mpfr_rnd_t mode) {
 }
 
 std::string to_decimal(const Rational& q, int digits, mpfr_rnd_t mode) {
-  if (q == 0) return "0";
   // Enough binary precision that rounding to `digits` decimals is decided by the second, directed rounding.
   mpfr_t x;
   mpfr_init2(x, static_cast<mpfr_prec_t>(digits * 3.33) + 64);
   mpfr_set_q(x, q.get_mpq_t(), mode);
+  std::string s = mpfr_decimal(x, digits, mode);
+  mpfr_clear(x);
+  return s;
+}
+}  // namespace
+
+std::string mpfr_decimal(mpfr_srcptr x, int digits, mpfr_rnd_t mode) {
+  if (mpfr_zero_p(x)) return "0";
+  if (mpfr_inf_p(x)) return mpfr_sgn(x) > 0 ? "inf" : "-inf";
   mpfr_exp_t exp10 = 0;
   char* raw = mpfr_get_str(nullptr, &exp10, 10, static_cast<std::size_t>(digits), x, mode);
   std::string m(raw);
   mpfr_free_str(raw);
-  mpfr_clear(x);
   std::string sign;
   if (m[0] == '-') {
     sign = "-";
@@ -87,7 +96,6 @@ std::string to_decimal(const Rational& q, int digits, mpfr_rnd_t mode) {
   if (exp10 - 1 != 0) s += "e" + std::to_string(static_cast<long>(exp10) - 1);
   return s;
 }
-}  // namespace
 
 bool parse_rational(const std::string& text, bool from_string, Rational& out) {
   if (!from_string) return parse_decimal(text, out);
