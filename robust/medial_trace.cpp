@@ -30,9 +30,9 @@ struct Local {
 
 class Tracer {
  public:
-  Tracer(const BSplineCurve<double>& ccw, const MedialResult& points, std::vector<std::array<double, 3>> ccw_feet_points,
+  Tracer(const BSplineCurve<double>& ccw, const MedialResult& points, std::vector<std::vector<double>> ccw_feet,
          double diagonal, const TraceOptions& options)
-      : eval_(ccw), points_(points), diagonal_(diagonal), options_(options), feet_(std::move(ccw_feet_points)) {
+      : eval_(ccw), points_(points), diagonal_(diagonal), options_(options), feet_(std::move(ccw_feet)) {
     // Dense boundary samples for the inscribed-disk check that catches a junction passed unnoticed.
     for (std::size_t k = 0; k + 1 < ccw.knots.size(); ++k) min_span_ = std::min(min_span_, ccw.knots[k + 1] - ccw.knots[k]);
     const int n = static_cast<int>(ccw.span_count()) * 48;
@@ -133,12 +133,7 @@ class Tracer {
     return best;
   }
 
-  std::vector<double> point_feet(std::size_t i) const {
-    std::vector<double> us;
-    for (const auto& f : feet_)
-      if (static_cast<std::size_t>(f[2]) == i) us.push_back(f[0]);
-    return us;
-  }
+  const std::vector<double>& point_feet(std::size_t i) const { return feet_[i]; }
 
   struct Branch {
     X x, t;
@@ -295,7 +290,7 @@ class Tracer {
   const MedialResult& points_;
   double diagonal_;
   TraceOptions options_;
-  std::vector<std::array<double, 3>> feet_;  // (u in ccw parameter, unused, point index)
+  std::vector<std::vector<double>> feet_;  // per point, its feet in the ccw curve's parameter
   std::vector<V> samples_;
   double min_span_ = 1e300;
 };
@@ -305,9 +300,9 @@ class Tracer {
 TraceReport trace_medial_edges(const LoadedCurve& curve, MedialResult& result, const TraceOptions& options) {
   const double a = to_double(curve.reversal_sum);
   auto to_ccw = [&](double u) { return curve.reversed ? a - u : u; };
-  std::vector<std::array<double, 3>> feet;
+  std::vector<std::vector<double>> feet(result.points.size());
   for (std::size_t i = 0; i < result.points.size(); ++i)
-    for (const auto& f : result.points[i].feet) feet.push_back({to_ccw(f.u), 0, double(i)});
+    for (const auto& f : result.points[i].feet) feet[i].push_back(to_ccw(f.u));
   const Tracer tracer(curve.fast, result, feet, curve.diagonal, options);
   CurveEvaluator eval(curve.fast);
 
