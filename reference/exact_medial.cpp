@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "reference/distance_critical.hpp"
 #include "reference/end_points.hpp"
@@ -536,9 +534,6 @@ bool disk_enclosure(SolverContext& ctx, DegCluster& c) {
     return false;
   }
   if (!finite(c.cx) || !finite(c.cy) || !finite(c.r)) return false;
-  if (std::getenv("GSM_DEBUG_DISK"))
-    std::fprintf(stderr, "disk enclosure: c [%g, %g] x [%g, %g], r [%g, %g]\n", c.cx.lo, c.cx.hi, c.cy.lo, c.cy.hi,
-                 c.r.lo, c.r.hi);
   // A whole-shape enclosure says nothing: such a cluster stays on its own.
   const double tol = 0.25 * ctx.diagonal;
   return width(c.cx) <= tol && width(c.cy) <= tol && width(c.r) <= tol;

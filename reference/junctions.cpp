@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <type_traits>
 
 namespace gsm {
@@ -632,7 +630,6 @@ SearchResult find_junctions(SolverContext& ctx, const PairPass& pairs) {
         const long spent = ctx.stats.boxes - boxes_at_start;
         long budget = spent < 1500000 ? 60000 : 4000;
         const std::size_t degenerate_before = out.degenerate.size();
-        const long boxes_before = ctx.stats.boxes;
         bool degenerate = false;
         // Seeds: cell triples whose three cell pairs all survived the pair pass.
         for (int c1 = 0; c1 < cells && !degenerate; ++c1)
@@ -654,8 +651,6 @@ SearchResult find_junctions(SolverContext& ctx, const PairPass& pairs) {
           }
         // Keep a bounded number of degenerate boxes per span triple (solve_exact merges connected ones).
         if (out.degenerate.size() > degenerate_before + 64) out.degenerate.resize(degenerate_before + 64);
-        if (std::getenv("GSM_DEBUG_TRIPLES"))
-          std::fprintf(stderr, "triple %d %d %d: %ld boxes\n", a, b, c, ctx.stats.boxes - boxes_before);
       }
   return out;
 }
