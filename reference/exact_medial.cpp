@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "reference/distance_critical.hpp"
 #include "reference/end_points.hpp"
