@@ -118,16 +118,6 @@ BSplineCurve<double> transformed(const BSplineCurve<double>& c, double angle, do
   return t;
 }
 
-BSplineCurve<double> reversed_curve(const BSplineCurve<double>& c) {
-  const long n = static_cast<long>(c.span_count());
-  BSplineCurve<double> r;
-  r.degree = c.degree;
-  const double a = c.knots.front() + c.knots.back();
-  for (long k = 0; k <= n; ++k) r.knots.push_back(a - c.knots[static_cast<std::size_t>(n - k)]);
-  for (long m = 0; m < n; ++m) r.control_points.push_back(c.control(n - c.degree - 1 - m));
-  return r;
-}
-
 // Start the parametrization `s` spans later: control points and knots shifted cyclically.
 BSplineCurve<double> shifted_curve(const BSplineCurve<double>& c, long s) {
   const long n = static_cast<long>(c.span_count());

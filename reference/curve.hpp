@@ -28,6 +28,19 @@ struct BSplineCurve {
   }
 };
 
+// The same curve traversed backwards over the same [t_0, t_n]: C'(t_0 + t_n - u) = C(u). Under u -> a - u the
+// support [t_i, t_{i+p+1}) of N_i becomes that of N'_m, m = n-p-1-i.
+template <class T>
+BSplineCurve<T> reversed_curve(const BSplineCurve<T>& curve) {
+  const long n = static_cast<long>(curve.span_count());
+  const T a = curve.knots.front() + curve.knots.back();
+  BSplineCurve<T> r;
+  r.degree = curve.degree;
+  for (long k = 0; k <= n; ++k) r.knots.push_back(a - curve.knots[static_cast<std::size_t>(n - k)]);
+  for (long m = 0; m < n; ++m) r.control_points.push_back(curve.control(n - curve.degree - 1 - m));
+  return r;
+}
+
 // One span [t0, t1) in power form over the local parameter s in [0, 1], u = t0 + s (t1 - t0):
 // x(s) = sum_k x[k] s^k, y likewise; degree p coefficients each.
 template <class T>

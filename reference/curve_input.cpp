@@ -79,17 +79,6 @@ RationalCurve parse_curve(const JsonValue& doc, const std::string& origin) {
   return curve;
 }
 
-RationalCurve reversed_curve(const RationalCurve& curve) {
-  // Under u -> a - u (a = t_0 + t_n) the support [t_i, t_{i+p+1}) of N_i becomes that of N'_m, m = n-p-1-i.
-  const long n = static_cast<long>(curve.span_count());
-  const Rational a = curve.knots.front() + curve.knots.back();
-  RationalCurve r;
-  r.degree = curve.degree;
-  for (long k = 0; k <= n; ++k) r.knots.push_back(a - curve.knots[static_cast<std::size_t>(n - k)]);
-  for (long m = 0; m < n; ++m) r.control_points.push_back(curve.control(n - curve.degree - 1 - m));
-  return r;
-}
-
 Rational signed_area(const std::vector<RationalSpan>& spans) {
   // Green: A = 1/2 ∮ (x y' - y x') ds, integrated exactly per span over s in [0, 1].
   Rational twice_area = 0;

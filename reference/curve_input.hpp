@@ -29,8 +29,6 @@ LoadedCurve load_curve(const JsonValue& document, const std::string& origin);
 LoadedCurve load_curve(RationalCurve input, const std::string& origin);
 LoadedCurve load_curve_file(const std::string& path);
 
-// The same curve traversed backwards, parametrized over the same [t_0, t_n]: C'(t_0 + t_n - u) = C(u).
-RationalCurve reversed_curve(const RationalCurve& curve);
 Rational signed_area(const std::vector<RationalSpan>& spans);
 
 }  // namespace gsm

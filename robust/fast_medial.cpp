@@ -904,16 +904,6 @@ double control_diagonal(const BSplineCurve<double>& c) {
   return std::hypot(hi[0] - lo[0], hi[1] - lo[1]);
 }
 
-BSplineCurve<double> reversed(const BSplineCurve<double>& c) {
-  const long n = static_cast<long>(c.span_count());
-  BSplineCurve<double> r;
-  r.degree = c.degree;
-  const double a = c.knots.front() + c.knots.back();
-  for (long k = 0; k <= n; ++k) r.knots.push_back(a - c.knots[static_cast<std::size_t>(n - k)]);
-  for (long m = 0; m < n; ++m) r.control_points.push_back(c.control(n - c.degree - 1 - m));
-  return r;
-}
-
 MedialResult solve_ccw(const BSplineCurve<double>& curve, const FastOptions& options, double diagonal) {
   Solver solver(curve, options, diagonal);
   std::vector<Candidate> cands = solver.run();
@@ -944,7 +934,7 @@ MedialResult solve_fast(const BSplineCurve<double>& curve, const FastOptions& op
   const Geometry g(curve);
   MedialResult result;
   if (signed_area(g) < 0) {
-    result = solve_ccw(reversed(curve), options, diagonal);
+    result = solve_ccw(reversed_curve(curve), options, diagonal);
     result.reversed = true;
     const double a = curve.knots.front() + curve.knots.back();
     for (auto& p : result.points)
