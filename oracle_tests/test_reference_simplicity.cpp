@@ -17,7 +17,7 @@ std::vector<RationalSpan> spans_of(const std::string& points) {
 }
 std::string refusal(const std::vector<RationalSpan>& spans) {
   try {
-    require_simple(spans, "test.json");
+    require_simple(spans, "test.json", UnitFrame{});
   } catch (const InputError& e) {
     return e.what();
   }

@@ -92,9 +92,30 @@ Rational signed_area(const std::vector<RationalSpan>& spans) {
 
 LoadedCurve load_curve(const JsonValue& doc, const std::string& origin) { return load_curve(parse_curve(doc, origin), origin); }
 
+namespace {
+BSplineCurve<double> rounded(const RationalCurve& c) {
+  BSplineCurve<double> d;
+  d.degree = c.degree;
+  for (const auto& p : c.control_points) d.control_points.push_back({to_double(p[0]), to_double(p[1])});
+  for (const auto& t : c.knots) d.knots.push_back(to_double(t));
+  return d;
+}
+double control_diagonal(const BSplineCurve<double>& c) {
+  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+  for (const auto& q : c.control_points)
+    for (int a = 0; a < 2; ++a) {
+      lo[a] = std::min(lo[a], q[a]);
+      hi[a] = std::max(hi[a], q[a]);
+    }
+  return std::hypot(hi[0] - lo[0], hi[1] - lo[1]);
+}
+}  // namespace
+
 LoadedCurve load_curve(RationalCurve input, const std::string& origin) {
   LoadedCurve loaded;
   loaded.origin = origin;
+  loaded.frame = UnitFrame::of(input);
+  RationalCurve unit = loaded.frame.to_unit(input);
   std::vector<RationalSpan> spans = power_spans(input);
   // Zero area first: a curve along a line also stops where it turns, but "zero area" says more.
   loaded.area = signed_area(spans);
@@ -108,34 +129,42 @@ LoadedCurve load_curve(RationalCurve input, const std::string& origin) {
                          spans[j].t1.get_str() + "]): the curve stops there (repeated control points do this)");
   }
 
-  require_simple(spans, origin);
+  // Interval arithmetic in the unit frame: the verdict does not depend on where the curve lies or how large it is.
+  require_simple(power_spans(unit), origin, loaded.frame);
 
   loaded.reversed = loaded.area < 0;
   loaded.reversal_sum = input.knots.front() + input.knots.back();
   if (loaded.reversed) {
     input = reversed_curve(input);
+    unit = reversed_curve(unit);
     spans = power_spans(input);
   }
-  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
-  loaded.fast.degree = input.degree;
-  for (const auto& p : input.control_points) {
-    std::array<double, 2> q{to_double(p[0]), to_double(p[1])};
-    for (int a = 0; a < 2; ++a) {
-      lo[a] = std::min(lo[a], q[a]);
-      hi[a] = std::max(hi[a], q[a]);
-    }
-    loaded.fast.control_points.push_back(q);
-  }
-  for (std::size_t i = 0; i < input.knots.size(); ++i) {
-    loaded.fast.knots.push_back(to_double(input.knots[i]));
-    if (i > 0 && !(loaded.fast.knots[i] > loaded.fast.knots[i - 1]))
+  loaded.fast = rounded(input);
+  for (std::size_t i = 1; i < loaded.fast.knots.size(); ++i)
+    if (!(loaded.fast.knots[i] > loaded.fast.knots[i - 1]))
       refuse(origin, "knots: values " + std::to_string(i - 1) + " and " + std::to_string(i) +
-                         " coincide once rounded to double (the fast path could not use them)");
-  }
-  loaded.diagonal = std::hypot(hi[0] - lo[0], hi[1] - lo[1]);
+                         " coincide once rounded to double (double-precision consumers could not use them)");
+  loaded.diagonal = control_diagonal(loaded.fast);
   loaded.exact = std::move(input);
   loaded.spans = std::move(spans);
+  loaded.unit_fast = rounded(unit);
+  loaded.unit_diagonal = control_diagonal(loaded.unit_fast);
+  loaded.unit_spans = power_spans(unit);
+  loaded.unit_exact = std::move(unit);
   return loaded;
+}
+
+LoadedCurve LoadedCurve::unit_view() const {
+  LoadedCurve u;
+  u.origin = origin;
+  u.exact = u.unit_exact = unit_exact;
+  u.fast = u.unit_fast = unit_fast;
+  u.spans = u.unit_spans = unit_spans;
+  u.reversed = reversed;
+  u.reversal_sum = unit_exact.knots.front() + unit_exact.knots.back();
+  u.area = area;  // the input's: only its sign (the orientation) is used
+  u.diagonal = u.unit_diagonal = unit_diagonal;
+  return u;
 }
 
 LoadedCurve load_curve_file(const std::string& path) { return load_curve(parse_json_file(path), path); }

@@ -5,6 +5,7 @@
 
 #include "reference/json_exact.hpp"
 #include "reference/rational.hpp"
+#include "reference/unit_frame.hpp"
 
 namespace gsm {
 
@@ -18,8 +19,18 @@ struct LoadedCurve {
   Rational area;          // signed area of the input (negative when clockwise)
   double diagonal = 0;    // bounding-box diagonal of the control polygon
 
+  // The same curve in the unit frame (see unit_frame.hpp), where both solvers work: `exact`, `spans` and `fast`
+  // mapped by `frame` (input = frame applied to unit).
+  UnitFrame frame;
+  RationalCurve unit_exact;
+  std::vector<RationalSpan> unit_spans;
+  BSplineCurve<double> unit_fast;
+  double unit_diagonal = 0;
+
   // The input curve's parameter for a parameter u of `exact`.
   Rational input_parameter(const Rational& u) const { return reversed ? reversal_sum - u : u; }
+  // The curve in its unit frame as a curve of its own (identity frame): what the solvers are handed.
+  LoadedCurve unit_view() const;
 };
 
 // Parses the fields of a gsm.curve/1 document and checks everything that needs no geometry solver.

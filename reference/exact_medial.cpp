@@ -94,15 +94,39 @@ bool tighten(RootRecord& r, Sys&& sys, double target, ExactStats& st) {
     X = k.K;
     if (!(w2 < 0.5 * w) && it > 2) break;  // no more progress at this precision
   }
-  for (int i = 0; i < N; ++i) r.K[i] = X[i];
+  for (int i = 0; i < N; ++i) {
+    r.K[i] = X[i];
+    r.K_out[i] = to_ivl(X[i]);
+  }
   return true;
 }
 
 struct Assembler {
   const LoadedCurve& curve;
   SolverContext& ctx;
+  const UnitFrame& to_input;  // for coordinates in messages only
   Precision prec;
   MedialResult result;
+  // Tightened proofs kept so far, per system. Proofs from overlapping search boxes may prove one root twice; the
+  // searches drop most such pairs, and this catches the rest once the K boxes are tight.
+  std::vector<RootRecord> proven_dc, proven_jn;
+
+  enum class Proof { first, duplicate, unseparated };
+  Proof classify(std::vector<RootRecord>& proven, const RootRecord& root) {
+    for (const auto& other : proven) {
+      const ProofRelation rel = relation(root, other, ctx.ex.n);
+      if (rel == ProofRelation::same_root) {
+        ++ctx.stats.duplicate_roots;
+        return Proof::duplicate;
+      }
+      if (rel == ProofRelation::unseparated) return Proof::unseparated;
+    }
+    proven.push_back(root);
+    return Proof::first;
+  }
+  static constexpr const char* unseparated_reason =
+      "two Krawczyk proofs whose tightened enclosures overlap without either lying inside the other's proof box "
+      "(one root on the edge of a box, or two roots closer than the enclosures)";
   // The input's parameter period [t0, t0 + T) (the same for a reversed curve: t0 + tn - [t0, tn] = [t0, tn]).
   Rational period_q = curve.exact.knots.back() - curve.exact.knots.front();
   double t_first = to_double_up(curve.exact.knots.front());
@@ -170,6 +194,11 @@ struct Assembler {
     p.type = PointType::distance_critical;
     const double target = prec.rel() * 1e-3;
     if (!tighten<2>(root, sys, target, ctx.stats)) return degenerate_dc(root, "tightening failed");
+    switch (classify(proven_dc, root)) {
+      case Proof::duplicate: return;
+      case Proof::unseparated: return degenerate_dc(root, unseparated_reason);
+      case Proof::first: break;
+    }
     const CurvePoint2<Mp> a = eval_point2(tab, root.K[0]), b = eval_point2(tab, root.K[1]);
     const Mp half(0.5);
     const Mp cx = (a.x + b.x) * half, cy = (a.y + b.y) * half;
@@ -284,6 +313,16 @@ struct Assembler {
       p.reason = "tightening failed";
       result.points.push_back(p);
       return;
+    }
+    switch (classify(proven_jn, root)) {
+      case Proof::duplicate: return;
+      case Proof::unseparated:
+        approximate(p, root.K_out);
+        p.status = Status::degenerate;
+        p.reason = unseparated_reason;
+        keep(p, "junction", "");
+        return;
+      case Proof::first: break;
     }
     const Mp& r = root.K[3];
     std::vector<CurvePoint<Mp>> fp;
@@ -544,7 +583,7 @@ bool overlaps(const Ivl& a, const Ivl& b) { return a.lo <= b.hi && b.lo <= a.hi;
 
 // Merges degenerate clusters (any type, any span triple) whose disk enclosures overlap: one degenerate point per
 // unresolved disk, listing all its distinct feet.
-std::vector<DegCluster> merge_same_disk(std::vector<DegCluster> cs, int n, double diagonal) {
+std::vector<DegCluster> merge_same_disk(std::vector<DegCluster> cs, int n, double diagonal, const UnitFrame& to_input) {
   // Greedy grouping around seeds (in the deterministic search order): a cluster joins the first group whose seed's
   // disk enclosure overlaps its own and whose seed's estimated center is within 0.5% of the diagonal of its own, so
   // a group's representative (the seed's estimate) stays near every member's.
@@ -589,8 +628,9 @@ std::vector<DegCluster> merge_same_disk(std::vector<DegCluster> cs, int n, doubl
       const bool one_disk = width(o.cx) <= tight && width(o.cy) <= tight && width(o.r) <= tight;
       o.one_disk = one_disk;
       char box[200];
-      std::snprintf(box, sizeof box, "center in [%.6g, %.6g] x [%.6g, %.6g], radius in [%.6g, %.6g]", o.cx.lo,
-                    o.cx.hi, o.cy.lo, o.cy.hi, o.r.lo, o.r.hi);
+      const Vec2 lo = to_input.point_to_input({o.cx.lo, o.cy.lo}), hi = to_input.point_to_input({o.cx.hi, o.cy.hi});
+      std::snprintf(box, sizeof box, "center in [%.6g, %.6g] x [%.6g, %.6g], radius in [%.6g, %.6g]", lo[0], hi[0],
+                    lo[1], hi[1], to_input.length_to_input(o.r.lo), to_input.length_to_input(o.r.hi));
       o.reason = (one_disk ? "one undecided disk with " + std::to_string(o.w.size()) + " contact points (" + box +
                                  "; "
                            : "undecided region of candidate disks (" + std::string(box) +
@@ -604,14 +644,13 @@ std::vector<DegCluster> merge_same_disk(std::vector<DegCluster> cs, int n, doubl
   return out;
 }
 
-}  // namespace
-
-MedialResult solve_exact(const LoadedCurve& curve, const ExactOptions& options, ExactStats* stats) {
+MedialResult solve_in_unit_frame(const LoadedCurve& curve, const ExactOptions& options, ExactStats* stats,
+                                 const UnitFrame& to_input) {
   const auto t_start = Clock::now();
   SolverContext ctx(curve.spans, curve.diagonal);
   ctx.explain = options.explain;
   if (ctx.explain && ctx.explain->radius == 0) ctx.explain->radius = 0.02 * curve.diagonal;
-  Assembler as{curve, ctx};
+  Assembler as{curve, ctx, to_input};
   as.prec.digits = options.digits > 0 ? options.digits : 30;
   as.prec.bits = static_cast<mpfr_prec_t>(std::ceil(as.prec.digits * 3.33)) + 96;
   as.prec.print_digits = as.prec.digits + 12;
@@ -648,7 +687,7 @@ MedialResult solve_exact(const LoadedCurve& curve, const ExactOptions& options, 
       c.approx = p.center;
       c.approx_r = p.radius;
     }
-    for (const auto& c : merge_same_disk(std::move(cs), ctx.ex.n, ctx.diagonal)) {
+    for (const auto& c : merge_same_disk(std::move(cs), ctx.ex.n, ctx.diagonal, to_input)) {
       TransitionPoint p;
       p.type = c.type;
       as.approximate(p, c.w);
@@ -677,6 +716,37 @@ MedialResult solve_exact(const LoadedCurve& curve, const ExactOptions& options, 
   ctx.stats.seconds_total = seconds_since(t_start);
   if (stats) *stats = ctx.stats;
   return as.result;
+}
+
+}  // namespace
+
+MedialResult solve_exact(const LoadedCurve& curve, const ExactOptions& options, ExactStats* stats) {
+  const UnitFrame& frame = curve.frame;
+  ExplainLog* log = options.explain;
+  const std::size_t logged_before = log ? log->records.size() : 0;
+  const double asked_radius = log ? log->radius : 0;
+  const std::array<double, 2> asked_at = log ? log->at : std::array<double, 2>{};
+  if (log) {
+    log->at = frame.point_to_unit(log->at);
+    if (log->radius > 0) log->radius = frame.length_to_unit(log->radius);
+  }
+  MedialResult result = frame.to_input(solve_in_unit_frame(curve.unit_view(), options, stats, frame));
+  result.diagonal = curve.diagonal;
+  if (log) {
+    log->at = asked_at;
+    log->radius = asked_radius < 0 ? asked_radius : frame.length_to_input(log->radius);
+    for (std::size_t i = logged_before; i < log->records.size(); ++i) {
+      ExplainRecord& r = log->records[i];
+      r.center = frame.point_to_input(r.center);
+      r.center_halfwidth = frame.length_to_input(r.center_halfwidth);
+      r.radius = frame.length_to_input(r.radius);
+      // Search boxes carry the span parameter w, final candidates the input's parameter u (here: the unit frame's).
+      if (r.stage.find("search") == std::string::npos)
+        for (double& u : r.feet) u = frame.parameter_to_input(u);
+    }
+  }
+  require_distinct_certified(result);
+  return result;
 }
 
 }  // namespace gsm

@@ -161,7 +161,30 @@ bool contained(const std::vector<Ivl>& a, const std::vector<Ivl>& b, int feet, i
   }
   return false;
 }
+bool meets_mod(const Ivl& a, const Ivl& b, int n) {
+  for (int k = -1; k <= 1; ++k) {
+    const double s = static_cast<double>(k) * n;
+    if (a.lo + s <= b.hi && b.lo <= a.hi + s) return true;
+  }
+  return false;
+}
+// a and b meet under some cyclic rotation of the sorted feet and shift by the period.
+bool overlapping(const std::vector<Ivl>& a, const std::vector<Ivl>& b, int feet, int n) {
+  const auto oa = foot_order(a, feet, n), ob = foot_order(b, feet, n);
+  for (int rot = 0; rot < feet; ++rot) {
+    bool ok = true;
+    for (int i = 0; i < feet && ok; ++i) ok = meets_mod(a[oa[i]], b[ob[(i + rot) % feet]], n);
+    for (std::size_t i = feet; i < a.size() && ok; ++i) ok = a[i].lo <= b[i].hi && b[i].lo <= a[i].hi;
+    if (ok) return true;
+  }
+  return false;
+}
 }  // namespace
+
+ProofRelation relation(const RootRecord& a, const RootRecord& b, int n) {
+  if (contained(a.K_out, b.X_in, a.feet, n) || contained(b.K_out, a.X_in, a.feet, n)) return ProofRelation::same_root;
+  return overlapping(a.K_out, b.K_out, a.feet, n) ? ProofRelation::unseparated : ProofRelation::distinct;
+}
 
 bool covered_by(const std::vector<Ivl>& box, const RootRecord& root, int n) {
   return contained(box, root.X_in, root.feet, n);

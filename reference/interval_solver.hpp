@@ -121,6 +121,12 @@ RootRecord make_root(int feet, const std::vector<Mp>& K, const std::vector<Mp>& 
 // True when `box` (a double box over the same unknowns, feet in any order/shift) lies inside the X of `root`
 // up to the symmetry of the system: then every solution in `box` is that root's solution.
 bool covered_by(const std::vector<Ivl>& box, const RootRecord& root, int n);
+// Two proofs of the same system: the same root (one's K inside the other's X: the other's X holds exactly one root),
+// certainly distinct roots (their K boxes disjoint under every symmetry), or neither (overlapping K boxes, neither
+// inside the other's X). Decisive on tightened K boxes, where overlap without containment means a root on the edge
+// of a proof box.
+enum class ProofRelation { distinct, same_root, unseparated };
+ProofRelation relation(const RootRecord& a, const RootRecord& b, int n);
 // Adds `root` unless it is a known one (its K inside another's X or vice versa); returns true when added.
 bool add_root(std::vector<RootRecord>& roots, RootRecord root, int n, ExactStats& stats);
 

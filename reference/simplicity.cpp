@@ -19,10 +19,10 @@ struct PairBox {
 
 constexpr int depth_cap = 30;  // boxes of width 2^-30 in w per axis (x2 for the two axes)
 
-std::string parameter_text(const ExactTable& ex, const Ivl& w) {
+std::string parameter_text(const ExactTable& ex, const UnitFrame& frame, const Ivl& w) {
   const Ivl u = parameter_u<Ivl>(ex, mid_point(w), [](const Rational& q) { return Ivl::of(q); });
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9g", mid(u));
+  std::snprintf(buf, sizeof buf, "%.9g", frame.parameter_to_input(mid(u)));
   return buf;
 }
 
@@ -44,7 +44,7 @@ bool tangent_cone_ok(const CurveTable<Ivl>& tab, const Ivl& H) {
 
 }  // namespace
 
-void require_simple(const std::vector<RationalSpan>& spans, const std::string& origin) {
+void require_simple(const std::vector<RationalSpan>& spans, const std::string& origin, const UnitFrame& frame) {
   const ExactTable ex = make_exact_table(spans);
   const CurveTable<Ivl> tab = make_ivl_table(ex);
   const int n = tab.n;
@@ -95,13 +95,13 @@ void require_simple(const std::vector<RationalSpan>& spans, const std::string& o
           } else {
             const auto k = krawczyk_step<Ivl, 2>(X, eval_F);
             if (k.status == KStatus::proven)
-              throw InputError(origin + ": curve self-intersects near u = " + parameter_text(ex, k.K[0]) +
-                               " and u = " + parameter_text(ex, k.K[1]));
+              throw InputError(origin + ": curve self-intersects near u = " + parameter_text(ex, frame, k.K[0]) +
+                               " and u = " + parameter_text(ex, frame, k.K[1]));
           }
         }
         if (box.depth >= depth_cap)
-          throw InputError(origin + ": curve self-touches or nearly does near u = " + parameter_text(ex, box.w1) +
-                           " and u = " + parameter_text(ex, box.w2));
+          throw InputError(origin + ": curve self-touches or nearly does near u = " + parameter_text(ex, frame, box.w1) +
+                           " and u = " + parameter_text(ex, frame, box.w2));
         const double m1 = mid(box.w1), m2 = mid(box.w2);
         const Ivl h1[2] = {Ivl(box.w1.lo, m1), Ivl(m1, box.w1.hi)};
         const Ivl h2[2] = {Ivl(box.w2.lo, m2), Ivl(m2, box.w2.hi)};

@@ -4,12 +4,13 @@
 #include <vector>
 
 #include "reference/rational.hpp"
+#include "reference/unit_frame.hpp"
 
 namespace gsm {
 
 // Throws InputError("<origin>: curve self-intersects near u = a and u = b") when a crossing is proven, or
 // "...: curve self-touches or nearly does near ..." when the two pieces cannot be separated at the precision cap.
-// Returns normally only when simplicity is proven.
-void require_simple(const std::vector<RationalSpan>& spans, const std::string& origin);
+// Returns normally only when simplicity is proven. `spans` are in the unit frame; messages name input parameters.
+void require_simple(const std::vector<RationalSpan>& spans, const std::string& origin, const UnitFrame& frame);
 
 }  // namespace gsm

@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 #include <string>
@@ -26,6 +27,7 @@
 #include <utility>
 
 #include "reference/bspline_spans.hpp"
+#include "reference/input_error.hpp"
 
 namespace gsm {
 namespace {
@@ -946,11 +948,29 @@ MedialResult solve_fast(const BSplineCurve<double>& curve, const FastOptions& op
   return result;
 }
 
+void require_fast_representable(const LoadedCurve& curve) {
+  // Results are written in input coordinates as doubles: their resolution there is an ulp of the curve's offset from
+  // the origin, which must stay well below the checker's tolerances (1e-9 x diagonal by default).
+  const double ratio = curve.frame.offset_ratio();
+  if (ratio > max_fast_offset_ratio) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%.3g times its size from the origin: double precision cannot resolve its "
+                  "transition points there (--mode exact can)", ratio);
+    throw InputError(curve.origin + ": the curve lies " + buf);
+  }
+  if (curve.frame.exponent < min_fast_exponent)
+    throw InputError(curve.origin + ": the curve is below double precision's normal range (size 2^" +
+                     std::to_string(curve.frame.exponent) + "; --mode exact can)");
+}
+
 MedialResult solve_fast(const LoadedCurve& curve, const FastOptions& options) {
-  MedialResult result = solve_fast(curve.fast, options);  // curve.fast is counter-clockwise
+  require_fast_representable(curve);
+  // Solved in the unit frame (see unit_frame.hpp): the same doubles whatever the curve's position and size.
+  const LoadedCurve unit = curve.unit_view();
+  MedialResult result = solve_fast(unit.fast, options);  // unit.fast is counter-clockwise
   if (curve.reversed) {
-    const double a = to_double(curve.reversal_sum);
-    const double t0 = curve.fast.knots.front(), tn = curve.fast.knots.back();
+    const double a = to_double(unit.reversal_sum);
+    const double t0 = unit.fast.knots.front(), tn = unit.fast.knots.back();
     for (auto& p : result.points)
       for (auto& f : p.feet) {
         f.u = a - f.u;  // input parameter; kept in [t_0, t_n)
@@ -958,6 +978,7 @@ MedialResult solve_fast(const LoadedCurve& curve, const FastOptions& options) {
         if (f.u < t0) f.u += tn - t0;
       }
   }
+  result = curve.frame.to_input(result);
   result.reversed = curve.reversed;
   result.diagonal = curve.diagonal;
   canonicalize(result);

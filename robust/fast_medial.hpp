@@ -24,7 +24,12 @@ struct FastOptions {
 // `ccw_curve` should be counter-clockwise; a clockwise curve is reversed internally (u -> t_0 + t_n - u) and
 // the result says reversed = true with feet in the given curve's parameter. Feet u lie in [t_0, t_n).
 MedialResult solve_fast(const BSplineCurve<double>& ccw_curve, const FastOptions& options = {});
-// Solves curve.fast, then maps feet to the input's parametrization (reversal_sum - u when reversed).
+// Solves the curve in its unit frame, then maps the result to the input's coordinates and parametrization
+// (reversal_sum - u when reversed). Refuses (InputError) curves whose results doubles cannot resolve in input
+// coordinates: farther from the origin than max_fast_offset_ratio times their size, or smaller than 2^min_fast_exponent.
 MedialResult solve_fast(const LoadedCurve& curve, const FastOptions& options = {});
+constexpr double max_fast_offset_ratio = 4e9;  // an ulp there is 1e-6 of the size
+constexpr long min_fast_exponent = -968;       // 2^52 above the smallest normal double
+void require_fast_representable(const LoadedCurve& curve);
 
 }  // namespace gsm

@@ -14,7 +14,8 @@ using Pair = std::pair<std::string, std::string>;
 Pair key(const std::string& a, const std::string& b) { return a < b ? Pair{a, b} : Pair{b, a}; }
 }  // namespace
 
-GraphReport add_medial_edges(const LoadedCurve& curve, MedialResult& result, const TraceOptions& options) {
+namespace {
+GraphReport add_edges_in_unit_frame(const LoadedCurve& curve, MedialResult& result, const TraceOptions& options) {
   GraphReport report;
   const TraceReport traced = trace_medial_edges(curve, result, options);
   report.notes = traced.lost;
@@ -61,6 +62,15 @@ GraphReport add_medial_edges(const LoadedCurve& curve, MedialResult& result, con
   if (refined.kept)
     report.notes.push_back(std::to_string(refined.kept) + " of " + std::to_string(refined.kept + refined.refined) +
                            " edge samples kept at double precision (refinement singular next to end points)");
+  return report;
+}
+}  // namespace
+
+GraphReport add_medial_edges(const LoadedCurve& curve, MedialResult& result, const TraceOptions& options) {
+  // Traced and refined in the unit frame, like the points: double steps there do not depend on position or size.
+  MedialResult unit = curve.frame.to_unit(result);
+  const GraphReport report = add_edges_in_unit_frame(curve.unit_view(), unit, options);
+  result.edges = curve.frame.to_input(unit).edges;
   return report;
 }
 

@@ -80,6 +80,11 @@ int main(int argc, char** argv) {
     std::replace(what.begin(), what.end(), '\n', ' ');
     std::cerr << "error: " << what << "\n";
     return 2;
+  } catch (const std::exception& e) {  // gsm::InternalError and anything else unexpected: never a result
+    std::string what = e.what();
+    std::replace(what.begin(), what.end(), '\n', ' ');
+    std::cerr << "internal error: " << what << "\n";
+    return 3;
   }
   return 2;
 }
