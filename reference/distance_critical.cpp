@@ -90,14 +90,8 @@ const char* dc_why_text(Why w) {
 }
 
 template <class I>
-double cap_width();
-template <>
-double cap_width<Ivl>() {
-  return 1.0 / (1 << 30);
-}
-template <>
-double cap_width<Mp>() {
-  return 1e-24;
+double cap_width(const ExactLimits& limits) {
+  return std::is_same_v<I, Ivl> ? limits.dc_double_cap : limits.dc_mpfi_cap;
 }
 
 template <class I>
@@ -170,12 +164,12 @@ bool dc_search(SolverContext& ctx, const Box<I, 2>& start, int start_depth, bool
         continue;
       }
     }
-    if (std::max(width(W1), width(W2)) < cap_width<I>()) {
+    if (std::max(width(W1), width(W2)) < cap_width<I>(ctx.limits)) {
       if constexpr (std::is_same_v<I, Ivl>) {
         {
           ++st.mpfi_fallbacks;
           const mpfr_prec_t saved = mp_precision();
-          mp_precision() = fallback_precision;
+          mp_precision() = static_cast<mpfr_prec_t>(ctx.limits.fallback_bits);
           const Box<Mp, 2> b{Mp(W1), Mp(W2)};
           const bool ok = dc_search<Mp>(ctx, b, it.depth, same_span, out, budget);
           mp_precision() = saved;
@@ -184,7 +178,7 @@ bool dc_search(SolverContext& ctx, const Box<I, 2>& start, int start_depth, bool
         }
         ++st.degenerate_boxes;
         out.degenerate.push_back({as_ivl(it.w), degenerate_reason});
-        if (out.degenerate.size() > 64) return false;
+        if (static_cast<long>(out.degenerate.size()) > ctx.limits.dc_degenerate_boxes) return false;
         continue;
       } else {
         return false;  // the caller records the whole double box as degenerate
@@ -206,7 +200,7 @@ bool dc_search(SolverContext& ctx, const Box<I, 2>& start, int start_depth, bool
 SearchResult find_distance_critical(SolverContext& ctx, const std::vector<std::pair<int, int>>& span_pairs) {
   SearchResult out;
   for (const auto& [a, b] : span_pairs) {
-    long budget = 200000;
+    long budget = ctx.limits.dc_boxes_per_pair;
     const Box<Ivl, 2> start{Ivl(a, a + 1), Ivl(b, b + 1)};
     if (!dc_search<Ivl>(ctx, start, 0, a == b, out, budget))
       out.degenerate.push_back({{start[0], start[1]}, degenerate_reason});

@@ -79,10 +79,10 @@ DecimalInterval decimal(const Mp& a, int digits) { return {decimal_down(a, digit
 
 // Krawczyk iterations in MPFI starting from a box known to hold exactly one root: K(X) ∩ X always holds it.
 template <int N, class Sys>
-bool tighten(RootRecord& r, Sys&& sys, double target, ExactStats& st) {
+bool tighten(RootRecord& r, Sys&& sys, double target, ExactStats& st, const ExactLimits& limits) {
   Box<Mp, N> X;
   for (int i = 0; i < N; ++i) X[i] = at_precision(r.K[i]);
-  for (int it = 0; it < 12; ++it) {
+  for (long it = 0; it < limits.tightening_iterations; ++it) {
     double w = 0;
     for (int i = 0; i < N; ++i) w = std::max(w, width(X[i]));
     if (w <= target) break;
@@ -99,6 +99,61 @@ bool tighten(RootRecord& r, Sys&& sys, double target, ExactStats& st) {
     r.K_out[i] = to_ivl(X[i]);
   }
   return true;
+}
+
+// A degenerate cluster with an interval enclosure of its possible disks (valid when `disk`).
+struct DegCluster {
+  PointType type;
+  std::vector<Ivl> w;
+  std::string reason;
+  bool disk = false;
+  Ivl cx, cy, r;
+  int merged = 1;
+  Vec2 approx{};        // the cluster's own plain-double estimate of its center and radius (before merging)
+  double approx_r = 0;
+  bool one_disk = true; // the merged enclosure is tight (<= 2% of the diagonal)
+};
+
+// Center and radius enclosures of every candidate disk of a box: DC feet (disk = the feet's diametral circle),
+// junction feet (r from the pair radii |d|^2 / (2 <d, N̂i>), center Ci + r N̂i for every foot).
+bool disk_enclosure(SolverContext& ctx, DegCluster& c) {
+  std::vector<CurvePoint<Ivl>> f;
+  for (const Ivl& w : c.w) f.push_back(eval_point(ctx.ivl, w));
+  auto finite = [](const Ivl& a) { return std::isfinite(a.lo) && std::isfinite(a.hi); };
+  if (f.size() == 2) {
+    const Ivl half(0.5);
+    c.cx = (f[0].x + f[1].x) * half;
+    c.cy = (f[0].y + f[1].y) * half;
+    c.r = sqrt(sqr(f[1].x - f[0].x) + sqr(f[1].y - f[0].y)) * half;
+  } else if (f.size() == 3) {
+    Ivl R(0.0, ctx.rmax);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        if (i == j) continue;
+        const Ivl dx = f[j].x - f[i].x, dy = f[j].y - f[i].y;
+        const Ivl len = sqrt(sqr(f[i].tx) + sqr(f[i].ty));
+        const Ivl s = (dy * f[i].tx - dx * f[i].ty) / len;  // <d, N̂i>
+        if (!(lower(s) > 0)) continue;
+        if (!intersect(R, (sqr(dx) + sqr(dy)) / (Ivl(2.0) * s), R)) return false;
+      }
+    for (int i = 0; i < 3; ++i) {
+      const Ivl len = sqrt(sqr(f[i].tx) + sqr(f[i].ty));
+      const Ivl x = f[i].x - R * f[i].ty / len, y = f[i].y + R * f[i].tx / len;
+      if (i == 0) {
+        c.cx = x;
+        c.cy = y;
+      } else if (!intersect(c.cx, x, c.cx) || !intersect(c.cy, y, c.cy)) {
+        return false;
+      }
+    }
+    c.r = R;
+  } else {
+    return false;
+  }
+  if (!finite(c.cx) || !finite(c.cy) || !finite(c.r)) return false;
+  // A whole-shape enclosure says nothing: such a cluster stays on its own.
+  const double tol = 0.25 * ctx.diagonal;
+  return width(c.cx) <= tol && width(c.cy) <= tol && width(c.r) <= tol;
 }
 
 struct Assembler {
@@ -193,7 +248,7 @@ struct Assembler {
     TransitionPoint p;
     p.type = PointType::distance_critical;
     const double target = prec.rel() * 1e-3;
-    if (!tighten<2>(root, sys, target, ctx.stats)) return degenerate_dc(root, "tightening failed");
+    if (!tighten<2>(root, sys, target, ctx.stats, ctx.limits)) return degenerate_dc(root, "tightening failed");
     switch (classify(proven_dc, root)) {
       case Proof::duplicate: return;
       case Proof::unseparated: return degenerate_dc(root, unseparated_reason);
@@ -269,22 +324,32 @@ struct Assembler {
     keep(p, "distance-critical", "");
   }
 
-  // Plain-double description of a degenerate box (center: midpoint of the feet pair / circumcenter).
-  void approximate(TransitionPoint& p, const std::vector<Ivl>& w) {
+  // Plain-double description of a degenerate box (center: midpoint of the feet pair / circumcenter), marked
+  // approximate, with the box as its enclosure: feet in the box's parameter intervals, centre and radius bounding
+  // every disk the box admits (when that bound is finite and tighter than the shape).
+  void approximate(TransitionPoint& p, const std::vector<Ivl>& w, const DegCluster* known_disk = nullptr) {
+    p.approximate = true;
+    const double T = to_double(period_q);
+    struct FootBox {
+      Foot foot;
+      Ivl u, x, y;
+    };
+    std::vector<FootBox> feet;
     std::vector<std::array<double, 2>> pts;
     for (std::size_t i = 0; i < w.size(); ++i) {
       Ivl x, y;
       eval_position(ctx.ivl, mid_point(w[i]), x, y);
       pts.push_back({mid(x), mid(y)});
-      const Ivl u = parameter_u<Ivl>(ctx.ex, mid_point(w[i]), [](const Rational& q) { return Ivl::of(q); });
-      double um = mid(u);
-      if (curve.reversed) um = to_double(curve.reversal_sum) - um;
-      const double T = to_double(period_q);
-      for (int guard = 0; guard < 4 && um < t_first; ++guard) um += T;
-      for (int guard = 0; guard < 4 && um >= t_first + T; ++guard) um -= T;
-      p.feet.push_back({um, {mid(x), mid(y)}});
+      Ivl u = parameter_u<Ivl>(ctx.ex, w[i], [](const Rational& q) { return Ivl::of(q); });
+      if (curve.reversed) u = Ivl::of(curve.reversal_sum) - u;
+      for (int guard = 0; guard < 4 && mid(u) < t_first; ++guard) u = u + Ivl(T);
+      for (int guard = 0; guard < 4 && mid(u) >= t_first + T; ++guard) u = u - Ivl(T);
+      Ivl bx, by;
+      eval_position(ctx.ivl, w[i], bx, by);
+      feet.push_back({{std::max(mid(u), t_first), {mid(x), mid(y)}}, u, bx, by});
     }
-    std::sort(p.feet.begin(), p.feet.end(), [](const Foot& a, const Foot& b) { return a.u < b.u; });
+    std::sort(feet.begin(), feet.end(), [](const FootBox& a, const FootBox& b) { return a.foot.u < b.foot.u; });
+    for (const auto& f : feet) p.feet.push_back(f.foot);
     if (pts.size() == 2) {
       p.center = {(pts[0][0] + pts[1][0]) / 2, (pts[0][1] + pts[1][1]) / 2};
       p.radius = std::hypot(pts[0][0] - pts[1][0], pts[0][1] - pts[1][1]) / 2;
@@ -297,6 +362,22 @@ struct Assembler {
       p.radius = std::hypot(ax - p.center[0], ay - p.center[1]);
     }
     make_finite(p);
+    DegCluster disk{p.type, w, ""};
+    if (known_disk && known_disk->disk) disk = *known_disk;
+    else if (!disk_enclosure(ctx, disk)) return;
+    auto decimal_of = [](const Ivl& v) {
+      return DecimalInterval{to_decimal_down(Rational(v.lo), 17), to_decimal_up(Rational(v.hi), 17)};
+    };
+    Enclosure e;
+    e.center = {decimal_of(disk.cx), decimal_of(disk.cy)};
+    e.radius = decimal_of(Ivl(std::max(0.0, disk.r.lo), disk.r.hi));
+    for (const auto& f : feet) {
+      if (!std::isfinite(f.u.lo) || !std::isfinite(f.u.hi) || !std::isfinite(f.x.lo) || !std::isfinite(f.x.hi) ||
+          !std::isfinite(f.y.lo) || !std::isfinite(f.y.hi))
+        return;
+      e.feet.push_back({decimal_of(f.u), {decimal_of(f.x), decimal_of(f.y)}});
+    }
+    p.enclosure = e;
   }
 
   // ------------------------------------------------------------ junctions
@@ -307,7 +388,7 @@ struct Assembler {
     TransitionPoint p;
     p.type = PointType::junction;
     const double target = prec.rel() * 1e-3;
-    if (!tighten<4>(root, sys, target, ctx.stats)) {
+    if (!tighten<4>(root, sys, target, ctx.stats, ctx.limits)) {
       approximate(p, root.K_out);
       p.status = Status::degenerate;
       p.reason = "tightening failed";
@@ -524,61 +605,6 @@ std::vector<DegenerateBox> cluster_degenerate(const std::vector<DegenerateBox>& 
   return out;
 }
 
-// A degenerate cluster with an interval enclosure of its possible disks (valid when `disk`).
-struct DegCluster {
-  PointType type;
-  std::vector<Ivl> w;
-  std::string reason;
-  bool disk = false;
-  Ivl cx, cy, r;
-  int merged = 1;
-  Vec2 approx{};        // the cluster's own plain-double estimate of its center and radius (before merging)
-  double approx_r = 0;
-  bool one_disk = true; // the merged enclosure is tight (<= 2% of the diagonal)
-};
-
-// Center and radius enclosures of every candidate disk of a box: DC feet (disk = the feet's diametral circle),
-// junction feet (r from the pair radii |d|^2 / (2 <d, N̂i>), center Ci + r N̂i for every foot).
-bool disk_enclosure(SolverContext& ctx, DegCluster& c) {
-  std::vector<CurvePoint<Ivl>> f;
-  for (const Ivl& w : c.w) f.push_back(eval_point(ctx.ivl, w));
-  auto finite = [](const Ivl& a) { return std::isfinite(a.lo) && std::isfinite(a.hi); };
-  if (f.size() == 2) {
-    const Ivl half(0.5);
-    c.cx = (f[0].x + f[1].x) * half;
-    c.cy = (f[0].y + f[1].y) * half;
-    c.r = sqrt(sqr(f[1].x - f[0].x) + sqr(f[1].y - f[0].y)) * half;
-  } else if (f.size() == 3) {
-    Ivl R(0.0, ctx.rmax);
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        if (i == j) continue;
-        const Ivl dx = f[j].x - f[i].x, dy = f[j].y - f[i].y;
-        const Ivl len = sqrt(sqr(f[i].tx) + sqr(f[i].ty));
-        const Ivl s = (dy * f[i].tx - dx * f[i].ty) / len;  // <d, N̂i>
-        if (!(lower(s) > 0)) continue;
-        if (!intersect(R, (sqr(dx) + sqr(dy)) / (Ivl(2.0) * s), R)) return false;
-      }
-    for (int i = 0; i < 3; ++i) {
-      const Ivl len = sqrt(sqr(f[i].tx) + sqr(f[i].ty));
-      const Ivl x = f[i].x - R * f[i].ty / len, y = f[i].y + R * f[i].tx / len;
-      if (i == 0) {
-        c.cx = x;
-        c.cy = y;
-      } else if (!intersect(c.cx, x, c.cx) || !intersect(c.cy, y, c.cy)) {
-        return false;
-      }
-    }
-    c.r = R;
-  } else {
-    return false;
-  }
-  if (!finite(c.cx) || !finite(c.cy) || !finite(c.r)) return false;
-  // A whole-shape enclosure says nothing: such a cluster stays on its own.
-  const double tol = 0.25 * ctx.diagonal;
-  return width(c.cx) <= tol && width(c.cy) <= tol && width(c.r) <= tol;
-}
-
 bool overlaps(const Ivl& a, const Ivl& b) { return a.lo <= b.hi && b.lo <= a.hi; }
 
 // Merges degenerate clusters (any type, any span triple) whose disk enclosures overlap: one degenerate point per
@@ -647,7 +673,7 @@ std::vector<DegCluster> merge_same_disk(std::vector<DegCluster> cs, int n, doubl
 MedialResult solve_in_unit_frame(const LoadedCurve& curve, const ExactOptions& options, ExactStats* stats,
                                  const UnitFrame& to_input) {
   const auto t_start = Clock::now();
-  SolverContext ctx(curve.spans, curve.diagonal);
+  SolverContext ctx(curve.spans, curve.diagonal, options.limits);
   ctx.explain = options.explain;
   if (ctx.explain && ctx.explain->radius == 0) ctx.explain->radius = 0.02 * curve.diagonal;
   Assembler as{curve, ctx, to_input};
@@ -657,6 +683,8 @@ MedialResult solve_in_unit_frame(const LoadedCurve& curve, const ExactOptions& o
   as.result.mode = "exact";
   as.result.reversed = curve.reversed;
   as.result.diagonal = curve.diagonal;
+  as.result.limits = options.limits.listed();
+  as.result.limits.push_back({"working_bits", static_cast<double>(as.prec.bits)});  // from --digits
 
   // Span pairs admitting a maximal bitangent disk (prunes DC pairs and junction triples).
   auto t = Clock::now();
@@ -690,7 +718,7 @@ MedialResult solve_in_unit_frame(const LoadedCurve& curve, const ExactOptions& o
     for (const auto& c : merge_same_disk(std::move(cs), ctx.ex.n, ctx.diagonal, to_input)) {
       TransitionPoint p;
       p.type = c.type;
-      as.approximate(p, c.w);
+      as.approximate(p, c.w, &c);
       if (c.merged > 1 && c.disk && c.one_disk) {
         p.center = {mid(c.cx), mid(c.cy)};
         p.radius = mid(c.r);

@@ -11,6 +11,7 @@ namespace gsm {
 struct ExactOptions {
   int digits = 0;  // 0: enclosure width <= 1e-30 x diagonal; else width <= 10^-digits x diagonal
   ExplainLog* explain = nullptr;  // when set, candidates near explain->at are recorded with their outcome
+  ExactLimits limits;             // budgets and precision caps; echoed in the result's "limits"
 };
 
 // All transition points of the medial axis of the region bounded by `curve` (validated, counter-clockwise).

@@ -14,7 +14,57 @@ Rational horner_q(const std::vector<Rational>& c, const Rational& s) {
 }
 }  // namespace
 
-SolverContext::SolverContext(const std::vector<RationalSpan>& spans, double diag) : diagonal(diag) {
+std::vector<std::pair<std::string, double>> ExactLimits::listed() const {
+  return {{"dc_boxes_per_pair", static_cast<double>(dc_boxes_per_pair)},
+          {"dc_degenerate_boxes", static_cast<double>(dc_degenerate_boxes)},
+          {"dc_double_cap", dc_double_cap},
+          {"dc_mpfi_cap", dc_mpfi_cap},
+          {"junction_boxes_per_triple", static_cast<double>(junction_boxes_per_triple)},
+          {"junction_boxes_per_late_triple", static_cast<double>(junction_boxes_per_late_triple)},
+          {"junction_boxes_early", static_cast<double>(junction_boxes_early)},
+          {"junction_degenerate_boxes", static_cast<double>(junction_degenerate_boxes)},
+          {"junction_degenerate_per_triple", static_cast<double>(junction_degenerate_per_triple)},
+          {"junction_double_cap", junction_double_cap},
+          {"junction_mpfi_cap", junction_mpfi_cap},
+          {"fallback_bits", static_cast<double>(fallback_bits)},
+          {"maximality_boxes", static_cast<double>(maximality_boxes)},
+          {"maximality_cap", maximality_cap},
+          {"tightening_iterations", static_cast<double>(tightening_iterations)}};
+}
+
+bool ExactLimits::set(const std::string& name, double value) {
+  if (!std::isfinite(value) || !(value > 0)) return false;
+  const bool integral = value == std::floor(value) && value <= 1e15;
+  auto count = [&](long& field) {
+    if (!integral) return false;
+    field = static_cast<long>(value);
+    return true;
+  };
+  auto width = [&](double& field) {
+    if (!(value < 1)) return false;  // a cap is a box width below the span parameter's unit
+    field = value;
+    return true;
+  };
+  if (name == "dc_boxes_per_pair") return count(dc_boxes_per_pair);
+  if (name == "dc_degenerate_boxes") return count(dc_degenerate_boxes);
+  if (name == "dc_double_cap") return width(dc_double_cap);
+  if (name == "dc_mpfi_cap") return width(dc_mpfi_cap);
+  if (name == "junction_boxes_per_triple") return count(junction_boxes_per_triple);
+  if (name == "junction_boxes_per_late_triple") return count(junction_boxes_per_late_triple);
+  if (name == "junction_boxes_early") return count(junction_boxes_early);
+  if (name == "junction_degenerate_boxes") return count(junction_degenerate_boxes);
+  if (name == "junction_degenerate_per_triple") return count(junction_degenerate_per_triple);
+  if (name == "junction_double_cap") return width(junction_double_cap);
+  if (name == "junction_mpfi_cap") return width(junction_mpfi_cap);
+  if (name == "fallback_bits") return value >= 53 && value <= 100000 && count(fallback_bits);
+  if (name == "maximality_boxes") return count(maximality_boxes);
+  if (name == "maximality_cap") return width(maximality_cap);
+  if (name == "tightening_iterations") return value <= 1000 && count(tightening_iterations);
+  return false;
+}
+
+SolverContext::SolverContext(const std::vector<RationalSpan>& spans, double diag, const ExactLimits& lim)
+    : diagonal(diag), limits(lim) {
   ex = make_exact_table(spans);
   ivl = make_ivl_table(ex);
   const int per_span = 8;

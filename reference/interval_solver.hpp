@@ -13,6 +13,32 @@ namespace gsm {
 
 struct ExplainLog;
 
+// Every budget and precision cap of the exact solver: a `degenerate` verdict holds under these limits (the output
+// echoes them as "limits"); raising one can only turn degenerate points into decided ones.
+struct ExactLimits {
+  long dc_boxes_per_pair = 200000;              // distance-critical search boxes per span pair
+  long dc_degenerate_boxes = 64;                // undecided boxes kept per span pair before the pair is given up
+  double dc_double_cap = 1.0 / (1 << 30);       // box width at which double intervals hand over to MPFI
+  double dc_mpfi_cap = 1e-24;                   // box width at which MPFI gives up (degenerate)
+  long junction_boxes_per_triple = 60000;       // junction search boxes per span triple ...
+  long junction_boxes_per_late_triple = 4000;   // ... and per triple once junction_boxes_early have been spent
+  long junction_boxes_early = 1500000;
+  long junction_degenerate_boxes = 4096;        // undecided boxes in one junction search before it is given up
+  long junction_degenerate_per_triple = 64;     // undecided boxes kept per span triple
+  double junction_double_cap = 1.0 / (1 << 28);
+  double junction_mpfi_cap = 1e-22;
+  long fallback_bits = 128;                     // MPFI precision of the subdivision fallback
+  long maximality_boxes = 400000;               // curve pieces examined per maximality certificate
+  double maximality_cap = 1e-11;                // curve piece width at which a near-contact is undecided
+  long tightening_iterations = 12;              // Krawczyk iterations tightening a proven root
+
+  // (name, value) of every limit, in declaration order: the CLI's --limit names and the output's "limits".
+  std::vector<std::pair<std::string, double>> listed() const;
+  // Sets one limit by name; false when the name is unknown or the value out of range (positive, finite, integral
+  // for counts; bits in [53, 100000]).
+  bool set(const std::string& name, double value);
+};
+
 // Counters of the exact solver (all searches together).
 struct ExactStats {
   long boxes = 0;                 // boxes examined in all subdivisions
@@ -58,9 +84,10 @@ struct SolverContext {
   std::vector<int> cell_rcap_sample;  // rcap_keep per cell
   std::vector<std::array<Ivl, 2>> rcap_samples;
   ExactStats stats;
+  ExactLimits limits;
   ExplainLog* explain = nullptr;  // candidate log (gsm explain); null: nothing recorded
 
-  explicit SolverContext(const std::vector<RationalSpan>& spans, double diagonal);
+  explicit SolverContext(const std::vector<RationalSpan>& spans, double diagonal, const ExactLimits& limits = {});
   // MPFI tables per precision (built on first use).
   const CurveTable<Mp>& mp_table(mpfr_prec_t precision);
   const std::vector<std::array<Mp, 2>>& mp_samples(mpfr_prec_t precision);
@@ -69,9 +96,6 @@ struct SolverContext {
   std::map<long, std::unique_ptr<CurveTable<Mp>>> mp_tables_;
   std::map<long, std::unique_ptr<std::vector<std::array<Mp, 2>>>> mp_samples_;
 };
-
-// Precision of the MPFI subdivision fallback.
-constexpr mpfr_prec_t fallback_precision = 128;
 
 template <class I>
 struct Tables;

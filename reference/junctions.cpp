@@ -434,14 +434,8 @@ Why triple_exclude(SolverContext& ctx, const Box<I, 3>& W, I& R) {
 }
 
 template <class I>
-double cap_width();
-template <>
-double cap_width<Ivl>() {
-  return 1.0 / (1 << 28);
-}
-template <>
-double cap_width<Mp>() {
-  return 1e-22;
+double cap_width(const ExactLimits& limits) {
+  return std::is_same_v<I, Ivl> ? limits.junction_double_cap : limits.junction_mpfi_cap;
 }
 
 const char* const degenerate_reason =
@@ -522,12 +516,12 @@ bool junction_search(SolverContext& ctx, const Box<I, 3>& start, int start_depth
         continue;
       }
     }
-    if (wmax < cap_width<I>()) {
+    if (wmax < cap_width<I>(ctx.limits)) {
       if constexpr (std::is_same_v<I, Ivl>) {
         {
           ++st.mpfi_fallbacks;
           const mpfr_prec_t saved = mp_precision();
-          mp_precision() = fallback_precision;
+          mp_precision() = static_cast<mpfr_prec_t>(ctx.limits.fallback_bits);
           const Box<Mp, 3> b{Mp(W[0]), Mp(W[1]), Mp(W[2])};
           const bool ok = junction_search<Mp>(ctx, b, it.depth, same, out, budget);
           mp_precision() = saved;
@@ -537,7 +531,7 @@ bool junction_search(SolverContext& ctx, const Box<I, 3>& start, int start_depth
         ++st.degenerate_boxes;
         if (ctx.explain) log_box<I>(ctx, W, R, ExplainOutcome::degenerate, degenerate_reason);
         out.degenerate.push_back({{W[0], W[1], W[2]}, degenerate_reason});
-        if (out.degenerate.size() > 4096) return false;
+        if (static_cast<long>(out.degenerate.size()) > ctx.limits.junction_degenerate_boxes) return false;
         continue;
       } else {
         return false;
@@ -628,7 +622,8 @@ SearchResult find_junctions(SolverContext& ctx, const PairPass& pairs) {
         // Per-triple budget; once the whole search has spent a lot, later triples get a small one (an undecided
         // triple is reported degenerate, never dropped).
         const long spent = ctx.stats.boxes - boxes_at_start;
-        long budget = spent < 1500000 ? 60000 : 4000;
+        long budget = spent < ctx.limits.junction_boxes_early ? ctx.limits.junction_boxes_per_triple
+                                                               : ctx.limits.junction_boxes_per_late_triple;
         const std::size_t degenerate_before = out.degenerate.size();
         bool degenerate = false;
         // Seeds: cell triples whose three cell pairs all survived the pair pass.
@@ -650,7 +645,8 @@ SearchResult find_junctions(SolverContext& ctx, const PairPass& pairs) {
             }
           }
         // Keep a bounded number of degenerate boxes per span triple (solve_exact merges connected ones).
-        if (out.degenerate.size() > degenerate_before + 64) out.degenerate.resize(degenerate_before + 64);
+        const std::size_t kept = degenerate_before + static_cast<std::size_t>(ctx.limits.junction_degenerate_per_triple);
+        if (out.degenerate.size() > kept) out.degenerate.resize(kept);
       }
   return out;
 }

@@ -36,7 +36,7 @@ MaximalityResult certify_outside(SolverContext& ctx, const Ivl& cx, const Ivl& c
   const CurveTable<Ivl>& tab = ctx.ivl;
   const int n = tab.n;
   std::vector<Ivl> stack;
-  long budget = 400000;
+  long budget = ctx.limits.maximality_boxes;
   for (int k = 0; k < n; ++k)
     for (const Ivl& s : free_segments(k, n, zones)) stack.push_back(s);
   using D = Dual<1, Ivl>;
@@ -62,7 +62,7 @@ MaximalityResult certify_outside(SolverContext& ctx, const Ivl& cx, const Ivl& c
     const D dd = sqr(xd - D(cx)) + sqr(yd - D(cy));
     const Ivl mv = dm + dd.d[0] * (W - m);
     if (mv.lo > 0) continue;
-    if (width(W) < 1e-11 || --budget < 0) {
+    if (width(W) < ctx.limits.maximality_cap || --budget < 0) {
       char buf[160];
       std::snprintf(buf, sizeof buf,
                     "a further contact point (or a near-contact not separable at the precision cap) near w = %.9g",

@@ -66,6 +66,7 @@ ordered_json point_json(const TransitionPoint& p) {
   }
   j["status"] = to_string(p.status);
   if (p.status == Status::degenerate) j["reason"] = p.reason;
+  if (p.approximate) j["approximate"] = true;
   return j;
 }
 
@@ -104,6 +105,13 @@ std::string to_json_text(const MedialResult& result) {
   j["mode"] = result.mode;
   j["reversed"] = result.reversed;
   j["diagonal"] = result.diagonal;
+  if (!result.limits.empty()) {
+    ordered_json limits = ordered_json::object();
+    for (const auto& [name, value] : result.limits)
+      if (value == std::floor(value) && std::fabs(value) < 1e15) limits[name] = static_cast<long long>(value);
+      else limits[name] = value;
+    j["limits"] = limits;
+  }
   j["points"] = ordered_json::array();
   for (const auto& p : result.points) j["points"].push_back(point_json(p));
   if (!result.notes.empty()) j["notes"] = result.notes;
@@ -139,6 +147,10 @@ MedialResult medial_result_from_json_text(const std::string& text, const std::st
     r.reversed = j["reversed"].get<bool>();
   }
   if (j.contains("diagonal")) r.diagonal = number(j["diagonal"], origin, "diagonal");
+  if (j.contains("limits")) {
+    if (!j["limits"].is_object()) bad(origin, "limits", "not an object of numbers");
+    for (const auto& [name, value] : j["limits"].items()) r.limits.push_back({name, number(value, origin, "limits." + name)});
+  }
   const auto& points = require(j, "points", origin, "");
   if (!points.is_array()) bad(origin, "points", "not an array");
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -209,6 +221,10 @@ MedialResult medial_result_from_json_text(const std::string& text, const std::st
       else bad(origin, where + "status", "expected \"certified\" or \"degenerate\", found " + pj["status"].dump());
     }
     if (pj.contains("reason") && pj["reason"].is_string()) p.reason = pj["reason"].get<std::string>();
+    if (pj.contains("approximate")) {
+      if (!pj["approximate"].is_boolean()) bad(origin, where + "approximate", "not a boolean");
+      p.approximate = pj["approximate"].get<bool>();
+    }
     r.points.push_back(std::move(p));
   }
   if (j.contains("notes") && j["notes"].is_array())

@@ -3,6 +3,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gsm {
@@ -46,6 +47,10 @@ struct TransitionPoint {
   std::optional<Enclosure> enclosure;  // exact mode only
   Status status = Status::certified;
   std::string reason;  // why a point is degenerate
+  // Degenerate points from undecided search boxes: centre, radius and feet are estimates from the box, not
+  // solutions (a degenerate junction's centre can lie outside the shape); the enclosure, when present, bounds every
+  // candidate of the box (feet: the box's parameter intervals; centre and radius: every disk they admit).
+  bool approximate = false;
 };
 
 // One medial curve between two transition points; samples carry the medial axis transform [x, y, r, u1, u2]
@@ -59,6 +64,9 @@ struct MedialResult {
   std::string mode;  // "exact" or "fast"
   bool reversed = false;  // the input was clockwise and was reversed before solving
   double diagonal = 0;    // bounding-box diagonal of the control polygon
+  // Exact mode: every budget and precision cap the solver ran under (ExactLimits, plus the working precision), so
+  // a degenerate verdict says under which limits it was reached. Empty (not written) in fast mode.
+  std::vector<std::pair<std::string, double>> limits;
   std::vector<TransitionPoint> points;
   std::vector<MedialEdge> edges;  // empty when not computed; written only when present
   std::vector<std::string> notes;  // what the result's producer wants a reader to know (e.g. unconfirmed edges)

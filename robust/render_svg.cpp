@@ -84,9 +84,20 @@ std::string render_svg(const BSplineCurve<double>& curve, const MedialResult& re
   // Transition points: maximal circle, spokes to the feet, the point itself.
   for (const auto& p : result.points) {
     const char* c = color(p);
-    if (options.circles)
+    if (p.approximate) {
+      // Not a solution: the region of candidate centres (its enclosure box), never a maximal circle.
+      if (p.enclosure) {
+        const auto& box = p.enclosure->center;
+        const double x0 = std::stod(box[0].lo), x1 = std::stod(box[0].hi), y0 = std::stod(box[1].lo),
+                     y1 = std::stod(box[1].hi);
+        s << "<rect x=\"" << f.x(x0) << "\" y=\"" << f.y(y1) << "\" width=\"" << (x1 - x0) * f.scale
+          << "\" height=\"" << (y1 - y0) * f.scale << "\" fill=\"#ff00ff\" fill-opacity=\"0.12\" stroke=\"#ff00ff\" "
+          << "stroke-dasharray=\"4 2\"/>\n";
+      }
+    } else if (options.circles) {
       s << "<circle cx=\"" << f.x(p.center[0]) << "\" cy=\"" << f.y(p.center[1]) << "\" r=\"" << p.radius * f.scale
         << "\" fill=\"none\" stroke=\"" << c << "\" stroke-opacity=\"0.45\"/>\n";
+    }
     for (const auto& foot : p.feet) {
       s << "<line x1=\"" << f.x(p.center[0]) << "\" y1=\"" << f.y(p.center[1]) << "\" x2=\"" << f.x(foot.point[0])
         << "\" y2=\"" << f.y(foot.point[1]) << "\" stroke=\"" << c << "\" stroke-dasharray=\"2 2\"/>\n";

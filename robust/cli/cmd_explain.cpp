@@ -17,6 +17,7 @@ namespace {
 struct ExplainArgs {
   std::string curve, at;
   double radius = 0;
+  std::vector<std::string> limits;
 };
 
 // "X,Y" with two finite numbers; anything else is an InputError naming the value.
@@ -39,6 +40,7 @@ gsm::cli::Action setup_explain(CLI::App& sub) {
   sub.add_option("curve", args->curve, "closed B-spline in gsm.curve/1")->required();
   sub.add_option("--at", args->at, "the point X,Y to explain (coordinates of the curve)")->required();
   sub.add_option("--radius", args->radius, "report candidates whose center comes within this distance (default: 2% of the diagonal)");
+  gsm::cli::add_limit_option(sub, args->limits);
   return [args]() {
     const std::array<double, 2> at = parse_point(args->at);
     if (!(args->radius >= 0) || !std::isfinite(args->radius))
@@ -49,6 +51,7 @@ gsm::cli::Action setup_explain(CLI::App& sub) {
     log.radius = args->radius > 0 ? args->radius : 0.02 * curve.diagonal;
     gsm::ExactOptions options;
     options.explain = &log;
+    options.limits = gsm::cli::exact_limits(args->limits);
     const gsm::MedialResult result = gsm::solve_exact(curve, options);
     std::printf("explain %s at (%.9g, %.9g), radius %.6g%s\n", args->curve.c_str(), at[0], at[1], log.radius,
                 curve.reversed ? " (clockwise input reversed; feet u in the input's parameters)" : "");

@@ -14,6 +14,7 @@ struct MedialArgs {
   std::string curve, output, mode = "exact";
   int digits = 0;
   bool edges = false;
+  std::vector<std::string> limits;
 };
 
 gsm::cli::Action setup_medial(CLI::App& sub) {
@@ -26,6 +27,7 @@ gsm::cli::Action setup_medial(CLI::App& sub) {
       ->check(CLI::Range(0, 1000));
   sub.add_flag("--edges", args->edges,
                "also the medial curves between the points (exact: the boundary walk's topology, confirmed by tracing)");
+  gsm::cli::add_limit_option(sub, args->limits);
   sub.add_option("-o,--output", args->output, "write the result here instead of stdout");
   return [args]() {
     namespace fs = std::filesystem;
@@ -39,6 +41,7 @@ gsm::cli::Action setup_medial(CLI::App& sub) {
     } else {
       gsm::ExactOptions options;
       options.digits = args->digits;
+      options.limits = gsm::cli::exact_limits(args->limits);
       result = gsm::solve_exact(curve, options);
     }
     if (args->edges) {

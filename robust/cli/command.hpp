@@ -8,6 +8,10 @@
 #include <string>
 #include <vector>
 
+namespace gsm {
+struct ExactLimits;
+}
+
 namespace gsm::cli {
 
 using Action = std::function<int()>;
@@ -25,6 +29,11 @@ struct CommandRegistrar {
     command_registry().push_back({std::move(name), std::move(description), std::move(setup)});
   }
 };
+
+// --limit NAME=VALUE (repeatable): one of the exact solver's budgets or caps (ExactLimits); parsed by exact_limits.
+void add_limit_option(CLI::App& sub, std::vector<std::string>& values);
+// The limits with every NAME=VALUE applied; an unknown name or a bad value is an InputError naming it.
+ExactLimits exact_limits(const std::vector<std::string>& values);
 
 // Writes text to the file at path, or to stdout when path is empty; an unwritable path is an InputError.
 void write_output(const std::string& path, const std::string& text);

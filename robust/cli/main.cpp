@@ -1,11 +1,13 @@
 // gsm: the Generalized Swept Mid-structure tool. Subcommands register themselves (see command.hpp).
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <map>
 
 #include "reference/input_error.hpp"
+#include "reference/interval_solver.hpp"
 #include "robust/cli/command.hpp"
 
 namespace gsm::cli {
@@ -13,6 +15,30 @@ namespace gsm::cli {
 std::vector<CommandSpec>& command_registry() {
   static std::vector<CommandSpec> registry;
   return registry;
+}
+
+void add_limit_option(CLI::App& sub, std::vector<std::string>& values) {
+  std::string names;
+  for (const auto& [name, value] : ExactLimits{}.listed()) names += (names.empty() ? "" : ", ") + name;
+  sub.add_option("--limit", values, "exact mode: NAME=VALUE sets one budget or precision cap (" + names + ")");
+}
+
+ExactLimits exact_limits(const std::vector<std::string>& values) {
+  ExactLimits limits;
+  for (const auto& text : values) {
+    const auto eq = text.find('=');
+    if (eq == std::string::npos) throw InputError("--limit: '" + text + "' is not NAME=VALUE");
+    const std::string name = text.substr(0, eq), value = text.substr(eq + 1);
+    bool known = false;
+    for (const auto& [n, v] : limits.listed()) known = known || n == name;
+    if (!known) throw InputError("--limit: unknown limit '" + name + "' (see gsm medial --help)");
+    char* end = nullptr;
+    const double x = std::strtod(value.c_str(), &end);
+    if (value.empty() || end != value.c_str() + value.size() || !limits.set(name, x))
+      throw InputError("--limit " + name + ": '" + value + "' is out of range (a positive finite number; counts are "
+                       "integers, caps below 1, fallback_bits in [53, 100000])");
+  }
+  return limits;
 }
 
 void write_output(const std::string& path, const std::string& text) {
