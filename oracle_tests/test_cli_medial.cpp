@@ -8,6 +8,8 @@
 
 using gsm::testing::fixture;
 using gsm::testing::run_cli;
+using gsm::testing::CliRun;
+using namespace gsm;
 
 namespace {
 void check_refused(const std::string& arguments, const std::string& must_mention) {
@@ -80,4 +82,39 @@ TEST_CASE("--help works on the subcommand") {
   const auto r = run_cli("medial --help");
   CHECK(r.exit_code == 0);
   CHECK(r.out.find("--mode") != std::string::npos);
+}
+
+TEST_CASE("--limit sets a budget of the exact solver, the result echoes every limit, bad names and values are refused") {
+  const std::string curve = std::string(GSM_FIXTURES) + "/curves/ellipse-two-ends-one-sink.curve.json";
+  const CliRun plain = run_cli("medial " + curve);
+  REQUIRE(plain.exit_code == 0);
+  CHECK(plain.out.find("\"limits\"") != std::string::npos);
+  CHECK(plain.out.find("\"junction_boxes_per_triple\": 60000") != std::string::npos);
+  const CliRun raised = run_cli("medial " + curve + " --limit junction_boxes_per_triple=250000 --limit fallback_bits=256");
+  REQUIRE(raised.exit_code == 0);
+  CHECK(raised.out.find("\"junction_boxes_per_triple\": 250000") != std::string::npos);
+  CHECK(raised.out.find("\"fallback_bits\": 256") != std::string::npos);
+  for (const char* bad : {"nosuch=3", "fallback_bits=12", "dc_mpfi_cap=nan", "dc_mpfi_cap=2", "maximality_boxes=-5",
+                          "maximality_boxes=1.5", "tightening_iterations"}) {
+    INFO(bad);
+    const CliRun r = run_cli("medial " + curve + " --limit " + bad);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.rfind("error: --limit", 0) == 0);
+    CHECK(r.out.empty());
+  }
+}
+
+TEST_CASE("far from the origin: exact mode certifies the one sink; fast mode refuses with exit 2 and a reason") {
+  const std::string curve = std::string(GSM_FIXTURES) + "/curves/ellipse-translated-1e12-x-one-sink.curve.json";
+  const CliRun exact = run_cli("medial " + curve);
+  REQUIRE(exact.exit_code == 0);
+  const MedialResult r = medial_result_from_json_text(exact.out, "stdout");
+  int sinks = 0;
+  for (const auto& p : r.points) sinks += p.type == PointType::distance_critical && p.status == Status::certified;
+  CHECK(sinks == 1);
+  const CliRun fast = run_cli("medial --mode fast " + curve);
+  CHECK(fast.exit_code == 2);
+  CHECK(fast.err.rfind("error: " + curve + ": the curve lies", 0) == 0);
+  CHECK(fast.err.find("double precision cannot resolve") != std::string::npos);
+  CHECK(fast.out.empty());
 }

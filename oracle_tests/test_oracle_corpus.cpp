@@ -10,6 +10,7 @@
 #include "oracle_tests/oracle_compare.hpp"
 #include "reference/curve_input.hpp"
 #include "reference/exact_medial.hpp"
+#include "reference/input_error.hpp"
 #include "robust/fast_medial.hpp"
 
 namespace {
@@ -71,6 +72,10 @@ void run_case(std::size_t index) {
   const MedialResult golden =
       medial_result_from_json_text(gsm::oracle::read_file(base + ".expected.json"), base + ".expected.json");
   gsm::oracle::check_against_golden(exact, golden);
+  if (curve.frame.offset_ratio() > max_fast_offset_ratio) {  // doubles cannot resolve its points in place
+    CHECK_THROWS_AS(solve_fast(curve), InputError);
+    return;
+  }
   const MedialResult fast = solve_fast(curve);
   gsm::oracle::check_fast_against_exact(fast, exact);
 }

@@ -249,6 +249,10 @@ void run(std::size_t index) {
     for (const auto& t : c.transformations()) check_exact(c.name, input, base, t);
     return;
   }
+  if (const LoadedCurve far = load_curve(input, c.name); far.frame.offset_ratio() > max_fast_offset_ratio) {
+    CHECK_THROWS_AS(solve_fast(far), InputError);  // doubles cannot resolve its points where it lies
+    return;
+  }
   // The fast path against the golden exact result (the corpus test holds the exact path to it).
   const std::string golden = std::string(GSM_FIXTURES) + "/curves/" + c.name + ".expected.json";
   const MedialResult base = medial_result_from_json_text(gsm::oracle::read_file(golden), golden);
