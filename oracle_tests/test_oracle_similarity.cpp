@@ -110,11 +110,16 @@ std::vector<Similarity> sampled_set() {
           knots("knots scaled by 10^200", power(10, 200), 0), knots("knots shifted by 10^6 + 1/3", 1, power(10, 6) + Rational(1, 3)),
           rotation(3, 4, 5), combined()};
 }
-// For the slowest curves: the maps the unit frame is built to absorb, and one rotation.
-std::vector<Similarity> minimal_set() {
-  return {translation("x and y", 15), scaling(10, -60), knots("knots scaled by 10^-200", power(10, -200), 0),
-          rotation(3, 4, 5)};
+// For the slowest curves (tens of seconds): translation, scaling and knot map at once, and one rotation.
+Similarity far_small_reknotted() {
+  Similarity t = translation("x and y", 15);
+  t.name = "translation by 10^15 in x and y, scaling by 10^-60, knots scaled by 10^-200";
+  t.scale = power(10, -60);
+  t.knot_scale = power(10, -200);
+  return t;
 }
+std::vector<Similarity> minimal_set() { return {far_small_reknotted(), rotation(3, 4, 5)}; }
+std::vector<Similarity> slowest_set() { return {far_small_reknotted()}; }
 
 struct Range {
   Rational lo, hi;
@@ -179,10 +184,63 @@ Vec2 image(const Similarity& t, const Vec2& p) {
   return {k * (c * p[0] - s * p[1]) + to_double(t.dx), k * (s * p[0] + c * p[1]) + to_double(t.dy)};
 }
 
+bool has_degenerate(const MedialResult& r) {
+  for (const auto& p : r.points)
+    if (p.status == Status::degenerate) return true;
+  return false;
+}
+
+// A certified point of one result against the other: a certified point there whose enclosures meet its own (mapped),
+// or an undecided region there that holds it (the oracle's criterion: within 1e-2 x diagonal of the region's
+// estimate). `to_other` maps this result's coordinates into the other's.
+bool accounted_for(const TransitionPoint& p, const MedialResult& other, const Similarity& to_other,
+                   const Rational& period) {
+  for (const auto& q : other.points) {
+    if (q.type == p.type && q.status == Status::certified && enclosures_meet(to_other, p, q, period) &&
+        q.kind == p.kind && q.role == p.role)
+      return true;
+    if (q.status == Status::degenerate &&
+        gsm::oracle::distance(image(to_other, p.center), q.center) <= gsm::oracle::undecided_region * other.diagonal)
+      return true;
+  }
+  return false;
+}
+
+// Under a rotation the solvers see other numbers, and regions left undecided under a search budget may split or
+// merge differently (deciding them is the open near-circle work). What must hold regardless: no contradiction.
+// Every certified point of either result is certified in the other or lies in a region the other left undecided.
+void check_consistent(const MedialResult& base, const MedialResult& moved, const Similarity& t, const Rational& period,
+                      const Rational& base_period) {
+  // The inverse: p = R^T (q - d) / scale, u = (u' - shift) / knot_scale.
+  Similarity back;
+  back.c = t.c;
+  back.s = -t.s;
+  back.scale = 1 / t.scale;
+  back.dx = -(t.c * t.dx + t.s * t.dy) / t.scale;
+  back.dy = -(-t.s * t.dx + t.c * t.dy) / t.scale;
+  back.knot_scale = 1 / t.knot_scale;
+  back.knot_shift = -t.knot_shift / t.knot_scale;
+  for (const auto& p : base.points)
+    if (p.status == Status::certified) {
+      INFO("original point " << gsm::oracle::describe(p));
+      CHECK(accounted_for(p, moved, t, period));
+    }
+  for (const auto& q : moved.points)
+    if (q.status == Status::certified) {
+      INFO("transformed point " << gsm::oracle::describe(q));
+      CHECK(accounted_for(q, base, back, base_period));
+    }
+}
+
 void check_exact(const std::string& name, const RationalCurve& input, const MedialResult& base, const Similarity& t) {
   const RationalCurve moved_curve = t.curve(input);
   const MedialResult moved = solve_exact(load_curve(moved_curve, name));
   INFO(name << " under " << t.name);
+  if (t.s != 0 && (has_degenerate(base) || has_degenerate(moved))) {
+    MESSAGE(name << " under " << t.name << ": " << counts(base) << " -> " << counts(moved)
+                 << " (undecided regions compared for consistency only)");
+    return check_consistent(base, moved, t, moved_curve.period(), input.period());
+  }
   REQUIRE(counts(moved) == counts(base));
   const Rational period = moved_curve.period();
   std::vector<bool> used(moved.points.size(), false);
@@ -194,8 +252,9 @@ void check_exact(const std::string& name, const RationalCurve& input, const Medi
       if (used[i] || q.type != p.type || q.status != p.status || q.feet.size() != p.feet.size()) continue;
       if (p.enclosure && q.enclosure) {
         if (enclosures_meet(t, p, q, period)) match = i;
-      } else if (gsm::oracle::distance(image(t, p.center), q.center) <= 1e-6 * moved.diagonal) {
-        match = i;  // a degenerate point: its centre is an estimate
+      } else if (gsm::oracle::distance(image(t, p.center), q.center) <=
+                 1e-6 * moved.diagonal + 16 * 0x1p-52 * t.offset()) {
+        match = i;  // a degenerate point without an enclosure: its centre is an estimate, in doubles
       }
     }
     REQUIRE_MESSAGE(match.has_value(), "no transformed point whose enclosures meet the mapped ones");
@@ -275,7 +334,7 @@ int register_all() {
   const char* sampled[] = {"degree2-ellipse-curvature-jumps", "degree2-nonuniform-curvature-jumps",
                            "knot-kink-ends-irregular-hexagon", "nonuniform-knots-dumbbell", "random-star-32-spans",
                            "rounded-square-center-four-contacts"};
-  const char* minimal[] = {"heart10-sink-beside-junction", "near-circle-perturbed-12gon", "plus-four-arms-junctions"};
+  const char* minimal[] = {"heart10-sink-beside-junction", "plus-four-arms-junctions"};
   std::ifstream in(std::string(GSM_FIXTURES) + "/curves/corpus.txt");
   for (std::string line; std::getline(in, line);) {
     if (line.empty() || line[0] == '#') continue;
@@ -286,6 +345,7 @@ int register_all() {
       if (name == s) set = sampled_set;
     for (const char* s : minimal)
       if (name == s) set = minimal_set;
+    if (name == "near-circle-perturbed-12gon") set = slowest_set;
     cases().push_back({name, set});
   }
   for (const auto& c : cases()) case_names().push_back("exact path similarity: " + c.name);

@@ -20,12 +20,16 @@ TEST_CASE("the unit frame of a far, large curve: exact centre, power-of-two scal
   const LoadedCurve c = fixture_curve("ellipse-translated-1e12-x-one-sink");
   CHECK(c.frame.centre[0] == Rational(1000000000000));
   CHECK(c.frame.centre[1] == 0);
-  CHECK(c.frame.exponent == 3);  // extent 8 = 2^3
+  CHECK(c.frame.scale == 8);  // the control box's largest extent
   for (const auto& p : c.unit_exact.control_points)
-    for (const Rational& x : p) CHECK(abs(x) <= 1);
+    for (const Rational& x : p) CHECK(abs(x) <= Rational(1, 2));
   CHECK(c.unit_exact.knots.front() == 0);
   CHECK(c.unit_exact.knots.back() == Rational(static_cast<long>(c.unit_exact.span_count())));
   CHECK(c.frame.offset_ratio() == doctest::Approx(1.25e11));
+  // A translated, scaled, re-knotted copy has the very same unit curve.
+  const LoadedCurve base = fixture_curve("ellipse-two-ends-one-sink");
+  CHECK(base.unit_exact.control_points == c.unit_exact.control_points);
+  CHECK(base.unit_exact.knots == c.unit_exact.knots);
 }
 
 TEST_CASE("enclosures mapped to the unit frame and back contain the original ones") {

@@ -10,21 +10,6 @@ namespace gsm {
 
 namespace {
 
-Rational power_of_two(long e) {
-  Rational r(1);
-  if (e >= 0) mpz_mul_2exp(r.get_num_mpz_t(), r.get_num_mpz_t(), static_cast<mp_bitcnt_t>(e));
-  else mpz_mul_2exp(r.get_den_mpz_t(), r.get_den_mpz_t(), static_cast<mp_bitcnt_t>(-e));
-  return r;
-}
-
-// floor(log2 q) for q > 0, exactly.
-long floor_log2(const Rational& q) {
-  long e = static_cast<long>(mpz_sizeinbase(q.get_num_mpz_t(), 2)) - static_cast<long>(mpz_sizeinbase(q.get_den_mpz_t(), 2));
-  while (power_of_two(e) > q) --e;
-  while (power_of_two(e + 1) <= q) ++e;
-  return e;
-}
-
 // An estimate of floor(log10 |q|) for q != 0, within one.
 long decimal_exponent(const Rational& q) {
   return static_cast<long>(mpz_sizeinbase(q.get_num_mpz_t(), 10)) - static_cast<long>(mpz_sizeinbase(q.get_den_mpz_t(), 10));
@@ -111,15 +96,14 @@ UnitFrame UnitFrame::of(const RationalCurve& input) {
     }
   for (int a = 0; a < 2; ++a) f.centre[a] = (lo[a] + hi[a]) / 2;
   const Rational extent = std::max(hi[0] - lo[0], hi[1] - lo[1]);
-  f.exponent = extent > 0 ? floor_log2(extent) : 0;  // a degenerate polygon is refused later, by its zero area
+  f.scale = extent > 0 ? extent : Rational(1);  // a degenerate polygon is refused later, by its zero area
   f.t0 = input.knots.front();
   f.step = input.period() / Rational(static_cast<long>(input.span_count()));
   return f;
 }
 
 std::array<Rational, 2> UnitFrame::to_unit(const std::array<Rational, 2>& p) const {
-  const Rational s = power_of_two(-exponent);
-  return {(p[0] - centre[0]) * s, (p[1] - centre[1]) * s};
+  return {(p[0] - centre[0]) / scale, (p[1] - centre[1]) / scale};
 }
 
 RationalCurve UnitFrame::to_unit(const RationalCurve& input) const {
@@ -131,30 +115,29 @@ RationalCurve UnitFrame::to_unit(const RationalCurve& input) const {
 }
 
 Vec2 UnitFrame::point_to_input(const Vec2& p) const {
-  return {to_double(centre[0]) + std::ldexp(p[0], static_cast<int>(exponent)),
-          to_double(centre[1]) + std::ldexp(p[1], static_cast<int>(exponent))};
+  const double s = to_double(scale);
+  return {to_double(centre[0]) + s * p[0], to_double(centre[1]) + s * p[1]};
 }
 Vec2 UnitFrame::point_to_unit(const Vec2& p) const {
-  return {std::ldexp(p[0] - to_double(centre[0]), static_cast<int>(-exponent)),
-          std::ldexp(p[1] - to_double(centre[1]), static_cast<int>(-exponent))};
+  const double s = to_double(scale);
+  return {(p[0] - to_double(centre[0])) / s, (p[1] - to_double(centre[1])) / s};
 }
-double UnitFrame::length_to_input(double r) const { return std::ldexp(r, static_cast<int>(exponent)); }
-double UnitFrame::length_to_unit(double r) const { return std::ldexp(r, static_cast<int>(-exponent)); }
+double UnitFrame::length_to_input(double r) const { return r * to_double(scale); }
+double UnitFrame::length_to_unit(double r) const { return r / to_double(scale); }
 double UnitFrame::parameter_to_input(double u) const { return to_double(t0) + to_double(step) * u; }
 double UnitFrame::parameter_to_unit(double u) const { return (u - to_double(t0)) / to_double(step); }
 
 MedialResult UnitFrame::to_input(const MedialResult& unit) const {
-  return apply(unit, {centre, power_of_two(exponent), t0, step});
+  return apply(unit, {centre, scale, t0, step});
 }
 
 MedialResult UnitFrame::to_unit(const MedialResult& input) const {
-  const Rational s = power_of_two(-exponent);
+  const Rational s = 1 / scale;
   return apply(input, {{-centre[0] * s, -centre[1] * s}, s, -t0 / step, 1 / step});
 }
 
 double UnitFrame::offset_ratio() const {
-  return std::ldexp(std::max(std::fabs(to_double(centre[0])), std::fabs(to_double(centre[1]))),
-                    static_cast<int>(-exponent));
+  return to_double(std::max(Rational(abs(centre[0])), Rational(abs(centre[1]))) / scale);
 }
 
 void require_distinct_certified(const MedialResult& result) {

@@ -1,7 +1,8 @@
 #pragma once
 // The exact similarity between a curve as given and the unit frame both solvers work in: control points moved by
-// the exact centre of their bounding box and divided by a power of two (largest extent in [1, 2)), knots mapped
-// affinely to 0, 1, ..., n on average spacing. Interval and double arithmetic then see the same numbers whatever
+// the exact centre of their bounding box and divided by its largest extent (an exact rational), knots mapped
+// affinely to 0, 1, ..., n on average spacing. Translated, scaled or re-knotted copies of a curve therefore have
+// the very same unit curve, and only rotations change the numbers the solvers see. Interval and double arithmetic then see the same numbers whatever
 // the input's position, size and knot scale, so every verdict is invariant under exact similarities; results are
 // mapped back exactly (enclosures as rationals, rounded outward once, after the map).
 #include <array>
@@ -13,9 +14,9 @@
 namespace gsm {
 
 struct UnitFrame {
-  // input point = centre + 2^exponent * unit point;  input parameter = t0 + step * unit parameter.
+  // input point = centre + scale * unit point;  input parameter = t0 + step * unit parameter.
   std::array<Rational, 2> centre{Rational(0), Rational(0)};
-  long exponent = 0;
+  Rational scale = 1;
   Rational t0 = 0, step = 1;
 
   static UnitFrame of(const RationalCurve& input);
@@ -35,7 +36,7 @@ struct UnitFrame {
   MedialResult to_input(const MedialResult& unit) const;
   MedialResult to_unit(const MedialResult& input) const;
 
-  // How far the curve lies from the origin relative to its size: |centre| / 2^exponent (>= 0).
+  // How far the curve lies from the origin relative to its size: max |centre coordinate| / scale (>= 0).
   double offset_ratio() const;
 };
 

@@ -958,9 +958,12 @@ void require_fast_representable(const LoadedCurve& curve) {
                   "transition points there (--mode exact can)", ratio);
     throw InputError(curve.origin + ": the curve lies " + buf);
   }
-  if (curve.frame.exponent < min_fast_exponent)
-    throw InputError(curve.origin + ": the curve is below double precision's normal range (size 2^" +
-                     std::to_string(curve.frame.exponent) + "; --mode exact can)");
+  if (to_double(curve.frame.scale) < min_fast_size) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%.3g): its results would be subnormal doubles (--mode exact can)",
+                  to_double(curve.frame.scale));
+    throw InputError(curve.origin + ": the curve is below double precision's normal range (size " + buf);
+  }
 }
 
 MedialResult solve_fast(const LoadedCurve& curve, const FastOptions& options) {

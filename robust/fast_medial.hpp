@@ -26,10 +26,10 @@ struct FastOptions {
 MedialResult solve_fast(const BSplineCurve<double>& ccw_curve, const FastOptions& options = {});
 // Solves the curve in its unit frame, then maps the result to the input's coordinates and parametrization
 // (reversal_sum - u when reversed). Refuses (InputError) curves whose results doubles cannot resolve in input
-// coordinates: farther from the origin than max_fast_offset_ratio times their size, or smaller than 2^min_fast_exponent.
+// coordinates: farther from the origin than max_fast_offset_ratio times their size, or smaller than min_fast_size.
 MedialResult solve_fast(const LoadedCurve& curve, const FastOptions& options = {});
 constexpr double max_fast_offset_ratio = 4e9;  // an ulp there is 1e-6 of the size
-constexpr long min_fast_exponent = -968;       // 2^52 above the smallest normal double
+constexpr double min_fast_size = 0x1p-968;     // 2^52 above the smallest normal double
 void require_fast_representable(const LoadedCurve& curve);
 
 }  // namespace gsm
