@@ -45,7 +45,7 @@ CurveTable<I> make_table(const ExactTable& ex, From from) {
 }
 }  // namespace
 
-ExactTable make_exact_table(const std::vector<RationalSpan>& spans) {
+ExactTable make_exact_table(const std::vector<RationalSpan>& spans, bool curvature_roots) {
   ExactTable ex;
   ex.n = static_cast<int>(spans.size());
   ex.p = spans.empty() ? 0 : static_cast<int>(spans[0].coeff[0].size()) - 1;
@@ -82,7 +82,7 @@ ExactTable make_exact_table(const std::vector<RationalSpan>& spans) {
       return std::array<double, 2>{to_double_down(r.lo), to_double_up(r.hi)};
     };
     std::vector<std::array<double, 2>> changes, croots;
-    if (!M.is_zero() && M.degree() >= 1) {
+    if (curvature_roots && !M.is_zero() && M.degree() >= 1) {
       const QPoly sf = square_free(M);
       for (const auto& r : isolate_roots(sf, Rational(0), Rational(1))) {
         const int before = r.lo == r.hi ? sign_left_of(M, r.lo) : sign(M(r.lo));
@@ -90,7 +90,7 @@ ExactTable make_exact_table(const std::vector<RationalSpan>& spans) {
         if (before != after) changes.push_back(enclose(sf, r));
       }
     }
-    if (!cross.is_zero() && cross.degree() >= 1) {
+    if (curvature_roots && !cross.is_zero() && cross.degree() >= 1) {
       const QPoly sf = square_free(cross);
       for (const auto& r : isolate_roots(sf, Rational(0), Rational(1))) croots.push_back(enclose(sf, r));
     }

@@ -45,7 +45,7 @@ bool tangent_cone_ok(const CurveTable<Ivl>& tab, const Ivl& H) {
 }  // namespace
 
 void require_simple(const std::vector<RationalSpan>& spans, const std::string& origin, const UnitFrame& frame) {
-  const ExactTable ex = make_exact_table(spans);
+  const ExactTable ex = make_exact_table(spans, false);  // positions and tangents are all it evaluates
   const CurveTable<Ivl> tab = make_ivl_table(ex);
   const int n = tab.n;
 
