@@ -8,6 +8,7 @@
 
 #include "oracle_tests/dynamic_cases.hpp"
 #include "oracle_tests/oracle_compare.hpp"
+#include "reference/checker.hpp"
 #include "reference/curve_input.hpp"
 #include "reference/exact_medial.hpp"
 #include "robust/fast_medial.hpp"
@@ -73,6 +74,11 @@ void run_case(std::size_t index) {
   gsm::oracle::check_against_golden(exact, golden);
   const MedialResult fast = solve_fast(curve);
   gsm::oracle::check_fast_against_exact(fast, exact);
+  // What a user of gsm check sees: the fast result agrees (points in degenerate regions unverified, not failed).
+  CheckOptions options;
+  options.period = to_double(curve.exact.period());
+  const CheckReport report = check_candidate(exact, tour_topology(exact, curve.exact.period()), fast, options);
+  CHECK_MESSAGE(report.agree, report_summary(report));
 }
 
 std::vector<std::string>& case_names() {

@@ -104,9 +104,11 @@ TEST_CASE("the checker agrees with the exact result itself and catches planted e
   add_medial_edges(curve, exact);
   const TourTopology walk = tour_topology(exact, curve.exact.period());
   REQUIRE(walk.valid);
-  auto verdicts = [&](const MedialResult& candidate) { return check_candidate(exact, walk, candidate, 1e-9); };
+  CheckOptions options;
+  options.period = to_double(curve.exact.period());
+  auto verdicts = [&](const MedialResult& candidate) { return check_candidate(exact, walk, candidate, options); };
   auto has = [](const CheckReport& r, PointVerdict::Kind kind) {
-    return std::any_of(r.points.begin(), r.points.end(), [&](const auto& v) { return v.kind == kind && v.counts; });
+    return std::any_of(r.points.begin(), r.points.end(), [&](const auto& v) { return v.kind == kind; });
   };
   CHECK(verdicts(exact).agree);
 
@@ -145,7 +147,7 @@ TEST_CASE("the checker agrees with the exact result itself and catches planted e
   const CheckReport extra_report = verdicts(extra);
   CHECK_FALSE(extra_report.agree);
   CHECK(std::any_of(extra_report.points.begin(), extra_report.points.end(),
-                    [](const auto& v) { return v.kind == PointVerdict::Kind::extra && v.candidate_id == "E9"; }));
+                    [](const auto& v) { return v.kind == PointVerdict::Kind::extra && v.candidate->id == "E9"; }));
 
   MedialResult retyped = exact;
   for (auto& p : retyped.points)

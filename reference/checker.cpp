@@ -18,6 +18,10 @@ const char* to_string(PointVerdict::Kind k) {
     case PointVerdict::Kind::wrong_type: return "wrong_type";
     case PointVerdict::Kind::wrong_kind: return "wrong_kind";
     case PointVerdict::Kind::wrong_role: return "wrong_role";
+    case PointVerdict::Kind::radius_error: return "radius_error";
+    case PointVerdict::Kind::feet_error: return "feet_error";
+    case PointVerdict::Kind::degenerate: return "degenerate";
+    case PointVerdict::Kind::unverified: return "unverified";
   }
   return "";
 }
@@ -79,53 +83,127 @@ namespace {
 
 double distance(const Vec2& a, const Vec2& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
 
-double decimal(const std::string& s) {
-  Rational q;
-  return parse_rational(s, false, q) ? to_double(q) : std::nan("");
+double cyclic_distance(double a, double b, double period) {
+  const double d = std::fmod(std::abs(a - b), period);
+  return std::min(d, period - d);
 }
 
-bool inside(const DecimalInterval& i, double value, double widen) {
-  return decimal(i.lo) - widen <= value && value <= decimal(i.hi) + widen;
+std::size_t feet_of(PointType t) { return t == PointType::end ? 1 : t == PointType::distance_critical ? 2 : 3; }
+
+// A degenerate exact point's center is an estimate somewhere in an undecided region (a cluster of boxes); a
+// candidate point this close to it is reported, not judged. The same radius the project's own oracle tests use.
+constexpr double undecided_region = 1e-2;
+
+std::string number(double x) {
+  std::ostringstream s;
+  s.precision(6);
+  s << x;
+  return s.str();
+}
+
+std::string where(const TransitionPoint& p) {
+  std::string s = std::string(to_string(p.type)) + ", center (" + number(p.center[0]) + ", " + number(p.center[1]) +
+                  "), radius " + number(p.radius);
+  if (!p.feet.empty()) {
+    s += ", feet";
+    for (std::size_t k = 0; k < p.feet.size(); ++k)
+      s += std::string(k ? "," : "") + " u " + number(p.feet[k].u) + " at (" + number(p.feet[k].point[0]) + ", " +
+           number(p.feet[k].point[1]) + ")";
+  }
+  return s;
+}
+
+void add_problem(PointVerdict& v, PointVerdict::Kind kind, const std::string& what) {
+  if (v.kind == PointVerdict::Kind::matched) v.kind = kind;
+  v.detail += (v.detail.empty() ? "" : "; ") + what;
+}
+
+// Feet of a matched pair: the count the type demands, then each exact foot paired (optimal assignment) with a
+// candidate foot within T in space and in parameter (modulo the period).
+void compare_feet(const TransitionPoint& e, const TransitionPoint& k, const CheckReport& r, double period, PointVerdict& v) {
+  if (k.feet.empty()) return;
+  const std::size_t want = feet_of(e.type);
+  if (k.feet.size() != want) {
+    add_problem(v, PointVerdict::Kind::feet_error, std::to_string(k.feet.size()) + " feet; a " + to_string(e.type) +
+                                                       " point has " + std::to_string(want));
+    return;
+  }
+  std::vector<std::vector<double>> cost(e.feet.size(), std::vector<double>(k.feet.size()));
+  for (std::size_t a = 0; a < e.feet.size(); ++a)
+    for (std::size_t b = 0; b < k.feet.size(); ++b)
+      cost[a][b] = std::max(distance(e.feet[a].point, k.feet[b].point) / r.tolerance,
+                            cyclic_distance(e.feet[a].u, k.feet[b].u, period) / r.parameter_tolerance);
+  const auto pairing = optimal_assignment(cost);
+  double worst_point = 0, worst_u = 0;
+  for (std::size_t a = 0; a < e.feet.size(); ++a) {
+    if (pairing[a] < 0) continue;
+    const Foot& ef = e.feet[a];
+    const Foot& kf = k.feet[pairing[a]];
+    const double dp = distance(ef.point, kf.point), du = cyclic_distance(ef.u, kf.u, period);
+    worst_point = std::max(worst_point, dp);
+    worst_u = std::max(worst_u, du);
+    if (dp > r.tolerance || du > r.parameter_tolerance)
+      add_problem(v, PointVerdict::Kind::feet_error,
+                  "foot u " + number(kf.u) + " at (" + number(kf.point[0]) + ", " + number(kf.point[1]) +
+                      ") vs exact u " + number(ef.u) + " at (" + number(ef.point[0]) + ", " + number(ef.point[1]) +
+                      "): parameter error " + number(du) + ", point error " + number(dp));
+  }
+  v.foot_point_error = worst_point;
+  v.foot_parameter_error = worst_u;
 }
 
 }  // namespace
 
-CheckReport check_candidate(const MedialResult& exact, const TourTopology& topology, const MedialResult& candidate,
-                            double relative_tolerance) {
+CheckReport check_candidate(const MedialResult& all_exact, const TourTopology& topology,
+                            const MedialResult& all_candidate, const CheckOptions& options) {
+  const auto checked = [&](const TransitionPoint& p) { return options.types[static_cast<int>(p.type)]; };
+  const bool every_type = std::all_of(options.types.begin(), options.types.end(), [](bool b) { return b; });
+  MedialResult exact = all_exact, candidate = all_candidate;
+  std::erase_if(exact.points, [&](const auto& p) { return !checked(p); });
+  std::erase_if(candidate.points, [&](const auto& p) { return !checked(p); });
+  // The exact topology indexes the full point list: it is used only when no point was left out.
   CheckReport report;
-  report.tolerance = relative_tolerance * exact.diagonal;
+  report.tolerance = options.relative_tolerance * exact.diagonal;
+  report.parameter_tolerance = options.relative_tolerance * options.period;
   const double tol = report.tolerance;
   std::vector<int> exact_to_candidate(exact.points.size(), -1), candidate_to_exact(candidate.points.size(), -1);
 
-  // Per type: optimal assignment on center distance, pairs farther than the tolerance broken up again.
-  for (PointType type : {PointType::end, PointType::distance_critical, PointType::junction}) {
-    std::vector<int> rows, cols;
-    for (std::size_t i = 0; i < exact.points.size(); ++i)
-      if (exact.points[i].type == type) rows.push_back(static_cast<int>(i));
-    for (std::size_t j = 0; j < candidate.points.size(); ++j)
-      if (candidate.points[j].type == type) cols.push_back(static_cast<int>(j));
-    std::vector<std::vector<double>> cost(rows.size(), std::vector<double>(cols.size()));
-    for (std::size_t r = 0; r < rows.size(); ++r)
-      for (std::size_t c = 0; c < cols.size(); ++c)
-        cost[r][c] = distance(exact.points[rows[r]].center, candidate.points[cols[c]].center);
-    const auto assignment = optimal_assignment(cost);
-    for (std::size_t r = 0; r < rows.size(); ++r) {
-      const int c = assignment[r];
-      if (c < 0) continue;
-      const auto& e = exact.points[rows[r]];
-      const auto& k = candidate.points[cols[c]];
-      if (distance(e.center, k.center) > tol || std::abs(e.radius - k.radius) > tol) continue;
-      exact_to_candidate[rows[r]] = cols[c];
-      candidate_to_exact[cols[c]] = rows[r];
+  // Per type: optimal assignment of certified exact points on center distance, pairs farther than T broken up.
+  // Radius, kind, role and feet are judged on the pairs, so a wrong radius is a radius_error, not a miss. Then the
+  // same for degenerate exact points and the candidate points left, within the undecided region: such a pair is
+  // not judged (unverified), but it names the candidate point for the topology comparison.
+  const double region = std::max(tol, undecided_region * exact.diagonal);
+  for (Status status : {Status::certified, Status::degenerate})
+    for (PointType type : {PointType::end, PointType::distance_critical, PointType::junction}) {
+      std::vector<int> rows, cols;
+      for (std::size_t i = 0; i < exact.points.size(); ++i)
+        if (exact.points[i].type == type && exact.points[i].status == status) rows.push_back(static_cast<int>(i));
+      for (std::size_t j = 0; j < candidate.points.size(); ++j)
+        if (candidate.points[j].type == type && candidate_to_exact[j] < 0) cols.push_back(static_cast<int>(j));
+      std::vector<std::vector<double>> cost(rows.size(), std::vector<double>(cols.size()));
+      for (std::size_t r = 0; r < rows.size(); ++r)
+        for (std::size_t c = 0; c < cols.size(); ++c)
+          cost[r][c] = distance(exact.points[rows[r]].center, candidate.points[cols[c]].center);
+      const auto assignment = optimal_assignment(cost);
+      for (std::size_t r = 0; r < rows.size(); ++r) {
+        const int c = assignment[r];
+        if (c < 0 || cost[r][c] > (status == Status::certified ? tol : region)) continue;
+        exact_to_candidate[rows[r]] = cols[c];
+        candidate_to_exact[cols[c]] = rows[r];
+      }
     }
-  }
 
+  std::size_t without_feet = 0;
   for (std::size_t i = 0; i < exact.points.size(); ++i) {
     const auto& e = exact.points[i];
     PointVerdict v;
-    v.exact_id = e.id;
-    v.counts = e.status == Status::certified;
-    if (!v.counts) v.detail = "exact point is degenerate (" + e.reason + "): not required";
+    v.exact = e;
+    if (e.status != Status::certified) {
+      v.kind = PointVerdict::Kind::degenerate;
+      v.detail = "the exact path left this undecided (" + e.reason + "): not required";
+      report.points.push_back(v);
+      continue;
+    }
     const int j = exact_to_candidate[i];
     if (j < 0) {
       v.kind = PointVerdict::Kind::missing;
@@ -133,7 +211,9 @@ CheckReport check_candidate(const MedialResult& exact, const TourTopology& topol
       for (std::size_t c = 0; c < candidate.points.size(); ++c)
         if (candidate_to_exact[c] < 0 && distance(e.center, candidate.points[c].center) <= tol) {
           v.kind = PointVerdict::Kind::wrong_type;
-          v.candidate_id = candidate.points[c].id;
+          v.candidate = candidate.points[c];
+          v.center_error = distance(e.center, candidate.points[c].center);
+          v.radius_error = std::abs(e.radius - candidate.points[c].radius);
           v.detail = std::string("candidate says ") + to_string(candidate.points[c].type) + ", exact says " +
                      to_string(e.type);
           candidate_to_exact[c] = static_cast<int>(i);
@@ -143,33 +223,47 @@ CheckReport check_candidate(const MedialResult& exact, const TourTopology& topol
       continue;
     }
     const auto& k = candidate.points[j];
-    v.candidate_id = k.id;
+    v.candidate = k;
     v.center_error = distance(e.center, k.center);
     v.radius_error = std::abs(e.radius - k.radius);
-    v.inside_enclosure = !e.enclosure || (inside(e.enclosure->center[0], k.center[0], tol) &&
-                                          inside(e.enclosure->center[1], k.center[1], tol) &&
-                                          inside(e.enclosure->radius, k.radius, tol));
-    if (e.kind && k.kind != e.kind) {
-      v.kind = PointVerdict::Kind::wrong_kind;
-      v.detail = std::string("candidate kind ") + (k.kind ? to_string(*k.kind) : "(none)") + ", exact " + to_string(*e.kind);
-    } else if (e.role && k.role != e.role) {
-      v.kind = PointVerdict::Kind::wrong_role;
-      v.detail = std::string("candidate role ") + (k.role ? to_string(*k.role) : "(none)") + ", exact " + to_string(*e.role);
-    }
+    if (e.kind && k.kind != e.kind)
+      add_problem(v, PointVerdict::Kind::wrong_kind,
+                  std::string("candidate kind ") + (k.kind ? to_string(*k.kind) : "(none)") + ", exact " + to_string(*e.kind));
+    if (e.role && k.role != e.role)
+      add_problem(v, PointVerdict::Kind::wrong_role,
+                  std::string("candidate role ") + (k.role ? to_string(*k.role) : "(none)") + ", exact " + to_string(*e.role));
+    if (v.radius_error > tol)
+      add_problem(v, PointVerdict::Kind::radius_error,
+                  "radius " + number(k.radius) + ", exact " + number(e.radius) + ": error " + number(v.radius_error));
+    compare_feet(e, k, report, options.period, v);
+    without_feet += k.feet.empty();
     report.points.push_back(v);
   }
   for (std::size_t c = 0; c < candidate.points.size(); ++c) {
-    if (candidate_to_exact[c] >= 0) continue;
+    const int bound = candidate_to_exact[c];
+    if (bound >= 0 && exact.points[bound].status == Status::certified) continue;
+    const auto& k = candidate.points[c];
     PointVerdict v;
     v.kind = PointVerdict::Kind::extra;
-    v.candidate_id = candidate.points[c].id;
+    v.candidate = k;
+    const TransitionPoint* region_of = bound >= 0 ? &exact.points[bound] : nullptr;
+    for (const auto& e : exact.points)
+      if (!region_of && e.status != Status::certified && distance(e.center, k.center) <= region) region_of = &e;
+    if (region_of) {
+      v.kind = PointVerdict::Kind::unverified;
+      v.exact = *region_of;
+      v.center_error = distance(region_of->center, k.center);
+      v.radius_error = std::abs(region_of->radius - k.radius);
+      v.detail = "in the region the exact path left undecided around " + region_of->id;
+    }
     report.points.push_back(v);
   }
-  if (std::any_of(candidate.points.begin(), candidate.points.end(), [](const auto& p) { return p.feet.empty(); }))
-    report.skipped.push_back("feet: some candidate points list none");
+  if (without_feet) report.skipped.push_back("feet: " + std::to_string(without_feet) + " matched candidate points list none");
 
   // Topology under the matching.
-  if (candidate.edges.empty()) {
+  if (!every_type) {
+    report.skipped.push_back("topology: only some types are checked");
+  } else if (candidate.edges.empty()) {
     report.skipped.push_back("topology: the candidate has no edges");
   } else if (!topology.valid) {
     report.topology_note = "exact topology unavailable: " + topology.reason;
@@ -207,30 +301,45 @@ CheckReport check_candidate(const MedialResult& exact, const TourTopology& topol
                                             std::to_string(want_degree[n]));
   }
 
-  report.agree = report.missing_edges.empty() && report.extra_edges.empty() && report.degree_differences.empty();
-  for (const auto& v : report.points)
-    if (v.counts && (v.kind != PointVerdict::Kind::matched || !v.inside_enclosure)) report.agree = false;
+  report.agree = report.missing_edges.empty() && report.extra_edges.empty() && report.degree_differences.empty() &&
+                 std::none_of(report.points.begin(), report.points.end(), [](const auto& v) { return v.disagrees(); });
   return report;
 }
+
+namespace {
+
+nlohmann::ordered_json location(const TransitionPoint& p) {
+  nlohmann::ordered_json j;
+  j["id"] = p.id;
+  j["type"] = to_string(p.type);
+  j["center"] = {p.center[0], p.center[1]};
+  j["radius"] = p.radius;
+  j["feet"] = nlohmann::ordered_json::array();
+  for (const auto& f : p.feet) j["feet"].push_back({{"u", f.u}, {"point", {f.point[0], f.point[1]}}});
+  return j;
+}
+
+}  // namespace
 
 std::string report_json_text(const CheckReport& r) {
   nlohmann::ordered_json j;
   j["schema"] = "gsm.check/1";
   j["agree"] = r.agree;
   j["tolerance"] = r.tolerance;
+  j["parameter_tolerance"] = r.parameter_tolerance;
   j["points"] = nlohmann::ordered_json::array();
   for (const auto& v : r.points) {
     nlohmann::ordered_json p;
     p["verdict"] = to_string(v.kind);
-    if (!v.exact_id.empty()) p["exact"] = v.exact_id;
-    if (!v.candidate_id.empty()) p["candidate"] = v.candidate_id;
-    if (v.kind != PointVerdict::Kind::missing && v.kind != PointVerdict::Kind::extra && !v.exact_id.empty() &&
-        v.kind != PointVerdict::Kind::wrong_type) {
+    p["disagrees"] = v.disagrees();
+    if (v.exact) p["exact"] = location(*v.exact);
+    if (v.candidate) p["candidate"] = location(*v.candidate);
+    if (v.exact && v.candidate) {
       p["center_error"] = v.center_error;
       p["radius_error"] = v.radius_error;
-      p["inside_enclosure"] = v.inside_enclosure;
     }
-    p["counts"] = v.counts;
+    if (v.foot_point_error) p["foot_point_error"] = *v.foot_point_error;
+    if (v.foot_parameter_error) p["foot_parameter_error"] = *v.foot_parameter_error;
     if (!v.detail.empty()) p["detail"] = v.detail;
     j["points"].push_back(p);
   }
@@ -250,27 +359,48 @@ std::string report_json_text(const CheckReport& r) {
 std::string report_summary(const CheckReport& r) {
   std::ostringstream s;
   s.precision(3);
-  int matched = 0;
+  int certified = 0, degenerate = 0, candidates = 0;
+  std::map<PointVerdict::Kind, int> count;
+  double worst = -1;
+  std::string worst_id;
   for (const auto& v : r.points) {
-    if (v.kind == PointVerdict::Kind::matched && v.inside_enclosure) {
-      ++matched;
-      continue;
+    ++count[v.kind];
+    if (v.kind == PointVerdict::Kind::degenerate) ++degenerate;
+    else if (v.exact && v.kind != PointVerdict::Kind::unverified) ++certified;
+    if (v.candidate) ++candidates;
+    if (v.kind == PointVerdict::Kind::matched && v.center_error > worst) {
+      worst = v.center_error;
+      worst_id = v.exact->id;
     }
+    if (!v.disagrees()) continue;
     s << "  " << to_string(v.kind);
-    if (!v.exact_id.empty()) s << " exact " << v.exact_id;
-    if (!v.candidate_id.empty()) s << " candidate " << v.candidate_id;
-    if (v.kind == PointVerdict::Kind::matched) s << " outside the enclosure: center error " << v.center_error;
+    if (v.exact) s << " exact " << v.exact->id;
+    if (v.candidate) s << " candidate " << v.candidate->id;
+    if (v.kind == PointVerdict::Kind::missing) s << " (" << where(*v.exact) << ")";
+    if (v.kind == PointVerdict::Kind::extra) s << " (" << where(*v.candidate) << ")";
     if (!v.detail.empty()) s << ": " << v.detail;
     s << "\n";
   }
+  for (const auto& v : r.points)
+    if (v.kind == PointVerdict::Kind::unverified)
+      s << "  unverified candidate " << v.candidate->id << " (" << where(*v.candidate) << "): " << v.detail << "\n";
   for (const auto& [a, b] : r.missing_edges) s << "  missing edge " << a << " - " << b << "\n";
   for (const auto& [a, b] : r.extra_edges) s << "  extra edge " << a << " - " << b << "\n";
   for (const auto& d : r.degree_differences) s << "  " << d << "\n";
   for (const auto& k : r.skipped) s << "  skipped " << k << "\n";
   if (!r.topology_note.empty()) s << "  " << r.topology_note << "\n";
   std::ostringstream head;
-  head << (r.agree ? "agree" : "disagree") << ": " << matched << " of " << r.points.size()
-       << " points matched within " << r.tolerance << "\n";
+  head.precision(3);
+  head << (r.agree ? "agree" : "disagree") << ": exact: " << certified << " certified, " << degenerate
+       << " degenerate; " << count[PointVerdict::Kind::matched] << " matched, " << count[PointVerdict::Kind::missing]
+       << " missing";
+  for (auto k : {PointVerdict::Kind::wrong_type, PointVerdict::Kind::wrong_kind, PointVerdict::Kind::wrong_role,
+                 PointVerdict::Kind::radius_error, PointVerdict::Kind::feet_error})
+    if (count[k]) head << ", " << count[k] << " " << to_string(k);
+  head << "; candidate: " << candidates << " points, " << count[PointVerdict::Kind::extra] << " extra, "
+       << count[PointVerdict::Kind::unverified] << " unverified";
+  if (worst >= 0) head << "; worst center error " << worst << " (" << worst_id << ")";
+  head << "; T " << r.tolerance << "\n";
   return head.str() + s.str();
 }
 

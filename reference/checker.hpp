@@ -1,6 +1,9 @@
 #pragma once
-// The checker: any implementation's gsm.medial/1 result against the exact one. Points are matched per type by an
-// optimal assignment on center distance; topology is compared under that matching.
+// The checker: any implementation's gsm.medial/1 result against the exact one. Certified exact points are matched
+// to candidate points per type by an optimal assignment on center distance (pairs farther apart than T broken up);
+// each matched pair is then compared on kind, role, radius and feet. Topology is compared under that matching.
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,17 +13,27 @@
 namespace gsm {
 
 struct PointVerdict {
-  enum class Kind { matched, missing, extra, wrong_type, wrong_kind, wrong_role };
+  // Per exact point: matched .. feet_error, or degenerate (the exact path left it undecided: not required).
+  // Per unmatched candidate point: extra, or unverified (it lies in a region the exact path left degenerate).
+  enum class Kind { matched, missing, wrong_type, wrong_kind, wrong_role, radius_error, feet_error, degenerate, extra, unverified };
   Kind kind = Kind::matched;
-  std::string exact_id, candidate_id;
-  double center_error = 0, radius_error = 0;  // absolute
-  bool inside_enclosure = false;              // within the exact enclosure widened by the tolerance
-  bool counts = true;                         // false for an exact degenerate point nobody is required to find
-  std::string detail;
+  std::optional<TransitionPoint> exact, candidate;
+  double center_error = 0, radius_error = 0;  // absolute; when both points are present
+  std::optional<double> foot_point_error, foot_parameter_error;  // worst over the matched feet, when compared
+  std::string detail;  // every problem found, "; "-separated
+  bool disagrees() const { return kind != Kind::matched && kind != Kind::degenerate && kind != Kind::unverified; }
+};
+
+struct CheckOptions {
+  double relative_tolerance = 1e-9;  // T = relative_tolerance x diagonal in space, x period for foot parameters
+  double period = 0;                 // the curve's parameter period t_n - t_0
+  // The types the candidate computes: exact points of other types are neither required nor reported, candidate
+  // points of other types are left out (the CLI refuses them unless told to ignore them), topology is skipped.
+  std::array<bool, 3> types{true, true, true};  // indexed by PointType
 };
 
 struct CheckReport {
-  double tolerance = 0;  // absolute: relative tolerance x diagonal
+  double tolerance = 0, parameter_tolerance = 0;  // absolute T in space and in the curve's parameter
   std::vector<PointVerdict> points;
   std::vector<std::pair<std::string, std::string>> missing_edges, extra_edges;  // exact ids (candidate ids if unmatched)
   std::vector<std::string> degree_differences;
@@ -31,12 +44,11 @@ struct CheckReport {
 
 const char* to_string(PointVerdict::Kind k);
 
-// relative_tolerance x exact.diagonal is the allowed center and radius error.
 CheckReport check_candidate(const MedialResult& exact, const TourTopology& exact_topology,
-                            const MedialResult& candidate, double relative_tolerance);
+                            const MedialResult& candidate, const CheckOptions& options);
 
 std::string report_json_text(const CheckReport& report);
-std::string report_summary(const CheckReport& report);  // human-readable, several lines
+std::string report_summary(const CheckReport& report);  // a summary line, then one line per disagreement
 
 // Minimum-cost assignment (Hungarian method) of rows to columns of a rectangular cost matrix; result[row] is the
 // column or -1 when there are more rows than columns.

@@ -51,7 +51,9 @@ gsm::cli::Action setup_bench(CLI::App& sub) {
       const double walk_ms = median_ms(args->repeat, [&] { walk = gsm::tour_topology(exact, curve.exact.period()); });
       gsm::trace_medial_edges(curve, fast);
       // The checker's own work, the exact solve it starts with excluded (that is the exact column).
-      const double check_ms = median_ms(args->repeat, [&] { gsm::check_candidate(exact, walk, fast, 1e-9); });
+      gsm::CheckOptions check_options;
+      check_options.period = gsm::to_double(curve.exact.period());
+      const double check_ms = median_ms(args->repeat, [&] { gsm::check_candidate(exact, walk, fast, check_options); });
       const std::string name = path.substr(path.find_last_of('/') + 1);
       std::printf("%-40s %5zu %6zu %9.3f %9.1f %9.3f %9.3f %9.3f\n", name.c_str(), curve.spans.size(),
                   exact.points.size(), fast_ms, exact_ms, trace_ms, walk_ms, check_ms);

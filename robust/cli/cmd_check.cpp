@@ -1,12 +1,15 @@
-// gsm check --curve CURVE.json CANDIDATE.json [--tol T] [-o REPORT.json]: another implementation's gsm.medial/1
+// gsm check --curve CURVE.json CANDIDATE.json [--tol T] [--types LIST [--ignore-other-types]] [-o REPORT.json]: another implementation's gsm.medial/1
 // result against the exact one. Exit 0 agree, 1 disagree, 2 bad input.
+#include <array>
 #include <iostream>
+#include <sstream>
 
 #include "reference/checker.hpp"
 #include "reference/curve_input.hpp"
 #include "reference/exact_medial.hpp"
 #include "reference/input_error.hpp"
 #include "reference/json_exact.hpp"
+#include "reference/rational.hpp"
 #include "robust/cli/command.hpp"
 
 namespace {
@@ -15,9 +18,23 @@ namespace {
 constexpr double default_tolerance = 1e-9;
 
 struct CheckArgs {
-  std::string curve, candidate, output;
+  std::string curve, candidate, output, types = "end,distance_critical,junction";
   double tolerance = default_tolerance;
+  bool ignore_other_types = false;
 };
+
+std::array<bool, 3> parse_types(const std::string& list) {
+  std::array<bool, 3> types{false, false, false};
+  std::stringstream words(list);
+  for (std::string word; std::getline(words, word, ',');) {
+    if (word == "end") types[static_cast<int>(gsm::PointType::end)] = true;
+    else if (word == "distance_critical") types[static_cast<int>(gsm::PointType::distance_critical)] = true;
+    else if (word == "junction") types[static_cast<int>(gsm::PointType::junction)] = true;
+    else throw gsm::InputError("--types: unknown type '" + word + "' (end, distance_critical, junction)");
+  }
+  if (types == std::array<bool, 3>{false, false, false}) throw gsm::InputError("--types: no type given");
+  return types;
+}
 
 gsm::cli::Action setup_check(CLI::App& sub) {
   auto args = std::make_shared<CheckArgs>();
@@ -25,13 +42,28 @@ gsm::cli::Action setup_check(CLI::App& sub) {
   sub.add_option("candidate", args->candidate, "the result to check (gsm.medial/1; edges optional)")->required();
   sub.add_option("--tol", args->tolerance, "allowed center/radius error, relative to the bounding-box diagonal")
       ->check(CLI::PositiveNumber);
+  sub.add_option("--types", args->types,
+                 "the point types the candidate computes, comma-separated (default end,distance_critical,junction)");
+  sub.add_flag("--ignore-other-types", args->ignore_other_types,
+               "leave out candidate points of types not in --types instead of refusing the candidate");
   sub.add_option("-o,--output", args->output, "write the JSON report (gsm.check/1) here");
   return [args]() {
+    gsm::CheckOptions options;
+    options.relative_tolerance = args->tolerance;
+    options.types = parse_types(args->types);
     const gsm::LoadedCurve curve = gsm::load_curve_file(args->curve);
     const gsm::MedialResult candidate = gsm::medial_result_from_json_text(gsm::read_text_file(args->candidate), args->candidate);
+    // A point of a type the candidate says it does not compute is a contradiction, unless asked to ignore it.
+    if (!args->ignore_other_types)
+      for (std::size_t i = 0; i < candidate.points.size(); ++i)
+        if (!options.types[static_cast<int>(candidate.points[i].type)])
+          throw gsm::InputError(args->candidate + ": points[" + std::to_string(i) + "] (" + candidate.points[i].id +
+                                ") is of type " + gsm::to_string(candidate.points[i].type) + ", not in --types " +
+                                args->types + " (--ignore-other-types leaves such points out)");
     const gsm::MedialResult exact = gsm::solve_exact(curve);
     const gsm::TourTopology topology = gsm::tour_topology(exact, curve.exact.period());
-    const gsm::CheckReport report = gsm::check_candidate(exact, topology, candidate, args->tolerance);
+    options.period = gsm::to_double(curve.exact.period());
+    const gsm::CheckReport report = gsm::check_candidate(exact, topology, candidate, options);
     if (!args->output.empty()) gsm::cli::write_output(args->output, gsm::report_json_text(report));
     std::cerr << gsm::report_summary(report);
     return report.agree ? 0 : 1;

@@ -1,0 +1,259 @@
+// gsm check as another implementation's author uses it: errors planted into the exact result's own JSON, each
+// asserting the verdict on the planted point, the report's location data and the exit code.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "oracle_tests/cli_run.hpp"
+
+using gsm::testing::fixture;
+using gsm::testing::run_cli;
+using gsm::testing::slurp;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("gsm-check-" + std::to_string(::getpid())) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+struct Checked {
+  int exit_code = -1;
+  std::string err;
+  json report;
+};
+
+Checked check(const fs::path& dir, const std::string& curve, const json& candidate, const std::string& options = "") {
+  static int counter = 0;
+  const fs::path in = dir / ("candidate" + std::to_string(counter) + ".json");
+  const fs::path out = dir / ("report" + std::to_string(counter++) + ".json");
+  std::ofstream(in) << candidate.dump();
+  const auto r = run_cli("check --curve " + curve + " " + in.string() + " -o " + out.string() + " " + options);
+  Checked c{r.exit_code, r.err, json()};
+  if (fs::exists(out)) c.report = json::parse(slurp(out));
+  return c;
+}
+
+// The report entry about exact point `id` (not a candidate merely lying in its region).
+json entry_for(const Checked& c, const std::string& id) {
+  for (const auto& p : c.report["points"])
+    if (p.contains("exact") && p["exact"]["id"] == id && p["verdict"] != "unverified") return p;
+  return json();
+}
+
+json point(json& doc, const std::string& id) {
+  for (auto& p : doc["points"])
+    if (p["id"] == id) return p;
+  FAIL("no point " << id);
+  return json();
+}
+
+void replace_point(json& doc, const json& p) {
+  for (auto& q : doc["points"])
+    if (q["id"] == p["id"]) q = p;
+}
+
+const std::string dumbbell = fixture("curves/dumbbell-neck-source.curve.json");
+
+// The dumbbell's exact result without edges: point verdicts are judged on their own.
+json dumbbell_points(const fs::path& dir) {
+  const auto r = run_cli("medial " + dumbbell + " -o " + (dir / "exact.json").string());
+  REQUIRE(r.exit_code == 0);
+  return json::parse(slurp(dir / "exact.json"));
+}
+
+void expect(const Checked& c, const std::string& id, const std::string& verdict, int exit_code) {
+  INFO("stderr: " << c.err);
+  CHECK(c.exit_code == exit_code);
+  const json e = entry_for(c, id);
+  REQUIRE_MESSAGE(!e.is_null(), "no verdict on exact " << id);
+  CHECK(e["verdict"] == verdict);
+  CHECK(e["disagrees"] == (exit_code == 1));
+  if (verdict != "matched") CHECK(c.err.find(verdict + " exact " + id) != std::string::npos);
+}
+
+}  // namespace
+
+TEST_CASE("the exact result itself agrees, with every point matched and its errors reported") {
+  const fs::path dir = scratch("self");
+  const json exact = dumbbell_points(dir);
+  const auto c = check(dir, dumbbell, exact);
+  CHECK(c.exit_code == 0);
+  CHECK(c.err.rfind("agree: exact: 7 certified, 0 degenerate; 7 matched, 0 missing; candidate: 7 points, 0 extra, 0 unverified", 0) == 0);
+  for (const auto& p : c.report["points"]) {
+    CHECK(p["verdict"] == "matched");
+    CHECK(p["center_error"].get<double>() == 0);
+    CHECK(p["foot_point_error"].get<double>() == 0);
+  }
+}
+
+TEST_CASE("a radius error is radius_error, not a wrong type") {
+  const fs::path dir = scratch("radius");
+  const json exact = dumbbell_points(dir);
+  const double diagonal = exact["diagonal"];
+  for (const char* id : {"E0", "D0", "J0"})
+    for (double relative : {2e-9, 1e-6}) {
+      CAPTURE(id);
+      CAPTURE(relative);
+      json doc = exact;
+      json p = point(doc, id);
+      p["radius"] = p["radius"].get<double>() + relative * diagonal;
+      replace_point(doc, p);
+      const auto c = check(dir, dumbbell, doc);
+      expect(c, id, "radius_error", 1);
+      CHECK(entry_for(c, id)["radius_error"].get<double>() == doctest::Approx(relative * diagonal).epsilon(1e-3));
+      CHECK(c.err.find("wrong_type") == std::string::npos);
+    }
+}
+
+TEST_CASE("feet: count, parameter and point are compared; a parameter is compared modulo the period") {
+  const fs::path dir = scratch("feet");
+  const json exact = dumbbell_points(dir);
+  auto planted = [&](const std::string& id, auto&& change) {
+    json doc = exact;
+    json p = point(doc, id);
+    change(p["feet"]);
+    replace_point(doc, p);
+    return check(dir, dumbbell, doc);
+  };
+  expect(planted("J0", [](json& f) { f.erase(f.begin()); }), "J0", "feet_error", 1);
+  const auto five = planted("J0", [](json& f) { f.push_back(f[0]); f.push_back(f[1]); });
+  expect(five, "J0", "feet_error", 1);
+  CHECK(five.err.find("5 feet; a junction point has 3") != std::string::npos);
+  expect(planted("D0", [](json& f) { f[0]["u"] = f[0]["u"].get<double>() + 3; }), "D0", "feet_error", 1);
+  expect(planted("D0", [](json& f) { f[1]["u"] = f[1]["u"].get<double>() + 0.01; }), "D0", "feet_error", 1);
+  expect(planted("E0", [](json& f) { f[0]["point"][0] = f[0]["point"][0].get<double>() + 0.3; }), "E0", "feet_error", 1);
+  // The dumbbell's period is 12 (uniform knots 0..12): a whole period later is the same foot.
+  expect(planted("D0", [](json& f) { f[0]["u"] = f[0]["u"].get<double>() + 12; }), "D0", "matched", 0);
+  // Feet in another order are the same feet.
+  expect(planted("J1", [](json& f) { std::swap(f[0], f[2]); }), "J1", "matched", 0);
+  // No feet at all: not compared, and said so.
+  const auto none = planted("J1", [](json& f) { f = json::array(); });
+  expect(none, "J1", "matched", 0);
+  CHECK(none.err.find("skipped feet: 1 matched candidate points list none") != std::string::npos);
+}
+
+TEST_CASE("type, kind and role errors are named with both values") {
+  const fs::path dir = scratch("labels");
+  const json exact = dumbbell_points(dir);
+  json retyped = exact;
+  json d = point(retyped, "D0");
+  d["type"] = "junction";
+  d.erase("role");
+  replace_point(retyped, d);
+  const auto t = check(dir, dumbbell, retyped);
+  expect(t, "D0", "wrong_type", 1);
+  CHECK(t.err.find("candidate says junction, exact says distance_critical") != std::string::npos);
+
+  json rekinded = exact;
+  json e = point(rekinded, "E0");
+  e["kind"] = e["kind"] == "knot" ? "smooth" : "knot";
+  replace_point(rekinded, e);
+  expect(check(dir, dumbbell, rekinded), "E0", "wrong_kind", 1);
+
+  json flipped = exact;
+  json r = point(flipped, "D0");
+  r["role"] = "sink";
+  replace_point(flipped, r);
+  const auto f = check(dir, dumbbell, flipped);
+  expect(f, "D0", "wrong_role", 1);
+  CHECK(f.err.find("candidate role sink, exact source") != std::string::npos);
+}
+
+TEST_CASE("a missing point is reported with the exact point's center, radius and feet") {
+  const fs::path dir = scratch("missing");
+  json doc = dumbbell_points(dir);
+  const json d0 = point(doc, "D0");
+  doc["points"].erase(std::find(doc["points"].begin(), doc["points"].end(), d0));
+  const auto c = check(dir, dumbbell, doc);
+  expect(c, "D0", "missing", 1);
+  const json e = entry_for(c, "D0");
+  CHECK(e["exact"]["center"] == d0["center"]);
+  CHECK(e["exact"]["radius"] == d0["radius"]);
+  CHECK(e["exact"]["feet"] == d0["feet"]);
+  CHECK(c.err.find("missing exact D0 (distance_critical, center (") != std::string::npos);
+  CHECK(c.err.find("feet u 5 at (") != std::string::npos);
+  CHECK(c.err.find("; 6 matched, 1 missing;") != std::string::npos);
+}
+
+TEST_CASE("an extra candidate point is a disagreement; one in a degenerate region is unverified, not a disagreement") {
+  const fs::path dir = scratch("extra");
+  json doc = dumbbell_points(dir);
+  json bogus = point(doc, "J0");
+  bogus["id"] = "J9";
+  bogus["center"] = {0.1, 0.2};
+  doc["points"].push_back(bogus);
+  const auto c = check(dir, dumbbell, doc);
+  CHECK(c.exit_code == 1);
+  CHECK(c.err.find("extra candidate J9 (junction, center (0.1, 0.2)") != std::string::npos);
+  CHECK(c.err.find("1 extra, 0 unverified") != std::string::npos);
+
+  // The rounded square's center disk touches four times: the exact path reports it degenerate.
+  const std::string square = fixture("curves/rounded-square-center-four-contacts.curve.json");
+  REQUIRE(run_cli("medial " + square + " -o " + (dir / "square.json").string()).exit_code == 0);
+  json exact = json::parse(slurp(dir / "square.json"));
+  json near_center;
+  for (const auto& p : exact["points"])
+    if (p["status"] == "degenerate") near_center = p;
+  REQUIRE(!near_center.is_null());
+  exact["points"].erase(std::find(exact["points"].begin(), exact["points"].end(), near_center));
+  near_center["id"] = "J7";
+  near_center["center"][0] = near_center["center"][0].get<double>() + 1e-3 * exact["diagonal"].get<double>();
+  near_center["feet"] = json::array();
+  near_center.erase("status");
+  near_center.erase("reason");
+  exact["points"].push_back(near_center);
+  const auto u = check(dir, square, exact);
+  INFO(u.err);
+  CHECK(u.exit_code == 0);
+  CHECK(u.err.find("0 extra, 1 unverified") != std::string::npos);
+  CHECK(u.err.find("unverified candidate J7") != std::string::npos);
+  bool reported = false;
+  for (const auto& p : u.report["points"])
+    if (p["verdict"] == "unverified") reported = p["candidate"]["id"] == "J7" && p["disagrees"] == false;
+  CHECK(reported);
+}
+
+TEST_CASE("--types: a junction-only candidate is checked on junctions; other types are refused unless ignored") {
+  const fs::path dir = scratch("types");
+  const json exact = dumbbell_points(dir);
+  json junctions = exact;
+  junctions["points"] = json::array();
+  for (const auto& p : exact["points"])
+    if (p["type"] == "junction") junctions["points"].push_back(p);
+
+  const auto all = check(dir, dumbbell, junctions);
+  CHECK(all.exit_code == 1);
+  CHECK(all.err.find("5 missing") != std::string::npos);
+
+  const auto only = check(dir, dumbbell, junctions, "--types junction");
+  INFO(only.err);
+  CHECK(only.exit_code == 0);
+  CHECK(only.err.rfind("agree: exact: 2 certified, 0 degenerate; 2 matched, 0 missing;", 0) == 0);
+  for (const auto& p : only.report["points"]) CHECK(p["exact"]["type"] == "junction");
+
+  json moved = junctions;
+  moved["points"][0]["center"][0] = moved["points"][0]["center"][0].get<double>() + 1e-3;
+  expect(check(dir, dumbbell, moved, "--types junction"), "J0", "missing", 1);
+
+  const auto refused = check(dir, dumbbell, exact, "--types junction,distance_critical");
+  CHECK(refused.exit_code == 2);
+  CHECK(refused.err.rfind("error: ", 0) == 0);
+  CHECK(std::count(refused.err.begin(), refused.err.end(), '\n') == 1);
+  CHECK(refused.err.find("points[0] (E0) is of type end, not in --types junction,distance_critical") != std::string::npos);
+  CHECK(refused.report.is_null());
+
+  const auto ignored = check(dir, dumbbell, exact, "--types junction,distance_critical --ignore-other-types");
+  CHECK(ignored.exit_code == 0);
+  CHECK(ignored.err.find("exact: 3 certified") != std::string::npos);
+  CHECK(ignored.err.find("candidate: 3 points") != std::string::npos);
+
+  const auto unknown = check(dir, dumbbell, exact, "--types junction,ends");
+  CHECK(unknown.exit_code == 2);
+  CHECK(unknown.err.find("error: --types: unknown type 'ends'") == 0);
+}
