@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "oracle_tests/cli_run.hpp"
+#include "oracle_tests/xml_check.hpp"
 
 using gsm::testing::fixture;
 using gsm::testing::run_cli;
@@ -256,4 +257,152 @@ TEST_CASE("--types: a junction-only candidate is checked on junctions; other typ
   const auto unknown = check(dir, dumbbell, exact, "--types junction,ends");
   CHECK(unknown.exit_code == 2);
   CHECK(unknown.err.find("error: --types: unknown type 'ends'") == 0);
+}
+
+namespace {
+
+json edge_verdict(const Checked& c, const std::string& a, const std::string& b) {
+  for (const auto& e : c.report["edges"])
+    if (e.contains("exact") && ((e["exact"][0] == a && e["exact"][1] == b) || (e["exact"][0] == b && e["exact"][1] == a)))
+      return e;
+  return json();
+}
+
+}  // namespace
+
+TEST_CASE("edges: sampled edges are compared in geometry, each edge reported; another sampling of the same curve agrees") {
+  const fs::path dir = scratch("edges");
+  REQUIRE(run_cli("medial --edges " + dumbbell + " -o " + (dir / "exact.json").string()).exit_code == 0);
+  const json exact = json::parse(slurp(dir / "exact.json"));
+  const double tolerance = 1e-9 * exact["diagonal"].get<double>();
+  REQUIRE(exact["edges"].size() == 6);
+
+  const auto same = check(dir, dumbbell, exact);
+  CHECK(same.exit_code == 0);
+  REQUIRE(same.report["edges"].size() == 6);
+  for (const auto& e : same.report["edges"]) {
+    CHECK(e["verdict"] == "matched");
+    CHECK(e["distance"].get<double>() <= tolerance);
+  }
+
+  // Every fourth sample: the chords cut corners far beyond T, yet the vertices lie on the same medial curves.
+  json thinned = exact;
+  for (auto& e : thinned["edges"]) {
+    json kept = json::array();
+    for (std::size_t k = 0; k < e["samples"].size(); ++k)
+      if (k % 4 == 0 || k + 1 == e["samples"].size()) kept.push_back(e["samples"][k]);
+    e["samples"] = kept;
+  }
+  const auto sparse = check(dir, dumbbell, thinned);
+  INFO(sparse.err);
+  CHECK(sparse.exit_code == 0);
+  double worst_hausdorff = 0;
+  for (const auto& e : sparse.report["edges"]) {
+    CHECK(e["verdict"] == "matched");
+    worst_hausdorff = std::max(worst_hausdorff, e["hausdorff"].get<double>());
+  }
+  CHECK(worst_hausdorff > 1000 * tolerance);
+
+  // One edge's interior pushed off the medial curve by 1e-6 x diagonal; its end points stay.
+  json bent = exact;
+  auto& samples = bent["edges"][4]["samples"];
+  for (std::size_t k = 1; k + 1 < samples.size(); ++k) samples[k][1] = samples[k][1].get<double>() + 1000 * tolerance;
+  const std::string from = bent["edges"][4]["from"], to = bent["edges"][4]["to"];
+  const auto b = check(dir, dumbbell, bent);
+  CHECK(b.exit_code == 1);
+  const json v = edge_verdict(b, from, to);
+  REQUIRE(!v.is_null());
+  CHECK(v["verdict"] == "geometry_error");
+  CHECK(v["distance"].get<double>() == doctest::Approx(1000 * tolerance).epsilon(0.01));
+  CHECK(b.err.find("geometry_error edge exact ") != std::string::npos);
+  for (const auto& e : b.report["edges"])
+    if (e != v) CHECK(e["verdict"] == "matched");
+
+  // An edge lost, and one between the wrong points.
+  json rewired = exact;
+  rewired["edges"].erase(rewired["edges"].begin());
+  rewired["edges"][0]["to"] = rewired["edges"][0]["to"] == "J0" ? "J1" : "J0";
+  const auto r = check(dir, dumbbell, rewired);
+  CHECK(r.exit_code == 1);
+  int missing = 0, extra = 0;
+  for (const auto& e : r.report["edges"]) {
+    missing += e["verdict"] == "missing";
+    extra += e["verdict"] == "extra";
+  }
+  CHECK(missing == 2);
+  CHECK(extra == 1);
+  CHECK(r.err.find("missing edge exact ") != std::string::npos);
+  CHECK(r.err.find("extra edge candidate ") != std::string::npos);
+}
+
+TEST_CASE("--junit: well-formed JUnit XML, one test case per exact point and per edge, failures carrying the verdict") {
+  const fs::path dir = scratch("junit");
+  REQUIRE(run_cli("medial --edges " + dumbbell + " -o " + (dir / "exact.json").string()).exit_code == 0);
+  json doc = json::parse(slurp(dir / "exact.json"));
+  json d0 = point(doc, "D0");
+  d0["radius"] = d0["radius"].get<double>() * 1.001;
+  replace_point(doc, d0);
+  const auto c = check(dir, dumbbell, doc, "--junit " + (dir / "report.xml").string());
+  CHECK(c.exit_code == 1);
+  const std::string xml = slurp(dir / "report.xml");
+  std::string why;
+  CHECK_MESSAGE(gsm::testing::well_formed_xml(xml, why), why);
+  auto occurrences = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = xml.find(what); at != std::string::npos; at = xml.find(what, at + 1)) ++n;
+    return n;
+  };
+  CHECK(occurrences("<testcase ") == 7 + 6);
+  CHECK(occurrences("classname=\"gsm.check.exact_points\"") == 7);
+  CHECK(occurrences("classname=\"gsm.check.edges\"") == 6);
+  CHECK(occurrences("<failure ") == 1);
+  CHECK(xml.find("tests=\"13\" failures=\"1\"") != std::string::npos);
+  CHECK(xml.find("name=\"D0 distance_critical\"><failure message=\"radius_error\" type=\"radius_error\">radius ") !=
+        std::string::npos);
+}
+
+TEST_CASE("the summary line and the JSON report: counts with fixed meanings, every verdict with its locations") {
+  const fs::path dir = scratch("summary");
+  json doc = dumbbell_points(dir);
+  doc["points"].erase(doc["points"].begin());  // E0
+  json bogus = point(doc, "J1");
+  bogus["id"] = "J5";
+  bogus["center"] = {0.0, 1.9};
+  doc["points"].push_back(bogus);
+  for (const char* tol : {"1e-9", "1e-3"}) {
+    const auto c = check(dir, dumbbell, doc, std::string("--tol ") + tol);
+    CAPTURE(tol);
+    CHECK(c.exit_code == 1);
+    const std::string head = c.err.substr(0, c.err.find('\n'));
+    CHECK(head.rfind("disagree: exact: 7 certified, 0 degenerate; 6 matched, 1 missing; candidate: 7 points, 1 extra, "
+                     "0 unverified; worst center error ", 0) == 0);
+    REQUIRE(c.report["points"].size() == 8);
+    for (const auto& p : c.report["points"]) {
+      if (p["verdict"] != "extra") CHECK(p["exact"]["center"].size() == 2);
+      if (p["verdict"] != "missing") CHECK(p["candidate"]["center"].size() == 2);
+    }
+  }
+}
+
+TEST_CASE("reports are never written over an input or over each other") {
+  const fs::path dir = scratch("overwrite");
+  const json doc = dumbbell_points(dir);
+  const fs::path candidate = dir / "mine.json";
+  std::ofstream(candidate) << doc.dump();
+  const std::string before = slurp(candidate);
+  for (const std::string option : {"-o ", "--junit "}) {
+    const auto r = run_cli("check --curve " + dumbbell + " " + candidate.string() + " " + option + candidate.string());
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.rfind("error: ", 0) == 0);
+    CHECK(r.err.find("is the candidate; refusing to overwrite it") != std::string::npos);
+    const auto k = run_cli("check --curve " + dumbbell + " " + candidate.string() + " " + option + dumbbell);
+    CHECK(k.exit_code == 2);
+    CHECK(k.err.find("is the curve; refusing to overwrite it") != std::string::npos);
+  }
+  CHECK(slurp(candidate) == before);
+  const auto both = run_cli("check --curve " + dumbbell + " " + candidate.string() + " -o " + (dir / "r").string() +
+                            " --junit " + (dir / "r").string());
+  CHECK(both.exit_code == 2);
+  CHECK(both.err.find("-o and --junit name the same file") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "r"));
 }

@@ -12,6 +12,7 @@
 #include "reference/curve_input.hpp"
 #include "reference/exact_medial.hpp"
 #include "robust/fast_medial.hpp"
+#include "robust/medial_graph.hpp"
 
 namespace {
 
@@ -72,12 +73,17 @@ void run_case(std::size_t index) {
   const MedialResult golden =
       medial_result_from_json_text(gsm::oracle::read_file(base + ".expected.json"), base + ".expected.json");
   gsm::oracle::check_against_golden(exact, golden);
-  const MedialResult fast = solve_fast(curve);
+  MedialResult fast = solve_fast(curve);
   gsm::oracle::check_fast_against_exact(fast, exact);
-  // What a user of gsm check sees: the fast result agrees (points in degenerate regions unverified, not failed).
+  // What a user of gsm check sees: the fast result with its edges agrees (points in degenerate regions unverified,
+  // not failed; edges compared in geometry when the exact topology exists, as gsm check does).
+  const TourTopology topology = tour_topology(exact, curve.exact.period());
+  MedialResult exact_with_edges = exact;
+  if (topology.valid) add_medial_edges(curve, exact_with_edges);
+  add_medial_edges(curve, fast);
   CheckOptions options;
   options.period = to_double(curve.exact.period());
-  const CheckReport report = check_candidate(exact, tour_topology(exact, curve.exact.period()), fast, options);
+  const CheckReport report = check_candidate(exact_with_edges, topology, fast, options);
   CHECK_MESSAGE(report.agree, report_summary(report));
 }
 

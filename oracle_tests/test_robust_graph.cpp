@@ -136,7 +136,8 @@ TEST_CASE("the checker agrees with the exact result itself and catches planted e
   without_edge.edges.pop_back();
   const CheckReport edge_report = verdicts(without_edge);
   CHECK_FALSE(edge_report.agree);
-  CHECK(edge_report.missing_edges.size() == 1);
+  CHECK(std::count_if(edge_report.edges.begin(), edge_report.edges.end(),
+                      [](const auto& e) { return e.kind == EdgeVerdict::Kind::missing; }) == 1);
   CHECK_FALSE(edge_report.degree_differences.empty());
 
   MedialResult extra = exact;

@@ -10,6 +10,16 @@
 
 namespace gsm {
 
+const char* to_string(EdgeVerdict::Kind k) {
+  switch (k) {
+    case EdgeVerdict::Kind::matched: return "matched";
+    case EdgeVerdict::Kind::geometry_error: return "geometry_error";
+    case EdgeVerdict::Kind::missing: return "missing";
+    case EdgeVerdict::Kind::extra: return "extra";
+  }
+  return "";
+}
+
 const char* to_string(PointVerdict::Kind k) {
   switch (k) {
     case PointVerdict::Kind::matched: return "matched";
@@ -152,6 +162,72 @@ void compare_feet(const TransitionPoint& e, const TransitionPoint& k, const Chec
   v.foot_parameter_error = worst_u;
 }
 
+std::pair<std::string, std::string> edge_key(const std::string& a, const std::string& b) {
+  return a < b ? std::make_pair(a, b) : std::make_pair(b, a);
+}
+
+double segment_distance(const Vec2& q, const Vec2& a, const Vec2& b) {
+  const double dx = b[0] - a[0], dy = b[1] - a[1], l2 = dx * dx + dy * dy;
+  const double t = l2 > 0 ? std::clamp(((q[0] - a[0]) * dx + (q[1] - a[1]) * dy) / l2, 0.0, 1.0) : 0.0;
+  return std::hypot(q[0] - a[0] - t * dx, q[1] - a[1] - t * dy);
+}
+
+// A sampled edge as a polyline, with a bound on how far the medial curve strays from each chord: an arc of chord L
+// turning by an angle θ has sagitta about Lθ/8; twice that, with θ the larger turning angle at the chord's ends.
+struct Polyline {
+  std::vector<Vec2> points;
+  std::vector<double> chord_error;  // per segment
+};
+
+Polyline polyline(const std::vector<std::array<double, 5>>& samples) {
+  Polyline l;
+  for (const auto& s : samples) l.points.push_back({s[0], s[1]});
+  const std::size_t n = l.points.size();
+  std::vector<double> turn(n, 0);
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const Vec2& a = l.points[i - 1];
+    const Vec2& b = l.points[i];
+    const Vec2& c = l.points[i + 1];
+    const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - b[0], vy = c[1] - b[1];
+    turn[i] = std::abs(std::atan2(ux * vy - uy * vx, ux * vx + uy * vy));
+  }
+  for (std::size_t i = 0; i + 1 < n; ++i)
+    l.chord_error.push_back(distance(l.points[i], l.points[i + 1]) * std::max(turn[i], turn[i + 1]) / 4);
+  return l;
+}
+
+struct EdgeDistance {
+  bool compared = false;
+  double excess = 0;     // two-sided Hausdorff distance over the samples, less the chord error where it is attained
+  double hausdorff = 0;  // the plain two-sided Hausdorff distance of the two polylines' vertices
+  Vec2 worst_at{};       // the sample attaining `excess`
+};
+
+void one_sided(const Polyline& from, const Polyline& to, EdgeDistance& d) {
+  for (const Vec2& q : from.points) {
+    double plain = std::numeric_limits<double>::infinity(), excess = plain;
+    for (std::size_t i = 0; i + 1 < to.points.size(); ++i) {
+      const double e = segment_distance(q, to.points[i], to.points[i + 1]);
+      plain = std::min(plain, e);
+      excess = std::min(excess, std::max(0.0, e - to.chord_error[i]));
+    }
+    d.hausdorff = std::max(d.hausdorff, plain);
+    if (excess > d.excess) {
+      d.excess = excess;
+      d.worst_at = q;
+    }
+  }
+}
+
+EdgeDistance edge_distance(const std::vector<std::array<double, 5>>& a, const std::vector<std::array<double, 5>>& b) {
+  EdgeDistance d;
+  d.compared = true;
+  const Polyline pa = polyline(a), pb = polyline(b);
+  one_sided(pa, pb, d);
+  one_sided(pb, pa, d);
+  return d;
+}
+
 }  // namespace
 
 CheckReport check_candidate(const MedialResult& all_exact, const TourTopology& topology,
@@ -276,22 +352,69 @@ CheckReport check_candidate(const MedialResult& all_exact, const TourTopology& t
       const int e = candidate_to_exact[it->second];
       return e >= 0 ? exact.points[e].id : "unmatched candidate " + candidate_id;
     };
-    auto key = [](std::string a, std::string b) { return a < b ? std::make_pair(a, b) : std::make_pair(b, a); };
-    std::multiset<std::pair<std::string, std::string>> want, have;
+    std::map<std::pair<std::string, std::string>, const MedialEdge*> exact_samples;
+    for (const auto& e : exact.edges) exact_samples[edge_key(e.from, e.to)] = &e;
+    // Each exact edge takes a candidate edge between the same (matched) points, the closest one when several are.
+    std::vector<char> used(candidate.edges.size(), false);
     std::map<std::string, int> want_degree, have_degree;
-    for (const auto& e : topology.edges) {
-      want.insert(key(exact.points[e.from].id, exact.points[e.to].id));
-      ++want_degree[exact.points[e.from].id];
-      ++want_degree[exact.points[e.to].id];
+    std::size_t unsampled = 0;
+    for (const auto& te : topology.edges) {
+      const std::string& from = exact.points[te.from].id;
+      const std::string& to = exact.points[te.to].id;
+      ++want_degree[from];
+      ++want_degree[to];
+      const auto key = edge_key(from, to);
+      const auto sampled = exact_samples.find(key);
+      EdgeVerdict v;
+      v.exact = key;
+      int best = -1;
+      EdgeDistance best_distance;
+      for (std::size_t c = 0; c < candidate.edges.size(); ++c) {
+        const auto& k = candidate.edges[c];
+        if (used[c] || edge_key(exact_name(k.from), exact_name(k.to)) != key) continue;
+        EdgeDistance d;
+        if (sampled != exact_samples.end() && sampled->second->samples.size() >= 2 && k.samples.size() >= 2)
+          d = edge_distance(sampled->second->samples, k.samples);
+        if (best < 0 || (d.compared && d.excess < best_distance.excess)) {
+          best = static_cast<int>(c);
+          best_distance = d;
+        }
+      }
+      if (best < 0) {
+        v.kind = EdgeVerdict::Kind::missing;
+        v.detail = "no candidate edge between the candidate points matched to " + from + " and " + to;
+      } else {
+        used[best] = true;
+        v.candidate = {candidate.edges[best].from, candidate.edges[best].to};
+        if (!best_distance.compared) {
+          ++unsampled;
+        } else {
+          v.distance = best_distance.excess;
+          v.hausdorff = best_distance.hausdorff;
+          v.worst_at = best_distance.worst_at;
+          if (best_distance.excess > tol) {
+            v.kind = EdgeVerdict::Kind::geometry_error;
+            v.detail = "the polylines are " + number(best_distance.excess) + " apart beyond their chord error near (" +
+                       number(v.worst_at[0]) + ", " + number(v.worst_at[1]) + ")";
+          }
+        }
+      }
+      report.edges.push_back(v);
     }
-    for (const auto& e : candidate.edges) {
-      const auto a = exact_name(e.from), b = exact_name(e.to);
-      have.insert(key(a, b));
-      ++have_degree[a];
-      ++have_degree[b];
+    for (std::size_t c = 0; c < candidate.edges.size(); ++c) {
+      const auto& k = candidate.edges[c];
+      ++have_degree[exact_name(k.from)];
+      ++have_degree[exact_name(k.to)];
+      if (used[c]) continue;
+      EdgeVerdict v;
+      v.kind = EdgeVerdict::Kind::extra;
+      v.candidate = {k.from, k.to};
+      v.detail = "between " + exact_name(k.from) + " and " + exact_name(k.to) + ": no such exact edge";
+      report.edges.push_back(v);
     }
-    std::set_difference(want.begin(), want.end(), have.begin(), have.end(), std::back_inserter(report.missing_edges));
-    std::set_difference(have.begin(), have.end(), want.begin(), want.end(), std::back_inserter(report.extra_edges));
+    if (unsampled)
+      report.skipped.push_back("edge geometry: " + std::to_string(unsampled) +
+                               " matched edges lack samples on the candidate's or the exact side");
     std::set<std::string> names;
     for (const auto& [n, d] : want_degree) names.insert(n);
     for (const auto& [n, d] : have_degree) names.insert(n);
@@ -301,7 +424,8 @@ CheckReport check_candidate(const MedialResult& all_exact, const TourTopology& t
                                             std::to_string(want_degree[n]));
   }
 
-  report.agree = report.missing_edges.empty() && report.extra_edges.empty() && report.degree_differences.empty() &&
+  report.agree = report.degree_differences.empty() &&
+                 std::none_of(report.edges.begin(), report.edges.end(), [](const auto& e) { return e.disagrees(); }) &&
                  std::none_of(report.points.begin(), report.points.end(), [](const auto& v) { return v.disagrees(); });
   return report;
 }
@@ -343,13 +467,21 @@ std::string report_json_text(const CheckReport& r) {
     if (!v.detail.empty()) p["detail"] = v.detail;
     j["points"].push_back(p);
   }
-  auto edges = [](const auto& list) {
-    nlohmann::ordered_json a = nlohmann::ordered_json::array();
-    for (const auto& [x, y] : list) a.push_back({x, y});
-    return a;
-  };
-  j["missing_edges"] = edges(r.missing_edges);
-  j["extra_edges"] = edges(r.extra_edges);
+  j["edges"] = nlohmann::ordered_json::array();
+  for (const auto& v : r.edges) {
+    nlohmann::ordered_json e;
+    e["verdict"] = to_string(v.kind);
+    e["disagrees"] = v.disagrees();
+    if (v.exact) e["exact"] = {v.exact->first, v.exact->second};
+    if (v.candidate) e["candidate"] = {v.candidate->first, v.candidate->second};
+    if (v.distance) {
+      e["distance"] = *v.distance;
+      e["hausdorff"] = *v.hausdorff;
+      e["worst_at"] = {v.worst_at[0], v.worst_at[1]};
+    }
+    if (!v.detail.empty()) e["detail"] = v.detail;
+    j["edges"].push_back(e);
+  }
   j["degree_differences"] = r.degree_differences;
   j["skipped"] = r.skipped;
   if (!r.topology_note.empty()) j["topology_note"] = r.topology_note;
@@ -384,8 +516,13 @@ std::string report_summary(const CheckReport& r) {
   for (const auto& v : r.points)
     if (v.kind == PointVerdict::Kind::unverified)
       s << "  unverified candidate " << v.candidate->id << " (" << where(*v.candidate) << "): " << v.detail << "\n";
-  for (const auto& [a, b] : r.missing_edges) s << "  missing edge " << a << " - " << b << "\n";
-  for (const auto& [a, b] : r.extra_edges) s << "  extra edge " << a << " - " << b << "\n";
+  for (const auto& e : r.edges) {
+    if (!e.disagrees()) continue;
+    s << "  " << to_string(e.kind) << " edge";
+    if (e.exact) s << " exact " << e.exact->first << " - " << e.exact->second;
+    if (e.candidate) s << " candidate " << e.candidate->first << " - " << e.candidate->second;
+    s << ": " << e.detail << "\n";
+  }
   for (const auto& d : r.degree_differences) s << "  " << d << "\n";
   for (const auto& k : r.skipped) s << "  skipped " << k << "\n";
   if (!r.topology_note.empty()) s << "  " << r.topology_note << "\n";
@@ -402,6 +539,89 @@ std::string report_summary(const CheckReport& r) {
   if (worst >= 0) head << "; worst center error " << worst << " (" << worst_id << ")";
   head << "; T " << r.tolerance << "\n";
   return head.str() + s.str();
+}
+
+namespace {
+
+std::string xml_escaped(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+struct TestCase {
+  std::string classname, name;
+  enum { passed, failed, skipped } outcome = passed;
+  std::string message, text;
+};
+
+}  // namespace
+
+std::string report_junit_xml(const CheckReport& r) {
+  std::vector<TestCase> cases;
+  for (const auto& v : r.points) {
+    TestCase t;
+    const bool exact_side = v.exact && v.kind != PointVerdict::Kind::unverified && v.kind != PointVerdict::Kind::extra;
+    t.classname = exact_side ? "gsm.check.exact_points" : "gsm.check.candidate_points";
+    t.name = exact_side ? v.exact->id + " " + to_string(v.exact->type) : v.candidate->id + " " + to_string(v.candidate->type);
+    t.message = to_string(v.kind);
+    if (v.kind == PointVerdict::Kind::missing) t.text = "exact " + where(*v.exact);
+    else if (v.kind == PointVerdict::Kind::extra) t.text = "candidate " + where(*v.candidate);
+    if (!v.detail.empty()) t.text += (t.text.empty() ? "" : ": ") + v.detail;
+    if (v.disagrees()) t.outcome = TestCase::failed;
+    else if (v.kind != PointVerdict::Kind::matched) t.outcome = TestCase::skipped;
+    else t.text = "center error " + number(v.center_error) + ", radius error " + number(v.radius_error);
+    cases.push_back(t);
+  }
+  for (const auto& e : r.edges) {
+    TestCase t;
+    t.classname = "gsm.check.edges";
+    t.name = e.exact ? "exact " + e.exact->first + " - " + e.exact->second
+                     : "candidate " + e.candidate->first + " - " + e.candidate->second;
+    t.message = to_string(e.kind);
+    t.text = e.detail;
+    if (e.disagrees()) t.outcome = TestCase::failed;
+    else if (e.distance) t.text = "distance " + number(*e.distance);
+    cases.push_back(t);
+  }
+  if (!r.degree_differences.empty()) {
+    TestCase t{"gsm.check.topology", "degrees", TestCase::failed, "degree_difference", ""};
+    for (const auto& d : r.degree_differences) t.text += (t.text.empty() ? "" : "; ") + d;
+    cases.push_back(t);
+  }
+  const auto count = [&](auto outcome) {
+    return std::count_if(cases.begin(), cases.end(), [&](const TestCase& t) { return t.outcome == outcome; });
+  };
+  std::ostringstream x;
+  x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>\n<testsuite name=\"gsm check\" tests=\""
+    << cases.size() << "\" failures=\"" << count(TestCase::failed) << "\" errors=\"0\" skipped=\""
+    << count(TestCase::skipped) << "\">\n";
+  for (const auto& t : cases) {
+    x << " <testcase classname=\"" << t.classname << "\" name=\"" << xml_escaped(t.name) << "\"";
+    if (t.outcome == TestCase::passed && t.text.empty()) {
+      x << "/>\n";
+      continue;
+    }
+    x << ">";
+    if (t.outcome == TestCase::failed)
+      x << "<failure message=\"" << t.message << "\" type=\"" << t.message << "\">" << xml_escaped(t.text) << "</failure>";
+    else if (t.outcome == TestCase::skipped)
+      x << "<skipped message=\"" << xml_escaped(t.message + (t.text.empty() ? "" : ": " + t.text)) << "\"/>";
+    else
+      x << "<system-out>" << xml_escaped(t.text) << "</system-out>";
+    x << "</testcase>\n";
+  }
+  x << "</testsuite>\n</testsuites>\n";
+  return x.str();
 }
 
 }  // namespace gsm

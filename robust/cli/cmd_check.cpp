@@ -1,6 +1,9 @@
-// gsm check --curve CURVE.json CANDIDATE.json [--tol T] [--types LIST [--ignore-other-types]] [-o REPORT.json]: another implementation's gsm.medial/1
-// result against the exact one. Exit 0 agree, 1 disagree, 2 bad input.
+// gsm check --curve CURVE.json CANDIDATE.json [--tol T] [--types LIST [--ignore-other-types]] [-o REPORT.json]
+// [--junit REPORT.xml]: another implementation's gsm.medial/1 result against the exact one. Exit 0 agree,
+// 1 disagree, 2 bad input.
+#include <algorithm>
 #include <array>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -11,6 +14,7 @@
 #include "reference/json_exact.hpp"
 #include "reference/rational.hpp"
 #include "robust/cli/command.hpp"
+#include "robust/medial_graph.hpp"
 
 namespace {
 
@@ -18,7 +22,7 @@ namespace {
 constexpr double default_tolerance = 1e-9;
 
 struct CheckArgs {
-  std::string curve, candidate, output, types = "end,distance_critical,junction";
+  std::string curve, candidate, output, junit, types = "end,distance_critical,junction";
   double tolerance = default_tolerance;
   bool ignore_other_types = false;
 };
@@ -36,6 +40,22 @@ std::array<bool, 3> parse_types(const std::string& list) {
   return types;
 }
 
+// A report written over an input (or over the other report) would destroy what was checked.
+void refuse_overwriting(const CheckArgs& args) {
+  namespace fs = std::filesystem;
+  auto same = [](const std::string& a, const std::string& b) {
+    std::error_code ec;
+    return fs::equivalent(a, b, ec) || fs::absolute(a).lexically_normal() == fs::absolute(b).lexically_normal();
+  };
+  for (const auto& [option, path] : {std::pair{"-o", args.output}, std::pair{"--junit", args.junit}}) {
+    if (path.empty()) continue;
+    if (same(path, args.candidate)) throw gsm::InputError(path + ": " + option + " is the candidate; refusing to overwrite it");
+    if (same(path, args.curve)) throw gsm::InputError(path + ": " + option + " is the curve; refusing to overwrite it");
+  }
+  if (!args.output.empty() && !args.junit.empty() && same(args.output, args.junit))
+    throw gsm::InputError(args.output + ": -o and --junit name the same file");
+}
+
 gsm::cli::Action setup_check(CLI::App& sub) {
   auto args = std::make_shared<CheckArgs>();
   sub.add_option("--curve", args->curve, "the curve the candidate was computed for (gsm.curve/1)")->required();
@@ -47,7 +67,9 @@ gsm::cli::Action setup_check(CLI::App& sub) {
   sub.add_flag("--ignore-other-types", args->ignore_other_types,
                "leave out candidate points of types not in --types instead of refusing the candidate");
   sub.add_option("-o,--output", args->output, "write the JSON report (gsm.check/1) here");
+  sub.add_option("--junit", args->junit, "write a JUnit XML report here (one test case per exact point and per edge)");
   return [args]() {
+    refuse_overwriting(*args);
     gsm::CheckOptions options;
     options.relative_tolerance = args->tolerance;
     options.types = parse_types(args->types);
@@ -60,11 +82,17 @@ gsm::cli::Action setup_check(CLI::App& sub) {
           throw gsm::InputError(args->candidate + ": points[" + std::to_string(i) + "] (" + candidate.points[i].id +
                                 ") is of type " + gsm::to_string(candidate.points[i].type) + ", not in --types " +
                                 args->types + " (--ignore-other-types leaves such points out)");
-    const gsm::MedialResult exact = gsm::solve_exact(curve);
+    gsm::MedialResult exact = gsm::solve_exact(curve);
+    // Sampled candidate edges are compared in geometry with the exact edges `gsm medial --edges` writes.
+    const bool sampled = std::any_of(candidate.edges.begin(), candidate.edges.end(),
+                                     [](const gsm::MedialEdge& e) { return e.samples.size() >= 2; });
     const gsm::TourTopology topology = gsm::tour_topology(exact, curve.exact.period());
+    if (sampled && topology.valid && options.types == std::array<bool, 3>{true, true, true})
+      gsm::add_medial_edges(curve, exact);
     options.period = gsm::to_double(curve.exact.period());
     const gsm::CheckReport report = gsm::check_candidate(exact, topology, candidate, options);
     if (!args->output.empty()) gsm::cli::write_output(args->output, gsm::report_json_text(report));
+    if (!args->junit.empty()) gsm::cli::write_output(args->junit, gsm::report_junit_xml(report));
     std::cerr << gsm::report_summary(report);
     return report.agree ? 0 : 1;
   };
