@@ -118,6 +118,7 @@ TEST_CASE("feet: count, parameter and point are compared; a parameter is compare
   auto planted = [&](const std::string& id, auto&& change) {
     json doc = exact;
     json p = point(doc, id);
+    p.erase("enclosure");  // its foot enclosures would no longer fit the planted feet
     change(p["feet"]);
     replace_point(doc, p);
     return check(dir, dumbbell, doc);
@@ -405,4 +406,40 @@ TEST_CASE("reports are never written over an input or over each other") {
   CHECK(both.exit_code == 2);
   CHECK(both.err.find("-o and --junit name the same file") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "r"));
+}
+
+TEST_CASE("option values and candidate fields are validated: exit 2, one error line naming the option or field") {
+  const fs::path dir = scratch("validation");
+  const json exact = dumbbell_points(dir);
+  auto refused = [&](const Checked& c, const std::string& must_mention) {
+    INFO("stderr: " << c.err);
+    CHECK(c.exit_code == 2);
+    CHECK(c.err.rfind("error: ", 0) == 0);
+    CHECK(std::count(c.err.begin(), c.err.end(), '\n') == 1);
+    CHECK(c.err.find(must_mention) != std::string::npos);
+    CHECK(c.report.is_null());
+  };
+  for (const char* tol : {"nan", "inf", "-1", "0"})
+    refused(check(dir, dumbbell, exact, std::string("--tol ") + tol), std::string("--tol: ") + tol + " is not a positive finite number");
+
+  auto planted = [&](auto&& change) {
+    json doc = exact;
+    change(doc);
+    return check(dir, dumbbell, doc);
+  };
+  refused(planted([](json& d) { d["mode"] = "banana"; }), "mode: expected \"exact\", \"fast\" or \"external\", found \"banana\"");
+  CHECK(planted([](json& d) { d["mode"] = "external"; }).exit_code == 0);
+  refused(planted([](json& d) { d["points"][0]["enclosure"]["center"][0] = {"1", "0"}; }),
+          "points[0].enclosure.center[0]: lower bound 1 above upper bound 0");
+  refused(planted([](json& d) { d["points"][0]["enclosure"]["radius"][1] = "big"; }),
+          "points[0].enclosure.radius[1]: \"big\" is not a decimal number");
+  refused(planted([](json& d) { d["points"][0]["enclosure"]["feet"] = 5; }), "points[0].enclosure.feet: not an array");
+  refused(planted([](json& d) { d["points"][0]["type"] = "corner"; }), "points[0].type: unknown type \"corner\"");
+  refused(planted([](json& d) { d["points"][0]["kind"] = "sharp"; }), "points[0].kind: expected \"smooth\" or \"knot\"");
+  refused(planted([](json& d) { d["points"][0]["role"] = "sink"; }), "points[0].role: only distance_critical points have a role");
+  refused(planted([](json& d) { d["points"][4]["role"] = "neck"; }), "points[4].role: expected \"source\" or \"sink\"");
+  refused(planted([](json& d) { d["points"][0]["status"] = "proven"; }), "points[0].status: expected ");
+  refused(planted([](json& d) { d["points"][1]["id"] = "E0"; }), "points[1].id: \"E0\" repeats points[0].id");
+  refused(planted([](json& d) { d["points"][1]["feet"][0].erase("point"); }), "points[1].feet[0].point: missing");
+  refused(planted([](json& d) { d["edges"] = {{{"from", "E0"}, {"to", "J7"}}}; }), "edges[0].to: no point has id \"J7\"");
 }

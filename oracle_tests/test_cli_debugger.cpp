@@ -44,7 +44,12 @@ TEST_CASE("gsm check: exit 0 on agreement, 1 on disagreement with a report, 2 on
   CHECK(same.err.rfind("agree", 0) == 0);
 
   auto doc = nlohmann::json::parse(slurp(dir / "exact.json"));
+  const std::string dropped_id = doc["points"][0]["id"];
   doc["points"].erase(doc["points"].begin());
+  nlohmann::json kept = nlohmann::json::array();  // an edge naming a point the candidate lacks is malformed
+  for (const auto& e : doc["edges"])
+    if (e["from"] != dropped_id && e["to"] != dropped_id) kept.push_back(e);
+  doc["edges"] = kept;
   std::ofstream(dir / "dropped.json") << doc.dump();
   const auto dropped = run_cli("check --curve " + curve + " " + (dir / "dropped.json").string() + " -o " + (dir / "report.json").string());
   CHECK(dropped.exit_code == 1);

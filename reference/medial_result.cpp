@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "reference/input_error.hpp"
+#include "reference/rational.hpp"
 
 namespace gsm {
 
@@ -91,10 +92,16 @@ Vec2 pair(const nlohmann::json& j, const std::string& origin, const std::string&
   return {number(j[0], origin, field + "[0]"), number(j[1], origin, field + "[1]")};
 }
 
+// An enclosure bound is a decimal string (the exact path rounds outward to decimals), lo <= hi.
 DecimalInterval interval(const nlohmann::json& j, const std::string& origin, const std::string& field) {
   if (!j.is_array() || j.size() != 2 || !j[0].is_string() || !j[1].is_string())
     bad(origin, field, "not an interval [\"lo\", \"hi\"]");
-  return {j[0].get<std::string>(), j[1].get<std::string>()};
+  const DecimalInterval i{j[0].get<std::string>(), j[1].get<std::string>()};
+  Rational lo, hi;
+  if (!parse_rational(i.lo, false, lo)) bad(origin, field + "[0]", "\"" + i.lo + "\" is not a decimal number");
+  if (!parse_rational(i.hi, false, hi)) bad(origin, field + "[1]", "\"" + i.hi + "\" is not a decimal number");
+  if (lo > hi) bad(origin, field, "lower bound " + i.lo + " above upper bound " + i.hi);
+  return i;
 }
 }  // namespace
 
@@ -131,8 +138,10 @@ MedialResult medial_result_from_json_text(const std::string& text, const std::st
     bad(origin, "schema", "expected \"gsm.medial/1\", found " + schema.dump());
   MedialResult r;
   if (j.contains("mode")) {
-    if (!j["mode"].is_string()) bad(origin, "mode", "not a string");
-    r.mode = j["mode"].get<std::string>();
+    const auto m = j["mode"].is_string() ? j["mode"].get<std::string>() : "";
+    if (m != "exact" && m != "fast" && m != "external")
+      bad(origin, "mode", "expected \"exact\", \"fast\" or \"external\", found " + j["mode"].dump());
+    r.mode = m;
   }
   if (j.contains("reversed")) {
     if (!j["reversed"].is_boolean()) bad(origin, "reversed", "not a boolean");
@@ -157,12 +166,14 @@ MedialResult medial_result_from_json_text(const std::string& text, const std::st
     else if (t == "junction") p.type = PointType::junction;
     else bad(origin, where + "type", "unknown type " + type.dump());
     if (pj.contains("kind")) {
+      if (p.type != PointType::end) bad(origin, where + "kind", "only end points have a kind");
       const auto k = pj["kind"].is_string() ? pj["kind"].get<std::string>() : "";
       if (k == "smooth") p.kind = EndKind::smooth;
       else if (k == "knot") p.kind = EndKind::knot;
       else bad(origin, where + "kind", "expected \"smooth\" or \"knot\", found " + pj["kind"].dump());
     }
     if (pj.contains("role")) {
+      if (p.type != PointType::distance_critical) bad(origin, where + "role", "only distance_critical points have a role");
       const auto k = pj["role"].is_string() ? pj["role"].get<std::string>() : "";
       if (k == "source") p.role = Role::source;
       else if (k == "sink") p.role = Role::sink;
@@ -177,7 +188,7 @@ MedialResult medial_result_from_json_text(const std::string& text, const std::st
         const auto& fj = pj["feet"][k];
         Foot f;
         f.u = number(require(fj, "u", origin, fw), origin, fw + "u");
-        if (fj.contains("point")) f.point = pair(fj["point"], origin, fw + "point");
+        f.point = pair(require(fj, "point", origin, fw), origin, fw + "point");
         p.feet.push_back(f);
       }
     }
@@ -189,7 +200,11 @@ MedialResult medial_result_from_json_text(const std::string& text, const std::st
       if (!c.is_array() || c.size() != 2) bad(origin, ew + "center", "not a pair of intervals");
       e.center = {interval(c[0], origin, ew + "center[0]"), interval(c[1], origin, ew + "center[1]")};
       e.radius = interval(require(ej, "radius", origin, ew), origin, ew + "radius");
-      if (ej.contains("feet") && ej["feet"].is_array())
+      if (ej.contains("feet") && !ej["feet"].is_array()) bad(origin, ew + "feet", "not an array");
+      if (ej.contains("feet") && !ej["feet"].empty() && ej["feet"].size() != p.feet.size())
+        bad(origin, ew + "feet", std::to_string(ej["feet"].size()) + " foot enclosures for " +
+                                     std::to_string(p.feet.size()) + " feet");
+      if (ej.contains("feet"))
         for (std::size_t k = 0; k < ej["feet"].size(); ++k) {
           const std::string fw = ew + "feet[" + std::to_string(k) + "].";
           const auto& fj = ej["feet"][k];
@@ -208,12 +223,22 @@ MedialResult medial_result_from_json_text(const std::string& text, const std::st
       else if (s == "degenerate") p.status = Status::degenerate;
       else bad(origin, where + "status", "expected \"certified\" or \"degenerate\", found " + pj["status"].dump());
     }
-    if (pj.contains("reason") && pj["reason"].is_string()) p.reason = pj["reason"].get<std::string>();
+    if (pj.contains("reason")) {
+      if (!pj["reason"].is_string()) bad(origin, where + "reason", "not a string");
+      p.reason = pj["reason"].get<std::string>();
+    }
+    for (std::size_t k = 0; k < i && !p.id.empty(); ++k)
+      if (r.points[k].id == p.id)
+        bad(origin, where + "id", "\"" + p.id + "\" repeats points[" + std::to_string(k) + "].id");
     r.points.push_back(std::move(p));
   }
-  if (j.contains("notes") && j["notes"].is_array())
-    for (const auto& n : j["notes"])
-      if (n.is_string()) r.notes.push_back(n.get<std::string>());
+  if (j.contains("notes")) {
+    if (!j["notes"].is_array()) bad(origin, "notes", "not an array of strings");
+    for (std::size_t k = 0; k < j["notes"].size(); ++k) {
+      if (!j["notes"][k].is_string()) bad(origin, "notes[" + std::to_string(k) + "]", "not a string");
+      r.notes.push_back(j["notes"][k].get<std::string>());
+    }
+  }
   if (j.contains("edges")) {
     if (!j["edges"].is_array()) bad(origin, "edges", "not an array");
     for (std::size_t i = 0; i < j["edges"].size(); ++i) {
@@ -226,6 +251,11 @@ MedialResult medial_result_from_json_text(const std::string& text, const std::st
       if (!to.is_string()) bad(origin, where + "to", "not a point id");
       e.from = from.get<std::string>();
       e.to = to.get<std::string>();
+      auto named = [&](const std::string& id) {
+        return std::any_of(r.points.begin(), r.points.end(), [&](const TransitionPoint& p) { return p.id == id; });
+      };
+      if (!named(e.from)) bad(origin, where + "from", "no point has id \"" + e.from + "\"");
+      if (!named(e.to)) bad(origin, where + "to", "no point has id \"" + e.to + "\"");
       if (ej.contains("samples")) {
         if (!ej["samples"].is_array()) bad(origin, where + "samples", "not an array");
         for (std::size_t k = 0; k < ej["samples"].size(); ++k) {

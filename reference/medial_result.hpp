@@ -56,7 +56,7 @@ struct MedialEdge {
 };
 
 struct MedialResult {
-  std::string mode;  // "exact" or "fast"
+  std::string mode;  // "exact" or "fast" (this project's paths), "external" (any other implementation's result)
   bool reversed = false;  // the input was clockwise and was reversed before solving
   double diagonal = 0;    // bounding-box diagonal of the control polygon
   std::vector<TransitionPoint> points;

@@ -3,6 +3,7 @@
 // 1 disagree, 2 bad input.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -60,8 +61,8 @@ gsm::cli::Action setup_check(CLI::App& sub) {
   auto args = std::make_shared<CheckArgs>();
   sub.add_option("--curve", args->curve, "the curve the candidate was computed for (gsm.curve/1)")->required();
   sub.add_option("candidate", args->candidate, "the result to check (gsm.medial/1; edges optional)")->required();
-  sub.add_option("--tol", args->tolerance, "allowed center/radius error, relative to the bounding-box diagonal")
-      ->check(CLI::PositiveNumber);
+  sub.add_option("--tol", args->tolerance,
+                 "allowed center/radius/foot error, relative to the bounding-box diagonal (foot parameters: to the period)");
   sub.add_option("--types", args->types,
                  "the point types the candidate computes, comma-separated (default end,distance_critical,junction)");
   sub.add_flag("--ignore-other-types", args->ignore_other_types,
@@ -69,6 +70,12 @@ gsm::cli::Action setup_check(CLI::App& sub) {
   sub.add_option("-o,--output", args->output, "write the JSON report (gsm.check/1) here");
   sub.add_option("--junit", args->junit, "write a JUnit XML report here (one test case per exact point and per edge)");
   return [args]() {
+    // CLI11's PositiveNumber lets NaN through (NaN <= 0 is false): every comparison with it would pass.
+    if (!(std::isfinite(args->tolerance) && args->tolerance > 0)) {
+      std::ostringstream value;
+      value << args->tolerance;
+      throw gsm::InputError("--tol: " + value.str() + " is not a positive finite number");
+    }
     refuse_overwriting(*args);
     gsm::CheckOptions options;
     options.relative_tolerance = args->tolerance;
