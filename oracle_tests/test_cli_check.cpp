@@ -207,7 +207,7 @@ TEST_CASE("an extra candidate point is a disagreement; one in a degenerate regio
   near_center["id"] = "J7";
   near_center["center"][0] = near_center["center"][0].get<double>() + 1e-3 * exact["diagonal"].get<double>();
   near_center["feet"] = json::array();
-  near_center.erase("status");
+  near_center["status"] = "converged";
   near_center.erase("reason");
   exact["points"].push_back(near_center);
   const auto u = check(dir, square, exact);

@@ -73,6 +73,10 @@ TEST_CASE("the input is never overwritten and a clockwise curve is reversed, say
   const auto result = gsm::medial_result_from_json_text(gsm::testing::slurp(out), out.string());
   CHECK(result.reversed);
   CHECK(result.mode == "fast");
+  // Only the exact path writes "certified": a double-precision Newton root claims no proof.
+  const std::string text = gsm::testing::slurp(out);
+  CHECK(text.find("\"certified\"") == std::string::npos);
+  CHECK(text.find("\"status\": \"converged\"") != std::string::npos);
   fs::remove_all(dir);
 }
 

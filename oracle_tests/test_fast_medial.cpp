@@ -72,7 +72,7 @@ void check_against(const MedialResult& r, const std::vector<Expected>& expected,
       if (std::hypot(p.center[0] - e.center[0], p.center[1] - e.center[1]) > tol * r.diagonal) continue;
       if (std::fabs(p.radius - e.radius) > tol * r.diagonal) continue;
       ++matches;
-      CHECK(p.status == Status::certified);
+      CHECK(p.status == Status::converged);
       REQUIRE(p.feet.size() == e.feet.size());
       std::vector<double> fu;
       for (const auto& f : p.feet) fu.push_back(f.u);
@@ -215,7 +215,7 @@ TEST_CASE("ellipse-like curve: two smooth-or-knot ends and one sink") {
     CHECK(count(r, PointType::junction) == 0);
     REQUIRE(count(r, PointType::distance_critical) == 1);
     for (const auto& p : r.points) {
-      CHECK(p.status == Status::certified);
+      CHECK(p.status == Status::converged);
       if (p.type == PointType::distance_critical) {
         CHECK(p.role == Role::sink);
         CHECK(std::hypot(p.center[0], p.center[1]) < 1e-12 * r.diagonal);
@@ -294,7 +294,7 @@ TEST_CASE("tree property on random star-shaped curves, degrees 2..5, non-uniform
       check_tree(r);
       for (const auto& p : r.points) {
         CHECK(p.radius > 0);
-        if (degree > 2) CHECK_MESSAGE(p.status == Status::certified, p.reason);
+        if (degree > 2) CHECK_MESSAGE(p.status == Status::converged, p.reason);
       }
     }
 }

@@ -19,7 +19,14 @@ const char* to_string(PointType t) {
 }
 const char* to_string(EndKind k) { return k == EndKind::smooth ? "smooth" : "knot"; }
 const char* to_string(Role r) { return r == Role::source ? "source" : "sink"; }
-const char* to_string(Status s) { return s == Status::certified ? "certified" : "degenerate"; }
+const char* to_string(Status s) {
+  switch (s) {
+    case Status::certified: return "certified";
+    case Status::converged: return "converged";
+    case Status::degenerate: return "degenerate";
+  }
+  return "";
+}
 
 void canonicalize(MedialResult& result) {
   auto key = [](const TransitionPoint& p) {
@@ -220,8 +227,9 @@ MedialResult medial_result_from_json_text(const std::string& text, const std::st
     if (pj.contains("status")) {
       const auto s = pj["status"].is_string() ? pj["status"].get<std::string>() : "";
       if (s == "certified") p.status = Status::certified;
+      else if (s == "converged") p.status = Status::converged;
       else if (s == "degenerate") p.status = Status::degenerate;
-      else bad(origin, where + "status", "expected \"certified\" or \"degenerate\", found " + pj["status"].dump());
+      else bad(origin, where + "status", "expected \"certified\", \"converged\" or \"degenerate\", found " + pj["status"].dump());
     }
     if (pj.contains("reason")) {
       if (!pj["reason"].is_string()) bad(origin, where + "reason", "not a string");

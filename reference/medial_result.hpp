@@ -12,7 +12,9 @@ using Vec2 = std::array<double, 2>;
 enum class PointType { end, distance_critical, junction };
 enum class EndKind { smooth, knot };  // knot: curvature peaks on a knot where dκ/du jumps sign (or κ jumps, p = 2)
 enum class Role { source, sink };     // radius has a local minimum (source) / maximum (sink) along the medial axis
-enum class Status { certified, degenerate };
+// certified: proven (exact path only); converged: a double-precision Newton root that met its stopping test
+// (fast path), no proof; degenerate: left undecided, with a reason.
+enum class Status { certified, converged, degenerate };
 
 // A closed interval as outward-rounded decimal strings: lo <= true value <= hi.
 struct DecimalInterval {

@@ -920,7 +920,7 @@ MedialResult solve_ccw(const BSplineCurve<double>& curve, const FastOptions& opt
     p.center = c.center;
     p.radius = c.radius;
     for (double u : c.feet) p.feet.push_back({u, g.point(u)});
-    p.status = c.degenerate ? Status::degenerate : Status::certified;
+    p.status = c.degenerate ? Status::degenerate : Status::converged;  // only the exact path certifies
     p.reason = c.reason;
     result.points.push_back(std::move(p));
   }
