@@ -241,7 +241,9 @@ TEST_CASE("--types: a junction-only candidate is checked on junctions; other typ
 
   json moved = junctions;
   moved["points"][0]["center"][0] = moved["points"][0]["center"][0].get<double>() + 1e-3;
-  expect(check(dir, dumbbell, moved, "--types junction"), "J0", "missing", 1);
+  const auto far = check(dir, dumbbell, moved, "--types junction");
+  expect(far, "J0", "missing", 1);
+  CHECK(far.err.find("nearest candidate junction J0 at 0.001, beyond T") != std::string::npos);
 
   const auto refused = check(dir, dumbbell, exact, "--types junction,distance_critical");
   CHECK(refused.exit_code == 2);

@@ -295,6 +295,14 @@ CheckReport check_candidate(const MedialResult& all_exact, const TourTopology& t
           candidate_to_exact[c] = static_cast<int>(i);
           break;
         }
+      // The nearest candidate point of the same type tells a user whether T, not the point, is the problem.
+      const TransitionPoint* nearest = nullptr;
+      for (const auto& k : candidate.points)
+        if (k.type == e.type && (!nearest || distance(e.center, k.center) < distance(e.center, nearest->center)))
+          nearest = &k;
+      if (v.kind == PointVerdict::Kind::missing && nearest)
+        v.detail = "nearest candidate " + std::string(to_string(e.type)) + " " + nearest->id + " at " +
+                   number(distance(e.center, nearest->center)) + ", beyond T";
       report.points.push_back(v);
       continue;
     }
