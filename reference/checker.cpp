@@ -331,7 +331,8 @@ CheckReport check_candidate(const MedialResult& all_exact, const TourTopology& t
     v.kind = PointVerdict::Kind::extra;
     v.candidate = k;
     const TransitionPoint* region_of = bound >= 0 ? &exact.points[bound] : nullptr;
-    for (const auto& e : exact.points)
+    // Any degenerate exact point's region counts, also one of a type left out: its type is a guess as well.
+    for (const auto& e : all_exact.points)
       if (!region_of && e.status != Status::certified && distance(e.center, k.center) <= region) region_of = &e;
     if (region_of) {
       v.kind = PointVerdict::Kind::unverified;

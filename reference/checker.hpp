@@ -40,7 +40,7 @@ struct EdgeVerdict {
 
 struct CheckOptions {
   double relative_tolerance = 1e-9;  // T = relative_tolerance x diagonal in space, x period for foot parameters
-  double period = 0;                 // the curve's parameter period t_n - t_0
+  double period = 0;                 // the curve's parameter period t_n - t_0 (required: feet are compared modulo it)
   // The types the candidate computes: exact points of other types are neither required nor reported, candidate
   // points of other types are left out (the CLI refuses them unless told to ignore them), topology is skipped.
   std::array<bool, 3> types{true, true, true};  // indexed by PointType
