@@ -3,15 +3,16 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <vector>
 
 #include "oracle_tests/cli_run.hpp"
+#include "oracle_tests/xml_check.hpp"
 #include "reference/sha256.hpp"
 
 using gsm::testing::fixture;
 using gsm::testing::run_cli;
 using gsm::testing::slurp;
+using gsm::testing::well_formed_xml;
 namespace fs = std::filesystem;
 
 namespace {
@@ -31,35 +32,6 @@ void check_error(const gsm::testing::CliRun& r, const std::string& must_mention)
   CHECK(r.err.find(must_mention) != std::string::npos);
 }
 
-// Well-formed XML, checked by hand: every tag closed in order, attributes quoted, one root element.
-bool well_formed_xml(const std::string& text, std::string& why) {
-  std::vector<std::string> open;
-  std::size_t i = 0, roots = 0;
-  while ((i = text.find('<', i)) != std::string::npos) {
-    const std::size_t end = text.find('>', i);
-    if (end == std::string::npos) return why = "unterminated tag", false;
-    std::string tag = text.substr(i + 1, end - i - 1);
-    i = end + 1;
-    if (tag.rfind("?", 0) == 0 || tag.rfind("!", 0) == 0) continue;
-    if (tag[0] == '/') {
-      if (open.empty() || open.back() != tag.substr(1)) return why = "mismatched </" + tag.substr(1) + ">", false;
-      open.pop_back();
-      continue;
-    }
-    const bool self_closing = tag.back() == '/';
-    if (self_closing) tag.pop_back();
-    const std::string name = tag.substr(0, tag.find_first_of(" \t\n"));
-    const std::string rest = tag.substr(name.size());
-    if (!std::regex_match(rest, std::regex(R"((\s+[A-Za-z_:][-A-Za-z0-9_:.]*="[^"<]*")*\s*)")))
-      return why = "bad attributes in <" + name + ">", false;
-    if (open.empty()) ++roots;
-    if (!self_closing) open.push_back(name);
-  }
-  if (!open.empty()) return why = "unclosed <" + open.back() + ">", false;
-  if (roots != 1) return why = std::to_string(roots) + " root elements", false;
-  return true;
-}
-
 }  // namespace
 
 TEST_CASE("gsm check: exit 0 on agreement, 1 on disagreement with a report, 2 on a malformed candidate") {
@@ -72,7 +44,12 @@ TEST_CASE("gsm check: exit 0 on agreement, 1 on disagreement with a report, 2 on
   CHECK(same.err.rfind("agree", 0) == 0);
 
   auto doc = nlohmann::json::parse(slurp(dir / "exact.json"));
+  const std::string dropped_id = doc["points"][0]["id"];
   doc["points"].erase(doc["points"].begin());
+  nlohmann::json kept = nlohmann::json::array();  // an edge naming a point the candidate lacks is malformed
+  for (const auto& e : doc["edges"])
+    if (e["from"] != dropped_id && e["to"] != dropped_id) kept.push_back(e);
+  doc["edges"] = kept;
   std::ofstream(dir / "dropped.json") << doc.dump();
   const auto dropped = run_cli("check --curve " + curve + " " + (dir / "dropped.json").string() + " -o " + (dir / "report.json").string());
   CHECK(dropped.exit_code == 1);
