@@ -209,6 +209,8 @@ TEST_CASE("an extra candidate point is a disagreement; one in a degenerate regio
   near_center["feet"] = json::array();
   near_center["status"] = "converged";
   near_center.erase("reason");
+  near_center.erase("approximate");  // a candidate's own point: no box, no enclosure
+  near_center.erase("enclosure");
   exact["points"].push_back(near_center);
   const auto u = check(dir, square, exact);
   INFO(u.err);
@@ -444,4 +446,43 @@ TEST_CASE("option values and candidate fields are validated: exit 2, one error l
   refused(planted([](json& d) { d["points"][1]["id"] = "E0"; }), "points[1].id: \"E0\" repeats points[0].id");
   refused(planted([](json& d) { d["points"][1]["feet"][0].erase("point"); }), "points[1].feet[0].point: missing");
   refused(planted([](json& d) { d["edges"] = {{{"from", "E0"}, {"to", "J7"}}}; }), "edges[0].to: no point has id \"J7\"");
+}
+
+TEST_CASE("a candidate inside an approximate degenerate point's box is unverified, also far from its estimate") {
+  const fs::path dir = scratch("box");
+  const std::string heart = fixture("curves/heart10-sink-beside-junction.curve.json");
+  REQUIRE(run_cli("medial " + heart + " -o " + (dir / "heart.json").string()).exit_code == 0);
+  json exact = json::parse(slurp(dir / "heart.json"));
+  const double diagonal = exact["diagonal"].get<double>();
+  json wide;  // the approximate point with the widest centre box
+  double widest = 0;
+  for (const auto& p : exact["points"]) {
+    if (!p.contains("approximate") || !p.contains("enclosure")) continue;
+    const auto& b = p["enclosure"]["center"][0];
+    const double w = std::stod(b[1].get<std::string>()) - std::stod(b[0].get<std::string>());
+    if (w > widest) {
+      widest = w;
+      wide = p;
+    }
+  }
+  REQUIRE(widest > 0.05 * diagonal);  // wider than the 1e-2 x diagonal region around the estimate
+  json candidate = exact;
+  json inside;
+  inside["id"] = "J9";
+  inside["type"] = "junction";
+  // Near a corner of the box: inside it, but more than 1e-2 x diagonal from the point's estimate.
+  const auto& box = wide["enclosure"]["center"];
+  const double x = std::stod(box[0][0].get<std::string>()) + 0.01 * widest;
+  const double y = std::stod(box[1][0].get<std::string>()) + 0.01 * widest;
+  REQUIRE(std::hypot(x - wide["center"][0].get<double>(), y - wide["center"][1].get<double>()) > 1e-2 * diagonal);
+  inside["center"] = {x, y};
+  inside["radius"] = wide["radius"];
+  inside["feet"] = json::array();
+  inside["status"] = "converged";
+  candidate["mode"] = "external";
+  candidate["points"].push_back(inside);
+  const auto c = check(dir, heart, candidate);
+  INFO(c.err);
+  CHECK(c.exit_code == 0);
+  CHECK(c.err.find("unverified candidate J9") != std::string::npos);
 }

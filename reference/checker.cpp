@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -103,6 +104,17 @@ std::size_t feet_of(PointType t) { return t == PointType::end ? 1 : t == PointTy
 // A degenerate exact point's center is an estimate somewhere in an undecided region (a cluster of boxes); a
 // candidate point this close to it is reported, not judged. The same radius the project's own oracle tests use.
 constexpr double undecided_region = 1e-2;
+
+// An approximate degenerate point's enclosure is its undecided box: every candidate disk there has its centre in it.
+bool inside_centre_box(const TransitionPoint& e, const Vec2& c, double widen) {
+  if (!e.approximate || !e.enclosure) return false;
+  for (int a = 0; a < 2; ++a) {
+    const double lo = std::strtod(e.enclosure->center[a].lo.c_str(), nullptr);
+    const double hi = std::strtod(e.enclosure->center[a].hi.c_str(), nullptr);
+    if (!(lo - widen <= c[a] && c[a] <= hi + widen)) return false;
+  }
+  return true;
+}
 
 std::string number(double x) {
   std::ostringstream s;
@@ -333,7 +345,9 @@ CheckReport check_candidate(const MedialResult& all_exact, const TourTopology& t
     const TransitionPoint* region_of = bound >= 0 ? &exact.points[bound] : nullptr;
     // Any degenerate exact point's region counts, also one of a type left out: its type is a guess as well.
     for (const auto& e : all_exact.points)
-      if (!region_of && e.status != Status::certified && distance(e.center, k.center) <= region) region_of = &e;
+      if (!region_of && e.status != Status::certified &&
+          (distance(e.center, k.center) <= region || inside_centre_box(e, k.center, tol)))
+        region_of = &e;
     if (region_of) {
       v.kind = PointVerdict::Kind::unverified;
       v.exact = *region_of;
