@@ -1,5 +1,6 @@
 #include "reference/simplicity.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <vector>
 
@@ -67,9 +68,23 @@ void require_simple(const std::vector<RationalSpan>& spans, const std::string& o
     (*J)[1] = {fy.d[0], fy.d[1]};
   };
 
+  // Broad phase: span pairs whose position enclosures are disjoint are the ones the subdivision below drops at depth
+  // 0 anyway; sweeping the spans by their x extent finds the others in O(n log n + pairs) instead of n^2 tests.
+  std::vector<std::array<Ivl, 2>> span_box(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) eval_position(tab, Ivl(j, j + 1), span_box[j][0], span_box[j][1]);
+  std::vector<int> by_x(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) by_x[j] = j;
+  std::sort(by_x.begin(), by_x.end(), [&](int i, int j) { return span_box[i][0].lo < span_box[j][0].lo; });
+  std::vector<std::pair<int, int>> pairs;
+  for (int i = 0; i < n; ++i)
+    for (int k = i; k < n && span_box[by_x[k]][0].lo <= span_box[by_x[i]][0].hi; ++k) {
+      const int a = std::min(by_x[i], by_x[k]), b = std::max(by_x[i], by_x[k]);
+      if (!disjoint(span_box[a][1], span_box[b][1])) pairs.push_back({a, b});
+    }
+  std::sort(pairs.begin(), pairs.end());  // the order of the full double loop: the same first refusal
+
   std::vector<PairBox> stack;
-  for (int a = 0; a < n; ++a)
-    for (int b = a; b < n; ++b) {
+  for (const auto& [a, b] : pairs) {
       stack.push_back({Ivl(a, a + 1), Ivl(b, b + 1), 0});
       while (!stack.empty()) {
         const PairBox box = stack.back();
