@@ -9,6 +9,7 @@
 #include "reference/bspline_spans.hpp"
 #include "reference/input_error.hpp"
 #include "robust/fit/periodic_fit.hpp"
+#include "robust/shape_input.hpp"
 
 using gsm::fit::FitOptions;
 using gsm::fit::fit_periodic_cubic;
@@ -115,4 +116,25 @@ TEST_CASE("gsm.curve/1 JSON round trip with exact doubles") {
   CHECK(j["knots"].size() == r.curve.control_points.size() + 1);
   CHECK(j["fit_error"].get<double>() == r.max_error);
   std::filesystem::remove(path);
+}
+
+TEST_CASE("max_vertex_deviation (grid search) equals the brute-force nearest-vertex distance") {
+  std::uint64_t state = 12345;
+  auto next = [&] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<std::array<double, 2>> a, b;
+    const int na = 1 + trial * 7, nb = 1 + (trial * 13) % 97;
+    for (int i = 0; i < nb; ++i) b.push_back({next() * 10 - 5, next() * (trial % 3 == 0 ? 0.01 : 3)});
+    for (int i = 0; i < na; ++i) a.push_back({next() * 30 - 15, next() * 12 - 6});  // many outside b's box
+    double brute = 0;
+    for (const auto& p : a) {
+      double best = INFINITY;
+      for (const auto& q : b) best = std::min(best, std::hypot(p[0] - q[0], p[1] - q[1]));
+      brute = std::max(brute, best);
+    }
+    CHECK(gsm::max_vertex_deviation(a, b) == brute);
+  }
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -135,10 +136,38 @@ std::vector<std::array<double, 2>> smooth_closed_polygon(const std::vector<std::
 }
 
 double max_vertex_deviation(const std::vector<std::array<double, 2>>& a, const std::vector<std::array<double, 2>>& b) {
+  if (b.empty()) return a.empty() ? 0 : INFINITY;
+  // Nearest vertex of b by a uniform grid of about one vertex per cell, searched in rings of growing Chebyshev
+  // distance: after ring r every unvisited vertex is at least r cells away (linear instead of |a| |b|).
+  double lo[2] = {b[0][0], b[0][1]}, hi[2] = {b[0][0], b[0][1]};
+  for (const auto& q : b)
+    for (int k = 0; k < 2; ++k) {
+      lo[k] = std::min(lo[k], q[k]);
+      hi[k] = std::max(hi[k], q[k]);
+    }
+  const double extent = std::max(hi[0] - lo[0], hi[1] - lo[1]);
+  const double cell = extent > 0 ? extent / std::sqrt(static_cast<double>(b.size())) : 1.0;
+  const long nx = static_cast<long>((hi[0] - lo[0]) / cell) + 1, ny = static_cast<long>((hi[1] - lo[1]) / cell) + 1;
+  std::vector<std::vector<std::size_t>> grid(static_cast<std::size_t>(nx * ny));
+  auto index = [&](double v, int k) { return static_cast<long>(std::floor((v - lo[k]) / cell)); };
+  for (std::size_t i = 0; i < b.size(); ++i)
+    grid[static_cast<std::size_t>(std::min(index(b[i][1], 1), ny - 1) * nx + std::min(index(b[i][0], 0), nx - 1))]
+        .push_back(i);
   double worst = 0;
   for (const auto& p : a) {
+    const long cx = index(p[0], 0), cy = index(p[1], 1);
+    const long far = std::max({std::labs(cx), std::labs(cy), std::labs(cx - nx), std::labs(cy - ny)}) + 1;
     double best = INFINITY;
-    for (const auto& q : b) best = std::min(best, std::hypot(p[0] - q[0], p[1] - q[1]));
+    for (long r = 0; r <= far && !(best <= (r - 1) * cell); ++r)
+      for (long y = cy - r; y <= cy + r; ++y) {
+        if (y < 0 || y >= ny) continue;
+        const long step = (y == cy - r || y == cy + r) ? 1 : 2 * r;  // the ring only
+        for (long x = cx - r; x <= cx + r; x += std::max(1L, step)) {
+          if (x < 0 || x >= nx) continue;
+          for (std::size_t i : grid[static_cast<std::size_t>(y * nx + x)])
+            best = std::min(best, std::hypot(p[0] - b[i][0], p[1] - b[i][1]));
+        }
+      }
     worst = std::max(worst, best);
   }
   return worst;
