@@ -192,42 +192,31 @@ std::vector<int> foot_order(const std::vector<Ivl>& box, int feet, int n) {
   std::sort(idx.begin(), idx.end(), [&](int a, int b) { return key(a) < key(b); });
   return idx;
 }
-bool inside_mod(const Ivl& a, const Ivl& b, int n) {
-  for (int k = -1; k <= 1; ++k) {
-    const double s = static_cast<double>(k) * n;
-    if (b.lo <= a.lo + s && a.hi + s <= b.hi && b.lo <= b.hi) return true;
+// True when, for some cyclic rotation of the sorted feet (feet sorted mod n may start at a different foot when a
+// foot sits near w = 0) and shifts by the period, `test(a_i, b_i)` holds for every matched pair of unknowns.
+template <class Test>
+bool under_symmetry(const std::vector<Ivl>& a, const std::vector<Ivl>& b, int feet, int n, Test test) {
+  const auto oa = foot_order(a, feet, n), ob = foot_order(b, feet, n);
+  auto foot_test = [&](const Ivl& x, const Ivl& y) {
+    for (int k = -1; k <= 1; ++k) {
+      const double s = static_cast<double>(k) * n;
+      if (test(Ivl(x.lo + s, x.hi + s), y)) return true;
+    }
+    return false;
+  };
+  for (int rot = 0; rot < feet; ++rot) {
+    bool ok = true;
+    for (int i = 0; i < feet && ok; ++i) ok = foot_test(a[oa[i]], b[ob[(i + rot) % feet]]);
+    for (std::size_t i = feet; i < a.size() && ok; ++i) ok = test(a[i], b[i]);
+    if (ok) return true;
   }
   return false;
 }
-// a inside b up to a cyclic rotation of the sorted feet (feet sorted mod n may start at a different foot when a
-// foot sits near w = 0).
 bool contained(const std::vector<Ivl>& a, const std::vector<Ivl>& b, int feet, int n) {
-  const auto oa = foot_order(a, feet, n), ob = foot_order(b, feet, n);
-  for (int rot = 0; rot < feet; ++rot) {
-    bool ok = true;
-    for (int i = 0; i < feet && ok; ++i) ok = inside_mod(a[oa[i]], b[ob[(i + rot) % feet]], n);
-    for (std::size_t i = feet; i < a.size() && ok; ++i) ok = b[i].lo <= a[i].lo && a[i].hi <= b[i].hi;
-    if (ok) return true;
-  }
-  return false;
+  return under_symmetry(a, b, feet, n, [](const Ivl& x, const Ivl& y) { return y.lo <= x.lo && x.hi <= y.hi; });
 }
-bool meets_mod(const Ivl& a, const Ivl& b, int n) {
-  for (int k = -1; k <= 1; ++k) {
-    const double s = static_cast<double>(k) * n;
-    if (a.lo + s <= b.hi && b.lo <= a.hi + s) return true;
-  }
-  return false;
-}
-// a and b meet under some cyclic rotation of the sorted feet and shift by the period.
 bool overlapping(const std::vector<Ivl>& a, const std::vector<Ivl>& b, int feet, int n) {
-  const auto oa = foot_order(a, feet, n), ob = foot_order(b, feet, n);
-  for (int rot = 0; rot < feet; ++rot) {
-    bool ok = true;
-    for (int i = 0; i < feet && ok; ++i) ok = meets_mod(a[oa[i]], b[ob[(i + rot) % feet]], n);
-    for (std::size_t i = feet; i < a.size() && ok; ++i) ok = a[i].lo <= b[i].hi && b[i].lo <= a[i].hi;
-    if (ok) return true;
-  }
-  return false;
+  return under_symmetry(a, b, feet, n, [](const Ivl& x, const Ivl& y) { return x.lo <= y.hi && y.lo <= x.hi; });
 }
 }  // namespace
 
