@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include "oracle_tests/oracle_compare.hpp"
+#include "reference/bspline_spans.hpp"
 #include "reference/curve_input.hpp"
 #include "reference/exact_medial.hpp"
 #include "reference/input_error.hpp"
@@ -100,4 +101,19 @@ TEST_CASE("degenerate points from undecided boxes are approximate, with the box 
     CHECK(p.feet.size() == e.feet.size());
   }
   CHECK(approximate >= 1);
+}
+
+TEST_CASE("the unit frame's power forms are those of the unit curve, also for non-uniform knots and reversal") {
+  for (const char* name : {"nonuniform-knots-dumbbell", "clockwise-ellipse-reversed", "ellipse-translated-1e12-x-one-sink"}) {
+    INFO(name);
+    const LoadedCurve c = fixture_curve(name);
+    const std::vector<RationalSpan> direct = power_spans(c.unit_exact);
+    REQUIRE(direct.size() == c.unit_spans.size());
+    for (std::size_t j = 0; j < direct.size(); ++j) {
+      CHECK(direct[j].t0 == c.unit_spans[j].t0);
+      CHECK(direct[j].t1 == c.unit_spans[j].t1);
+      CHECK(direct[j].coeff[0] == c.unit_spans[j].coeff[0]);
+      CHECK(direct[j].coeff[1] == c.unit_spans[j].coeff[1]);
+    }
+  }
 }

@@ -130,7 +130,8 @@ LoadedCurve load_curve(RationalCurve input, const std::string& origin) {
   }
 
   // Interval arithmetic in the unit frame: the verdict does not depend on where the curve lies or how large it is.
-  require_simple(power_spans(unit), origin, loaded.frame);
+  std::vector<RationalSpan> unit_spans = loaded.frame.to_unit(spans);
+  require_simple(unit_spans, origin, loaded.frame);
 
   loaded.reversed = loaded.area < 0;
   loaded.reversal_sum = input.knots.front() + input.knots.back();
@@ -138,6 +139,7 @@ LoadedCurve load_curve(RationalCurve input, const std::string& origin) {
     input = reversed_curve(input);
     unit = reversed_curve(unit);
     spans = power_spans(input);
+    unit_spans = loaded.frame.to_unit(spans);
   }
   loaded.fast = rounded(input);
   for (std::size_t i = 1; i < loaded.fast.knots.size(); ++i)
@@ -149,7 +151,7 @@ LoadedCurve load_curve(RationalCurve input, const std::string& origin) {
   loaded.spans = std::move(spans);
   loaded.unit_fast = rounded(unit);
   loaded.unit_diagonal = control_diagonal(loaded.unit_fast);
-  loaded.unit_spans = power_spans(unit);
+  loaded.unit_spans = std::move(unit_spans);
   loaded.unit_exact = std::move(unit);
   return loaded;
 }

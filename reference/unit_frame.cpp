@@ -114,6 +114,19 @@ RationalCurve UnitFrame::to_unit(const RationalCurve& input) const {
   return unit;
 }
 
+std::vector<RationalSpan> UnitFrame::to_unit(const std::vector<RationalSpan>& spans) const {
+  std::vector<RationalSpan> unit = spans;
+  for (auto& s : unit) {
+    s.t0 = parameter_to_unit(s.t0);
+    s.t1 = parameter_to_unit(s.t1);
+    for (int a = 0; a < 2; ++a) {
+      for (auto& c : s.coeff[a]) c /= scale;
+      if (!s.coeff[a].empty()) s.coeff[a][0] -= centre[a] / scale;
+    }
+  }
+  return unit;
+}
+
 Vec2 UnitFrame::point_to_input(const Vec2& p) const {
   const double s = to_double(scale);
   return {to_double(centre[0]) + s * p[0], to_double(centre[1]) + s * p[1]};

@@ -24,6 +24,9 @@ struct UnitFrame {
   std::array<Rational, 2> to_unit(const std::array<Rational, 2>& p) const;
   Rational parameter_to_unit(const Rational& u) const { return (u - t0) / step; }
   RationalCurve to_unit(const RationalCurve& input) const;
+  // The power forms of to_unit(curve) from those of the curve: the local parameter s is unchanged, so only the
+  // coefficients (translated and scaled) and the span ends (knot map) move. Equal to power_spans(to_unit(curve)).
+  std::vector<RationalSpan> to_unit(const std::vector<RationalSpan>& spans) const;
 
   Vec2 point_to_input(const Vec2& p) const;
   Vec2 point_to_unit(const Vec2& p) const;
