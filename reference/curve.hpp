@@ -1,7 +1,9 @@
 #pragma once
 // The shared curve vocabulary of both paths: a closed (periodic) B-spline of schema gsm.curve/1.
 // Templated on the number type: mpq_class on the exact path, double on the fast path.
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -27,6 +29,14 @@ struct BSplineCurve {
     return control_points[static_cast<std::size_t>(((i % n) + n) % n)];
   }
 };
+
+// Diagonal of the control polygon's bounding box: the size every relative tolerance of the project refers to.
+inline double control_diagonal(const BSplineCurve<double>& c) {
+  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+  for (const auto& p : c.control_points)
+    for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
+  return std::hypot(hi[0] - lo[0], hi[1] - lo[1]);
+}
 
 // The same curve traversed backwards over the same [t_0, t_n]: C'(t_0 + t_n - u) = C(u). Under u -> a - u the
 // support [t_i, t_{i+p+1}) of N_i becomes that of N'_m, m = n-p-1-i.

@@ -100,15 +100,6 @@ BSplineCurve<double> rounded(const RationalCurve& c) {
   for (const auto& t : c.knots) d.knots.push_back(to_double(t));
   return d;
 }
-double control_diagonal(const BSplineCurve<double>& c) {
-  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
-  for (const auto& q : c.control_points)
-    for (int a = 0; a < 2; ++a) {
-      lo[a] = std::min(lo[a], q[a]);
-      hi[a] = std::max(hi[a], q[a]);
-    }
-  return std::hypot(hi[0] - lo[0], hi[1] - lo[1]);
-}
 }  // namespace
 
 LoadedCurve load_curve(RationalCurve input, const std::string& origin) {

@@ -899,13 +899,6 @@ class Solver {
   }
 };
 
-double control_diagonal(const BSplineCurve<double>& c) {
-  double lo[2] = {kInf, kInf}, hi[2] = {-kInf, -kInf};
-  for (const auto& p : c.control_points)
-    for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
-  return std::hypot(hi[0] - lo[0], hi[1] - lo[1]);
-}
-
 MedialResult solve_ccw(const BSplineCurve<double>& curve, const FastOptions& options, double diagonal) {
   Solver solver(curve, options, diagonal);
   std::vector<Candidate> cands = solver.run();
