@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <type_traits>
 
 namespace gsm {
 
@@ -14,53 +15,49 @@ Rational horner_q(const std::vector<Rational>& c, const Rational& s) {
 }
 }  // namespace
 
+namespace {
+// Every limit once, with its range: counts are integers in [lo, hi], caps are box widths in (lo, hi).
+template <class Limits, class Visit>
+void visit_limits(Limits& l, Visit visit) {
+  visit("dc_boxes_per_pair", l.dc_boxes_per_pair, 1.0, 1e15);
+  visit("dc_degenerate_boxes", l.dc_degenerate_boxes, 1.0, 1e15);
+  visit("dc_double_cap", l.dc_double_cap, 0.0, 1.0);
+  visit("dc_mpfi_cap", l.dc_mpfi_cap, 0.0, 1.0);
+  visit("junction_boxes_per_triple", l.junction_boxes_per_triple, 1.0, 1e15);
+  visit("junction_boxes_per_late_triple", l.junction_boxes_per_late_triple, 1.0, 1e15);
+  visit("junction_boxes_early", l.junction_boxes_early, 1.0, 1e15);
+  visit("junction_degenerate_boxes", l.junction_degenerate_boxes, 1.0, 1e15);
+  visit("junction_degenerate_per_triple", l.junction_degenerate_per_triple, 1.0, 1e15);
+  visit("junction_double_cap", l.junction_double_cap, 0.0, 1.0);
+  visit("junction_mpfi_cap", l.junction_mpfi_cap, 0.0, 1.0);
+  visit("fallback_bits", l.fallback_bits, 53.0, 100000.0);
+  visit("maximality_boxes", l.maximality_boxes, 1.0, 1e15);
+  visit("maximality_cap", l.maximality_cap, 0.0, 1.0);
+  visit("tightening_iterations", l.tightening_iterations, 1.0, 1000.0);
+}
+}  // namespace
+
 std::vector<std::pair<std::string, double>> ExactLimits::listed() const {
-  return {{"dc_boxes_per_pair", static_cast<double>(dc_boxes_per_pair)},
-          {"dc_degenerate_boxes", static_cast<double>(dc_degenerate_boxes)},
-          {"dc_double_cap", dc_double_cap},
-          {"dc_mpfi_cap", dc_mpfi_cap},
-          {"junction_boxes_per_triple", static_cast<double>(junction_boxes_per_triple)},
-          {"junction_boxes_per_late_triple", static_cast<double>(junction_boxes_per_late_triple)},
-          {"junction_boxes_early", static_cast<double>(junction_boxes_early)},
-          {"junction_degenerate_boxes", static_cast<double>(junction_degenerate_boxes)},
-          {"junction_degenerate_per_triple", static_cast<double>(junction_degenerate_per_triple)},
-          {"junction_double_cap", junction_double_cap},
-          {"junction_mpfi_cap", junction_mpfi_cap},
-          {"fallback_bits", static_cast<double>(fallback_bits)},
-          {"maximality_boxes", static_cast<double>(maximality_boxes)},
-          {"maximality_cap", maximality_cap},
-          {"tightening_iterations", static_cast<double>(tightening_iterations)}};
+  std::vector<std::pair<std::string, double>> out;
+  visit_limits(*this, [&](const char* name, const auto& field, double, double) {
+    out.push_back({name, static_cast<double>(field)});
+  });
+  return out;
 }
 
 bool ExactLimits::set(const std::string& name, double value) {
-  if (!std::isfinite(value) || !(value > 0)) return false;
-  const bool integral = value == std::floor(value) && value <= 1e15;
-  auto count = [&](long& field) {
-    if (!integral) return false;
-    field = static_cast<long>(value);
-    return true;
-  };
-  auto width = [&](double& field) {
-    if (!(value < 1)) return false;  // a cap is a box width below the span parameter's unit
-    field = value;
-    return true;
-  };
-  if (name == "dc_boxes_per_pair") return count(dc_boxes_per_pair);
-  if (name == "dc_degenerate_boxes") return count(dc_degenerate_boxes);
-  if (name == "dc_double_cap") return width(dc_double_cap);
-  if (name == "dc_mpfi_cap") return width(dc_mpfi_cap);
-  if (name == "junction_boxes_per_triple") return count(junction_boxes_per_triple);
-  if (name == "junction_boxes_per_late_triple") return count(junction_boxes_per_late_triple);
-  if (name == "junction_boxes_early") return count(junction_boxes_early);
-  if (name == "junction_degenerate_boxes") return count(junction_degenerate_boxes);
-  if (name == "junction_degenerate_per_triple") return count(junction_degenerate_per_triple);
-  if (name == "junction_double_cap") return width(junction_double_cap);
-  if (name == "junction_mpfi_cap") return width(junction_mpfi_cap);
-  if (name == "fallback_bits") return value >= 53 && value <= 100000 && count(fallback_bits);
-  if (name == "maximality_boxes") return count(maximality_boxes);
-  if (name == "maximality_cap") return width(maximality_cap);
-  if (name == "tightening_iterations") return value <= 1000 && count(tightening_iterations);
-  return false;
+  bool ok = false;  // NaN and infinities fail every range test below
+  visit_limits(*this, [&](const char* n, auto& field, double lo, double hi) {
+    if (name != n) return;
+    if constexpr (std::is_same_v<std::decay_t<decltype(field)>, long>) {
+      ok = value == std::floor(value) && value >= lo && value <= hi;
+      if (ok) field = static_cast<long>(value);
+    } else {
+      ok = value > lo && value < hi;
+      if (ok) field = value;
+    }
+  });
+  return ok;
 }
 
 SolverContext::SolverContext(const std::vector<RationalSpan>& spans, double diag, const ExactLimits& lim)

@@ -34,8 +34,8 @@ struct ExactLimits {
 
   // (name, value) of every limit, in declaration order: the CLI's --limit names and the output's "limits".
   std::vector<std::pair<std::string, double>> listed() const;
-  // Sets one limit by name; false when the name is unknown or the value out of range (positive, finite, integral
-  // for counts; bits in [53, 100000]).
+  // Sets one limit by name; false when the name is unknown or the value out of range (counts: integers in [1, 1e15],
+  // fallback_bits in [53, 100000], tightening_iterations up to 1000; caps: widths in (0, 1)).
   bool set(const std::string& name, double value);
 };
 
