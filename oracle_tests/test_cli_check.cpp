@@ -451,7 +451,9 @@ TEST_CASE("option values and candidate fields are validated: exit 2, one error l
 TEST_CASE("a candidate inside an approximate degenerate point's box is unverified, also far from its estimate") {
   const fs::path dir = scratch("box");
   const std::string heart = fixture("curves/heart10-sink-beside-junction.curve.json");
-  REQUIRE(run_cli("medial " + heart + " -o " + (dir / "heart.json").string()).exit_code == 0);
+  // A junction budget far below the default leaves wide undecided boxes; check solves under the same one.
+  const std::string budget = " --limit junction_boxes_per_triple=100";
+  REQUIRE(run_cli("medial " + heart + budget + " -o " + (dir / "heart.json").string()).exit_code == 0);
   json exact = json::parse(slurp(dir / "heart.json"));
   const double diagonal = exact["diagonal"].get<double>();
   json wide;  // the approximate point with the widest centre box
@@ -468,7 +470,7 @@ TEST_CASE("a candidate inside an approximate degenerate point's box is unverifie
   REQUIRE(widest > 0.05 * diagonal);  // wider than the 1e-2 x diagonal region around the estimate
   json candidate = exact;
   json inside;
-  inside["id"] = "J9";
+  inside["id"] = "J99";
   inside["type"] = "junction";
   // Near a corner of the box: inside it, but more than 1e-2 x diagonal from the point's estimate.
   const auto& box = wide["enclosure"]["center"];
@@ -481,8 +483,8 @@ TEST_CASE("a candidate inside an approximate degenerate point's box is unverifie
   inside["status"] = "converged";
   candidate["mode"] = "external";
   candidate["points"].push_back(inside);
-  const auto c = check(dir, heart, candidate);
+  const auto c = check(dir, heart, candidate, budget);
   INFO(c.err);
   CHECK(c.exit_code == 0);
-  CHECK(c.err.find("unverified candidate J9") != std::string::npos);
+  CHECK(c.err.find("unverified candidate J99") != std::string::npos);
 }

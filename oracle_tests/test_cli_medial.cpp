@@ -93,10 +93,10 @@ TEST_CASE("--limit sets a budget of the exact solver, the result echoes every li
   const CliRun plain = run_cli("medial " + curve);
   REQUIRE(plain.exit_code == 0);
   CHECK(plain.out.find("\"limits\"") != std::string::npos);
-  CHECK(plain.out.find("\"junction_boxes_per_triple\": 60000") != std::string::npos);
-  const CliRun raised = run_cli("medial " + curve + " --limit junction_boxes_per_triple=250000 --limit fallback_bits=256");
+  CHECK(plain.out.find("\"junction_boxes_per_triple\": 250000") != std::string::npos);
+  const CliRun raised = run_cli("medial " + curve + " --limit junction_boxes_per_triple=900000 --limit fallback_bits=256");
   REQUIRE(raised.exit_code == 0);
-  CHECK(raised.out.find("\"junction_boxes_per_triple\": 250000") != std::string::npos);
+  CHECK(raised.out.find("\"junction_boxes_per_triple\": 900000") != std::string::npos);
   CHECK(raised.out.find("\"fallback_bits\": 256") != std::string::npos);
   for (const char* bad : {"nosuch=3", "fallback_bits=12", "dc_mpfi_cap=nan", "dc_mpfi_cap=2", "maximality_boxes=-5",
                           "maximality_boxes=1.5", "tightening_iterations"}) {

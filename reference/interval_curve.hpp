@@ -174,13 +174,18 @@ T eval_scalar(const std::vector<std::vector<I>>& table, int n, const T& w) {
   return out;
 }
 
-// At most one critical point of the curvature on the stretch H, and κ > 0 there (sign changes of κ' counted over
-// the knot pieces, each piece either of constant sign or strictly monotone κ'). Returns the number of sign changes
-// of κ' (0 or 1), or -1 when this cannot be certified.
-template <class I>
-int kappa_sign_changes(const CurveTable<I>& tab, const I& H) {
-  int signs[64];
+// The signs of κ' along the stretch H in order, equal neighbours merged (so they alternate); a curvature jump at a
+// knot counts like a stretch of κ' of its sign. Each knot piece is either of constant sign or strictly monotone κ'.
+struct SlopeSigns {
+  int sign[64];
   int count = 0;
+};
+// False when the pattern cannot be certified; with `convex`, also when κ > 0 on H cannot be certified.
+template <class I>
+bool kappa_slope_signs(const CurveTable<I>& tab, const I& H, bool convex, SlopeSigns& out) {
+  int* signs = out.sign;
+  int& count = out.count;
+  count = 0;
   bool ok = true, first = true;
   auto push = [&](int sg) {
     if (count >= 60) {
@@ -198,15 +203,17 @@ int kappa_sign_changes(const CurveTable<I>& tab, const I& H) {
     if (exact) {
       // Exact root data: κ > 0 on [a, b] and the sign pattern of κ' there.
       const double a = lower(S), b = upper(S);
-      for (const auto& r : tab.kcross_roots[j])
-        if (!(r[1] < a || r[0] > b)) {
-          ok = false;  // κ = 0 in [a, b] (or not separable from it)
+      if (convex) {
+        for (const auto& r : tab.kcross_roots[j])
+          if (!(r[1] < a || r[0] > b)) {
+            ok = false;  // κ = 0 in [a, b] (or not separable from it)
+            return;
+          }
+        // No root of cross in [a, b]: its sign there is the sign at any point.
+        if (!(lower(horner(tab.kcross[j], mid_point(S))) > 0)) {
+          ok = false;
           return;
         }
-      // No root of cross in [a, b]: its sign there is the sign at any point.
-      if (!(lower(horner(tab.kcross[j], mid_point(S))) > 0)) {
-        ok = false;
-        return;
       }
       int sg = tab.kM_in[j][0];
       if (sg == 0) {
@@ -233,7 +240,7 @@ int kappa_sign_changes(const CurveTable<I>& tab, const I& H) {
       push(sg);
       return;
     }
-    if (lower(horner(tab.kcross[j], S)) <= 0) {
+    if (convex && lower(horner(tab.kcross[j], S)) <= 0) {
       ok = false;
       return;
     }
@@ -254,8 +261,23 @@ int kappa_sign_changes(const CurveTable<I>& tab, const I& H) {
     push(lower(ml) > 0 ? 1 : -1);
     push(lower(mh) > 0 ? 1 : -1);
   });
-  if (!ok || count == 0) return -1;
-  return count - 1 <= 1 ? count - 1 : -1;
+  return ok && count > 0;
+}
+
+// At most one critical point of the curvature on the stretch H, and κ > 0 there. Returns the number of sign changes
+// of κ' (0 or 1), or -1 when this cannot be certified.
+template <class I>
+int kappa_sign_changes(const CurveTable<I>& tab, const I& H) {
+  SlopeSigns signs;
+  if (!kappa_slope_signs(tab, H, true, signs)) return -1;
+  return signs.count - 1 <= 1 ? signs.count - 1 : -1;
+}
+
+// True when the certified sign sequence of κ' on H contains `maxima` rises each followed by a fall (+ - + - ...
+// as a subsequence, 2 * maxima signs): H holds at least that many separate interior curvature maxima.
+inline bool has_maxima(const SlopeSigns& s, int maxima) {
+  const int from = s.sign[0] > 0 ? 0 : 1;
+  return s.count - from >= 2 * maxima;
 }
 
 // The curve parameter u of a global parameter w, as an interval (exact table for t0, h).

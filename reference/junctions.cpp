@@ -8,32 +8,62 @@
 
 namespace gsm {
 
+// The derivatives of a foot's center c(w, r) = C + r N̂ over W, per knot piece (hulled):
+//   c_w = (1 - r κ) C_w,  c_r = N̂.
+// Written with the factor (1 - r κ) instead of differentiating C + r N̂ term by term: on a nearly circular stretch
+// the two terms cancel to O(ε) while each varies by O(width), so the term-by-term enclosure is useless there. κ is
+// enclosed by its mean-value form on each piece (κ(m) + κ_s(S) (S - m)), which is O(ε width + width²) wide.
+template <class I>
+struct CenterDerivatives {
+  I cwx, cwy, nx, ny;
+};
+template <class I>
+CenterDerivatives<I> center_derivatives(const CurveTable<I>& tab, const I& W, const I& r) {
+  using D = Dual<1, I>;
+  bool first = true;
+  CenterDerivatives<I> out;
+  for_each_piece<I>(W, tab.n, [&](int j, long, const I& S) {
+    const D s = D::variable(S, 0);
+    const D tx = horner(tab.du[j][0], s), ty = horner(tab.du[j][1], s);
+    const D ax = horner(tab.duu[j][0], s), ay = horner(tab.duu[j][1], s);
+    const D sp2 = sqr(tx) + sqr(ty);
+    const D kappa = (tx * ay - ty * ax) / (sp2 * sqrt(sp2));
+    const I m = mid_point(S);
+    const I mtx = horner(tab.du[j][0], m), mty = horner(tab.du[j][1], m);
+    const I msp2 = sqr(mtx) + sqr(mty);
+    const I kappa_mid = (mtx * horner(tab.duu[j][1], m) - mty * horner(tab.duu[j][0], m)) / (msp2 * sqrt(msp2));
+    I k;  // both enclose κ(S); an empty intersection (only from non-finite values) keeps the natural one
+    if (!intersect(kappa.v, kappa_mid + kappa.d[0] * (S - m), k)) k = kappa.v;
+    const I factor = I(1.0) - r * k;
+    const I len = sqrt(sp2.v);
+    const CenterDerivatives<I> c{factor * horner(tab.pos[j][0], s).d[0], factor * horner(tab.pos[j][1], s).d[0],
+                                 -ty.v / len, tx.v / len};
+    out = first ? c : CenterDerivatives<I>{hull(out.cwx, c.cwx), hull(out.cwy, c.cwy), hull(out.nx, c.nx),
+                                           hull(out.ny, c.ny)};
+    first = false;
+  });
+  return out;
+}
+
 template <class I>
 void junction_system(const CurveTable<I>& tab, const Box<I, 4>& X, Box<I, 4>& F, IMat<I, 4>* J) {
-  if (!J) {
-    I fx[3], fy[3];
-    for (int i = 0; i < 3; ++i) {
-      const CurvePoint<I> p = eval_point(tab, X[i]);
-      const I len = sqrt(sqr(p.tx) + sqr(p.ty));
-      fx[i] = p.x - X[3] * p.ty / len;
-      fy[i] = p.y + X[3] * p.tx / len;
-    }
-    F = {fx[0] - fx[1], fy[0] - fy[1], fx[0] - fx[2], fy[0] - fy[2]};
-    return;
-  }
-  using D = Dual<4, I>;
-  const D r = D::variable(X[3], 3);
-  D fx[3], fy[3];
+  I fx[3], fy[3];
   for (int i = 0; i < 3; ++i) {
-    const CurvePoint<D> p = eval_point(tab, D::variable(X[i], i));
-    const D len = sqrt(sqr(p.tx) + sqr(p.ty));
-    fx[i] = p.x - r * p.ty / len;
-    fy[i] = p.y + r * p.tx / len;
+    const CurvePoint<I> p = eval_point(tab, X[i]);
+    const I len = sqrt(sqr(p.tx) + sqr(p.ty));
+    fx[i] = p.x - X[3] * p.ty / len;
+    fy[i] = p.y + X[3] * p.tx / len;
   }
-  const D f[4] = {fx[0] - fx[1], fy[0] - fy[1], fx[0] - fx[2], fy[0] - fy[2]};
-  for (int i = 0; i < 4; ++i) {
-    F[i] = f[i].v;
-    for (int j = 0; j < 4; ++j) (*J)[i][j] = f[i].d[j];
+  F = {fx[0] - fx[1], fy[0] - fy[1], fx[0] - fx[2], fy[0] - fy[2]};
+  if (!J) return;
+  CenterDerivatives<I> d[3];
+  for (int i = 0; i < 3; ++i) d[i] = center_derivatives(tab, X[i], X[3]);
+  // Rows: x and y of c_0 - c_1, then of c_0 - c_2; columns w_0, w_1, w_2, r.
+  const I zero(0.0);
+  for (int pair = 0; pair < 2; ++pair) {
+    const CenterDerivatives<I>& o = d[pair + 1];
+    (*J)[2 * pair] = {d[0].cwx, pair == 0 ? -o.cwx : zero, pair == 1 ? -o.cwx : zero, d[0].nx - o.nx};
+    (*J)[2 * pair + 1] = {d[0].cwy, pair == 0 ? -o.cwy : zero, pair == 1 ? -o.cwy : zero, d[0].ny - o.ny};
   }
 }
 template void junction_system<Ivl>(const CurveTable<Ivl>&, const Box<Ivl, 4>&, Box<Ivl, 4>&, IMat<Ivl, 4>*);
@@ -41,7 +71,7 @@ template void junction_system<Mp>(const CurveTable<Mp>&, const Box<Mp, 4>&, Box<
 
 namespace {
 
-enum class Why { keep, equations, side, inside, radius, cone, monotone };
+enum class Why { keep, equations, side, inside, radius, cone, monotone, vertex };
 
 // Foot data over an interval: point, tangent and unit inward normal.
 template <class I>
@@ -256,6 +286,24 @@ bool osculating_radius(const CurveTable<I>& tab, const I& H, I& R) {
   return intersect(R, I(1.0) / kappa, R);
 }
 
+constexpr double vertex_test_spans = 4.0;
+
+// Feet w_a < w_b of one maximal disk on a stretch H where the tangent turns by less than π (<C_w, e> > 0 for a fixed
+// e): g = <C + r N̂, e> is equal at both, and g_w = (1 - r κ) <C_w, e>, so 1 - r κ < 0 somewhere between them (1 - r κ
+// cannot vanish on an interval: no polynomial arc is circular), while r κ <= 1 at each foot (maximality). So κ rises
+// above its values at the feet and falls again: H holds a curvature maximum between every two consecutive feet.
+// True when H certainly holds fewer than feet - 1 separate maxima, so no maximal disk has that many feet in H.
+template <class I>
+bool too_few_vertices(const CurveTable<I>& tab, const I& H, int feet) {
+  if (!(width(H) <= vertex_test_spans)) return false;  // longer stretches rarely turn by less than π
+  I tx, ty;
+  eval_tangent(tab, H, tx, ty);
+  const double ex = mid(tx), ey = mid(ty);
+  if (!(lower(tx * I(ex) + ty * I(ey)) > 0)) return false;
+  SlopeSigns signs;
+  return kappa_slope_signs(tab, H, false, signs) && !has_maxima(signs, feet - 1);
+}
+
 // Centered forms of the two radii of a foot pair: ρ_ij = |d|^2 / (2 <d, N̂_i>) (the circle tangent at foot i
 // through foot j) and ρ_ji, both equal to r at a solution. g(m) + ∇g(box) (W - m) encloses g over the box (mean
 // value theorem; ρ is continuous and piecewise C1 in w where <d, N̂> stays away from 0). Narrows R and returns
@@ -318,6 +366,7 @@ Why pair_exclude(SolverContext& ctx, const I& W1, const I& W2) {
   if (w != Why::keep) return w;
   const int n = tab.n;
   if (near_pair(W1, W2, n) && !osculating_radius(tab, cyclic_hull(W1, W2, n), R)) return Why::radius;
+  if (too_few_vertices(tab, cyclic_hull(W1, W2, n), 2)) return Why::vertex;
   {
     using D = Dual<2, I>;
     const std::array<I, 2> W{W1, W2}, m{mid_point(W1), mid_point(W2)};
@@ -339,6 +388,7 @@ void count(ExactStats& st, Why w) {
     case Why::radius: ++st.excluded_radius; break;
     case Why::cone: ++st.excluded_tangent_cone; break;
     case Why::monotone: ++st.excluded_monotone_curvature; break;
+    case Why::vertex: ++st.excluded_curvature_maxima; break;
     case Why::keep: break;
   }
 }
@@ -351,6 +401,8 @@ const char* why_text(Why w) {
     case Why::radius: return "radii seen from the feet cannot agree (pair radii, osculating radius)";
     case Why::cone: return "tangent cone: two close feet admit no common disk";
     case Why::monotone: return "feet on a stretch of monotone curvature (Tait–Kneser: nested osculating circles)";
+    case Why::vertex:
+      return "feet on a stretch turning by less than pi without a curvature maximum between every two of them";
     case Why::keep: break;
   }
   return "kept";
@@ -400,6 +452,7 @@ Why triple_exclude(SolverContext& ctx, const Box<I, 3>& W, I& R) {
         // osculating circles there are nested, the disk lies in the smaller one and would have to reach the larger).
         if (kappa_sign_changes(tab, cyclic_hull(W[i], W[j], n)) == 0) return Why::monotone;
       }
+      if (too_few_vertices(tab, cyclic_hull(W[i], W[j], n), 2)) return Why::vertex;
       const I ex = f[i].p.x + R * f[i].nx - f[j].p.x - R * f[j].nx;
       const I ey = f[i].p.y + R * f[i].ny - f[j].p.y - R * f[j].ny;
       if (!has_zero(ex) || !has_zero(ey)) return Why::equations;
@@ -425,6 +478,7 @@ Why triple_exclude(SolverContext& ctx, const Box<I, 3>& W, I& R) {
     const I H = cyclic_hull(cyclic_hull(W[0], W[1], n), W[2], n);
     if (width(H) <= 1.5 && kappa_sign_changes(tab, H) >= 0) return Why::monotone;
   }
+  if (too_few_vertices(tab, cyclic_hull(cyclic_hull(W[0], W[1], n), W[2], n), 3)) return Why::vertex;
   for (int i = 0; i < 3; ++i)
       if (sample_inside(ctx, f[i], R)) return Why::inside;
   if (stretch_inside<I>(ctx, W, f, R)) return Why::inside;

@@ -1,5 +1,5 @@
 // gsm check --curve CURVE.json CANDIDATE.json [--tol T] [--types LIST [--ignore-other-types]] [-o REPORT.json]
-// [--junit REPORT.xml]: another implementation's gsm.medial/1 result against the exact one. Exit 0 agree,
+// [--junit REPORT.xml] [--limit NAME=VALUE ...]: another implementation's gsm.medial/1 result against the exact one. Exit 0 agree,
 // 1 disagree, 2 bad input.
 #include <algorithm>
 #include <array>
@@ -24,6 +24,7 @@ constexpr double default_tolerance = 1e-9;
 
 struct CheckArgs {
   std::string curve, candidate, output, junit, types = "end,distance_critical,junction";
+  std::vector<std::string> limits;
   double tolerance = default_tolerance;
   bool ignore_other_types = false;
 };
@@ -67,6 +68,7 @@ gsm::cli::Action setup_check(CLI::App& sub) {
                  "the point types the candidate computes, comma-separated (default end,distance_critical,junction)");
   sub.add_flag("--ignore-other-types", args->ignore_other_types,
                "leave out candidate points of types not in --types instead of refusing the candidate");
+  gsm::cli::add_limit_option(sub, args->limits);
   sub.add_option("-o,--output", args->output, "write the JSON report (gsm.check/1) here");
   sub.add_option("--junit", args->junit, "write a JUnit XML report here (one test case per exact point and per edge)");
   return [args]() {
@@ -89,7 +91,9 @@ gsm::cli::Action setup_check(CLI::App& sub) {
           throw gsm::InputError(args->candidate + ": points[" + std::to_string(i) + "] (" + candidate.points[i].id +
                                 ") is of type " + gsm::to_string(candidate.points[i].type) + ", not in --types " +
                                 args->types + " (--ignore-other-types leaves such points out)");
-    gsm::MedialResult exact = gsm::solve_exact(curve);
+    gsm::ExactOptions exact_options;
+    exact_options.limits = gsm::cli::exact_limits(args->limits);
+    gsm::MedialResult exact = gsm::solve_exact(curve, exact_options);
     // Sampled candidate edges are compared in geometry with the exact edges `gsm medial --edges` writes.
     const bool sampled = std::any_of(candidate.edges.begin(), candidate.edges.end(),
                                      [](const gsm::MedialEdge& e) { return e.samples.size() >= 2; });
