@@ -110,7 +110,7 @@ std::vector<Similarity> sampled_set() {
           knots("knots scaled by 10^200", power(10, 200), 0), knots("knots shifted by 10^6 + 1/3", 1, power(10, 6) + Rational(1, 3)),
           rotation(3, 4, 5), combined()};
 }
-// For the slowest curves (tens of seconds): translation, scaling and knot map at once, and one rotation.
+// For the slowest curve (near-circle, ~20 s a solve): translation, scaling and knot map at once, and one rotation.
 Similarity far_small_reknotted() {
   Similarity t = translation("x and y", 15);
   t.name = "translation by 10^15 in x and y, scaling by 10^-60, knots scaled by 10^-200";
@@ -119,7 +119,6 @@ Similarity far_small_reknotted() {
   return t;
 }
 std::vector<Similarity> minimal_set() { return {far_small_reknotted(), rotation(3, 4, 5)}; }
-std::vector<Similarity> slowest_set() { return {far_small_reknotted()}; }
 
 struct Range {
   Rational lo, hi;
@@ -333,8 +332,8 @@ void run(std::size_t index) {
 int register_all() {
   const char* sampled[] = {"degree2-ellipse-curvature-jumps", "degree2-nonuniform-curvature-jumps",
                            "knot-kink-ends-irregular-hexagon", "nonuniform-knots-dumbbell", "random-star-32-spans",
-                           "rounded-square-center-four-contacts"};
-  const char* minimal[] = {"heart10-sink-beside-junction", "plus-four-arms-junctions"};
+                           "rounded-square-center-four-contacts", "heart10-sink-beside-junction",
+                           "plus-four-arms-junctions"};
   std::ifstream in(std::string(GSM_FIXTURES) + "/curves/corpus.txt");
   for (std::string line; std::getline(in, line);) {
     if (line.empty() || line[0] == '#') continue;
@@ -343,9 +342,7 @@ int register_all() {
     auto set = full_set;
     for (const char* s : sampled)
       if (name == s) set = sampled_set;
-    for (const char* s : minimal)
-      if (name == s) set = minimal_set;
-    if (name == "near-circle-perturbed-12gon") set = slowest_set;
+    if (name == "near-circle-perturbed-12gon") set = minimal_set;
     cases().push_back({name, set});
   }
   for (const auto& c : cases()) case_names().push_back("exact path similarity: " + c.name);
