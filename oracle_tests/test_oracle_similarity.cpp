@@ -205,8 +205,8 @@ bool accounted_for(const TransitionPoint& p, const MedialResult& other, const Si
   return false;
 }
 
-// Under a rotation the solvers see other numbers, and regions left undecided under a search budget may split or
-// merge differently (deciding them is the open near-circle work). What must hold regardless: no contradiction.
+// Under a rotation the solvers see other numbers, and a truly degenerate configuration (rounded-square's four-contact
+// centre) may be left as one undecided region or as several. What must hold regardless: no contradiction.
 // Every certified point of either result is certified in the other or lies in a region the other left undecided.
 void check_consistent(const MedialResult& base, const MedialResult& moved, const Similarity& t, const Rational& period,
                       const Rational& base_period) {

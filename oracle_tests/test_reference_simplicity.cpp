@@ -34,6 +34,15 @@ TEST_CASE("simplicity accepts simple curves") {
   CHECK(refusal(spans_of(dumbbell)) == "");
   // A thin hairpin whose two sides come within 0.02 of each other without meeting.
   CHECK(refusal(spans_of("[[0, 0], [4, 0], [8, 0], [8, 0.3], [4, 0.3], [0, 0.3], [-1, 0.15]]")) == "");
+  // The ellipse squeezed to 1e-9 and 1e-12 of its width: its tips turn within ~1e-18 of the span, so telling the
+  // two sides apart needs boxes far below 2^-30 of a span.
+  for (const char* thin : {"[[4, 0], [2.8, 1.6e-9], [0, 2e-9], [-2.8, 1.6e-9], [-4, 0], [-2.8, -1.6e-9], [0, -2e-9], "
+                           "[2.8, -1.6e-9]]",
+                           "[[4, 0], [2.8, 1.6e-12], [0, 2e-12], [-2.8, 1.6e-12], [-4, 0], [-2.8, -1.6e-12], "
+                           "[0, -2e-12], [2.8, -1.6e-12]]"}) {
+    INFO(thin);
+    CHECK(refusal(spans_of(thin)) == "");
+  }
   // Through load_curve as the CLI does it (clockwise input is reversed after the check).
   const std::string cw = R"({"schema": "gsm.curve/1", "degree": 3, "control_points": [[0, 0], [0, 2], [2, 2], [2, 0]]})";
   CHECK_NOTHROW(load_curve(parse_json_text(cw, "cw"), "cw"));

@@ -18,7 +18,7 @@ struct PairBox {
   int depth;
 };
 
-constexpr int depth_cap = 30;  // boxes of width 2^-30 in w per axis (x2 for the two axes)
+constexpr int depth_cap = 44;  // boxes of width 2^-44 in w per axis: a curve 1e-12 of its size thin is still told apart
 
 std::string parameter_text(const ExactTable& ex, const UnitFrame& frame, const Ivl& w) {
   const Ivl u = parameter_u<Ivl>(ex, mid_point(w), [](const Rational& q) { return Ivl::of(q); });
