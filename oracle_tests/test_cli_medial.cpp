@@ -108,6 +108,22 @@ TEST_CASE("--limit sets a budget of the exact solver, the result echoes every li
   }
 }
 
+TEST_CASE("exact mode refuses a degree above max_degree with exit 2, naming the limit; fast mode solves it") {
+  const std::string curve = std::string(GSM_FIXTURES) + "/bench/degree12-20-spans-star.curve.json";
+  const CliRun exact = run_cli("medial " + curve);
+  CHECK(exact.exit_code == 2);
+  CHECK(exact.err.find(": degree 12 is above the exact path's max_degree 7") != std::string::npos);
+  CHECK(exact.err.find("--limit max_degree=12") != std::string::npos);
+  CHECK(exact.out.empty());
+  for (const char* bad : {"max_degree=1", "max_degree=65"}) {
+    INFO(bad);
+    CHECK(run_cli("medial " + curve + " --limit " + bad).exit_code == 2);
+  }
+  const CliRun fast = run_cli("medial --mode fast " + curve);
+  CHECK(fast.exit_code == 0);
+  CHECK(medial_result_from_json_text(fast.out, "stdout").points.size() > 0);
+}
+
 TEST_CASE("far from the origin: exact mode certifies the one sink; fast mode refuses with exit 2 and a reason") {
   const std::string curve = std::string(GSM_FIXTURES) + "/curves/ellipse-translated-1e12-x-one-sink.curve.json";
   const CliRun exact = run_cli("medial " + curve);

@@ -7,6 +7,7 @@
 
 #include "reference/distance_critical.hpp"
 #include "reference/end_points.hpp"
+#include "reference/input_error.hpp"
 #include "reference/junctions.hpp"
 #include "reference/maximality.hpp"
 
@@ -749,6 +750,11 @@ MedialResult solve_in_unit_frame(const LoadedCurve& curve, const ExactOptions& o
 }  // namespace
 
 MedialResult solve_exact(const LoadedCurve& curve, const ExactOptions& options, ExactStats* stats) {
+  if (curve.exact.degree > options.limits.max_degree)
+    throw InputError(curve.origin + ": degree " + std::to_string(curve.exact.degree) +
+                     " is above the exact path's max_degree " + std::to_string(options.limits.max_degree) +
+                     " (its cost grows steeply with the degree); --limit max_degree=" +
+                     std::to_string(curve.exact.degree) + " solves it anyway, --mode fast has no such limit");
   const UnitFrame& frame = curve.frame;
   ExplainLog* log = options.explain;
   const std::size_t logged_before = log ? log->records.size() : 0;

@@ -34,6 +34,7 @@ void visit_limits(Limits& l, Visit visit) {
   visit("maximality_boxes", l.maximality_boxes, 1.0, 1e15);
   visit("maximality_cap", l.maximality_cap, 0.0, 1.0);
   visit("tightening_iterations", l.tightening_iterations, 1.0, 1000.0);
+  visit("max_degree", l.max_degree, 2.0, 64.0);
 }
 }  // namespace
 
