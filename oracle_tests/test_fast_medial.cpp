@@ -203,6 +203,19 @@ TEST_CASE("oracle example: dumbbell") {
   check_tree(r);
 }
 
+TEST_CASE("a result that breaks #end - #junction = 2 says it is incomplete") {
+  // An ellipse 1e-8 of its size thin: its tips' osculating radii (~1e-16 of its size) are below the fast path's
+  // sampling, and it finds no point at all. The complete ellipse result carries no such note.
+  const char* thin = R"({"schema": "gsm.curve/1", "degree": 3, "control_points": [[4, 0], [2.8, 1.6e-8], [0, 2e-8],
+      [-2.8, 1.6e-8], [-4, 0], [-2.8, -1.6e-8], [0, -2e-8], [2.8, -1.6e-8]]})";
+  const MedialResult broken = solve_fast(load_curve(parse_json_text(thin, "thin"), "thin"));
+  REQUIRE(broken.notes.size() == 1);
+  CHECK(broken.notes[0].rfind("incomplete: ", 0) == 0);
+  const char* ellipse = R"({"schema": "gsm.curve/1", "degree": 3, "control_points": [[4, 0], [2.8, 1.6], [0, 2],
+      [-2.8, 1.6], [-4, 0], [-2.8, -1.6], [0, -2], [2.8, -1.6]]})";
+  CHECK(solve_fast(load_curve(parse_json_text(ellipse, "ellipse"), "ellipse")).notes.empty());
+}
+
 TEST_CASE("ellipse-like curve: two smooth-or-knot ends and one sink") {
   // Eight control points on an ellipse with semi-axes 5 and 2, uniform knots, degrees 3..5.
   Pts pts;

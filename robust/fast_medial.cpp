@@ -941,6 +941,22 @@ MedialResult solve_fast(const BSplineCurve<double>& curve, const FastOptions& op
   return result;
 }
 
+// The medial axis of a region bounded by one simple curve is a tree; with degree-3 junctions it has exactly two more
+// ends than junctions. A fast result without degenerate points that breaks this has missed or added points (features
+// below the sampling or double precision: a sliver 1e-8 of its size thin gives no point at all); say so.
+void note_broken_tree_count(MedialResult& result) {
+  long ends = 0, junctions = 0;
+  for (const auto& p : result.points) {
+    if (p.status == Status::degenerate) return;
+    ends += p.type == PointType::end;
+    junctions += p.type == PointType::junction;
+  }
+  if (ends - junctions == 2) return;
+  result.notes.push_back("incomplete: " + std::to_string(ends) + " end points and " + std::to_string(junctions) +
+                         " junctions, but the medial tree of a simple closed curve has two more ends than junctions: "
+                         "the fast path missed or added points (features below its resolution); --mode exact decides");
+}
+
 void require_fast_representable(const LoadedCurve& curve) {
   // Results are written in input coordinates as doubles: their resolution there is an ulp of the curve's offset from
   // the origin, which must stay well below the checker's tolerances (1e-9 x diagonal by default).
@@ -978,6 +994,7 @@ MedialResult solve_fast(const LoadedCurve& curve, const FastOptions& options) {
   result.reversed = curve.reversed;
   result.diagonal = curve.diagonal;
   canonicalize(result);
+  note_broken_tree_count(result);
   return result;
 }
 
