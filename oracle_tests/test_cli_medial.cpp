@@ -110,9 +110,9 @@ TEST_CASE("--limit sets a budget of the exact solver, the result echoes every li
 
 TEST_CASE("exact mode refuses a degree above max_degree with exit 2, naming the limit; fast mode solves it") {
   const std::string curve = std::string(GSM_FIXTURES) + "/bench/degree12-20-spans-star.curve.json";
-  const CliRun exact = run_cli("medial " + curve);
+  const CliRun exact = run_cli("medial " + curve + " --limit max_degree=11");
   CHECK(exact.exit_code == 2);
-  CHECK(exact.err.find(": degree 12 is above the exact path's max_degree 7") != std::string::npos);
+  CHECK(exact.err.find(": degree 12 is above the exact path's max_degree 11") != std::string::npos);
   CHECK(exact.err.find("--limit max_degree=12") != std::string::npos);
   CHECK(exact.out.empty());
   for (const char* bad : {"max_degree=1", "max_degree=65"}) {

@@ -32,8 +32,8 @@ struct ExactLimits {
   double maximality_cap = 1e-11;                // curve piece width at which a near-contact is undecided
   long tightening_iterations = 12;              // Krawczyk iterations tightening a proven root
   // Highest degree solved: isolating the end points' dκ/du numerators (degree 4p - 6 per span, exact Sturm
-  // sequences) grows steeply with p (20 spans: degree 7 ~5 s, 8 ~20 s, 12 ~10 min on 2 cores).
-  long max_degree = 7;
+  // sequences) grows steeply with p (20 spans: degree 8 ~1.5 s, 10 ~4 s, 12 ~9 s on 2 cores).
+  long max_degree = 12;
 
   // (name, value) of every limit, in declaration order: the CLI's --limit names and the output's "limits".
   std::vector<std::pair<std::string, double>> listed() const;

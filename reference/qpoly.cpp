@@ -53,12 +53,29 @@ void divide(const QPoly& a, const QPoly& b, QPoly& quotient, QPoly& remainder) {
   remainder = QPoly(std::move(r));
 }
 
+namespace {
+// The positive multiple of p with coprime integer coefficients. Remainder sequences rescaled this way keep their
+// roots and, the factor being positive, their signs; unscaled, their rational coefficients grow so fast that
+// high-degree sequences (dκ/du numerators of degree 4p - 6) take minutes instead of seconds.
+QPoly primitive(QPoly p) {
+  if (p.is_zero()) return p;
+  mpz_class denominators = 1, numerators = 0;
+  for (const auto& x : p.c) mpz_lcm(denominators.get_mpz_t(), denominators.get_mpz_t(), x.get_den_mpz_t());
+  for (const auto& x : p.c) mpz_gcd(numerators.get_mpz_t(), numerators.get_mpz_t(), x.get_num_mpz_t());
+  const Rational factor(denominators, numerators);  // positive: both are
+  for (auto& x : p.c) x *= factor;
+  return p;
+}
+}  // namespace
+
 QPoly monic_gcd(QPoly a, QPoly b) {
+  a = primitive(std::move(a));
+  b = primitive(std::move(b));
   while (!b.is_zero()) {
     QPoly q, r;
     divide(a, b, q, r);
     a = std::move(b);
-    b = std::move(r);
+    b = primitive(std::move(r));
   }
   if (a.is_zero()) return a;
   return Rational(1 / a.leading()) * a;
@@ -75,11 +92,11 @@ int sign(const Rational& q) { return sgn(q); }
 
 namespace {
 std::vector<QPoly> sturm_sequence(const QPoly& p) {
-  std::vector<QPoly> seq{p, p.derivative()};
+  std::vector<QPoly> seq{primitive(p), primitive(p.derivative())};
   while (!seq.back().is_zero()) {
     QPoly q, r;
     divide(seq[seq.size() - 2], seq.back(), q, r);
-    seq.push_back(Rational(-1) * r);
+    seq.push_back(primitive(Rational(-1) * r));
   }
   seq.pop_back();
   return seq;
