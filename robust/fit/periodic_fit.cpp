@@ -117,16 +117,121 @@ bool polygon_is_simple(const std::vector<Vec2>& p) {
   return true;
 }
 
+// Distance from a point to the nearest of a set of segments, by a uniform grid listing each segment in every cell
+// its bounding box meets; cells are visited in rings of growing radius until no unvisited cell can be nearer.
+class SegmentGrid {
+ public:
+  SegmentGrid(std::vector<std::array<Vec2, 2>> segments, const Vec2& lo, const Vec2& hi) : segments_(std::move(segments)) {
+    lo_ = lo;
+    // Cells about twice the mean segment length hold a few segments each.
+    const double w = std::max(hi[0] - lo[0], hi[1] - lo[1]);
+    double total = 0;
+    for (const auto& [a, b] : segments_) total += std::hypot(b[0] - a[0], b[1] - a[1]);
+    cell_ = std::max(2 * total / std::max<std::size_t>(1, segments_.size()), w / 1024);
+    if (!(cell_ > 0)) cell_ = 1;
+    nx_ = std::max(1, static_cast<int>(std::ceil((hi[0] - lo[0]) / cell_)) + 1);
+    ny_ = std::max(1, static_cast<int>(std::ceil((hi[1] - lo[1]) / cell_)) + 1);
+    cells_.resize(std::size_t(nx_) * ny_);
+    for (int s = 0; s < static_cast<int>(segments_.size()); ++s) {
+      const auto& [a, b] = segments_[s];
+      const int x0 = cx(std::min(a[0], b[0])), x1 = cx(std::max(a[0], b[0]));
+      const int y0 = cy(std::min(a[1], b[1])), y1 = cy(std::max(a[1], b[1]));
+      for (int x = x0; x <= x1; ++x)
+        for (int y = y0; y <= y1; ++y) cells_[std::size_t(y) * nx_ + x].push_back(s);
+    }
+  }
+  // Exact when the distance is <= cutoff; otherwise some value > cutoff.
+  double distance(const Vec2& p, double cutoff) const {
+    const int px = cx(p[0]), py = cy(p[1]);
+    double best2 = INFINITY;
+    for (int r = 0; r <= std::max(nx_, ny_); ++r) {
+      for (int y = std::max(0, py - r); y <= std::min(ny_ - 1, py + r); ++y) {
+        const bool edge_row = y == py - r || y == py + r;
+        for (int x = std::max(0, px - r); x <= std::min(nx_ - 1, px + r); x += edge_row ? 1 : std::max(1, 2 * r)) {
+          if (!edge_row && x != px - r && x != px + r) continue;
+          for (int s : cells_[std::size_t(y) * nx_ + x]) best2 = std::min(best2, point_segment2(p, segments_[s][0], segments_[s][1]));
+        }
+      }
+      // Every cell outside the rings visited so far is at least r cells away from p's cell.
+      const double reach = r * cell_;
+      if (best2 <= reach * reach || reach > cutoff) break;
+    }
+    return std::sqrt(best2);
+  }
+
+ private:
+  static double point_segment2(const Vec2& p, const Vec2& a, const Vec2& b) {
+    const double dx = b[0] - a[0], dy = b[1] - a[1], len2 = dx * dx + dy * dy;
+    const double t = len2 > 0 ? std::clamp(((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2, 0.0, 1.0) : 0.0;
+    const double ex = a[0] + t * dx - p[0], ey = a[1] + t * dy - p[1];
+    return ex * ex + ey * ey;
+  }
+  int cx(double x) const { return std::clamp(static_cast<int>((x - lo_[0]) / cell_), 0, nx_ - 1); }
+  int cy(double y) const { return std::clamp(static_cast<int>((y - lo_[1]) / cell_), 0, ny_ - 1); }
+  std::vector<std::array<Vec2, 2>> segments_;
+  std::vector<std::vector<int>> cells_;
+  Vec2 lo_;
+  double cell_ = 1;
+  int nx_ = 1, ny_ = 1;
+};
+
+std::vector<std::array<Vec2, 2>> closed_segments(const std::vector<Vec2>& p) {
+  std::vector<std::array<Vec2, 2>> s(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) s[i] = {p[i], p[(i + 1) % p.size()]};
+  return s;
+}
+
+// The closed polygon's vertices plus points on each segment so that no two consecutive points are farther apart
+// than `spacing`.
+std::vector<Vec2> densify(const std::vector<Vec2>& p, double spacing) {
+  std::vector<Vec2> out;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec2 &a = p[i], &b = p[(i + 1) % p.size()];
+    const int pieces = std::max(1, static_cast<int>(std::ceil(std::hypot(b[0] - a[0], b[1] - a[1]) / spacing)));
+    for (int k = 0; k < pieces; ++k) out.push_back({a[0] + (b[0] - a[0]) * k / pieces, a[1] + (b[1] - a[1]) * k / pieces});
+  }
+  return out;
+}
+
+double directed_distance(const std::vector<Vec2>& from_dense, const std::vector<Vec2>& to, const Vec2& lo, const Vec2& hi,
+                         double cutoff) {
+  const SegmentGrid grid(closed_segments(to), lo, hi);
+  double worst = 0;
+  for (const auto& q : from_dense) {
+    worst = std::max(worst, grid.distance(q, cutoff));
+    if (worst > cutoff) break;
+  }
+  return worst;
+}
+
+// Uniform-parameter samples of the curve with chords <= spacing (and at least 16 per span).
+std::vector<Vec2> curve_polygon(const BSplineCurve<double>& curve, double spacing) {
+  const int n = static_cast<int>(curve.control_points.size());
+  int per_span = 16;
+  for (int round = 0; round < 2; ++round) {
+    double longest = 0;
+    Vec2 prev = evaluate(curve, 0);
+    for (int i = 1; i <= per_span * n; ++i) {
+      const Vec2 c = evaluate(curve, double(i) / per_span);
+      longest = std::max(longest, std::hypot(c[0] - prev[0], c[1] - prev[1]));
+      prev = c;
+    }
+    if (longest <= spacing) break;
+    per_span = std::min(4096, static_cast<int>(std::ceil(per_span * longest / spacing * 1.25)));
+  }
+  std::vector<Vec2> samples(std::size_t(per_span) * n);
+  for (std::size_t i = 0; i < samples.size(); ++i) samples[i] = evaluate(curve, double(i) / per_span);
+  return samples;
+}
+
 struct Attempt {
   std::vector<Vec2> control;
-  double max_error = 0;
 };
 
 // Least squares with bending penalty at a fixed control count, alternating with reparameterization.
 Attempt fit_fixed(const std::vector<Vec2>& pts, std::vector<double> u, int n, double smoothing, int iterations) {
   const int m = static_cast<int>(pts.size());
   Attempt at;
-  std::vector<double> dist(m);
   for (int iter = 0; iter <= iterations; ++iter) {
     CyclicBandCholesky A(n);
     std::vector<Vec2> rhs(n, Vec2{0, 0});
@@ -142,7 +247,7 @@ Attempt fit_fixed(const std::vector<Vec2>& pts, std::vector<double> u, int n, do
       }
     }
     // Bending: w * sum_i |P_{i-1} - 2 P_i + P_{i+1}|^2, with w relative to the mean diagonal of the data term so
-    // the weight is independent of scale, point count and control count; it only regularizes spans with few points.
+    // the weight is independent of scale, point count and control count.
     const double w = smoothing * A.trace() / n;
     const double stencil[3] = {1, -2, 1};
     for (int i = 0; i < n; ++i)
@@ -151,10 +256,10 @@ Attempt fit_fixed(const std::vector<Vec2>& pts, std::vector<double> u, int n, do
     if (!A.factor()) break;
     A.solve(rhs);
     at.control = rhs;
+    if (iter == iterations) break;
     // Project every point onto the curve by Newton on (C(u) - p) . C'(u), starting at its current parameter.
     BSplineCurve<double> curve;
     curve.control_points = at.control;
-    at.max_error = 0;
     for (int j = 0; j < m; ++j) {
       double best_u = u[j];
       Vec2 d;
@@ -171,7 +276,6 @@ Attempt fit_fixed(const std::vector<Vec2>& pts, std::vector<double> u, int n, do
         if (dd < best) best = dd, best_u = uu;
       }
       u[j] = best_u;
-      at.max_error = std::max(at.max_error, best);
     }
   }
   return at;
@@ -210,28 +314,35 @@ FitResult fit_periodic_cubic(const std::vector<std::array<double, 2>>& closed_po
   if (!(area != 0)) throw InputError("polyline: encloses zero area");
   if (area < 0) std::reverse(pts.begin(), pts.end());
   const int m = static_cast<int>(pts.size());
-  std::vector<double> arc(m, 0.0);
-  for (int j = 1; j < m; ++j) arc[j] = arc[j - 1] + std::hypot(pts[j][0] - pts[j - 1][0], pts[j][1] - pts[j - 1][1]);
-  const double length = arc.back() + std::hypot(pts[0][0] - pts[m - 1][0], pts[0][1] - pts[m - 1][1]);
+  double length = 0;
+  for (int j = 0; j < m; ++j) length += std::hypot(pts[(j + 1) % m][0] - pts[j][0], pts[(j + 1) % m][1] - pts[j][1]);
 
   FitResult result;
   result.tolerance = options.tolerance > 0 ? options.tolerance
                                            : options.relative_tolerance * std::hypot(hi[0] - lo[0], hi[1] - lo[1]);
   // At least 8 control points keeps the cyclic band (half-width 3) from overlapping itself.
   const int first = std::max(options.min_control_points, 8);
-  const int cap = std::max(first, std::min(options.max_control_points, 2 * m));
+  const int cap = std::max(first, options.max_control_points);
   double smoothing = options.smoothing;
   for (int n = first;;) {
-    std::vector<double> u(m);
-    for (int j = 0; j < m; ++j) u[j] = n * arc[j] / length;  // chord-length parameters
-    const Attempt at = fit_fixed(pts, u, n, smoothing, options.parameter_iterations);
+    // Vertices plus arc-length resampling: at least 4 data points per span, whatever n is.
+    const std::vector<Vec2> data = densify(pts, length / (4.0 * n));
+    std::vector<double> u(data.size());
+    double arc = 0;
+    for (std::size_t j = 0; j < data.size(); ++j) {
+      u[j] = n * arc / length;
+      const Vec2& next = data[(j + 1) % data.size()];
+      arc += std::hypot(next[0] - data[j][0], next[1] - data[j][1]);
+    }
+    const Attempt at = fit_fixed(data, u, n, smoothing, options.parameter_iterations);
     if (!at.control.empty()) {
       result.curve.degree = 3;
       result.curve.control_points = at.control;
       result.curve.knots.resize(n + 1);
       for (int i = 0; i <= n; ++i) result.curve.knots[i] = i;
       result.control_points = n;
-      result.max_error = at.max_error;
+      // Beyond the tolerance the exact figure matters only for the last attempt (recomputed below).
+      result.max_error = hausdorff_distance(result.curve, pts, result.tolerance / 4, result.tolerance);
       // Dense sampling: 16 points per span for the simplicity and speed checks.
       std::vector<Vec2> samples(16 * n);
       result.min_speed = INFINITY;
@@ -252,7 +363,21 @@ FitResult fit_periodic_cubic(const std::vector<std::array<double, 2>>& closed_po
     if (n >= cap) break;
     n = std::min(cap, static_cast<int>(std::ceil(n * 1.5)));
   }
+  if (!result.converged && !result.curve.control_points.empty())
+    result.max_error = hausdorff_distance(result.curve, pts, result.tolerance / 4);
   return result;
+}
+
+double hausdorff_distance(const BSplineCurve<double>& curve, const std::vector<std::array<double, 2>>& closed_polyline,
+                          double spacing, double cutoff) {
+  const std::vector<Vec2> polygon = curve_polygon(curve, spacing);
+  Vec2 lo = polygon[0], hi = polygon[0];
+  for (const auto* set : {&polygon, &closed_polyline})
+    for (const auto& p : *set)
+      for (int x = 0; x < 2; ++x) lo[x] = std::min(lo[x], p[x]), hi[x] = std::max(hi[x], p[x]);
+  const double there = directed_distance(polygon, closed_polyline, lo, hi, cutoff);
+  if (there > cutoff) return there;
+  return std::max(there, directed_distance(densify(closed_polyline, spacing), polygon, lo, hi, cutoff));
 }
 
 void write_curve_json(const std::string& path, const FitResult& fit) {

@@ -1,6 +1,7 @@
 #pragma once
 // Least-squares fit of a closed periodic cubic B-spline to a closed polyline (slice boundaries, silhouettes).
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -9,7 +10,7 @@
 namespace gsm::fit {
 
 struct FitOptions {
-  double tolerance = 0;              // max distance from polyline points to the curve; <= 0: relative_tolerance
+  double tolerance = 0;              // Hausdorff distance curve <-> polyline allowed; <= 0: relative_tolerance
   double relative_tolerance = 2e-3;  // times the polyline's bounding-box diagonal
   double smoothing = 1e-4;           // bending weight relative to the data term (scale-invariant)
   int min_control_points = 8;
@@ -19,7 +20,7 @@ struct FitOptions {
 
 struct FitResult {
   BSplineCurve<double> curve;  // degree 3, uniform knots t_i = i, counter-clockwise
-  double max_error = 0;        // max over polyline points of the distance to the curve (upper bound)
+  double max_error = 0;        // two-sided Hausdorff distance between the curve and the polyline's segments (hausdorff_distance)
   double tolerance = 0;        // the absolute tolerance that was used
   int control_points = 0;
   bool converged = false;      // max_error <= tolerance with a simple curve of positive speed
@@ -29,12 +30,21 @@ struct FitResult {
 
 // `closed_polyline`: at least 3 distinct points, implicitly closed (a repeated first point at the end is
 // ignored), either orientation. Grows the control-point count from min_control_points by factors of 1.5 until
-// converged or max_control_points (or the point count) is reached, and returns the last fit tried.
+// converged or max_control_points is reached, and returns the last fit tried. The data are the polyline's vertices
+// plus points resampled by arc length, at least 4 per span, so the least-squares system stays determined at any
+// control-point count.
 // Throws gsm::InputError for fewer than 3 distinct points, non-finite coordinates or zero enclosed area.
 FitResult fit_periodic_cubic(const std::vector<std::array<double, 2>>& closed_polyline, const FitOptions& options);
 
 // Point and first derivative of a degree-3 uniform periodic curve (knots t_i = i) at parameter u.
 std::array<double, 2> evaluate(const BSplineCurve<double>& curve, double u, std::array<double, 2>* derivative = nullptr);
+
+// Two-sided Hausdorff distance between the curve and the closed polyline (its segments), measured densely: the
+// curve is replaced by the polygon of its samples with chords <= `spacing`, both sides are sampled at <= `spacing`
+// and each sample's distance to the other side's segments is exact, so the result is within about spacing / 2
+// of the true distance. Above `cutoff` it stops early and returns some value > cutoff (a lower bound).
+double hausdorff_distance(const BSplineCurve<double>& curve, const std::vector<std::array<double, 2>>& closed_polyline,
+                          double spacing, double cutoff = INFINITY);
 
 // gsm.curve/1 JSON with an extra "fit_error" field; throws InputError when the file cannot be written.
 void write_curve_json(const std::string& path, const FitResult& fit);

@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "reference/curve_input.hpp"
 #include "reference/input_error.hpp"
 #include "robust/mesh/skeleton.hpp"
 #include "robust/mesh/surface_io.hpp"
@@ -185,12 +186,12 @@ ProcessedComponent process_component(SliceComponent component, const fit::FitOpt
   start = Clock::now();
   try {
     out.fit = fit::fit_periodic_cubic(polyline, fit_options);
-    out.has_curve = true;
+    out.has_curve = out.fit.converged;
     if (!out.fit.converged) {
       std::ostringstream why;
-      why << "fit not converged at " << out.fit.control_points << " control points: error " << out.fit.max_error
-          << (out.fit.max_error > out.fit.tolerance ? " > " : " <= ") << "tolerance " << out.fit.tolerance
-          << (out.fit.simple ? "" : ", self-intersecting");
+      why << "no curve: fit not converged at " << out.fit.control_points << " control points: Hausdorff error "
+          << out.fit.max_error << (out.fit.max_error > out.fit.tolerance ? " > " : " <= ") << "tolerance "
+          << out.fit.tolerance << (out.fit.simple ? "" : ", self-intersecting");
       out.note = why.str();
     }
   } catch (const InputError& e) {
@@ -372,11 +373,24 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
         if (!pc.lscm_failure.empty()) cj["lscm_failure"] = pc.lscm_failure;
       }
       if (pc.has_curve) {
-        fit::write_curve_json((fs::path(o.output_dir) / (std::string(stem) + ".json")).string(), pc.fit);
+        // The manifest names only curves gsm medial accepts: the written file goes through its loader (exact
+        // checks, certified simplicity), and a refused curve is removed.
+        const std::string curve_path = (fs::path(o.output_dir) / (std::string(stem) + ".json")).string();
+        fit::write_curve_json(curve_path, pc.fit);
+        try {
+          load_curve_file(curve_path);
+        } catch (const InputError& e) {
+          std::error_code ignored;
+          fs::remove(curve_path, ignored);
+          pc.has_curve = false;
+          pc.note = std::string("no curve: gsm medial refuses the fitted curve: ") + e.what();
+        }
+      }
+      cj["fit_tolerance"] = pc.fit.tolerance;
+      cj["control_points"] = pc.fit.control_points;
+      if (pc.has_curve) {
         cj["curve"] = std::string(stem) + ".json";
         cj["fit_error"] = pc.fit.max_error;
-        cj["fit_tolerance"] = pc.fit.tolerance;
-        cj["control_points"] = pc.fit.control_points;
       } else {
         cj["curve"] = nullptr;
         cj["fit_error"] = nullptr;
