@@ -127,3 +127,110 @@ TEST_CASE("--epsilon: every eps_i at E but the last, reported in the manifest; t
   check_one_error_line(gsm(torus + "--epsilon 0.05 --max-slices 3 -o " + dir.string(), "epsilon"), "--max-slices");
   CHECK(!fs::exists(dir));
 }
+
+TEST_CASE("bad meshes that crashed, aborted or ran out of memory: exit 2 with one error line") {
+  const fs::path dir = scratch / "bad_mesh";
+  const std::string rest = " --min 0 --max 1 --slices 2 -o " + dir.string();
+  // z scaled by 1e-9: TetGen crashed (SIGSEGV); now refused before TetGen as too thin.
+  fs::remove_all(dir);
+  check_one_error_line(gsm(meshes + "bad/sphere_flat.off" + rest, "flat"), "too thin");
+  CHECK(!fs::exists(dir));
+  // Headers claiming 10^9 vertices in files of a few hundred bytes: refused before anything is allocated.
+  for (const char* file : {"huge_vertex_count.off", "huge_vertex_count.ply", "huge_vertex_count.mesh"}) {
+    CAPTURE(file);
+    fs::remove_all(dir);
+    check_one_error_line(gsm(meshes + "bad/" + file + rest, "huge"), "1000000000");
+    CHECK(!fs::exists(dir));
+  }
+}
+
+TEST_CASE("constraint ids must be surface vertices; NaN and infinite option values are refused") {
+  const fs::path dir = scratch / "bad_values";
+  fs::remove_all(dir);
+  const std::string sphere = meshes + "sphere.off ";
+  // The sphere has 162 surface vertices; TetGen's first interior point is 162.
+  check_one_error_line(gsm(sphere + "--min 162 --max 1 --slices 2 -o " + dir.string(), "interior"), "not a surface vertex");
+  check_one_error_line(gsm(sphere + "--min 0 --max 162 --slices 2 -o " + dir.string(), "interior"), "not a surface vertex");
+  for (const char* option : {"--fit-tol", "--smoothing", "--epsilon"})
+    for (const char* value : {"nan", "-nan", "inf"}) {
+      CAPTURE(option);
+      CAPTURE(value);
+      const std::string spacing = std::string(option) == "--epsilon" ? " " : " --slices 2 ";
+      check_one_error_line(gsm(sphere + "--min 0 --max 1" + spacing + option + " " + value + " -o " + dir.string(), "nan"),
+                           option);
+    }
+  CHECK(!fs::exists(dir));
+}
+
+namespace {
+struct SliceSet {
+  std::vector<double> values;
+  std::vector<std::vector<std::array<double, 3>>> components;  // slice vertices per component, in slice order
+  std::vector<double> fit_errors;
+};
+SliceSet read_slices(const fs::path& dir, const std::array<double, 3>& centre, double scale) {
+  std::ifstream in(dir / "manifest.json");
+  const auto m = nlohmann::json::parse(in);
+  SliceSet set;
+  for (const auto& s : m["slices"]) {
+    set.values.push_back(s["value"].get<double>());
+    for (const auto& c : s["components"]) {
+      std::ifstream ply(dir / c["mesh"].get<std::string>());
+      std::string line;
+      std::size_t count = 0;
+      while (std::getline(ply, line) && line != "end_header")
+        if (line.rfind("element vertex ", 0) == 0) count = std::stoul(line.substr(15));
+      std::vector<std::array<double, 3>> points(count);
+      for (auto& p : points) {
+        std::getline(ply, line);
+        std::istringstream words(line);
+        for (int k = 0; k < 3; ++k) words >> p[k], p[k] = (p[k] - centre[k]) / scale;
+      }
+      set.components.push_back(points);
+      set.fit_errors.push_back(c["fit_error"].is_null() ? -1 : c["fit_error"].get<double>() / scale);
+    }
+  }
+  return set;
+}
+// Largest distance from a point of one set to the nearest point of the other, both ways.
+double point_set_distance(const std::vector<std::array<double, 3>>& a, const std::vector<std::array<double, 3>>& b) {
+  double worst = 0;
+  for (const auto* from : {&a, &b}) {
+    const auto& to = from == &a ? b : a;
+    for (const auto& p : *from) {
+      double best = INFINITY;
+      for (const auto& q : to) best = std::min(best, std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]));
+      worst = std::max(worst, best);
+    }
+  }
+  return worst;
+}
+}  // namespace
+
+TEST_CASE("scaled by 1e300 and translated by 1e12: the same slices as the original (TetGen aborted and hung on them)") {
+  const std::string pins = " --min 0 --max 100 --slices 5 -o ";
+  const fs::path base = scratch / "similar_base", scaled = scratch / "similar_scaled", moved = scratch / "similar_moved";
+  for (const auto& d : {base, scaled, moved}) fs::remove_all(d);
+  REQUIRE(gsm(meshes + "sphere.off" + pins + base.string(), "similar").code == 0);
+  REQUIRE(gsm(meshes + "similar/sphere_scaled_1e300.off" + pins + scaled.string(), "similar").code == 0);
+  REQUIRE(gsm(meshes + "similar/sphere_translated_1e12.off" + pins + moved.string(), "similar").code == 0);
+  const SliceSet a = read_slices(base, {0, 0, 0}, 1), b = read_slices(scaled, {0, 0, 0}, 1e300),
+                 c = read_slices(moved, {1e12, 1e12, 1e12}, 1);
+  CHECK(a.values == b.values);
+  CHECK(a.values == c.values);
+  REQUIRE(a.components.size() == b.components.size());
+  REQUIRE(a.components.size() == c.components.size());
+  for (std::size_t i = 0; i < a.components.size(); ++i) {
+    CAPTURE(i);
+    // Scaling: the unit frame sees the same numbers up to the rounding of x * 1e300.
+    CHECK(point_set_distance(a.components[i], b.components[i]) < 1e-12);
+    CHECK(b.fit_errors[i] == doctest::Approx(a.fit_errors[i]).epsilon(1e-6));
+    // Translation by 1e12 rounds the input itself to ~1e-4 (the sphere's radius is 1), so TetGen meshes a slightly
+    // different solid: the slices agree to a fraction of the tet size.
+    CHECK(point_set_distance(a.components[i], c.components[i]) < 0.02);
+  }
+  // --auto ran the skeleton on the 1e12 coordinates and did not finish in 120 s; in the unit frame it is immediate.
+  fs::remove_all(moved);
+  CHECK(gsm(meshes + "similar/sphere_translated_1e12.off --auto --slices 5 -o " + moved.string(), "similar").code == 0);
+  for (const auto& d : {base, scaled, moved}) fs::remove_all(d);
+}

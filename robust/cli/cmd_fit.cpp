@@ -21,14 +21,14 @@ gsm::cli::Action setup_fit(CLI::App& sub) {
   sub.add_option("-o,--output", args->output, "the gsm.curve/1 file to write")->required();
   sub.add_option("--tolerance", args->options.fit.tolerance,
                  "max distance of the (smoothed) contour to the curve; default 2 for .ctx pixels")
-      ->check(CLI::PositiveNumber);
+      ->check(gsm::cli::finite_positive);
   sub.add_option("--relative-tolerance", args->options.fit.relative_tolerance,
                  "the same relative to the bounding-box diagonal (polygons, without --tolerance)")
-      ->check(CLI::PositiveNumber);
+      ->check(gsm::cli::finite_positive);
   sub.add_option("--presmooth", args->options.presmooth,
                  "Gaussian smoothing of the contour before fitting, sigma in vertices (default 3 for .ctx, 0 otherwise)")
-      ->check(CLI::NonNegativeNumber);
-  sub.add_option("--smoothing", args->options.fit.smoothing, "weight of the bending energy")->check(CLI::NonNegativeNumber);
+      ->check(gsm::cli::finite_non_negative);
+  sub.add_option("--smoothing", args->options.fit.smoothing, "weight of the bending energy")->check(gsm::cli::finite_non_negative);
   sub.add_option("--max-control-points", args->options.fit.max_control_points, "upper bound of the control-point count")
       ->check(CLI::Range(4, 100000));
   return [args]() {

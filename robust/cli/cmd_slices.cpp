@@ -19,7 +19,7 @@ gsm::cli::Action setup_slices(CLI::App& sub) {
   sub.add_flag("--auto", o->automatic, "choose one --min and one --max vertex from the mean-curvature-flow skeleton");
   sub.add_option("--slices", o->slices, "number of levels, uniform in f")->check(CLI::PositiveNumber);
   sub.add_option("--epsilon", o->epsilon, "target longest gradient-flow path between consecutive slices")
-      ->check(CLI::PositiveNumber);
+      ->check(gsm::cli::finite_positive);
   sub.add_option("--flow-seeds", o->flow_seeds,
                  "flow lines traced per level for eps_i (one per crossed tet up to this many; see docs/slices.md)")
       ->capture_default_str()->check(CLI::Range(1, 100000000));
@@ -32,8 +32,8 @@ gsm::cli::Action setup_slices(CLI::App& sub) {
   sub.add_option("--solver", *solver, "linear solver for the harmonic function: cg or cholmod")->capture_default_str()
       ->check(CLI::IsMember({"cg", "cholmod"}));
   sub.add_option("--fit-tol", o->fit.relative_tolerance,
-                 "curve fit tolerance relative to the boundary's bounding-box diagonal")->capture_default_str()->check(CLI::PositiveNumber);
-  sub.add_option("--smoothing", o->fit.smoothing, "bending weight of the curve fit")->capture_default_str()->check(CLI::NonNegativeNumber);
+                 "curve fit tolerance relative to the boundary's bounding-box diagonal")->capture_default_str()->check(gsm::cli::finite_positive);
+  sub.add_option("--smoothing", o->fit.smoothing, "bending weight of the curve fit")->capture_default_str()->check(gsm::cli::finite_non_negative);
   sub.add_option("--max-control-points", o->fit.max_control_points, "cap on control points per curve")->capture_default_str()
       ->check(CLI::Range(8, 100000));
   sub.add_flag("--timings", o->timings, "print per-stage times (seconds) as 'timing STAGE S' lines");

@@ -4,6 +4,7 @@
 // where setup_medial(CLI::App& sub) declares the options and returns the action to run after parsing.
 // The action returns the exit code; it throws gsm::InputError for bad input (main prints "error: ..." and exits 2).
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -34,6 +35,23 @@ struct CommandRegistrar {
 void add_limit_option(CLI::App& sub, std::vector<std::string>& values);
 // The limits with every NAME=VALUE applied; an unknown name or a bad value is an InputError naming it.
 ExactLimits exact_limits(const std::vector<std::string>& values);
+
+// Option checks for doubles that also refuse NaN (CLI11's PositiveNumber and NonNegativeNumber let NaN through,
+// since every comparison with it is false) and infinity.
+inline const CLI::Validator finite_positive(
+    [](std::string& text) {
+      double x = 0;
+      return CLI::detail::lexical_cast(text, x) && std::isfinite(x) && x > 0 ? std::string()
+                                                                               : "'" + text + "' is not a finite number > 0";
+    },
+    "FINITE > 0");
+inline const CLI::Validator finite_non_negative(
+    [](std::string& text) {
+      double x = 0;
+      return CLI::detail::lexical_cast(text, x) && std::isfinite(x) && x >= 0 ? std::string()
+                                                                                : "'" + text + "' is not a finite number >= 0";
+    },
+    "FINITE >= 0");
 
 // Writes text to the file at path, or to stdout when path is empty; an unwritable path is an InputError.
 void write_output(const std::string& path, const std::string& text);

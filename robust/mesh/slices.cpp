@@ -60,6 +60,16 @@ void write_ply(const std::string& path, const SliceMesh& m, const std::vector<Po
 
 nlohmann::json point_json(const Point3& p) { return nlohmann::json::array({p[0], p[1], p[2]}); }
 
+// Slice points, uv map (scaled to the 3D area, so it scales with the mesh) and fitted curve, from the unit frame back
+// to mesh space.
+void to_mesh_space(ProcessedComponent& pc, const Similarity& frame) {
+  for (auto& p : pc.component.mesh.points) p = frame.to_mesh(p);
+  for (auto& q : pc.flat.uv) q = {q[0] * frame.scale, q[1] * frame.scale};
+  for (auto& c : pc.fit.curve.control_points) c = {c[0] * frame.scale, c[1] * frame.scale};
+  pc.fit.max_error *= frame.scale;
+  pc.fit.tolerance *= frame.scale;
+}
+
 }  // namespace
 
 TetMesh load_tet_mesh(const std::string& path, const std::string& tetgen_switches, SurfaceMesh& surface, LoadTimes* times) {
@@ -84,7 +94,7 @@ TetMesh load_tet_mesh(const std::string& path, const std::string& tetgen_switche
 }
 
 std::vector<int> resolve_constraints(const std::vector<std::string>& specs, const TetMesh& mesh,
-                                     const SurfaceMesh& surface, const std::string& option) {
+                                     const SurfaceMesh& surface, const std::string& option, const Similarity& frame) {
   std::vector<char> on_surface(mesh.points.size(), 0);
   for (const auto& t : surface.triangles)
     for (int v : t) on_surface[v] = 1;
@@ -103,6 +113,8 @@ std::vector<int> resolve_constraints(const std::vector<std::string>& specs, cons
       if (id < 0 || id >= static_cast<long long>(mesh.points.size()))
         throw InputError(option + ": vertex id " + spec + " out of range (the mesh has " +
                          std::to_string(mesh.points.size()) + " vertices)");
+      if (!on_surface[id])
+        throw InputError(option + ": vertex " + spec + " is not a surface vertex but inside the solid");
       ids.push_back(static_cast<int>(id));
       continue;
     }
@@ -113,6 +125,7 @@ std::vector<int> resolve_constraints(const std::vector<std::string>& specs, cons
     if (!(in >> p[0] >> c1 >> p[1] >> c2 >> p[2]) || c1 != ',' || c2 != ',' || (in >> rest) ||
         !std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
       throw InputError(bad);
+    p = frame.to_frame(p);
     int best = -1;
     for (std::size_t v = 0; v < mesh.points.size(); ++v)
       if (on_surface[v] && (best < 0 || dist2(mesh.points[v], p) < dist2(mesh.points[best], p))) best = static_cast<int>(v);
@@ -228,8 +241,15 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     constraint_seconds = seconds_since(t0);
     return a;
   };
+  // Everything from here on computes in the unit frame; what is written is mapped back to mesh space.
+  Similarity frame;
+  std::vector<Point3> input_points;  // mesh-space coordinates of the input vertices, written as they were read
   if (lower_extension(o.input) == ".mesh") {
     mesh = load_tet_mesh(o.input, o.tetgen, surface, &load);
+    input_points = mesh.points;
+    frame = unit_frame_of(mesh.points);
+    for (auto& p : mesh.points) p = frame.to_frame(p);
+    surface = boundary_surface(mesh);
   } else {
     auto t0 = Clock::now();
     surface = parse_surface(o.input);
@@ -237,6 +257,9 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     t0 = Clock::now();
     validate_surface(surface, o.input);
     load.validate = seconds_since(t0);
+    input_points = surface.points;
+    frame = unit_frame_of(surface.points);
+    for (auto& p : surface.points) p = frame.to_frame(p);
     if (o.automatic) automatic = std::async(std::launch::async, run_auto);
     t0 = Clock::now();
     mesh = tetrahedralize(surface, o.tetgen);
@@ -256,17 +279,20 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     report << "auto: " << a.reason << "\n";
   } else {
     const auto t0 = Clock::now();
-    zero = resolve_constraints(o.min_specs, mesh, surface, "--min");
-    one = resolve_constraints(o.max_specs, mesh, surface, "--max");
+    zero = resolve_constraints(o.min_specs, mesh, surface, "--min", frame);
+    one = resolve_constraints(o.max_specs, mesh, surface, "--max", frame);
     constraints["mode"] = "manual";
     constraint_seconds = seconds_since(t0);
   }
   for (int v : zero)
     if (std::binary_search(one.begin(), one.end(), v))
       throw InputError("--min/--max: vertex " + std::to_string(v) + " is in both sets");
+  auto mesh_point = [&](int v) {
+    return v < static_cast<int>(input_points.size()) ? input_points[v] : frame.to_mesh(mesh.points[v]);
+  };
   for (const char* key : {"min", "max"}) {
     nlohmann::json list = nlohmann::json::array();
-    for (int v : (key[1] == 'i' ? zero : one)) list.push_back({{"vertex", v}, {"point", point_json(mesh.points[v])}});
+    for (int v : (key[1] == 'i' ? zero : one)) list.push_back({{"vertex", v}, {"point", point_json(mesh_point(v))}});
     constraints[key] = list;
     report << key << " (f = " << (key[1] == 'i' ? 0 : 1) << "): vertices";
     for (int v : (key[1] == 'i' ? zero : one)) report << " " << v;
@@ -293,7 +319,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     if (static_cast<int>(spacing.levels.size()) > o.max_slices)
       throw InputError("--slices: " + std::to_string(o.slices) + " is more than --max-slices " + std::to_string(o.max_slices));
   } else {
-    spacing = epsilon_spacing(tracer, o.epsilon, o.max_slices, seeds);
+    spacing = epsilon_spacing(tracer, o.epsilon / frame.scale, o.max_slices, seeds);
     if (spacing.levels.empty()) spacing.levels = {0.5};  // E longer than every flow line: one slice still
   }
   std::vector<double> levels = spacing.levels;
@@ -317,8 +343,10 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   flow_arena.execute([&] {
     tbb::parallel_for(0, n, [&](int i) { gaps[i] = tracer.gap(levels[i], i + 1 < n ? levels[i + 1] : 1.0, seeds); });
   });
-  const FlowGap first_gap = tracer.gap(std::min(1e-6, levels[0] / 2), levels[0], seeds);
+  FlowGap first_gap = tracer.gap(std::min(1e-6, levels[0] / 2), levels[0], seeds);
   const double flow_seconds = seconds_since(start);
+  first_gap.epsilon *= frame.scale;  // lengths in mesh space from here on
+  for (auto& g : gaps) g.epsilon *= frame.scale;
   double eps_min = first_gap.epsilon, eps_max = first_gap.epsilon;
   std::size_t stalled = first_gap.stalled;
   for (const auto& g : gaps) eps_min = std::min(eps_min, g.epsilon), eps_max = std::max(eps_max, g.epsilon), stalled += g.stalled;
@@ -354,6 +382,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     sj["components"] = nlohmann::json::array();
     for (std::size_t j = 0; j < comps.size(); ++j) {
       ProcessedComponent pc = process_component(std::move(comps[j]), o.fit);
+      to_mesh_space(pc, frame);
       flatten_seconds[i] += pc.flatten_seconds;
       fit_seconds[i] += pc.fit_seconds;
       t0 = Clock::now();

@@ -21,10 +21,11 @@ struct LoadTimes {
 };
 TetMesh load_tet_mesh(const std::string& path, const std::string& tetgen_switches, SurfaceMesh& surface, LoadTimes* times = nullptr);
 
-// Each spec is a vertex id (0-based, tet-mesh numbering = input file numbering) or a point "x,y,z" that picks
-// the nearest surface vertex. `option` names the option in error messages. Result sorted, duplicates removed.
+// Each spec is a surface vertex id (0-based, tet-mesh numbering = input file numbering) or a point "x,y,z" in mesh
+// space that picks the nearest surface vertex; `mesh` is in `frame`. `option` names the option in error messages.
+// Result sorted, duplicates removed.
 std::vector<int> resolve_constraints(const std::vector<std::string>& specs, const TetMesh& mesh,
-                                     const SurfaceMesh& surface, const std::string& option);
+                                     const SurfaceMesh& surface, const std::string& option, const Similarity& frame = {});
 
 // Levels i/(N+1), i = 1..N.
 std::vector<double> uniform_levels(int count);

@@ -11,7 +11,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <map>
 #include <numeric>
 #include <unordered_map>
@@ -118,17 +122,106 @@ void validate_surface(SurfaceMesh& mesh, const std::string& origin) {
                      std::to_string(std::size_t(pairs[0].first)) + " and " + std::to_string(std::size_t(pairs[0].second)) + ")");
   if (!PMP::is_outward_oriented(sm))
     for (auto& t : T) std::swap(t[1], t[2]);
+
+  // In the unit frame, so neither 1e300 nor 1e-300 coordinates overflow the products.
+  const Similarity frame = unit_frame_of(P);
+  double volume = 0, area = 0;
+  Point3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+  for (const auto& t : T) {
+    const Point3 a = frame.to_frame(P[t[0]]), b = frame.to_frame(P[t[1]]), c = frame.to_frame(P[t[2]]);
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    area += std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) / 2;
+    volume += (a[0] * n[0] + a[1] * n[1] + a[2] * n[2]) / 6;
+    for (int k = 0; k < 3; ++k) lo[k] = std::min({lo[k], a[k], b[k], c[k]}), hi[k] = std::max({hi[k], a[k], b[k], c[k]});
+  }
+  const double diagonal = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+  const double thickness = 3 * std::abs(volume) / area / diagonal;
+  if (!(thickness >= min_relative_thickness)) {
+    char text[160];
+    std::snprintf(text, sizeof text, "too thin to tetrahedralize: mean thickness 3 * volume / area is %.3g of the "
+                  "bounding-box diagonal (at least %g needed)", thickness, min_relative_thickness);
+    fail(origin, text);
+  }
 }
+
+Similarity unit_frame_of(const std::vector<Point3>& points) {
+  Point3 lo = points.at(0), hi = points.at(0);
+  for (const auto& p : points)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  Similarity frame;
+  double extent = 0;
+  for (int k = 0; k < 3; ++k) {
+    frame.centre[k] = lo[k] / 2 + hi[k] / 2;
+    extent = std::max(extent, hi[k] / 2 - lo[k] / 2);
+  }
+  frame.scale = extent > 0 ? std::ldexp(1.0, std::ilogb(extent) + 1) : 1;
+  return frame;
+}
+
+namespace {
+
+// Lower bounds on the bytes of one vertex and one face in any encoding of the format (ASCII: a digit and a separator
+// per number; binary: at least one byte per property), so a header claiming 10^9 vertices in a small file is refused
+// before the reader reserves memory for them.
+void check_header_counts(const std::string& path, const std::string& ext, std::uintmax_t file_size) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  auto refuse = [&](const std::string& what, unsigned long long vertices, unsigned long long faces, unsigned long long need) {
+    fail(path, "header claims " + std::to_string(vertices) + " vertices and " + std::to_string(faces) + " faces" + what +
+                   ", which need at least " + std::to_string(need) + " bytes; the file has " + std::to_string(file_size));
+  };
+  if (ext == ".off") {
+    std::string word;
+    std::vector<unsigned long long> counts;
+    bool binary = false;
+    while (counts.size() < 2 && in >> word) {
+      if (word[0] == '#') { std::getline(in, line); continue; }
+      if (word.find("OFF") != std::string::npos) continue;
+      if (word == "BINARY") { binary = true; break; }
+      char* end = nullptr;
+      const unsigned long long n = std::strtoull(word.c_str(), &end, 10);
+      if (*end != '\0' || word[0] == '-') return;  // not a count: the reader reports the malformed header
+      counts.push_back(n);
+    }
+    if (binary || counts.size() < 2) return;
+    const long double need = 6.0L * counts[0] + 8.0L * counts[1] - 1;
+    if (need > file_size) refuse("", counts[0], counts[1], static_cast<unsigned long long>(need));
+  } else if (ext == ".ply") {
+    unsigned long long vertices = 0, faces = 0, vertex_properties = 0;
+    std::string current;
+    while (std::getline(in, line) && line.rfind("end_header", 0) != 0) {
+      std::istringstream words(line);
+      std::string a, b;
+      unsigned long long n = 0;
+      words >> a;
+      if (a == "element" && words >> b >> n) {
+        current = b;
+        if (b == "vertex") vertices = n;
+        if (b == "face") faces = n;
+      } else if (a == "property" && current == "vertex") {
+        ++vertex_properties;
+      }
+    }
+    const long double need = (long double)vertices * std::max<unsigned long long>(3, vertex_properties) + 4.0L * faces;
+    if (need > file_size) refuse(" (" + std::to_string(vertex_properties) + " properties per vertex)", vertices, faces,
+                                 static_cast<unsigned long long>(need));
+  }
+}
+
+}  // namespace
 
 SurfaceMesh parse_surface(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) fail(path, "no such file");
-  if (fs::file_size(path, ec) == 0) fail(path, "empty file");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (size == 0) fail(path, "empty file");
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   if (ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".stl")
     fail(path, "unsupported extension '" + ext + "' (expected .off, .obj, .ply, .stl or .mesh)");
+  check_header_counts(path, ext, size);
   std::vector<K::Point_3> points;
   std::vector<std::vector<std::size_t>> polygons;
   if (!CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false)) || polygons.empty())

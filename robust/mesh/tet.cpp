@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <unordered_map>
@@ -65,9 +66,18 @@ TetMesh read_medit(const std::string& path) {
   TetMesh mesh;
   std::string word;
   bool saw_header = false;
-  auto read_count = [&](const char* block) {
+  std::error_code ec;
+  const auto file_size = std::filesystem::file_size(path, ec);
+  // Every number takes at least two bytes (a digit and a separator): a count the rest of the file cannot hold is
+  // refused before anything is allocated for it.
+  auto read_count = [&](const char* block, int numbers_per_entry) {
     long n = -1;
     if (!(file >> n) || n < 0) throw InputError(path + ": bad count in block " + block);
+    const long double need = 2.0L * numbers_per_entry * n;
+    if (need > file_size)
+      throw InputError(path + ": block " + block + " claims " + std::to_string(n) + " entries, which need at least " +
+                       std::to_string(static_cast<unsigned long long>(need)) + " bytes; the file has " +
+                       std::to_string(file_size));
     return n;
   };
   while (file >> word) {
@@ -80,7 +90,7 @@ TetMesh read_medit(const std::string& path) {
     }
     if (word == "End") break;
     if (word == "Vertices") {
-      const long n = read_count("Vertices");
+      const long n = read_count("Vertices", 4);
       mesh.points.resize(n);
       for (long i = 0; i < n; ++i) {
         std::string x[3];
@@ -101,7 +111,7 @@ TetMesh read_medit(const std::string& path) {
         {"Ridges", 1}, {"RequiredVertices", 1}, {"RequiredEdges", 1}, {"RequiredTriangles", 1}, {"Hexahedra", 9}};
     const auto it = ints_per_entry.find(word);
     if (it == ints_per_entry.end()) throw InputError(path + ": unknown Medit keyword '" + word + "'");
-    const long n = read_count(word.c_str());
+    const long n = read_count(word.c_str(), it->second);
     if (word == "Tetrahedra") {
       mesh.tets.resize(n);
       for (long t = 0; t < n; ++t) {
