@@ -93,6 +93,122 @@ int closed_boundary_loops(const Ply& ply) {
   return loops;
 }
 
+// Boundary loops of the PLY (directed edges without their twin, followed vertex to vertex).
+std::vector<std::vector<int>> boundary_loops(const Ply& ply) {
+  std::set<std::pair<int, int>> directed;
+  for (const auto& t : ply.triangles)
+    for (int k = 0; k < 3; ++k) directed.insert({t[k], t[(k + 1) % 3]});
+  std::map<int, int> next;
+  for (const auto& [a, b] : directed)
+    if (!directed.count({b, a})) next[a] = b;
+  std::vector<std::vector<int>> loops;
+  std::set<int> seen;
+  for (const auto& [start, b] : next) {
+    if (seen.count(start)) continue;
+    loops.emplace_back();
+    for (int v = start; !seen.count(v); v = next.at(v)) seen.insert(v), loops.back().push_back(v);
+  }
+  return loops;
+}
+
+using P2 = std::array<double, 2>;
+
+// Cox-de Boor on the periodically extended knots t_j = j: C(u) = sum_j P_(j mod n) N_(j,3)(u), written out
+// independently of the fitter's span formulas.
+P2 cox_de_boor(const std::vector<P2>& control, double u) {
+  const int n = static_cast<int>(control.size());
+  const int span = static_cast<int>(std::floor(u));
+  P2 c{0, 0};
+  for (int j = span - 3; j <= span; ++j) {
+    // N_(j,0..3) at u by the recursion, on the knots j..j+4.
+    double N[4];
+    for (int i = 0; i < 4; ++i) N[i] = (u >= j + i && u < j + i + 1) ? 1 : 0;
+    for (int d = 1; d <= 3; ++d)
+      for (int i = 0; i + d < 4; ++i) N[i] = (u - (j + i)) / d * N[i] + ((j + i + d + 1) - u) / d * N[i + 1];
+    const P2& p = control[((j % n) + n) % n];
+    c[0] += N[0] * p[0], c[1] += N[0] * p[1];
+  }
+  return c;
+}
+
+double point_segment(const P2& p, const P2& a, const P2& b) {
+  const double dx = b[0] - a[0], dy = b[1] - a[1], l2 = dx * dx + dy * dy;
+  const double t = l2 > 0 ? std::clamp(((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2, 0.0, 1.0) : 0;
+  return std::hypot(a[0] + t * dx - p[0], a[1] + t * dy - p[1]);
+}
+
+// Both closed polygons are subdivided to pieces <= h and every sample's distance to the other polygon's segments
+// is taken. Segments are sorted by their smallest x; a query starts from the segment nearest to the previous
+// sample and scans only the segments whose x range can come within its current best.
+double hausdorff(const std::vector<P2>& a, const std::vector<P2>& b, double h) {
+  auto directed = [h](const std::vector<P2>& from, const std::vector<P2>& to) {
+    std::vector<std::array<P2, 2>> segments;
+    double widest = 0;
+    for (std::size_t i = 0; i < to.size(); ++i) {
+      P2 p = to[i], q = to[(i + 1) % to.size()];
+      if (q[0] < p[0]) std::swap(p, q);
+      segments.push_back({p, q});
+      widest = std::max(widest, q[0] - p[0]);
+    }
+    std::sort(segments.begin(), segments.end(), [](const auto& x, const auto& y) { return x[0][0] < y[0][0]; });
+    auto first_from = [&](double x) {
+      return std::lower_bound(segments.begin(), segments.end(), x, [](const auto& s, double v) { return s[0][0] < v; });
+    };
+    double worst = 0;
+    std::size_t previous = 0;
+    for (std::size_t i = 0; i < from.size(); ++i) {
+      const P2 &p = from[i], &q = from[(i + 1) % from.size()];
+      const int pieces = std::max(1, static_cast<int>(std::ceil(std::hypot(q[0] - p[0], q[1] - p[1]) / h)));
+      for (int k = 0; k < pieces; ++k) {
+        const P2 x{p[0] + (q[0] - p[0]) * k / pieces, p[1] + (q[1] - p[1]) * k / pieces};
+        double best = point_segment(x, segments[previous][0], segments[previous][1]);
+        for (auto it = first_from(x[0] - best - widest); it != segments.end() && (*it)[0][0] <= x[0] + best; ++it) {
+          const double d = point_segment(x, (*it)[0], (*it)[1]);
+          if (d < best) best = d, previous = it - segments.begin();
+        }
+        worst = std::max(worst, best);
+      }
+    }
+    return worst;
+  };
+  return std::max(directed(a, b), directed(b, a));
+}
+
+// The written curve against the outer boundary (uv loop of largest area) of its PLY: the Hausdorff distance by
+// the sampler above, curve sampled with chords <= h.
+double curve_to_boundary(const nlohmann::json& curve, const Ply& ply, double h) {
+  std::vector<P2> control;
+  for (const auto& p : curve["control_points"]) control.push_back({p[0].get<double>(), p[1].get<double>()});
+  REQUIRE(curve["degree"] == 3);
+  REQUIRE(curve["knots"].size() == control.size() + 1);
+  for (std::size_t i = 0; i < curve["knots"].size(); ++i) REQUIRE(curve["knots"][i].get<double>() == double(i));
+  std::vector<P2> outer;
+  double best_area = -1;
+  for (const auto& loop : boundary_loops(ply)) {
+    std::vector<P2> uv;
+    double area = 0;
+    for (int v : loop) uv.push_back({ply.vertices[v][3], ply.vertices[v][4]});
+    for (std::size_t i = 0; i < uv.size(); ++i)
+      area += uv[i][0] * uv[(i + 1) % uv.size()][1] - uv[i][1] * uv[(i + 1) % uv.size()][0];
+    if (std::abs(area) > best_area) best_area = std::abs(area), outer = uv;
+  }
+  const int n = static_cast<int>(control.size());
+  int per_span = 64;
+  std::vector<P2> samples;
+  for (bool fine = false; !fine;) {
+    samples.clear();
+    for (int i = 0; i < per_span * n; ++i) samples.push_back(cox_de_boor(control, double(i) / per_span));
+    double longest = 0;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const P2 &p = samples[i], &q = samples[(i + 1) % samples.size()];
+      longest = std::max(longest, std::hypot(q[0] - p[0], q[1] - p[1]));
+    }
+    fine = longest <= h;
+    per_span *= 2;
+  }
+  return hausdorff(samples, outer, h);
+}
+
 void run_mesh(std::size_t index) {
   if (index == 0) {
     if (!fs::is_directory(shared))
@@ -129,7 +245,8 @@ void run_mesh(std::size_t index) {
   const auto& spacing = m["spacing"];
   REQUIRE(m["slices"].size() == slice_count);
 
-  int components = 0, notes = 0, fallbacks = 0, not_flattened = 0;
+  int components = 0, notes = 0, fallbacks = 0, not_flattened = 0, curves = 0;
+  double worst_fit = 0;  // largest Hausdorff distance curve <-> boundary found by the test's sampler, / tolerance
   double eps_max = 0;
   for (const auto& s : m["slices"]) {
     CAPTURE(s["index"].get<int>());
@@ -162,11 +279,20 @@ void run_mesh(std::size_t index) {
         CHECK((method == "lscm" || method == "mean_value" || method == "tutte"));
         fallbacks += method != "lscm";
       }
-      if (c.contains("note")) ++notes;
-      else {
+      if (c.contains("note")) {
+        ++notes;
+        CHECK(c["curve"].is_null());
+      } else {
         REQUIRE(!c["curve"].is_null());
-        CHECK(c["fit_error"].get<double>() <= c["fit_tolerance"].get<double>());
-        CHECK(fs::exists(dir / c["curve"].get<std::string>()));
+        const double tolerance = c["fit_tolerance"].get<double>();
+        CHECK(c["fit_error"].get<double>() <= tolerance);
+        std::ifstream curve_in(dir / c["curve"].get<std::string>());
+        REQUIRE(curve_in);
+        const double measured = curve_to_boundary(nlohmann::json::parse(curve_in), ply, tolerance / 8);
+        // The sampler sees the true distance to within h / 2 = tolerance / 16; so may the fitter.
+        CHECK(measured <= tolerance * (1 + 1.0 / 16));
+        worst_fit = std::max(worst_fit, measured / tolerance);
+        ++curves;
       }
     }
   }
@@ -203,7 +329,8 @@ void run_mesh(std::size_t index) {
                                    << h["max_free"] << "], " << h["outside_range"] << " outside [0, 1], "
                                    << h["interior_extrema"] << " free vertices without a lower or higher neighbour; "
                                    << components << " components, " << fallbacks << " flattened by the convex fallback, "
-                                   << not_flattened << " of genus > 0, " << notes << " with a note; eps_i up to "
+                                   << not_flattened << " of genus > 0, " << notes << " with a note; " << curves
+                                   << " curves, worst Hausdorff / tolerance " << worst_fit << "; eps_i up to "
                                    << eps_max << ", " << spacing["stalled_lines"] << " stalled flow lines");
   fs::remove_all(dir);
   fs::remove(log);
