@@ -10,6 +10,7 @@
 #include <string>
 
 #include "reference/input_error.hpp"
+#include "robust/mesh/tet.hpp"
 
 namespace gsm::mesh {
 namespace {
@@ -54,29 +55,7 @@ FlowTracer::FlowTracer(const TetMesh& mesh, const std::vector<double>& f)
     for (std::size_t t = 0; t < mesh.tets.size(); ++t)
       for (int i : mesh.tets[t]) star_[fill[i]++] = static_cast<int>(t);
   }
-  // Face neighbours: sort (face key, tet, corner) and pair equal keys.
-  struct Entry {
-    std::array<int, 3> key;
-    int tet, corner;
-  };
-  std::vector<Entry> faces;
-  faces.reserve(4 * mesh.tets.size());
-  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
-    for (int k = 0; k < 4; ++k) {
-      std::array<int, 3> key;
-      for (int j = 0, m = 0; j < 4; ++j)
-        if (j != k) key[m++] = mesh.tets[t][j];
-      std::sort(key.begin(), key.end());
-      faces.push_back({key, static_cast<int>(t), k});
-    }
-  std::sort(faces.begin(), faces.end(), [](const Entry& x, const Entry& y) { return x.key < y.key; });
-  for (auto& nb : neighbour_) nb = {-1, -1, -1, -1};
-  for (std::size_t i = 0; i + 1 < faces.size(); ++i)
-    if (faces[i].key == faces[i + 1].key) {
-      neighbour_[faces[i].tet][faces[i].corner] = faces[i + 1].tet;
-      neighbour_[faces[i + 1].tet][faces[i + 1].corner] = faces[i].tet;
-      ++i;
-    }
+  neighbour_ = face_neighbours(mesh);
 }
 
 double FlowTracer::gradient_norm(int tet) const { return norm(grad_[tet]); }

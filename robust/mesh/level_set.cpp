@@ -23,10 +23,12 @@ SliceMesh level_set(const TetMesh& mesh, const std::vector<double>& f, double c)
       const double t = (c - f[lo]) / (f[hi] - f[lo]);
       const auto &p = mesh.points[lo], &q = mesh.points[hi];
       out.points.push_back({p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]), p[2] + t * (q[2] - p[2])});
+      out.edges.push_back({lo, hi});
     }
     return it->second;
   };
-  for (const auto& tet : mesh.tets) {
+  for (std::size_t tet_id = 0; tet_id < mesh.tets.size(); ++tet_id) {
+    const auto& tet = mesh.tets[tet_id];
     // Order the corners as (above..., below...) by an even permutation of the positive tet, so the output
     // orientation follows from the tet's (see docs/slices.md: the normal points towards increasing f).
     std::array<int, 4> order;
@@ -67,6 +69,7 @@ SliceMesh level_set(const TetMesh& mesh, const std::vector<double>& f, double c)
         out.triangles.push_back({q1, q2, q3});
       }
     }
+    out.tets.resize(out.triangles.size(), static_cast<int>(tet_id));
   }
   return out;
 }
@@ -93,9 +96,14 @@ std::vector<SliceComponent> split_components(const SliceMesh& slice) {
     auto& m = comps[it->second].mesh;
     local[v] = static_cast<int>(m.points.size());
     m.points.push_back(slice.points[v]);
+    if (!slice.edges.empty()) m.edges.push_back(slice.edges[v]);
   }
-  for (const auto& t : slice.triangles)
-    comps[component_of_root[root(t[0])]].mesh.triangles.push_back({local[t[0]], local[t[1]], local[t[2]]});
+  for (std::size_t i = 0; i < slice.triangles.size(); ++i) {
+    const auto& t = slice.triangles[i];
+    auto& m = comps[component_of_root[root(t[0])]].mesh;
+    m.triangles.push_back({local[t[0]], local[t[1]], local[t[2]]});
+    if (!slice.tets.empty()) m.tets.push_back(slice.tets[i]);
+  }
 
   for (auto& comp : comps) {
     const auto& m = comp.mesh;

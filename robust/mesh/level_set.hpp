@@ -9,6 +9,10 @@ namespace gsm::mesh {
 struct SliceMesh {
   std::vector<Point3> points;
   std::vector<std::array<int, 3>> triangles;  // normals point towards increasing f
+  // From level_set (empty for a slice built by hand): per point the tet-mesh edge (below, above) it lies on, per
+  // triangle the tet it was cut from.
+  std::vector<std::array<int, 2>> edges;
+  std::vector<int> tets;
 };
 
 // Vertices with f >= c count as above the level (simulation of simplicity), so a vertex exactly on the level

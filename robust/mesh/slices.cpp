@@ -22,6 +22,7 @@
 #include "robust/mesh/skeleton.hpp"
 #include "robust/mesh/surface_io.hpp"
 #include "robust/mesh/tet.hpp"
+#include "robust/mesh/topology.hpp"
 
 namespace gsm::mesh {
 namespace {
@@ -68,6 +69,90 @@ void to_mesh_space(ProcessedComponent& pc, const Similarity& frame) {
   for (auto& c : pc.fit.curve.control_points) c = {c[0] * frame.scale, c[1] * frame.scale};
   pc.fit.max_error *= frame.scale;
   pc.fit.tolerance *= frame.scale;
+}
+
+struct LinkedComponent {
+  int tet = -1;  // a tet it was cut from: its band component on either side
+  int holes = 0;
+  int id = -1;
+  std::vector<int> prev, next;
+};
+
+// Ids, prev/next and events from the bands between consecutive levels (band_components). A component keeps the id
+// of its only predecessor when that band component holds exactly one component on each side with the same holes.
+nlohmann::json link_components(const TetMesh& mesh, const std::vector<double>& f, const std::vector<double>& levels,
+                               const std::vector<CriticalVertex>& critical,
+                               std::vector<std::vector<LinkedComponent>>& linked, tbb::task_arena& arena) {
+  const int n = static_cast<int>(levels.size());
+  const auto neighbours = face_neighbours(mesh);
+  std::vector<int> tet_of_vertex(mesh.points.size(), -1);
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    for (int v : mesh.tets[t]) tet_of_vertex[v] = static_cast<int>(t);
+  // Per band: the band component of each component below and above, and of each critical vertex inside.
+  struct Band {
+    std::vector<int> below, above, critical_band;
+    int count = 0;
+  };
+  std::vector<Band> bands(std::max(0, n - 1));
+  arena.execute([&] {
+    tbb::parallel_for(0, n - 1, [&](int i) {
+      const std::vector<int> id = band_components(mesh, f, neighbours, levels[i], levels[i + 1]);
+      Band& b = bands[i];
+      for (const auto& c : linked[i]) b.below.push_back(id[c.tet]);
+      for (const auto& c : linked[i + 1]) b.above.push_back(id[c.tet]);
+      for (const auto& c : critical)
+        b.critical_band.push_back(c.value > levels[i] && c.value < levels[i + 1] ? id[tet_of_vertex[c.vertex]] : -1);
+      b.count = 1 + *std::max_element(id.begin(), id.end());
+    });
+  });
+  int next_id = 0;
+  if (n > 0)
+    for (auto& c : linked[0]) c.id = next_id++;
+  nlohmann::json events = nlohmann::json::array();
+  for (int i = 0; i + 1 < n; ++i) {
+    const Band& b = bands[i];
+    for (int k = 0; k < b.count; ++k) {
+      std::vector<int> below, above;
+      for (std::size_t j = 0; j < b.below.size(); ++j)
+        if (b.below[j] == k) below.push_back(static_cast<int>(j));
+      for (std::size_t j = 0; j < b.above.size(); ++j)
+        if (b.above[j] == k) above.push_back(static_cast<int>(j));
+      if (below.empty() && above.empty()) continue;  // a band component that touches neither level cannot exist
+      std::string kind;
+      if (below.empty()) kind = "birth";
+      else if (above.empty()) kind = "death";
+      else if (below.size() == 1 && above.size() >= 2) kind = "split";
+      else if (below.size() >= 2 && above.size() == 1) kind = "merge";
+      else if (below.size() >= 2) kind = "merge_split";
+      else if (linked[i + 1][above[0]].holes > linked[i][below[0]].holes) kind = "hole_born";
+      else if (linked[i + 1][above[0]].holes < linked[i][below[0]].holes) kind = "hole_closed";
+      if (kind.empty()) {
+        linked[i + 1][above[0]].id = linked[i][below[0]].id;
+      } else {
+        for (int j : above) linked[i + 1][j].id = next_id++;
+      }
+      for (int j : below)
+        for (int a : above) linked[i][j].next.push_back(linked[i + 1][a].id), linked[i + 1][a].prev.push_back(linked[i][j].id);
+      if (kind.empty()) continue;
+      // The critical vertices of this band component that can cause the event: a split needs a split vertex, ...
+      auto fits = [&](const std::string& vertex_kind) {
+        if (kind == "birth") return vertex_kind == "minimum";
+        if (kind == "death") return vertex_kind == "maximum";
+        if (kind == "split" || kind == "merge") return vertex_kind == kind || vertex_kind == "merge_split";
+        if (kind == "merge_split") return vertex_kind == "merge" || vertex_kind == "split" || vertex_kind == "merge_split";
+        return vertex_kind != "genus";
+      };
+      nlohmann::json vertices = nlohmann::json::array();
+      for (std::size_t c = 0; c < critical.size(); ++c)
+        if (b.critical_band[c] == k && fits(critical[c].kind)) vertices.push_back(critical[c].vertex);
+      nlohmann::json below_ids = nlohmann::json::array(), above_ids = nlohmann::json::array();
+      for (int j : below) below_ids.push_back(linked[i][j].id);
+      for (int j : above) above_ids.push_back(linked[i + 1][j].id);
+      events.push_back({{"between", {i, i + 1}}, {"kind", kind}, {"vertices", vertices}, {"below", below_ids},
+                        {"above", above_ids}});
+    }
+  }
+  return events;
 }
 
 }  // namespace
@@ -336,6 +421,27 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
       levels[i] = separate_level(sorted_f, planned[i], std::min(1e-7, room / 200));
     }
   }
+  // A level just below and just above every critical value where the level's components or holes can change,
+  // halfway to the nearest other vertex value, so no uniform step can pass over a narrow critical band.
+  const std::vector<CriticalVertex> all_critical = critical_vertices(mesh, harmonic.values);
+  std::vector<CriticalVertex> critical;  // free vertices only: the pinned sets are the ends of the range
+  for (const auto& c : all_critical)
+    if (c.value > 0 && c.value < 1) critical.push_back(c);
+  const std::size_t regular_levels = levels.size();
+  for (const auto& c : critical) {
+    if (!changes_components_or_holes(c.kind)) continue;
+    const auto at = std::lower_bound(sorted_f.begin(), sorted_f.end(), c.value);
+    const auto past = std::upper_bound(sorted_f.begin(), sorted_f.end(), c.value);
+    const double lower = at == sorted_f.begin() ? 0 : *(at - 1), upper = past == sorted_f.end() ? 1 : *past;
+    levels.push_back(lower / 2 + c.value / 2);
+    levels.push_back(c.value / 2 + upper / 2);
+  }
+  std::sort(levels.begin(), levels.end());
+  levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
+  if (static_cast<int>(levels.size()) > o.max_slices)
+    throw InputError("--max-slices: " + std::to_string(regular_levels) + " regular levels and " +
+                     std::to_string(levels.size() - regular_levels) + " around critical values exceed " +
+                     std::to_string(o.max_slices));
   // eps_i for the levels actually used: slice i to slice i+1, the last one to the top, and f = 0 to the first.
   const int n = static_cast<int>(levels.size());
   std::vector<FlowGap> gaps(n);
@@ -368,6 +474,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   std::atomic<int> problems{0};
   std::mutex progress_mutex;
   std::vector<double> slice_seconds(n), flatten_seconds(n), fit_seconds(n), write_seconds(n);
+  std::vector<std::vector<LinkedComponent>> linked(n);
   const bool bar = o.progress || isatty(2);
   auto work = [&](int i) {
     auto t0 = Clock::now();
@@ -381,6 +488,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     sj["epsilon_stalled"] = gaps[i].stalled;
     sj["components"] = nlohmann::json::array();
     for (std::size_t j = 0; j < comps.size(); ++j) {
+      linked[i].push_back({comps[j].mesh.tets.front(), comps[j].holes()});
       ProcessedComponent pc = process_component(std::move(comps[j]), o.fit);
       to_mesh_space(pc, frame);
       flatten_seconds[i] += pc.flatten_seconds;
@@ -446,6 +554,22 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   arena.execute([&] { tbb::parallel_for(0, n, work); });
   const double parallel_seconds = seconds_since(start);
 
+  start = Clock::now();
+  const nlohmann::json events = link_components(mesh, harmonic.values, levels, critical, linked, arena);
+  for (int i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < linked[i].size(); ++j) {
+      auto& cj = slice_json[i]["components"][j];
+      cj["id"] = linked[i][j].id;
+      cj["prev"] = linked[i][j].prev;
+      cj["next"] = linked[i][j].next;
+    }
+  const double link_seconds = seconds_since(start);
+  nlohmann::json critical_json = nlohmann::json::array();
+  for (const auto& c : critical)
+    critical_json.push_back({{"vertex", c.vertex}, {"point", point_json(mesh_point(c.vertex))}, {"value", c.value},
+                             {"kind", c.kind}, {"boundary", c.boundary}, {"lower_components", c.lower_components},
+                             {"upper_components", c.upper_components}});
+
   nlohmann::json manifest;
   manifest["schema"] = "gsm.slices/1";
   manifest["input"] = o.input;
@@ -464,6 +588,8 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
                          {"stalled_lines", stalled}};
   if (o.slices > 0) manifest["spacing"]["count"] = o.slices;
   else manifest["spacing"]["target"] = o.epsilon;
+  manifest["critical"] = critical_json;
+  manifest["events"] = events;
   manifest["slices"] = slice_json;
   {
     const std::string path = (fs::path(o.output_dir) / "manifest.json").string();
@@ -474,13 +600,17 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
 
   std::size_t components = 0;
   for (const auto& sj : slice_json) components += sj["components"].size();
+  std::size_t critical_levels = 0;
+  for (const auto& c : critical) critical_levels += changes_components_or_holes(c.kind);
+  report << "critical: " << critical.size() << " free critical vertices, " << critical_levels
+         << " where components or holes can change (a level just below and above each); " << events.size() << " events\n";
   report << "slices: " << n << " levels, " << components << " components, " << problems << " without a fitted curve or with a note\n";
   if (o.timings) {
     auto sum = [](const std::vector<double>& v) { double s = 0; for (double x : v) s += x; return s; };
     report << "timing read " << load.read << "\ntiming validate " << load.validate << "\ntiming tetrahedralize "
            << load.tetrahedralize << "\ntiming constraints " << constraint_seconds << "\ntiming solve " << solve_seconds << "\ntiming flow " << flow_seconds << "\ntiming slice " << sum(slice_seconds)
            << "\ntiming flatten " << sum(flatten_seconds) << "\ntiming fit " << sum(fit_seconds) << "\ntiming write "
-           << sum(write_seconds) << "\ntiming slices_wall " << parallel_seconds << "\ntiming total_wall " << seconds_since(wall)
+           << sum(write_seconds) << "\ntiming link " << link_seconds << "\ntiming slices_wall " << parallel_seconds << "\ntiming total_wall " << seconds_since(wall)
            << "\n";
   }
   return problems;

@@ -183,4 +183,32 @@ void finish_tet_mesh(TetMesh& mesh, const std::string& origin) {
 
 SurfaceMesh boundary_surface(const TetMesh& mesh) { return {mesh.points, mesh.boundary_faces}; }
 
+std::vector<std::array<int, 4>> face_neighbours(const TetMesh& mesh) {
+  // Sort (face key, tet, corner) and pair equal keys.
+  std::vector<std::array<int, 4>> neighbour(mesh.tets.size());
+  struct Entry {
+    std::array<int, 3> key;
+    int tet, corner;
+  };
+  std::vector<Entry> faces;
+  faces.reserve(4 * mesh.tets.size());
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    for (int k = 0; k < 4; ++k) {
+      std::array<int, 3> key;
+      for (int j = 0, m = 0; j < 4; ++j)
+        if (j != k) key[m++] = mesh.tets[t][j];
+      std::sort(key.begin(), key.end());
+      faces.push_back({key, static_cast<int>(t), k});
+    }
+  std::sort(faces.begin(), faces.end(), [](const Entry& x, const Entry& y) { return x.key < y.key; });
+  for (auto& nb : neighbour) nb = {-1, -1, -1, -1};
+  for (std::size_t i = 0; i + 1 < faces.size(); ++i)
+    if (faces[i].key == faces[i + 1].key) {
+      neighbour[faces[i].tet][faces[i].corner] = faces[i + 1].tet;
+      neighbour[faces[i + 1].tet][faces[i + 1].corner] = faces[i].tet;
+      ++i;
+    }
+  return neighbour;
+}
+
 }  // namespace gsm::mesh

@@ -1,6 +1,8 @@
 #pragma once
 // Tetrahedral meshes: TetGen on a validated surface, or a Medit .mesh file.
+#include <array>
 #include <string>
+#include <vector>
 
 #include "robust/mesh/mesh_types.hpp"
 
@@ -20,6 +22,9 @@ TetMesh read_medit(const std::string& path);
 
 // Orients every tet positively (throws on a flat tet) and fills boundary_faces, oriented outward.
 void finish_tet_mesh(TetMesh& mesh, const std::string& origin);
+
+// For each tet, the tet across the face opposite corner k (-1 on the boundary).
+std::vector<std::array<int, 4>> face_neighbours(const TetMesh& mesh);
 
 // The boundary surface of a tet mesh, over the tet mesh's vertex ids (unused ids keep their position).
 SurfaceMesh boundary_surface(const TetMesh& mesh);
