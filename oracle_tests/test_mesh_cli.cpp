@@ -44,10 +44,16 @@ TEST_CASE("torus run writes manifest and meshes with uv and curves and refuses a
   const auto m = nlohmann::json::parse(in);
   CHECK(m["schema"] == "gsm.slices/1");
   CHECK(m["constraints"]["min"].size() == 1);
-  REQUIRE(m["slices"].size() == 3);
+  // The 3 uniform levels and one just below and above the torus's split and merge saddles.
+  REQUIRE(m["slices"].size() == 7);
+  REQUIRE(m["critical"].size() == 2);
   std::vector<std::size_t> counts;
   for (const auto& s : m["slices"]) {
-    counts.push_back(s["components"].size());
+    if (s["placed"] == "regular") {
+      counts.push_back(s["components"].size());
+    } else {
+      CHECK(s.contains("critical_vertex"));
+    }
     CHECK(s["epsilon"].get<double>() > 0);
     for (const auto& c : s["components"]) {
       CHECK(fs::exists(dir / c["mesh"].get<std::string>()));
@@ -103,7 +109,7 @@ TEST_CASE("--auto chooses and reports its constraints") {
   fs::remove_all(dir);
 }
 
-TEST_CASE("--epsilon: every eps_i at E but the last, reported in the manifest; too many levels is an input error") {
+TEST_CASE("--epsilon: every eps_i between regular levels at E but the last, reported in the manifest; too many levels is an input error") {
   const fs::path dir = scratch / "epsilon";
   fs::remove_all(dir);
   const std::string torus = meshes + "torus.off --min=-2,0,0 --max 2,0,0 ";
@@ -118,8 +124,10 @@ TEST_CASE("--epsilon: every eps_i at E but the last, reported in the manifest; t
   for (std::size_t i = 0; i < slices.size(); ++i) {
     CAPTURE(i);
     const double eps = slices[i]["epsilon"].get<double>();
-    if (i + 1 < slices.size()) CHECK(eps == doctest::Approx(0.5).epsilon(0.02));
-    else CHECK(eps <= 0.5 * 1.02);
+    // Levels placed around the two critical values only shorten the gaps they split.
+    CHECK(eps <= 0.5 * 1.02);
+    if (i + 1 < slices.size() && slices[i]["placed"] == "regular" && slices[i + 1]["placed"] == "regular")
+      CHECK(eps == doctest::Approx(0.5).epsilon(0.02));
     CHECK(slices[i]["epsilon_seeds"].get<int>() > 0);
     for (const auto& c : slices[i]["components"]) CHECK(c["flatten_method"] == "lscm");
   }

@@ -57,8 +57,11 @@ Ply read_ply(const fs::path& path) {
     if (a == "property" && c == "u") ply.has_uv = true;
   }
   ply.vertices.resize(nv);
-  for (auto& v : ply.vertices)
-    for (int k = 0; k < (ply.has_uv ? 5 : 3); ++k) in >> v[k];
+  for (auto& v : ply.vertices) {
+    std::getline(in, line);
+    std::istringstream words(line);
+    for (int k = 0; k < (ply.has_uv ? 5 : 3); ++k) words >> v[k];
+  }
   ply.triangles.resize(nf);
   for (auto& t : ply.triangles) {
     int three = 0;
@@ -243,7 +246,29 @@ void run_mesh(std::size_t index) {
   CHECK(h["outside_range"].get<long>() == 0);
   REQUIRE(h.contains("interior_extrema"));
   const auto& spacing = m["spacing"];
-  REQUIRE(m["slices"].size() == slice_count);
+  // The uniform levels plus one just below and one just above each critical vertex where components or holes change.
+  int critical_levels = 0;
+  for (const auto& c : m["critical"]) {
+    const std::string kind = c["kind"];
+    critical_levels += kind != "genus";
+    CHECK(c["value"].get<double>() > 0);
+    CHECK(c["value"].get<double>() < 1);
+  }
+  CHECK(m["slices"].size() <= static_cast<std::size_t>(slice_count + 2 * critical_levels));
+  CHECK(m["slices"].size() >= static_cast<std::size_t>(slice_count));
+  // Links are symmetric: a component's next names components whose prev names it back.
+  for (std::size_t i = 0; i + 1 < m["slices"].size(); ++i)
+    for (const auto& c : m["slices"][i]["components"])
+      for (const auto& id : c["next"]) {
+        int found = 0;
+        for (const auto& d : m["slices"][i + 1]["components"])
+          if (d["id"] == id) {
+            ++found;
+            const auto& prev = d["prev"];
+            CHECK(std::find(prev.begin(), prev.end(), c["id"]) != prev.end());
+          }
+        CHECK(found == 1);
+      }
 
   int components = 0, notes = 0, fallbacks = 0, not_flattened = 0, curves = 0;
   double worst_fit = 0;  // largest Hausdorff distance curve <-> boundary found by the test's sampler, / tolerance
@@ -312,15 +337,19 @@ void run_mesh(std::size_t index) {
   const auto em = nlohmann::json::parse(eps_in);
   const auto& es = em["slices"];
   REQUIRE(!es.empty());
-  CHECK(em["spacing"]["epsilon_first"].get<double>() == doctest::Approx(E).epsilon(0.02));
+  if (es[0]["placed"] == "regular") {
+    CHECK(em["spacing"]["epsilon_first"].get<double>() == doctest::Approx(E).epsilon(0.02));
+  } else {
+    CHECK(em["spacing"]["epsilon_first"].get<double>() <= E * 1.02);
+  }
   for (std::size_t i = 0; i < es.size(); ++i) {
     CAPTURE(i);
     const double eps = es[i]["epsilon"].get<double>();
+    // Levels placed around critical values only shorten the gaps they split.
+    CHECK(eps <= E * 1.02);
     if (i + 1 < es.size()) {
       CHECK(es[i]["value"].get<double>() < es[i + 1]["value"].get<double>());
-      CHECK(eps == doctest::Approx(E).epsilon(0.02));
-    } else {
-      CHECK(eps <= E * 1.02);
+      if (es[i]["placed"] == "regular" && es[i + 1]["placed"] == "regular") CHECK(eps == doctest::Approx(E).epsilon(0.02));
     }
   }
   fs::remove_all(edir);

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <future>
 #include <iostream>
 #include <mutex>
@@ -47,16 +48,37 @@ void write_ply(const std::string& path, const SliceMesh& m, const std::vector<Po
   if (!f) throw InputError(path + ": cannot write");
   std::fprintf(f, "ply\nformat ascii 1.0\ncomment gsm slice component: x y z in mesh space%s\n",
                uv.empty() ? "" : "; u v its LSCM flattening, the plane of the fitted curve");
+  std::fprintf(f, "comment edge_below edge_above: the vertices of tet_mesh.ply whose edge the point lies on\n");
   std::fprintf(f, "element vertex %zu\nproperty double x\nproperty double y\nproperty double z\n", m.points.size());
   if (!uv.empty()) std::fprintf(f, "property double u\nproperty double v\n");
+  std::fprintf(f, "property int edge_below\nproperty int edge_above\n");
   std::fprintf(f, "element face %zu\nproperty list uchar int vertex_indices\nend_header\n", m.triangles.size());
   for (std::size_t i = 0; i < m.points.size(); ++i) {
     const auto& p = m.points[i];
-    if (uv.empty()) std::fprintf(f, "%.17g %.17g %.17g\n", p[0], p[1], p[2]);
-    else std::fprintf(f, "%.17g %.17g %.17g %.17g %.17g\n", p[0], p[1], p[2], uv[i][0], uv[i][1]);
+    if (uv.empty()) std::fprintf(f, "%.17g %.17g %.17g", p[0], p[1], p[2]);
+    else std::fprintf(f, "%.17g %.17g %.17g %.17g %.17g", p[0], p[1], p[2], uv[i][0], uv[i][1]);
+    std::fprintf(f, " %d %d\n", m.edges[i][0], m.edges[i][1]);
   }
   for (const auto& t : m.triangles) std::fprintf(f, "3 %d %d %d\n", t[0], t[1], t[2]);
   if (std::fclose(f) != 0) throw InputError(path + ": cannot write");
+}
+
+// The tet mesh in mesh space with f per vertex, one ASCII PLY: vertices x y z f, elements "tetrahedron".
+void write_tet_mesh(const std::string& path, const TetMesh& mesh, const std::vector<double>& f,
+                    const std::function<Point3(int)>& mesh_point) {
+  std::FILE* out = std::fopen(path.c_str(), "w");
+  if (!out) throw InputError(path + ": cannot write");
+  std::fprintf(out, "ply\nformat ascii 1.0\ncomment gsm tet mesh: x y z in mesh space, f the harmonic function; "
+                    "tetrahedra positively oriented\n");
+  std::fprintf(out, "element vertex %zu\nproperty double x\nproperty double y\nproperty double z\nproperty double f\n",
+               mesh.points.size());
+  std::fprintf(out, "element tetrahedron %zu\nproperty list uchar int vertex_indices\nend_header\n", mesh.tets.size());
+  for (std::size_t v = 0; v < mesh.points.size(); ++v) {
+    const Point3 p = mesh_point(static_cast<int>(v));
+    std::fprintf(out, "%.17g %.17g %.17g %.17g\n", p[0], p[1], p[2], f[v]);
+  }
+  for (const auto& t : mesh.tets) std::fprintf(out, "4 %d %d %d %d\n", t[0], t[1], t[2], t[3]);
+  if (std::fclose(out) != 0) throw InputError(path + ": cannot write");
 }
 
 nlohmann::json point_json(const Point3& p) { return nlohmann::json::array({p[0], p[1], p[2]}); }
@@ -428,16 +450,26 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   for (const auto& c : all_critical)
     if (c.value > 0 && c.value < 1) critical.push_back(c);
   const std::size_t regular_levels = levels.size();
+  struct Placed {
+    double value;
+    int critical_vertex;  // -1 for a regular level
+    bool below;           // just below the critical value (else just above)
+  };
+  std::vector<Placed> placed;
+  for (double u : levels) placed.push_back({u, -1, false});
   for (const auto& c : critical) {
     if (!changes_components_or_holes(c.kind)) continue;
     const auto at = std::lower_bound(sorted_f.begin(), sorted_f.end(), c.value);
     const auto past = std::upper_bound(sorted_f.begin(), sorted_f.end(), c.value);
     const double lower = at == sorted_f.begin() ? 0 : *(at - 1), upper = past == sorted_f.end() ? 1 : *past;
-    levels.push_back(lower / 2 + c.value / 2);
-    levels.push_back(c.value / 2 + upper / 2);
+    placed.push_back({lower / 2 + c.value / 2, c.vertex, true});
+    placed.push_back({c.value / 2 + upper / 2, c.vertex, false});
   }
-  std::sort(levels.begin(), levels.end());
-  levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
+  std::stable_sort(placed.begin(), placed.end(), [](const Placed& a, const Placed& b) { return a.value < b.value; });
+  placed.erase(std::unique(placed.begin(), placed.end(), [](const Placed& a, const Placed& b) { return a.value == b.value; }),
+               placed.end());
+  levels.clear();
+  for (const auto& p : placed) levels.push_back(p.value);
   if (static_cast<int>(levels.size()) > o.max_slices)
     throw InputError("--max-slices: " + std::to_string(regular_levels) + " regular levels and " +
                      std::to_string(levels.size() - regular_levels) + " around critical values exceed " +
@@ -466,7 +498,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   if (o.force)  // remove what an earlier run wrote, so no stale slice stays behind
     for (const auto& entry : fs::directory_iterator(o.output_dir)) {
       const std::string name = entry.path().filename().string();
-      if (name == "manifest.json" || name.rfind("slice_", 0) == 0) fs::remove(entry.path(), ec);
+      if (name == "manifest.json" || name == "tet_mesh.ply" || name.rfind("slice_", 0) == 0) fs::remove(entry.path(), ec);
     }
 
   std::vector<nlohmann::json> slice_json(n);
@@ -483,6 +515,12 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     nlohmann::json sj;
     sj["index"] = i;
     sj["value"] = levels[i];
+    if (placed[i].critical_vertex < 0) {
+      sj["placed"] = "regular";
+    } else {
+      sj["placed"] = placed[i].below ? "below_critical" : "above_critical";
+      sj["critical_vertex"] = placed[i].critical_vertex;
+    }
     sj["epsilon"] = gaps[i].epsilon;
     sj["epsilon_seeds"] = gaps[i].seeds;
     sj["epsilon_stalled"] = gaps[i].stalled;
@@ -564,6 +602,9 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
       cj["next"] = linked[i][j].next;
     }
   const double link_seconds = seconds_since(start);
+  start = Clock::now();
+  write_tet_mesh((fs::path(o.output_dir) / "tet_mesh.ply").string(), mesh, harmonic.values, mesh_point);
+  const double tet_write_seconds = seconds_since(start);
   nlohmann::json critical_json = nlohmann::json::array();
   for (const auto& c : critical)
     critical_json.push_back({{"vertex", c.vertex}, {"point", point_json(mesh_point(c.vertex))}, {"value", c.value},
@@ -574,7 +615,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   manifest["schema"] = "gsm.slices/1";
   manifest["input"] = o.input;
   manifest["constraints"] = constraints;
-  manifest["tet_mesh"] = {{"vertices", mesh.points.size()}, {"tets", mesh.tets.size()},
+  manifest["tet_mesh"] = {{"file", "tet_mesh.ply"}, {"vertices", mesh.points.size()}, {"tets", mesh.tets.size()},
                           {"tetgen", lower_extension(o.input) == ".mesh" ? "" : o.tetgen}};
   manifest["harmonic"] = {{"solver", o.solver == Solver::cg ? "cg" : "cholmod"}, {"residual", harmonic.residual},
                           {"min_free", harmonic.min_free}, {"max_free", harmonic.max_free},
@@ -610,7 +651,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     report << "timing read " << load.read << "\ntiming validate " << load.validate << "\ntiming tetrahedralize "
            << load.tetrahedralize << "\ntiming constraints " << constraint_seconds << "\ntiming solve " << solve_seconds << "\ntiming flow " << flow_seconds << "\ntiming slice " << sum(slice_seconds)
            << "\ntiming flatten " << sum(flatten_seconds) << "\ntiming fit " << sum(fit_seconds) << "\ntiming write "
-           << sum(write_seconds) << "\ntiming link " << link_seconds << "\ntiming slices_wall " << parallel_seconds << "\ntiming total_wall " << seconds_since(wall)
+           << sum(write_seconds) << "\ntiming link " << link_seconds << "\ntiming write_tet_mesh " << tet_write_seconds << "\ntiming slices_wall " << parallel_seconds << "\ntiming total_wall " << seconds_since(wall)
            << "\n";
   }
   return problems;
