@@ -235,8 +235,8 @@ inline LabelledGraph reeb_graph(const TetMeshFile& m, double lo, double hi) {
 }
 
 // The graph of the manifest's slice components and their prev/next links, nodes labelled by the critical vertex of
-// the event they take part in (the component before a split or death, after a merge or birth), "bottom" / "top" in
-// the first and last slice, and contracted like the Reeb graph.
+// the event they take part in (the component before a split or death, after a merge or birth), with a "bottom" /
+// "top" leaf hung below each first-slice and above each last-slice component, and contracted like the Reeb graph.
 inline LabelledGraph slice_graph(const nlohmann::json& manifest) {
   const auto& slices = manifest["slices"];
   std::map<std::pair<int, int>, std::string> label;  // (slice, id) -> label
@@ -255,10 +255,10 @@ inline LabelledGraph slice_graph(const nlohmann::json& manifest) {
   for (int i = 0; i <= last; ++i)
     for (const auto& c : slices[i]["components"]) {
       const int id = c["id"];
-      std::string name = label.count({i, id}) ? label.at({i, id}) : "";
-      if (i == 0 && c["prev"].empty()) name = "bottom";
-      if (i == last && c["next"].empty()) name = "top";
-      node[{i, id}] = graph.add_node(name.empty() ? "chain" : name);
+      const int x = node[{i, id}] = graph.add_node(label.count({i, id}) ? label.at({i, id}) : "chain");
+      // The first and last slices end the range as leaves of their own, as in reeb_graph.
+      if (i == 0) graph.add_edge(graph.add_node("bottom"), x);
+      if (i == last) graph.add_edge(x, graph.add_node("top"));
     }
   for (int i = 0; i < last; ++i)
     for (const auto& c : slices[i]["components"])

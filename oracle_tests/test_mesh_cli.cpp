@@ -70,7 +70,11 @@ TEST_CASE("torus run writes manifest and meshes with uv and curves and refuses a
       CHECK(header.str().find("property double u\nproperty double v\n") != std::string::npos);
     }
   }
-  CHECK(counts == std::vector<std::size_t>{1, 2, 1});
+  // The free range lies between the split and the merge: the uniform levels all cut both sides of the hole.
+  CHECK(counts == std::vector<std::size_t>{2, 2, 2});
+  CHECK(m["slices"].front()["components"].size() == 1);
+  CHECK(m["slices"].back()["components"].size() == 1);
+  CHECK(m["spacing"]["pinned_levels"] == 0);
   check_one_error_line(gsm(args, "torus"), "not empty");
   CHECK(gsm(args + " --force", "torus").code == 0);
 }
@@ -92,7 +96,7 @@ TEST_CASE("bad constraints and options") {
   const std::string torus = meshes + "torus.off ";
   check_one_error_line(gsm(torus + "--min 0 --max 99999 --slices 2 -o " + dir.string(), "args"), "out of range");
   check_one_error_line(gsm(torus + "--min 3 --min 7 --max 7 --slices 2 -o " + dir.string(), "args"), "in both sets");
-  check_one_error_line(gsm(torus + "--min 0 --max 1 -o " + dir.string(), "args"), "--slices");
+  check_one_error_line(gsm(torus + "--min 0 --max 1 --slices 3 --epsilon 0.1 -o " + dir.string(), "args"), "at most one");
   check_one_error_line(gsm(torus + "--min 0 --slices 2 -o " + dir.string(), "args"), "--max");
   check_one_error_line(gsm(torus + "--min 0,x,1 --max 1 --slices 2 -o " + dir.string(), "args"), "0,x,1");
 }
@@ -118,7 +122,11 @@ TEST_CASE("--epsilon: every eps_i between regular levels at E but the last, repo
   const auto m = nlohmann::json::parse(in);
   CHECK(m["spacing"]["mode"] == "epsilon");
   CHECK(m["spacing"]["target"] == 0.5);
-  CHECK(m["spacing"]["epsilon_first"].get<double>() == doctest::Approx(0.5).epsilon(0.02));
+  if (m["slices"][0]["placed"] == "regular") {
+    CHECK(m["spacing"]["epsilon_first"].get<double>() == doctest::Approx(0.5).epsilon(0.02));
+  } else {
+    CHECK(m["spacing"]["epsilon_first"].get<double>() <= 0.5 * 1.02);
+  }
   const auto& slices = m["slices"];
   REQUIRE(slices.size() >= 3);
   for (std::size_t i = 0; i < slices.size(); ++i) {

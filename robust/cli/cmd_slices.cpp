@@ -1,4 +1,4 @@
-// gsm slices MESH (--min ... --max ... | --auto) (--slices N | --epsilon E) -o DIR: fitted level-set slices.
+// gsm slices MESH (--min ... --max ... | --auto) [--slices N | --epsilon E] -o DIR: fitted level-set slices.
 #include <iostream>
 #include <memory>
 
@@ -17,9 +17,16 @@ gsm::cli::Action setup_slices(CLI::App& sub) {
                  "Write --min=-1,2,3 for a point with a negative first coordinate");
   sub.add_option("--max", o->max_specs, "vertices where f = 1, as --min");
   sub.add_flag("--auto", o->automatic, "choose one --min and one --max vertex from the mean-curvature-flow skeleton");
-  sub.add_option("--slices", o->slices, "number of levels, uniform in f")->check(CLI::PositiveNumber);
-  sub.add_option("--epsilon", o->epsilon, "target longest gradient-flow path between consecutive slices")
+  sub.add_option("--slices", o->slices, "number of levels, uniform in f over its range outside the pins' tets")
+      ->check(CLI::PositiveNumber);
+  sub.add_option("--epsilon", o->epsilon,
+                 "target longest gradient-flow path between consecutive slices (default without --slices: the "
+                 "bounding-box diagonal / 32)")
       ->check(gsm::cli::finite_positive);
+  sub.add_option("--pin-radius", o->pin_radius,
+                 "pin every surface vertex within this distance of a --min / --max vertex (default: 0.02 x the "
+                 "bounding-box diagonal; 0 pins the given vertices only)")
+      ->check(gsm::cli::finite_non_negative);
   sub.add_option("--flow-seeds", o->flow_seeds,
                  "flow lines traced per level for eps_i (one per crossed tet up to this many; see docs/slices.md)")
       ->capture_default_str()->check(CLI::Range(1, 100000000));

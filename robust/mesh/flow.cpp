@@ -266,13 +266,14 @@ double FlowTracer::reach(double a, double E, std::size_t max_seeds) const {
   return b;
 }
 
-EpsilonSpacing epsilon_spacing(const FlowTracer& tracer, double E, int max_levels, std::size_t max_seeds) {
+EpsilonSpacing epsilon_spacing(const FlowTracer& tracer, double E, int max_levels, std::size_t max_seeds, double from,
+                               double to) {
   EpsilonSpacing out;
-  out.start_level = 1e-6;
+  out.start_level = from;
   double a = out.start_level;
   while (true) {
     const double b = tracer.reach(a, E, max_seeds);
-    if (b >= 1) break;
+    if (b >= to) break;
     // A line that cannot move (E far below the mesh size) would stop the sweep: always advance a little.
     const double next = std::max(b, a + 1e-9);
     out.levels.push_back(next);

@@ -77,13 +77,15 @@ class FlowTracer {
 
 struct EpsilonSpacing {
   std::vector<double> levels;  // increasing, in (0, 1)
-  double start_level = 0;      // where the first sweep started (a level just above f = 0)
+  double start_level = 0;      // where the sweep started
 };
 
-// Greedy sweep from f = 0 upward: each next level is reach(previous, E), so every gap but the last has its longest
-// sampled flow line equal to E and the last one (to f = 1) at most E; no level can be removed without a gap
-// exceeding E (merging two gaps of length E). Throws InputError when more than max_levels are needed.
-EpsilonSpacing epsilon_spacing(const FlowTracer& tracer, double E, int max_levels, std::size_t max_seeds);
+// Greedy sweep from f = `from` upward: each next level is reach(previous, E), so every gap but the last has its
+// longest sampled flow line equal to E and the last one (to f = 1) at most E; no level can be removed without a gap
+// exceeding E (merging two gaps of length E). Levels stop below `to`. Throws InputError when more than max_levels
+// are needed.
+EpsilonSpacing epsilon_spacing(const FlowTracer& tracer, double E, int max_levels, std::size_t max_seeds,
+                               double from = 1e-6, double to = 1);
 
 // Default number of seed lines per level.
 inline constexpr std::size_t default_flow_seeds = 20000;

@@ -243,9 +243,9 @@ std::vector<int> resolve_constraints(const std::vector<std::string>& specs, cons
   return ids;
 }
 
-std::vector<double> uniform_levels(int count) {
+std::vector<double> uniform_levels(int count, double lo, double hi) {
   std::vector<double> levels;
-  for (int i = 1; i <= count; ++i) levels.push_back(double(i) / (count + 1));
+  for (int i = 1; i <= count; ++i) levels.push_back(lo + (hi - lo) * i / (count + 1));
   return levels;
 }
 
@@ -326,7 +326,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     throw InputError("constraints: give either --auto or both --min and --max");
   if (!o.automatic && (o.min_specs.empty() || o.max_specs.empty()))
     throw InputError("constraints: --min and --max each need at least one vertex id or point");
-  if ((o.slices > 0) == (o.epsilon > 0)) throw InputError("spacing: give exactly one of --slices N (N >= 1) or --epsilon E (E > 0)");
+  if (o.slices > 0 && o.epsilon > 0) throw InputError("spacing: give at most one of --slices N and --epsilon E");
   if (o.output_dir.empty()) throw InputError("-o: an output directory is required");
   std::error_code ec;
   if (fs::exists(o.output_dir, ec)) {
@@ -401,10 +401,44 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     nlohmann::json list = nlohmann::json::array();
     for (int v : (key[1] == 'i' ? zero : one)) list.push_back({{"vertex", v}, {"point", point_json(mesh_point(v))}});
     constraints[key] = list;
-    report << key << " (f = " << (key[1] == 'i' ? 0 : 1) << "): vertices";
-    for (int v : (key[1] == 'i' ? zero : one)) report << " " << v;
-    report << "\n";
   }
+  // Pin regions (the method's V_B): a single pinned vertex makes f spike around it, so every surface vertex within
+  // the pin radius of a given vertex is pinned as well.
+  double diagonal = 0;
+  {
+    Point3 lo = surface.points[0], hi = surface.points[0];
+    for (const auto& p : surface.points)
+      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+    diagonal = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]) * frame.scale;
+  }
+  const double pin_radius = o.pin_radius >= 0 ? o.pin_radius : default_pin_radius * diagonal;
+  std::vector<char> on_surface(mesh.points.size(), 0);
+  for (const auto& t : surface.triangles)
+    for (int v : t) on_surface[v] = 1;
+  auto pin_region = [&](const std::vector<int>& seeds) {
+    std::vector<int> region;
+    const double r = pin_radius / frame.scale;
+    for (std::size_t v = 0; v < mesh.points.size(); ++v) {
+      if (!on_surface[v]) continue;
+      for (int s : seeds)
+        if (dist2(mesh.points[v], mesh.points[s]) <= r * r) {
+          region.push_back(static_cast<int>(v));
+          break;
+        }
+    }
+    return region;
+  };
+  zero = pin_region(zero);
+  one = pin_region(one);
+  for (int v : zero)
+    if (std::binary_search(one.begin(), one.end(), v))
+      throw InputError("--pin-radius: " + std::to_string(pin_radius) + " pins vertex " + std::to_string(v) +
+                       " to both f = 0 and f = 1 (choose a smaller radius)");
+  constraints["pin_radius"] = pin_radius;
+  constraints["pin_radius_rule"] = o.pin_radius >= 0 ? "given" : "0.02 x bounding-box diagonal";
+  constraints["pinned_min"] = zero.size();
+  constraints["pinned_max"] = one.size();
+  report << "pins: radius " << pin_radius << ", " << zero.size() << " vertices at f = 0, " << one.size() << " at f = 1\n";
 
   auto start = Clock::now();
   HarmonicOptions hopt;
@@ -417,17 +451,38 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   if (o.solver == Solver::cg) report << ", " << harmonic.iterations << " CG iterations";
   report << "\n";
 
+  // The pinned neighbourhoods: tets with a pinned corner. Levels go where f is free of them, (f_low, f_high): above
+  // every value of the tets at f = 0 and below every value of those at f = 1, so no level is spent on a pin.
+  std::vector<char> pinned(mesh.points.size(), 0);
+  for (int v : zero) pinned[v] = 1;
+  for (int v : one) pinned[v] = 1;
+  std::vector<char> pinned_tet(mesh.tets.size(), 0);
+  double f_low = 0, f_high = 1;
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+    const auto& tet = mesh.tets[t];
+    bool at_zero = false, at_one = false;
+    for (int v : tet) at_zero |= pinned[v] && harmonic.values[v] == 0, at_one |= pinned[v] && harmonic.values[v] == 1;
+    pinned_tet[t] = at_zero || at_one;
+    for (int v : tet) {
+      if (at_zero) f_low = std::max(f_low, harmonic.values[v]);
+      if (at_one) f_high = std::min(f_high, harmonic.values[v]);
+    }
+  }
+  if (!(f_low < f_high)) f_low = 0, f_high = 1;  // the neighbourhoods overlap in f: fall back to the whole range
+  report << "free range: levels in (" << f_low << ", " << f_high << "), outside the tets around pinned vertices\n";
+
   start = Clock::now();
   const FlowTracer tracer(mesh, harmonic.values);
   const std::size_t seeds = std::max<std::size_t>(1, o.flow_seeds);
+  const double epsilon = o.slices > 0 ? 0 : o.epsilon > 0 ? o.epsilon : diagonal / default_epsilon_divisor;
   EpsilonSpacing spacing;
   if (o.slices > 0) {
-    spacing.levels = uniform_levels(o.slices);
+    spacing.levels = uniform_levels(o.slices, f_low, f_high);
     if (static_cast<int>(spacing.levels.size()) > o.max_slices)
       throw InputError("--slices: " + std::to_string(o.slices) + " is more than --max-slices " + std::to_string(o.max_slices));
   } else {
-    spacing = epsilon_spacing(tracer, o.epsilon / frame.scale, o.max_slices, seeds);
-    if (spacing.levels.empty()) spacing.levels = {0.5};  // E longer than every flow line: one slice still
+    spacing = epsilon_spacing(tracer, epsilon / frame.scale, o.max_slices, seeds, f_low, f_high);
+    if (spacing.levels.empty()) spacing.levels = {f_low / 2 + f_high / 2};  // E longer than every flow line: one slice
   }
   std::vector<double> levels = spacing.levels;
   std::vector<double> sorted_f = harmonic.values;
@@ -458,7 +513,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   std::vector<Placed> placed;
   for (double u : levels) placed.push_back({u, -1, false});
   for (const auto& c : critical) {
-    if (!changes_components_or_holes(c.kind)) continue;
+    if (!changes_components_or_holes(c.kind) || c.value <= f_low || c.value >= f_high) continue;
     const auto at = std::lower_bound(sorted_f.begin(), sorted_f.end(), c.value);
     const auto past = std::upper_bound(sorted_f.begin(), sorted_f.end(), c.value);
     const double lower = at == sorted_f.begin() ? 0 : *(at - 1), upper = past == sorted_f.end() ? 1 : *past;
@@ -474,23 +529,24 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     throw InputError("--max-slices: " + std::to_string(regular_levels) + " regular levels and " +
                      std::to_string(levels.size() - regular_levels) + " around critical values exceed " +
                      std::to_string(o.max_slices));
-  // eps_i for the levels actually used: slice i to slice i+1, the last one to the top, and f = 0 to the first.
+  // eps_i for the levels actually used: slice i to slice i+1, the last one to the top of the free range, and its
+  // bottom to the first.
   const int n = static_cast<int>(levels.size());
   std::vector<FlowGap> gaps(n);
   tbb::task_arena flow_arena(o.threads > 0 ? o.threads : tbb::task_arena::automatic);
   flow_arena.execute([&] {
-    tbb::parallel_for(0, n, [&](int i) { gaps[i] = tracer.gap(levels[i], i + 1 < n ? levels[i + 1] : 1.0, seeds); });
+    tbb::parallel_for(0, n, [&](int i) { gaps[i] = tracer.gap(levels[i], i + 1 < n ? levels[i + 1] : f_high, seeds); });
   });
-  FlowGap first_gap = tracer.gap(std::min(1e-6, levels[0] / 2), levels[0], seeds);
+  FlowGap first_gap = tracer.gap(f_low > 0 ? f_low : std::min(1e-6, levels[0] / 2), levels[0], seeds);
   const double flow_seconds = seconds_since(start);
   first_gap.epsilon *= frame.scale;  // lengths in mesh space from here on
   for (auto& g : gaps) g.epsilon *= frame.scale;
   double eps_min = first_gap.epsilon, eps_max = first_gap.epsilon;
   std::size_t stalled = first_gap.stalled;
   for (const auto& g : gaps) eps_min = std::min(eps_min, g.epsilon), eps_max = std::max(eps_max, g.epsilon), stalled += g.stalled;
-  report << "spacing: " << n << " levels, eps from f = 0 to the first " << first_gap.epsilon << ", eps_i in [" << eps_min
+  report << "spacing: " << n << " levels, eps from the bottom of the free range to the first " << first_gap.epsilon << ", eps_i in [" << eps_min
          << ", " << eps_max << "]";
-  if (o.epsilon > 0) report << " (target " << o.epsilon << ")";
+  if (epsilon > 0) report << " (target " << epsilon << ")";
   report << ", " << stalled << " of the traced flow lines stalled\n";
 
   fs::create_directories(o.output_dir, ec);
@@ -525,6 +581,10 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     sj["epsilon_seeds"] = gaps[i].seeds;
     sj["epsilon_stalled"] = gaps[i].stalled;
     sj["components"] = nlohmann::json::array();
+    bool crosses_free_tet = false;
+    for (const auto& comp : comps)
+      for (int t : comp.mesh.tets) crosses_free_tet |= !pinned_tet[t];
+    sj["pinned_only"] = !crosses_free_tet;
     for (std::size_t j = 0; j < comps.size(); ++j) {
       linked[i].push_back({comps[j].mesh.tets.front(), comps[j].holes()});
       ProcessedComponent pc = process_component(std::move(comps[j]), o.fit);
@@ -611,6 +671,10 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
                              {"kind", c.kind}, {"boundary", c.boundary}, {"lower_components", c.lower_components},
                              {"upper_components", c.upper_components}});
 
+  int pinned_levels = 0;
+  for (const auto& sj : slice_json) pinned_levels += sj["pinned_only"].get<bool>();
+  report << "pinned levels: " << pinned_levels << " of " << n << " cross only tets around pinned vertices\n";
+
   nlohmann::json manifest;
   manifest["schema"] = "gsm.slices/1";
   manifest["input"] = o.input;
@@ -620,7 +684,9 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   manifest["harmonic"] = {{"solver", o.solver == Solver::cg ? "cg" : "cholmod"}, {"residual", harmonic.residual},
                           {"min_free", harmonic.min_free}, {"max_free", harmonic.max_free},
                           {"outside_range", harmonic.outside_range}, {"interior_extrema", harmonic.interior_extrema}};
-  manifest["spacing"] = {{"mode", o.slices > 0 ? "slices" : "epsilon"},
+  manifest["spacing"] = {{"mode", o.slices > 0 ? "slices" : o.epsilon > 0 ? "epsilon" : "default_epsilon"},
+                         {"free_range", {f_low, f_high}},
+                         {"pinned_levels", pinned_levels},
                          {"epsilon_definition", "longest traced gradient-flow line from slice i to slice i+1 (docs/slices.md)"},
                          {"seeds_per_level", seeds},
                          {"epsilon_first", first_gap.epsilon},
@@ -628,7 +694,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
                          {"epsilon_max", eps_max},
                          {"stalled_lines", stalled}};
   if (o.slices > 0) manifest["spacing"]["count"] = o.slices;
-  else manifest["spacing"]["target"] = o.epsilon;
+  else manifest["spacing"]["target"] = epsilon;
   manifest["critical"] = critical_json;
   manifest["events"] = events;
   manifest["slices"] = slice_json;

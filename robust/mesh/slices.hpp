@@ -27,8 +27,13 @@ TetMesh load_tet_mesh(const std::string& path, const std::string& tetgen_switche
 std::vector<int> resolve_constraints(const std::vector<std::string>& specs, const TetMesh& mesh,
                                      const SurfaceMesh& surface, const std::string& option, const Similarity& frame = {});
 
-// Levels i/(N+1), i = 1..N.
-std::vector<double> uniform_levels(int count);
+// Levels lo + (hi - lo) i/(N+1), i = 1..N.
+std::vector<double> uniform_levels(int count, double lo = 0, double hi = 1);
+
+// Default --pin-radius: this fraction of the bounding-box diagonal.
+inline constexpr double default_pin_radius = 0.02;
+// Default spacing when neither --slices nor --epsilon is given: --epsilon = diagonal / this.
+inline constexpr double default_epsilon_divisor = 32;
 
 // Moves c by small steps until no value of f is within delta of it, so no slice vertex sits on (or within a
 // relative delta of) a tet vertex; `sorted_f` is f sorted. Returns c when no such level is found nearby.
@@ -53,7 +58,8 @@ struct SlicesOptions {
   std::vector<std::string> min_specs, max_specs;
   bool automatic = false;
   int slices = 0;        // > 0: uniform levels
-  double epsilon = 0;    // > 0: flow-length spacing (epsilon_spacing in flow.hpp)
+  double epsilon = 0;    // > 0: flow-length spacing (epsilon_spacing in flow.hpp); neither: the default epsilon
+  double pin_radius = -1;  // surface vertices this close to a --min/--max vertex are pinned too; < 0: default
   std::size_t flow_seeds = default_flow_seeds;  // flow lines traced per level for eps_i
   int max_slices = 2000; // an --epsilon that needs more levels is an input error
   Solver solver = Solver::cg;
