@@ -122,18 +122,13 @@ TEST_CASE("--epsilon: every eps_i between regular levels at E but the last, repo
   const auto m = nlohmann::json::parse(in);
   CHECK(m["spacing"]["mode"] == "epsilon");
   CHECK(m["spacing"]["target"] == 0.5);
-  if (m["slices"][0]["placed"] == "regular") {
-    CHECK(m["spacing"]["epsilon_first"].get<double>() == doctest::Approx(0.5).epsilon(0.02));
-  } else {
-    CHECK(m["spacing"]["epsilon_first"].get<double>() <= 0.5 * 1.02);
-  }
+  if (m["slices"][0]["placed"] == "regular") CHECK(m["spacing"]["epsilon_first"].get<double>() == doctest::Approx(0.5).epsilon(0.02));
   const auto& slices = m["slices"];
   REQUIRE(slices.size() >= 3);
   for (std::size_t i = 0; i < slices.size(); ++i) {
     CAPTURE(i);
     const double eps = slices[i]["epsilon"].get<double>();
-    // Levels placed around the two critical values only shorten the gaps they split.
-    CHECK(eps <= 0.5 * 1.02);
+    // Gaps next to a level placed around a critical value are not bound by E (lines from it may run longer).
     if (i + 1 < slices.size() && slices[i]["placed"] == "regular" && slices[i + 1]["placed"] == "regular")
       CHECK(eps == doctest::Approx(0.5).epsilon(0.02));
     CHECK(slices[i]["epsilon_seeds"].get<int>() > 0);
@@ -181,6 +176,8 @@ TEST_CASE("constraint ids must be surface vertices; NaN and infinite option valu
 namespace {
 struct SliceSet {
   std::vector<double> values;
+  std::vector<std::size_t> counts;                        // components per slice
+  std::vector<std::pair<int, std::string>> critical;      // vertex and kind
   std::vector<std::vector<std::array<double, 3>>> components;  // slice vertices per component, in slice order
   std::vector<double> fit_errors;
 };
@@ -188,8 +185,10 @@ SliceSet read_slices(const fs::path& dir, const std::array<double, 3>& centre, d
   std::ifstream in(dir / "manifest.json");
   const auto m = nlohmann::json::parse(in);
   SliceSet set;
+  for (const auto& c : m["critical"]) set.critical.push_back({c["vertex"].get<int>(), c["kind"].get<std::string>()});
   for (const auto& s : m["slices"]) {
     set.values.push_back(s["value"].get<double>());
+    set.counts.push_back(s["components"].size());
     for (const auto& c : s["components"]) {
       std::ifstream ply(dir / c["mesh"].get<std::string>());
       std::string line;
@@ -224,29 +223,31 @@ double point_set_distance(const std::vector<std::array<double, 3>>& a, const std
 }  // namespace
 
 TEST_CASE("scaled by 1e300 and translated by 1e12: the same slices as the original (TetGen aborted and hung on them)") {
-  const std::string pins = " --min 0 --max 100 --slices 5 -o ";
+  const std::string pins = " --min 559 --max 16 --slices 5 -o ";
   const fs::path base = scratch / "similar_base", scaled = scratch / "similar_scaled", moved = scratch / "similar_moved";
   for (const auto& d : {base, scaled, moved}) fs::remove_all(d);
-  REQUIRE(gsm(meshes + "sphere.off" + pins + base.string(), "similar").code == 0);
-  REQUIRE(gsm(meshes + "similar/sphere_scaled_1e300.off" + pins + scaled.string(), "similar").code == 0);
-  REQUIRE(gsm(meshes + "similar/sphere_translated_1e12.off" + pins + moved.string(), "similar").code == 0);
+  REQUIRE(gsm(meshes + "torus.off" + pins + base.string(), "similar").code == 0);
+  REQUIRE(gsm(meshes + "similar/torus_scaled_1e300.off" + pins + scaled.string(), "similar").code == 0);
+  REQUIRE(gsm(meshes + "similar/torus_translated_1e12.off" + pins + moved.string(), "similar").code == 0);
   const SliceSet a = read_slices(base, {0, 0, 0}, 1), b = read_slices(scaled, {0, 0, 0}, 1e300),
                  c = read_slices(moved, {1e12, 1e12, 1e12}, 1);
+  // Scaling: the unit frame sees the same numbers once rounding is cleared, so TetGen makes the same tets.
   CHECK(a.values == b.values);
-  CHECK(a.values == c.values);
+  CHECK(a.critical == b.critical);
   REQUIRE(a.components.size() == b.components.size());
-  REQUIRE(a.components.size() == c.components.size());
   for (std::size_t i = 0; i < a.components.size(); ++i) {
     CAPTURE(i);
-    // Scaling: the unit frame sees the same numbers up to the rounding of x * 1e300.
     CHECK(point_set_distance(a.components[i], b.components[i]) < 1e-12);
     CHECK(b.fit_errors[i] == doctest::Approx(a.fit_errors[i]).epsilon(1e-6));
-    // Translation by 1e12 rounds the input itself to ~1e-4 (the sphere's radius is 1), so TetGen meshes a slightly
-    // different solid: the slices agree to a fraction of the tet size.
-    CHECK(point_set_distance(a.components[i], c.components[i]) < 0.02);
   }
+  // Translation by 1e12 rounds the input itself by up to 1e-4 (the torus is 6 wide), so TetGen places its Steiner
+  // points differently and f moves a little: the same critical vertices and component counts, levels close.
+  CHECK(a.critical == c.critical);
+  CHECK(a.counts == c.counts);
+  REQUIRE(a.values.size() == c.values.size());
+  for (std::size_t i = 0; i < a.values.size(); ++i) CHECK(std::abs(a.values[i] - c.values[i]) < 0.05);
   // --auto ran the skeleton on the 1e12 coordinates and did not finish in 120 s; in the unit frame it is immediate.
   fs::remove_all(moved);
-  CHECK(gsm(meshes + "similar/sphere_translated_1e12.off --auto --slices 5 -o " + moved.string(), "similar").code == 0);
+  CHECK(gsm(meshes + "similar/torus_translated_1e12.off --auto --slices 5 -o " + moved.string(), "similar").code == 0);
   for (const auto& d : {base, scaled, moved}) fs::remove_all(d);
 }

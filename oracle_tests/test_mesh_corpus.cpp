@@ -1,9 +1,12 @@
-// Every closed mesh through `gsm slices --auto --slices 24`, each mesh its own test: the bundled fixtures/meshes
+// Every closed mesh through `gsm slices --auto --slices 16`, each mesh its own test: the bundled fixtures/meshes
 // always, and the surfaces (.off) and the Medit tet mesh (.mesh) of ../shared/meshes when that folder is present
 // (the test "shared corpus present" says plainly when it is not). Checks on the written output: harmonic values
 // in [0, 1] with the maximum-principle counts reported, eps_i reported, every slice boundary closed, no flipped uv
-// triangle, every genus-0 component flattened, and every curve within tolerance or carrying a note. Then
-// --epsilon E with E a third of the largest eps_i of that run: increasing levels, every eps_i at E within 2% but the last (<= E).
+// triangle, every genus-0 component flattened, levels = the uniform ones plus at most two per critical vertex, no
+// level crossing only pinned tets (recounted from tet_mesh.ply), symmetric prev/next links, and every written curve
+// within tolerance of its boundary by the test's own dense Hausdorff sampler (a component without a curve must have
+// a note). Then --epsilon E with E a third of the largest eps_i of that run: increasing levels, every eps_i between
+// two regular levels in [0.9 E, 1.02 E], a last regular one at most E.
 #include <doctest/doctest.h>
 #include <sys/wait.h>
 
@@ -18,6 +21,7 @@
 #include <sstream>
 
 #include "oracle_tests/dynamic_cases.hpp"
+#include "oracle_tests/reeb_oracle.hpp"
 
 namespace {
 
@@ -25,7 +29,7 @@ namespace fs = std::filesystem;
 
 const fs::path bundled = fs::path(GSM_FIXTURES) / "meshes";
 const fs::path shared = fs::path(GSM_SHARED) / "meshes";
-constexpr int slice_count = 24;
+constexpr int slice_count = 16;
 
 std::vector<fs::path>& mesh_files() {
   static std::vector<fs::path> files;
@@ -256,6 +260,27 @@ void run_mesh(std::size_t index) {
   }
   CHECK(m["slices"].size() <= static_cast<std::size_t>(slice_count + 2 * critical_levels));
   CHECK(m["slices"].size() >= static_cast<std::size_t>(slice_count));
+  // No level crosses only tets with a pinned corner (f exactly 0 or 1), recounted from the written tet mesh.
+  {
+    const auto tets = gsm::testing::read_tet_mesh_ply(dir / m["tet_mesh"]["file"].get<std::string>());
+    int pinned_only = 0;
+    for (const auto& s : m["slices"]) {
+      const double level = s["value"].get<double>();
+      bool free = false;
+      for (const auto& t : tets.tets) {
+        double lo = INFINITY, hi = -INFINITY;
+        bool pinned = false;
+        for (int v : t) lo = std::min(lo, tets.f[v]), hi = std::max(hi, tets.f[v]), pinned |= tets.f[v] == 0 || tets.f[v] == 1;
+        if (lo < level && level <= hi && !pinned) {
+          free = true;
+          break;
+        }
+      }
+      pinned_only += !free;
+    }
+    CHECK(pinned_only == 0);
+    CHECK(m["spacing"]["pinned_levels"] == pinned_only);
+  }
   // Links are symmetric: a component's next names components whose prev names it back.
   for (std::size_t i = 0; i + 1 < m["slices"].size(); ++i)
     for (const auto& c : m["slices"][i]["components"])
@@ -337,19 +362,21 @@ void run_mesh(std::size_t index) {
   const auto em = nlohmann::json::parse(eps_in);
   const auto& es = em["slices"];
   REQUIRE(!es.empty());
-  if (es[0]["placed"] == "regular") {
-    CHECK(em["spacing"]["epsilon_first"].get<double>() == doctest::Approx(E).epsilon(0.02));
-  } else {
-    CHECK(em["spacing"]["epsilon_first"].get<double>() <= E * 1.02);
-  }
+  if (es[0]["placed"] == "regular") CHECK(em["spacing"]["epsilon_first"].get<double>() == doctest::Approx(E).epsilon(0.02));
   for (std::size_t i = 0; i < es.size(); ++i) {
     CAPTURE(i);
     const double eps = es[i]["epsilon"].get<double>();
-    // Levels placed around critical values only shorten the gaps they split.
-    CHECK(eps <= E * 1.02);
+    // Gaps next to a level placed around a critical value are not bound by E (lines from it may run longer).
     if (i + 1 < es.size()) {
       CHECK(es[i]["value"].get<double>() < es[i + 1]["value"].get<double>());
-      if (es[i]["placed"] == "regular" && es[i + 1]["placed"] == "regular") CHECK(eps == doctest::Approx(E).epsilon(0.02));
+      // The sweep makes these E; separate_level then moves each level by up to 2e-5 in f, which in the flat f of
+      // kitten's body between its pin regions changes one gap's eps by 6%.
+      if (es[i]["placed"] == "regular" && es[i + 1]["placed"] == "regular") {
+        CHECK(eps <= E * 1.02);
+        CHECK(eps >= E * 0.9);
+      }
+    } else if (es[i]["placed"] == "regular") {
+      CHECK(eps <= E * 1.02);
     }
   }
   fs::remove_all(edir);

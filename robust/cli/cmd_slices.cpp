@@ -4,7 +4,9 @@
 
 #include "reference/input_error.hpp"
 #include "robust/cli/command.hpp"
+#include "robust/mesh/skeleton.hpp"
 #include "robust/mesh/slices.hpp"
+#include "robust/mesh/surface_io.hpp"
 
 namespace {
 
@@ -64,3 +66,20 @@ gsm::cli::Action setup_slices(CLI::App& sub) {
 
 GSM_REGISTER_COMMAND(slices, "Level-set slices of a closed mesh with fitted boundary curves (-> gsm.slices/1)",
                      setup_slices);
+
+namespace {
+
+gsm::cli::Action setup_skeleton(CLI::App& sub) {
+  auto mesh = std::make_shared<std::string>();
+  sub.add_option("mesh", *mesh, "closed triangle mesh (.off .obj .ply .stl)")->required();
+  return [mesh]() {
+    const gsm::mesh::SurfaceMesh surface = gsm::mesh::read_surface(*mesh);
+    std::cout << "timing skeleton " << gsm::mesh::full_skeleton_seconds(surface) << "\n";
+    return 0;
+  };
+}
+
+}  // namespace
+
+GSM_REGISTER_COMMAND(skeleton, "Seconds of CGAL's mean-curvature-flow skeleton of a whole mesh (the reference of scripts/bench_mesh)",
+                     setup_skeleton);

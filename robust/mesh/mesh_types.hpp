@@ -14,8 +14,9 @@ struct SurfaceMesh {
 };
 
 // The similarity the pipeline computes in: mesh space moved so the bounding box's centre is the origin and divided by
-// a power of two near its largest extent. Scaled (by a power of two: bit-identically) and translated copies of a mesh
-// then give TetGen, the skeleton and the solver the same numbers, and no product of coordinates overflows.
+// half its largest extent (coordinates in [-1, 1]). Scaled and translated copies of a mesh then give TetGen, the
+// skeleton and the solver the same numbers up to rounding (which slices.cpp clears), and no product of coordinates
+// overflows.
 struct Similarity {
   Point3 centre{0, 0, 0};
   double scale = 1;

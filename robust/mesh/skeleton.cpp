@@ -7,6 +7,7 @@
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 #include <CGAL/extract_mean_curvature_flow_skeleton.h>
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -26,10 +27,10 @@ std::string point_text(const Point3& p) {
   s << "(" << p[0] << ", " << p[1] << ", " << p[2] << ")";
   return s.str();
 }
-}  // namespace
 
-AutoConstraints auto_constraints(const SurfaceMesh& surface) {
-  std::vector<int> local(surface.points.size(), -1), global;
+// The surface as a CGAL Surface_mesh over its used vertices; global[i] is the surface id of mesh vertex i.
+SM surface_mesh(const SurfaceMesh& surface, std::vector<int>& global) {
+  std::vector<int> local(surface.points.size(), -1);
   SM sm;
   for (const auto& t : surface.triangles)
     for (int v : t)
@@ -40,6 +41,23 @@ AutoConstraints auto_constraints(const SurfaceMesh& surface) {
       }
   for (const auto& t : surface.triangles)
     sm.add_face(SM::Vertex_index(local[t[0]]), SM::Vertex_index(local[t[1]]), SM::Vertex_index(local[t[2]]));
+  return sm;
+}
+
+}  // namespace
+
+double full_skeleton_seconds(const SurfaceMesh& surface) {
+  std::vector<int> global;
+  const SM sm = surface_mesh(surface, global);
+  const auto start = std::chrono::steady_clock::now();
+  Skeleton skel;
+  CGAL::extract_mean_curvature_flow_skeleton(sm, skel);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+AutoConstraints auto_constraints(const SurfaceMesh& surface) {
+  std::vector<int> global;
+  SM sm = surface_mesh(surface, global);
 
   // Large surfaces: the skeleton of an edge-collapsed copy (Lindstrom-Turk cost and placement) is nearly the same
   // and much cheaper; its vertices are mapped back to the nearest original surface vertex.

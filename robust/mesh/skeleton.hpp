@@ -22,4 +22,8 @@ inline constexpr std::size_t skeleton_full_faces = 24000, skeleton_simplified_fa
 // from it. Vertices not used by any triangle are ignored.
 AutoConstraints auto_constraints(const SurfaceMesh& surface);
 
+// Seconds CGAL's mean-curvature-flow skeleton takes on the whole surface (no simplified copy): the reference
+// scripts/bench_mesh compares `gsm slices` with.
+double full_skeleton_seconds(const SurfaceMesh& surface);
+
 }  // namespace gsm::mesh

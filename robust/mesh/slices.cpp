@@ -81,6 +81,15 @@ void write_tet_mesh(const std::string& path, const TetMesh& mesh, const std::vec
   if (std::fclose(out) != 0) throw InputError(path + ": cannot write");
 }
 
+// Unit-frame coordinates rounded to multiples of 2^-40 (about 1e-12 of the mesh's extent): the last bits that
+// rounding leaves different between a mesh and its scaled copy are cleared, so TetGen (whose Steiner points react
+// to them) gets the same numbers.
+Point3 snapped(const Point3& p) {
+  Point3 q;
+  for (int k = 0; k < 3; ++k) q[k] = std::ldexp(std::nearbyint(std::ldexp(p[k], 40)), -40);
+  return q;
+}
+
 nlohmann::json point_json(const Point3& p) { return nlohmann::json::array({p[0], p[1], p[2]}); }
 
 // Slice points, uv map (scaled to the 3D area, so it scales with the mesh) and fitted curve, from the unit frame back
@@ -355,7 +364,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     mesh = load_tet_mesh(o.input, o.tetgen, surface, &load);
     input_points = mesh.points;
     frame = unit_frame_of(mesh.points);
-    for (auto& p : mesh.points) p = frame.to_frame(p);
+    for (auto& p : mesh.points) p = snapped(frame.to_frame(p));
     surface = boundary_surface(mesh);
   } else {
     auto t0 = Clock::now();
@@ -366,7 +375,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     load.validate = seconds_since(t0);
     input_points = surface.points;
     frame = unit_frame_of(surface.points);
-    for (auto& p : surface.points) p = frame.to_frame(p);
+    for (auto& p : surface.points) p = snapped(frame.to_frame(p));
     if (o.automatic) automatic = std::async(std::launch::async, run_auto);
     t0 = Clock::now();
     mesh = tetrahedralize(surface, o.tetgen);
@@ -443,31 +452,55 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   auto start = Clock::now();
   HarmonicOptions hopt;
   hopt.solver = o.solver;
-  const HarmonicResult harmonic = solve_harmonic(mesh, zero, one, hopt);
-  const double solve_seconds = seconds_since(start);
-  report << "harmonic: residual " << harmonic.residual << ", free values in [" << harmonic.min_free << ", "
-         << harmonic.max_free << "], " << harmonic.outside_range << " outside [0, 1], " << harmonic.interior_extrema
-         << " interior local extrema";
-  if (o.solver == Solver::cg) report << ", " << harmonic.iterations << " CG iterations";
-  report << "\n";
+  HarmonicResult harmonic = solve_harmonic(mesh, zero, one, hopt);
+  double solve_seconds = seconds_since(start);
 
   // The pinned neighbourhoods: tets with a pinned corner. Levels go where f is free of them, (f_low, f_high): above
   // every value of the tets at f = 0 and below every value of those at f = 1, so no level is spent on a pin.
   std::vector<char> pinned(mesh.points.size(), 0);
   for (int v : zero) pinned[v] = 1;
   for (int v : one) pinned[v] = 1;
-  std::vector<char> pinned_tet(mesh.tets.size(), 0);
+  std::vector<char> pinned_tet;
   double f_low = 0, f_high = 1;
-  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
-    const auto& tet = mesh.tets[t];
-    bool at_zero = false, at_one = false;
-    for (int v : tet) at_zero |= pinned[v] && harmonic.values[v] == 0, at_one |= pinned[v] && harmonic.values[v] == 1;
-    pinned_tet[t] = at_zero || at_one;
-    for (int v : tet) {
-      if (at_zero) f_low = std::max(f_low, harmonic.values[v]);
-      if (at_one) f_high = std::min(f_high, harmonic.values[v]);
+  auto find_free_range = [&] {
+    pinned_tet.assign(mesh.tets.size(), 0);
+    f_low = 0, f_high = 1;
+    for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+      const auto& tet = mesh.tets[t];
+      bool at_zero = false, at_one = false;
+      for (int v : tet) at_zero |= pinned[v] && harmonic.values[v] == 0, at_one |= pinned[v] && harmonic.values[v] == 1;
+      pinned_tet[t] = at_zero || at_one;
+      for (int v : tet) {
+        if (at_zero) f_low = std::max(f_low, harmonic.values[v]);
+        if (at_one) f_high = std::min(f_high, harmonic.values[v]);
+      }
     }
+  };
+  find_free_range();
+  std::string tetgen_used = lower_extension(o.input) == ".mesh" ? "" : o.tetgen;
+  // No free range: TetGen's `Y` left a coarse surface's solid as cones to a few interior points (the bundled
+  // 162-vertex sphere: 320 tets around one centre). With the default switches, mesh again with a volume bound
+  // (diagonal^3 / 5000 in the unit frame) so the pins' tets stay near the pins.
+  if (!(f_low < f_high) && o.tetgen == default_tetgen_switches && lower_extension(o.input) != ".mesh") {
+    const auto t0 = Clock::now();
+    std::ostringstream refined;
+    refined << default_tetgen_switches << "a" << std::pow(diagonal / frame.scale, 3) / 5000;
+    tetgen_used = refined.str();
+    mesh = tetrahedralize(surface, tetgen_used);
+    load.tetrahedralize += seconds_since(t0);
+    report << "tet mesh refined (no level outside the pins' tets; TetGen " << refined.str() << "): " << mesh.points.size()
+           << " vertices, " << mesh.tets.size() << " tets\n";
+    pinned.resize(mesh.points.size(), 0);
+    start = Clock::now();
+    harmonic = solve_harmonic(mesh, zero, one, hopt);
+    solve_seconds += seconds_since(start);
+    find_free_range();
   }
+  report << "harmonic: residual " << harmonic.residual << ", free values in [" << harmonic.min_free << ", "
+         << harmonic.max_free << "], " << harmonic.outside_range << " outside [0, 1], " << harmonic.interior_extrema
+         << " interior local extrema";
+  if (o.solver == Solver::cg) report << ", " << harmonic.iterations << " CG iterations";
+  report << "\n";
   if (!(f_low < f_high)) f_low = 0, f_high = 1;  // the neighbourhoods overlap in f: fall back to the whole range
   report << "free range: levels in (" << f_low << ", " << f_high << "), outside the tets around pinned vertices\n";
 
@@ -481,7 +514,8 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     if (static_cast<int>(spacing.levels.size()) > o.max_slices)
       throw InputError("--slices: " + std::to_string(o.slices) + " is more than --max-slices " + std::to_string(o.max_slices));
   } else {
-    spacing = epsilon_spacing(tracer, epsilon / frame.scale, o.max_slices, seeds, f_low, f_high);
+    // From just above f = 0 when there is no free range: level 0 is the pinned set itself and seeds no flow line.
+    spacing = epsilon_spacing(tracer, epsilon / frame.scale, o.max_slices, seeds, f_low > 0 ? f_low : 1e-6, f_high);
     if (spacing.levels.empty()) spacing.levels = {f_low / 2 + f_high / 2};  // E longer than every flow line: one slice
   }
   std::vector<double> levels = spacing.levels;
@@ -680,7 +714,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   manifest["input"] = o.input;
   manifest["constraints"] = constraints;
   manifest["tet_mesh"] = {{"file", "tet_mesh.ply"}, {"vertices", mesh.points.size()}, {"tets", mesh.tets.size()},
-                          {"tetgen", lower_extension(o.input) == ".mesh" ? "" : o.tetgen}};
+                          {"tetgen", tetgen_used}};
   manifest["harmonic"] = {{"solver", o.solver == Solver::cg ? "cg" : "cholmod"}, {"residual", harmonic.residual},
                           {"min_free", harmonic.min_free}, {"max_free", harmonic.max_free},
                           {"outside_range", harmonic.outside_range}, {"interior_extrema", harmonic.interior_extrema}};

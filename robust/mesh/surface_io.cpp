@@ -155,7 +155,7 @@ Similarity unit_frame_of(const std::vector<Point3>& points) {
     frame.centre[k] = lo[k] / 2 + hi[k] / 2;
     extent = std::max(extent, hi[k] / 2 - lo[k] / 2);
   }
-  frame.scale = extent > 0 ? std::ldexp(1.0, std::ilogb(extent) + 1) : 1;
+  frame.scale = extent > 0 ? extent : 1;
   return frame;
 }
 
