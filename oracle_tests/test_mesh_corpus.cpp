@@ -5,7 +5,8 @@
 // triangle, every genus-0 component flattened, levels = the uniform ones plus at most two per critical vertex, no
 // level crossing only pinned tets (recounted from tet_mesh.ply), symmetric prev/next links, and every written curve
 // within tolerance of its boundary by the test's own dense Hausdorff sampler (a component without a curve must have
-// a note). Then --epsilon E with E a third of the largest eps_i of that run: increasing levels, every eps_i between
+// a note). Then --epsilon E with E a third of the largest eps_i of that run, with the vertices --auto chose (no
+// second skeleton) and curves fitted loosely (--fit-tol 0.05: this run checks the spacing, and tight fits cost): increasing levels, every eps_i between
 // two regular levels in [0.9 E, 1.02 E], a last regular one at most E.
 #include <doctest/doctest.h>
 #include <sys/wait.h>
@@ -354,8 +355,9 @@ void run_mesh(std::size_t index) {
   std::ostringstream eps_arg;
   eps_arg.precision(17);
   eps_arg << E;
-  const std::string eps_command = std::string(GSM_CLI) + " slices '" + file.string() + "' --auto --epsilon " + eps_arg.str() +
-                                  " -o '" + edir.string() + "' > '" + log + "' 2> '" + err + "'";
+  const std::string eps_command = std::string(GSM_CLI) + " slices '" + file.string() + "' --min " + std::to_string(m["constraints"]["min"][0]["vertex"].get<int>()) +
+                                  " --max " + std::to_string(m["constraints"]["max"][0]["vertex"].get<int>()) + " --epsilon " + eps_arg.str() +
+                                  " --fit-tol 0.05 -o '" + edir.string() + "' > '" + log + "' 2> '" + err + "'";
   const int eps_status = std::system(eps_command.c_str());
   REQUIRE_MESSAGE((WIFEXITED(eps_status) && WEXITSTATUS(eps_status) == 0), "gsm slices --epsilon failed");
   std::ifstream eps_in(edir / "manifest.json");
