@@ -123,22 +123,28 @@ class SegmentGrid {
  public:
   SegmentGrid(std::vector<std::array<Vec2, 2>> segments, const Vec2& lo, const Vec2& hi) : segments_(std::move(segments)) {
     lo_ = lo;
-    // Cells about twice the mean segment length hold a few segments each.
+    // Cells about twice the mean segment length hold a few segments each, but no more cells than twice the segments
+    // (a dense sample polygon has tiny segments, and allocating the cells would then cost more than the queries).
     const double w = std::max(hi[0] - lo[0], hi[1] - lo[1]);
     double total = 0;
     for (const auto& [a, b] : segments_) total += std::hypot(b[0] - a[0], b[1] - a[1]);
-    cell_ = std::max(2 * total / std::max<std::size_t>(1, segments_.size()), w / 1024);
+    const double count = static_cast<double>(std::max<std::size_t>(1, segments_.size()));
+    cell_ = std::max({2 * total / count, w / 1024, std::sqrt((hi[0] - lo[0]) * (hi[1] - lo[1]) / (2 * count))});
     if (!(cell_ > 0)) cell_ = 1;
     nx_ = std::max(1, static_cast<int>(std::ceil((hi[0] - lo[0]) / cell_)) + 1);
     ny_ = std::max(1, static_cast<int>(std::ceil((hi[1] - lo[1]) / cell_)) + 1);
-    cells_.resize(std::size_t(nx_) * ny_);
-    for (int s = 0; s < static_cast<int>(segments_.size()); ++s) {
+    // Compressed rows: members_[first_[c] .. first_[c + 1]) are the segments listed in cell c.
+    auto for_cells = [&](int s, auto&& visit) {
       const auto& [a, b] = segments_[s];
-      const int x0 = cx(std::min(a[0], b[0])), x1 = cx(std::max(a[0], b[0]));
-      const int y0 = cy(std::min(a[1], b[1])), y1 = cy(std::max(a[1], b[1]));
-      for (int x = x0; x <= x1; ++x)
-        for (int y = y0; y <= y1; ++y) cells_[std::size_t(y) * nx_ + x].push_back(s);
-    }
+      for (int x = cx(std::min(a[0], b[0])); x <= cx(std::max(a[0], b[0])); ++x)
+        for (int y = cy(std::min(a[1], b[1])); y <= cy(std::max(a[1], b[1])); ++y) visit(std::size_t(y) * nx_ + x);
+    };
+    first_.assign(std::size_t(nx_) * ny_ + 1, 0);
+    for (int s = 0; s < static_cast<int>(segments_.size()); ++s) for_cells(s, [&](std::size_t c) { ++first_[c + 1]; });
+    for (std::size_t c = 1; c < first_.size(); ++c) first_[c] += first_[c - 1];
+    members_.resize(first_.back());
+    std::vector<int> fill(first_.begin(), first_.end() - 1);
+    for (int s = 0; s < static_cast<int>(segments_.size()); ++s) for_cells(s, [&](std::size_t c) { members_[fill[c]++] = s; });
   }
   // Exact when the distance is <= cutoff; otherwise some value > cutoff.
   double distance(const Vec2& p, double cutoff) const {
@@ -149,7 +155,11 @@ class SegmentGrid {
         const bool edge_row = y == py - r || y == py + r;
         for (int x = std::max(0, px - r); x <= std::min(nx_ - 1, px + r); x += edge_row ? 1 : std::max(1, 2 * r)) {
           if (!edge_row && x != px - r && x != px + r) continue;
-          for (int s : cells_[std::size_t(y) * nx_ + x]) best2 = std::min(best2, point_segment2(p, segments_[s][0], segments_[s][1]));
+          const std::size_t c = std::size_t(y) * nx_ + x;
+          for (int k = first_[c]; k < first_[c + 1]; ++k) {
+            const auto& seg = segments_[members_[k]];
+            best2 = std::min(best2, point_segment2(p, seg[0], seg[1]));
+          }
         }
       }
       // Every cell outside the rings visited so far is at least r cells away from p's cell.
@@ -169,7 +179,7 @@ class SegmentGrid {
   int cx(double x) const { return std::clamp(static_cast<int>((x - lo_[0]) / cell_), 0, nx_ - 1); }
   int cy(double y) const { return std::clamp(static_cast<int>((y - lo_[1]) / cell_), 0, ny_ - 1); }
   std::vector<std::array<Vec2, 2>> segments_;
-  std::vector<std::vector<int>> cells_;
+  std::vector<int> first_, members_;
   Vec2 lo_;
   double cell_ = 1;
   int nx_ = 1, ny_ = 1;
