@@ -63,6 +63,11 @@ TEST_CASE("torus run writes manifest and meshes with uv and curves and refuses a
       CHECK(curve["schema"] == "gsm.curve/1");
       CHECK(curve["knots"].size() == curve["control_points"].size() + 1);
       CHECK(c["fit_error"].get<double>() <= c["fit_tolerance"].get<double>());
+      // The manifest names only curves gsm medial accepts: ask it.
+      const std::string medial = std::string(GSM_CLI) + " medial --mode fast " + (dir / c["curve"].get<std::string>()).string() +
+                                 " -o " + (scratch / "medial.json").string() + " 2> " + (scratch / "medial.err").string();
+      const int status = std::system(medial.c_str());
+      CHECK_MESSAGE(WEXITSTATUS(status) == 0, "gsm medial refused " << c["curve"].get<std::string>());
       CHECK(c["flipped"] == 0);
       std::ifstream ply(dir / c["mesh"].get<std::string>());
       std::stringstream header;
