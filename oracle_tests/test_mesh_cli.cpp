@@ -118,7 +118,7 @@ TEST_CASE("--auto chooses and reports its constraints") {
   fs::remove_all(dir);
 }
 
-TEST_CASE("--epsilon: every eps_i between regular levels at E but the last, reported in the manifest; too many levels is an input error") {
+TEST_CASE("--epsilon: every eps_i between regular levels at E but the last, reported in the manifest, and too many levels an input error") {
   const fs::path dir = scratch / "epsilon";
   fs::remove_all(dir);
   const std::string torus = meshes + "torus.off --min=-2,0,0 --max 2,0,0 ";
@@ -160,7 +160,7 @@ TEST_CASE("bad meshes that crashed, aborted or ran out of memory: exit 2 with on
   }
 }
 
-TEST_CASE("constraint ids must be surface vertices; NaN and infinite option values are refused") {
+TEST_CASE("constraint ids must be surface vertices, and NaN and infinite option values are refused") {
   const fs::path dir = scratch / "bad_values";
   fs::remove_all(dir);
   const std::string sphere = meshes + "sphere.off ";
