@@ -93,13 +93,31 @@ Point3 snapped(const Point3& p) {
 nlohmann::json point_json(const Point3& p) { return nlohmann::json::array({p[0], p[1], p[2]}); }
 
 // Slice points, uv map (scaled to the 3D area, so it scales with the mesh) and fitted curve, from the unit frame back
-// to mesh space.
+// to mesh space. The curve's control points are rounded to decimals of about a thousandth of the tolerance: the
+// curve file then holds short decimals, whose exact rationals make gsm medial's loader (run on every curve) about a
+// quarter faster; the fit error is measured again on the rounded curve.
 void to_mesh_space(ProcessedComponent& pc, const Similarity& frame) {
   for (auto& p : pc.component.mesh.points) p = frame.to_mesh(p);
   for (auto& q : pc.flat.uv) q = {q[0] * frame.scale, q[1] * frame.scale};
-  for (auto& c : pc.fit.curve.control_points) c = {c[0] * frame.scale, c[1] * frame.scale};
-  pc.fit.max_error *= frame.scale;
+  const double unit_tolerance = pc.fit.tolerance;
   pc.fit.tolerance *= frame.scale;
+  pc.fit.max_error *= frame.scale;
+  if (!pc.has_curve) return;
+  const double per_unit = std::pow(10.0, -std::floor(std::log10(pc.fit.tolerance / 1000)));
+  BSplineCurve<double> unit = pc.fit.curve;  // the rounded curve back in the unit frame, where distances cannot overflow
+  for (std::size_t i = 0; i < unit.control_points.size(); ++i) {
+    auto& c = pc.fit.curve.control_points[i];
+    c = {std::nearbyint(c[0] * frame.scale * per_unit) / per_unit, std::nearbyint(c[1] * frame.scale * per_unit) / per_unit};
+    unit.control_points[i] = {c[0] / frame.scale, c[1] / frame.scale};
+  }
+  pc.fit.max_error = fit::hausdorff_distance(unit, pc.boundary, unit_tolerance / 4) * frame.scale;
+  if (pc.fit.max_error > pc.fit.tolerance) {
+    pc.has_curve = false;
+    std::ostringstream why;
+    why << "no curve: Hausdorff error " << pc.fit.max_error << " > tolerance " << pc.fit.tolerance
+        << " once the control points are rounded to decimals";
+    pc.note = why.str();
+  }
 }
 
 struct LinkedComponent {
@@ -310,11 +328,10 @@ ProcessedComponent process_component(SliceComponent component, const fit::FitOpt
     }
     if (std::abs(area) > best) best = std::abs(area), outer = &loop;
   }
-  std::vector<std::array<double, 2>> polyline;
-  for (int v : *outer) polyline.push_back(out.flat.uv[v]);
+  for (int v : *outer) out.boundary.push_back(out.flat.uv[v]);
   start = Clock::now();
   try {
-    out.fit = fit::fit_periodic_cubic(polyline, fit_options);
+    out.fit = fit::fit_periodic_cubic(out.boundary, fit_options);
     out.has_curve = out.fit.converged;
     if (!out.fit.converged) {
       std::ostringstream why;
