@@ -1,10 +1,12 @@
-// gsm slices MESH (--min ... --max ... | --auto) (--slices N | --epsilon E) -o DIR: fitted level-set slices.
+// gsm slices MESH (--min ... --max ... | --auto) [--slices N | --epsilon E] -o DIR: fitted level-set slices.
 #include <iostream>
 #include <memory>
 
 #include "reference/input_error.hpp"
 #include "robust/cli/command.hpp"
+#include "robust/mesh/skeleton.hpp"
 #include "robust/mesh/slices.hpp"
+#include "robust/mesh/surface_io.hpp"
 
 namespace {
 
@@ -17,9 +19,16 @@ gsm::cli::Action setup_slices(CLI::App& sub) {
                  "Write --min=-1,2,3 for a point with a negative first coordinate");
   sub.add_option("--max", o->max_specs, "vertices where f = 1, as --min");
   sub.add_flag("--auto", o->automatic, "choose one --min and one --max vertex from the mean-curvature-flow skeleton");
-  sub.add_option("--slices", o->slices, "number of levels, uniform in f")->check(CLI::PositiveNumber);
-  sub.add_option("--epsilon", o->epsilon, "target longest gradient-flow path between consecutive slices")
+  sub.add_option("--slices", o->slices, "number of levels, uniform in f over its range outside the pins' tets")
       ->check(CLI::PositiveNumber);
+  sub.add_option("--epsilon", o->epsilon,
+                 "target longest gradient-flow path between consecutive slices (default without --slices: the "
+                 "bounding-box diagonal / 32)")
+      ->check(gsm::cli::finite_positive);
+  sub.add_option("--pin-radius", o->pin_radius,
+                 "pin every surface vertex within this distance of a --min / --max vertex (default: 0.02 x the "
+                 "bounding-box diagonal; 0 pins the given vertices only)")
+      ->check(gsm::cli::finite_non_negative);
   sub.add_option("--flow-seeds", o->flow_seeds,
                  "flow lines traced per level for eps_i (one per crossed tet up to this many; see docs/slices.md)")
       ->capture_default_str()->check(CLI::Range(1, 100000000));
@@ -32,8 +41,8 @@ gsm::cli::Action setup_slices(CLI::App& sub) {
   sub.add_option("--solver", *solver, "linear solver for the harmonic function: cg or cholmod")->capture_default_str()
       ->check(CLI::IsMember({"cg", "cholmod"}));
   sub.add_option("--fit-tol", o->fit.relative_tolerance,
-                 "curve fit tolerance relative to the boundary's bounding-box diagonal")->capture_default_str()->check(CLI::PositiveNumber);
-  sub.add_option("--smoothing", o->fit.smoothing, "bending weight of the curve fit")->capture_default_str()->check(CLI::NonNegativeNumber);
+                 "curve fit tolerance relative to the boundary's bounding-box diagonal")->capture_default_str()->check(gsm::cli::finite_positive);
+  sub.add_option("--smoothing", o->fit.smoothing, "bending weight of the curve fit")->capture_default_str()->check(gsm::cli::finite_non_negative);
   sub.add_option("--max-control-points", o->fit.max_control_points, "cap on control points per curve")->capture_default_str()
       ->check(CLI::Range(8, 100000));
   sub.add_flag("--timings", o->timings, "print per-stage times (seconds) as 'timing STAGE S' lines");
@@ -57,3 +66,20 @@ gsm::cli::Action setup_slices(CLI::App& sub) {
 
 GSM_REGISTER_COMMAND(slices, "Level-set slices of a closed mesh with fitted boundary curves (-> gsm.slices/1)",
                      setup_slices);
+
+namespace {
+
+gsm::cli::Action setup_skeleton(CLI::App& sub) {
+  auto mesh = std::make_shared<std::string>();
+  sub.add_option("mesh", *mesh, "closed triangle mesh (.off .obj .ply .stl)")->required();
+  return [mesh]() {
+    const gsm::mesh::SurfaceMesh surface = gsm::mesh::read_surface(*mesh);
+    std::cout << "timing skeleton " << gsm::mesh::full_skeleton_seconds(surface) << "\n";
+    return 0;
+  };
+}
+
+}  // namespace
+
+GSM_REGISTER_COMMAND(skeleton, "Seconds of CGAL's mean-curvature-flow skeleton of a whole mesh (the reference of scripts/bench_mesh)",
+                     setup_skeleton);

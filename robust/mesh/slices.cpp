@@ -11,16 +11,19 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <future>
 #include <iostream>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "reference/curve_input.hpp"
 #include "reference/input_error.hpp"
 #include "robust/mesh/skeleton.hpp"
 #include "robust/mesh/surface_io.hpp"
 #include "robust/mesh/tet.hpp"
+#include "robust/mesh/topology.hpp"
 
 namespace gsm::mesh {
 namespace {
@@ -45,19 +48,161 @@ void write_ply(const std::string& path, const SliceMesh& m, const std::vector<Po
   if (!f) throw InputError(path + ": cannot write");
   std::fprintf(f, "ply\nformat ascii 1.0\ncomment gsm slice component: x y z in mesh space%s\n",
                uv.empty() ? "" : "; u v its LSCM flattening, the plane of the fitted curve");
+  std::fprintf(f, "comment edge_below edge_above: the vertices of tet_mesh.ply whose edge the point lies on\n");
   std::fprintf(f, "element vertex %zu\nproperty double x\nproperty double y\nproperty double z\n", m.points.size());
   if (!uv.empty()) std::fprintf(f, "property double u\nproperty double v\n");
+  std::fprintf(f, "property int edge_below\nproperty int edge_above\n");
   std::fprintf(f, "element face %zu\nproperty list uchar int vertex_indices\nend_header\n", m.triangles.size());
   for (std::size_t i = 0; i < m.points.size(); ++i) {
     const auto& p = m.points[i];
-    if (uv.empty()) std::fprintf(f, "%.17g %.17g %.17g\n", p[0], p[1], p[2]);
-    else std::fprintf(f, "%.17g %.17g %.17g %.17g %.17g\n", p[0], p[1], p[2], uv[i][0], uv[i][1]);
+    if (uv.empty()) std::fprintf(f, "%.17g %.17g %.17g", p[0], p[1], p[2]);
+    else std::fprintf(f, "%.17g %.17g %.17g %.17g %.17g", p[0], p[1], p[2], uv[i][0], uv[i][1]);
+    std::fprintf(f, " %d %d\n", m.edges[i][0], m.edges[i][1]);
   }
   for (const auto& t : m.triangles) std::fprintf(f, "3 %d %d %d\n", t[0], t[1], t[2]);
   if (std::fclose(f) != 0) throw InputError(path + ": cannot write");
 }
 
+// The tet mesh in mesh space with f per vertex, one ASCII PLY: vertices x y z f, elements "tetrahedron".
+void write_tet_mesh(const std::string& path, const TetMesh& mesh, const std::vector<double>& f,
+                    const std::function<Point3(int)>& mesh_point) {
+  std::FILE* out = std::fopen(path.c_str(), "w");
+  if (!out) throw InputError(path + ": cannot write");
+  std::fprintf(out, "ply\nformat ascii 1.0\ncomment gsm tet mesh: x y z in mesh space, f the harmonic function; "
+                    "tetrahedra positively oriented\n");
+  std::fprintf(out, "element vertex %zu\nproperty double x\nproperty double y\nproperty double z\nproperty double f\n",
+               mesh.points.size());
+  std::fprintf(out, "element tetrahedron %zu\nproperty list uchar int vertex_indices\nend_header\n", mesh.tets.size());
+  for (std::size_t v = 0; v < mesh.points.size(); ++v) {
+    const Point3 p = mesh_point(static_cast<int>(v));
+    std::fprintf(out, "%.17g %.17g %.17g %.17g\n", p[0], p[1], p[2], f[v]);
+  }
+  for (const auto& t : mesh.tets) std::fprintf(out, "4 %d %d %d %d\n", t[0], t[1], t[2], t[3]);
+  if (std::fclose(out) != 0) throw InputError(path + ": cannot write");
+}
+
+// Unit-frame coordinates rounded to multiples of 2^-40 (about 1e-12 of the mesh's extent): the last bits that
+// rounding leaves different between a mesh and its scaled copy are cleared, so TetGen (whose Steiner points react
+// to them) gets the same numbers.
+Point3 snapped(const Point3& p) {
+  Point3 q;
+  for (int k = 0; k < 3; ++k) q[k] = std::ldexp(std::nearbyint(std::ldexp(p[k], 40)), -40);
+  return q;
+}
+
 nlohmann::json point_json(const Point3& p) { return nlohmann::json::array({p[0], p[1], p[2]}); }
+
+// Slice points, uv map (scaled to the 3D area, so it scales with the mesh) and fitted curve, from the unit frame back
+// to mesh space. The curve's control points are rounded to decimals of about a thousandth of the tolerance: the
+// curve file then holds short decimals, whose exact rationals make gsm medial's loader (run on every curve) about a
+// quarter faster; the fit error is measured again on the rounded curve.
+void to_mesh_space(ProcessedComponent& pc, const Similarity& frame) {
+  for (auto& p : pc.component.mesh.points) p = frame.to_mesh(p);
+  for (auto& q : pc.flat.uv) q = {q[0] * frame.scale, q[1] * frame.scale};
+  const double unit_tolerance = pc.fit.tolerance;
+  pc.fit.tolerance *= frame.scale;
+  pc.fit.max_error *= frame.scale;
+  if (!pc.has_curve) return;
+  const double per_unit = std::pow(10.0, -std::floor(std::log10(pc.fit.tolerance / 1000)));
+  BSplineCurve<double> unit = pc.fit.curve;  // the rounded curve back in the unit frame, where distances cannot overflow
+  for (std::size_t i = 0; i < unit.control_points.size(); ++i) {
+    auto& c = pc.fit.curve.control_points[i];
+    c = {std::nearbyint(c[0] * frame.scale * per_unit) / per_unit, std::nearbyint(c[1] * frame.scale * per_unit) / per_unit};
+    unit.control_points[i] = {c[0] / frame.scale, c[1] / frame.scale};
+  }
+  pc.fit.max_error = fit::hausdorff_distance(unit, pc.boundary, unit_tolerance / 4) * frame.scale;
+  if (pc.fit.max_error > pc.fit.tolerance) {
+    pc.has_curve = false;
+    std::ostringstream why;
+    why << "no curve: Hausdorff error " << pc.fit.max_error << " > tolerance " << pc.fit.tolerance
+        << " once the control points are rounded to decimals";
+    pc.note = why.str();
+  }
+}
+
+struct LinkedComponent {
+  int tet = -1;  // a tet it was cut from: its band component on either side
+  int holes = 0;
+  int id = -1;
+  std::vector<int> prev, next;
+};
+
+// Ids, prev/next and events from the bands between consecutive levels (band_components). A component keeps the id
+// of its only predecessor when that band component holds exactly one component on each side with the same holes.
+nlohmann::json link_components(const TetMesh& mesh, const std::vector<double>& f, const std::vector<double>& levels,
+                               const std::vector<CriticalVertex>& critical,
+                               std::vector<std::vector<LinkedComponent>>& linked, tbb::task_arena& arena) {
+  const int n = static_cast<int>(levels.size());
+  const auto neighbours = face_neighbours(mesh);
+  std::vector<int> tet_of_vertex(mesh.points.size(), -1);
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    for (int v : mesh.tets[t]) tet_of_vertex[v] = static_cast<int>(t);
+  // Per band: the band component of each component below and above, and of each critical vertex inside.
+  struct Band {
+    std::vector<int> below, above, critical_band;
+    int count = 0;
+  };
+  std::vector<Band> bands(std::max(0, n - 1));
+  arena.execute([&] {
+    tbb::parallel_for(0, n - 1, [&](int i) {
+      const std::vector<int> id = band_components(mesh, f, neighbours, levels[i], levels[i + 1]);
+      Band& b = bands[i];
+      for (const auto& c : linked[i]) b.below.push_back(id[c.tet]);
+      for (const auto& c : linked[i + 1]) b.above.push_back(id[c.tet]);
+      for (const auto& c : critical)
+        b.critical_band.push_back(c.value > levels[i] && c.value < levels[i + 1] ? id[tet_of_vertex[c.vertex]] : -1);
+      b.count = 1 + *std::max_element(id.begin(), id.end());
+    });
+  });
+  int next_id = 0;
+  if (n > 0)
+    for (auto& c : linked[0]) c.id = next_id++;
+  nlohmann::json events = nlohmann::json::array();
+  for (int i = 0; i + 1 < n; ++i) {
+    const Band& b = bands[i];
+    for (int k = 0; k < b.count; ++k) {
+      std::vector<int> below, above;
+      for (std::size_t j = 0; j < b.below.size(); ++j)
+        if (b.below[j] == k) below.push_back(static_cast<int>(j));
+      for (std::size_t j = 0; j < b.above.size(); ++j)
+        if (b.above[j] == k) above.push_back(static_cast<int>(j));
+      if (below.empty() && above.empty()) continue;  // a band component that touches neither level cannot exist
+      std::string kind;
+      if (below.empty()) kind = "birth";
+      else if (above.empty()) kind = "death";
+      else if (below.size() == 1 && above.size() >= 2) kind = "split";
+      else if (below.size() >= 2 && above.size() == 1) kind = "merge";
+      else if (below.size() >= 2) kind = "merge_split";
+      else if (linked[i + 1][above[0]].holes > linked[i][below[0]].holes) kind = "hole_born";
+      else if (linked[i + 1][above[0]].holes < linked[i][below[0]].holes) kind = "hole_closed";
+      if (kind.empty()) {
+        linked[i + 1][above[0]].id = linked[i][below[0]].id;
+      } else {
+        for (int j : above) linked[i + 1][j].id = next_id++;
+      }
+      for (int j : below)
+        for (int a : above) linked[i][j].next.push_back(linked[i + 1][a].id), linked[i + 1][a].prev.push_back(linked[i][j].id);
+      if (kind.empty()) continue;
+      // The critical vertices of this band component that can cause the event: a split needs a split vertex, ...
+      auto fits = [&](const std::string& vertex_kind) {
+        if (kind == "birth") return vertex_kind == "minimum";
+        if (kind == "death") return vertex_kind == "maximum";
+        if (kind == "split" || kind == "merge") return vertex_kind == kind || vertex_kind == "merge_split";
+        if (kind == "merge_split") return vertex_kind == "merge" || vertex_kind == "split" || vertex_kind == "merge_split";
+        return vertex_kind != "genus";
+      };
+      nlohmann::json vertices = nlohmann::json::array();
+      for (std::size_t c = 0; c < critical.size(); ++c)
+        if (b.critical_band[c] == k && fits(critical[c].kind)) vertices.push_back(critical[c].vertex);
+      nlohmann::json below_ids = nlohmann::json::array(), above_ids = nlohmann::json::array();
+      for (int j : below) below_ids.push_back(linked[i][j].id);
+      for (int j : above) above_ids.push_back(linked[i + 1][j].id);
+      events.push_back({{"between", {i, i + 1}}, {"kind", kind}, {"vertices", vertices}, {"below", below_ids},
+                        {"above", above_ids}});
+    }
+  }
+  return events;
+}
 
 }  // namespace
 
@@ -83,7 +228,7 @@ TetMesh load_tet_mesh(const std::string& path, const std::string& tetgen_switche
 }
 
 std::vector<int> resolve_constraints(const std::vector<std::string>& specs, const TetMesh& mesh,
-                                     const SurfaceMesh& surface, const std::string& option) {
+                                     const SurfaceMesh& surface, const std::string& option, const Similarity& frame) {
   std::vector<char> on_surface(mesh.points.size(), 0);
   for (const auto& t : surface.triangles)
     for (int v : t) on_surface[v] = 1;
@@ -102,6 +247,8 @@ std::vector<int> resolve_constraints(const std::vector<std::string>& specs, cons
       if (id < 0 || id >= static_cast<long long>(mesh.points.size()))
         throw InputError(option + ": vertex id " + spec + " out of range (the mesh has " +
                          std::to_string(mesh.points.size()) + " vertices)");
+      if (!on_surface[id])
+        throw InputError(option + ": vertex " + spec + " is not a surface vertex but inside the solid");
       ids.push_back(static_cast<int>(id));
       continue;
     }
@@ -112,6 +259,7 @@ std::vector<int> resolve_constraints(const std::vector<std::string>& specs, cons
     if (!(in >> p[0] >> c1 >> p[1] >> c2 >> p[2]) || c1 != ',' || c2 != ',' || (in >> rest) ||
         !std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
       throw InputError(bad);
+    p = frame.to_frame(p);
     int best = -1;
     for (std::size_t v = 0; v < mesh.points.size(); ++v)
       if (on_surface[v] && (best < 0 || dist2(mesh.points[v], p) < dist2(mesh.points[best], p))) best = static_cast<int>(v);
@@ -122,9 +270,9 @@ std::vector<int> resolve_constraints(const std::vector<std::string>& specs, cons
   return ids;
 }
 
-std::vector<double> uniform_levels(int count) {
+std::vector<double> uniform_levels(int count, double lo, double hi) {
   std::vector<double> levels;
-  for (int i = 1; i <= count; ++i) levels.push_back(double(i) / (count + 1));
+  for (int i = 1; i <= count; ++i) levels.push_back(lo + (hi - lo) * i / (count + 1));
   return levels;
 }
 
@@ -180,17 +328,16 @@ ProcessedComponent process_component(SliceComponent component, const fit::FitOpt
     }
     if (std::abs(area) > best) best = std::abs(area), outer = &loop;
   }
-  std::vector<std::array<double, 2>> polyline;
-  for (int v : *outer) polyline.push_back(out.flat.uv[v]);
+  for (int v : *outer) out.boundary.push_back(out.flat.uv[v]);
   start = Clock::now();
   try {
-    out.fit = fit::fit_periodic_cubic(polyline, fit_options);
-    out.has_curve = true;
+    out.fit = fit::fit_periodic_cubic(out.boundary, fit_options);
+    out.has_curve = out.fit.converged;
     if (!out.fit.converged) {
       std::ostringstream why;
-      why << "fit not converged at " << out.fit.control_points << " control points: error " << out.fit.max_error
-          << (out.fit.max_error > out.fit.tolerance ? " > " : " <= ") << "tolerance " << out.fit.tolerance
-          << (out.fit.simple ? "" : ", self-intersecting");
+      why << "no curve: fit not converged at " << out.fit.control_points << " control points: Hausdorff error "
+          << out.fit.max_error << (out.fit.max_error > out.fit.tolerance ? " > " : " <= ") << "tolerance "
+          << out.fit.tolerance << (out.fit.simple ? "" : ", self-intersecting");
       out.note = why.str();
     }
   } catch (const InputError& e) {
@@ -205,7 +352,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     throw InputError("constraints: give either --auto or both --min and --max");
   if (!o.automatic && (o.min_specs.empty() || o.max_specs.empty()))
     throw InputError("constraints: --min and --max each need at least one vertex id or point");
-  if ((o.slices > 0) == (o.epsilon > 0)) throw InputError("spacing: give exactly one of --slices N (N >= 1) or --epsilon E (E > 0)");
+  if (o.slices > 0 && o.epsilon > 0) throw InputError("spacing: give at most one of --slices N and --epsilon E");
   if (o.output_dir.empty()) throw InputError("-o: an output directory is required");
   std::error_code ec;
   if (fs::exists(o.output_dir, ec)) {
@@ -227,8 +374,15 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     constraint_seconds = seconds_since(t0);
     return a;
   };
+  // Everything from here on computes in the unit frame; what is written is mapped back to mesh space.
+  Similarity frame;
+  std::vector<Point3> input_points;  // mesh-space coordinates of the input vertices, written as they were read
   if (lower_extension(o.input) == ".mesh") {
     mesh = load_tet_mesh(o.input, o.tetgen, surface, &load);
+    input_points = mesh.points;
+    frame = unit_frame_of(mesh.points);
+    for (auto& p : mesh.points) p = snapped(frame.to_frame(p));
+    surface = boundary_surface(mesh);
   } else {
     auto t0 = Clock::now();
     surface = parse_surface(o.input);
@@ -236,6 +390,9 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     t0 = Clock::now();
     validate_surface(surface, o.input);
     load.validate = seconds_since(t0);
+    input_points = surface.points;
+    frame = unit_frame_of(surface.points);
+    for (auto& p : surface.points) p = snapped(frame.to_frame(p));
     if (o.automatic) automatic = std::async(std::launch::async, run_auto);
     t0 = Clock::now();
     mesh = tetrahedralize(surface, o.tetgen);
@@ -255,45 +412,128 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     report << "auto: " << a.reason << "\n";
   } else {
     const auto t0 = Clock::now();
-    zero = resolve_constraints(o.min_specs, mesh, surface, "--min");
-    one = resolve_constraints(o.max_specs, mesh, surface, "--max");
+    zero = resolve_constraints(o.min_specs, mesh, surface, "--min", frame);
+    one = resolve_constraints(o.max_specs, mesh, surface, "--max", frame);
     constraints["mode"] = "manual";
     constraint_seconds = seconds_since(t0);
   }
   for (int v : zero)
     if (std::binary_search(one.begin(), one.end(), v))
       throw InputError("--min/--max: vertex " + std::to_string(v) + " is in both sets");
+  auto mesh_point = [&](int v) {
+    return v < static_cast<int>(input_points.size()) ? input_points[v] : frame.to_mesh(mesh.points[v]);
+  };
   for (const char* key : {"min", "max"}) {
     nlohmann::json list = nlohmann::json::array();
-    for (int v : (key[1] == 'i' ? zero : one)) list.push_back({{"vertex", v}, {"point", point_json(mesh.points[v])}});
+    for (int v : (key[1] == 'i' ? zero : one)) list.push_back({{"vertex", v}, {"point", point_json(mesh_point(v))}});
     constraints[key] = list;
-    report << key << " (f = " << (key[1] == 'i' ? 0 : 1) << "): vertices";
-    for (int v : (key[1] == 'i' ? zero : one)) report << " " << v;
-    report << "\n";
   }
+  // Pin regions (the method's V_B): a single pinned vertex makes f spike around it, so every surface vertex within
+  // the pin radius of a given vertex is pinned as well.
+  double diagonal = 0;
+  {
+    Point3 lo = surface.points[0], hi = surface.points[0];
+    for (const auto& p : surface.points)
+      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+    diagonal = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]) * frame.scale;
+  }
+  const double pin_radius = o.pin_radius >= 0 ? o.pin_radius : default_pin_radius * diagonal;
+  std::vector<char> on_surface(mesh.points.size(), 0);
+  for (const auto& t : surface.triangles)
+    for (int v : t) on_surface[v] = 1;
+  auto pin_region = [&](const std::vector<int>& seeds) {
+    std::vector<int> region;
+    const double r = pin_radius / frame.scale;
+    for (std::size_t v = 0; v < mesh.points.size(); ++v) {
+      if (!on_surface[v]) continue;
+      for (int s : seeds)
+        if (dist2(mesh.points[v], mesh.points[s]) <= r * r) {
+          region.push_back(static_cast<int>(v));
+          break;
+        }
+    }
+    return region;
+  };
+  zero = pin_region(zero);
+  one = pin_region(one);
+  for (int v : zero)
+    if (std::binary_search(one.begin(), one.end(), v))
+      throw InputError("--pin-radius: " + std::to_string(pin_radius) + " pins vertex " + std::to_string(v) +
+                       " to both f = 0 and f = 1 (choose a smaller radius)");
+  constraints["pin_radius"] = pin_radius;
+  constraints["pin_radius_rule"] = o.pin_radius >= 0 ? "given" : "0.02 x bounding-box diagonal";
+  constraints["pinned_min"] = zero.size();
+  constraints["pinned_max"] = one.size();
+  report << "pins: radius " << pin_radius << ", " << zero.size() << " vertices at f = 0, " << one.size() << " at f = 1\n";
 
   auto start = Clock::now();
   HarmonicOptions hopt;
   hopt.solver = o.solver;
-  const HarmonicResult harmonic = solve_harmonic(mesh, zero, one, hopt);
-  const double solve_seconds = seconds_since(start);
+  HarmonicResult harmonic = solve_harmonic(mesh, zero, one, hopt);
+  double solve_seconds = seconds_since(start);
+
+  // The pinned neighbourhoods: tets with a pinned corner. Levels go where f is free of them, (f_low, f_high): above
+  // every value of the tets at f = 0 and below every value of those at f = 1, so no level is spent on a pin.
+  std::vector<char> pinned(mesh.points.size(), 0);
+  for (int v : zero) pinned[v] = 1;
+  for (int v : one) pinned[v] = 1;
+  std::vector<char> pinned_tet;
+  double f_low = 0, f_high = 1;
+  auto find_free_range = [&] {
+    pinned_tet.assign(mesh.tets.size(), 0);
+    f_low = 0, f_high = 1;
+    for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+      const auto& tet = mesh.tets[t];
+      bool at_zero = false, at_one = false;
+      for (int v : tet) at_zero |= pinned[v] && harmonic.values[v] == 0, at_one |= pinned[v] && harmonic.values[v] == 1;
+      pinned_tet[t] = at_zero || at_one;
+      for (int v : tet) {
+        if (at_zero) f_low = std::max(f_low, harmonic.values[v]);
+        if (at_one) f_high = std::min(f_high, harmonic.values[v]);
+      }
+    }
+  };
+  find_free_range();
+  std::string tetgen_used = lower_extension(o.input) == ".mesh" ? "" : o.tetgen;
+  // No free range: TetGen's `Y` left a coarse surface's solid as cones to a few interior points (the bundled
+  // 162-vertex sphere: 320 tets around one centre). With the default switches, mesh again with a volume bound
+  // (diagonal^3 / 5000 in the unit frame) so the pins' tets stay near the pins.
+  if (!(f_low < f_high) && o.tetgen == default_tetgen_switches && lower_extension(o.input) != ".mesh") {
+    const auto t0 = Clock::now();
+    std::ostringstream refined;
+    refined << default_tetgen_switches << "a" << std::pow(diagonal / frame.scale, 3) / 5000;
+    tetgen_used = refined.str();
+    mesh = tetrahedralize(surface, tetgen_used);
+    load.tetrahedralize += seconds_since(t0);
+    report << "tet mesh refined (no level outside the pins' tets; TetGen " << refined.str() << "): " << mesh.points.size()
+           << " vertices, " << mesh.tets.size() << " tets\n";
+    pinned.resize(mesh.points.size(), 0);
+    start = Clock::now();
+    harmonic = solve_harmonic(mesh, zero, one, hopt);
+    solve_seconds += seconds_since(start);
+    find_free_range();
+  }
   report << "harmonic: residual " << harmonic.residual << ", free values in [" << harmonic.min_free << ", "
          << harmonic.max_free << "], " << harmonic.outside_range << " outside [0, 1], " << harmonic.interior_extrema
          << " interior local extrema";
   if (o.solver == Solver::cg) report << ", " << harmonic.iterations << " CG iterations";
   report << "\n";
+  if (!(f_low < f_high)) f_low = 0, f_high = 1;  // the neighbourhoods overlap in f: fall back to the whole range
+  report << "free range: levels in (" << f_low << ", " << f_high << "), outside the tets around pinned vertices\n";
 
   start = Clock::now();
   const FlowTracer tracer(mesh, harmonic.values);
   const std::size_t seeds = std::max<std::size_t>(1, o.flow_seeds);
+  const double epsilon = o.slices > 0 ? 0 : o.epsilon > 0 ? o.epsilon : diagonal / default_epsilon_divisor;
   EpsilonSpacing spacing;
   if (o.slices > 0) {
-    spacing.levels = uniform_levels(o.slices);
+    spacing.levels = uniform_levels(o.slices, f_low, f_high);
     if (static_cast<int>(spacing.levels.size()) > o.max_slices)
       throw InputError("--slices: " + std::to_string(o.slices) + " is more than --max-slices " + std::to_string(o.max_slices));
   } else {
-    spacing = epsilon_spacing(tracer, o.epsilon, o.max_slices, seeds);
-    if (spacing.levels.empty()) spacing.levels = {0.5};  // E longer than every flow line: one slice still
+    // From just above f = 0 when there is no free range: level 0 is the pinned set itself and seeds no flow line.
+    spacing = epsilon_spacing(tracer, epsilon / frame.scale, o.max_slices, seeds, f_low > 0 ? f_low : 1e-6, f_high);
+    if (spacing.levels.empty()) spacing.levels = {f_low / 2 + f_high / 2};  // E longer than every flow line: one slice
   }
   std::vector<double> levels = spacing.levels;
   std::vector<double> sorted_f = harmonic.values;
@@ -309,21 +549,55 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
       levels[i] = separate_level(sorted_f, planned[i], std::min(1e-7, room / 200));
     }
   }
-  // eps_i for the levels actually used: slice i to slice i+1, the last one to the top, and f = 0 to the first.
+  // A level just below and just above every critical value where the level's components or holes can change,
+  // halfway to the nearest other vertex value, so no uniform step can pass over a narrow critical band.
+  const std::vector<CriticalVertex> all_critical = critical_vertices(mesh, harmonic.values);
+  std::vector<CriticalVertex> critical;  // free vertices only: the pinned sets are the ends of the range
+  for (const auto& c : all_critical)
+    if (c.value > 0 && c.value < 1) critical.push_back(c);
+  const std::size_t regular_levels = levels.size();
+  struct Placed {
+    double value;
+    int critical_vertex;  // -1 for a regular level
+    bool below;           // just below the critical value (else just above)
+  };
+  std::vector<Placed> placed;
+  for (double u : levels) placed.push_back({u, -1, false});
+  for (const auto& c : critical) {
+    if (!changes_components_or_holes(c.kind) || c.value <= f_low || c.value >= f_high) continue;
+    const auto at = std::lower_bound(sorted_f.begin(), sorted_f.end(), c.value);
+    const auto past = std::upper_bound(sorted_f.begin(), sorted_f.end(), c.value);
+    const double lower = at == sorted_f.begin() ? 0 : *(at - 1), upper = past == sorted_f.end() ? 1 : *past;
+    placed.push_back({lower / 2 + c.value / 2, c.vertex, true});
+    placed.push_back({c.value / 2 + upper / 2, c.vertex, false});
+  }
+  std::stable_sort(placed.begin(), placed.end(), [](const Placed& a, const Placed& b) { return a.value < b.value; });
+  placed.erase(std::unique(placed.begin(), placed.end(), [](const Placed& a, const Placed& b) { return a.value == b.value; }),
+               placed.end());
+  levels.clear();
+  for (const auto& p : placed) levels.push_back(p.value);
+  if (static_cast<int>(levels.size()) > o.max_slices)
+    throw InputError("--max-slices: " + std::to_string(regular_levels) + " regular levels and " +
+                     std::to_string(levels.size() - regular_levels) + " around critical values exceed " +
+                     std::to_string(o.max_slices));
+  // eps_i for the levels actually used: slice i to slice i+1, the last one to the top of the free range, and its
+  // bottom to the first.
   const int n = static_cast<int>(levels.size());
   std::vector<FlowGap> gaps(n);
   tbb::task_arena flow_arena(o.threads > 0 ? o.threads : tbb::task_arena::automatic);
   flow_arena.execute([&] {
-    tbb::parallel_for(0, n, [&](int i) { gaps[i] = tracer.gap(levels[i], i + 1 < n ? levels[i + 1] : 1.0, seeds); });
+    tbb::parallel_for(0, n, [&](int i) { gaps[i] = tracer.gap(levels[i], i + 1 < n ? levels[i + 1] : f_high, seeds); });
   });
-  const FlowGap first_gap = tracer.gap(std::min(1e-6, levels[0] / 2), levels[0], seeds);
+  FlowGap first_gap = tracer.gap(f_low > 0 ? f_low : std::min(1e-6, levels[0] / 2), levels[0], seeds);
   const double flow_seconds = seconds_since(start);
+  first_gap.epsilon *= frame.scale;  // lengths in mesh space from here on
+  for (auto& g : gaps) g.epsilon *= frame.scale;
   double eps_min = first_gap.epsilon, eps_max = first_gap.epsilon;
   std::size_t stalled = first_gap.stalled;
   for (const auto& g : gaps) eps_min = std::min(eps_min, g.epsilon), eps_max = std::max(eps_max, g.epsilon), stalled += g.stalled;
-  report << "spacing: " << n << " levels, eps from f = 0 to the first " << first_gap.epsilon << ", eps_i in [" << eps_min
+  report << "spacing: " << n << " levels, eps from the bottom of the free range to the first " << first_gap.epsilon << ", eps_i in [" << eps_min
          << ", " << eps_max << "]";
-  if (o.epsilon > 0) report << " (target " << o.epsilon << ")";
+  if (epsilon > 0) report << " (target " << epsilon << ")";
   report << ", " << stalled << " of the traced flow lines stalled\n";
 
   fs::create_directories(o.output_dir, ec);
@@ -331,7 +605,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   if (o.force)  // remove what an earlier run wrote, so no stale slice stays behind
     for (const auto& entry : fs::directory_iterator(o.output_dir)) {
       const std::string name = entry.path().filename().string();
-      if (name == "manifest.json" || name.rfind("slice_", 0) == 0) fs::remove(entry.path(), ec);
+      if (name == "manifest.json" || name == "tet_mesh.ply" || name.rfind("slice_", 0) == 0) fs::remove(entry.path(), ec);
     }
 
   std::vector<nlohmann::json> slice_json(n);
@@ -339,6 +613,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   std::atomic<int> problems{0};
   std::mutex progress_mutex;
   std::vector<double> slice_seconds(n), flatten_seconds(n), fit_seconds(n), write_seconds(n);
+  std::vector<std::vector<LinkedComponent>> linked(n);
   const bool bar = o.progress || isatty(2);
   auto work = [&](int i) {
     auto t0 = Clock::now();
@@ -347,12 +622,24 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     nlohmann::json sj;
     sj["index"] = i;
     sj["value"] = levels[i];
+    if (placed[i].critical_vertex < 0) {
+      sj["placed"] = "regular";
+    } else {
+      sj["placed"] = placed[i].below ? "below_critical" : "above_critical";
+      sj["critical_vertex"] = placed[i].critical_vertex;
+    }
     sj["epsilon"] = gaps[i].epsilon;
     sj["epsilon_seeds"] = gaps[i].seeds;
     sj["epsilon_stalled"] = gaps[i].stalled;
     sj["components"] = nlohmann::json::array();
+    bool crosses_free_tet = false;
+    for (const auto& comp : comps)
+      for (int t : comp.mesh.tets) crosses_free_tet |= !pinned_tet[t];
+    sj["pinned_only"] = !crosses_free_tet;
     for (std::size_t j = 0; j < comps.size(); ++j) {
+      linked[i].push_back({comps[j].mesh.tets.front(), comps[j].holes()});
       ProcessedComponent pc = process_component(std::move(comps[j]), o.fit);
+      to_mesh_space(pc, frame);
       flatten_seconds[i] += pc.flatten_seconds;
       fit_seconds[i] += pc.fit_seconds;
       t0 = Clock::now();
@@ -372,11 +659,24 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
         if (!pc.lscm_failure.empty()) cj["lscm_failure"] = pc.lscm_failure;
       }
       if (pc.has_curve) {
-        fit::write_curve_json((fs::path(o.output_dir) / (std::string(stem) + ".json")).string(), pc.fit);
+        // The manifest names only curves gsm medial accepts: the written file goes through its loader (exact
+        // checks, certified simplicity), and a refused curve is removed.
+        const std::string curve_path = (fs::path(o.output_dir) / (std::string(stem) + ".json")).string();
+        fit::write_curve_json(curve_path, pc.fit);
+        try {
+          load_curve_file(curve_path);
+        } catch (const InputError& e) {
+          std::error_code ignored;
+          fs::remove(curve_path, ignored);
+          pc.has_curve = false;
+          pc.note = std::string("no curve: gsm medial refuses the fitted curve: ") + e.what();
+        }
+      }
+      cj["fit_tolerance"] = pc.fit.tolerance;
+      cj["control_points"] = pc.fit.control_points;
+      if (pc.has_curve) {
         cj["curve"] = std::string(stem) + ".json";
         cj["fit_error"] = pc.fit.max_error;
-        cj["fit_tolerance"] = pc.fit.tolerance;
-        cj["control_points"] = pc.fit.control_points;
       } else {
         cj["curve"] = nullptr;
         cj["fit_error"] = nullptr;
@@ -403,16 +703,41 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   arena.execute([&] { tbb::parallel_for(0, n, work); });
   const double parallel_seconds = seconds_since(start);
 
+  start = Clock::now();
+  const nlohmann::json events = link_components(mesh, harmonic.values, levels, critical, linked, arena);
+  for (int i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < linked[i].size(); ++j) {
+      auto& cj = slice_json[i]["components"][j];
+      cj["id"] = linked[i][j].id;
+      cj["prev"] = linked[i][j].prev;
+      cj["next"] = linked[i][j].next;
+    }
+  const double link_seconds = seconds_since(start);
+  start = Clock::now();
+  write_tet_mesh((fs::path(o.output_dir) / "tet_mesh.ply").string(), mesh, harmonic.values, mesh_point);
+  const double tet_write_seconds = seconds_since(start);
+  nlohmann::json critical_json = nlohmann::json::array();
+  for (const auto& c : critical)
+    critical_json.push_back({{"vertex", c.vertex}, {"point", point_json(mesh_point(c.vertex))}, {"value", c.value},
+                             {"kind", c.kind}, {"boundary", c.boundary}, {"lower_components", c.lower_components},
+                             {"upper_components", c.upper_components}});
+
+  int pinned_levels = 0;
+  for (const auto& sj : slice_json) pinned_levels += sj["pinned_only"].get<bool>();
+  report << "pinned levels: " << pinned_levels << " of " << n << " cross only tets around pinned vertices\n";
+
   nlohmann::json manifest;
   manifest["schema"] = "gsm.slices/1";
   manifest["input"] = o.input;
   manifest["constraints"] = constraints;
-  manifest["tet_mesh"] = {{"vertices", mesh.points.size()}, {"tets", mesh.tets.size()},
-                          {"tetgen", lower_extension(o.input) == ".mesh" ? "" : o.tetgen}};
+  manifest["tet_mesh"] = {{"file", "tet_mesh.ply"}, {"vertices", mesh.points.size()}, {"tets", mesh.tets.size()},
+                          {"tetgen", tetgen_used}};
   manifest["harmonic"] = {{"solver", o.solver == Solver::cg ? "cg" : "cholmod"}, {"residual", harmonic.residual},
                           {"min_free", harmonic.min_free}, {"max_free", harmonic.max_free},
                           {"outside_range", harmonic.outside_range}, {"interior_extrema", harmonic.interior_extrema}};
-  manifest["spacing"] = {{"mode", o.slices > 0 ? "slices" : "epsilon"},
+  manifest["spacing"] = {{"mode", o.slices > 0 ? "slices" : o.epsilon > 0 ? "epsilon" : "default_epsilon"},
+                         {"free_range", {f_low, f_high}},
+                         {"pinned_levels", pinned_levels},
                          {"epsilon_definition", "longest traced gradient-flow line from slice i to slice i+1 (docs/slices.md)"},
                          {"seeds_per_level", seeds},
                          {"epsilon_first", first_gap.epsilon},
@@ -420,7 +745,9 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
                          {"epsilon_max", eps_max},
                          {"stalled_lines", stalled}};
   if (o.slices > 0) manifest["spacing"]["count"] = o.slices;
-  else manifest["spacing"]["target"] = o.epsilon;
+  else manifest["spacing"]["target"] = epsilon;
+  manifest["critical"] = critical_json;
+  manifest["events"] = events;
   manifest["slices"] = slice_json;
   {
     const std::string path = (fs::path(o.output_dir) / "manifest.json").string();
@@ -431,13 +758,17 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
 
   std::size_t components = 0;
   for (const auto& sj : slice_json) components += sj["components"].size();
+  std::size_t critical_levels = 0;
+  for (const auto& c : critical) critical_levels += changes_components_or_holes(c.kind);
+  report << "critical: " << critical.size() << " free critical vertices, " << critical_levels
+         << " where components or holes can change (a level just below and above each); " << events.size() << " events\n";
   report << "slices: " << n << " levels, " << components << " components, " << problems << " without a fitted curve or with a note\n";
   if (o.timings) {
     auto sum = [](const std::vector<double>& v) { double s = 0; for (double x : v) s += x; return s; };
     report << "timing read " << load.read << "\ntiming validate " << load.validate << "\ntiming tetrahedralize "
            << load.tetrahedralize << "\ntiming constraints " << constraint_seconds << "\ntiming solve " << solve_seconds << "\ntiming flow " << flow_seconds << "\ntiming slice " << sum(slice_seconds)
            << "\ntiming flatten " << sum(flatten_seconds) << "\ntiming fit " << sum(fit_seconds) << "\ntiming write "
-           << sum(write_seconds) << "\ntiming slices_wall " << parallel_seconds << "\ntiming total_wall " << seconds_since(wall)
+           << sum(write_seconds) << "\ntiming link " << link_seconds << "\ntiming write_tet_mesh " << tet_write_seconds << "\ntiming slices_wall " << parallel_seconds << "\ntiming total_wall " << seconds_since(wall)
            << "\n";
   }
   return problems;

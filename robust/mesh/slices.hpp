@@ -21,13 +21,19 @@ struct LoadTimes {
 };
 TetMesh load_tet_mesh(const std::string& path, const std::string& tetgen_switches, SurfaceMesh& surface, LoadTimes* times = nullptr);
 
-// Each spec is a vertex id (0-based, tet-mesh numbering = input file numbering) or a point "x,y,z" that picks
-// the nearest surface vertex. `option` names the option in error messages. Result sorted, duplicates removed.
+// Each spec is a surface vertex id (0-based, tet-mesh numbering = input file numbering) or a point "x,y,z" in mesh
+// space that picks the nearest surface vertex; `mesh` is in `frame`. `option` names the option in error messages.
+// Result sorted, duplicates removed.
 std::vector<int> resolve_constraints(const std::vector<std::string>& specs, const TetMesh& mesh,
-                                     const SurfaceMesh& surface, const std::string& option);
+                                     const SurfaceMesh& surface, const std::string& option, const Similarity& frame = {});
 
-// Levels i/(N+1), i = 1..N.
-std::vector<double> uniform_levels(int count);
+// Levels lo + (hi - lo) i/(N+1), i = 1..N.
+std::vector<double> uniform_levels(int count, double lo = 0, double hi = 1);
+
+// Default --pin-radius: this fraction of the bounding-box diagonal.
+inline constexpr double default_pin_radius = 0.02;
+// Default spacing when neither --slices nor --epsilon is given: --epsilon = diagonal / this.
+inline constexpr double default_epsilon_divisor = 32;
 
 // Moves c by small steps until no value of f is within delta of it, so no slice vertex sits on (or within a
 // relative delta of) a tet vertex; `sorted_f` is f sorted. Returns c when no such level is found nearby.
@@ -38,6 +44,7 @@ struct ProcessedComponent {
   Flattening flat;               // empty uv when not flattened; flat.method says which map was kept
   std::size_t lscm_flipped = 0;  // flips of the LSCM map when the convex fallback replaced it
   std::string lscm_failure;      // why LSCM gave no map, when it did not
+  std::vector<Point2> boundary;  // the fitted polyline: the outer boundary in uv (unit frame)
   fit::FitResult fit;            // valid when has_curve
   bool has_curve = false;
   std::string note;              // why no curve, when there is none
@@ -52,7 +59,8 @@ struct SlicesOptions {
   std::vector<std::string> min_specs, max_specs;
   bool automatic = false;
   int slices = 0;        // > 0: uniform levels
-  double epsilon = 0;    // > 0: flow-length spacing (epsilon_spacing in flow.hpp)
+  double epsilon = 0;    // > 0: flow-length spacing (epsilon_spacing in flow.hpp); neither: the default epsilon
+  double pin_radius = -1;  // surface vertices this close to a --min/--max vertex are pinned too; < 0: default
   std::size_t flow_seeds = default_flow_seeds;  // flow lines traced per level for eps_i
   int max_slices = 2000; // an --epsilon that needs more levels is an input error
   Solver solver = Solver::cg;

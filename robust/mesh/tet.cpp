@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <unordered_map>
@@ -65,9 +66,18 @@ TetMesh read_medit(const std::string& path) {
   TetMesh mesh;
   std::string word;
   bool saw_header = false;
-  auto read_count = [&](const char* block) {
+  std::error_code ec;
+  const auto file_size = std::filesystem::file_size(path, ec);
+  // Every number takes at least two bytes (a digit and a separator): a count the rest of the file cannot hold is
+  // refused before anything is allocated for it.
+  auto read_count = [&](const char* block, int numbers_per_entry) {
     long n = -1;
     if (!(file >> n) || n < 0) throw InputError(path + ": bad count in block " + block);
+    const long double need = 2.0L * numbers_per_entry * n;
+    if (need > file_size)
+      throw InputError(path + ": block " + block + " claims " + std::to_string(n) + " entries, which need at least " +
+                       std::to_string(static_cast<unsigned long long>(need)) + " bytes; the file has " +
+                       std::to_string(file_size));
     return n;
   };
   while (file >> word) {
@@ -80,7 +90,7 @@ TetMesh read_medit(const std::string& path) {
     }
     if (word == "End") break;
     if (word == "Vertices") {
-      const long n = read_count("Vertices");
+      const long n = read_count("Vertices", 4);
       mesh.points.resize(n);
       for (long i = 0; i < n; ++i) {
         std::string x[3];
@@ -101,7 +111,7 @@ TetMesh read_medit(const std::string& path) {
         {"Ridges", 1}, {"RequiredVertices", 1}, {"RequiredEdges", 1}, {"RequiredTriangles", 1}, {"Hexahedra", 9}};
     const auto it = ints_per_entry.find(word);
     if (it == ints_per_entry.end()) throw InputError(path + ": unknown Medit keyword '" + word + "'");
-    const long n = read_count(word.c_str());
+    const long n = read_count(word.c_str(), it->second);
     if (word == "Tetrahedra") {
       mesh.tets.resize(n);
       for (long t = 0; t < n; ++t) {
@@ -172,5 +182,33 @@ void finish_tet_mesh(TetMesh& mesh, const std::string& origin) {
 }
 
 SurfaceMesh boundary_surface(const TetMesh& mesh) { return {mesh.points, mesh.boundary_faces}; }
+
+std::vector<std::array<int, 4>> face_neighbours(const TetMesh& mesh) {
+  // Sort (face key, tet, corner) and pair equal keys.
+  std::vector<std::array<int, 4>> neighbour(mesh.tets.size());
+  struct Entry {
+    std::array<int, 3> key;
+    int tet, corner;
+  };
+  std::vector<Entry> faces;
+  faces.reserve(4 * mesh.tets.size());
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    for (int k = 0; k < 4; ++k) {
+      std::array<int, 3> key;
+      for (int j = 0, m = 0; j < 4; ++j)
+        if (j != k) key[m++] = mesh.tets[t][j];
+      std::sort(key.begin(), key.end());
+      faces.push_back({key, static_cast<int>(t), k});
+    }
+  std::sort(faces.begin(), faces.end(), [](const Entry& x, const Entry& y) { return x.key < y.key; });
+  for (auto& nb : neighbour) nb = {-1, -1, -1, -1};
+  for (std::size_t i = 0; i + 1 < faces.size(); ++i)
+    if (faces[i].key == faces[i + 1].key) {
+      neighbour[faces[i].tet][faces[i].corner] = faces[i + 1].tet;
+      neighbour[faces[i + 1].tet][faces[i + 1].corner] = faces[i].tet;
+      ++i;
+    }
+  return neighbour;
+}
 
 }  // namespace gsm::mesh
