@@ -78,6 +78,11 @@ target_compile_definitions(gsm_doctest_main PUBLIC
 file(GLOB test_sources CONFIGURE_DEPENDS oracle_tests/test_*.cpp)
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
+  # doctest_discover_tests splits a test name at ';' into two ctest entries that run nothing and pass.
+  file(STRINGS ${source} semicolon_names REGEX "TEST_CASE\\(\"[^\"]*;")
+  if(semicolon_names)
+    message(FATAL_ERROR "${source}: a TEST_CASE name contains ';' (ctest would split it and run nothing): ${semicolon_names}")
+  endif()
   add_executable(${name} ${source})
   # Link only what a suite needs, so one half-built module does not hold back the others' tests.
   if(name MATCHES "^test_(mesh|slices)")

@@ -112,7 +112,7 @@ TEST_CASE("a radius error is radius_error, not a wrong type") {
     }
 }
 
-TEST_CASE("feet: count, parameter and point are compared; a parameter is compared modulo the period") {
+TEST_CASE("feet: count, parameter and point are compared: a parameter is compared modulo the period") {
   const fs::path dir = scratch("feet");
   const json exact = dumbbell_points(dir);
   auto planted = [&](const std::string& id, auto&& change) {
@@ -183,7 +183,7 @@ TEST_CASE("a missing point is reported with the exact point's center, radius and
   CHECK(c.err.find("; 6 matched, 1 missing;") != std::string::npos);
 }
 
-TEST_CASE("an extra candidate point is a disagreement; one in a degenerate region is unverified, not a disagreement") {
+TEST_CASE("an extra candidate point is a disagreement: one in a degenerate region is unverified, not a disagreement") {
   const fs::path dir = scratch("extra");
   json doc = dumbbell_points(dir);
   json bogus = point(doc, "J0");
@@ -223,7 +223,7 @@ TEST_CASE("an extra candidate point is a disagreement; one in a degenerate regio
   CHECK(reported);
 }
 
-TEST_CASE("--types: a junction-only candidate is checked on junctions; other types are refused unless ignored") {
+TEST_CASE("--types: a junction-only candidate is checked on junctions: other types are refused unless ignored") {
   const fs::path dir = scratch("types");
   const json exact = dumbbell_points(dir);
   json junctions = exact;
@@ -275,7 +275,7 @@ json edge_verdict(const Checked& c, const std::string& a, const std::string& b) 
 
 }  // namespace
 
-TEST_CASE("edges: sampled edges are compared in geometry, each edge reported; another sampling of the same curve agrees") {
+TEST_CASE("edges: sampled edges are compared in geometry, each edge reported: another sampling of the same curve agrees") {
   const fs::path dir = scratch("edges");
   REQUIRE(run_cli("medial --edges " + dumbbell + " -o " + (dir / "exact.json").string()).exit_code == 0);
   const json exact = json::parse(slurp(dir / "exact.json"));

@@ -64,7 +64,7 @@ TEST_CASE("gsm check: exit 0 on agreement, 1 on disagreement with a report, 2 on
               "degree");
 }
 
-TEST_CASE("gsm golden: curve, exact result and provenance with the input's SHA-256; never overwrites silently") {
+TEST_CASE("gsm golden: curve, exact result and provenance with the input's SHA-256: never overwrites silently") {
   const fs::path dir = scratch("golden");
   const std::string curve = fixture("curves/ellipse-two-ends-one-sink.curve.json");
   REQUIRE(run_cli("golden " + curve + " -o " + dir.string()).exit_code == 0);
@@ -120,7 +120,7 @@ TEST_CASE("gsm midstructure: a dumbbell keeps its five edges at a small epsilon 
   CHECK(c["nodes"][0]["type"] == "centroid");
 }
 
-TEST_CASE("gsm fit: a bundled MPEG-7 silhouette becomes a valid curve; bad shapes are refused") {
+TEST_CASE("gsm fit: a bundled MPEG-7 silhouette becomes a valid curve: bad shapes are refused") {
   const fs::path dir = scratch("fit");
   const auto r = run_cli("fit " + fixture("shapes/mpeg7/Heart-1.ctx") + " -o " + (dir / "heart.curve.json").string());
   INFO(r.err);

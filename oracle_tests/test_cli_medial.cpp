@@ -108,7 +108,7 @@ TEST_CASE("--limit sets a budget of the exact solver, the result echoes every li
   }
 }
 
-TEST_CASE("exact mode refuses a degree above max_degree with exit 2, naming the limit; fast mode solves it") {
+TEST_CASE("exact mode refuses a degree above max_degree with exit 2, naming the limit: fast mode solves it") {
   const std::string curve = std::string(GSM_FIXTURES) + "/bench/degree12-20-spans-star.curve.json";
   const CliRun exact = run_cli("medial " + curve + " --limit max_degree=11");
   CHECK(exact.exit_code == 2);
@@ -124,7 +124,7 @@ TEST_CASE("exact mode refuses a degree above max_degree with exit 2, naming the 
   CHECK(medial_result_from_json_text(fast.out, "stdout").points.size() > 0);
 }
 
-TEST_CASE("far from the origin: exact mode certifies the one sink; fast mode refuses with exit 2 and a reason") {
+TEST_CASE("far from the origin: exact mode certifies the one sink: fast mode refuses with exit 2 and a reason") {
   const std::string curve = std::string(GSM_FIXTURES) + "/curves/ellipse-translated-1e12-x-one-sink.curve.json";
   const CliRun exact = run_cli("medial " + curve);
   REQUIRE(exact.exit_code == 0);
