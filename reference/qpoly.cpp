@@ -66,14 +66,31 @@ QPoly primitive(QPoly p) {
   for (auto& x : p.c) x *= factor;
   return p;
 }
+
+// The remainder of a by b (integer coefficients) times a positive integer: lc(b)^2k multiples of a are reduced by
+// integer multiples of b, so no coefficient is ever a fraction. Same sign as the true remainder, as lc(b)^2 > 0.
+QPoly positive_pseudo_remainder(const QPoly& a, const QPoly& b) {
+  std::vector<Rational> r = a.c;
+  const std::size_t nb = b.c.size();
+  const mpz_class lead = b.leading().get_num(), lead2 = lead * lead;
+  while (r.size() >= nb) {
+    const mpz_class top = r.back().get_num();
+    const std::size_t shift = r.size() - nb;
+    // r <- lead^2 r - top lead x^shift b: the top coefficient cancels; scaling by lead^2 keeps the sign.
+    for (auto& x : r) x *= lead2;
+    for (std::size_t i = 0; i < nb; ++i) r[shift + i] -= Rational(top * lead) * b.c[i];
+    r.pop_back();
+    while (!r.empty() && r.back() == 0) r.pop_back();
+  }
+  return QPoly(std::move(r));
+}
 }  // namespace
 
 QPoly monic_gcd(QPoly a, QPoly b) {
   a = primitive(std::move(a));
   b = primitive(std::move(b));
   while (!b.is_zero()) {
-    QPoly q, r;
-    divide(a, b, q, r);
+    QPoly r = positive_pseudo_remainder(a, b);
     a = std::move(b);
     b = primitive(std::move(r));
   }
@@ -93,19 +110,30 @@ int sign(const Rational& q) { return sgn(q); }
 namespace {
 std::vector<QPoly> sturm_sequence(const QPoly& p) {
   std::vector<QPoly> seq{primitive(p), primitive(p.derivative())};
-  while (!seq.back().is_zero()) {
-    QPoly q, r;
-    divide(seq[seq.size() - 2], seq.back(), q, r);
-    seq.push_back(primitive(Rational(-1) * r));
-  }
+  while (!seq.back().is_zero())
+    seq.push_back(primitive(Rational(-1) * positive_pseudo_remainder(seq[seq.size() - 2], seq.back())));
   seq.pop_back();
   return seq;
+}
+
+// Sign of f(s) for f with integer coefficients (the primitive sequences below): s = a / b with b > 0, so it is
+// the sign of b^d f(a / b) = sum c_k a^k b^(d-k), evaluated by Horner in integers (no rational canonicalisation).
+int sign_at(const QPoly& f, const Rational& s) {
+  if (f.is_zero()) return 0;
+  const mpz_class& a = s.get_num();
+  const mpz_class& b = s.get_den();
+  mpz_class h = f.c.back().get_num(), b_power = 1;
+  for (std::size_t k = f.c.size() - 1; k-- > 0;) {
+    b_power *= b;
+    h = h * a + f.c[k].get_num() * b_power;
+  }
+  return sgn(h);
 }
 
 int sign_variations(const std::vector<QPoly>& seq, const Rational& s) {
   int count = 0, last = 0;
   for (const auto& f : seq) {
-    const int v = sign(f(s));
+    const int v = sign_at(f, s);
     if (v == 0) continue;
     if (last != 0 && v != last) ++count;
     last = v;
