@@ -93,7 +93,7 @@ TEST_CASE("--limit sets a budget of the exact solver, the result echoes every li
   const CliRun plain = run_cli("medial " + curve);
   REQUIRE(plain.exit_code == 0);
   CHECK(plain.out.find("\"limits\"") != std::string::npos);
-  CHECK(plain.out.find("\"junction_boxes_per_triple\": 250000") != std::string::npos);
+  CHECK(plain.out.find("\"junction_boxes_per_triple\": 2000000") != std::string::npos);
   const CliRun raised = run_cli("medial " + curve + " --limit junction_boxes_per_triple=900000 --limit fallback_bits=256");
   REQUIRE(raised.exit_code == 0);
   CHECK(raised.out.find("\"junction_boxes_per_triple\": 900000") != std::string::npos);

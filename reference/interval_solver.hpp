@@ -20,9 +20,9 @@ struct ExactLimits {
   long dc_degenerate_boxes = 64;                // undecided boxes kept per span pair before the pair is given up
   double dc_double_cap = 1.0 / (1 << 30);       // box width at which double intervals hand over to MPFI
   double dc_mpfi_cap = 1e-24;                   // box width at which MPFI gives up (degenerate)
-  long junction_boxes_per_triple = 250000;      // junction search boxes per span triple ...
+  long junction_boxes_per_triple = 2000000;     // junction search boxes per span triple ...
   long junction_boxes_per_late_triple = 4000;   // ... and per triple once junction_boxes_early have been spent
-  long junction_boxes_early = 4000000;
+  long junction_boxes_early = 6000000;
   long junction_degenerate_boxes = 4096;        // undecided boxes in one junction search before it is given up
   long junction_degenerate_per_triple = 64;     // undecided boxes kept per span triple
   double junction_double_cap = 1.0 / (1 << 28);
