@@ -108,7 +108,7 @@ struct DegCluster {
   std::vector<Ivl> w;
   std::string reason;
   bool disk = false;
-  Ivl cx, cy, r;
+  Ivl cx{}, cy{}, r{};
   int merged = 1;
   Vec2 approx{};        // the cluster's own plain-double estimate of its center and radius (before merging)
   double approx_r = 0;
@@ -161,11 +161,11 @@ struct Assembler {
   const LoadedCurve& curve;
   SolverContext& ctx;
   const UnitFrame& to_input;  // for coordinates in messages only
-  Precision prec;
-  MedialResult result;
+  Precision prec{};
+  MedialResult result{};
   // Tightened proofs kept so far, per system. Proofs from overlapping search boxes may prove one root twice; the
   // searches drop most such pairs, and this catches the rest once the K boxes are tight.
-  std::vector<RootRecord> proven_dc, proven_jn;
+  std::vector<RootRecord> proven_dc{}, proven_jn{};
 
   enum class Proof { first, duplicate, unseparated };
   Proof classify(std::vector<RootRecord>& proven, const RootRecord& root) {

@@ -124,7 +124,7 @@ struct LinkedComponent {
   int tet = -1;  // a tet it was cut from: its band component on either side
   int holes = 0;
   int id = -1;
-  std::vector<int> prev, next;
+  std::vector<int> prev{}, next{};
 };
 
 // Ids, prev/next and events from the bands between consecutive levels (band_components). A component keeps the id
