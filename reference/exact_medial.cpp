@@ -293,8 +293,7 @@ struct Assembler {
     // Role from the local model: S = sum κi / (1 - r κi).
     Mp S(0.0);
     for (const CurvePoint2<Mp>* f : {&a, &b}) {
-      const Mp sp2 = sqr(f->tx) + sqr(f->ty);
-      const Mp kappa = (f->tx * f->ay - f->ty * f->ax) / (sp2 * sqrt(sp2));
+      const Mp kappa = curvature(*f);
       const Mp q = Mp(1.0) - r * kappa;
       if (lower(q) <= 0) {
         p.status = Status::degenerate;

@@ -114,6 +114,17 @@ CurvePoint<T> eval_point(const CurveTable<I>& tab, const T& w) {
   return out;
 }
 
+// Signed curvature κ = (x'y'' - y'x'') / |C'|^3 from C_u and C_uu (any interval or dual type).
+template <class T>
+T curvature(const T& tx, const T& ty, const T& ax, const T& ay) {
+  const T sp2 = sqr(tx) + sqr(ty);
+  return (tx * ay - ty * ax) / (sp2 * sqrt(sp2));
+}
+template <class T>
+T curvature(const CurvePoint2<T>& q) {
+  return curvature(q.tx, q.ty, q.ax, q.ay);
+}
+
 template <class I, class T>
 CurvePoint2<T> eval_point2(const CurveTable<I>& tab, const T& w) {
   bool first = true;

@@ -25,17 +25,14 @@ CenterDerivatives<I> center_derivatives(const CurveTable<I>& tab, const I& W, co
   for_each_piece<I>(W, tab.n, [&](int j, long, const I& S) {
     const D s = D::variable(S, 0);
     const D tx = horner(tab.du[j][0], s), ty = horner(tab.du[j][1], s);
-    const D ax = horner(tab.duu[j][0], s), ay = horner(tab.duu[j][1], s);
-    const D sp2 = sqr(tx) + sqr(ty);
-    const D kappa = (tx * ay - ty * ax) / (sp2 * sqrt(sp2));
+    const D kappa = curvature(tx, ty, horner(tab.duu[j][0], s), horner(tab.duu[j][1], s));
     const I m = mid_point(S);
-    const I mtx = horner(tab.du[j][0], m), mty = horner(tab.du[j][1], m);
-    const I msp2 = sqr(mtx) + sqr(mty);
-    const I kappa_mid = (mtx * horner(tab.duu[j][1], m) - mty * horner(tab.duu[j][0], m)) / (msp2 * sqrt(msp2));
+    const I kappa_mid = curvature(horner(tab.du[j][0], m), horner(tab.du[j][1], m), horner(tab.duu[j][0], m),
+                                  horner(tab.duu[j][1], m));
     I k;  // both enclose κ(S); an empty intersection (only from non-finite values) keeps the natural one
     if (!intersect(kappa.v, kappa_mid + kappa.d[0] * (S - m), k)) k = kappa.v;
     const I factor = I(1.0) - r * k;
-    const I len = sqrt(sp2.v);
+    const I len = sqrt(sqr(tx.v) + sqr(ty.v));
     const CenterDerivatives<I> c{factor * horner(tab.pos[j][0], s).d[0], factor * horner(tab.pos[j][1], s).d[0],
                                  -ty.v / len, tx.v / len};
     out = first ? c : CenterDerivatives<I>{hull(out.cwx, c.cwx), hull(out.cwy, c.cwy), hull(out.nx, c.nx),
@@ -222,10 +219,7 @@ void compute_cell_caps(SolverContext& ctx) {
 template <class I>
 bool too_curved(const CurveTable<I>& tab, const I& W, const I& R) {
   if (!(lower(R) > 0)) return false;
-  const CurvePoint2<I> q = eval_point2(tab, W);
-  const I sp2 = sqr(q.tx) + sqr(q.ty);
-  const I kappa = (q.tx * q.ay - q.ty * q.ax) / (sp2 * sqrt(sp2));
-  return lower(I(lower(R)) * kappa) > 1.0;
+  return lower(I(lower(R)) * curvature(eval_point2(tab, W))) > 1.0;
 }
 
 // Three close feet (a short, possibly wiggly stretch): a curve point strictly inside the smallest candidate disk
@@ -274,8 +268,7 @@ bool osculating_radius(const CurveTable<I>& tab, const I& H, I& R) {
   const CurvePoint2<I> q = eval_point2(tab, H);
   const double ex = mid(q.tx), ey = mid(q.ty);
   if (!(lower(q.tx * I(ex) + q.ty * I(ey)) > 0)) return true;  // tangent turns too much: no information
-  const I sp2 = sqr(q.tx) + sqr(q.ty);
-  const I kappa = (q.tx * q.ay - q.ty * q.ax) / (sp2 * sqrt(sp2));
+  const I kappa = curvature(q);
   if (upper(kappa) <= 0) return false;  // r κ(ξ) = 1 needs κ > 0
   if (lower(kappa) <= 0) {
     // Only κ(ξ) <= max κ is known: r >= 1 / max κ.
