@@ -358,8 +358,9 @@ Why pair_exclude(SolverContext& ctx, const I& W1, const I& W2) {
   const Why w = pair_radius(f1, f2, R);
   if (w != Why::keep) return w;
   const int n = tab.n;
-  if (near_pair(W1, W2, n) && !osculating_radius(tab, cyclic_hull(W1, W2, n), R)) return Why::radius;
-  if (too_few_vertices(tab, cyclic_hull(W1, W2, n), 2)) return Why::vertex;
+  const I H = cyclic_hull(W1, W2, n);
+  if (near_pair(W1, W2, n) && !osculating_radius(tab, H, R)) return Why::radius;
+  if (too_few_vertices(tab, H, 2)) return Why::vertex;
   {
     using D = Dual<2, I>;
     const std::array<I, 2> W{W1, W2}, m{mid_point(W1), mid_point(W2)};
@@ -439,13 +440,14 @@ Why triple_exclude(SolverContext& ctx, const Box<I, 3>& W, I& R) {
     }
   for (int i = 0; i < 3; ++i)
     for (int j = i + 1; j < 3; ++j) {
+      const I H = cyclic_hull(W[i], W[j], n);
       if (near_pair(W[i], W[j], n)) {
         if (divided_difference_excludes(tab, W[i], W[j], R)) return Why::cone;
         // No maximal disk touches a stretch of strictly monotone curvature (κ > 0) twice (Tait–Kneser: the
         // osculating circles there are nested, the disk lies in the smaller one and would have to reach the larger).
-        if (kappa_sign_changes(tab, cyclic_hull(W[i], W[j], n)) == 0) return Why::monotone;
+        if (kappa_sign_changes(tab, H) == 0) return Why::monotone;
       }
-      if (too_few_vertices(tab, cyclic_hull(W[i], W[j], n), 2)) return Why::vertex;
+      if (too_few_vertices(tab, H, 2)) return Why::vertex;
       const I ex = f[i].p.x + R * f[i].nx - f[j].p.x - R * f[j].nx;
       const I ey = f[i].p.y + R * f[i].ny - f[j].p.y - R * f[j].ny;
       if (!has_zero(ex) || !has_zero(ey)) return Why::equations;
