@@ -15,59 +15,143 @@ if(CCACHE_PROGRAM)
       ${CCACHE_PROGRAM})
 endif()
 
-set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
-find_package(CGAL REQUIRED COMPONENTS Core)
-find_package(Eigen3 REQUIRED)
-include(CGAL_Eigen3_support)
-find_package(doctest REQUIRED)
+option(GSM_BUILD_MESH "the mesh pipeline (gsm slices) and its CGAL / TetGen / CHOLMOD / TBB dependencies" ON)
+option(GSM_BUILD_TESTS "the doctest suites under oracle_tests/" ON)
+option(GSM_WERROR "treat warnings as errors (on in ./scripts/test and CI; off for consumers)" OFF)
+
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(TBB REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
 find_library(GMPXX_LIBRARY gmpxx REQUIRED)
 find_library(MPFR_LIBRARY mpfr REQUIRED)
 find_library(MPFI_LIBRARY mpfi REQUIRED)
-find_library(TET_LIBRARY tet REQUIRED)
-find_path(TET_INCLUDE_DIR tetgen.h REQUIRED)
-find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
-find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+if(GSM_BUILD_MESH)
+  set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+  find_package(CGAL REQUIRED COMPONENTS Core)
+  find_package(Eigen3 REQUIRED)
+  include(CGAL_Eigen3_support)
+  find_package(TBB REQUIRED)
+  find_library(TET_LIBRARY tet REQUIRED)
+  find_path(TET_INCLUDE_DIR tetgen.h REQUIRED)
+  find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+  find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+endif()
 
-add_compile_options(-Wall -Wextra)
+# Warnings are this project's business, not its consumers': flags on the targets below only, never exported.
+set(GSM_WARNINGS -Wall -Wextra $<$<BOOL:${GSM_WERROR}>:-Werror>)
 
-# Every directory is one library; sources are globbed so adding a file needs no CMake edit.
+# Installed headers keep their folder (reference/curve.hpp): consumers write #include "reference/curve.hpp".
 function(gsm_library name)
-  file(GLOB sources CONFIGURE_DEPENDS ${ARGN})
-  add_library(${name} STATIC ${sources})
-  target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR})
+  add_library(${name} STATIC ${ARGN})
+  string(REPLACE "gsm_" "" module ${name})
+  add_library(gsm::${module} ALIAS ${name})
+  set_target_properties(${name} PROPERTIES EXPORT_NAME ${module})
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}> $<INSTALL_INTERFACE:include/gsm>)
+  target_compile_options(${name} PRIVATE ${GSM_WARNINGS})
 endfunction()
 
-# Exact path: rationals, certified intervals, exact topology.
-gsm_library(gsm_reference reference/*.cpp)
+# Exact path: rationals, certified intervals, exact topology, the checker; and the shared vocabulary.
+gsm_library(gsm_reference
+  reference/checker.cpp
+  reference/curve_input.cpp
+  reference/distance_critical.cpp
+  reference/edge_refinement.cpp
+  reference/end_points.cpp
+  reference/exact_medial.cpp
+  reference/explain_log.cpp
+  reference/interval.cpp
+  reference/interval_curve.cpp
+  reference/interval_solver.cpp
+  reference/json_exact.cpp
+  reference/junctions.cpp
+  reference/maximality.cpp
+  reference/medial_result.cpp
+  reference/medial_topology.cpp
+  reference/output_file.cpp
+  reference/qpoly.cpp
+  reference/rational.cpp
+  reference/sha256.cpp
+  reference/simplicity.cpp
+  reference/unit_frame.cpp)
 target_link_libraries(gsm_reference PUBLIC nlohmann_json::nlohmann_json ${MPFI_LIBRARY} ${MPFR_LIBRARY}
                       ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 target_compile_definitions(gsm_reference PUBLIC CGAL_USE_MPFI)
 
-# Fast double-precision path.
-gsm_library(gsm_robust robust/*.cpp robust/fit/*.cpp)
+# Fast double-precision path, tracing, fitting, rendering.
+gsm_library(gsm_robust
+  robust/curve_eval.cpp
+  robust/fast_medial.cpp
+  robust/fit/periodic_fit.cpp
+  robust/medial_graph.cpp
+  robust/medial_trace.cpp
+  robust/midstructure.cpp
+  robust/render_svg.cpp
+  robust/shape_fit.cpp
+  robust/shape_input.cpp)
 target_link_libraries(gsm_robust PUBLIC gsm_reference)
 
-# Mesh pipeline: validation, TetGen, harmonic function, slices, LSCM (the CGAL-heavy part).
-gsm_library(gsm_mesh robust/mesh/*.cpp)
-target_include_directories(gsm_mesh PUBLIC ${TET_INCLUDE_DIR} ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(gsm_mesh PUBLIC gsm_robust CGAL::CGAL CGAL::Eigen3_support TBB::tbb ${TET_LIBRARY}
-                      ${CHOLMOD_LIBRARY})
+set(cli_sources
+  robust/cli/cmd_bench.cpp
+  robust/cli/cmd_check.cpp
+  robust/cli/cmd_explain.cpp
+  robust/cli/cmd_fit.cpp
+  robust/cli/cmd_golden.cpp
+  robust/cli/cmd_medial.cpp
+  robust/cli/cmd_midstructure.cpp
+  robust/cli/cmd_render.cpp
+  robust/cli/main.cpp
+  robust/cli/output_contract.cpp)
 
-file(GLOB cli_sources CONFIGURE_DEPENDS robust/cli/*.cpp)
+if(GSM_BUILD_MESH)
+  # Mesh pipeline: validation, TetGen, harmonic function, slices, LSCM (the CGAL-heavy part).
+  gsm_library(gsm_mesh
+    robust/mesh/flow.cpp
+    robust/mesh/harmonic.cpp
+    robust/mesh/level_set.cpp
+    robust/mesh/lscm.cpp
+    robust/mesh/skeleton.cpp
+    robust/mesh/slices.cpp
+    robust/mesh/surface_io.cpp
+    robust/mesh/tet.cpp
+    robust/mesh/topology.cpp)
+  target_include_directories(gsm_mesh PUBLIC ${TET_INCLUDE_DIR} ${CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(gsm_mesh PUBLIC gsm_robust CGAL::CGAL CGAL::Eigen3_support TBB::tbb ${TET_LIBRARY} ${CHOLMOD_LIBRARY})
+  list(APPEND cli_sources robust/cli/cmd_slices.cpp)
+endif()
+
+# Commands register themselves, so leaving out the mesh commands' sources leaves them out of the CLI.
 add_executable(gsm ${cli_sources})
-target_link_libraries(gsm PRIVATE gsm_mesh CLI11::CLI11)
+target_link_libraries(gsm PRIVATE $<IF:$<BOOL:${GSM_BUILD_MESH}>,gsm_mesh,gsm_robust> CLI11::CLI11)
 target_compile_definitions(gsm PRIVATE GSM_VERSION="${PROJECT_VERSION}")
+target_compile_options(gsm PRIVATE ${GSM_WARNINGS})
+
+# find_package(gsm) for other implementations' test suites: gsm::reference (the exact path and the checker) and
+# gsm::robust (the fast path), with their headers.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS gsm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS gsm_reference gsm_robust EXPORT gsmTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY reference robust DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gsm FILES_MATCHING PATTERN "*.hpp"
+        PATTERN "cli" EXCLUDE PATTERN "mesh" EXCLUDE)
+install(EXPORT gsmTargets NAMESPACE gsm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gsm)
+configure_package_config_file(cmake/gsmConfig.cmake.in ${CMAKE_BINARY_DIR}/gsmConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gsm)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/gsmConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/gsmConfig.cmake ${CMAKE_BINARY_DIR}/gsmConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gsm)
+
+if(NOT GSM_BUILD_TESTS)
+  return()
+endif()
 
 if(NOT IS_DIRECTORY "${CMAKE_SOURCE_DIR}/../shared")
   message(STATUS "../shared not found: the corpus tests run only the bundled fixtures (fixtures/meshes, fixtures/shapes)")
 endif()
 
-# Tests: one executable per oracle_tests/test_*.cpp so a suite compiles and runs on its own.
+# Tests: one executable per suite so a suite compiles and runs on its own, each linked with the one module it
+# needs (so one half-built module does not hold back the others' tests); CLI suites run the built gsm.
 enable_testing()
+find_package(doctest REQUIRED)
 include(doctest)
 add_library(gsm_doctest_main STATIC oracle_tests/doctest_main.cpp)
 target_link_libraries(gsm_doctest_main PUBLIC doctest::doctest)
@@ -75,23 +159,55 @@ target_compile_definitions(gsm_doctest_main PUBLIC
   GSM_FIXTURES="${CMAKE_SOURCE_DIR}/fixtures"
   GSM_SHARED="${CMAKE_SOURCE_DIR}/../shared"
   GSM_CLI="$<TARGET_FILE:gsm>")
-file(GLOB test_sources CONFIGURE_DEPENDS oracle_tests/test_*.cpp)
-foreach(source ${test_sources})
-  get_filename_component(name ${source} NAME_WE)
+
+function(gsm_test name module)
+  set(source oracle_tests/${name}.cpp)
   # doctest_discover_tests splits a test name at ';' into two ctest entries that run nothing and pass.
   file(STRINGS ${source} semicolon_names REGEX "TEST_CASE\\(\"[^\"]*;")
   if(semicolon_names)
     message(FATAL_ERROR "${source}: a TEST_CASE name contains ';' (ctest would split it and run nothing): ${semicolon_names}")
   endif()
   add_executable(${name} ${source})
-  # Link only what a suite needs, so one half-built module does not hold back the others' tests.
-  if(name MATCHES "^test_(mesh|slices)")
-    target_link_libraries(${name} PRIVATE gsm_doctest_main gsm_mesh)
-  else()
-    target_link_libraries(${name} PRIVATE gsm_doctest_main gsm_robust)
-  endif()
-  if(name MATCHES "^test_(cli|mesh_cli|mesh_corpus)")
+  target_link_libraries(${name} PRIVATE gsm_doctest_main ${module})
+  target_compile_options(${name} PRIVATE ${GSM_WARNINGS})
+  if(ARGN STREQUAL "CLI")
     add_dependencies(${name} gsm)
   endif()
   doctest_discover_tests(${name} TEST_PREFIX "${name}:" WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-endforeach()
+endfunction()
+
+gsm_test(test_exact_univariate gsm_reference)
+gsm_test(test_exact_vocabulary gsm_reference)
+gsm_test(test_reference_explain gsm_reference)
+gsm_test(test_reference_interval gsm_reference)
+gsm_test(test_reference_medial gsm_reference)
+gsm_test(test_reference_oracle gsm_reference)
+gsm_test(test_reference_simplicity gsm_reference)
+gsm_test(test_reference_unit_frame gsm_reference)
+gsm_test(test_fast_medial gsm_robust)
+gsm_test(test_fit_periodic gsm_robust)
+gsm_test(test_robust_graph gsm_robust)
+gsm_test(test_robust_midstructure gsm_robust)
+gsm_test(test_oracle_corpus gsm_robust)
+gsm_test(test_oracle_metamorphic gsm_robust)
+gsm_test(test_oracle_random gsm_robust)
+gsm_test(test_oracle_similarity gsm_robust)
+gsm_test(test_corpus_mpeg7 gsm_robust)
+gsm_test(test_cli_check gsm_robust CLI)
+gsm_test(test_cli_contract gsm_robust CLI)
+gsm_test(test_cli_debugger gsm_robust CLI)
+gsm_test(test_cli_medial gsm_robust CLI)
+if(GSM_BUILD_MESH)
+  gsm_test(test_mesh_cli gsm_mesh CLI)
+  gsm_test(test_mesh_corpus gsm_mesh CLI)
+  gsm_test(test_mesh_flow gsm_mesh)
+  gsm_test(test_mesh_reeb gsm_mesh)
+  gsm_test(test_mesh_slices gsm_mesh)
+  gsm_test(test_mesh_validate gsm_mesh)
+endif()
+
+# The installed package as another project uses it: install into a scratch prefix, build a consumer that checks
+# a candidate through gsm::reference, run it.
+add_test(NAME install_consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                 -DSCRATCH=${CMAKE_BINARY_DIR}/install_consumer -P ${CMAKE_SOURCE_DIR}/oracle_tests/install_consumer/run.cmake)

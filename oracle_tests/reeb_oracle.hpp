@@ -33,6 +33,14 @@ struct TetMeshFile {
   std::vector<std::array<int, 4>> tets;
 };
 
+// "v<index>", appended rather than concatenated: GCC 12 warns falsely (-Wrestrict, GCC bug 105329) on
+// "literal" + std::string&& here.
+inline std::string vertex_label(int v) {
+  std::string label = "v";
+  label += std::to_string(v);
+  return label;
+}
+
 inline TetMeshFile read_tet_mesh_ply(const std::filesystem::path& path) {
   std::ifstream in(path);
   REQUIRE_MESSAGE(in, "cannot open " << path.string());
@@ -211,7 +219,7 @@ inline LabelledGraph reeb_graph(const TetMeshFile& m, double lo, double hi) {
     for (int t = 0; t < nt; ++t)
       for (int k = 0; k < 4; ++k)
         if (m.tets[t][k] == v) v_component = around[t];
-    const int node = graph.add_node("v" + std::to_string(v));
+    const int node = graph.add_node(vertex_label(v));
     std::map<int, int> next_lower_end;
     std::map<int, std::vector<int>> below_in, above_in;  // component of `around` -> arcs below / above
     for (const auto& [r, end] : lower_end) below_in[around[r]].push_back(r);
@@ -245,7 +253,7 @@ inline LabelledGraph slice_graph(const nlohmann::json& manifest) {
     if (kind != "split" && kind != "merge" && kind != "birth" && kind != "death") continue;
     REQUIRE_MESSAGE(e["vertices"].size() == 1, "event without exactly one critical vertex: " << e.dump());
     const int i = e["between"][0];
-    const std::string v = "v" + std::to_string(e["vertices"][0].get<int>());
+    const std::string v = vertex_label(e["vertices"][0].get<int>());
     if (kind == "split" || kind == "death") label[{i, e["below"][0].get<int>()}] = v;
     else label[{i + 1, e["above"][0].get<int>()}] = v;
   }

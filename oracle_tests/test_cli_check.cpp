@@ -408,7 +408,7 @@ TEST_CASE("reports are never written over an input or over each other") {
   const auto both = run_cli("check --curve " + dumbbell + " " + candidate.string() + " -o " + (dir / "r").string() +
                             " --junit " + (dir / "r").string());
   CHECK(both.exit_code == 2);
-  CHECK(both.err.find("-o and --junit name the same file") != std::string::npos);
+  CHECK(both.err.find("--junit and -o would both write it") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "r"));
 }
 
@@ -424,7 +424,7 @@ TEST_CASE("option values and candidate fields are validated: exit 2, one error l
     CHECK(c.report.is_null());
   };
   for (const char* tol : {"nan", "inf", "-1", "0"})
-    refused(check(dir, dumbbell, exact, std::string("--tol ") + tol), std::string("--tol: ") + tol + " is not a positive finite number");
+    refused(check(dir, dumbbell, exact, std::string("--tol ") + tol), std::string("--tol: '") + tol + "' is not a finite number > 0");
 
   auto planted = [&](auto&& change) {
     json doc = exact;

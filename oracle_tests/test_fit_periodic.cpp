@@ -7,7 +7,6 @@
 #include <nlohmann/json.hpp>
 
 #include "reference/bspline_spans.hpp"
-#include "reference/input_error.hpp"
 #include "robust/fit/periodic_fit.hpp"
 #include "robust/shape_input.hpp"
 
@@ -94,10 +93,13 @@ TEST_CASE("rigid motion and uniform scaling keep the control count and scale the
   CHECK(moved.max_error == doctest::Approx(k * base.max_error).epsilon(1e-3));
 }
 
-TEST_CASE("bad polylines are input errors") {
-  CHECK_THROWS_AS(fit_periodic_cubic(Poly{{0, 0}, {1, 0}}, {}), gsm::InputError);
-  CHECK_THROWS_AS(fit_periodic_cubic(Poly{{0, 0}, {1, 0}, {2, 0}, {3, 0}}, {}), gsm::InputError);
-  CHECK_THROWS_AS(fit_periodic_cubic(Poly{{0, 0}, {1, NAN}, {0, 1}}, {}), gsm::InputError);
+TEST_CASE("polylines no curve fits are refused, saying why") {
+  CHECK_THROWS_WITH_AS(fit_periodic_cubic(Poly{{0, 0}, {1, 0}}, {}), "fewer than 3 distinct points",
+                       gsm::fit::UnfittablePolyline);
+  CHECK_THROWS_WITH_AS(fit_periodic_cubic(Poly{{0, 0}, {1, 0}, {2, 0}, {3, 0}}, {}), "the outline encloses zero area",
+                       gsm::fit::UnfittablePolyline);
+  CHECK_THROWS_WITH_AS(fit_periodic_cubic(Poly{{0, 0}, {1, NAN}, {0, 1}}, {}), "a non-finite coordinate",
+                       gsm::fit::UnfittablePolyline);
 }
 
 TEST_CASE("gsm.curve/1 JSON round trip with exact doubles") {

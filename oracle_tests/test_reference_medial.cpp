@@ -138,7 +138,9 @@ TEST_CASE("solve_exact output: clockwise input, feet in the input's parameters, 
 
 TEST_CASE("digits option: coarser enclosures") {
   const LoadedCurve c = curve_of(ellipse_points);
-  const MedialResult r = solve_exact(c, {10});
+  ExactOptions options;
+  options.digits = 10;
+  const MedialResult r = solve_exact(c, options);
   REQUIRE(r.points.size() == 3);
   Rational lo, hi;
   REQUIRE(parse_rational(r.points[0].enclosure->radius.lo, false, lo));

@@ -1,6 +1,9 @@
 #pragma once
-// Bad user input: the CLI prints "error: <what>" on one line and exits 2. `what` names the file, field or value.
-// A broken invariant of gsm itself (a post-condition that failed): "internal error: <what>", exit 3; never a result.
+// The three ways a gsm command fails, each with its own exit code (README, "Exit codes"); `what` names the file,
+// field or value, and the CLI prints it as one line "error: <what>".
+//   InputError    bad user input (a file, an option value, a path that would overwrite an input): exit 2.
+//   InternalError a broken invariant of gsm itself (a post-condition that failed): exit 3; never a result.
+//   IoError       the input was fine but a file could not be read or written (permissions, disk full): exit 4.
 #include <stdexcept>
 #include <string>
 
@@ -9,6 +12,9 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 struct InternalError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+struct IoError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 }  // namespace gsm

@@ -93,7 +93,28 @@ class ExactSax : public nlohmann::json_sax<nlohmann::json> {
 
 }  // namespace
 
+void check_json_depth(const std::string& text, const std::string& origin) {
+  int depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > max_json_depth)
+        throw InputError(origin + ": JSON nested deeper than " + std::to_string(max_json_depth) + " levels (at byte " +
+                         std::to_string(i) + ")");
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+}
+
 JsonValue parse_json_text(const std::string& text, const std::string& origin) {
+  check_json_depth(text, origin);
   ExactSax sax;
   if (!nlohmann::json::sax_parse(text, &sax) || !sax.error.empty()) {
     if (sax.overflow) throw InputError(origin + ": " + sax.error);

@@ -20,6 +20,12 @@ struct JsonValue {
   bool is_string() const { return kind == Kind::string; }
 };
 
+// Deeper nesting than any gsm document has (they use at most 6 levels) is refused before parsing, so a hostile
+// file cannot exhaust the stack of a recursive reader or print a huge value in an error message.
+constexpr int max_json_depth = 64;
+// Throws InputError naming origin when text nests arrays and objects deeper than max_json_depth.
+void check_json_depth(const std::string& text, const std::string& origin);
+
 // The whole file as bytes; throws InputError naming the file when it is not a readable regular file.
 std::string read_text_file(const std::string& path);
 // Reads and parses a whole file; throws InputError naming the file when it is unreadable or not JSON.

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "reference/input_error.hpp"
+#include "reference/json_exact.hpp"
 #include "reference/rational.hpp"
 
 namespace gsm {
@@ -42,7 +43,8 @@ void canonicalize(MedialResult& result) {
   const char prefix[3] = {'E', 'D', 'J'};
   for (auto& p : result.points) {
     const int t = static_cast<int>(p.type);
-    p.id = std::string(1, prefix[t]) + std::to_string(counts[t]++);
+    p.id = prefix[t];  // then appended: GCC 12 warns falsely (-Wrestrict, bug 105329) on std::string&& + std::string&&
+    p.id += std::to_string(counts[t]++);
   }
 }
 
@@ -141,6 +143,7 @@ std::string to_json_text(const MedialResult& result) {
 }
 
 MedialResult medial_result_from_json_text(const std::string& text, const std::string& origin) {
+  check_json_depth(text, origin);
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);

@@ -91,9 +91,17 @@ std::string mpfr_decimal(mpfr_srcptr x, int digits, mpfr_rnd_t mode) {
   }
   // m = d1 d2 ... : value 0.d1d2... * 10^exp10; write as d1.d2...e(exp10-1)
   while (m.size() > 1 && m.back() == '0') m.pop_back();
-  std::string s = sign + m.substr(0, 1);
-  if (m.size() > 1) s += "." + m.substr(1);
-  if (exp10 - 1 != 0) s += "e" + std::to_string(static_cast<long>(exp10) - 1);
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict, GCC bug 105329) on "literal" + std::string&&.
+  std::string s = sign;
+  s += m[0];
+  if (m.size() > 1) {
+    s += '.';
+    s.append(m, 1);
+  }
+  if (exp10 - 1 != 0) {
+    s += 'e';
+    s += std::to_string(static_cast<long>(exp10) - 1);
+  }
   return s;
 }
 

@@ -1,5 +1,7 @@
 #include "robust/shape_fit.hpp"
 
+#include "reference/input_error.hpp"
+
 namespace gsm {
 
 namespace {
@@ -17,7 +19,11 @@ ShapeFit fit_shape(const std::string& path, const ShapeFitOptions& options) {
   out.sigma = options.presmooth >= 0 ? options.presmooth : (pixels ? pixel_presmooth : 0);
   const auto polygon = smooth_closed_polygon(out.shape.polygon, out.sigma);
   out.smoothing_deviation = max_vertex_deviation(out.shape.polygon, polygon);
-  out.fit = fit::fit_periodic_cubic(polygon, fit_options);
+  try {
+    out.fit = fit::fit_periodic_cubic(polygon, fit_options);
+  } catch (const fit::UnfittablePolyline& e) {
+    throw InputError(path + ": cannot fit a curve: " + e.what());
+  }
   return out;
 }
 

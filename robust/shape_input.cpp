@@ -95,9 +95,11 @@ Shape read_ctx_outer_contour(const std::string& path) {
 }
 
 Shape read_polygon_json(const std::string& path) {
+  const std::string text = read_text_file(path);
+  check_json_depth(text, path);
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(read_text_file(path));
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path + ": not JSON (" + e.what() + ")");
   }

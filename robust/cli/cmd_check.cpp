@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -15,6 +14,7 @@
 #include "reference/json_exact.hpp"
 #include "reference/rational.hpp"
 #include "robust/cli/command.hpp"
+#include "robust/cli/output_contract.hpp"
 #include "robust/medial_graph.hpp"
 
 namespace {
@@ -42,28 +42,13 @@ std::array<bool, 3> parse_types(const std::string& list) {
   return types;
 }
 
-// A report written over an input (or over the other report) would destroy what was checked.
-void refuse_overwriting(const CheckArgs& args) {
-  namespace fs = std::filesystem;
-  auto same = [](const std::string& a, const std::string& b) {
-    std::error_code ec;
-    return fs::equivalent(a, b, ec) || fs::absolute(a).lexically_normal() == fs::absolute(b).lexically_normal();
-  };
-  for (const auto& [option, path] : {std::pair{"-o", args.output}, std::pair{"--junit", args.junit}}) {
-    if (path.empty()) continue;
-    if (same(path, args.candidate)) throw gsm::InputError(path + ": " + option + " is the candidate; refusing to overwrite it");
-    if (same(path, args.curve)) throw gsm::InputError(path + ": " + option + " is the curve; refusing to overwrite it");
-  }
-  if (!args.output.empty() && !args.junit.empty() && same(args.output, args.junit))
-    throw gsm::InputError(args.output + ": -o and --junit name the same file");
-}
-
 gsm::cli::Action setup_check(CLI::App& sub) {
   auto args = std::make_shared<CheckArgs>();
   sub.add_option("--curve", args->curve, "the curve the candidate was computed for (gsm.curve/1)")->required();
   sub.add_option("candidate", args->candidate, "the result to check (gsm.medial/1; edges optional)")->required();
   sub.add_option("--tol", args->tolerance,
-                 "allowed center/radius/foot error, relative to the bounding-box diagonal (foot parameters: to the period)");
+                 "allowed center/radius/foot error, relative to the bounding-box diagonal (foot parameters: to the period)")
+      ->check(gsm::cli::finite_positive);
   sub.add_option("--types", args->types,
                  "the point types the candidate computes, comma-separated (default end,distance_critical,junction)");
   sub.add_flag("--ignore-other-types", args->ignore_other_types,
@@ -72,13 +57,12 @@ gsm::cli::Action setup_check(CLI::App& sub) {
   sub.add_option("-o,--output", args->output, "write the JSON report (gsm.check/1) here");
   sub.add_option("--junit", args->junit, "write a JUnit XML report here (one test case per exact point and per edge)");
   return [args]() {
-    // CLI11's PositiveNumber lets NaN through (NaN <= 0 is false): every comparison with it would pass.
-    if (!(std::isfinite(args->tolerance) && args->tolerance > 0)) {
-      std::ostringstream value;
-      value << args->tolerance;
-      throw gsm::InputError("--tol: " + value.str() + " is not a positive finite number");
-    }
-    refuse_overwriting(*args);
+    // A report written over an input (or over the other report) would destroy what was checked.
+    gsm::cli::FileRoles files;
+    files.input(args->candidate, "the candidate");
+    files.input(args->curve, "the curve");
+    if (!args->output.empty()) files.output(args->output, "-o");
+    if (!args->junit.empty()) files.output(args->junit, "--junit");
     gsm::CheckOptions options;
     options.relative_tolerance = args->tolerance;
     options.types = parse_types(args->types);

@@ -39,12 +39,11 @@ gsm::cli::Action setup_explain(CLI::App& sub) {
   auto args = std::make_shared<ExplainArgs>();
   sub.add_option("curve", args->curve, "closed B-spline in gsm.curve/1")->required();
   sub.add_option("--at", args->at, "the point X,Y to explain (coordinates of the curve)")->required();
-  sub.add_option("--radius", args->radius, "report candidates whose center comes within this distance (default: 2% of the diagonal)");
+  sub.add_option("--radius", args->radius, "report candidates whose center comes within this distance (default: 2% of the diagonal)")
+      ->check(gsm::cli::finite_non_negative);
   gsm::cli::add_limit_option(sub, args->limits);
   return [args]() {
     const std::array<double, 2> at = parse_point(args->at);
-    if (!(args->radius >= 0) || !std::isfinite(args->radius))
-      throw gsm::InputError("--radius: " + std::to_string(args->radius) + " is not a non-negative number");
     const gsm::LoadedCurve curve = gsm::load_curve_file(args->curve);
     gsm::ExplainLog log;
     log.at = at;

@@ -5,6 +5,7 @@
 
 #include "reference/input_error.hpp"
 #include "robust/cli/command.hpp"
+#include "robust/cli/output_contract.hpp"
 #include "robust/shape_fit.hpp"
 
 namespace {
@@ -32,9 +33,9 @@ gsm::cli::Action setup_fit(CLI::App& sub) {
   sub.add_option("--max-control-points", args->options.fit.max_control_points, "upper bound of the control-point count")
       ->check(CLI::Range(4, 100000));
   return [args]() {
-    std::error_code ec;
-    if (std::filesystem::equivalent(args->shape, args->output, ec))
-      throw gsm::InputError(args->output + ": is the input shape; refusing to overwrite it");
+    gsm::cli::FileRoles files;
+    files.input(args->shape, "the input shape");
+    files.output(args->output, "-o");
     const gsm::ShapeFit result = gsm::fit_shape(args->shape, args->options);
     const auto& fit = result.fit;
     if (!fit.converged)

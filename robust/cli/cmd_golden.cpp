@@ -9,6 +9,7 @@
 #include "reference/json_exact.hpp"
 #include "reference/sha256.hpp"
 #include "robust/cli/command.hpp"
+#include "robust/cli/output_contract.hpp"
 #include "robust/medial_graph.hpp"
 
 namespace {
@@ -40,6 +41,20 @@ gsm::cli::Action setup_golden(CLI::App& sub) {
   return [args]() {
     namespace fs = std::filesystem;
     std::error_code ec;
+    const fs::path dir(args->directory);
+    // Every target is known from the names alone: two curves of one NAME (which would silently share one set of
+    // files) or a target that is an input are refused before any solving.
+    gsm::cli::FileRoles files;
+    for (const auto& path : args->curves) files.input(path, "an input curve");
+    auto copies_curve = [&](const std::string& path) {
+      return !fs::equivalent(path, dir / (stem(path) + ".curve.json"), ec);  // already its golden copy: not copied
+    };
+    for (const auto& path : args->curves) {
+      const std::string owner = "curve " + path;
+      if (copies_curve(path)) files.output((dir / (stem(path) + ".curve.json")).string(), owner);
+      files.output((dir / (stem(path) + ".expected.json")).string(), owner);
+      files.output((dir / (stem(path) + ".golden.json")).string(), owner);
+    }
     fs::create_directories(args->directory, ec);
     if (!fs::is_directory(args->directory)) throw gsm::InputError(args->directory + ": cannot create output directory");
     // Everything is computed before anything is written, so a bad curve leaves the directory as it was.
@@ -56,7 +71,6 @@ gsm::cli::Action setup_golden(CLI::App& sub) {
       // Edges: the boundary walk's exact topology, each confirmed by tracing; samples traced in double.
       for (const auto& note : gsm::add_medial_edges(curve, result).notes) result.notes.push_back(note);
       const std::string name = stem(path);
-      const fs::path dir(args->directory);
       nlohmann::ordered_json meta;
       meta["schema"] = "gsm.golden/1";
       meta["tool"] = "gsm " GSM_VERSION;
@@ -66,7 +80,7 @@ gsm::cli::Action setup_golden(CLI::App& sub) {
       meta["curve_sha256"] = gsm::sha256_hex(input);
       meta["mode"] = "exact";
       meta["digits"] = args->digits;
-      if (!fs::equivalent(path, dir / (name + ".curve.json"), ec)) outputs.push_back({(dir / (name + ".curve.json")).string(), input});
+      if (copies_curve(path)) outputs.push_back({(dir / (name + ".curve.json")).string(), input});
       outputs.push_back({(dir / (name + ".expected.json")).string(), gsm::to_json_text(result)});
       outputs.push_back({(dir / (name + ".golden.json")).string(), meta.dump(1) + "\n"});
     }

@@ -5,6 +5,7 @@
 #include "reference/exact_medial.hpp"
 #include "reference/input_error.hpp"
 #include "robust/cli/command.hpp"
+#include "robust/cli/output_contract.hpp"
 #include "robust/fast_medial.hpp"
 #include "robust/medial_graph.hpp"
 
@@ -30,10 +31,9 @@ gsm::cli::Action setup_medial(CLI::App& sub) {
   gsm::cli::add_limit_option(sub, args->limits);
   sub.add_option("-o,--output", args->output, "write the result here instead of stdout");
   return [args]() {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (!args->output.empty() && fs::equivalent(args->curve, args->output, ec))
-      throw gsm::InputError(args->output + ": is the input curve; refusing to overwrite it");
+    gsm::cli::FileRoles files;
+    files.input(args->curve, "the input curve");
+    if (!args->output.empty()) files.output(args->output, "-o");
     const gsm::LoadedCurve curve = gsm::load_curve_file(args->curve);
     gsm::MedialResult result;
     if (args->mode == "fast") {

@@ -3,6 +3,7 @@
 #include "reference/exact_medial.hpp"
 #include "reference/input_error.hpp"
 #include "robust/cli/command.hpp"
+#include "robust/cli/output_contract.hpp"
 #include "robust/fast_medial.hpp"
 #include "robust/medial_graph.hpp"
 #include "robust/midstructure.hpp"
@@ -19,10 +20,13 @@ gsm::cli::Action setup_midstructure(CLI::App& sub) {
   sub.add_option("curve", args->curve, "closed B-spline in gsm.curve/1")->required();
   sub.add_option("--epsilon", args->epsilon, "edges shorter than this are simplified away (curve units)")
       ->required()
-      ->check(CLI::NonNegativeNumber);
+      ->check(gsm::cli::finite_non_negative);
   sub.add_option("--mode", args->mode, "fast (default) or exact transition points")->check(CLI::IsMember({"exact", "fast"}));
   sub.add_option("-o,--output", args->output, "write gsm.midstructure/1 here instead of stdout");
   return [args]() {
+    gsm::cli::FileRoles files;
+    files.input(args->curve, "the input curve");
+    if (!args->output.empty()) files.output(args->output, "-o");
     const gsm::LoadedCurve curve = gsm::load_curve_file(args->curve);
     gsm::MedialResult result = args->mode == "fast" ? gsm::solve_fast(curve) : gsm::solve_exact(curve);
     const gsm::GraphReport graph = gsm::add_medial_edges(curve, result);

@@ -4,6 +4,7 @@
 #include "reference/input_error.hpp"
 #include "reference/json_exact.hpp"
 #include "robust/cli/command.hpp"
+#include "robust/cli/output_contract.hpp"
 #include "robust/render_svg.hpp"
 
 namespace {
@@ -20,6 +21,10 @@ gsm::cli::Action setup_render(CLI::App& sub) {
   sub.add_option("-o,--output", args->output, "the SVG file to write")->required();
   sub.add_flag("--no-circles", args->no_circles, "leave out the maximal circles");
   return [args]() {
+    gsm::cli::FileRoles files;
+    files.input(args->curve, "the input curve");
+    if (!args->result.empty()) files.input(args->result, "the --result");
+    files.output(args->output, "-o");
     const gsm::LoadedCurve curve = gsm::load_curve_file(args->curve);
     gsm::MedialResult result;
     if (args->result.empty()) {

@@ -49,15 +49,7 @@ gsm::cli::Action setup_slices(CLI::App& sub) {
   sub.add_flag("--progress", o->progress, "progress bar on stderr even when it is not a terminal");
   return [o, solver]() {
     o->solver = *solver == "cholmod" ? gsm::mesh::Solver::cholmod : gsm::mesh::Solver::cg;
-    try {
-      gsm::mesh::run_slices(*o, std::cout);
-    } catch (const gsm::InputError&) {
-      throw;
-    } catch (const std::exception& e) {
-      // Not the user's input: still one line and no abort.
-      std::cerr << "error: internal failure: " << e.what() << "\n";
-      return 1;
-    }
+    gsm::mesh::run_slices(*o, std::cout);
     return 0;
   };
 }

@@ -53,9 +53,6 @@ inline const CLI::Validator finite_non_negative(
     },
     "FINITE >= 0");
 
-// Writes text to the file at path, or to stdout when path is empty; an unwritable path is an InputError.
-void write_output(const std::string& path, const std::string& text);
-
 }  // namespace gsm::cli
 
 #define GSM_REGISTER_COMMAND(name, description, setup) \

@@ -2,7 +2,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <map>
 
@@ -41,30 +40,6 @@ ExactLimits exact_limits(const std::vector<std::string>& values) {
   return limits;
 }
 
-void write_output(const std::string& path, const std::string& text) {
-  if (path.empty()) {
-    std::cout << text;
-    std::cout.flush();
-    return;
-  }
-  // Write beside the target and rename, so a failed run never leaves a half-written file in place of the old one.
-  const std::string temporary = path + ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    if (!out) throw InputError(path + ": cannot write output file");
-    out << text;
-    out.close();
-    if (!out) {
-      std::remove(temporary.c_str());
-      throw InputError(path + ": cannot write output file");
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw InputError(path + ": cannot write output file");
-  }
-}
-
 }  // namespace gsm::cli
 
 int main(int argc, char** argv) {
@@ -98,19 +73,25 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << what << " (see gsm --help)\n";
     return 2;
   }
+  // Every failure ends as one "error:" line and its documented exit code (reference/input_error.hpp), never an abort.
+  auto fail = [](int code, const std::string& prefix, std::string what) {
+    std::replace(what.begin(), what.end(), '\n', ' ');
+    std::cerr << "error: " << prefix << what << "\n";
+    return code;
+  };
   try {
     for (auto& [sub, action] : actions)
       if (sub->parsed()) return action();
   } catch (const gsm::InputError& e) {
-    std::string what = e.what();
-    std::replace(what.begin(), what.end(), '\n', ' ');
-    std::cerr << "error: " << what << "\n";
-    return 2;
+    return fail(2, "", e.what());
+  } catch (const gsm::IoError& e) {
+    return fail(4, "", e.what());
+  } catch (const std::bad_alloc&) {
+    return fail(3, "internal: ", "out of memory");
   } catch (const std::exception& e) {  // gsm::InternalError and anything else unexpected: never a result
-    std::string what = e.what();
-    std::replace(what.begin(), what.end(), '\n', ' ');
-    std::cerr << "internal error: " << what << "\n";
-    return 3;
+    return fail(3, "internal: ", e.what());
+  } catch (...) {
+    return fail(3, "internal: ", "unknown exception");
   }
   return 2;
 }

@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "reference/input_error.hpp"
+#include "reference/output_file.hpp"
 
 namespace gsm::fit {
 namespace {
@@ -311,17 +310,17 @@ std::array<double, 2> evaluate(const BSplineCurve<double>& curve, double u, std:
 FitResult fit_periodic_cubic(const std::vector<std::array<double, 2>>& closed_polyline, const FitOptions& options) {
   std::vector<Vec2> pts;
   for (const auto& p : closed_polyline) {
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1])) throw InputError("polyline: non-finite coordinate");
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1])) throw UnfittablePolyline("a non-finite coordinate");
     if (pts.empty() || p != pts.back()) pts.push_back(p);
   }
   while (pts.size() > 1 && pts.back() == pts.front()) pts.pop_back();
-  if (pts.size() < 3) throw InputError("polyline: fewer than 3 distinct points");
+  if (pts.size() < 3) throw UnfittablePolyline("fewer than 3 distinct points");
   double area = 0, lo[2] = {pts[0][0], pts[0][1]}, hi[2] = {pts[0][0], pts[0][1]};
   for (std::size_t i = 0; i < pts.size(); ++i) {
     area += cross({0, 0}, pts[i], pts[(i + 1) % pts.size()]);
     for (int x = 0; x < 2; ++x) lo[x] = std::min(lo[x], pts[i][x]), hi[x] = std::max(hi[x], pts[i][x]);
   }
-  if (!(area != 0)) throw InputError("polyline: encloses zero area");
+  if (!(area != 0)) throw UnfittablePolyline("the outline encloses zero area");
   if (area < 0) std::reverse(pts.begin(), pts.end());
   const int m = static_cast<int>(pts.size());
   double length = 0;
@@ -397,10 +396,8 @@ void write_curve_json(const std::string& path, const FitResult& fit) {
   j["control_points"] = fit.curve.control_points;
   j["knots"] = fit.curve.knots;
   j["fit_error"] = fit.max_error;
-  std::ofstream out(path);
   // nlohmann writes doubles in the shortest form that reads back to the same value.
-  out << j.dump() << '\n';
-  if (!out) throw InputError(path + ": cannot write");
+  write_file_atomically(path, j.dump() + "\n");
 }
 
 }  // namespace gsm::fit

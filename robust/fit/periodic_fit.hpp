@@ -2,6 +2,7 @@
 // Least-squares fit of a closed periodic cubic B-spline to a closed polyline (slice boundaries, silhouettes).
 #include <array>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -33,7 +34,12 @@ struct FitResult {
 // converged or max_control_points is reached, and returns the last fit tried. The data are the polyline's vertices
 // plus points resampled by arc length, at least 4 per span, so the least-squares system stays determined at any
 // control-point count.
-// Throws gsm::InputError for fewer than 3 distinct points, non-finite coordinates or zero enclosed area.
+// A polyline no closed curve can be fitted to; what() says why, the caller names the file or component.
+struct UnfittablePolyline : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Throws UnfittablePolyline for fewer than 3 distinct points, non-finite coordinates or zero enclosed area.
 FitResult fit_periodic_cubic(const std::vector<std::array<double, 2>>& closed_polyline, const FitOptions& options);
 
 // Point and first derivative of a degree-3 uniform periodic curve (knots t_i = i) at parameter u.
@@ -46,7 +52,7 @@ std::array<double, 2> evaluate(const BSplineCurve<double>& curve, double u, std:
 double hausdorff_distance(const BSplineCurve<double>& curve, const std::vector<std::array<double, 2>>& closed_polyline,
                           double spacing, double cutoff = INFINITY);
 
-// gsm.curve/1 JSON with an extra "fit_error" field; throws InputError when the file cannot be written.
+// gsm.curve/1 JSON with an extra "fit_error" field, written atomically; IoError when it cannot be written.
 void write_curve_json(const std::string& path, const FitResult& fit);
 
 }  // namespace gsm::fit

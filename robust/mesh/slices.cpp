@@ -20,6 +20,7 @@
 
 #include "reference/curve_input.hpp"
 #include "reference/input_error.hpp"
+#include "reference/output_file.hpp"
 #include "robust/mesh/skeleton.hpp"
 #include "robust/mesh/surface_io.hpp"
 #include "robust/mesh/tet.hpp"
@@ -44,8 +45,8 @@ double dist2(const Point3& a, const Point3& b) {
 }
 
 void write_ply(const std::string& path, const SliceMesh& m, const std::vector<Point2>& uv) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw InputError(path + ": cannot write");
+  AtomicFile file(path);
+  std::FILE* f = file.file();
   std::fprintf(f, "ply\nformat ascii 1.0\ncomment gsm slice component: x y z in mesh space%s\n",
                uv.empty() ? "" : "; u v its LSCM flattening, the plane of the fitted curve");
   std::fprintf(f, "comment edge_below edge_above: the vertices of tet_mesh.ply whose edge the point lies on\n");
@@ -60,14 +61,14 @@ void write_ply(const std::string& path, const SliceMesh& m, const std::vector<Po
     std::fprintf(f, " %d %d\n", m.edges[i][0], m.edges[i][1]);
   }
   for (const auto& t : m.triangles) std::fprintf(f, "3 %d %d %d\n", t[0], t[1], t[2]);
-  if (std::fclose(f) != 0) throw InputError(path + ": cannot write");
+  file.commit();
 }
 
 // The tet mesh in mesh space with f per vertex, one ASCII PLY: vertices x y z f, elements "tetrahedron".
 void write_tet_mesh(const std::string& path, const TetMesh& mesh, const std::vector<double>& f,
                     const std::function<Point3(int)>& mesh_point) {
-  std::FILE* out = std::fopen(path.c_str(), "w");
-  if (!out) throw InputError(path + ": cannot write");
+  AtomicFile file(path);
+  std::FILE* out = file.file();
   std::fprintf(out, "ply\nformat ascii 1.0\ncomment gsm tet mesh: x y z in mesh space, f the harmonic function; "
                     "tetrahedra positively oriented\n");
   std::fprintf(out, "element vertex %zu\nproperty double x\nproperty double y\nproperty double z\nproperty double f\n",
@@ -78,7 +79,7 @@ void write_tet_mesh(const std::string& path, const TetMesh& mesh, const std::vec
     std::fprintf(out, "%.17g %.17g %.17g %.17g\n", p[0], p[1], p[2], f[v]);
   }
   for (const auto& t : mesh.tets) std::fprintf(out, "4 %d %d %d %d\n", t[0], t[1], t[2], t[3]);
-  if (std::fclose(out) != 0) throw InputError(path + ": cannot write");
+  file.commit();
 }
 
 // Unit-frame coordinates rounded to multiples of 2^-40 (about 1e-12 of the mesh's extent): the last bits that
@@ -202,6 +203,11 @@ nlohmann::json link_components(const TetMesh& mesh, const std::vector<double>& f
     }
   }
   return events;
+}
+
+// The files of an output directory that a run (re)writes, and so --force replaces.
+bool written_by_slices(const std::string& name) {
+  return name == "manifest.json" || name == "tet_mesh.ply" || name.rfind("slice_", 0) == 0;
 }
 
 }  // namespace
@@ -340,7 +346,7 @@ ProcessedComponent process_component(SliceComponent component, const fit::FitOpt
           << out.fit.tolerance << (out.fit.simple ? "" : ", self-intersecting");
       out.note = why.str();
     }
-  } catch (const InputError& e) {
+  } catch (const fit::UnfittablePolyline& e) {
     out.note = std::string("boundary cannot be fitted: ") + e.what();
   }
   out.fit_seconds = seconds_since(start);
@@ -360,6 +366,10 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     if (!fs::is_empty(o.output_dir, ec) && !o.force)
       throw InputError(o.output_dir + ": output directory is not empty (use --force to overwrite)");
   }
+  const fs::path mesh_path = fs::weakly_canonical(fs::absolute(o.input), ec);
+  if (mesh_path.parent_path() == fs::weakly_canonical(fs::absolute(o.output_dir), ec) &&
+      written_by_slices(mesh_path.filename().string()))
+    throw InputError(o.input + ": the mesh is one of the files -o " + o.output_dir + " replaces; refusing to overwrite it");
 
   const auto wall = Clock::now();
   LoadTimes load;
@@ -601,12 +611,10 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   report << ", " << stalled << " of the traced flow lines stalled\n";
 
   fs::create_directories(o.output_dir, ec);
-  if (ec) throw InputError(o.output_dir + ": cannot create directory (" + ec.message() + ")");
+  if (ec) throw IoError(o.output_dir + ": cannot create directory (" + ec.message() + ")");
   if (o.force)  // remove what an earlier run wrote, so no stale slice stays behind
-    for (const auto& entry : fs::directory_iterator(o.output_dir)) {
-      const std::string name = entry.path().filename().string();
-      if (name == "manifest.json" || name == "tet_mesh.ply" || name.rfind("slice_", 0) == 0) fs::remove(entry.path(), ec);
-    }
+    for (const auto& entry : fs::directory_iterator(o.output_dir))
+      if (written_by_slices(entry.path().filename().string())) fs::remove(entry.path(), ec);
 
   std::vector<nlohmann::json> slice_json(n);
   std::atomic<int> done{0};
@@ -750,10 +758,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   manifest["events"] = events;
   manifest["slices"] = slice_json;
   {
-    const std::string path = (fs::path(o.output_dir) / "manifest.json").string();
-    std::ofstream out(path);
-    out << manifest.dump(1) << '\n';
-    if (!out) throw InputError(path + ": cannot write");
+    write_file_atomically((fs::path(o.output_dir) / "manifest.json").string(), manifest.dump(1) + "\n");
   }
 
   std::size_t components = 0;
