@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "oracle_tests/dynamic_cases.hpp"
+#include "oracle_tests/corpus_cases.hpp"
 #include "oracle_tests/oracle_compare.hpp"
 #include "reference/curve_input.hpp"
 #include "reference/exact_medial.hpp"
@@ -21,15 +21,6 @@ namespace fs = std::filesystem;
 const fs::path bundled = fs::path(GSM_FIXTURES) / "shapes" / "mpeg7";
 const fs::path shared = fs::path(GSM_SHARED) / "shapes" / "mpeg7";
 
-std::vector<fs::path>& shape_files() {
-  static std::vector<fs::path> files;
-  return files;
-}
-std::vector<std::string>& case_names() {
-  static std::vector<std::string> names;
-  return names;
-}
-
 RationalCurve exact_copy(const BSplineCurve<double>& c) {
   RationalCurve r;
   r.degree = c.degree;
@@ -38,15 +29,7 @@ RationalCurve exact_copy(const BSplineCurve<double>& c) {
   return r;
 }
 
-void run_shape(std::size_t index) {
-  if (index == 0) {
-    // The first case reports whether the full corpus is there.
-    if (!fs::is_directory(shared))
-      MESSAGE("../shared/shapes/mpeg7 is not present: only the bundled shapes of fixtures/shapes/mpeg7 were run");
-    CHECK(fs::is_directory(bundled));
-    return;
-  }
-  const fs::path& file = shape_files().at(index - 1);
+void run_shape(const fs::path& file) {
   INFO("shape " << file.string());
   const fit::FitResult fitted = fit_shape(file.string()).fit;
   REQUIRE_MESSAGE(fitted.converged, "fit did not converge: max error " << fitted.max_error << " > " << fitted.tolerance);
@@ -68,23 +51,20 @@ void run_shape(std::size_t index) {
   gsm::oracle::check_tree_count(exact);
 }
 
-int register_shapes() {
-  std::vector<fs::path> found;
-  for (const fs::path& dir : {bundled, shared}) {
-    std::error_code ec;
-    for (const auto& entry : fs::directory_iterator(dir, ec))
-      if (entry.path().extension() == ".ctx") found.push_back(entry.path());
+// Case names (CMake lists them): "shared corpus present" reports whether the full corpus is there; "bundled NAME"
+// and "shared NAME" run fixtures/shapes/mpeg7/NAME.ctx and ../shared/shapes/mpeg7/NAME.ctx.
+void run_case(const std::string& name) {
+  if (name == "shared corpus present") {
+    if (!fs::is_directory(shared))
+      MESSAGE("../shared/shapes/mpeg7 is not present: only the bundled shapes of fixtures/shapes/mpeg7 were run");
+    CHECK(fs::is_directory(bundled));
+    return;
   }
-  std::sort(found.begin(), found.end());
-  case_names().push_back("shared corpus present");
-  for (const auto& f : found) {
-    shape_files().push_back(f);
-    case_names().push_back((f.parent_path() == bundled ? "bundled " : "shared ") + f.stem().string());
-  }
-  if (found.empty()) case_names().clear();
-  return gsm::testing::register_cases(case_names(), run_shape, __FILE__, "no .ctx shape found in fixtures/shapes/mpeg7");
+  const bool is_bundled = name.rfind("bundled ", 0) == 0;
+  const std::string stem = name.substr(name.find(' ') + 1);
+  run_shape((is_bundled ? bundled : shared) / (stem + ".ctx"));
 }
 
-const int registered_shapes = register_shapes();
-
 }  // namespace
+
+#include "test_corpus_mpeg7.cases"

@@ -21,7 +21,7 @@
 #include <set>
 #include <sstream>
 
-#include "oracle_tests/dynamic_cases.hpp"
+#include "oracle_tests/corpus_cases.hpp"
 #include "oracle_tests/reeb_oracle.hpp"
 
 namespace {
@@ -32,14 +32,6 @@ const fs::path bundled = fs::path(GSM_FIXTURES) / "meshes";
 const fs::path shared = fs::path(GSM_SHARED) / "meshes";
 constexpr int slice_count = 16;
 
-std::vector<fs::path>& mesh_files() {
-  static std::vector<fs::path> files;
-  return files;
-}
-std::vector<std::string>& case_names() {
-  static std::vector<std::string> names;
-  return names;
-}
 
 struct Ply {
   std::vector<std::array<double, 5>> vertices;  // x y z [u v]
@@ -217,16 +209,7 @@ double curve_to_boundary(const nlohmann::json& curve, const Ply& ply, double h) 
   return hausdorff(samples, outer, h);
 }
 
-void run_mesh(std::size_t index) {
-  if (index == 0) {
-    if (!fs::is_directory(shared))
-      MESSAGE(shared.string() << " is not present: only the bundled meshes of fixtures/meshes were run through gsm slices");
-    else
-      MESSAGE(shared.string() << " is present: its meshes are run too");
-    CHECK(fs::is_directory(bundled));
-    return;
-  }
-  const fs::path& file = mesh_files().at(index - 1);
+void run_mesh(const fs::path& file) {
   INFO("mesh " << file.string());
   REQUIRE_MESSAGE(fs::exists(GSM_CLI), "gsm binary missing at " GSM_CLI " (build target gsm first)");
   const fs::path dir = fs::temp_directory_path() / ("gsm_mesh_corpus_" + std::to_string(::getpid())) / file.filename();
@@ -395,29 +378,21 @@ void run_mesh(std::size_t index) {
   fs::remove(err);
 }
 
-int register_meshes() {
-  std::vector<fs::path> found;
-  std::set<std::string> bundled_names;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(bundled, ec))
-    if (entry.path().extension() == ".off") found.push_back(entry.path()), bundled_names.insert(entry.path().filename());
-  std::vector<fs::path> more;
-  for (const auto& entry : fs::directory_iterator(shared, ec)) {
-    const auto ext = entry.path().extension();
-    if ((ext == ".off" || ext == ".mesh") && !bundled_names.count(entry.path().filename())) more.push_back(entry.path());
+// Case names (CMake lists them): "shared corpus present" reports whether ../shared/meshes is there; "bundled FILE"
+// and "shared FILE" run fixtures/meshes/FILE and ../shared/meshes/FILE (those not bundled) through gsm slices.
+void run_case(const std::string& name) {
+  if (name == "shared corpus present") {
+    if (!fs::is_directory(shared))
+      MESSAGE(shared.string() << " is not present: only the bundled meshes of fixtures/meshes were run through gsm slices");
+    else
+      MESSAGE(shared.string() << " is present: its meshes are run too");
+    CHECK(fs::is_directory(bundled));
+    return;
   }
-  std::sort(found.begin(), found.end());
-  std::sort(more.begin(), more.end());
-  found.insert(found.end(), more.begin(), more.end());
-  case_names().push_back("shared corpus present");
-  for (const auto& f : found) {
-    mesh_files().push_back(f);
-    case_names().push_back((f.parent_path() == bundled ? "bundled " : "shared ") + f.filename().string());
-  }
-  if (found.empty()) case_names().clear();
-  return gsm::testing::register_cases(case_names(), run_mesh, __FILE__, "no .off mesh found in fixtures/meshes");
+  const bool is_bundled = name.rfind("bundled ", 0) == 0;
+  run_mesh((is_bundled ? bundled : shared) / name.substr(name.find(' ') + 1));
 }
 
-const int registered_meshes = register_meshes();
-
 }  // namespace
+
+#include "test_mesh_corpus.cases"

@@ -2,11 +2,12 @@
 // golden file and the shape's own expectations, fast path against exact path.
 #include <doctest/doctest.h>
 
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <utility>
 
-#include "oracle_tests/dynamic_cases.hpp"
+#include "oracle_tests/corpus_cases.hpp"
 #include "oracle_tests/oracle_compare.hpp"
 #include "reference/checker.hpp"
 #include "reference/curve_input.hpp"
@@ -23,14 +24,25 @@ struct CorpusCase {
   std::string name, exercises, expectations;
 };
 
-std::vector<CorpusCase>& corpus() {
-  static std::vector<CorpusCase> cases;
-  return cases;
-}
-
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t\r");
   return b == std::string::npos ? "" : s.substr(b, e - b + 1);
+}
+
+// The corpus line of one case: "name | what it exercises | expectations".
+CorpusCase corpus_case(const std::string& wanted) {
+  std::ifstream in(std::string(GSM_FIXTURES) + "/curves/corpus.txt");
+  for (std::string line; std::getline(in, line);) {
+    if (trim(line).empty() || trim(line)[0] == '#') continue;
+    std::istringstream fields(line);
+    std::string name, exercises, expectations;
+    std::getline(fields, name, '|');
+    std::getline(fields, exercises, '|');
+    std::getline(fields, expectations);
+    if (trim(name) == wanted) return {trim(name), trim(exercises), trim(expectations)};
+  }
+  FAIL("fixtures/curves/corpus.txt has no case " << wanted);
+  return {};
 }
 
 void check_expectations(const MedialResult& r, const std::string& expectations) {
@@ -62,8 +74,8 @@ void check_expectations(const MedialResult& r, const std::string& expectations) 
   }
 }
 
-void run_case(std::size_t index) {
-  const CorpusCase& c = corpus().at(index);
+void run_case(const std::string& name) {
+  const CorpusCase c = corpus_case(name);
   const std::string base = std::string(GSM_FIXTURES) + "/curves/" + c.name;
   INFO("case " << c.name << ": " << c.exercises);
   const LoadedCurve curve = load_curve_file(base + ".curve.json");
@@ -92,27 +104,6 @@ void run_case(std::size_t index) {
   CHECK_MESSAGE(report.agree, report_summary(report));
 }
 
-std::vector<std::string>& case_names() {
-  static std::vector<std::string> names;
-  return names;
-}
-
-int register_corpus() {
-  std::ifstream in(std::string(GSM_FIXTURES) + "/curves/corpus.txt");
-  for (std::string line; std::getline(in, line);) {
-    if (trim(line).empty() || trim(line)[0] == '#') continue;
-    std::istringstream fields(line);
-    std::string name, exercises, expectations;
-    std::getline(fields, name, '|');
-    std::getline(fields, exercises, '|');
-    std::getline(fields, expectations);
-    corpus().push_back({trim(name), trim(exercises), trim(expectations)});
-    case_names().push_back(trim(name));
-  }
-  return gsm::testing::register_cases(case_names(), run_case, __FILE__,
-                                      "fixtures/curves/corpus.txt is missing or empty: no corpus case ran");
-}
-
-const int registered_cases = register_corpus();
-
 }  // namespace
+
+#include "test_oracle_corpus.cases"

@@ -10,7 +10,7 @@
 #include <optional>
 #include <sstream>
 
-#include "oracle_tests/dynamic_cases.hpp"
+#include "oracle_tests/corpus_cases.hpp"
 #include "oracle_tests/oracle_compare.hpp"
 #include "reference/curve_input.hpp"
 #include "reference/exact_medial.hpp"
@@ -279,18 +279,17 @@ void check_fast(const std::string& name, const RationalCurve& input, const Media
   gsm::oracle::check_fast_against_exact(fast, expected, 1e-9 + representable);
 }
 
-struct CurveCase {
-  std::string name;
-  std::vector<Similarity> (*transformations)();
-};
-
-std::vector<CurveCase>& cases() {
-  static std::vector<CurveCase> c;
-  return c;
-}
-std::vector<std::string>& case_names() {
-  static std::vector<std::string> n;
-  return n;
+// The transformations a curve gets: all of them on curves solved in under a second, each kind once at its largest
+// magnitude on the slower ones, the fewest on the slowest.
+std::vector<Similarity> transformations_for(const std::string& name) {
+  const char* sampled[] = {"degree2-ellipse-curvature-jumps", "degree2-nonuniform-curvature-jumps",
+                           "knot-kink-ends-irregular-hexagon", "nonuniform-knots-dumbbell", "random-star-32-spans",
+                           "rounded-square-center-four-contacts", "heart10-sink-beside-junction",
+                           "plus-four-arms-junctions"};
+  if (name == "near-circle-perturbed-12gon") return minimal_set();
+  for (const char* s : sampled)
+    if (name == s) return sampled_set();
+  return full_set();
 }
 
 RationalCurve fixture(const std::string& name) {
@@ -298,59 +297,43 @@ RationalCurve fixture(const std::string& name) {
   return parse_curve(parse_json_file(path), path);
 }
 
-void run(std::size_t index) {
-  const std::size_t curves = cases().size();
-  const CurveCase& c = cases().at(index % curves);
-  const RationalCurve input = fixture(c.name);
-  if (index < curves) {
-    const MedialResult base = solve_exact(load_curve(input, c.name));
-    for (const auto& t : c.transformations()) check_exact(c.name, input, base, t);
-    return;
-  }
-  if (const LoadedCurve far = load_curve(input, c.name); far.frame.offset_ratio() > max_fast_offset_ratio) {
+void run_exact(const std::string& name) {
+  const RationalCurve input = fixture(name);
+  const MedialResult base = solve_exact(load_curve(input, name));
+  for (const auto& t : transformations_for(name)) check_exact(name, input, base, t);
+}
+
+void run_fast(const std::string& name) {
+  const RationalCurve input = fixture(name);
+  if (const LoadedCurve far = load_curve(input, name); far.frame.offset_ratio() > max_fast_offset_ratio) {
     CHECK_THROWS_AS(solve_fast(far), InputError);  // doubles cannot resolve its points where it lies
     return;
   }
   // The fast path against the golden exact result (the corpus test holds the exact path to it).
-  const std::string golden = std::string(GSM_FIXTURES) + "/curves/" + c.name + ".expected.json";
+  const std::string golden = std::string(GSM_FIXTURES) + "/curves/" + name + ".expected.json";
   const MedialResult base = medial_result_from_json_text(gsm::oracle::read_file(golden), golden);
   for (long k : {0, 3, 6, 9}) {
     Similarity t = translation("x and y", 0);
     t.dx = Rational(to_double(base.diagonal)) * power(10, k);
     t.dy = -t.dx / 3;
     t.name = "translation by 10^" + std::to_string(k) + " x diagonal";
-    check_fast(c.name, input, base, t);
+    check_fast(name, input, base, t);
   }
-  for (long k : {60, -60}) check_fast(c.name, input, base, scaling(10, k));
+  for (long k : {60, -60}) check_fast(name, input, base, scaling(10, k));
   for (const auto& far : {translation("x", 15), scaling(10, -300)}) {
-    INFO(c.name << " under " << far.name << " (fast)");
-    const LoadedCurve moved = load_curve(far.curve(input), c.name);
+    INFO(name << " under " << far.name << " (fast)");
+    const LoadedCurve moved = load_curve(far.curve(input), name);
     CHECK_THROWS_AS(solve_fast(moved), InputError);
   }
 }
 
-int register_all() {
-  const char* sampled[] = {"degree2-ellipse-curvature-jumps", "degree2-nonuniform-curvature-jumps",
-                           "knot-kink-ends-irregular-hexagon", "nonuniform-knots-dumbbell", "random-star-32-spans",
-                           "rounded-square-center-four-contacts", "heart10-sink-beside-junction",
-                           "plus-four-arms-junctions"};
-  std::ifstream in(std::string(GSM_FIXTURES) + "/curves/corpus.txt");
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    std::string name = line.substr(0, line.find('|'));
-    name.erase(name.find_last_not_of(" \t") + 1);
-    auto set = full_set;
-    for (const char* s : sampled)
-      if (name == s) set = sampled_set;
-    if (name == "near-circle-perturbed-12gon") set = minimal_set;
-    cases().push_back({name, set});
-  }
-  for (const auto& c : cases()) case_names().push_back("exact path similarity: " + c.name);
-  for (const auto& c : cases()) case_names().push_back("fast path similarity: " + c.name);
-  return gsm::testing::register_cases(case_names(), run, __FILE__,
-                                      "fixtures/curves/corpus.txt is missing or empty: no similarity case ran");
+// Case names: "exact path similarity: NAME" and "fast path similarity: NAME" for every corpus curve NAME.
+void run_case(const std::string& case_name) {
+  const std::string exact = "exact path similarity: ", fast = "fast path similarity: ";
+  if (case_name.rfind(exact, 0) == 0) run_exact(case_name.substr(exact.size()));
+  else run_fast(case_name.substr(fast.size()));
 }
 
-const int registered = register_all();
-
 }  // namespace
+
+#include "test_oracle_similarity.cases"
