@@ -23,6 +23,7 @@ find_package(doctest REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(TBB REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_library(GMP_LIBRARY gmp REQUIRED)
 find_library(GMPXX_LIBRARY gmpxx REQUIRED)
 find_library(MPFR_LIBRARY mpfr REQUIRED)
@@ -43,7 +44,7 @@ endfunction()
 
 # Exact path: rationals, certified intervals, exact topology.
 gsm_library(gsm_reference reference/*.cpp)
-target_link_libraries(gsm_reference PUBLIC nlohmann_json::nlohmann_json ${MPFI_LIBRARY} ${MPFR_LIBRARY}
+target_link_libraries(gsm_reference PUBLIC nlohmann_json::nlohmann_json OpenSSL::Crypto ${MPFI_LIBRARY} ${MPFR_LIBRARY}
                       ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 target_compile_definitions(gsm_reference PUBLIC CGAL_USE_MPFI)
 

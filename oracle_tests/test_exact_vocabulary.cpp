@@ -2,6 +2,7 @@
 // the boundary-walk topology and the optimal assignment.
 #include <doctest/doctest.h>
 
+#include <filesystem>
 #include <map>
 
 #include "reference/checker.hpp"
@@ -78,6 +79,36 @@ TEST_CASE("SHA-256 matches the FIPS 180-4 examples") {
   CHECK(sha256_hex("") == "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
   CHECK(sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq") ==
         "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  CHECK(sha256_hex(std::string(1000000, 'a')) == "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+}
+
+// Digests written by coreutils' sha256sum, an implementation independent of OpenSSL: lengths around the 55/56-byte
+// padding boundary and the 64-byte block, and bytes that are not text (NUL, 0x80, 0xff).
+TEST_CASE("SHA-256 agrees with coreutils sha256sum at the padding boundaries and on binary bytes") {
+  CHECK(sha256_hex(std::string(55, 'x')) == "d5e285683cd4efc02d021a5c62014694958901005d6f71e89e0989fac77e4072");
+  CHECK(sha256_hex(std::string(56, 'x')) == "04c26261370ee7541549d16dee320c723e3fd14671e66a099afe0a377c16888e");
+  CHECK(sha256_hex(std::string(63, 'x')) == "75220b47218278e656f2013bb8f0c455a25eaf01e86c64924e9d48d89776d6f2");
+  CHECK(sha256_hex(std::string(64, 'x')) == "7ce100971f64e7001e8fe5a51973ecdfe1ced42befe7ee8d5fd6219506b5393c");
+  CHECK(sha256_hex(std::string(65, 'x')) == "9537c5fdf120482f7d58d25e9ed583f52c02b4e304ea814db1633ad565aed7e9");
+  std::string all_bytes;
+  for (int repeat = 0; repeat < 3; ++repeat)
+    for (int b = 0; b < 256; ++b) all_bytes += static_cast<char>(b);
+  CHECK(sha256_hex(all_bytes) == "f3a25aa93aa2fbba28d79260535bbd6a5eb0fc1c24a8b0f04e12b484c1dfe363");
+}
+
+// The golden files were written with the former hand-written SHA-256: the library must reproduce every digest.
+TEST_CASE("SHA-256 reproduces the digest every golden file records for its curve") {
+  int checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(GSM_FIXTURES) + "/curves")) {
+    const std::string name = entry.path().filename().string();
+    if (!name.ends_with(".golden.json")) continue;
+    const JsonValue golden = parse_json_text(read_text_file(entry.path().string()), name);
+    const std::string curve = entry.path().parent_path().string() + "/" + golden.find("curve")->text;
+    CAPTURE(name);
+    CHECK(sha256_hex(read_text_file(curve)) == golden.find("curve_sha256")->text);
+    ++checked;
+  }
+  CHECK(checked >= 20);
 }
 
 namespace {

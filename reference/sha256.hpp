@@ -1,5 +1,6 @@
 #pragma once
-// SHA-256 (FIPS 180-4) of a byte string, as lowercase hex: golden files record the digest of their input.
+// SHA-256 (FIPS 180-4, computed by OpenSSL's libcrypto) of a byte string, as lowercase hex: golden files record
+// the digest of their input.
 #include <string>
 
 namespace gsm {
