@@ -96,3 +96,12 @@ foreach(source ${test_sources})
   endif()
   doctest_discover_tests(${name} TEST_PREFIX "${name}:" WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
+
+# Cross-check (gsm medial --cross-check): a second exact solver on CGAL's algebraic kernels, one translation unit
+# per kernel (Algebraic_kernel_d_2 alone costs ~25 s and 0.9 GB to compile); its header is free of CGAL.
+add_library(gsm_cross_check STATIC reference/cross_check/cross_check.cpp reference/cross_check/end_points_ak1.cpp
+            reference/cross_check/distance_critical_ak2.cpp)
+target_link_libraries(gsm_cross_check PUBLIC gsm_reference PRIVATE CGAL::CGAL)
+target_link_libraries(gsm PRIVATE gsm_cross_check)
+target_link_libraries(test_exact_cross_check PRIVATE gsm_cross_check)
+add_dependencies(test_exact_cross_check gsm)

@@ -1,6 +1,9 @@
-// gsm medial CURVE.json [--mode exact|fast] [--digits D] [-o OUT.json]: transition points in gsm.medial/1.
+// gsm medial CURVE.json [--mode exact|fast] [--digits D] [--cross-check] [-o OUT.json]: transition points in
+// gsm.medial/1.
 #include <filesystem>
+#include <iostream>
 
+#include "reference/cross_check/cross_check.hpp"
 #include "reference/curve_input.hpp"
 #include "reference/exact_medial.hpp"
 #include "reference/input_error.hpp"
@@ -13,7 +16,7 @@ namespace {
 struct MedialArgs {
   std::string curve, output, mode = "exact";
   int digits = 0;
-  bool edges = false;
+  bool edges = false, cross_check = false;
   std::vector<std::string> limits;
 };
 
@@ -27,6 +30,9 @@ gsm::cli::Action setup_medial(CLI::App& sub) {
       ->check(CLI::Range(0, 1000));
   sub.add_flag("--edges", args->edges,
                "also the medial curves between the points (exact: the boundary walk's topology, confirmed by tracing)");
+  sub.add_flag("--cross-check", args->cross_check,
+               "exact mode: solve the end and distance-critical points again with CGAL's algebraic kernels and "
+               "compare (\"cross_check\" in the output; a disagreement is exit 3)");
   gsm::cli::add_limit_option(sub, args->limits);
   sub.add_option("-o,--output", args->output, "write the result here instead of stdout");
   return [args]() {
@@ -34,22 +40,35 @@ gsm::cli::Action setup_medial(CLI::App& sub) {
     std::error_code ec;
     if (!args->output.empty() && fs::equivalent(args->curve, args->output, ec))
       throw gsm::InputError(args->output + ": is the input curve; refusing to overwrite it");
+    if (args->cross_check && args->mode != "exact")
+      throw gsm::InputError("--cross-check: compares two exact solvers; it needs --mode exact");
     const gsm::LoadedCurve curve = gsm::load_curve_file(args->curve);
     gsm::MedialResult result;
+    gsm::ExactLimits limits;
     if (args->mode == "fast") {
       result = gsm::solve_fast(curve);
     } else {
       gsm::ExactOptions options;
       options.digits = args->digits;
-      options.limits = gsm::cli::exact_limits(args->limits);
+      options.limits = limits = gsm::cli::exact_limits(args->limits);
       result = gsm::solve_exact(curve, options);
     }
     if (args->edges) {
       const gsm::GraphReport graph = gsm::add_medial_edges(curve, result);
       for (const auto& note : graph.notes) result.notes.push_back(note);
     }
-    gsm::cli::write_output(args->output, gsm::to_json_text(result));
-    return 0;
+    if (!args->cross_check) {
+      gsm::cli::write_output(args->output, gsm::to_json_text(result));
+      return 0;
+    }
+    const gsm::CrossCheckReport report = gsm::cross_check(curve, result, limits);
+    gsm::cli::write_output(args->output, gsm::with_cross_check(gsm::to_json_text(result), report));
+    if (report.agree()) return 0;
+    const gsm::CrossCheckDifference& first = report.differences.front();
+    std::cerr << "error: " << args->curve << ": the algebraic cross-check disagrees with the subdivision solver ("
+              << report.differences.size() << " difference(s); first: " << first.type << " "
+              << (first.id.empty() ? std::string("solution") : first.id) << ": " << first.what << ")\n";
+    return 3;
   };
 }
 
