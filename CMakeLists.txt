@@ -21,13 +21,15 @@ option(GSM_WERROR "treat warnings as errors (on in ./scripts/test and CI; off fo
 
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+# CGAL (header-only here): the algebraic kernels of the exact cross-check; the mesh pipeline uses more of it.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL REQUIRED COMPONENTS Core)
 find_library(GMP_LIBRARY gmp REQUIRED)
 find_library(GMPXX_LIBRARY gmpxx REQUIRED)
 find_library(MPFR_LIBRARY mpfr REQUIRED)
 find_library(MPFI_LIBRARY mpfi REQUIRED)
 if(GSM_BUILD_MESH)
-  set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
-  find_package(CGAL REQUIRED COMPONENTS Core)
   find_package(Eigen3 REQUIRED)
   include(CGAL_Eigen3_support)
   find_package(TBB REQUIRED)
@@ -73,9 +75,17 @@ gsm_library(gsm_reference
   reference/sha256.cpp
   reference/simplicity.cpp
   reference/unit_frame.cpp)
-target_link_libraries(gsm_reference PUBLIC nlohmann_json::nlohmann_json ${MPFI_LIBRARY} ${MPFR_LIBRARY}
+target_link_libraries(gsm_reference PUBLIC nlohmann_json::nlohmann_json OpenSSL::Crypto ${MPFI_LIBRARY} ${MPFR_LIBRARY}
                       ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 target_compile_definitions(gsm_reference PUBLIC CGAL_USE_MPFI)
+
+# The cross-check (gsm medial --cross-check): a second exact solver on CGAL's algebraic kernels, one translation
+# unit per kernel (Algebraic_kernel_d_2 alone costs ~25 s and 0.9 GB to compile); its header is free of CGAL.
+gsm_library(gsm_cross_check
+  reference/cross_check/cross_check.cpp
+  reference/cross_check/distance_critical_ak2.cpp
+  reference/cross_check/end_points_ak1.cpp)
+target_link_libraries(gsm_cross_check PUBLIC gsm_reference PRIVATE CGAL::CGAL)
 
 # Fast double-precision path, tracing, fitting, rendering.
 gsm_library(gsm_robust
@@ -121,7 +131,7 @@ endif()
 
 # Commands register themselves, so leaving out the mesh commands' sources leaves them out of the CLI.
 add_executable(gsm ${cli_sources})
-target_link_libraries(gsm PRIVATE $<IF:$<BOOL:${GSM_BUILD_MESH}>,gsm_mesh,gsm_robust> CLI11::CLI11)
+target_link_libraries(gsm PRIVATE $<IF:$<BOOL:${GSM_BUILD_MESH}>,gsm_mesh,gsm_robust> gsm_cross_check CLI11::CLI11)
 target_compile_definitions(gsm PRIVATE GSM_VERSION="${PROJECT_VERSION}")
 target_compile_options(gsm PRIVATE ${GSM_WARNINGS})
 
@@ -176,6 +186,7 @@ function(gsm_test name module)
   doctest_discover_tests(${name} TEST_PREFIX "${name}:" WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endfunction()
 
+gsm_test(test_exact_cross_check gsm_cross_check CLI)
 gsm_test(test_exact_univariate gsm_reference)
 gsm_test(test_exact_vocabulary gsm_reference)
 gsm_test(test_reference_explain gsm_reference)
