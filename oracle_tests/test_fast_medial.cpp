@@ -1,5 +1,6 @@
 // Fast (double) medial transition points: outside oracle examples, an ellipse, metamorphic invariances and the
-// tree property on random curves. Inputs are literals (no dependency on ../shared).
+// tree property on random curves; the seeding's sample-tree queries against scans of all samples. Inputs are
+// literals (no dependency on ../shared).
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -10,6 +11,7 @@
 
 #include "reference/curve_input.hpp"
 #include "robust/fast_medial.hpp"
+#include "robust/medial_seeding.hpp"
 
 using namespace gsm;
 
@@ -351,5 +353,111 @@ TEST_CASE("sampling density does not change the result") {
     const auto c = random_star(rng, degree, 8 + trial * 2);
     CAPTURE(trial);
     check_same(solve_fast(c), solve_fast(c, dense), [](std::array<double, 2> p) { return p; }, 1.0);
+  }
+}
+
+namespace {
+
+// Samples of the closed curve t -> (a cos t + w cos(k t), b sin t + w sin(m t)) at n parameters, CCW, with the
+// tangent, inward normal and curvature of the analytic curve (the queries need no spline).
+std::vector<MedialSample> analytic_samples(int n, double a, double b, double w, int k, int m, double jitter,
+                                           std::mt19937& rng) {
+  std::uniform_real_distribution<double> noise(-jitter, jitter);
+  std::vector<MedialSample> out;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * M_PI * i / n;
+    const double x = a * std::cos(t) + w * std::cos(k * t) + noise(rng);
+    const double y = b * std::sin(t) + w * std::sin(m * t) + noise(rng);
+    const double dx = -a * std::sin(t) - w * k * std::sin(k * t), dy = b * std::cos(t) + w * m * std::cos(m * t);
+    const double ddx = -a * std::cos(t) - w * k * k * std::cos(k * t);
+    const double ddy = -b * std::sin(t) - w * m * m * std::sin(m * t);
+    const double speed = std::hypot(dx, dy);
+    out.push_back({t, {x, y}, {dx / speed, dy / speed}, {-dy / speed, dx / speed},
+                   (dx * ddy - dy * ddx) / (speed * speed * speed)});
+  }
+  return out;
+}
+
+// The seeding's definition, scanned over all samples: rho(f, q) = |q - f|^2 / (2 <q - f, n>) when positive, the
+// osculating radius for f's own sample and for samples within sqrt(tiny2) of f, "no disk" (1e300) otherwise; the
+// partner is the first sample of least rho.
+double scanned_rho(const DiskFoot& f, const MedialSample& q, long index, double tiny2) {
+  const double osculating = f.kappa > 0 ? 1.0 / f.kappa : 1e300;
+  if (index == f.self) return osculating;
+  const double dx = q.c[0] - f.c[0], dy = q.c[1] - f.c[1];
+  if (dx * dx + dy * dy < tiny2) return osculating;
+  const double den = 2 * (dx * f.n[0] + dy * f.n[1]);
+  return den > 0 ? (dx * dx + dy * dy) / den : 1e300;
+}
+std::size_t scanned_partner(const std::vector<MedialSample>& s, const DiskFoot& f, double tiny2) {
+  std::size_t best = 0;
+  for (std::size_t j = 1; j < s.size(); ++j)
+    if (scanned_rho(f, s[j], static_cast<long>(j), tiny2) < scanned_rho(f, s[best], static_cast<long>(best), tiny2))
+      best = j;
+  return best;
+}
+
+void check_queries_against_scans(const std::vector<MedialSample>& samples, double tiny2, std::mt19937& rng) {
+  const MedialSamples tree(samples, 2 * M_PI, tiny2);
+  const std::size_t n = samples.size();
+  std::uniform_int_distribution<std::size_t> pick(0, n - 1);
+  // Feet on samples (with hints near and far from the answer) and between them.
+  for (std::size_t i = 0; i < n; i += 1 + n / 300) {
+    const DiskFoot f = tree.foot(i);
+    const std::size_t expected = scanned_partner(samples, f, tiny2);
+    CAPTURE(i);
+    CHECK(tree.partner(f, pick(rng)) == expected);
+    CHECK(tree.partner(f, expected) == expected);
+    CHECK(tree.rho(f, expected) == scanned_rho(f, samples[expected], static_cast<long>(expected), tiny2));
+    const MedialSample& a = samples[i];
+    const MedialSample& b = samples[(i + 1) % n];
+    const Vec2 mid{0.5 * (a.c[0] + b.c[0]), 0.5 * (a.c[1] + b.c[1])};
+    const double nl = std::hypot(a.n[0] + b.n[0], a.n[1] + b.n[1]);
+    const DiskFoot off{a.u, mid, {(a.n[0] + b.n[0]) / nl, (a.n[1] + b.n[1]) / nl}, 0.5 * (a.kappa + b.kappa), -1};
+    CHECK(tree.partner(off, pick(rng)) == scanned_partner(samples, off, tiny2));
+  }
+  // Disks around random centres, with radii exactly at a sample's distance (the boundary case of < and <=).
+  std::uniform_real_distribution<double> coord(-5, 5);
+  for (int trial = 0; trial < 300; ++trial) {
+    const Vec2 c{coord(rng), coord(rng)};
+    const MedialSample& q = samples[pick(rng)];
+    const double exact2 = (q.c[0] - c[0]) * (q.c[0] - c[0]) + (q.c[1] - c[1]) * (q.c[1] - c[1]);
+    for (const double r2 : {exact2, exact2 * (1 + 1e-12), exact2 * 0.5, 0.0}) {
+      std::vector<std::size_t> inside;
+      bool strictly = false;
+      for (std::size_t j = 0; j < n; ++j) {
+        const double dx = samples[j].c[0] - c[0], dy = samples[j].c[1] - c[1];
+        if (dx * dx + dy * dy <= r2) inside.push_back(j);
+        strictly = strictly || dx * dx + dy * dy < r2;
+      }
+      CAPTURE(trial);
+      CHECK(tree.within(c, r2) == inside);
+      CHECK(tree.any_inside(c, r2) == strictly);
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("sample tree: partner, disk emptiness and disk contents equal scans of all samples") {
+  std::mt19937 rng(7001);
+  SUBCASE("ellipse") { check_queries_against_scans(analytic_samples(1500, 4, 2, 0, 1, 1, 0, rng), 0, rng); }
+  SUBCASE("wavy ellipse, uneven spacing by noise") {
+    check_queries_against_scans(analytic_samples(4000, 4, 2, 0.05, 7, 5, 1e-4, rng), 1e-20, rng);
+  }
+  SUBCASE("circle: every sample nearly ties, rounding decides") {
+    check_queries_against_scans(analytic_samples(2000, 1, 1, 0, 1, 1, 0, rng), 0, rng);
+  }
+  SUBCASE("near-circle with 1e-9 noise") {
+    check_queries_against_scans(analytic_samples(2000, 1, 1, 0, 1, 1, 1e-9, rng), 0, rng);
+  }
+  SUBCASE("samples within sqrt(tiny2) of a foot count as the foot") {
+    check_queries_against_scans(analytic_samples(3000, 3, 1, 0.2, 3, 2, 0, rng), 1e-6, rng);
+  }
+  SUBCASE("repeated points: exact ties go to the lowest index") {
+    auto s = analytic_samples(600, 2, 1, 0, 1, 1, 0, rng);
+    std::vector<MedialSample> doubled;
+    for (const auto& p : s) doubled.push_back(p), doubled.push_back(p);
+    check_queries_against_scans(doubled, 0, rng);
   }
 }

@@ -6,15 +6,17 @@
 //    (and one-sided κ for p = 2). Candidates are osculating disks, kept when they are inscribed.
 //  * Shrinking-ball seeding: the curve is sampled (FastOptions::samples_per_span per span); every sample foot
 //    gets its maximal tangent disk, radius min_v rho(u, v), rho = |C(v)-C(u)|^2 / (2 <C(v)-C(u), N(u)>), over all
-//    samples, with the minimizing sample v (the partner). Along u the partner is continuous except at junction
-//    feet (two local minima of rho(u, .) tie) and the chord direction crosses the foot's normal at
-//    distance-critical feet. Jumps are located by bisection on u and refined by Newton on (u1, u2, u3, r);
-//    sign changes of <C(v)-C(u), T(u)> seed Newton on Eq. 3 in (u1, u2). Samples are refined geometrically
-//    around accepted end points (short end branches), and every branch leaving a junction is checked for a
-//    sign change of that sine between its two ends (distance-critical points on branches shorter than a sample).
-//  * Every candidate disk is checked against the curve (all samples, then local minimization of the distance
-//    to the center near the close ones): rejected when a curve point is strictly inside, degenerate when a
-//    further contact (not a foot) touches it.
+//    samples, with the minimizing sample v (the partner), found through a bounding-volume tree over the samples
+//    (medial_seeding.hpp: O(log n) per foot, the answer of a scan of all samples). Along u the partner is
+//    continuous except at junction feet (two local minima of rho(u, .) tie) and the chord direction crosses the
+//    foot's normal at distance-critical feet. Jumps are located by bisection on u and refined by Newton on
+//    (u1, u2, u3, r); sign changes of <C(v)-C(u), T(u)> seed Newton on Eq. 3 in (u1, u2). Samples are refined
+//    geometrically around accepted end points (short end branches), and every branch leaving a junction is checked
+//    for a sign change of that sine between its two ends (distance-critical points on branches shorter than a
+//    sample).
+//  * Every candidate disk is checked against the curve (the samples through the same tree, then local minimization
+//    of the distance to the center near the close ones): rejected when a curve point is strictly inside, degenerate
+//    when a further contact (not a foot) touches it.
 #include "robust/fast_medial.hpp"
 
 #include <algorithm>
@@ -28,13 +30,14 @@
 
 #include "reference/bspline_spans.hpp"
 #include "reference/input_error.hpp"
+#include "robust/medial_seeding.hpp"
 
 namespace gsm {
 namespace {
 
 using V = std::array<double, 2>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kBig = 1e300;
+constexpr double kBig = no_disk_radius;
 
 inline V operator+(V a, V b) { return {a[0] + b[0], a[1] + b[1]}; }
 inline V operator-(V a, V b) { return {a[0] - b[0], a[1] - b[1]}; }
@@ -286,12 +289,6 @@ bool solve_linear(std::array<std::array<double, n>, n> A, std::array<double, n> 
   return true;
 }
 
-struct Sample {
-  double u;
-  V c, t, n;  // point, unit tangent, unit inward normal
-  double kappa;
-};
-
 struct Candidate {
   PointType type;
   std::optional<EndKind> kind;
@@ -319,17 +316,12 @@ class Solver {
   void set_samples(std::vector<double> us) {
     std::sort(us.begin(), us.end());
     us.erase(std::unique(us.begin(), us.end()), us.end());
-    samples_.clear(), xs_.clear(), ys_.clear();
+    std::vector<MedialSample> samples;
     for (double u : us) {
       const Jet jt = g_.eval(u);
-      samples_.push_back({u, jt.c, (1.0 / norm(jt.d1)) * jt.d1, unit_normal(jt), curvature(jt)});
+      samples.push_back({u, jt.c, (1.0 / norm(jt.d1)) * jt.d1, unit_normal(jt), curvature(jt)});
     }
-    const std::size_t n = samples_.size();
-    max_chord_ = 0;
-    for (std::size_t i = 0; i < n; ++i)
-      max_chord_ = std::max(max_chord_, norm(samples_[(i + 1) % n].c - samples_[i].c));
-    tiny2_ = (1e-9 * diag_) * (1e-9 * diag_);
-    for (const auto& smp : samples_) xs_.push_back(smp.c[0]), ys_.push_back(smp.c[1]);
+    samples_ = MedialSamples(std::move(samples), g_.period(), (1e-9 * diag_) * (1e-9 * diag_));
   }
 
   // Short medial branches ending at an end point have both feet close to its foot: sample densely there.
@@ -363,25 +355,11 @@ class Solver {
   Geometry g_;
   FastOptions opt_;
   double diag_;
-  std::vector<Sample> samples_;
+  MedialSamples samples_;
   std::vector<double> base_us_;
-  std::vector<double> xs_, ys_;  // sample points, structure of arrays
-  mutable std::vector<double> scratch_;
-  double max_chord_ = 0, tiny2_ = 0;
   std::vector<Candidate> found_, pending_ends_;
 
-  std::size_t ns() const { return samples_.size(); }
-  std::size_t idx(long i) const {
-    const long n = static_cast<long>(ns());
-    return static_cast<std::size_t>(((i % n) + n) % n);
-  }
-  // Sample parameter extended periodically: u of sample i (any integer i).
-  double su(long i) const {
-    const long n = static_cast<long>(ns());
-    long q = i / n, r = i % n;
-    if (r < 0) r += n, --q;
-    return samples_[static_cast<std::size_t>(r)].u + static_cast<double>(q) * g_.period();
-  }
+  double su(long i) const { return samples_.u_extended(i); }
 
   // ---------------------------------------------------------------- disk test
   // A disk is inscribed when no curve point is closer to the center than r - tol. Contacts within contact_tol
@@ -389,22 +367,18 @@ class Solver {
   bool inscribed(V center, double r, const std::vector<double>& feet, std::vector<double>& extra) const {
     const double tol = opt_.containment_tolerance * diag_;
     const double contact_tol = 10 * tol;
-    const double in2 = (r - tol) * (r - tol), near2 = (r + max_chord_) * (r + max_chord_);
-    const std::size_t n = ns();
-    std::vector<double>& d = scratch_;
-    d.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const double dx = xs_[i] - center[0], dy = ys_[i] - center[1];
-      d[i] = dx * dx + dy * dy;
-    }
-    for (std::size_t i = 0; i < n; ++i)
-      if (d[i] < in2) return false;
+    const double max_chord = samples_.max_chord();
+    const double in2 = (r - tol) * (r - tol), near2 = (r + max_chord) * (r + max_chord);
+    if (samples_.any_inside(center, in2)) return false;
+    auto distance2 = [&](long i) {
+      const V q = samples_[samples_.wrap(i)].c - center;
+      return dot(q, q);
+    };
     std::vector<V> foot_pts;
     for (double f : feet) foot_pts.push_back(g_.point(f));
-    for (std::size_t i = 0; i < n; ++i) {
-      const double di = d[i];
-      if (di > near2) continue;
-      if (di > d[idx(static_cast<long>(i) - 1)] || di > d[idx(static_cast<long>(i) + 1)]) continue;
+    for (const std::size_t i : samples_.within(center, near2)) {
+      const double di = distance2(static_cast<long>(i));
+      if (di > distance2(static_cast<long>(i) - 1) || di > distance2(static_cast<long>(i) + 1)) continue;
       const double a = su(static_cast<long>(i) - 1), b = su(static_cast<long>(i) + 1);
       auto f = [&](double u) {
         const V q = g_.point(u) - center;
@@ -417,9 +391,9 @@ class Solver {
         const V q = g_.point(um);
         bool near_foot = false;
         for (const V& fp : foot_pts)
-          if (norm(q - fp) <= 2 * max_chord_) near_foot = true;
+          if (norm(q - fp) <= 2 * max_chord) near_foot = true;
         for (double e : extra)
-          if (norm(q - g_.point(e)) <= 2 * max_chord_) near_foot = true;
+          if (norm(q - g_.point(e)) <= 2 * max_chord) near_foot = true;
         if (!near_foot) extra.push_back(g_.wrap(um));
       }
     }
@@ -515,62 +489,12 @@ class Solver {
   }
 
   // ---------------------------------------------------------------- shrinking balls
-  struct Foot {
-    double u;
-    V c, n;
-    double kappa;
-    long self;  // sample index of the foot, or -1
-  };
+  using Foot = DiskFoot;
   Foot foot_at(double u) const {
     const Jet jt = g_.eval(u);
     return {u, jt.c, unit_normal(jt), curvature(jt), -1};
   }
-  Foot foot_of_sample(std::size_t i) const {
-    const auto& s = samples_[i];
-    return {s.u, s.c, s.n, s.kappa, static_cast<long>(i)};
-  }
-  double rho(const Foot& f, V q) const {
-    const V d = q - f.c;
-    const double d2 = dot(d, d);
-    if (d2 < tiny2_) return f.kappa > 0 ? 1.0 / f.kappa : kBig;
-    const double den = 2 * dot(d, f.n);
-    return den > 0 ? d2 / den : kBig;
-  }
-  // Fills row[j] = rho(foot, sample j); returns the argmin.
-  std::size_t fill_row(const Foot& f, std::vector<double>& row) const {
-    const std::size_t n = ns();
-    row.resize(n);
-    const double qx = f.c[0], qy = f.c[1], nx = f.n[0], ny = f.n[1], self_value = f.kappa > 0 ? 1.0 / f.kappa : kBig;
-    const double* xs = xs_.data();
-    const double* ys = ys_.data();
-    double* out = row.data();
-    for (std::size_t j = 0; j < n; ++j) {
-      const double dx = xs[j] - qx, dy = ys[j] - qy;
-      const double d2 = dx * dx + dy * dy, den = 2 * (dx * nx + dy * ny);
-      out[j] = den > 0 ? d2 / den : kBig;
-      if (d2 < tiny2_) out[j] = self_value;
-    }
-    if (f.self >= 0) out[f.self] = self_value;
-    return static_cast<std::size_t>(std::min_element(row.begin(), row.end()) - row.begin());
-  }
-  // Discrete local minimum reached by walking downhill from j.
-  std::size_t walk(const std::vector<double>& row, std::size_t j) const {
-    for (int guard = 0; guard < static_cast<int>(ns()); ++guard) {
-      const std::size_t l = idx(static_cast<long>(j) - 1), r = idx(static_cast<long>(j) + 1);
-      if (row[l] < row[j] && row[l] <= row[r]) j = l;
-      else if (row[r] < row[j]) j = r;
-      else break;
-    }
-    return j;
-  }
-  bool same_basin(const std::vector<double>& row, std::size_t from, std::size_t target) const {
-    if (row[from] >= kBig) return false;
-    const std::size_t w = walk(row, from);
-    const long n = static_cast<long>(ns());
-    long d = std::labs(static_cast<long>(w) - static_cast<long>(target)) % n;
-    d = std::min(d, n - d);
-    return d <= 1 || row[w] <= row[target] * (1 + 1e-12);
-  }
+  double rho(const Foot& f, V q) const { return tangent_disk_radius(f, q, samples_.tiny2()); }
   // Refined partner in the basin of sample j: (v, rho).
   std::pair<double, double> refine_partner(const Foot& f, std::size_t j) const {
     const double a = su(static_cast<long>(j) - 1), b = su(static_cast<long>(j) + 1);
@@ -579,11 +503,12 @@ class Solver {
     return {g_.wrap(r.first), r.second};
   }
 
-  // Partner parameter from the parabola through the row's values at j-1, j, j+1 (no curve evaluation).
-  double parabolic_partner(const std::vector<double>& row, std::size_t j) const {
+  // Partner parameter from the parabola through rho(f, .) at samples j-1, j, j+1 (no curve evaluation).
+  double parabolic_partner(const Foot& f, std::size_t j) const {
     const long jl = static_cast<long>(j);
     const double a = su(jl - 1), b = su(jl), c = su(jl + 1);
-    const double fa = row[idx(jl - 1)], fb = row[j], fc = row[idx(jl + 1)];
+    const double fa = samples_.rho(f, samples_.wrap(jl - 1)), fb = samples_.rho(f, j),
+                 fc = samples_.rho(f, samples_.wrap(jl + 1));
     if (fa >= kBig || fc >= kBig) return g_.wrap(b);
     const double p = (b - a) * (fb - fc), q = (b - c) * (fb - fa), den = 2 * (p - q);
     double x = b;
@@ -592,45 +517,43 @@ class Solver {
   }
 
   void shrinking_balls() {
-    const std::size_t n = ns();
-    std::vector<double> first, prev, cur;
-    std::size_t arg_first = 0, arg_prev = 0;
-    double g_first = 0, g_prev = 0, v_first = 0, v_prev = 0;
-    auto analyse = [&](std::size_t i, std::vector<double>& row, std::size_t& arg, double& v, double& gs) {
-      const Foot f = foot_of_sample(i);
-      arg = fill_row(f, row);
-      v = parabolic_partner(row, arg);
-      const V d = g_.point(v) - f.c;
-      const double dl = norm(d);
-      gs = dl > 0 ? dot(d, samples_[i].t) / dl : 0;
+    const std::size_t n = samples_.size();
+    // A sample foot's maximal disk: its partner sample, the disk's radius, the refined partner parameter v and the
+    // chord-vs-tangent sine there.
+    struct Disk {
+      Foot foot;
+      std::size_t arg;
+      double radius, v, sine;
     };
-    analyse(0, first, arg_first, v_first, g_first);
-    prev = first, arg_prev = arg_first, g_prev = g_first, v_prev = v_first;
+    auto analyse = [&](std::size_t i, std::size_t hint) {
+      Disk disk{samples_.foot(i), 0, 0, 0, 0};
+      disk.arg = samples_.partner(disk.foot, hint);
+      disk.radius = samples_.rho(disk.foot, disk.arg);
+      disk.v = parabolic_partner(disk.foot, disk.arg);
+      const V d = g_.point(disk.v) - disk.foot.c;
+      const double dl = norm(d);
+      disk.sine = dl > 0 ? dot(d, samples_[i].t) / dl : 0;
+      return disk;
+    };
+    const Disk first = analyse(0, 0);
+    Disk prev = first;
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t k = (i + 1) % n;
-      std::size_t arg_k;
-      double v_k, g_k;
-      if (k == 0) {
-        cur = first, arg_k = arg_first, v_k = v_first, g_k = g_first;
-      } else {
-        analyse(k, cur, arg_k, v_k, g_k);
-      }
-      const bool cont = same_basin(cur, arg_prev, arg_k) && same_basin(prev, arg_k, arg_prev);
+      const Disk cur = k == 0 ? first : analyse(k, prev.arg);
+      const bool cont = samples_.same_basin(cur.foot, prev.arg, cur.arg) &&
+                        samples_.same_basin(prev.foot, cur.arg, prev.arg);
+      const double uk = k == 0 ? samples_[0].u + g_.period() : samples_[k].u;
       if (cont) {
-        if (prev[arg_prev] < kBig && cur[arg_k] < kBig && g_prev * g_k <= 0 &&
-            !(std::fabs(g_prev) > 0.5 && std::fabs(g_k) > 0.5)) {
-          if (!try_dc(samples_[i].u, v_prev)) try_dc(samples_[k].u, v_k);
-        } else if (prev[arg_prev] < kBig && cur[arg_k] < kBig && std::fabs(g_prev) < near_parallel &&
-                   std::fabs(g_k) < near_parallel) {
-          subdivide_distance_critical(samples_[i].u, v_prev, g_prev,
-                                      k == 0 ? samples_[0].u + g_.period() : samples_[k].u, v_k, g_k, arg_prev);
+        const bool both_disks = prev.radius < kBig && cur.radius < kBig;
+        if (both_disks && prev.sine * cur.sine <= 0 && !(std::fabs(prev.sine) > 0.5 && std::fabs(cur.sine) > 0.5)) {
+          if (!try_dc(samples_[i].u, prev.v)) try_dc(samples_[k].u, cur.v);
+        } else if (both_disks && std::fabs(prev.sine) < near_parallel && std::fabs(cur.sine) < near_parallel) {
+          subdivide_distance_critical(samples_[i].u, prev.v, prev.sine, uk, cur.v, cur.sine, prev.arg);
         }
       } else {
-        const double ul = samples_[i].u, ur = (k == 0 ? samples_[0].u + g_.period() : samples_[k].u);
-        locate_jump(ul, ur, arg_prev, arg_k, 0);
+        locate_jump(samples_[i].u, uk, prev.arg, cur.arg, 0);
       }
-      std::swap(prev, cur);
-      arg_prev = arg_k, v_prev = v_k, g_prev = g_k;
+      prev = cur;
     }
   }
 
@@ -778,18 +701,17 @@ class Solver {
 
   // A partner jump in (ul, ur): the left basin contains sample jl, the right one jr.
   void locate_jump(double ul, double ur, std::size_t jl, std::size_t jr, int depth) {
-    std::vector<double> row;
     while (depth < opt_.junction_bisections) {
       const double um = 0.5 * (ul + ur);
       const Foot fm = foot_at(um);
       ++depth;
-      // Full rows at every step: a third basin winning inside the interval means two jumps (two junctions).
-      const std::size_t jm = fill_row(fm, row);
-      const bool from_left = same_basin(row, jl, jm), from_right = same_basin(row, jr, jm);
+      // The global partner at every step: a third basin winning inside the interval means two jumps (two junctions).
+      const std::size_t jm = samples_.partner(fm, jl);
+      const bool from_left = samples_.same_basin(fm, jl, jm), from_right = samples_.same_basin(fm, jr, jm);
       if (from_left && !from_right) {
-        ul = um, jl = walk(row, jl);
+        ul = um, jl = samples_.walk(fm, jl);
       } else if (from_right && !from_left) {
-        ur = um, jr = walk(row, jr);
+        ur = um, jr = samples_.walk(fm, jr);
       } else if (!from_left && !from_right) {
         locate_jump(ul, um, jl, jm, depth);
         locate_jump(um, ur, jm, jr, depth);
@@ -800,29 +722,12 @@ class Solver {
     }
     const double um = 0.5 * (ul + ur);
     const Foot fm = foot_at(um);
-    const std::size_t a = walk_lazy(fm, jl), b = walk_lazy(fm, jr);
+    const std::size_t a = samples_.walk(fm, jl), b = samples_.walk(fm, jr);
     if (a == b) return;
     const auto [va, ra] = refine_partner(fm, a);
     const auto [vb, rb] = refine_partner(fm, b);
     if (ra >= kBig || rb >= kBig) return;
     try_junction(um, va, vb, 0.5 * (ra + rb));
-  }
-
-  double rho_at(const Foot& f, std::size_t j) const {
-    if (static_cast<long>(j) == f.self) return f.kappa > 0 ? 1.0 / f.kappa : kBig;
-    return rho(f, samples_[j].c);
-  }
-  // walk() without a precomputed row.
-  std::size_t walk_lazy(const Foot& f, std::size_t j) const {
-    double fj = rho_at(f, j);
-    for (int guard = 0; guard < static_cast<int>(ns()); ++guard) {
-      const std::size_t l = idx(static_cast<long>(j) - 1), r = idx(static_cast<long>(j) + 1);
-      const double fl = rho_at(f, l), fr = rho_at(f, r);
-      if (fl < fj && fl <= fr) j = l, fj = fl;
-      else if (fr < fj) j = r, fj = fr;
-      else break;
-    }
-    return j;
   }
 
   // ---------------------------------------------------------------- Newton
