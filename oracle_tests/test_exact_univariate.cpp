@@ -70,6 +70,44 @@ TEST_CASE("power spans reproduce the uniform cubic B-spline at knots") {
   }
 }
 
+// Cox-de Boor's recursion for N_{i,d}(u) on the periodically extended knots, in exact rationals.
+Rational basis_value(const RationalCurve& c, long i, int d, const Rational& u) {
+  if (d == 0) return c.knot(i) <= u && u < c.knot(i + 1) ? Rational(1) : Rational(0);
+  Rational r = 0;
+  if (c.knot(i + d) != c.knot(i)) r += (u - c.knot(i)) / (c.knot(i + d) - c.knot(i)) * basis_value(c, i, d - 1, u);
+  if (c.knot(i + d + 1) != c.knot(i + 1))
+    r += (c.knot(i + d + 1) - u) / (c.knot(i + d + 1) - c.knot(i + 1)) * basis_value(c, i + 1, d - 1, u);
+  return r;
+}
+
+TEST_CASE("power spans equal Cox-de Boor on knots with runs of equal spacing and irregular ones, degrees 2..5") {
+  // Runs of equal local knots share one basis derivation in power_spans; the changes between runs must not.
+  const std::vector<Rational> knots{0,  1,  2,  3,  4,  5,  Rational(11, 2), 7, 8,
+                                    9, 10, Rational(41, 4), 11, 12, 14, 16, 18};
+  const std::vector<Rational> ss{0, Rational(1, 3), Rational(1, 2), Rational(5, 7)};
+  for (int degree = 2; degree <= 5; ++degree) {
+    RationalCurve c;
+    c.degree = degree;
+    c.knots = knots;
+    for (std::size_t i = 0; i + 1 < knots.size(); ++i)
+      c.control_points.push_back(
+          {Rational(static_cast<long>((i * 7) % 11)), Rational(static_cast<long>((i * 5) % 13))});
+    const auto spans = power_spans(c);
+    REQUIRE(spans.size() == knots.size() - 1);
+    for (long j = 0; j < static_cast<long>(spans.size()); ++j)
+      for (const Rational& s : ss) {
+        const Rational u = c.knot(j) + s * (c.knot(j + 1) - c.knot(j));
+        for (int axis = 0; axis < 2; ++axis) {
+          Rational expected = 0;
+          for (long i = j - degree; i <= j; ++i) expected += c.control(i)[axis] * basis_value(c, i, degree, u);
+          CAPTURE(degree);
+          CAPTURE(j);
+          CHECK(QPoly(spans[static_cast<std::size_t>(j)].coeff[axis])(s) == expected);
+        }
+      }
+  }
+}
+
 TEST_CASE("ellipse-like uniform cubic: two knot end points at the ends of the long axis") {
   // ../shared/oracle-examples/ellipse: end points at u = 2 and u = 6, both kinks on knots.
   RationalCurve c;

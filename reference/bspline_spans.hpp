@@ -25,6 +25,19 @@ std::vector<T> poly_mul_linear(const std::vector<T>& a, const T& c0, const T& c1
   }
   return r;
 }
+
+// Span j's power form from its basis polynomials: the sum of control points times basis.
+template <class T>
+PowerSpan<T> combine(const BSplineCurve<T>& curve, long j, const T& t0, const std::vector<std::vector<T>>& basis) {
+  const int p = curve.degree;
+  PowerSpan<T> span{t0, curve.knot(j + 1), {std::vector<T>(p + 1, T(0)), std::vector<T>(p + 1, T(0))}};
+  for (int m = 0; m <= p; ++m) {
+    const auto& P = curve.control(j - p + m);
+    for (std::size_t c = 0; c < basis[m].size() && c <= static_cast<std::size_t>(p); ++c)
+      for (int axis = 0; axis < 2; ++axis) span.coeff[axis][c] += P[axis] * basis[m][c];
+  }
+  return span;
+}
 }  // namespace detail
 
 template <class T>
@@ -33,11 +46,22 @@ std::vector<PowerSpan<T>> power_spans(const BSplineCurve<T>& curve) {
   const long n = static_cast<long>(curve.span_count());
   std::vector<PowerSpan<T>> spans;
   spans.reserve(static_cast<std::size_t>(n));
+  // The basis on a span depends only on its knots j-p+1..j+p in the local parameter: spans with the same local knots
+  // (all of them, with uniform knots) share one derivation, which was most of the exact loading time on long curves.
+  std::vector<T> local_knots, previous_local_knots;
+  std::vector<std::vector<T>> basis;
   for (long j = 0; j < n; ++j) {
     const T t0 = curve.knot(j), h = curve.knot(j + 1) - t0;
     auto tau = [&](long k) -> T { return (curve.knot(k) - t0) / h; };  // knots in the local parameter s
+    local_knots.clear();
+    for (long k = j - p + 1; k <= j + p; ++k) local_knots.push_back(tau(k));
+    if (j > 0 && local_knots == previous_local_knots) {
+      spans.push_back(detail::combine(curve, j, t0, basis));
+      continue;
+    }
+    std::swap(local_knots, previous_local_knots);
     // basis[k - (j - d)] = N_{k,d}(s) on this span for k = j-d..j.
-    std::vector<std::vector<T>> basis{{T(1)}};
+    basis = {{T(1)}};
     for (int d = 1; d <= p; ++d) {
       std::vector<std::vector<T>> next(static_cast<std::size_t>(d + 1), std::vector<T>{T(0)});
       for (int m = 0; m <= d; ++m) {
@@ -55,13 +79,7 @@ std::vector<PowerSpan<T>> power_spans(const BSplineCurve<T>& curve) {
       }
       basis = std::move(next);
     }
-    PowerSpan<T> span{t0, curve.knot(j + 1), {std::vector<T>(p + 1, T(0)), std::vector<T>(p + 1, T(0))}};
-    for (int m = 0; m <= p; ++m) {
-      const auto& P = curve.control(j - p + m);
-      for (std::size_t c = 0; c < basis[m].size() && c <= static_cast<std::size_t>(p); ++c)
-        for (int axis = 0; axis < 2; ++axis) span.coeff[axis][c] += P[axis] * basis[m][c];
-    }
-    spans.push_back(std::move(span));
+    spans.push_back(detail::combine(curve, j, t0, basis));
   }
   return spans;
 }

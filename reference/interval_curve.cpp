@@ -45,7 +45,7 @@ CurveTable<I> make_table(const ExactTable& ex, From from) {
 }
 }  // namespace
 
-ExactTable make_exact_table(const std::vector<RationalSpan>& spans, bool curvature_roots) {
+ExactTable make_exact_table(const std::vector<RationalSpan>& spans, bool curvature) {
   ExactTable ex;
   ex.n = static_cast<int>(spans.size());
   ex.p = spans.empty() ? 0 : static_cast<int>(spans[0].coeff[0].size()) - 1;
@@ -64,6 +64,7 @@ ExactTable make_exact_table(const std::vector<RationalSpan>& spans, bool curvatu
     ex.pos.push_back(pos);
     ex.du.push_back(du);
     ex.duu.push_back(duu);
+    if (!curvature) continue;
     const QPoly x(pos[0]), y(pos[1]);
     const QPoly x1 = x.derivative(), y1 = y.derivative(), x2 = x1.derivative(), y2 = y1.derivative();
     const QPoly x3 = x2.derivative(), y3 = y2.derivative();
@@ -82,7 +83,7 @@ ExactTable make_exact_table(const std::vector<RationalSpan>& spans, bool curvatu
       return std::array<double, 2>{to_double_down(r.lo), to_double_up(r.hi)};
     };
     std::vector<std::array<double, 2>> changes, croots;
-    if (curvature_roots && !M.is_zero() && M.degree() >= 1) {
+    if (!M.is_zero() && M.degree() >= 1) {
       const QPoly sf = square_free(M);
       for (const auto& r : isolate_roots(sf, Rational(0), Rational(1))) {
         const int before = r.lo == r.hi ? sign_left_of(M, r.lo) : sign(M(r.lo));
@@ -90,7 +91,7 @@ ExactTable make_exact_table(const std::vector<RationalSpan>& spans, bool curvatu
         if (before != after) changes.push_back(enclose(sf, r));
       }
     }
-    if (curvature_roots && !cross.is_zero() && cross.degree() >= 1) {
+    if (!cross.is_zero() && cross.degree() >= 1) {
       const QPoly sf = square_free(cross);
       for (const auto& r : isolate_roots(sf, Rational(0), Rational(1))) croots.push_back(enclose(sf, r));
     }
@@ -98,7 +99,7 @@ ExactTable make_exact_table(const std::vector<RationalSpan>& spans, bool curvatu
     ex.kcross_roots.push_back(std::move(croots));
   }
   // Curvature jumps at the knots: κ^2 = cross^2 / speed2^3 is rational, signs and squares decide.
-  for (int j = 0; j < ex.n; ++j) {
+  for (int j = 0; curvature && j < ex.n; ++j) {
     const int i = (j + ex.n - 1) % ex.n;
     auto at = [](const std::vector<Rational>& c, const Rational& s) -> Rational {
       Rational r = 0;

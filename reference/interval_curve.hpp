@@ -47,9 +47,10 @@ struct ExactTable {
   std::vector<std::vector<std::array<double, 2>>> kM_changes, kcross_roots;
   std::vector<int> kcross_in;
 };
-// `curvature_roots`: isolate the roots of κ' and κ per span (kM_changes, kcross_roots; exact Sturm isolation, the
-// costly part on high degrees). Without them the table serves position and derivative evaluation only (simplicity).
-ExactTable make_exact_table(const std::vector<RationalSpan>& spans, bool curvature_roots = true);
+// `curvature`: also the curvature polynomials, knot jumps and isolated roots of κ' and κ per span (exact Sturm
+// isolation, the costly part on high degrees). Without it every curvature member is empty and the table serves
+// position and derivative evaluation only (simplicity, where the curvature work was most of the loading time).
+ExactTable make_exact_table(const std::vector<RationalSpan>& spans, bool curvature = true);
 CurveTable<Ivl> make_ivl_table(const ExactTable& exact);
 CurveTable<Mp> make_mp_table(const ExactTable& exact);  // at the current mp_precision()
 
