@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <random>
 
 #include "reference/bspline_spans.hpp"
 #include "reference/curve_input.hpp"
@@ -211,4 +212,52 @@ TEST_CASE("radius caps: every cell's cap bounds the inscribed radius and the ell
   const MedialResult r = solve_exact(c);
   CHECK(all_finite(r));
   for (const auto& p : r.points) CHECK(p.status == Status::certified);
+}
+
+namespace {
+// ρ(p -> q) = |q - p|^2 / (2 <q - p, N̂(p)>), N̂ = rot90(T) / |T|: the circle tangent at p through q, at one point
+// (point intervals, 256 bits), written out here independently of the junction search's Taylor arithmetic.
+Mp point_radius(const CurvePoint<Mp>& p, const CurvePoint<Mp>& q) {
+  const Mp dx = q.x - p.x, dy = q.y - p.y, len = sqrt(sqr(p.tx) + sqr(p.ty));
+  return (sqr(dx) + sqr(dy)) / (Mp(2.0) * (dy * p.tx - dx * p.ty) / len);
+}
+bool encloses(const Ivl& form, const Mp& value) { return form.lo <= lower(value) && upper(value) <= form.hi; }
+}  // namespace
+
+TEST_CASE("second-order pair-radius forms enclose both radii and their difference at points of every box") {
+  // The near-circle (where the junction search needs these forms) and the ellipse; boxes of widths 0.2 to 0.001
+  // spans, some across knots, each tested at its corners and random points.
+  mp_precision() = 256;
+  const std::string near_circle = "[[2.0101, 0], [1.7235, 0.9951], [1.0061, 1.7426], [0, 1.9831], [-0.9981, 1.7288],"
+                                  " [-1.7412, 1.0053], [-1.9905, 0], [-1.7301, -0.9989], [-0.9953, -1.7239],"
+                                  " [0, -2.0074], [1.0033, -1.7378], [1.7364, -1.0025]]";
+  for (const std::string& points : {near_circle, std::string(ellipse_points)}) {
+    const LoadedCurve c = curve_of(points);
+    const ExactTable ex = make_exact_table(c.unit_spans);
+    const CurveTable<Ivl> tab = make_ivl_table(ex);
+    const CurveTable<Mp> fine = make_mp_table(ex);
+    std::mt19937 rng(31);
+    std::uniform_real_distribution<double> where(0, tab.n), unit(0, 1);
+    int boxes = 0;
+    for (const double w : {0.2, 0.1, 0.03, 0.01, 0.001})
+      for (int trial = 0; trial < 60; ++trial) {
+        const double a = where(rng), b = where(rng);
+        const Ivl Wi(a, a + w), Wj(b, b + w);
+        PairRadiiForms<Ivl> forms;
+        if (!pair_radii_second_order(tab, Wi, Wj, forms)) continue;
+        ++boxes;
+        for (int k = 0; k < 12; ++k) {
+          const double si = k < 4 ? (k & 1) : unit(rng), sj = k < 4 ? (k >> 1) : unit(rng);
+          const CurvePoint<Mp> p = eval_point(fine, Mp(a + si * w)), q = eval_point(fine, Mp(b + sj * w));
+          const Mp rij = point_radius(p, q), rji = point_radius(q, p);
+          CAPTURE(a);
+          CAPTURE(b);
+          CAPTURE(w);
+          CHECK(encloses(forms.rij, rij));
+          CHECK(encloses(forms.rji, rji));
+          CHECK(encloses(forms.difference, rij - rji));
+        }
+      }
+    CHECK(boxes > 100);
+  }
 }

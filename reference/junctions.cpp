@@ -301,16 +301,16 @@ bool too_few_vertices(const CurveTable<I>& tab, const I& H, int feet) {
 // through foot j) and ρ_ji, both equal to r at a solution. g(m) + ∇g(box) (W - m) encloses g over the box (mean
 // value theorem; ρ is continuous and piecewise C1 in w where <d, N̂> stays away from 0). Narrows R and returns
 // false when ρ_ij - ρ_ji cannot vanish or R becomes empty.
-template <int N, class I>
+template <class D>
 struct PairRadii {
-  Dual<N, I> rij, rji;
+  D rij, rji;
 };
-template <int N, class I>
-bool radii_of(const CurvePoint<Dual<N, I>>& a, const CurvePoint<Dual<N, I>>& b, PairRadii<N, I>& out) {
-  using D = Dual<N, I>;
+template <class D>
+bool radii_of(const CurvePoint<D>& a, const CurvePoint<D>& b, PairRadii<D>& out) {
+  using I = std::decay_t<decltype(value(a.x))>;
   const D dx = b.x - a.x, dy = b.y - a.y;
   const D si = dy * a.tx - dx * a.ty, sj = dx * b.ty - dy * b.tx;  // <d, N_i> |T_i|, -<d, N_j> |T_j|
-  if (!(lower(si.v) > 0) || !(lower(sj.v) > 0)) return false;
+  if (!(lower(value(si)) > 0) || !(lower(value(sj)) > 0)) return false;
   const D d2 = sqr(dx) + sqr(dy);
   const D li = sqrt(sqr(a.tx) + sqr(a.ty)), lj = sqrt(sqr(b.tx) + sqr(b.ty));
   out.rij = d2 * li / (si * I(2.0));
@@ -330,7 +330,7 @@ template <int N, class I>
 Why centered_pair(const CurvePoint<Dual<N, I>>& ai, const CurvePoint<Dual<N, I>>& aj,
                   const CurvePoint<Dual<N, I>>& mi, const CurvePoint<Dual<N, I>>& mj, const std::array<I, N>& W,
                   const std::array<I, N>& m, I& R) {
-  PairRadii<N, I> box, mid;
+  PairRadii<Dual<N, I>> box, mid;
   if (!radii_of(ai, aj, box) || !radii_of(mi, mj, mid)) return Why::keep;
   const I rij = centered<N, I>(box.rij, mid.rij.v, W, m), rji = centered<N, I>(box.rji, mid.rji.v, W, m);
   const Dual<N, I> g = box.rij - box.rji;
@@ -339,6 +339,170 @@ Why centered_pair(const CurvePoint<Dual<N, I>>& ai, const CurvePoint<Dual<N, I>>
   if (!intersect(R, rij, R) || !intersect(R, rji, R)) return Why::radius;
   return Why::keep;
 }
+// Second-order Taylor numbers: value, gradient and Hessian over N variables, every part an interval enclosure.
+// Evaluated over a box they enclose the Hessian of the expression there (hulled over knot pieces, like Dual).
+template <int N, class I>
+struct Taylor2 {
+  I v;
+  std::array<I, N> g;
+  std::array<I, N * N> h;  // symmetric, h[k * N + l]
+  Taylor2() : v(0.0) { clear(); }
+  Taylor2(const I& c) : v(c) { clear(); }  // NOLINT: a constant
+  Taylor2(double c) : v(c) { clear(); }    // NOLINT
+  static Taylor2 variable(const I& value, int k) {
+    Taylor2 r(value);
+    r.g[static_cast<std::size_t>(k)] = I(1.0);
+    return r;
+  }
+
+ private:
+  void clear() {
+    g.fill(I(0.0));
+    h.fill(I(0.0));
+  }
+};
+template <int N, class I>
+Taylor2<N, I> operator+(const Taylor2<N, I>& a, const Taylor2<N, I>& b) {
+  Taylor2<N, I> r;
+  r.v = a.v + b.v;
+  for (int k = 0; k < N; ++k) r.g[k] = a.g[k] + b.g[k];
+  for (int k = 0; k < N * N; ++k) r.h[k] = a.h[k] + b.h[k];
+  return r;
+}
+template <int N, class I>
+Taylor2<N, I> operator-(const Taylor2<N, I>& a, const Taylor2<N, I>& b) {
+  Taylor2<N, I> r;
+  r.v = a.v - b.v;
+  for (int k = 0; k < N; ++k) r.g[k] = a.g[k] - b.g[k];
+  for (int k = 0; k < N * N; ++k) r.h[k] = a.h[k] - b.h[k];
+  return r;
+}
+template <int N, class I>
+Taylor2<N, I> operator-(const Taylor2<N, I>& a) {
+  return Taylor2<N, I>(0.0) - a;
+}
+template <int N, class I>
+Taylor2<N, I> operator+(const Taylor2<N, I>& a, const I& c) {
+  Taylor2<N, I> r = a;
+  r.v = a.v + c;
+  return r;
+}
+template <int N, class I>
+Taylor2<N, I> operator*(const Taylor2<N, I>& a, const I& c) {
+  Taylor2<N, I> r;
+  r.v = a.v * c;
+  for (int k = 0; k < N; ++k) r.g[k] = a.g[k] * c;
+  for (int k = 0; k < N * N; ++k) r.h[k] = a.h[k] * c;
+  return r;
+}
+template <int N, class I>
+Taylor2<N, I> operator*(const Taylor2<N, I>& a, const Taylor2<N, I>& b) {
+  Taylor2<N, I> r;
+  r.v = a.v * b.v;
+  for (int k = 0; k < N; ++k) r.g[k] = a.g[k] * b.v + a.v * b.g[k];
+  for (int k = 0; k < N; ++k)
+    for (int l = k; l < N; ++l) {
+      r.h[k * N + l] = a.h[k * N + l] * b.v + a.g[k] * b.g[l] + a.g[l] * b.g[k] + a.v * b.h[k * N + l];
+      r.h[l * N + k] = r.h[k * N + l];
+    }
+  return r;
+}
+// f(a) from enclosures of f, f' and f'' at a's value: (f o a)'' = f'(a) a'' + f''(a) a' a'^T.
+template <int N, class I>
+Taylor2<N, I> compose(const Taylor2<N, I>& a, const I& f0, const I& f1, const I& f2) {
+  Taylor2<N, I> r;
+  r.v = f0;
+  for (int k = 0; k < N; ++k) r.g[k] = f1 * a.g[k];
+  for (int k = 0; k < N; ++k)
+    for (int l = k; l < N; ++l) {
+      r.h[k * N + l] = f1 * a.h[k * N + l] + f2 * a.g[k] * a.g[l];
+      r.h[l * N + k] = r.h[k * N + l];
+    }
+  return r;
+}
+template <int N, class I>
+Taylor2<N, I> operator/(const Taylor2<N, I>& a, const Taylor2<N, I>& b) {
+  const I inv = I(1.0) / b.v;
+  return a * compose(b, inv, -sqr(inv), I(2.0) * sqr(inv) * inv);
+}
+template <int N, class I>
+Taylor2<N, I> sqr(const Taylor2<N, I>& a) {
+  return compose(a, sqr(a.v), I(2.0) * a.v, I(2.0));
+}
+template <int N, class I>
+Taylor2<N, I> sqrt(const Taylor2<N, I>& a) {
+  const I root = sqrt(a.v), d1 = I(1.0) / (I(2.0) * root);
+  return compose(a, root, d1, -d1 / (I(2.0) * a.v));
+}
+template <int N, class I>
+Taylor2<N, I> hull(const Taylor2<N, I>& a, const Taylor2<N, I>& b) {
+  Taylor2<N, I> r;
+  r.v = hull(a.v, b.v);
+  for (int k = 0; k < N; ++k) r.g[k] = hull(a.g[k], b.g[k]);
+  for (int k = 0; k < N * N; ++k) r.h[k] = hull(a.h[k], b.h[k]);
+  return r;
+}
+template <int N, class I>
+const I& value(const Taylor2<N, I>& a) {
+  return a.v;
+}
+template <int N, class I>
+Taylor2<N, I> with_value(const Taylor2<N, I>& a, const I& v) {
+  Taylor2<N, I> r = a;
+  r.v = v;
+  return r;
+}
+// A one-variable Taylor number as variable k of two.
+template <class I>
+Taylor2<2, I> as_variable(const Taylor2<1, I>& a, int k) {
+  Taylor2<2, I> r(a.v);
+  r.g[static_cast<std::size_t>(k)] = a.g[0];
+  r.h[static_cast<std::size_t>(k * 3)] = a.h[0];
+  return r;
+}
+template <class I>
+CurvePoint<Taylor2<2, I>> as_variable(const CurvePoint<Taylor2<1, I>>& p, int k) {
+  return {as_variable(p.x, k), as_variable(p.y, k), as_variable(p.tx, k), as_variable(p.ty, k)};
+}
+
+// f(m) + ∇f(m) d + ½ d^T H d for d = W - m in the box (H the Hessian enclosure over the box, from `over`).
+template <class I>
+I taylor_form(const Taylor2<2, I>& over, const Taylor2<2, I>& at_mid, const I& di, const I& dj) {
+  const I quadratic = I(0.5) * (over.h[0] * sqr(di) + over.h[3] * sqr(dj)) + over.h[1] * di * dj;
+  return at_mid.v + at_mid.g[0] * di + at_mid.g[1] * dj + quadratic;
+}
+
+// Second-order Taylor forms of the pair radii ρ_ij, ρ_ji and of g = ρ_ij - ρ_ji over a pair of foot intervals. On a
+// nearly circular stretch the radii nearly agree everywhere and barely vary, but the interval gradient of the
+// first-order forms is as wide as the box times the O(1) second derivatives of terms that cancel, so those forms
+// exclude only boxes of width O(sqrt(|g|)); here only the third derivatives widen H, and boxes of width
+// O(|g|^(1/3)) go. Taylor's theorem with integral remainder needs the radii C1 with bounded second derivatives:
+// true for degree >= 3, where C and C_u are C1 across knots (the caller checks). fi, fj: the feet over their
+// intervals; mi, mj: at the midpoints. False when a foot may lie behind the other's tangent line in the box.
+template <class I>
+bool second_order_forms(const CurvePoint<Taylor2<1, I>>& fi, const CurvePoint<Taylor2<1, I>>& fj,
+                        const CurvePoint<Taylor2<1, I>>& mi, const CurvePoint<Taylor2<1, I>>& mj, const I& Wi,
+                        const I& Wj, PairRadiiForms<I>& out) {
+  PairRadii<Taylor2<2, I>> box, mid;
+  if (!radii_of(as_variable(fi, 0), as_variable(fj, 1), box) || !radii_of(as_variable(mi, 0), as_variable(mj, 1), mid))
+    return false;
+  const I di = Wi - mid_point(Wi), dj = Wj - mid_point(Wj);
+  out.difference = taylor_form(box.rij - box.rji, mid.rij - mid.rji, di, dj);
+  out.rij = taylor_form(box.rij, mid.rij, di, dj);
+  out.rji = taylor_form(box.rji, mid.rji, di, dj);
+  return true;
+}
+// Narrows R by the second-order forms; false when ρ_ij - ρ_ji cannot vanish or R becomes empty.
+template <class I>
+bool second_order_pair(const CurvePoint<Taylor2<1, I>>& fi, const CurvePoint<Taylor2<1, I>>& fj,
+                       const CurvePoint<Taylor2<1, I>>& mi, const CurvePoint<Taylor2<1, I>>& mj, const I& Wi,
+                       const I& Wj, I& R) {
+  PairRadiiForms<I> forms;
+  if (!second_order_forms(fi, fj, mi, mj, Wi, Wj, forms)) return true;
+  if (!has_zero(forms.difference)) return false;
+  return intersect(R, forms.rij, R) && intersect(R, forms.rji, R);
+}
+
 template <int N, class I>
 CurvePoint<Dual<N, I>> const_point(const CurvePoint<I>& p) {
   return {Dual<N, I>(p.x), Dual<N, I>(p.y), Dual<N, I>(p.tx), Dual<N, I>(p.ty)};
@@ -466,6 +630,20 @@ Why triple_exclude(SolverContext& ctx, const Box<I, 3>& W, I& R) {
         if (near_pair(W[i], W[j], n) && has_zero(W[i] - W[j])) continue;
         const Why c = centered_pair<3, I>(a[i], a[j], mp[i], mp[j], WW, m, R);
         if (c != Why::keep) return c;
+      }
+  }
+  // Second-order forms of ρ_ij - ρ_ji where the first-order ones failed (nearly circular stretches).
+  if (tab.p >= 3) {
+    using T = Taylor2<1, I>;
+    CurvePoint<T> over[3], at_mid[3];
+    for (int i = 0; i < 3; ++i) {
+      over[i] = eval_point(tab, T::variable(W[i], 0));
+      at_mid[i] = eval_point(tab, T::variable(mid_point(W[i]), 0));
+    }
+    for (int i = 0; i < 3; ++i)
+      for (int j = i + 1; j < 3; ++j) {
+        if (near_pair(W[i], W[j], n) && has_zero(W[i] - W[j])) continue;
+        if (!second_order_pair(over[i], over[j], at_mid[i], at_mid[j], W[i], W[j], R)) return Why::radius;
       }
   }
   // All three feet on a stretch with at most one curvature extremum: two of them share a monotone side.
@@ -607,6 +785,17 @@ bool junction_search(SolverContext& ctx, const Box<I, 3>& start, int start_depth
 }
 
 }  // namespace
+
+template <class I>
+bool pair_radii_second_order(const CurveTable<I>& tab, const I& Wi, const I& Wj, PairRadiiForms<I>& out) {
+  if (tab.p < 3) return false;
+  using T = Taylor2<1, I>;
+  return second_order_forms(eval_point(tab, T::variable(Wi, 0)), eval_point(tab, T::variable(Wj, 0)),
+                            eval_point(tab, T::variable(mid_point(Wi), 0)),
+                            eval_point(tab, T::variable(mid_point(Wj), 0)), Wi, Wj, out);
+}
+template bool pair_radii_second_order<Ivl>(const CurveTable<Ivl>&, const Ivl&, const Ivl&, PairRadiiForms<Ivl>&);
+template bool pair_radii_second_order<Mp>(const CurveTable<Mp>&, const Mp&, const Mp&, PairRadiiForms<Mp>&);
 
 PairPass bitangent_pairs(SolverContext& ctx) {
   PairPass pp;

@@ -38,4 +38,15 @@ void junction_system(const CurveTable<I>& tab, const Box<I, 4>& X, Box<I, 4>& F,
 
 SearchResult find_junctions(SolverContext& ctx, const PairPass& pairs);
 
+// Second-order Taylor enclosures over the foot box Wi x Wj of the pair radii ρ_ij = |d|^2 / (2 <d, N̂_i>) (the
+// circle tangent at foot i through foot j), ρ_ji and their difference, as the junction search uses them on nearly
+// circular stretches. False for degree < 3 (radii not C1 across knots) or when a foot may lie behind the other's
+// tangent line somewhere in the box.
+template <class I>
+struct PairRadiiForms {
+  I rij, rji, difference;
+};
+template <class I>
+bool pair_radii_second_order(const CurveTable<I>& tab, const I& Wi, const I& Wj, PairRadiiForms<I>& out);
+
 }  // namespace gsm
