@@ -261,3 +261,42 @@ TEST_CASE("second-order pair-radius forms enclose both radii and their differenc
     CHECK(boxes > 100);
   }
 }
+
+TEST_CASE("radius caps: each cell keeps the cap and the three samples a scan of all samples selects") {
+  // The caps search only the samples near each foot (bucketed); a scan written here must select the same ones.
+  const std::string dumbbell = "[[4, 0], [3.5, 2], [1.5, 2], [0, 0.6], [-1.5, 2], [-3.5, 2], [-4, 0], [-3.5, -2],"
+                               " [-1.5, -2], [0, -0.6], [1.5, -2], [3.5, -2]]";
+  const std::string star32 = "[[2.6, 0], [1.76, 0.35], [2.31, 0.96], [1.5, 1.0], [1.63, 1.63], [0.9, 1.35],"
+                             " [0.84, 2.03], [0.3, 1.5], [0, 2.4], [-0.33, 1.68], [-0.92, 2.22], [-0.95, 1.42],"
+                             " [-1.77, 1.77],"
+                             " [-1.33, 0.89], [-2.2, 0.91], [-1.62, 0.32], [-2.1, 0], [-1.55, -0.31], [-2.4, -1.0],"
+                             " [-1.4, -0.94], [-1.49, -1.49], [-1.0, -1.5], [-0.7, -1.7], [-0.33, -1.66], [0, -2.5],"
+                             " [0.3, -1.5], [0.8, -1.94], [0.97, -1.45], [1.7, -1.7], [1.45, -0.97], [2.2, -0.9],"
+                             " [1.6, -0.32]]";
+  for (const std::string& points : {std::string(ellipse_points), dumbbell, star32}) {
+    const LoadedCurve c = curve_of(points);
+    SolverContext ctx(c.spans, c.diagonal);
+    (void)bitangent_pairs(ctx);
+    const int cells = SolverContext::rcap_cells, keep = SolverContext::rcap_keep;
+    REQUIRE(ctx.rcap_samples.size() > 16);
+    for (int cell = 0; cell < ctx.ex.n * cells; ++cell) {
+      const Ivl W(static_cast<double>(cell) / cells, static_cast<double>(cell + 1) / cells);
+      const CurvePoint<Ivl> p = eval_point(ctx.ivl, W);
+      const Ivl len = sqrt(sqr(p.tx) + sqr(p.ty)), nx = -p.ty / len, ny = p.tx / len;
+      std::vector<std::pair<double, int>> caps;
+      for (std::size_t q = 0; q < ctx.rcap_samples.size(); ++q) {
+        const Ivl ex = ctx.rcap_samples[q][0] - p.x, ey = ctx.rcap_samples[q][1] - p.y;
+        const Ivl s = ex * nx + ey * ny;
+        if (!(lower(s) > 0)) continue;
+        const double b = upper((sqr(ex) + sqr(ey)) / (Ivl(2.0) * s));
+        if (std::isfinite(b) && b < ctx.rmax) caps.push_back({b, static_cast<int>(q)});
+      }
+      std::sort(caps.begin(), caps.end());
+      CAPTURE(cell);
+      CHECK(ctx.cell_rcap[static_cast<std::size_t>(cell)] == (caps.empty() ? ctx.rmax : caps[0].first));
+      for (int t = 0; t < keep; ++t)
+        CHECK(ctx.cell_rcap_sample[static_cast<std::size_t>(cell * keep + t)] ==
+              (t < static_cast<int>(caps.size()) ? caps[static_cast<std::size_t>(t)].second : -1));
+    }
+  }
+}

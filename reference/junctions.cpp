@@ -183,6 +183,62 @@ bool cap_radius(SolverContext& ctx, const FootBox<I>* f, const I* W, int k, I& R
   return true;
 }
 
+// The rcap samples bucketed on a uniform grid by their enclosures' midpoints, so each cell's cap looks only at
+// samples that can beat its current best: cap_from_sample(f, q) >= |q0 - f0| / 2 for the true points f0 in the
+// cell's foot box and q0 in the sample's enclosure (ρ = |d|^2 / (2 <d, N̂>) >= |d| / 2), so a sample farther from
+// the foot than twice the third-best cap so far cannot enter the best three. Scanning every sample per cell made
+// the caps O(n^2) in the number of spans (most of the time on 300-span slice curves).
+struct SampleBuckets {
+  double lo[2] = {0, 0}, size = 1, max_radius = 0;
+  int cols = 1, rows = 1;
+  std::vector<int> start;  // bucket b holds order[start[b] .. start[b + 1])
+  std::vector<int> order;
+  std::vector<std::array<double, 3>> centre;  // per sample: midpoint x, y and half-diagonal of its enclosure
+  int clamp_col(double x) const { return std::clamp(static_cast<int>(std::floor((x - lo[0]) / size)), 0, cols - 1); }
+  int clamp_row(double y) const { return std::clamp(static_cast<int>(std::floor((y - lo[1]) / size)), 0, rows - 1); }
+};
+
+SampleBuckets bucket_samples(const std::vector<std::array<Ivl, 2>>& samples) {
+  SampleBuckets b;
+  const int count = static_cast<int>(samples.size());
+  double hi[2] = {-INFINITY, -INFINITY};
+  b.lo[0] = b.lo[1] = INFINITY;
+  for (const auto& q : samples) {
+    const double x = mid(q[0]), y = mid(q[1]);
+    // Rounded up generously: the bound only decides which samples to evaluate, and must not undercut.
+    const double radius = 0.5 * std::hypot(width(q[0]), width(q[1])) * (1 + 1e-9) + 1e-300;
+    b.centre.push_back({x, y, radius});
+    b.max_radius = std::max(b.max_radius, radius);
+    b.lo[0] = std::min(b.lo[0], x), b.lo[1] = std::min(b.lo[1], y);
+    hi[0] = std::max(hi[0], x), hi[1] = std::max(hi[1], y);
+  }
+  const double extent = std::max(hi[0] - b.lo[0], hi[1] - b.lo[1]);
+  if (!(extent > 0) || !std::isfinite(extent) || count < 16) {
+    // One bucket: every sample evaluated, as in a plain scan.
+    b.size = INFINITY;
+    b.lo[0] = b.lo[1] = 0;
+  } else {
+    const int side = std::max(1, static_cast<int>(std::ceil(std::sqrt(count / 4.0))));
+    b.size = extent / side;
+    b.cols = std::max(1, static_cast<int>(std::ceil((hi[0] - b.lo[0]) / b.size)) + 1);
+    b.rows = std::max(1, static_cast<int>(std::ceil((hi[1] - b.lo[1]) / b.size)) + 1);
+  }
+  std::vector<int> bucket_of(static_cast<std::size_t>(count));
+  b.start.assign(static_cast<std::size_t>(b.cols * b.rows + 1), 0);
+  for (int q = 0; q < count; ++q) {
+    const auto& c = b.centre[static_cast<std::size_t>(q)];
+    const bool placed = std::isfinite(b.size) && std::isfinite(c[0]) && std::isfinite(c[1]);
+    const int k = placed ? b.clamp_row(c[1]) * b.cols + b.clamp_col(c[0]) : 0;
+    bucket_of[static_cast<std::size_t>(q)] = k;
+    ++b.start[static_cast<std::size_t>(k + 1)];
+  }
+  for (std::size_t k = 1; k < b.start.size(); ++k) b.start[k] += b.start[k - 1];
+  b.order.assign(static_cast<std::size_t>(count), 0);
+  std::vector<int> fill(b.start.begin(), b.start.end() - 1);
+  for (int q = 0; q < count; ++q) b.order[static_cast<std::size_t>(fill[bucket_of[q]]++)] = q;
+  return b;
+}
+
 void compute_cell_caps(SolverContext& ctx) {
   const int cells = SolverContext::rcap_cells, keep = SolverContext::rcap_keep;
   const int per = SolverContext::rcap_samples_per_span;
@@ -196,6 +252,7 @@ void compute_cell_caps(SolverContext& ctx) {
       eval_position(ctx.ivl, Ivl(j + static_cast<double>(m) / per), x, y);
       ctx.rcap_samples.push_back({x, y});
     }
+  const SampleBuckets buckets = bucket_samples(ctx.rcap_samples);
   ctx.cell_rcap.assign(static_cast<std::size_t>(total), ctx.rmax);
   ctx.cell_rcap_sample.assign(static_cast<std::size_t>(total * keep), -1);
   std::vector<std::pair<double, int>> best;
@@ -203,9 +260,48 @@ void compute_cell_caps(SolverContext& ctx) {
     const Ivl W(static_cast<double>(c) / cells, static_cast<double>(c + 1) / cells);
     const FootBox<Ivl> f = foot_box(ctx.ivl, W);
     best.clear();
-    for (std::size_t q = 0; q < ctx.rcap_samples.size(); ++q) {
-      const double b = cap_from_sample(f, ctx.rcap_samples[q][0], ctx.rcap_samples[q][1]);
-      if (b < ctx.rmax) best.push_back({b, static_cast<int>(q)});
+    // The three least caps so far; a sample whose lower bound exceeds the third cannot change the selection.
+    double least[3] = {ctx.rmax, ctx.rmax, ctx.rmax};
+    const double fx = mid(f.p.x), fy = mid(f.p.y);
+    const double foot_radius = 0.5 * std::hypot(width(f.p.x), width(f.p.y)) * (1 + 1e-9);
+    const bool usable = std::isfinite(fx) && std::isfinite(fy) && std::isfinite(foot_radius);
+    auto lower_bound = [&](double distance, double radius) {
+      return 0.5 * (distance * (1 - 1e-9) - foot_radius - radius);
+    };
+    auto visit = [&](int bucket) {
+      const auto first = static_cast<std::size_t>(bucket);
+      for (int k = buckets.start[first]; k < buckets.start[first + 1]; ++k) {
+        const int q = buckets.order[static_cast<std::size_t>(k)];
+        const auto& qc = buckets.centre[static_cast<std::size_t>(q)];
+        if (usable && lower_bound(std::hypot(qc[0] - fx, qc[1] - fy), qc[2]) > least[2]) continue;
+        const double b = cap_from_sample(f, ctx.rcap_samples[static_cast<std::size_t>(q)][0],
+                                         ctx.rcap_samples[static_cast<std::size_t>(q)][1]);
+        if (!(b < ctx.rmax)) continue;
+        best.push_back({b, q});
+        if (b < least[2]) {
+          least[2] = b;
+          if (least[2] < least[1]) std::swap(least[1], least[2]);
+          if (least[1] < least[0]) std::swap(least[0], least[1]);
+        }
+      }
+    };
+    if (!usable || !std::isfinite(buckets.size)) {
+      for (int bucket = 0; bucket < buckets.cols * buckets.rows; ++bucket) visit(bucket);
+    } else {
+      // Rings of buckets around the foot's: every sample of ring r is at least (r - 1) * size from the foot.
+      const int c0 = buckets.clamp_col(fx), r0 = buckets.clamp_row(fy);
+      const int rings = std::max(buckets.cols, buckets.rows);
+      for (int ring = 0; ring <= rings; ++ring) {
+        if (ring > 0 && lower_bound((ring - 1) * buckets.size, buckets.max_radius) > least[2]) break;
+        for (int row = r0 - ring; row <= r0 + ring; ++row) {
+          if (row < 0 || row >= buckets.rows) continue;
+          const bool edge_row = row == r0 - ring || row == r0 + ring;
+          for (int col = c0 - ring; col <= c0 + ring; col += edge_row ? 1 : 2 * std::max(ring, 1)) {
+            if (col >= 0 && col < buckets.cols) visit(row * buckets.cols + col);
+            if (ring == 0) break;
+          }
+        }
+      }
     }
     const std::size_t kk = std::min<std::size_t>(best.size(), keep);
     std::partial_sort(best.begin(), best.begin() + static_cast<long>(kk), best.end());
