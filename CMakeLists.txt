@@ -93,6 +93,7 @@ gsm_library(gsm_robust
   robust/fast_medial.cpp
   robust/fit/periodic_fit.cpp
   robust/medial_graph.cpp
+  robust/medial_seeding.cpp
   robust/medial_trace.cpp
   robust/midstructure.cpp
   robust/render_svg.cpp

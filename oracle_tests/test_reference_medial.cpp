@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <random>
 
 #include "reference/bspline_spans.hpp"
 #include "reference/curve_input.hpp"
@@ -213,4 +214,91 @@ TEST_CASE("radius caps: every cell's cap bounds the inscribed radius and the ell
   const MedialResult r = solve_exact(c);
   CHECK(all_finite(r));
   for (const auto& p : r.points) CHECK(p.status == Status::certified);
+}
+
+namespace {
+// ρ(p -> q) = |q - p|^2 / (2 <q - p, N̂(p)>), N̂ = rot90(T) / |T|: the circle tangent at p through q, at one point
+// (point intervals, 256 bits), written out here independently of the junction search's Taylor arithmetic.
+Mp point_radius(const CurvePoint<Mp>& p, const CurvePoint<Mp>& q) {
+  const Mp dx = q.x - p.x, dy = q.y - p.y, len = sqrt(sqr(p.tx) + sqr(p.ty));
+  return (sqr(dx) + sqr(dy)) / (Mp(2.0) * (dy * p.tx - dx * p.ty) / len);
+}
+bool encloses(const Ivl& form, const Mp& value) { return form.lo <= lower(value) && upper(value) <= form.hi; }
+}  // namespace
+
+TEST_CASE("second-order pair-radius forms enclose both radii and their difference at points of every box") {
+  // The near-circle (where the junction search needs these forms) and the ellipse; boxes of widths 0.2 to 0.001
+  // spans, some across knots, each tested at its corners and random points.
+  mp_precision() = 256;
+  const std::string near_circle = "[[2.0101, 0], [1.7235, 0.9951], [1.0061, 1.7426], [0, 1.9831], [-0.9981, 1.7288],"
+                                  " [-1.7412, 1.0053], [-1.9905, 0], [-1.7301, -0.9989], [-0.9953, -1.7239],"
+                                  " [0, -2.0074], [1.0033, -1.7378], [1.7364, -1.0025]]";
+  for (const std::string& points : {near_circle, std::string(ellipse_points)}) {
+    const LoadedCurve c = curve_of(points);
+    const ExactTable ex = make_exact_table(c.unit_spans);
+    const CurveTable<Ivl> tab = make_ivl_table(ex);
+    const CurveTable<Mp> fine = make_mp_table(ex);
+    std::mt19937 rng(31);
+    std::uniform_real_distribution<double> where(0, tab.n), unit(0, 1);
+    int boxes = 0;
+    for (const double w : {0.2, 0.1, 0.03, 0.01, 0.001})
+      for (int trial = 0; trial < 60; ++trial) {
+        const double a = where(rng), b = where(rng);
+        const Ivl Wi(a, a + w), Wj(b, b + w);
+        PairRadiiForms<Ivl> forms;
+        if (!pair_radii_second_order(tab, Wi, Wj, forms)) continue;
+        ++boxes;
+        for (int k = 0; k < 12; ++k) {
+          const double si = k < 4 ? (k & 1) : unit(rng), sj = k < 4 ? (k >> 1) : unit(rng);
+          const CurvePoint<Mp> p = eval_point(fine, Mp(a + si * w)), q = eval_point(fine, Mp(b + sj * w));
+          const Mp rij = point_radius(p, q), rji = point_radius(q, p);
+          CAPTURE(a);
+          CAPTURE(b);
+          CAPTURE(w);
+          CHECK(encloses(forms.rij, rij));
+          CHECK(encloses(forms.rji, rji));
+          CHECK(encloses(forms.difference, rij - rji));
+        }
+      }
+    CHECK(boxes > 100);
+  }
+}
+
+TEST_CASE("radius caps: each cell keeps the cap and the three samples a scan of all samples selects") {
+  // The caps search only the samples near each foot (bucketed); a scan written here must select the same ones.
+  const std::string dumbbell = "[[4, 0], [3.5, 2], [1.5, 2], [0, 0.6], [-1.5, 2], [-3.5, 2], [-4, 0], [-3.5, -2],"
+                               " [-1.5, -2], [0, -0.6], [1.5, -2], [3.5, -2]]";
+  const std::string star32 = "[[2.6, 0], [1.76, 0.35], [2.31, 0.96], [1.5, 1.0], [1.63, 1.63], [0.9, 1.35],"
+                             " [0.84, 2.03], [0.3, 1.5], [0, 2.4], [-0.33, 1.68], [-0.92, 2.22], [-0.95, 1.42],"
+                             " [-1.77, 1.77],"
+                             " [-1.33, 0.89], [-2.2, 0.91], [-1.62, 0.32], [-2.1, 0], [-1.55, -0.31], [-2.4, -1.0],"
+                             " [-1.4, -0.94], [-1.49, -1.49], [-1.0, -1.5], [-0.7, -1.7], [-0.33, -1.66], [0, -2.5],"
+                             " [0.3, -1.5], [0.8, -1.94], [0.97, -1.45], [1.7, -1.7], [1.45, -0.97], [2.2, -0.9],"
+                             " [1.6, -0.32]]";
+  for (const std::string& points : {std::string(ellipse_points), dumbbell, star32}) {
+    const LoadedCurve c = curve_of(points);
+    SolverContext ctx(c.spans, c.diagonal);
+    (void)bitangent_pairs(ctx);
+    const int cells = SolverContext::rcap_cells, keep = SolverContext::rcap_keep;
+    REQUIRE(ctx.rcap_samples.size() > 16);
+    for (int cell = 0; cell < ctx.ex.n * cells; ++cell) {
+      const Ivl W(static_cast<double>(cell) / cells, static_cast<double>(cell + 1) / cells);
+      const CurvePoint<Ivl> p = eval_point(ctx.ivl, W);
+      const Ivl len = sqrt(sqr(p.tx) + sqr(p.ty)), nx = -p.ty / len, ny = p.tx / len;
+      std::vector<std::pair<double, int>> caps;
+      for (std::size_t q = 0; q < ctx.rcap_samples.size(); ++q) {
+        const Ivl ex = ctx.rcap_samples[q][0] - p.x, ey = ctx.rcap_samples[q][1] - p.y;
+        const Ivl s = ex * nx + ey * ny;
+        if (!(lower(s) > 0)) continue;
+        const double b = upper((sqr(ex) + sqr(ey)) / (Ivl(2.0) * s));
+        if (std::isfinite(b) && b < ctx.rmax) caps.push_back({b, static_cast<int>(q)});
+      }
+      std::sort(caps.begin(), caps.end());
+      CAPTURE(cell);
+      CHECK(ctx.cell_rcap[static_cast<std::size_t>(cell)] == (caps.empty() ? ctx.rmax : caps[0].first));
+      for (int t = 0; t < keep; ++t)
+        CHECK(ctx.cell_rcap_sample[static_cast<std::size_t>(cell * keep + t)] ==
+              (t < static_cast<int>(caps.size()) ? caps[static_cast<std::size_t>(t)].second : -1));
+    }
+  }
 }

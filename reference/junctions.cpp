@@ -183,6 +183,62 @@ bool cap_radius(SolverContext& ctx, const FootBox<I>* f, const I* W, int k, I& R
   return true;
 }
 
+// The rcap samples bucketed on a uniform grid by their enclosures' midpoints, so each cell's cap looks only at
+// samples that can beat its current best: cap_from_sample(f, q) >= |q0 - f0| / 2 for the true points f0 in the
+// cell's foot box and q0 in the sample's enclosure (ρ = |d|^2 / (2 <d, N̂>) >= |d| / 2), so a sample farther from
+// the foot than twice the third-best cap so far cannot enter the best three. Scanning every sample per cell made
+// the caps O(n^2) in the number of spans (most of the time on 300-span slice curves).
+struct SampleBuckets {
+  double lo[2] = {0, 0}, size = 1, max_radius = 0;
+  int cols = 1, rows = 1;
+  std::vector<int> start;  // bucket b holds order[start[b] .. start[b + 1])
+  std::vector<int> order;
+  std::vector<std::array<double, 3>> centre;  // per sample: midpoint x, y and half-diagonal of its enclosure
+  int clamp_col(double x) const { return std::clamp(static_cast<int>(std::floor((x - lo[0]) / size)), 0, cols - 1); }
+  int clamp_row(double y) const { return std::clamp(static_cast<int>(std::floor((y - lo[1]) / size)), 0, rows - 1); }
+};
+
+SampleBuckets bucket_samples(const std::vector<std::array<Ivl, 2>>& samples) {
+  SampleBuckets b;
+  const int count = static_cast<int>(samples.size());
+  double hi[2] = {-INFINITY, -INFINITY};
+  b.lo[0] = b.lo[1] = INFINITY;
+  for (const auto& q : samples) {
+    const double x = mid(q[0]), y = mid(q[1]);
+    // Rounded up generously: the bound only decides which samples to evaluate, and must not undercut.
+    const double radius = 0.5 * std::hypot(width(q[0]), width(q[1])) * (1 + 1e-9) + 1e-300;
+    b.centre.push_back({x, y, radius});
+    b.max_radius = std::max(b.max_radius, radius);
+    b.lo[0] = std::min(b.lo[0], x), b.lo[1] = std::min(b.lo[1], y);
+    hi[0] = std::max(hi[0], x), hi[1] = std::max(hi[1], y);
+  }
+  const double extent = std::max(hi[0] - b.lo[0], hi[1] - b.lo[1]);
+  if (!(extent > 0) || !std::isfinite(extent) || count < 16) {
+    // One bucket: every sample evaluated, as in a plain scan.
+    b.size = INFINITY;
+    b.lo[0] = b.lo[1] = 0;
+  } else {
+    const int side = std::max(1, static_cast<int>(std::ceil(std::sqrt(count / 4.0))));
+    b.size = extent / side;
+    b.cols = std::max(1, static_cast<int>(std::ceil((hi[0] - b.lo[0]) / b.size)) + 1);
+    b.rows = std::max(1, static_cast<int>(std::ceil((hi[1] - b.lo[1]) / b.size)) + 1);
+  }
+  std::vector<int> bucket_of(static_cast<std::size_t>(count));
+  b.start.assign(static_cast<std::size_t>(b.cols * b.rows + 1), 0);
+  for (int q = 0; q < count; ++q) {
+    const auto& c = b.centre[static_cast<std::size_t>(q)];
+    const bool placed = std::isfinite(b.size) && std::isfinite(c[0]) && std::isfinite(c[1]);
+    const int k = placed ? b.clamp_row(c[1]) * b.cols + b.clamp_col(c[0]) : 0;
+    bucket_of[static_cast<std::size_t>(q)] = k;
+    ++b.start[static_cast<std::size_t>(k + 1)];
+  }
+  for (std::size_t k = 1; k < b.start.size(); ++k) b.start[k] += b.start[k - 1];
+  b.order.assign(static_cast<std::size_t>(count), 0);
+  std::vector<int> fill(b.start.begin(), b.start.end() - 1);
+  for (int q = 0; q < count; ++q) b.order[static_cast<std::size_t>(fill[bucket_of[q]]++)] = q;
+  return b;
+}
+
 void compute_cell_caps(SolverContext& ctx) {
   const int cells = SolverContext::rcap_cells, keep = SolverContext::rcap_keep;
   const int per = SolverContext::rcap_samples_per_span;
@@ -196,6 +252,7 @@ void compute_cell_caps(SolverContext& ctx) {
       eval_position(ctx.ivl, Ivl(j + static_cast<double>(m) / per), x, y);
       ctx.rcap_samples.push_back({x, y});
     }
+  const SampleBuckets buckets = bucket_samples(ctx.rcap_samples);
   ctx.cell_rcap.assign(static_cast<std::size_t>(total), ctx.rmax);
   ctx.cell_rcap_sample.assign(static_cast<std::size_t>(total * keep), -1);
   std::vector<std::pair<double, int>> best;
@@ -203,9 +260,48 @@ void compute_cell_caps(SolverContext& ctx) {
     const Ivl W(static_cast<double>(c) / cells, static_cast<double>(c + 1) / cells);
     const FootBox<Ivl> f = foot_box(ctx.ivl, W);
     best.clear();
-    for (std::size_t q = 0; q < ctx.rcap_samples.size(); ++q) {
-      const double b = cap_from_sample(f, ctx.rcap_samples[q][0], ctx.rcap_samples[q][1]);
-      if (b < ctx.rmax) best.push_back({b, static_cast<int>(q)});
+    // The three least caps so far; a sample whose lower bound exceeds the third cannot change the selection.
+    double least[3] = {ctx.rmax, ctx.rmax, ctx.rmax};
+    const double fx = mid(f.p.x), fy = mid(f.p.y);
+    const double foot_radius = 0.5 * std::hypot(width(f.p.x), width(f.p.y)) * (1 + 1e-9);
+    const bool usable = std::isfinite(fx) && std::isfinite(fy) && std::isfinite(foot_radius);
+    auto lower_bound = [&](double distance, double radius) {
+      return 0.5 * (distance * (1 - 1e-9) - foot_radius - radius);
+    };
+    auto visit = [&](int bucket) {
+      const auto first = static_cast<std::size_t>(bucket);
+      for (int k = buckets.start[first]; k < buckets.start[first + 1]; ++k) {
+        const int q = buckets.order[static_cast<std::size_t>(k)];
+        const auto& qc = buckets.centre[static_cast<std::size_t>(q)];
+        if (usable && lower_bound(std::hypot(qc[0] - fx, qc[1] - fy), qc[2]) > least[2]) continue;
+        const double b = cap_from_sample(f, ctx.rcap_samples[static_cast<std::size_t>(q)][0],
+                                         ctx.rcap_samples[static_cast<std::size_t>(q)][1]);
+        if (!(b < ctx.rmax)) continue;
+        best.push_back({b, q});
+        if (b < least[2]) {
+          least[2] = b;
+          if (least[2] < least[1]) std::swap(least[1], least[2]);
+          if (least[1] < least[0]) std::swap(least[0], least[1]);
+        }
+      }
+    };
+    if (!usable || !std::isfinite(buckets.size)) {
+      for (int bucket = 0; bucket < buckets.cols * buckets.rows; ++bucket) visit(bucket);
+    } else {
+      // Rings of buckets around the foot's: every sample of ring r is at least (r - 1) * size from the foot.
+      const int c0 = buckets.clamp_col(fx), r0 = buckets.clamp_row(fy);
+      const int rings = std::max(buckets.cols, buckets.rows);
+      for (int ring = 0; ring <= rings; ++ring) {
+        if (ring > 0 && lower_bound((ring - 1) * buckets.size, buckets.max_radius) > least[2]) break;
+        for (int row = r0 - ring; row <= r0 + ring; ++row) {
+          if (row < 0 || row >= buckets.rows) continue;
+          const bool edge_row = row == r0 - ring || row == r0 + ring;
+          for (int col = c0 - ring; col <= c0 + ring; col += edge_row ? 1 : 2 * std::max(ring, 1)) {
+            if (col >= 0 && col < buckets.cols) visit(row * buckets.cols + col);
+            if (ring == 0) break;
+          }
+        }
+      }
     }
     const std::size_t kk = std::min<std::size_t>(best.size(), keep);
     std::partial_sort(best.begin(), best.begin() + static_cast<long>(kk), best.end());
@@ -301,16 +397,16 @@ bool too_few_vertices(const CurveTable<I>& tab, const I& H, int feet) {
 // through foot j) and ρ_ji, both equal to r at a solution. g(m) + ∇g(box) (W - m) encloses g over the box (mean
 // value theorem; ρ is continuous and piecewise C1 in w where <d, N̂> stays away from 0). Narrows R and returns
 // false when ρ_ij - ρ_ji cannot vanish or R becomes empty.
-template <int N, class I>
+template <class D>
 struct PairRadii {
-  Dual<N, I> rij, rji;
+  D rij, rji;
 };
-template <int N, class I>
-bool radii_of(const CurvePoint<Dual<N, I>>& a, const CurvePoint<Dual<N, I>>& b, PairRadii<N, I>& out) {
-  using D = Dual<N, I>;
+template <class D>
+bool radii_of(const CurvePoint<D>& a, const CurvePoint<D>& b, PairRadii<D>& out) {
+  using I = std::decay_t<decltype(value(a.x))>;
   const D dx = b.x - a.x, dy = b.y - a.y;
   const D si = dy * a.tx - dx * a.ty, sj = dx * b.ty - dy * b.tx;  // <d, N_i> |T_i|, -<d, N_j> |T_j|
-  if (!(lower(si.v) > 0) || !(lower(sj.v) > 0)) return false;
+  if (!(lower(value(si)) > 0) || !(lower(value(sj)) > 0)) return false;
   const D d2 = sqr(dx) + sqr(dy);
   const D li = sqrt(sqr(a.tx) + sqr(a.ty)), lj = sqrt(sqr(b.tx) + sqr(b.ty));
   out.rij = d2 * li / (si * I(2.0));
@@ -330,7 +426,7 @@ template <int N, class I>
 Why centered_pair(const CurvePoint<Dual<N, I>>& ai, const CurvePoint<Dual<N, I>>& aj,
                   const CurvePoint<Dual<N, I>>& mi, const CurvePoint<Dual<N, I>>& mj, const std::array<I, N>& W,
                   const std::array<I, N>& m, I& R) {
-  PairRadii<N, I> box, mid;
+  PairRadii<Dual<N, I>> box, mid;
   if (!radii_of(ai, aj, box) || !radii_of(mi, mj, mid)) return Why::keep;
   const I rij = centered<N, I>(box.rij, mid.rij.v, W, m), rji = centered<N, I>(box.rji, mid.rji.v, W, m);
   const Dual<N, I> g = box.rij - box.rji;
@@ -339,6 +435,170 @@ Why centered_pair(const CurvePoint<Dual<N, I>>& ai, const CurvePoint<Dual<N, I>>
   if (!intersect(R, rij, R) || !intersect(R, rji, R)) return Why::radius;
   return Why::keep;
 }
+// Second-order Taylor numbers: value, gradient and Hessian over N variables, every part an interval enclosure.
+// Evaluated over a box they enclose the Hessian of the expression there (hulled over knot pieces, like Dual).
+template <int N, class I>
+struct Taylor2 {
+  I v;
+  std::array<I, N> g;
+  std::array<I, N * N> h;  // symmetric, h[k * N + l]
+  Taylor2() : v(0.0) { clear(); }
+  Taylor2(const I& c) : v(c) { clear(); }  // NOLINT: a constant
+  Taylor2(double c) : v(c) { clear(); }    // NOLINT
+  static Taylor2 variable(const I& value, int k) {
+    Taylor2 r(value);
+    r.g[static_cast<std::size_t>(k)] = I(1.0);
+    return r;
+  }
+
+ private:
+  void clear() {
+    g.fill(I(0.0));
+    h.fill(I(0.0));
+  }
+};
+template <int N, class I>
+Taylor2<N, I> operator+(const Taylor2<N, I>& a, const Taylor2<N, I>& b) {
+  Taylor2<N, I> r;
+  r.v = a.v + b.v;
+  for (int k = 0; k < N; ++k) r.g[k] = a.g[k] + b.g[k];
+  for (int k = 0; k < N * N; ++k) r.h[k] = a.h[k] + b.h[k];
+  return r;
+}
+template <int N, class I>
+Taylor2<N, I> operator-(const Taylor2<N, I>& a, const Taylor2<N, I>& b) {
+  Taylor2<N, I> r;
+  r.v = a.v - b.v;
+  for (int k = 0; k < N; ++k) r.g[k] = a.g[k] - b.g[k];
+  for (int k = 0; k < N * N; ++k) r.h[k] = a.h[k] - b.h[k];
+  return r;
+}
+template <int N, class I>
+Taylor2<N, I> operator-(const Taylor2<N, I>& a) {
+  return Taylor2<N, I>(0.0) - a;
+}
+template <int N, class I>
+Taylor2<N, I> operator+(const Taylor2<N, I>& a, const I& c) {
+  Taylor2<N, I> r = a;
+  r.v = a.v + c;
+  return r;
+}
+template <int N, class I>
+Taylor2<N, I> operator*(const Taylor2<N, I>& a, const I& c) {
+  Taylor2<N, I> r;
+  r.v = a.v * c;
+  for (int k = 0; k < N; ++k) r.g[k] = a.g[k] * c;
+  for (int k = 0; k < N * N; ++k) r.h[k] = a.h[k] * c;
+  return r;
+}
+template <int N, class I>
+Taylor2<N, I> operator*(const Taylor2<N, I>& a, const Taylor2<N, I>& b) {
+  Taylor2<N, I> r;
+  r.v = a.v * b.v;
+  for (int k = 0; k < N; ++k) r.g[k] = a.g[k] * b.v + a.v * b.g[k];
+  for (int k = 0; k < N; ++k)
+    for (int l = k; l < N; ++l) {
+      r.h[k * N + l] = a.h[k * N + l] * b.v + a.g[k] * b.g[l] + a.g[l] * b.g[k] + a.v * b.h[k * N + l];
+      r.h[l * N + k] = r.h[k * N + l];
+    }
+  return r;
+}
+// f(a) from enclosures of f, f' and f'' at a's value: (f o a)'' = f'(a) a'' + f''(a) a' a'^T.
+template <int N, class I>
+Taylor2<N, I> compose(const Taylor2<N, I>& a, const I& f0, const I& f1, const I& f2) {
+  Taylor2<N, I> r;
+  r.v = f0;
+  for (int k = 0; k < N; ++k) r.g[k] = f1 * a.g[k];
+  for (int k = 0; k < N; ++k)
+    for (int l = k; l < N; ++l) {
+      r.h[k * N + l] = f1 * a.h[k * N + l] + f2 * a.g[k] * a.g[l];
+      r.h[l * N + k] = r.h[k * N + l];
+    }
+  return r;
+}
+template <int N, class I>
+Taylor2<N, I> operator/(const Taylor2<N, I>& a, const Taylor2<N, I>& b) {
+  const I inv = I(1.0) / b.v;
+  return a * compose(b, inv, -sqr(inv), I(2.0) * sqr(inv) * inv);
+}
+template <int N, class I>
+Taylor2<N, I> sqr(const Taylor2<N, I>& a) {
+  return compose(a, sqr(a.v), I(2.0) * a.v, I(2.0));
+}
+template <int N, class I>
+Taylor2<N, I> sqrt(const Taylor2<N, I>& a) {
+  const I root = sqrt(a.v), d1 = I(1.0) / (I(2.0) * root);
+  return compose(a, root, d1, -d1 / (I(2.0) * a.v));
+}
+template <int N, class I>
+Taylor2<N, I> hull(const Taylor2<N, I>& a, const Taylor2<N, I>& b) {
+  Taylor2<N, I> r;
+  r.v = hull(a.v, b.v);
+  for (int k = 0; k < N; ++k) r.g[k] = hull(a.g[k], b.g[k]);
+  for (int k = 0; k < N * N; ++k) r.h[k] = hull(a.h[k], b.h[k]);
+  return r;
+}
+template <int N, class I>
+const I& value(const Taylor2<N, I>& a) {
+  return a.v;
+}
+template <int N, class I>
+Taylor2<N, I> with_value(const Taylor2<N, I>& a, const I& v) {
+  Taylor2<N, I> r = a;
+  r.v = v;
+  return r;
+}
+// A one-variable Taylor number as variable k of two.
+template <class I>
+Taylor2<2, I> as_variable(const Taylor2<1, I>& a, int k) {
+  Taylor2<2, I> r(a.v);
+  r.g[static_cast<std::size_t>(k)] = a.g[0];
+  r.h[static_cast<std::size_t>(k * 3)] = a.h[0];
+  return r;
+}
+template <class I>
+CurvePoint<Taylor2<2, I>> as_variable(const CurvePoint<Taylor2<1, I>>& p, int k) {
+  return {as_variable(p.x, k), as_variable(p.y, k), as_variable(p.tx, k), as_variable(p.ty, k)};
+}
+
+// f(m) + ∇f(m) d + ½ d^T H d for d = W - m in the box (H the Hessian enclosure over the box, from `over`).
+template <class I>
+I taylor_form(const Taylor2<2, I>& over, const Taylor2<2, I>& at_mid, const I& di, const I& dj) {
+  const I quadratic = I(0.5) * (over.h[0] * sqr(di) + over.h[3] * sqr(dj)) + over.h[1] * di * dj;
+  return at_mid.v + at_mid.g[0] * di + at_mid.g[1] * dj + quadratic;
+}
+
+// Second-order Taylor forms of the pair radii ρ_ij, ρ_ji and of g = ρ_ij - ρ_ji over a pair of foot intervals. On a
+// nearly circular stretch the radii nearly agree everywhere and barely vary, but the interval gradient of the
+// first-order forms is as wide as the box times the O(1) second derivatives of terms that cancel, so those forms
+// exclude only boxes of width O(sqrt(|g|)); here only the third derivatives widen H, and boxes of width
+// O(|g|^(1/3)) go. Taylor's theorem with integral remainder needs the radii C1 with bounded second derivatives:
+// true for degree >= 3, where C and C_u are C1 across knots (the caller checks). fi, fj: the feet over their
+// intervals; mi, mj: at the midpoints. False when a foot may lie behind the other's tangent line in the box.
+template <class I>
+bool second_order_forms(const CurvePoint<Taylor2<1, I>>& fi, const CurvePoint<Taylor2<1, I>>& fj,
+                        const CurvePoint<Taylor2<1, I>>& mi, const CurvePoint<Taylor2<1, I>>& mj, const I& Wi,
+                        const I& Wj, PairRadiiForms<I>& out) {
+  PairRadii<Taylor2<2, I>> box, mid;
+  if (!radii_of(as_variable(fi, 0), as_variable(fj, 1), box) || !radii_of(as_variable(mi, 0), as_variable(mj, 1), mid))
+    return false;
+  const I di = Wi - mid_point(Wi), dj = Wj - mid_point(Wj);
+  out.difference = taylor_form(box.rij - box.rji, mid.rij - mid.rji, di, dj);
+  out.rij = taylor_form(box.rij, mid.rij, di, dj);
+  out.rji = taylor_form(box.rji, mid.rji, di, dj);
+  return true;
+}
+// Narrows R by the second-order forms; false when ρ_ij - ρ_ji cannot vanish or R becomes empty.
+template <class I>
+bool second_order_pair(const CurvePoint<Taylor2<1, I>>& fi, const CurvePoint<Taylor2<1, I>>& fj,
+                       const CurvePoint<Taylor2<1, I>>& mi, const CurvePoint<Taylor2<1, I>>& mj, const I& Wi,
+                       const I& Wj, I& R) {
+  PairRadiiForms<I> forms;
+  if (!second_order_forms(fi, fj, mi, mj, Wi, Wj, forms)) return true;
+  if (!has_zero(forms.difference)) return false;
+  return intersect(R, forms.rij, R) && intersect(R, forms.rji, R);
+}
+
 template <int N, class I>
 CurvePoint<Dual<N, I>> const_point(const CurvePoint<I>& p) {
   return {Dual<N, I>(p.x), Dual<N, I>(p.y), Dual<N, I>(p.tx), Dual<N, I>(p.ty)};
@@ -466,6 +726,20 @@ Why triple_exclude(SolverContext& ctx, const Box<I, 3>& W, I& R) {
         if (near_pair(W[i], W[j], n) && has_zero(W[i] - W[j])) continue;
         const Why c = centered_pair<3, I>(a[i], a[j], mp[i], mp[j], WW, m, R);
         if (c != Why::keep) return c;
+      }
+  }
+  // Second-order forms of ρ_ij - ρ_ji where the first-order ones failed (nearly circular stretches).
+  if (tab.p >= 3) {
+    using T = Taylor2<1, I>;
+    CurvePoint<T> over[3], at_mid[3];
+    for (int i = 0; i < 3; ++i) {
+      over[i] = eval_point(tab, T::variable(W[i], 0));
+      at_mid[i] = eval_point(tab, T::variable(mid_point(W[i]), 0));
+    }
+    for (int i = 0; i < 3; ++i)
+      for (int j = i + 1; j < 3; ++j) {
+        if (near_pair(W[i], W[j], n) && has_zero(W[i] - W[j])) continue;
+        if (!second_order_pair(over[i], over[j], at_mid[i], at_mid[j], W[i], W[j], R)) return Why::radius;
       }
   }
   // All three feet on a stretch with at most one curvature extremum: two of them share a monotone side.
@@ -607,6 +881,17 @@ bool junction_search(SolverContext& ctx, const Box<I, 3>& start, int start_depth
 }
 
 }  // namespace
+
+template <class I>
+bool pair_radii_second_order(const CurveTable<I>& tab, const I& Wi, const I& Wj, PairRadiiForms<I>& out) {
+  if (tab.p < 3) return false;
+  using T = Taylor2<1, I>;
+  return second_order_forms(eval_point(tab, T::variable(Wi, 0)), eval_point(tab, T::variable(Wj, 0)),
+                            eval_point(tab, T::variable(mid_point(Wi), 0)),
+                            eval_point(tab, T::variable(mid_point(Wj), 0)), Wi, Wj, out);
+}
+template bool pair_radii_second_order<Ivl>(const CurveTable<Ivl>&, const Ivl&, const Ivl&, PairRadiiForms<Ivl>&);
+template bool pair_radii_second_order<Mp>(const CurveTable<Mp>&, const Mp&, const Mp&, PairRadiiForms<Mp>&);
 
 PairPass bitangent_pairs(SolverContext& ctx) {
   PairPass pp;
