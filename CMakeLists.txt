@@ -95,3 +95,17 @@ foreach(source ${test_sources})
   endif()
   doctest_discover_tests(${name} TEST_PREFIX "${name}:" WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
+
+# The sweep (issue 10): per-slice mid-structures matched slice to slice into the GSM; read by `gsm sweep` / `gsm run`.
+add_library(gsm_sweep STATIC robust/sweep/slices_dir.cpp robust/sweep/sweep.cpp robust/sweep/gsm_output.cpp
+            robust/sweep/surface_distance.cpp)
+target_include_directories(gsm_sweep PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(gsm_sweep PUBLIC gsm_mesh)
+target_link_libraries(gsm PRIVATE gsm_sweep)
+foreach(suite IN LISTS test_sources)
+  get_filename_component(name ${suite} NAME_WE)
+  if(name MATCHES "^test_sweep")
+    target_link_libraries(${name} PRIVATE gsm_sweep)
+    add_dependencies(${name} gsm)
+  endif()
+endforeach()

@@ -138,11 +138,16 @@ FlowLine FlowTracer::trace(int t, const Point3& start, double target, double max
     return f_[v[0]] + dot(grad_[tet], sub(q, mesh_.points[v[0]]));
   };
   auto moves = [&](const Plan& P) { return P.s_exit * P.dn > 1e-13 * (1 + norm(p)); };
+  auto stop = [&]() -> FlowLine& {
+    line.end = p;
+    line.end_tet = t;
+    return line;
+  };
   while (line.steps < max_steps) {
     ++line.steps;
     const double fp = value(t, p);
     line.end_value = fp;
-    if (fp >= target) return line;
+    if (fp >= target) return stop();
     Plan P;
     const bool ok = plan(t, p, P);
     if (!ok || P.blocked >= 0 || !moves(P)) {
@@ -175,16 +180,16 @@ FlowLine FlowTracer::trace(int t, const Point3& start, double target, double max
     line.length += s * P.dn;
     if (at_target) {
       line.end_value = target;
-      return line;
+      return stop();
     }
     if (at_budget) {
       line.end_value = value(t, p);
-      return line;
+      return stop();
     }
     if (exit_face >= 0 && neighbour_[t][exit_face] >= 0) t = neighbour_[t][exit_face];
   }
   line.stalled = true;
-  return line;
+  return stop();
 }
 
 std::vector<std::pair<int, Point3>> FlowTracer::seeds(double c, std::size_t max_seeds) const {

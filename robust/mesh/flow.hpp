@@ -15,6 +15,8 @@ struct FlowLine {
   bool stalled = false;  // stopped before its target: no direction of increasing f (a vertex or edge where every
                          // neighbouring tet's flow points back), or the step budget ran out
   int steps = 0;
+  Point3 end{};          // where the line stopped (the sweep carries foot points along it)
+  int end_tet = -1;      // a tet containing `end`
 };
 
 struct FlowGap {

@@ -1,0 +1,121 @@
+// gsm sweep SLICES_DIR -o DIR, and gsm run MESH (--min ... --max ... | --auto) [slicing options] -o DIR (slices into
+// DIR/slices, then the sweep): the Generalized Swept Mid-structure (docs/gsm.md).
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "reference/input_error.hpp"
+#include "robust/cli/command.hpp"
+#include "robust/mesh/slices.hpp"
+#include "robust/sweep/gsm_output.hpp"
+#include "robust/sweep/slices_dir.hpp"
+#include "robust/sweep/sweep.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// DIR must be empty or absent unless --force (which replaces only the gsm.* files); created here.
+void prepare_output(const std::string& dir, bool force) {
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) throw gsm::InputError(dir + ": exists and is not a directory");
+    if (!fs::is_empty(dir, ec) && !force) throw gsm::InputError(dir + ": output directory is not empty (use --force to overwrite)");
+  }
+  fs::create_directories(dir, ec);
+  if (ec) throw gsm::InputError(dir + ": cannot create directory (" + ec.message() + ")");
+}
+
+int sweep_and_write(const std::string& slices_dir, const std::string& output, const gsm::sweep::SweepOptions& options,
+                    bool timings) {
+  const gsm::sweep::GsmResult gsm = gsm::sweep::run_sweep(slices_dir, options);
+  gsm::sweep::write_gsm(output, gsm);
+  std::size_t gaps = 0;
+  for (const auto& s : gsm.slices)
+    for (const auto& c : s.components) gaps += c.status != "sheet" && c.status != "curve";
+  std::cout << "gsm: " << gsm.sheets.size() << " sheets, " << gsm.curves.size() << " curve elements, " << gsm.vertices.size()
+            << " vertices, " << gsm.faces.size() << " faces, Euler characteristic " << gsm::sweep::euler_characteristic(gsm)
+            << "\ntransitions: " << gsm.transitions.size() << ", unresolved slice pairs: " << gsm.unresolved.size()
+            << ", components without a mid-structure (gaps): " << gaps << "\nfeet carried: " << gsm.feet_carried
+            << " (" << gsm.feet_stalled << " flow lines stalled)\nreconstruction error: " << gsm.reconstruction_error
+            << " of the diagonal\nwritten: " << output << "/gsm.json gsm.ply gsm.obj gsm.ma\n";
+  if (timings)
+    for (const auto& [stage, seconds] : gsm.timings) std::cout << "timing " << stage << " " << seconds << "\n";
+  return 0;
+}
+
+struct SweepArgs {
+  std::string slices_dir, output;
+  bool force = false, timings = false;
+  gsm::sweep::SweepOptions options;
+};
+
+void add_sweep_options(CLI::App& sub, SweepArgs& a) {
+  sub.add_option("-o,--output", a.output, "output directory (must be empty or absent unless --force)")->required();
+  sub.add_flag("--force", a.force, "write into a non-empty output directory (replaces its gsm.* files)");
+  sub.add_option("--threads", a.options.threads, "worker threads (0: all cores)")->capture_default_str()->check(CLI::NonNegativeNumber);
+  sub.add_flag("--progress", a.options.progress, "progress bar on stderr even when it is not a terminal");
+  sub.add_flag("--timings", a.timings, "print per-stage times (seconds) as 'timing STAGE S' lines");
+}
+
+gsm::cli::Action setup_sweep(CLI::App& sub) {
+  auto a = std::make_shared<SweepArgs>();
+  sub.add_option("slices", a->slices_dir, "output directory of gsm slices (manifest.json, tet_mesh.ply, slice_*)")->required();
+  add_sweep_options(sub, *a);
+  return [a]() {
+    gsm::sweep::read_manifest(a->slices_dir);  // refuse a bad input before touching the output directory
+    prepare_output(a->output, a->force);
+    return sweep_and_write(a->slices_dir, a->output, a->options, a->timings);
+  };
+}
+
+gsm::cli::Action setup_run(CLI::App& sub) {
+  auto a = std::make_shared<SweepArgs>();
+  auto o = std::make_shared<gsm::mesh::SlicesOptions>();
+  auto solver = std::make_shared<std::string>("cg");
+  sub.add_option("mesh", o->input, "closed triangle mesh (.off .obj .ply .stl) or Medit tet mesh (.mesh)")->required();
+  sub.add_option("--min", o->min_specs, "vertices where f = 0 (ids or points x,y,z), as in gsm slices");
+  sub.add_option("--max", o->max_specs, "vertices where f = 1, as --min");
+  sub.add_flag("--auto", o->automatic, "choose --min and --max from the mean-curvature-flow skeleton");
+  sub.add_option("--slices", o->slices, "number of uniform levels")->check(CLI::PositiveNumber);
+  sub.add_option("--epsilon", o->epsilon, "longest gradient-flow path between slices (default: diagonal / 32)")
+      ->check(gsm::cli::finite_positive);
+  sub.add_option("--pin-radius", o->pin_radius, "pin radius of --min / --max (default 0.02 x diagonal)")
+      ->check(gsm::cli::finite_non_negative);
+  sub.add_option("--flow-seeds", o->flow_seeds, "flow lines per level for eps_i")->capture_default_str()->check(CLI::Range(1, 100000000));
+  sub.add_option("--max-slices", o->max_slices, "refuse an --epsilon that needs more levels")->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub.add_option("--tetgen", o->tetgen, "TetGen switches, as in gsm slices")->capture_default_str();
+  sub.add_option("--solver", *solver, "cg or cholmod")->capture_default_str()->check(CLI::IsMember({"cg", "cholmod"}));
+  sub.add_option("--fit-tol", o->fit.relative_tolerance, "curve fit tolerance (relative)")->capture_default_str()
+      ->check(gsm::cli::finite_positive);
+  sub.add_option("--smoothing", o->fit.smoothing, "bending weight of the curve fit")->capture_default_str()
+      ->check(gsm::cli::finite_non_negative);
+  sub.add_option("--max-control-points", o->fit.max_control_points, "cap on control points per curve")->capture_default_str()
+      ->check(CLI::Range(8, 100000));
+  add_sweep_options(sub, *a);
+  return [a, o, solver]() {
+    prepare_output(a->output, a->force);
+    o->solver = *solver == "cholmod" ? gsm::mesh::Solver::cholmod : gsm::mesh::Solver::cg;
+    o->output_dir = (fs::path(a->output) / "slices").string();
+    o->force = a->force;
+    o->threads = a->options.threads;
+    o->progress = a->options.progress;
+    o->timings = a->timings;
+    try {
+      gsm::mesh::run_slices(*o, std::cout);
+    } catch (const gsm::InputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      std::cerr << "error: internal failure in slicing: " << e.what() << "\n";
+      return 1;
+    }
+    return sweep_and_write(o->output_dir, a->output, a->options, a->timings);
+  };
+}
+
+}  // namespace
+
+GSM_REGISTER_COMMAND(sweep, "The Generalized Swept Mid-structure of a gsm slices directory (-> gsm.gsm/1, PLY, OBJ, .ma)",
+                     setup_sweep);
+GSM_REGISTER_COMMAND(run, "Mesh to GSM: gsm slices into DIR/slices, then gsm sweep into DIR", setup_run);

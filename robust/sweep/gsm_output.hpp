@@ -1,0 +1,21 @@
+#pragma once
+// The sweep's output files (docs/gsm.md): gsm.json (schema gsm.gsm/1), gsm.ply, gsm.obj and gsm.ma, each
+// written beside its target and renamed, so a failed run leaves no half-written file.
+#include <string>
+
+#include "robust/sweep/sweep.hpp"
+
+namespace gsm::sweep {
+
+std::string gsm_json(const GsmResult& gsm);
+std::string gsm_ply(const GsmResult& gsm);
+std::string gsm_obj(const GsmResult& gsm);
+std::string gsm_ma(const GsmResult& gsm);
+
+// Writes the four files into `directory` (which must exist).
+void write_gsm(const std::string& directory, const GsmResult& gsm);
+
+// The RGB colour a sheet is drawn with (golden-ratio hues, so neighbouring ids differ).
+std::array<int, 3> sheet_colour(int sheet);
+
+}  // namespace gsm::sweep

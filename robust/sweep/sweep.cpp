@@ -1,0 +1,1243 @@
+#include "robust/sweep/sweep.hpp"
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <numeric>
+#include <optional>
+#include <set>
+#include <unistd.h>
+
+#include "reference/curve_input.hpp"
+#include "reference/input_error.hpp"
+#include "robust/fast_medial.hpp"
+#include "robust/medial_graph.hpp"
+#include "robust/mesh/flow.hpp"
+#include "robust/midstructure.hpp"
+#include "robust/sweep/slices_dir.hpp"
+#include "robust/sweep/surface_distance.hpp"
+
+namespace gsm::sweep {
+namespace {
+
+namespace fs = std::filesystem;
+using mesh::Point2;
+using mesh::Point3;
+
+Point3 lerp(const Point3& a, const Point3& b, double t) {
+  return {a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
+}
+double distance(const Point3& a, const Point3& b) { return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]); }
+double distance2(const Point2& a, const Point2& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
+
+// Closest point to q on segment ab: the parameter t in [0, 1].
+template <class P>
+double segment_parameter(const P& a, const P& b, const P& q) {
+  double num = 0, den = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) num += (q[k] - a[k]) * (b[k] - a[k]), den += (b[k] - a[k]) * (b[k] - a[k]);
+  return den > 0 ? std::clamp(num / den, 0.0, 1.0) : 0.0;
+}
+
+// The slice's 2D -> 3D map (docs/slices.md): a uv point maps by the barycentric coordinates of the uv triangle
+// containing it; a point just outside the flattened boundary (a foot on the fitted curve) by the closest point of
+// the nearest triangle. A uniform grid over the triangles' boxes keeps lookups local.
+class UvMap {
+ public:
+  UvMap(const std::vector<Point2>& uv, const std::vector<Point3>& xyz, const std::vector<std::array<int, 3>>& triangles)
+      : uv_(uv), xyz_(xyz), tri_(triangles) {
+    lo_ = {INFINITY, INFINITY};
+    Point2 hi{-INFINITY, -INFINITY};
+    for (const auto& p : uv)
+      for (int a = 0; a < 2; ++a) lo_[a] = std::min(lo_[a], p[a]), hi[a] = std::max(hi[a], p[a]);
+    n_ = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(triangles.size()) / 2)));
+    cell_ = std::max(hi[0] - lo_[0], hi[1] - lo_[1]) / n_ + 1e-300;
+    grid_.resize(static_cast<std::size_t>(n_) * n_);
+    for (std::size_t t = 0; t < triangles.size(); ++t) {
+      int i0 = n_, i1 = -1, j0 = n_, j1 = -1;
+      for (int c : triangles[t]) {
+        i0 = std::min(i0, cell(0, uv[c][0])), i1 = std::max(i1, cell(0, uv[c][0]));
+        j0 = std::min(j0, cell(1, uv[c][1])), j1 = std::max(j1, cell(1, uv[c][1]));
+      }
+      for (int i = i0; i <= i1; ++i)
+        for (int j = j0; j <= j1; ++j) grid_[i * n_ + j].push_back(static_cast<int>(t));
+    }
+  }
+
+  Point3 operator()(const Point2& q) const {
+    const int ci = cell(0, q[0]), cj = cell(1, q[1]);
+    double best = INFINITY;
+    Point3 result{};
+    // Rings of cells until a triangle at distance 0 is found or the ring is farther than the best distance.
+    for (int ring = 0; ring <= n_; ++ring) {
+      if (ring > 1 && (ring - 1) * cell_ > best) break;
+      for (int i = ci - ring; i <= ci + ring; ++i)
+        for (int j = cj - ring; j <= cj + ring; ++j) {
+          if (i < 0 || j < 0 || i >= n_ || j >= n_ || std::max(std::abs(i - ci), std::abs(j - cj)) != ring) continue;
+          for (int t : grid_[i * n_ + j]) {
+            Point3 p;
+            const double d = triangle_distance(t, q, p);
+            if (d < best) best = d, result = p;
+          }
+        }
+      if (best == 0) break;
+    }
+    return result;
+  }
+
+ private:
+  int cell(int axis, double x) const { return std::clamp(static_cast<int>((x - lo_[axis]) / cell_), 0, n_ - 1); }
+
+  // Distance from q to uv triangle t, and the 3D image of the closest point.
+  double triangle_distance(int t, const Point2& q, Point3& image) const {
+    const auto& T = tri_[t];
+    const Point2 &a = uv_[T[0]], &b = uv_[T[1]], &c = uv_[T[2]];
+    const double det = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+    if (det != 0) {
+      const double l1 = ((q[0] - a[0]) * (c[1] - a[1]) - (q[1] - a[1]) * (c[0] - a[0])) / det;
+      const double l2 = ((b[0] - a[0]) * (q[1] - a[1]) - (b[1] - a[1]) * (q[0] - a[0])) / det;
+      if (l1 >= 0 && l2 >= 0 && l1 + l2 <= 1) {
+        const Point3 &A = xyz_[T[0]], &B = xyz_[T[1]], &C = xyz_[T[2]];
+        for (int k = 0; k < 3; ++k) image[k] = A[k] + l1 * (B[k] - A[k]) + l2 * (C[k] - A[k]);
+        return 0;
+      }
+    }
+    double best = INFINITY;
+    for (int e = 0; e < 3; ++e) {
+      const int i = T[e], j = T[(e + 1) % 3];
+      const double s = segment_parameter(uv_[i], uv_[j], q);
+      const Point2 p{uv_[i][0] + s * (uv_[j][0] - uv_[i][0]), uv_[i][1] + s * (uv_[j][1] - uv_[i][1])};
+      const double d = distance2(p, q);
+      if (d < best) best = d, image = lerp(xyz_[i], xyz_[j], s);
+    }
+    return best;
+  }
+
+  const std::vector<Point2>& uv_;
+  const std::vector<Point3>& xyz_;
+  const std::vector<std::array<int, 3>>& tri_;
+  Point2 lo_{};
+  int n_ = 1;
+  double cell_ = 1;
+  std::vector<std::vector<int>> grid_;
+};
+
+// The outer boundary of a slice component: the boundary cycle of largest uv area, with the triangle on the left of
+// each of its segments and the cumulative 3D arc length (the parameter feet are compared by, Sec. 6.2).
+struct Loop {
+  std::vector<int> vertices;   // cycle; segment k runs from vertices[k] to vertices[k + 1 mod n]
+  std::vector<int> triangle;   // the slice triangle of segment k
+  std::vector<double> arc;     // arc[k]: 3D arc length at vertices[k]; arc[n] = length
+  double length() const { return arc.back(); }
+};
+
+Loop outer_loop(const SlicePly& ply, const std::string& path) {
+  std::map<std::pair<int, int>, int> half;  // directed edge -> triangle
+  for (std::size_t t = 0; t < ply.triangles.size(); ++t)
+    for (int e = 0; e < 3; ++e) half[{ply.triangles[t][e], ply.triangles[t][(e + 1) % 3]}] = static_cast<int>(t);
+  std::map<int, std::pair<int, int>> next;  // boundary: start vertex -> (end vertex, triangle)
+  for (const auto& [edge, t] : half)
+    if (!half.count({edge.second, edge.first})) {
+      if (next.count(edge.first)) throw InputError(path + ": boundary is not a set of simple loops");
+      next[edge.first] = {edge.second, t};
+    }
+  if (next.empty()) throw InputError(path + ": slice mesh has no boundary");
+  Loop best;
+  double best_area = -INFINITY;
+  std::set<int> seen;
+  for (const auto& [start, unused] : next) {
+    if (seen.count(start)) continue;
+    Loop loop;
+    for (int v = start; !seen.count(v);) {
+      seen.insert(v);
+      const auto it = next.find(v);
+      if (it == next.end()) throw InputError(path + ": boundary loop is not closed");
+      loop.vertices.push_back(v);
+      loop.triangle.push_back(it->second.second);
+      v = it->second.first;
+    }
+    double area = 0;
+    const std::size_t n = loop.vertices.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const int a = loop.vertices[k], b = loop.vertices[(k + 1) % n];
+      area += ply.uv.empty() ? distance(ply.points[a], ply.points[b])
+                             : ply.uv[a][0] * ply.uv[b][1] - ply.uv[b][0] * ply.uv[a][1];
+    }
+    if (area > best_area) best_area = area, best = std::move(loop);
+  }
+  best.arc.assign(1, 0.0);
+  const std::size_t n = best.vertices.size();
+  for (std::size_t k = 0; k < n; ++k)
+    best.arc.push_back(best.arc.back() + distance(ply.points[best.vertices[k]], ply.points[best.vertices[(k + 1) % n]]));
+  return best;
+}
+
+// A foot: where on the outer boundary (arc length), its 3D point, and a tet containing it (start of its flow line).
+struct FootPosition {
+  double arc = 0;
+  Point3 point{};
+  int tet = -1;
+};
+
+struct Node {
+  std::string type;  // end, junction, centroid
+  int vertex = -1;   // local vertex id
+  std::vector<FootPosition> feet;
+  std::vector<int> edges;
+};
+
+struct Edge {
+  int from = -1, to = -1;     // node indices
+  std::vector<int> polyline;  // local vertex ids from `from`'s vertex to `to`'s
+};
+
+struct Component {
+  int slice = 0, id = 0;
+  std::vector<int> prev, next;  // linked component ids (manifest)
+  ComponentStatus status;
+  bool usable = false;  // has a mid-structure
+  SlicePly ply;
+  Loop loop;
+  std::vector<Node> nodes;
+  std::vector<Edge> edges;
+  std::vector<GsmVertex> vertices;  // local; points in the unit frame
+  int vertex_offset = 0;
+  int edge_offset = 0;              // index of edges[0] among all edges of all components
+  bool single() const { return usable && edges.empty(); }
+};
+
+// Tets around each vertex, to find the tet a slice triangle was cut from.
+struct Stars {
+  std::vector<int> offset, tets;
+  explicit Stars(const mesh::TetMesh& m) : offset(m.points.size() + 1, 0), tets(4 * m.tets.size()) {
+    for (const auto& t : m.tets)
+      for (int v : t) ++offset[v + 1];
+    for (std::size_t i = 0; i < m.points.size(); ++i) offset[i + 1] += offset[i];
+    std::vector<int> fill(offset.begin(), offset.end() - 1);
+    for (std::size_t t = 0; t < m.tets.size(); ++t)
+      for (int v : m.tets[t]) tets[fill[v]++] = static_cast<int>(t);
+  }
+};
+
+// The tet a slice triangle lies in: the one containing every end of the tet edges its corners lie on.
+int containing_tet(const SlicePly& ply, int triangle, const mesh::TetMesh& m, const Stars& stars) {
+  std::vector<int> ends;
+  for (int c : ply.triangles[triangle])
+    for (int v : ply.tet_edge[c]) ends.push_back(v);
+  for (int k = stars.offset[ends[0]]; k < stars.offset[ends[0] + 1]; ++k) {
+    const auto& tet = m.tets[stars.tets[k]];
+    if (std::all_of(ends.begin(), ends.end(), [&](int v) { return std::find(tet.begin(), tet.end(), v) != tet.end(); }))
+      return stars.tets[k];
+  }
+  return stars.tets[stars.offset[ends[0]]];  // not a marching-tets triangle; the flow tracer recovers from a near tet
+}
+
+// uv point q on the outer loop: the closest point of the loop's uv polyline.
+FootPosition locate_on_loop(const Component& c, const Point2& q, const mesh::TetMesh& m, const Stars& stars) {
+  const auto& L = c.loop;
+  const std::size_t n = L.vertices.size();
+  double best = INFINITY;
+  std::size_t seg = 0;
+  double at = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto &a = c.ply.uv[L.vertices[k]], &b = c.ply.uv[L.vertices[(k + 1) % n]];
+    const double t = segment_parameter(a, b, q);
+    const double d = distance2({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])}, q);
+    if (d < best) best = d, seg = k, at = t;
+  }
+  FootPosition f;
+  f.arc = L.arc[seg] + at * (L.arc[seg + 1] - L.arc[seg]);
+  f.point = lerp(c.ply.points[L.vertices[seg]], c.ply.points[L.vertices[(seg + 1) % n]], at);
+  f.tet = containing_tet(c.ply, L.triangle[seg], m, stars);
+  return f;
+}
+
+// Arc length of the point of c's outer loop closest to p (3D), and that distance.
+std::pair<double, double> project_on_loop(const Component& c, const Point3& p) {
+  const auto& L = c.loop;
+  const std::size_t n = L.vertices.size();
+  double best = INFINITY, arc = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto &a = c.ply.points[L.vertices[k]], &b = c.ply.points[L.vertices[(k + 1) % n]];
+    const double t = segment_parameter(a, b, p);
+    const double d = distance(lerp(a, b, t), p);
+    if (d < best) best = d, arc = L.arc[k] + t * (L.arc[k + 1] - L.arc[k]);
+  }
+  return {arc, best};
+}
+
+std::vector<std::array<double, 5>> resample(const std::vector<std::array<double, 5>>& s, int segments) {
+  std::vector<double> arc(1, 0.0);
+  for (std::size_t k = 1; k < s.size(); ++k) arc.push_back(arc.back() + std::hypot(s[k][0] - s[k - 1][0], s[k][1] - s[k - 1][1]));
+  std::vector<std::array<double, 5>> out;
+  std::size_t k = 0;
+  for (int i = 0; i <= segments; ++i) {
+    const double target = arc.back() * i / segments;
+    while (k + 2 < arc.size() && arc[k + 1] < target) ++k;
+    const double span = arc[k + 1] - arc[k], t = span > 0 ? std::clamp((target - arc[k]) / span, 0.0, 1.0) : 0.0;
+    std::array<double, 5> p{};
+    for (int a = 0; a < 5; ++a) p[a] = s[k][a] + t * (s[k + 1][a] - s[k][a]);
+    out.push_back(p);
+  }
+  return out;
+}
+
+// Per-slice mid-structure (Sec. 5.4) on the fast path with ε_i the slice's spacing, mapped to 3D.
+void build_component(Component& c, const ComponentEntry& entry, const SliceEntry& slice, const std::string& dir,
+                     const mesh::TetMesh& m, const Stars& stars, const mesh::Similarity& frame) {
+  c.status.id = entry.id;
+  c.status.epsilon = slice.epsilon;
+  c.status.note = entry.note;
+  if (entry.genus > 0) {
+    c.status.status = "gap_genus";
+    return;
+  }
+  if (entry.holes > 0) {
+    c.status.status = "gap_holes";
+    return;
+  }
+  if (!entry.curve) {
+    c.status.status = "no_curve";
+    return;
+  }
+  const std::string ply_path = (fs::path(dir) / entry.mesh).string();
+  c.ply = read_slice_ply(ply_path, m.points.size());
+  if (c.ply.uv.empty()) throw InputError(ply_path + ": component has a curve but no u v (not flattened)");
+  for (auto& p : c.ply.points) p = frame.to_frame(p);
+  c.loop = outer_loop(c.ply, ply_path);
+  const std::string curve_path = (fs::path(dir) / *entry.curve).string();
+  const LoadedCurve curve = load_curve_file(curve_path);
+  MidStructure mid;
+  try {
+    MedialResult result = solve_fast(curve);
+    const GraphReport graph = add_medial_edges(curve, result);
+    if (result.points.size() > 1 && result.edges.empty()) {
+      c.status.status = "failed";
+      c.status.note = "no medial curves traced" + (graph.notes.empty() ? std::string() : ": " + graph.notes.front());
+      return;
+    }
+    double radius = 0;
+    for (const auto& p : result.points) radius = std::max(radius, p.radius);
+    // ε_i is a 3D length; the flattening is scaled to the slice's 3D area, so uv lengths are comparable.
+    mid = simplify_medial_graph(result, slice.epsilon, region_centroid(curve.fast), radius);
+  } catch (const InputError& e) {
+    c.status.status = "failed";
+    c.status.note = e.what();
+    return;
+  }
+  const UvMap map(c.ply.uv, c.ply.points, c.ply.triangles);
+  std::map<std::string, int> index;
+  for (const auto& n : mid.nodes) {
+    Node node;
+    node.type = n.type;
+    node.vertex = static_cast<int>(c.vertices.size());
+    c.vertices.push_back({map(n.center), n.radius, slice.value, 0, slice.index});
+    for (const auto& f : n.feet) node.feet.push_back(locate_on_loop(c, f.point, m, stars));
+    index[n.id] = static_cast<int>(c.nodes.size());
+    c.nodes.push_back(std::move(node));
+  }
+  // Edge polylines at about half the slice spacing (at least 2 segments), so strips have near-square cells.
+  const double spacing = slice.epsilon / frame.scale / 2;
+  for (const auto& e : mid.edges) {
+    Edge edge;
+    edge.from = index.at(e.from);
+    edge.to = index.at(e.to);
+    double length3 = 0;
+    const auto coarse = resample(e.samples, 16);
+    std::vector<Point3> coarse3;
+    for (const auto& s : coarse) coarse3.push_back(map({s[0], s[1]}));
+    for (std::size_t k = 1; k < coarse3.size(); ++k) length3 += distance(coarse3[k - 1], coarse3[k]);
+    const int segments = std::clamp(static_cast<int>(std::ceil(length3 / spacing)), 2, 256);
+    const auto samples = resample(e.samples, segments);
+    edge.polyline.push_back(c.nodes[edge.from].vertex);
+    for (int k = 1; k < segments; ++k) {
+      edge.polyline.push_back(static_cast<int>(c.vertices.size()));
+      c.vertices.push_back({map({samples[k][0], samples[k][1]}), samples[k][2], slice.value,
+                            static_cast<double>(k) / segments, slice.index});
+    }
+    edge.polyline.push_back(c.nodes[edge.to].vertex);
+    c.nodes[edge.from].edges.push_back(static_cast<int>(c.edges.size()));
+    c.nodes[edge.to].edges.push_back(static_cast<int>(c.edges.size()));
+    c.edges.push_back(std::move(edge));
+  }
+  for (auto& n : c.nodes)
+    if (!n.edges.empty() && c.edges[n.edges[0]].to == &n - c.nodes.data()) c.vertices[n.vertex].v = 1;
+  c.usable = true;
+  c.status.status = c.edges.empty() ? "curve" : "sheet";
+  c.status.nodes = static_cast<int>(c.nodes.size());
+  c.status.edges = static_cast<int>(c.edges.size());
+}
+
+// One side of a strip: a node (a single vertex) or a run of an edge's polyline from sample i0 to i1 (i0 > i1 runs
+// backwards).
+struct Piece {
+  int comp = -1, edge = -1, node = -1, i0 = 0, i1 = 0;
+};
+
+struct Strip {
+  Piece below, above;
+};
+
+// Matching of the mid-structures of one band component between slices i and i + 1 (Sec. 6.2, 6.3): A the
+// components on slice i, B those on slice i + 1, every foot of A carried to B's outer loops.
+class BandMatcher {
+ public:
+  BandMatcher(std::vector<Component>& comps, std::vector<int> A, std::vector<int> B) : comps_(comps), A_(A), B_(B) {}
+
+  // Carries A's feet along the flow to slice i + 1 and locates them on B's loops; counts feet and stalled lines.
+  void carry(const mesh::FlowTracer& tracer, double target, double max_length, std::size_t& carried, std::size_t& stalled) {
+    for (int a : A_) {
+      if (!comps_[a].usable) continue;
+      auto& per_node = carried_[a];
+      per_node.resize(comps_[a].nodes.size());
+      for (std::size_t n = 0; n < comps_[a].nodes.size(); ++n)
+        for (const auto& f : comps_[a].nodes[n].feet) {
+          const mesh::FlowLine line = tracer.trace(f.tet, f.point, target, max_length);
+          ++carried;
+          if (line.stalled || line.end_value < target) ++stalled;
+          double best = INFINITY;
+          std::pair<int, double> at{-1, 0};
+          for (int b : B_) {
+            if (!comps_[b].usable) continue;
+            const auto [arc, d] = project_on_loop(comps_[b], line.end);
+            if (d < best) best = d, at = {b, arc};
+          }
+          if (at.first >= 0) per_node[n].push_back(at);
+        }
+    }
+  }
+
+  void match(std::vector<Strip>& strips, std::vector<std::array<int, 2>>& segments, std::vector<Transition>& transitions,
+             std::vector<Unresolved>& unresolved, int slice) {
+    index_nodes();
+    match_ends();
+    match_junctions();
+    match_clusters(transitions, slice);
+    match_edges(strips);
+    match_leaf_changes(strips, transitions, slice);
+    match_bifurcation_edges(strips);
+    single_nodes(strips, segments, transitions, slice);
+    report_unmatched(unresolved, slice);
+  }
+
+ private:
+  struct Ref {
+    int comp, node;
+  };
+
+  const Node& node(const Ref& r) const { return comps_[r.comp].nodes[r.node]; }
+  bool is_leaf(const Ref& r) const { return node(r).edges.size() == 1; }
+
+  void index_nodes() {
+    for (int side = 0; side < 2; ++side)
+      for (int c : side ? B_ : A_) {
+        if (!comps_[c].usable || comps_[c].single()) continue;
+        for (std::size_t n = 0; n < comps_[c].nodes.size(); ++n) {
+          id_[side][{c, static_cast<int>(n)}] = static_cast<int>(refs_[side].size());
+          refs_[side].push_back({c, static_cast<int>(n)});
+        }
+      }
+    related_[0].assign(refs_[0].size(), {});
+    related_[1].assign(refs_[1].size(), {});
+    home_.assign(refs_[0].size(), -1);
+    for (std::size_t i = 0; i < refs_[0].size(); ++i) {
+      std::map<int, int> votes;
+      for (const auto& [b, arc] : carried(static_cast<int>(i))) ++votes[b];
+      int best = 0;
+      for (const auto& [b, count] : votes)
+        if (count > best) best = count, home_[i] = b;
+    }
+  }
+
+  // Positions (component, arc) of a node's feet on B's loops: carried for A, its own for B.
+  std::vector<std::pair<int, double>> positions(int side, int i) const {
+    if (side == 0) return carried(i);
+    std::vector<std::pair<int, double>> out;
+    for (const auto& f : node(refs_[1][i]).feet) out.push_back({refs_[1][i].comp, f.arc});
+    return out;
+  }
+  std::vector<std::pair<int, double>> carried(int i) const {
+    const auto it = carried_.find(refs_[0][i].comp);
+    if (it == carried_.end()) return {};
+    return it->second[refs_[0][i].node];
+  }
+  // Shorter arc between two positions on one loop; infinite across loops.
+  double gap(const std::pair<int, double>& x, const std::pair<int, double>& y) const {
+    if (x.first != y.first) return INFINITY;
+    const double L = comps_[x.first].loop.length(), d = std::fabs(x.second - y.second);
+    return std::min(d, L - d);
+  }
+  double node_gap(int a, int b) const {
+    double best = INFINITY;
+    for (const auto& x : positions(0, a))
+      for (const auto& y : positions(1, b)) best = std::min(best, gap(x, y));
+    return best;
+  }
+  int comp_of(int side, int i) const { return side == 0 ? home_[i] : refs_[1][i].comp; }
+  void relate(int a, int b) {
+    if (std::find(related_[0][a].begin(), related_[0][a].end(), b) == related_[0][a].end()) {
+      related_[0][a].push_back(b);
+      related_[1][b].push_back(a);
+    }
+  }
+  bool related(int a, int b) const {
+    return std::find(related_[0][a].begin(), related_[0][a].end(), b) != related_[0][a].end();
+  }
+
+  // 1. End points whose feet are each other's closest along the loop.
+  void match_ends() {
+    auto closest = [&](int side, int i) {
+      int best = -1;
+      double d = INFINITY;
+      for (std::size_t j = 0; j < refs_[1 - side].size(); ++j) {
+        if (!is_leaf(refs_[1 - side][j])) continue;
+        const double g = side == 0 ? node_gap(i, static_cast<int>(j)) : node_gap(static_cast<int>(j), i);
+        if (g < d) d = g, best = static_cast<int>(j);
+      }
+      return best;
+    };
+    for (std::size_t a = 0; a < refs_[0].size(); ++a) {
+      if (!is_leaf(refs_[0][a])) continue;
+      const int b = closest(0, static_cast<int>(a));
+      if (b >= 0 && closest(1, b) == static_cast<int>(a)) relate(static_cast<int>(a), b);
+    }
+  }
+
+  // Leaves (as B ids) reachable through each edge of node i of `side`; A leaves count through their matches.
+  std::vector<std::set<int>> branches(int side, int i) const {
+    const Ref r = refs_[side][i];
+    const Component& c = comps_[r.comp];
+    std::vector<std::set<int>> out;
+    for (int e : c.nodes[r.node].edges) {
+      std::set<int> leaves;
+      std::vector<std::pair<int, int>> stack{{c.edges[e].from == r.node ? c.edges[e].to : c.edges[e].from, r.node}};
+      while (!stack.empty()) {
+        const auto [n, parent] = stack.back();
+        stack.pop_back();
+        if (c.nodes[n].edges.size() == 1) {
+          const int id = id_[side].at({r.comp, n});
+          if (side == 1) {
+            if (!related_[1][id].empty()) leaves.insert(id);
+          } else {
+            leaves.insert(related_[0][id].begin(), related_[0][id].end());
+          }
+        }
+        for (int f : c.nodes[n].edges) {
+          const int m = c.edges[f].from == n ? c.edges[f].to : c.edges[f].from;
+          if (m != parent) stack.push_back({m, n});
+        }
+      }
+      out.push_back(std::move(leaves));
+    }
+    return out;
+  }
+
+  // 2. Junctions: feet pairwise adjacent along the loop, else the same partition of the matched leaves into
+  // branches (at least three non-empty ones, which singles out one junction of a tree).
+  void match_junctions() {
+    std::vector<std::pair<int, int>> feet[2];  // (node, foot) of junction feet per side
+    std::vector<std::vector<std::pair<int, double>>> pos[2];
+    for (int side = 0; side < 2; ++side)
+      for (std::size_t i = 0; i < refs_[side].size(); ++i) pos[side].push_back(positions(side, static_cast<int>(i)));
+    auto nearest_owner = [&](int side, const std::pair<int, double>& x) {
+      int owner = -1;
+      double d = INFINITY;
+      for (std::size_t j = 0; j < refs_[side].size(); ++j) {
+        if (is_leaf(refs_[side][j])) continue;
+        for (const auto& y : pos[side][j])
+          if (gap(x, y) < d) d = gap(x, y), owner = static_cast<int>(j);
+      }
+      return owner;
+    };
+    std::vector<bool> done_a(refs_[0].size()), done_b(refs_[1].size());
+    for (std::size_t a = 0; a < refs_[0].size(); ++a) {
+      if (is_leaf(refs_[0][a]) || pos[0][a].empty()) continue;
+      int q = -1;
+      bool same = true;
+      for (const auto& x : pos[0][a]) {
+        const int o = nearest_owner(1, x);
+        if (q < 0) q = o;
+        same = same && o == q && o >= 0;
+      }
+      if (!same || q < 0 || pos[1][q].size() != pos[0][a].size()) continue;
+      for (const auto& y : pos[1][q]) same = same && nearest_owner(0, y) == static_cast<int>(a);
+      if (same && !done_b[q]) relate(static_cast<int>(a), q), done_a[a] = true, done_b[q] = true;
+    }
+    for (std::size_t a = 0; a < refs_[0].size(); ++a) {
+      if (done_a[a] || is_leaf(refs_[0][a])) continue;
+      const auto pa = branches(0, static_cast<int>(a));
+      for (std::size_t b = 0; b < refs_[1].size(); ++b) {
+        if (done_b[b] || is_leaf(refs_[1][b]) || refs_[1][b].comp != home_[a]) continue;
+        const auto pb = branches(1, static_cast<int>(b));
+        std::set<int> in_a, in_b, common;
+        for (const auto& s : pa) in_a.insert(s.begin(), s.end());
+        for (const auto& s : pb) in_b.insert(s.begin(), s.end());
+        std::set_intersection(in_a.begin(), in_a.end(), in_b.begin(), in_b.end(), std::inserter(common, common.end()));
+        auto restrict = [&](const std::vector<std::set<int>>& parts) {
+          std::set<std::set<int>> out;
+          for (const auto& s : parts) {
+            std::set<int> r;
+            std::set_intersection(s.begin(), s.end(), common.begin(), common.end(), std::inserter(r, r.end()));
+            if (!r.empty()) out.insert(r);
+          }
+          return out;
+        };
+        const auto ra = restrict(pa), rb = restrict(pb);
+        if (ra.size() >= 3 && ra == rb) {
+          relate(static_cast<int>(a), static_cast<int>(b));
+          done_a[a] = done_b[b] = true;
+          break;
+        }
+      }
+    }
+  }
+
+  std::vector<int> neighbours(int side, int i) const {
+    const Ref r = refs_[side][i];
+    const Component& c = comps_[r.comp];
+    std::vector<int> out;
+    for (int e : c.nodes[r.node].edges)
+      out.push_back(id_[side].at({r.comp, c.edges[e].from == r.node ? c.edges[e].to : c.edges[e].from}));
+    return out;
+  }
+  // Edge of `side` between nodes i and j, as (component, edge), or (-1, -1).
+  std::pair<int, int> edge_between(int side, int i, int j) const {
+    const Ref r = refs_[side][i], s = refs_[side][j];
+    if (r.comp != s.comp) return {-1, -1};
+    for (int e : comps_[r.comp].nodes[r.node].edges) {
+      const Edge& E = comps_[r.comp].edges[e];
+      if ((E.from == r.node && E.to == s.node) || (E.to == r.node && E.from == s.node)) return {r.comp, e};
+    }
+    return {-1, -1};
+  }
+
+  // Matched leaves (as B ids) beyond each edge leaving a connected set of nodes of `side`.
+  std::vector<std::set<int>> cluster_branches(int side, const std::vector<int>& cluster) const {
+    std::set<int> inside(cluster.begin(), cluster.end());
+    std::vector<std::set<int>> out;
+    for (int i : cluster)
+      for (int n : neighbours(side, i)) {
+        if (inside.count(n)) continue;
+        std::set<int> leaves;
+        std::vector<std::pair<int, int>> stack{{n, i}};
+        while (!stack.empty()) {
+          const auto [m, parent] = stack.back();
+          stack.pop_back();
+          if (is_leaf(refs_[side][m])) {
+            if (side == 1) {
+              if (!related_[1][m].empty()) leaves.insert(m);
+            } else {
+              leaves.insert(related_[0][m].begin(), related_[0][m].end());
+            }
+          }
+          for (int k : neighbours(side, m))
+            if (k != parent) stack.push_back({k, m});
+        }
+        out.push_back(std::move(leaves));
+      }
+    return out;
+  }
+
+  // Junctions left unmatched form clusters (connected sets of unmatched junctions). A cluster of A and one of B that
+  // split the matched leaves the same way are one configuration whose inner edges shrank to a point and regrew:
+  // every pair of their junctions is matched and the inner edges end and start sheets. Two and two joined by one
+  // edge is the paper's Type 2 flip; k to one (or one to k) is a contraction that ε simplified on one slice only
+  // (ε_i varies from slice to slice).
+  void match_clusters(std::vector<Transition>& transitions, int slice) {
+    std::vector<std::vector<int>> clusters[2];
+    for (int side = 0; side < 2; ++side) {
+      std::vector<bool> seen(refs_[side].size());
+      for (std::size_t i = 0; i < refs_[side].size(); ++i) {
+        if (seen[i] || is_leaf(refs_[side][i]) || !related_[side][i].empty()) continue;
+        std::vector<int> cluster, stack{static_cast<int>(i)};
+        seen[i] = true;
+        while (!stack.empty()) {
+          const int m = stack.back();
+          stack.pop_back();
+          cluster.push_back(m);
+          for (int n : neighbours(side, m))
+            if (!seen[n] && !is_leaf(refs_[side][n]) && related_[side][n].empty()) seen[n] = true, stack.push_back(n);
+        }
+        clusters[side].push_back(std::move(cluster));
+      }
+    }
+    // Partitions restricted to the leaves both sides see, parts without such leaves dropped.
+    auto restricted = [](const std::vector<std::set<int>>& parts, const std::set<int>& common) {
+      std::set<std::set<int>> out;
+      for (const auto& s : parts) {
+        std::set<int> r;
+        std::set_intersection(s.begin(), s.end(), common.begin(), common.end(), std::inserter(r, r.end()));
+        if (!r.empty()) out.insert(r);
+      }
+      return out;
+    };
+    std::vector<bool> used_b(clusters[1].size());
+    for (const auto& ca : clusters[0]) {
+      const auto pa = cluster_branches(0, ca);
+      std::set<int> in_a;
+      for (const auto& s : pa) in_a.insert(s.begin(), s.end());
+      for (std::size_t k = 0; k < clusters[1].size(); ++k) {
+        const auto& cb = clusters[1][k];
+        if (used_b[k] || refs_[1][cb[0]].comp != home_[ca[0]]) continue;
+        const auto pb = cluster_branches(1, cb);
+        std::set<int> in_b, common;
+        for (const auto& s : pb) in_b.insert(s.begin(), s.end());
+        std::set_intersection(in_a.begin(), in_a.end(), in_b.begin(), in_b.end(), std::inserter(common, common.end()));
+        const auto ra = restricted(pa, common), rb = restricted(pb, common);
+        if (ra.size() < 3 || ra != rb) continue;
+        used_b[k] = true;
+        for (int j : ca)
+          for (int q : cb) relate(j, q);
+        for (int side = 0; side < 2; ++side) {
+          const auto& c = side ? cb : ca;
+          for (int x : c)
+            for (int y : c)
+              if (x < y && edge_between(side, x, y).first >= 0) excluded_[side].insert(edge_between(side, x, y));
+        }
+        const bool flip = ca.size() == 2 && cb.size() == 2;
+        transitions.push_back({flip ? "flip" : "junction_contraction", slice, {comps_[refs_[0][ca[0]].comp].id},
+                               {comps_[refs_[1][cb[0]].comp].id},
+                               std::to_string(ca.size()) + " junctions below, " + std::to_string(cb.size()) + " above"});
+        break;
+      }
+    }
+  }
+
+  Piece full(int comp, int edge, int start_node) const {
+    const Edge& E = comps_[comp].edges[edge];
+    const int last = static_cast<int>(E.polyline.size()) - 1;
+    return E.from == start_node ? Piece{comp, edge, -1, 0, last} : Piece{comp, edge, -1, last, 0};
+  }
+  // Polyline index of edge (comp, edge) nearest to the 3D point p (interior samples only, so both parts keep a segment).
+  int nearest_sample(int comp, int edge, const Point3& p) const {
+    const auto& poly = comps_[comp].edges[edge].polyline;
+    int best = 1;
+    double d = INFINITY;
+    for (int k = 1; k + 1 < static_cast<int>(poly.size()); ++k) {
+      const double g = distance(comps_[comp].vertices[poly[k]].point, p);
+      if (g < d) d = g, best = k;
+    }
+    return best;
+  }
+  const Point3& node_point(int side, int i) const {
+    const Ref r = refs_[side][i];
+    return comps_[r.comp].vertices[comps_[r.comp].nodes[r.node].vertex].point;
+  }
+  // Whether a piece would cover samples of its edge that another strip on that side already covers: partial
+  // matches (bifurcations, Type 1) must not stack two strips on one stretch of an edge.
+  bool overlaps(int side, const Piece& p) const {
+    if (p.edge < 0) return false;
+    const auto it = covered_[side].find({p.comp, p.edge});
+    if (it == covered_[side].end()) return false;
+    const int lo = std::min(p.i0, p.i1), hi = std::max(p.i0, p.i1);
+    for (const auto& [a, b] : it->second)
+      if (std::min(hi, b) > std::max(lo, a)) return true;
+    return false;
+  }
+  bool add_strip(std::vector<Strip>& strips, const Piece& a, const Piece& b) {
+    if (overlaps(0, a) || overlaps(1, b)) return false;
+    strips.push_back({a, b});
+    for (int side = 0; side < 2; ++side) {
+      const Piece& p = side ? b : a;
+      used_[side].insert({p.comp, p.edge});
+      if (p.edge >= 0) covered_[side][{p.comp, p.edge}].push_back({std::min(p.i0, p.i1), std::max(p.i0, p.i1)});
+    }
+    return true;
+  }
+
+  // 3. Edges whose end nodes are matched pairwise.
+  void match_edges(std::vector<Strip>& strips) {
+    for (int a : A_) {
+      if (!comps_[a].usable || comps_[a].single()) continue;
+      for (std::size_t e = 0; e < comps_[a].edges.size(); ++e) {
+        if (excluded_[0].count({a, static_cast<int>(e)})) continue;
+        const Edge& E = comps_[a].edges[e];
+        const int x = id_[0].at({a, E.from}), y = id_[0].at({a, E.to});
+        for (int bx : related_[0][x])
+          for (int by : related_[0][y]) {
+            const auto [bc, be] = edge_between(1, bx, by);
+            if (bc < 0 || excluded_[1].count({bc, be})) continue;
+            add_strip(strips, full(a, static_cast<int>(e), E.from), full(bc, be, refs_[1][bx].node));
+          }
+      }
+    }
+  }
+
+  // Type 1: a leaf edge (l, j) on one side whose junction j is unmatched and whose other two neighbours x, y match
+  // the ends of a strip-less edge (x', y') on the other side: that edge is split at the sample nearest j.
+  void match_leaf_changes(std::vector<Strip>& strips, std::vector<Transition>& transitions, int slice) {
+    for (int side = 0; side < 2; ++side)
+      for (std::size_t l = 0; l < refs_[side].size(); ++l) {
+        if (!is_leaf(refs_[side][l]) || !related_[side][l].empty()) continue;
+        const int j = neighbours(side, static_cast<int>(l))[0];
+        if (!related_[side][j].empty()) continue;
+        auto around = neighbours(side, j);
+        around.erase(std::remove(around.begin(), around.end(), static_cast<int>(l)), around.end());
+        if (around.size() != 2 || related_[side][around[0]].size() != 1 || related_[side][around[1]].size() != 1) continue;
+        const int x = related_[side][around[0]][0], y = related_[side][around[1]][0];
+        const auto [oc, oe] = edge_between(1 - side, x, y);
+        if (oc < 0 || used_[1 - side].count({oc, oe})) continue;
+        const int k = nearest_sample(oc, oe, node_point(side, j));
+        const int sx = refs_[1 - side][x].node;
+        Piece first = full(oc, oe, sx), second = first;
+        first.i1 = k;
+        second.i0 = k;
+        const Ref rj = refs_[side][j];
+        const auto [c1, e1] = edge_between(side, around[0], j);
+        const auto [c2, e2] = edge_between(side, j, around[1]);
+        const Piece own1 = full(c1, e1, refs_[side][around[0]].node), own2 = full(c2, e2, rj.node);
+        if (side == 1) {
+          add_strip(strips, first, own1);
+          add_strip(strips, second, own2);
+        } else {
+          add_strip(strips, own1, first);
+          add_strip(strips, own2, second);
+        }
+        born_or_gone_[side].insert(edge_between(side, static_cast<int>(l), j));
+        transitions.push_back({side == 1 ? "leaf_creation" : "leaf_annihilation", slice,
+                               {comps_[side == 1 ? oc : rj.comp].id}, {comps_[side == 1 ? rj.comp : oc].id}, ""});
+      }
+  }
+
+  // Bifurcations (Sec. 6.3): an edge whose ends went to different components of the other slice. From each matched
+  // end p (matched to q), the edge of q whose other end r is unmatched and closest to the edge is matched partially:
+  // p to r', the sample of the edge nearest r.
+  void match_bifurcation_edges(std::vector<Strip>& strips) {
+    for (int side = 0; side < 2; ++side)
+      for (int c : side ? B_ : A_) {
+        if (!comps_[c].usable || comps_[c].single()) continue;
+        for (std::size_t e = 0; e < comps_[c].edges.size(); ++e) {
+          if (used_[side].count({c, static_cast<int>(e)})) continue;
+          const Edge& E = comps_[c].edges[e];
+          const int x = id_[side].at({c, E.from}), y = id_[side].at({c, E.to});
+          auto component_of = [&](int i) {
+            if (side == 0) return home_[i];
+            return related_[1][i].empty() ? -1 : refs_[0][related_[1][i][0]].comp;
+          };
+          if (component_of(x) < 0 || component_of(y) < 0 || component_of(x) == component_of(y)) continue;
+          for (int p : {x, y})
+            for (int q : related_[side][p]) {
+              int best_r = -1;
+              double d = INFINITY;
+              for (int r : neighbours(1 - side, q)) {
+                if (!related_[1 - side][r].empty()) continue;
+                const int k = nearest_sample(c, static_cast<int>(e), node_point(1 - side, r));
+                const double g = distance(comps_[c].vertices[E.polyline[k]].point, node_point(1 - side, r));
+                if (g < d) d = g, best_r = r;
+              }
+              if (best_r < 0) continue;
+              const int k = nearest_sample(c, static_cast<int>(e), node_point(1 - side, best_r));
+              Piece own = full(c, static_cast<int>(e), refs_[side][p].node);
+              own.i1 = k;
+              const auto [oc, oe] = edge_between(1 - side, q, best_r);
+              const Piece other = full(oc, oe, refs_[1 - side][q].node);
+              if (side == 0) add_strip(strips, own, other);
+              else add_strip(strips, other, own);
+            }
+        }
+      }
+  }
+
+  // Single-node mid-structures (curve elements): a curve segment to a single node of the other slice, or a fan to
+  // every edge of a linked sheet component that is left without a strip (curve <-> sheet transitions).
+  void single_nodes(std::vector<Strip>& strips, std::vector<std::array<int, 2>>& segments,
+                    std::vector<Transition>& transitions, int slice) {
+    for (int a : A_)
+      for (int b : B_) {
+        Component &ca = comps_[a], &cb = comps_[b];
+        if (!ca.usable || !cb.usable || !(ca.single() || cb.single())) continue;
+        if (std::find(ca.next.begin(), ca.next.end(), cb.id) == ca.next.end()) continue;
+        if (ca.single() && cb.single()) {
+          segments.push_back({ca.vertex_offset + ca.nodes[0].vertex, cb.vertex_offset + cb.nodes[0].vertex});
+          continue;
+        }
+        bool fanned = false;
+        if (ca.single()) {
+          for (std::size_t e = 0; e < cb.edges.size(); ++e)
+            if (!used_[1].count({b, static_cast<int>(e)})) {
+              add_strip(strips, Piece{a, -1, 0, 0, 0}, full(b, static_cast<int>(e), cb.edges[e].from));
+              fanned = true;
+            }
+        } else {
+          for (std::size_t e = 0; e < ca.edges.size(); ++e)
+            if (!used_[0].count({a, static_cast<int>(e)})) {
+              add_strip(strips, full(a, static_cast<int>(e), ca.edges[e].from), Piece{b, -1, 0, 0, 0});
+              fanned = true;
+            }
+        }
+        if (fanned) transitions.push_back({ca.single() ? "curve_to_sheet" : "sheet_to_curve", slice, {ca.id}, {cb.id}, ""});
+      }
+  }
+
+  void report_unmatched(std::vector<Unresolved>& unresolved, int slice) {
+    Unresolved u;
+    u.slice = slice;
+    for (int side = 0; side < 2; ++side)
+      for (int c : side ? B_ : A_) {
+        if (!comps_[c].usable) continue;
+        (side ? u.above : u.below).push_back(comps_[c].id);
+        for (std::size_t e = 0; e < comps_[c].edges.size(); ++e) {
+          const std::pair<int, int> key{c, static_cast<int>(e)};
+          if (used_[side].count(key) || excluded_[side].count(key) || born_or_gone_[side].count(key)) continue;
+          // A leaf edge whose leaf has no partner grew from (or shrank into) a matched junction: nothing to match.
+          const Edge& E = comps_[c].edges[e];
+          const int x = id_[side].at({c, E.from}), y = id_[side].at({c, E.to});
+          const bool leaf_born = (is_leaf(refs_[side][x]) && related_[side][x].empty() && !related_[side][y].empty()) ||
+                                 (is_leaf(refs_[side][y]) && related_[side][y].empty() && !related_[side][x].empty());
+          if (leaf_born) continue;
+          ++(side ? u.edges_above : u.edges_below);
+        }
+      }
+    if (u.edges_below + u.edges_above > 0) unresolved.push_back(u);
+  }
+
+  std::vector<Component>& comps_;
+  std::vector<int> A_, B_;
+  std::map<int, std::vector<std::vector<std::pair<int, double>>>> carried_;  // A comp -> node -> (B comp, arc)
+  std::vector<Ref> refs_[2];
+  std::map<std::pair<int, int>, int> id_[2];
+  std::vector<std::vector<int>> related_[2];
+  std::vector<int> home_;
+  std::set<std::pair<int, int>> excluded_[2], used_[2], born_or_gone_[2];
+  std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> covered_[2];  // sample ranges with a strip
+};
+
+struct UnionFind {
+  std::vector<int> parent;
+  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void join(int a, int b) { parent[find(a)] = find(b); }
+};
+
+// Triangles between two polylines (a strip, Sec. 6): advance on the side whose next diagonal is shorter.
+void zipper(const std::vector<int>& P, const std::vector<int>& Q, const std::vector<GsmVertex>& V,
+            std::vector<std::array<int, 3>>& out) {
+  std::size_t i = 0, j = 0;
+  auto d = [&](int a, int b) { return distance(V[a].point, V[b].point); };
+  while (i + 1 < P.size() || j + 1 < Q.size()) {
+    const bool advance_p = j + 1 >= Q.size() || (i + 1 < P.size() && d(P[i + 1], Q[j]) <= d(P[i], Q[j + 1]));
+    const std::array<int, 3> t = advance_p ? std::array<int, 3>{P[i], P[i + 1], Q[j]} : std::array<int, 3>{P[i], Q[j + 1], Q[j]};
+    if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) out.push_back(t);
+    (advance_p ? i : j)++;
+  }
+}
+
+double triangle_area(const Point3& a, const Point3& b, const Point3& c) {
+  const Point3 u{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  return 0.5 * std::hypot(u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]);
+}
+
+class Stopwatch {
+ public:
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    return s;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+// A progress bar on stderr (when it is a terminal or asked for): one line rewritten in place.
+class Progress {
+ public:
+  Progress(bool enabled, std::string stage, std::size_t total) : on_(enabled), stage_(std::move(stage)), total_(total) {}
+  void step() {
+    const std::size_t done = ++done_;
+    if (!on_) return;
+    std::lock_guard lock(mutex_);
+    const int width = 30, filled = static_cast<int>(width * done / std::max<std::size_t>(total_, 1));
+    std::cerr << "\r" << stage_ << " [" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << done << "/"
+              << total_ << (done == total_ ? "\n" : "") << std::flush;
+  }
+
+ private:
+  bool on_;
+  std::string stage_;
+  std::size_t total_;
+  std::atomic<std::size_t> done_{0};
+  std::mutex mutex_;
+};
+
+}  // namespace
+
+GsmResult run_sweep(const std::string& dir, const SweepOptions& options) {
+  Stopwatch clock;
+  GsmResult out;
+  out.slices_dir = dir;
+  const Manifest manifest = read_manifest(dir);
+  out.input = manifest.input;
+  const TetMeshWithF tet = read_tet_mesh(manifest.tet_mesh);
+  mesh::SurfaceMesh surface;
+  {
+    std::map<int, int> used;
+    for (const auto& f : tet.mesh.boundary_faces) {
+      std::array<int, 3> t{};
+      for (int k = 0; k < 3; ++k) {
+        const auto [it, fresh] = used.emplace(f[k], static_cast<int>(surface.points.size()));
+        if (fresh) surface.points.push_back(tet.mesh.points[f[k]]);
+        t[k] = it->second;
+      }
+      surface.triangles.push_back(t);
+    }
+  }
+  // The sweep computes in the unit frame (as gsm slices does), so flow tolerances do not depend on size or position.
+  const mesh::Similarity frame = mesh::unit_frame_of(tet.mesh.points);
+  mesh::TetMesh unit = tet.mesh;
+  for (auto& p : unit.points) p = frame.to_frame(p);
+  const Stars stars(unit);
+  const mesh::FlowTracer tracer(unit, tet.f);
+  out.timings.push_back({"read", clock.lap()});
+
+  std::optional<tbb::global_control> limit;
+  if (options.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, options.threads);
+  const bool bar = options.progress || isatty(2);
+
+  std::vector<Component> comps;
+  std::vector<std::pair<int, int>> entry_of;  // (slice, component index) per Component
+  for (const auto& s : manifest.slices)
+    for (std::size_t k = 0; k < s.components.size(); ++k) {
+      Component c;
+      c.slice = s.index;
+      c.id = s.components[k].id;
+      c.prev = s.components[k].prev;
+      c.next = s.components[k].next;
+      comps.push_back(std::move(c));
+      entry_of.push_back({s.index, static_cast<int>(k)});
+    }
+  {
+    Progress progress(bar, "mid-structures", comps.size());
+    std::mutex error_mutex;
+    std::string error;
+    tbb::parallel_for(std::size_t(0), comps.size(), [&](std::size_t i) {
+      const auto& slice = manifest.slices[entry_of[i].first];
+      try {
+        build_component(comps[i], slice.components[entry_of[i].second], slice, dir, unit, stars, frame);
+      } catch (const InputError& e) {
+        std::lock_guard lock(error_mutex);
+        if (error.empty()) error = e.what();
+      }
+      progress.step();
+    });
+    if (!error.empty()) throw InputError(error);
+  }
+  out.timings.push_back({"midstructures", clock.lap()});
+
+  int vertex_count = 0, edge_count = 0;
+  for (auto& c : comps) {
+    c.vertex_offset = vertex_count;
+    c.edge_offset = edge_count;
+    vertex_count += static_cast<int>(c.vertices.size());
+    edge_count += static_cast<int>(c.edges.size());
+  }
+  std::vector<std::vector<int>> on_slice(manifest.slices.size());
+  for (std::size_t i = 0; i < comps.size(); ++i) on_slice[comps[i].slice].push_back(static_cast<int>(i));
+
+  // Consecutive slices are independent of each other once every mid-structure exists.
+  struct PairResult {
+    std::vector<Strip> strips;
+    std::vector<std::array<int, 2>> segments;
+    std::vector<Transition> transitions;
+    std::vector<Unresolved> unresolved;
+    std::size_t carried = 0, stalled = 0;
+  };
+  const std::size_t pairs = manifest.slices.size() - 1;
+  std::vector<PairResult> per_pair(pairs);
+  {
+    Progress progress(bar, "matching", pairs);
+    tbb::parallel_for(std::size_t(0), pairs, [&](std::size_t i) {
+      PairResult& r = per_pair[i];
+      const auto& A = on_slice[i];
+      const auto& B = on_slice[i + 1];
+      // Band components: A and B components joined by the manifest's links.
+      std::map<int, int> slot;  // Component index -> local id
+      for (int c : A) slot[c] = static_cast<int>(slot.size());
+      for (int c : B) slot[c] = static_cast<int>(slot.size());
+      UnionFind groups(slot.size());
+      for (int a : A)
+        for (int b : B)
+          if (std::find(comps[a].next.begin(), comps[a].next.end(), comps[b].id) != comps[a].next.end())
+            groups.join(slot[a], slot[b]);
+      std::map<int, std::pair<std::vector<int>, std::vector<int>>> band;
+      for (int a : A) band[groups.find(slot[a])].first.push_back(a);
+      for (int b : B) band[groups.find(slot[b])].second.push_back(b);
+      const double target = manifest.slices[i + 1].value;
+      const double budget = 50 * manifest.slices[i].epsilon / frame.scale;
+      for (auto& [key, sides] : band) {
+        if (sides.first.empty() || sides.second.empty()) continue;  // birth or death: sheets start or end
+        BandMatcher matcher(comps, sides.first, sides.second);
+        matcher.carry(tracer, target, budget, r.carried, r.stalled);
+        matcher.match(r.strips, r.segments, r.transitions, r.unresolved, static_cast<int>(i));
+      }
+      progress.step();
+    });
+  }
+  std::vector<Strip> strips;
+  std::vector<std::array<int, 2>> segments;
+  for (auto& r : per_pair) {
+    strips.insert(strips.end(), r.strips.begin(), r.strips.end());
+    segments.insert(segments.end(), r.segments.begin(), r.segments.end());
+    out.transitions.insert(out.transitions.end(), r.transitions.begin(), r.transitions.end());
+    out.unresolved.insert(out.unresolved.end(), r.unresolved.begin(), r.unresolved.end());
+    out.feet_carried += r.carried;
+    out.feet_stalled += r.stalled;
+  }
+  for (const auto& e : manifest.events)
+    out.transitions.push_back({e.kind, e.below_slice, e.below, e.above,
+                               "component event recorded by gsm slices; matched per band component (Sec. 6.3)"});
+  out.timings.push_back({"carry_and_match", clock.lap()});
+
+  // Geometry: all vertices, strips triangulated, sheets as unions of strips that continue one edge one-to-one.
+  std::vector<GsmVertex> vertices;
+  vertices.reserve(vertex_count);
+  for (const auto& c : comps) vertices.insert(vertices.end(), c.vertices.begin(), c.vertices.end());
+  auto run = [&](const Piece& p) {
+    const Component& c = comps[p.comp];
+    if (p.edge < 0) return std::vector<int>{c.vertex_offset + c.nodes[p.node].vertex};
+    std::vector<int> ids;
+    const auto& poly = c.edges[p.edge].polyline;
+    for (int k = p.i0;; k += p.i1 >= p.i0 ? 1 : -1) {
+      ids.push_back(c.vertex_offset + poly[k]);
+      if (k == p.i1) break;
+    }
+    return ids;
+  };
+  auto instance = [&](const Piece& p) { return comps[p.comp].edge_offset + p.edge; };
+  auto is_full = [&](const Piece& p) {
+    const int last = static_cast<int>(comps[p.comp].edges[p.edge].polyline.size()) - 1;
+    return (p.i0 == 0 && p.i1 == last) || (p.i0 == last && p.i1 == 0);
+  };
+  std::vector<int> forward(edge_count, 0), backward(edge_count, 0);
+  for (const auto& s : strips) {
+    if (s.below.edge >= 0) ++forward[instance(s.below)];
+    if (s.above.edge >= 0) ++backward[instance(s.above)];
+  }
+  UnionFind sheet_of(edge_count);
+  for (const auto& s : strips)
+    if (s.below.edge >= 0 && s.above.edge >= 0 && is_full(s.below) && is_full(s.above) &&
+        forward[instance(s.below)] == 1 && backward[instance(s.above)] == 1)
+      sheet_of.join(instance(s.below), instance(s.above));
+  std::map<int, int> sheet_id;  // union-find root -> compact id, in order of first strip
+  std::vector<std::array<int, 3>> triangles;
+  for (const auto& s : strips) {
+    const int root = sheet_of.find(s.above.edge >= 0 ? instance(s.above) : instance(s.below));
+    const auto [it, fresh] = sheet_id.emplace(root, static_cast<int>(sheet_id.size()));
+    if (fresh) out.sheets.push_back({it->second, comps[s.below.comp].slice, comps[s.above.comp].slice, 0, 0, {}, {}});
+    Sheet& sheet = out.sheets[it->second];
+    sheet.first_slice = std::min(sheet.first_slice, comps[s.below.comp].slice);
+    sheet.last_slice = std::max(sheet.last_slice, comps[s.above.comp].slice);
+    triangles.clear();
+    zipper(run(s.below), run(s.above), vertices, triangles);
+    for (const auto& t : triangles) out.faces.push_back({t, it->second});
+  }
+
+  // Curve elements: chains of segments through vertices on exactly two segments.
+  {
+    std::map<int, int> degree;
+    for (const auto& s : segments) ++degree[s[0]], ++degree[s[1]];
+    UnionFind chain(segments.size());
+    std::map<int, int> first_at;
+    for (std::size_t k = 0; k < segments.size(); ++k)
+      for (int v : segments[k]) {
+        if (degree[v] != 2) continue;
+        const auto [it, fresh] = first_at.emplace(v, static_cast<int>(k));
+        if (!fresh) chain.join(static_cast<int>(k), it->second);
+      }
+    std::map<int, int> curve_id;
+    for (std::size_t k = 0; k < segments.size(); ++k) {
+      const auto [it, fresh] = curve_id.emplace(chain.find(static_cast<int>(k)), static_cast<int>(out.curves.size()));
+      const int s0 = vertices[segments[k][0]].slice, s1 = vertices[segments[k][1]].slice;
+      if (fresh) out.curves.push_back({it->second, {}, s0, s1, 0});
+      CurveElement& c = out.curves[it->second];
+      c.segments.push_back(segments[k]);
+      c.first_slice = std::min(c.first_slice, s0);
+      c.last_slice = std::max(c.last_slice, s1);
+    }
+  }
+
+  // Keep only the vertices a face or a curve uses, in mesh space.
+  std::vector<int> new_id(vertices.size(), -1);
+  auto keep = [&](int& v) {
+    if (new_id[v] < 0) {
+      new_id[v] = static_cast<int>(out.vertices.size());
+      out.vertices.push_back(vertices[v]);
+      out.vertices.back().point = frame.to_mesh(vertices[v].point);
+    }
+    v = new_id[v];
+  };
+  for (auto& f : out.faces)
+    for (int& v : f.vertices) keep(v);
+  for (auto& c : out.curves)
+    for (auto& s : c.segments)
+      for (int& v : s) keep(v);
+  out.timings.push_back({"geometry", clock.lap()});
+
+  std::vector<Point3> points;
+  for (const auto& v : out.vertices) points.push_back(v.point);
+  const std::vector<double> radii = surface_distances(surface, points);
+  for (std::size_t k = 0; k < radii.size(); ++k) out.vertices[k].radius = radii[k];
+  for (auto& f : out.faces) {
+    const auto& V = out.vertices;
+    out.sheets[f.sheet].area += triangle_area(V[f.vertices[0]].point, V[f.vertices[1]].point, V[f.vertices[2]].point);
+    ++out.sheets[f.sheet].faces;
+  }
+  for (auto& c : out.curves)
+    for (const auto& s : c.segments) c.length += distance(out.vertices[s[0]].point, out.vertices[s[1]].point);
+  {
+    std::vector<std::set<int>> sheets_at(out.vertices.size()), curves_at(out.vertices.size());
+    for (const auto& f : out.faces)
+      for (int v : f.vertices) sheets_at[v].insert(f.sheet);
+    for (const auto& c : out.curves)
+      for (const auto& s : c.segments)
+        for (int v : s) curves_at[v].insert(c.id);
+    std::vector<std::set<int>> neighbours(out.sheets.size()), curves(out.sheets.size());
+    for (std::size_t v = 0; v < out.vertices.size(); ++v)
+      for (int a : sheets_at[v]) {
+        for (int b : sheets_at[v])
+          if (a != b) neighbours[a].insert(b);
+        curves[a].insert(curves_at[v].begin(), curves_at[v].end());
+      }
+    for (std::size_t k = 0; k < out.sheets.size(); ++k) {
+      out.sheets[k].neighbours.assign(neighbours[k].begin(), neighbours[k].end());
+      out.sheets[k].curves.assign(curves[k].begin(), curves[k].end());
+    }
+  }
+  {
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (const auto& p : surface.points)
+      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
+    out.diagonal = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+    out.reconstruction_error = distance_to_ball_union(surface.points, points, radii) / out.diagonal;
+  }
+  for (std::size_t s = 0; s < manifest.slices.size(); ++s) {
+    SliceStatus status{static_cast<int>(s), manifest.slices[s].value, {}};
+    for (int c : on_slice[s]) status.components.push_back(comps[c].status);
+    out.slices.push_back(std::move(status));
+  }
+  out.timings.push_back({"radius", clock.lap()});
+  return out;
+}
+
+long euler_characteristic(const GsmResult& gsm) {
+  std::set<std::pair<int, int>> edges;
+  auto add = [&](int a, int b) { edges.insert({std::min(a, b), std::max(a, b)}); };
+  for (const auto& f : gsm.faces)
+    for (int k = 0; k < 3; ++k) add(f.vertices[k], f.vertices[(k + 1) % 3]);
+  for (const auto& c : gsm.curves)
+    for (const auto& s : c.segments) add(s[0], s[1]);
+  return static_cast<long>(gsm.vertices.size()) - static_cast<long>(edges.size()) + static_cast<long>(gsm.faces.size());
+}
+
+}  // namespace gsm::sweep

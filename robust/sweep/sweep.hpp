@@ -1,0 +1,98 @@
+#pragma once
+// The Generalized Swept Mid-structure from a gsm.slices/1 directory (paper Sec. 4.1, 5.4, 6; docs/gsm.md):
+// per-slice mid-structures, feet carried along the gradient flow of f to the next slice, matching with Type 1 /
+// Type 2 transitions, curve elements and bifurcations, and the welded complex of sheets and curves.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "robust/mesh/mesh_types.hpp"
+
+namespace gsm::sweep {
+
+struct GsmVertex {
+  mesh::Point3 point{};  // mesh space
+  double radius = 0;     // distance to the surface (3D)
+  double u = 0;          // f: the level of the slice the vertex lies on
+  double v = 0;          // arc parameter in [0, 1] along its mid-structure edge (0 on centroid nodes)
+  int slice = 0;
+};
+
+struct GsmFace {
+  std::array<int, 3> vertices{};
+  int sheet = -1;
+};
+
+struct Sheet {
+  int id = 0;
+  int first_slice = 0, last_slice = 0;  // slices whose edges it sweeps
+  double area = 0;
+  std::size_t faces = 0;
+  std::vector<int> neighbours;       // sheets sharing a vertex with it
+  std::vector<int> curves;           // curve elements sharing a vertex with it
+};
+
+struct CurveElement {
+  int id = 0;
+  std::vector<std::array<int, 2>> segments;  // vertex pairs, in slice order
+  int first_slice = 0, last_slice = 0;
+  double length = 0;
+};
+
+// A topological change between slices `slice` and `slice + 1` (Sec. 6.1, 6.3).
+struct Transition {
+  std::string kind;  // leaf_creation, leaf_annihilation, flip, curve_to_sheet, sheet_to_curve, split, merge, ...
+  int slice = 0;
+  std::vector<int> below, above;  // component ids on the two slices
+  std::string detail;
+};
+
+// What was left unmatched between two slices (more than one change on an edge, or a configuration the paper's
+// rules do not cover): the structure there has no strip.
+struct Unresolved {
+  int slice = 0;
+  std::vector<int> below, above;
+  int edges_below = 0, edges_above = 0;  // edges with no strip on that side
+};
+
+struct ComponentStatus {
+  int id = 0;
+  std::string status;  // sheet, curve, no_curve, gap_holes, gap_genus, failed
+  int nodes = 0, edges = 0;
+  double epsilon = 0;
+  std::string note;
+};
+
+struct SliceStatus {
+  int index = 0;
+  double value = 0;
+  std::vector<ComponentStatus> components;
+};
+
+struct SweepOptions {
+  int threads = 0;  // 0: all cores
+  bool progress = false;
+};
+
+struct GsmResult {
+  std::string slices_dir, input;
+  std::vector<GsmVertex> vertices;
+  std::vector<GsmFace> faces;
+  std::vector<Sheet> sheets;
+  std::vector<CurveElement> curves;
+  std::vector<Transition> transitions;
+  std::vector<Unresolved> unresolved;
+  std::vector<SliceStatus> slices;
+  std::size_t feet_carried = 0, feet_stalled = 0;
+  double diagonal = 0;                 // of the surface's bounding box (mesh space)
+  double reconstruction_error = 0;     // one-sided Hausdorff, surface vertices to the union of balls, / diagonal
+  std::vector<std::pair<std::string, double>> timings;
+};
+
+// Throws InputError for a bad slices directory (see slices_dir.hpp).
+GsmResult run_sweep(const std::string& slices_dir, const SweepOptions& options);
+
+// V - E + F of the complex (edges of the faces and of the curve elements, counted once).
+long euler_characteristic(const GsmResult& gsm);
+
+}  // namespace gsm::sweep
