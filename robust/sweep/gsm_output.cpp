@@ -75,7 +75,9 @@ std::string gsm_json(const GsmResult& gsm) {
   j["diagonal"] = gsm.diagonal;
   j["reconstruction_error"] = gsm.reconstruction_error;
   j["reconstruction_error_definition"] =
-      "max over surface vertices of the distance to the union of the balls (vertex, radius), / bounding-box diagonal";
+      "max over surface vertices (evenly strided sample) of the distance to the union of the balls (vertex, radius), "
+      "/ bounding-box diagonal";
+  j["reconstruction_samples"] = gsm.reconstruction_samples;
   j["feet"] = {{"carried", gsm.feet_carried}, {"stalled", gsm.feet_stalled}};
   auto level = [&](int slice) { return gsm.slices[slice].value; };
   j["sheets"] = Json::array();

@@ -5,6 +5,8 @@
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -24,9 +26,11 @@ std::vector<double> surface_distances(const mesh::SurfaceMesh& surface, const st
   for (const auto& t : surface.triangles) triangles.emplace_back(P(t[0]), P(t[1]), P(t[2]));
   Tree tree(triangles.begin(), triangles.end());
   tree.accelerate_distance_queries();
-  std::vector<double> out;
-  out.reserve(points.size());
-  for (const auto& p : points) out.push_back(std::sqrt(tree.squared_distance(K::Point_3(p[0], p[1], p[2]))));
+  std::vector<double> out(points.size());
+  // Queries only read the tree, so they run in parallel.
+  tbb::parallel_for(std::size_t(0), points.size(), [&](std::size_t k) {
+    out[k] = std::sqrt(tree.squared_distance(K::Point_3(points[k][0], points[k][1], points[k][2])));
+  });
   return out;
 }
 

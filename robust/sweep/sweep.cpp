@@ -421,6 +421,7 @@ class BandMatcher {
     match_junctions();
     match_clusters(transitions, slice);
     match_edges(strips);
+    fill_clusters(strips);
     match_leaf_changes(strips, transitions, slice);
     match_bifurcation_edges(strips);
     single_nodes(strips, segments, transitions, slice);
@@ -517,10 +518,13 @@ class BandMatcher {
     std::vector<std::set<int>> out;
     for (int e : c.nodes[r.node].edges) {
       std::set<int> leaves;
+      // Visited set as well as the parent: a traced medial graph is not always a tree (GraphReport::complete).
+      std::set<int> visited{r.node};
       std::vector<std::pair<int, int>> stack{{c.edges[e].from == r.node ? c.edges[e].to : c.edges[e].from, r.node}};
       while (!stack.empty()) {
         const auto [n, parent] = stack.back();
         stack.pop_back();
+        if (!visited.insert(n).second) continue;
         if (c.nodes[n].edges.size() == 1) {
           const int id = id_[side].at({r.comp, n});
           if (side == 1) {
@@ -626,10 +630,12 @@ class BandMatcher {
       for (int n : neighbours(side, i)) {
         if (inside.count(n)) continue;
         std::set<int> leaves;
+        std::set<int> visited = inside;
         std::vector<std::pair<int, int>> stack{{n, i}};
         while (!stack.empty()) {
           const auto [m, parent] = stack.back();
           stack.pop_back();
+          if (!visited.insert(m).second) continue;
           if (is_leaf(refs_[side][m])) {
             if (side == 1) {
               if (!related_[1][m].empty()) leaves.insert(m);
@@ -701,6 +707,7 @@ class BandMatcher {
             for (int y : c)
               if (x < y && edge_between(side, x, y).first >= 0) excluded_[side].insert(edge_between(side, x, y));
         }
+        cluster_pairs_.push_back({ca, cb});
         const bool flip = ca.size() == 2 && cb.size() == 2;
         transitions.push_back({flip ? "flip" : "junction_contraction", slice, {comps_[refs_[0][ca[0]].comp].id},
                                {comps_[refs_[1][cb[0]].comp].id},
@@ -750,6 +757,25 @@ class BandMatcher {
       if (p.edge >= 0) covered_[side][{p.comp, p.edge}].push_back({std::min(p.i0, p.i1), std::max(p.i0, p.i1)});
     }
     return true;
+  }
+
+  // The inner edges of matched clusters shrink to (or grow from) a point: a fan from each to the first junction of
+  // the other cluster closes the cells the junction curves of the cluster bound.
+  void fill_clusters(std::vector<Strip>& strips) {
+    for (const auto& [ca, cb] : cluster_pairs_)
+      for (int side = 0; side < 2; ++side) {
+        const auto& own = side ? cb : ca;
+        const Ref apex = refs_[1 - side][(side ? ca : cb)[0]];
+        for (int x : own)
+          for (int y : own) {
+            if (x >= y) continue;
+            const auto [c, e] = edge_between(side, x, y);
+            if (c < 0) continue;
+            const Piece fan = full(c, e, refs_[side][x].node), point{apex.comp, -1, apex.node, 0, 0};
+            if (side == 0) add_strip(strips, fan, point);
+            else add_strip(strips, point, fan);
+          }
+      }
   }
 
   // 3. Edges whose end nodes are matched pairwise.
@@ -906,7 +932,8 @@ class BandMatcher {
   std::vector<std::vector<int>> related_[2];
   std::vector<int> home_;
   std::set<std::pair<int, int>> excluded_[2], used_[2], born_or_gone_[2];
-  std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> covered_[2];  // sample ranges with a strip
+  std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> covered_[2];
+  std::vector<std::pair<std::vector<int>, std::vector<int>>> cluster_pairs_;  // sample ranges with a strip
 };
 
 struct UnionFind {
@@ -1188,6 +1215,7 @@ GsmResult run_sweep(const std::string& dir, const SweepOptions& options) {
   for (const auto& v : out.vertices) points.push_back(v.point);
   const std::vector<double> radii = surface_distances(surface, points);
   for (std::size_t k = 0; k < radii.size(); ++k) out.vertices[k].radius = radii[k];
+  out.timings.push_back({"radius", clock.lap()});
   for (auto& f : out.faces) {
     const auto& V = out.vertices;
     out.sheets[f.sheet].area += triangle_area(V[f.vertices[0]].point, V[f.vertices[1]].point, V[f.vertices[2]].point);
@@ -1219,14 +1247,20 @@ GsmResult run_sweep(const std::string& dir, const SweepOptions& options) {
     for (const auto& p : surface.points)
       for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
     out.diagonal = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
-    out.reconstruction_error = distance_to_ball_union(surface.points, points, radii) / out.diagonal;
+    // At most reconstruction_samples surface vertices, evenly strided: the exact union distance costs a scan of
+    // every ball within the best distance plus the largest radius per sample.
+    std::vector<Point3> samples;
+    const std::size_t stride = (surface.points.size() + reconstruction_samples - 1) / reconstruction_samples;
+    for (std::size_t k = 0; k < surface.points.size(); k += std::max<std::size_t>(stride, 1)) samples.push_back(surface.points[k]);
+    out.reconstruction_samples = samples.size();
+    out.reconstruction_error = distance_to_ball_union(samples, points, radii) / out.diagonal;
   }
   for (std::size_t s = 0; s < manifest.slices.size(); ++s) {
     SliceStatus status{static_cast<int>(s), manifest.slices[s].value, {}};
     for (int c : on_slice[s]) status.components.push_back(comps[c].status);
     out.slices.push_back(std::move(status));
   }
-  out.timings.push_back({"radius", clock.lap()});
+  out.timings.push_back({"reconstruction_error", clock.lap()});
   return out;
 }
 

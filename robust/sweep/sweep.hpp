@@ -69,6 +69,9 @@ struct SliceStatus {
   std::vector<ComponentStatus> components;
 };
 
+// Surface vertices (evenly strided) the reconstruction error is measured on.
+inline constexpr std::size_t reconstruction_samples = 4000;
+
 struct SweepOptions {
   int threads = 0;  // 0: all cores
   bool progress = false;
@@ -86,6 +89,7 @@ struct GsmResult {
   std::size_t feet_carried = 0, feet_stalled = 0;
   double diagonal = 0;                 // of the surface's bounding box (mesh space)
   double reconstruction_error = 0;     // one-sided Hausdorff, surface vertices to the union of balls, / diagonal
+  std::size_t reconstruction_samples = 0;  // surface vertices it was measured on
   std::vector<std::pair<std::string, double>> timings;
 };
 

@@ -1,0 +1,156 @@
+// `gsm sweep` and `gsm run` refusing bad input through the CLI, as a user meets it: exit 2 and one stderr line
+// starting "error:" that names the file and field or value; the input left as it was. The bad slices directories
+// are copies of a good one (the bundled sphere) with one thing broken each.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <functional>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "oracle_tests/cli_run.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using gsm::testing::fixture;
+using gsm::testing::run_cli;
+using gsm::testing::slurp;
+
+fs::path scratch(const std::string& name) { return fs::temp_directory_path() / ("gsm-sweep-cli-" + std::to_string(::getpid()) + "-" + name); }
+
+const fs::path& good_slices() {
+  static const fs::path dir = [] {
+    const fs::path d = scratch("good");
+    fs::remove_all(d);
+    const auto r = run_cli("slices " + fixture("meshes/sphere.off") + " --auto --slices 6 -o " + d.string());
+    REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+    return d;
+  }();
+  return dir;
+}
+
+// A copy of the good slices directory with `edit` applied to its manifest.
+fs::path broken_manifest(const std::string& name, const std::function<void(nlohmann::json&)>& edit) {
+  const fs::path d = scratch(name);
+  fs::remove_all(d);
+  fs::copy(good_slices(), d, fs::copy_options::recursive);
+  nlohmann::json j = nlohmann::json::parse(slurp(d / "manifest.json"));
+  edit(j);
+  std::ofstream(d / "manifest.json") << j.dump();
+  return d;
+}
+
+void expect_refusal(const std::string& arguments, const std::string& must_mention) {
+  const auto r = run_cli(arguments);
+  CHECK_MESSAGE(r.exit_code == 2, arguments << "\nstderr: " << r.err);
+  CHECK_MESSAGE(r.err.rfind("error:", 0) == 0, r.err);
+  CHECK_MESSAGE(std::count(r.err.begin(), r.err.end(), '\n') == 1, r.err);
+  CHECK_MESSAGE(r.err.find(must_mention) != std::string::npos, "expected '" << must_mention << "' in: " << r.err);
+}
+
+}  // namespace
+
+TEST_CASE("gsm sweep refuses a missing or non-slices directory") {
+  expect_refusal("sweep " + scratch("absent").string() + " -o " + scratch("out-absent").string(), "not a directory");
+  const fs::path empty = scratch("empty");
+  fs::create_directories(empty);
+  expect_refusal("sweep " + empty.string() + " -o " + scratch("out-empty").string(), "manifest.json");
+  CHECK(!fs::exists(scratch("out-empty")));
+}
+
+TEST_CASE("gsm sweep refuses a garbage manifest") {
+  const fs::path d = scratch("garbage");
+  fs::remove_all(d);
+  fs::copy(good_slices(), d, fs::copy_options::recursive);
+  std::ofstream(d / "manifest.json") << "{ not json";
+  expect_refusal("sweep " + d.string() + " -o " + scratch("out-garbage").string(), "not valid JSON");
+}
+
+TEST_CASE("gsm sweep names the manifest field that is wrong") {
+  struct Case {
+    std::string name, mention;
+    std::function<void(nlohmann::json&)> edit;
+  };
+  const std::vector<Case> cases = {
+      {"schema", "schema", [](nlohmann::json& j) { j["schema"] = "gsm.slices/0"; }},
+      {"epsilon", "slices[1].epsilon", [](nlohmann::json& j) { j["slices"][1]["epsilon"] = "wide"; }},
+      {"negative-epsilon", "slices[2].epsilon", [](nlohmann::json& j) { j["slices"][2]["epsilon"] = -1; }},
+      {"levels", "slices[3].value", [](nlohmann::json& j) { j["slices"][3]["value"] = 0; }},
+      {"index", "slices[0].index", [](nlohmann::json& j) { j["slices"][0]["index"] = 7; }},
+      {"next", "components[0].next", [](nlohmann::json& j) { j["slices"][0]["components"][0]["next"] = {99}; }},
+      {"prev-type", "components[0].prev", [](nlohmann::json& j) { j["slices"][1]["components"][0]["prev"] = "0"; }},
+      {"mesh-escape", "components[0].mesh", [](nlohmann::json& j) { j["slices"][0]["components"][0]["mesh"] = "../x.ply"; }},
+      {"missing-slices", "slices", [](nlohmann::json& j) { j.erase("slices"); }},
+      {"tet-mesh", "tet_mesh", [](nlohmann::json& j) { j["tet_mesh"]["file"] = 3; }},
+  };
+  for (const auto& c : cases) {
+    CAPTURE(c.name);
+    const fs::path d = broken_manifest(c.name, c.edit);
+    const std::string before = slurp(d / "manifest.json");
+    expect_refusal("sweep " + d.string() + " -o " + scratch("out-" + c.name).string(), c.mention);
+    CHECK(slurp(d / "manifest.json") == before);
+  }
+}
+
+TEST_CASE("gsm sweep refuses broken PLY files of the slices directory") {
+  const fs::path d = scratch("ply");
+  fs::remove_all(d);
+  fs::copy(good_slices(), d, fs::copy_options::recursive);
+  std::ofstream(d / "tet_mesh.ply") << "ply\nformat ascii 1.0\nelement vertex 1000000\nproperty double x\nend_header\n1\n";
+  expect_refusal("sweep " + d.string() + " -o " + scratch("out-ply").string(), "tet_mesh.ply");
+  fs::copy(good_slices() / "tet_mesh.ply", d / "tet_mesh.ply", fs::copy_options::overwrite_existing);
+  std::ofstream(d / "slice_0002_c0.ply") << "ply\nformat ascii 1.0\nelement vertex 1\nproperty double x\nend_header\nnan\n";
+  expect_refusal("sweep " + d.string() + " -o " + scratch("out-ply2").string(), "slice_0002_c0.ply");
+}
+
+TEST_CASE("gsm sweep and gsm run refuse a non-empty output directory without --force") {
+  const fs::path out = scratch("nonempty");
+  fs::create_directories(out);
+  std::ofstream(out / "keep.txt") << "mine";
+  expect_refusal("sweep " + good_slices().string() + " -o " + out.string(), "not empty");
+  expect_refusal("run " + fixture("meshes/sphere.off") + " --auto -o " + out.string(), "not empty");
+  CHECK(slurp(out / "keep.txt") == "mine");
+}
+
+TEST_CASE("gsm run refuses a bad mesh before writing anything") {
+  const fs::path out = scratch("badmesh");
+  fs::remove_all(out);
+  expect_refusal("run " + fixture("meshes/bad/open_mesh.off") + " --auto -o " + out.string(), "open_mesh.off");
+  expect_refusal("run " + fixture("meshes/bad/garbage.off") + " --auto -o " + out.string(), "garbage.off");
+  expect_refusal("run " + fixture("meshes/sphere.off") + " --auto --threads -1 -o " + out.string(), "threads");
+}
+
+TEST_CASE("gsm sweep writes the four files and they agree on counts") {
+  const fs::path out = scratch("four");
+  fs::remove_all(out);
+  const auto r = run_cli("sweep " + good_slices().string() + " -o " + out.string());
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  const auto j = nlohmann::json::parse(slurp(out / "gsm.json"));
+  const std::size_t nv = j["counts"]["vertices"], nf = j["counts"]["faces"];
+  // .ma: "V E F" header, then v / e / f lines (Q-MAT, MATFP, MATTopo).
+  std::ifstream ma(out / "gsm.ma");
+  std::size_t mv = 0, me = 0, mf = 0;
+  ma >> mv >> me >> mf;
+  CHECK(mv == nv);
+  CHECK(mf == nf);
+  std::size_t v_lines = 0, e_lines = 0, f_lines = 0;
+  std::string line;
+  std::getline(ma, line);
+  while (std::getline(ma, line)) (line[0] == 'v' ? v_lines : line[0] == 'e' ? e_lines : f_lines)++;
+  CHECK(v_lines == nv);
+  CHECK(e_lines == me);
+  CHECK(f_lines == nf);
+  // .obj: as many v and f lines, one group per sheet.
+  std::ifstream obj(out / "gsm.obj");
+  std::size_t ov = 0, of = 0, groups = 0;
+  while (std::getline(obj, line)) {
+    ov += line.rfind("v ", 0) == 0;
+    of += line.rfind("f ", 0) == 0;
+    groups += line.rfind("g sheet_", 0) == 0;
+  }
+  CHECK(ov == nv);
+  CHECK(of == nf);
+  CHECK(groups == j["sheets"].size());
+}
