@@ -1,5 +1,6 @@
 // gsm sweep SLICES_DIR -o DIR, and gsm run MESH (--min ... --max ... | --auto) [slicing options] -o DIR (slices into
 // DIR/slices, then the sweep): the Generalized Swept Mid-structure (docs/gsm.md).
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -30,6 +31,11 @@ int sweep_and_write(const std::string& slices_dir, const std::string& output, co
                     bool timings) {
   const gsm::sweep::GsmResult gsm = gsm::sweep::run_sweep(slices_dir, options);
   gsm::sweep::write_gsm(output, gsm);
+  // gsm.png from gsm.svg by rsvg-convert (librsvg2-bin, in scripts/setup), as gsm render's pictures; without it the
+  // SVG is still there and the run says so.
+  const std::string svg = (fs::path(output) / "gsm.svg").string(), png = (fs::path(output) / "gsm.png").string();
+  const std::string convert = "rsvg-convert -o '" + png + "' '" + svg + "' 2>/dev/null";
+  const bool picture = output.find('\'') == std::string::npos && std::system(convert.c_str()) == 0;
   std::size_t gaps = 0;
   for (const auto& s : gsm.slices)
     for (const auto& c : s.components) gaps += c.status != "sheet" && c.status != "curve";
@@ -38,7 +44,8 @@ int sweep_and_write(const std::string& slices_dir, const std::string& output, co
             << "\ntransitions: " << gsm.transitions.size() << ", unresolved slice pairs: " << gsm.unresolved.size()
             << ", components without a mid-structure (gaps): " << gaps << "\nfeet carried: " << gsm.feet_carried
             << " (" << gsm.feet_stalled << " flow lines stalled)\nreconstruction error: " << gsm.reconstruction_error
-            << " of the diagonal\nwritten: " << output << "/gsm.json gsm.ply gsm.obj gsm.ma\n";
+            << " of the diagonal\nwritten: " << output << "/gsm.json gsm.ply gsm.obj gsm.ma gsm.svg"
+            << (picture ? " gsm.png" : " (no gsm.png: rsvg-convert failed or is not installed)") << "\n";
   if (timings)
     for (const auto& [stage, seconds] : gsm.timings) std::cout << "timing " << stage << " " << seconds << "\n";
   return 0;

@@ -192,11 +192,91 @@ std::string gsm_ma(const GsmResult& gsm) {
   return s.str();
 }
 
+std::string gsm_svg(const GsmResult& gsm) {
+  using P = std::array<double, 3>;
+  const auto& S = gsm.surface;
+  P lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+  for (const auto& p : S.points)
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
+  int thin = 0;
+  for (int a = 1; a < 3; ++a)
+    if (hi[a] - lo[a] < hi[thin] - lo[thin]) thin = a;
+  // View mostly along the thinnest axis, tilted so sheets seen edge-on still show.
+  P view{0.25, 0.35, 0.25};
+  view[thin] = 1;
+  auto normalize = [](P v) {
+    const double n = std::hypot(v[0], v[1], v[2]);
+    return P{v[0] / n, v[1] / n, v[2] / n};
+  };
+  auto dot = [](const P& a, const P& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+  auto cross = [](const P& a, const P& b) {
+    return P{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  };
+  view = normalize(view);
+  P up{0, 0, 0};
+  up[(thin + 2) % 3] = 1;
+  const P right = normalize(cross(up, view));
+  up = cross(view, right);
+  const P centre{(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
+  const double half = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]) / 2, size = 900;
+  auto screen = [&](const P& p) {
+    const P d{p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]};
+    return std::array<double, 3>{size / 2 + size / 2.1 * dot(d, right) / half, size / 2 - size / 2.1 * dot(d, up) / half,
+                                 dot(d, view)};
+  };
+  struct Item {
+    double depth;
+    std::string svg;
+  };
+  std::vector<Item> items;
+  auto polygon = [&](const P& a, const P& b, const P& c, const std::string& style) {
+    const auto A = screen(a), B = screen(b), C = screen(c);
+    std::ostringstream o;
+    o << std::fixed << std::setprecision(1) << "<polygon points=\"" << A[0] << ',' << A[1] << ' ' << B[0] << ',' << B[1]
+      << ' ' << C[0] << ',' << C[1] << "\" " << style << "/>\n";
+    items.push_back({-(A[2] + B[2] + C[2]) / 3, o.str()});
+  };
+  // At most 40000 surface triangles (strided): the surface is only a faint context.
+  const std::size_t stride = std::max<std::size_t>(1, S.triangles.size() / 40000);
+  for (std::size_t k = 0; k < S.triangles.size(); k += stride) {
+    const auto& t = S.triangles[k];
+    polygon(S.points[t[0]], S.points[t[1]], S.points[t[2]], "fill=\"#7a7a7a\" fill-opacity=\"0.035\"");
+  }
+  for (const auto& f : gsm.faces) {
+    const P &a = gsm.vertices[f.vertices[0]].point, &b = gsm.vertices[f.vertices[1]].point, &c = gsm.vertices[f.vertices[2]].point;
+    const P n = cross(P{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, P{c[0] - a[0], c[1] - a[1], c[2] - a[2]});
+    const double len = std::hypot(n[0], n[1], n[2]);
+    const double shade = 0.45 + 0.55 * (len > 0 ? std::fabs(dot(n, view)) / len : 0);
+    const auto col = sheet_colour(f.sheet);
+    std::ostringstream style;
+    style << "fill=\"rgb(" << static_cast<int>(col[0] * shade) << ',' << static_cast<int>(col[1] * shade) << ','
+          << static_cast<int>(col[2] * shade) << ")\" stroke=\"rgb(" << static_cast<int>(col[0] * shade) << ','
+          << static_cast<int>(col[1] * shade) << ',' << static_cast<int>(col[2] * shade) << ")\" stroke-width=\"0.3\"";
+    polygon(a, b, c, style.str());
+  }
+  for (const auto& curve : gsm.curves)
+    for (const auto& e : curve.segments) {
+      const auto A = screen(gsm.vertices[e[0]].point), B = screen(gsm.vertices[e[1]].point);
+      std::ostringstream o;
+      o << std::fixed << std::setprecision(1) << "<line x1=\"" << A[0] << "\" y1=\"" << A[1] << "\" x2=\"" << B[0] << "\" y2=\""
+        << B[1] << "\" stroke=\"#202020\" stroke-width=\"3\"/>\n";
+      items.push_back({-(A[2] + B[2]) / 2, o.str()});
+    }
+  std::stable_sort(items.begin(), items.end(), [](const Item& x, const Item& y) { return x.depth < y.depth; });
+  std::ostringstream svg;
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << size << "\" height=\"" << size << "\" viewBox=\"0 0 " << size
+      << ' ' << size << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  for (const auto& item : items) svg << item.svg;
+  svg << "</svg>\n";
+  return svg.str();
+}
+
 void write_gsm(const std::string& directory, const GsmResult& gsm) {
   namespace fs = std::filesystem;
   write_atomically((fs::path(directory) / "gsm.ply").string(), gsm_ply(gsm));
   write_atomically((fs::path(directory) / "gsm.obj").string(), gsm_obj(gsm));
   write_atomically((fs::path(directory) / "gsm.ma").string(), gsm_ma(gsm));
+  write_atomically((fs::path(directory) / "gsm.svg").string(), gsm_svg(gsm));
   write_atomically((fs::path(directory) / "gsm.json").string(), gsm_json(gsm));
 }
 

@@ -12,6 +12,10 @@ std::string gsm_ply(const GsmResult& gsm);
 std::string gsm_obj(const GsmResult& gsm);
 std::string gsm_ma(const GsmResult& gsm);
 
+// A picture of the GSM coloured by sheet inside the faint surface (the paper's Figure 7): an orthographic view
+// looking mostly along the bounding box's thinnest axis, triangles drawn back to front, Lambert-shaded.
+std::string gsm_svg(const GsmResult& gsm);
+
 // Writes the four files into `directory` (which must exist).
 void write_gsm(const std::string& directory, const GsmResult& gsm);
 

@@ -796,39 +796,72 @@ class BandMatcher {
     }
   }
 
-  // Type 1: a leaf edge (l, j) on one side whose junction j is unmatched and whose other two neighbours x, y match
-  // the ends of a strip-less edge (x', y') on the other side: that edge is split at the sample nearest j.
+  // Path from node x to node y of one side (same component), or empty.
+  std::vector<int> tree_path(int side, int x, int y) const {
+    std::map<int, int> parent{{x, x}};
+    std::vector<int> queue{x};
+    for (std::size_t k = 0; k < queue.size() && !parent.count(y); ++k)
+      for (int n : neighbours(side, queue[k]))
+        if (parent.emplace(n, queue[k]).second) queue.push_back(n);
+    if (!parent.count(y)) return {};
+    std::vector<int> path{y};
+    while (path.back() != x) path.push_back(parent[path.back()]);
+    std::reverse(path.begin(), path.end());
+    return path;
+  }
+
+  // Type 1 (Sec. 6.1), leaf creation and annihilation: an edge (x, y) left without a strip whose ends match x', y'
+  // on the other side, where the path x' ... y' runs through unmatched junctions only: each of those junctions is
+  // where a branch grew out of (or shrank into) the host edge, so the host edge is split at the samples nearest the
+  // junctions, in order, and each part matched to one edge of the path. One junction is the paper's case; several
+  // on one edge is the case it avoids by adding slices, handled here without new slices when the junctions project
+  // onto the host edge in path order.
   void match_leaf_changes(std::vector<Strip>& strips, std::vector<Transition>& transitions, int slice) {
-    for (int side = 0; side < 2; ++side)
-      for (std::size_t l = 0; l < refs_[side].size(); ++l) {
-        if (!is_leaf(refs_[side][l]) || !related_[side][l].empty()) continue;
-        const int j = neighbours(side, static_cast<int>(l))[0];
-        if (!related_[side][j].empty()) continue;
-        auto around = neighbours(side, j);
-        around.erase(std::remove(around.begin(), around.end(), static_cast<int>(l)), around.end());
-        if (around.size() != 2 || related_[side][around[0]].size() != 1 || related_[side][around[1]].size() != 1) continue;
-        const int x = related_[side][around[0]][0], y = related_[side][around[1]][0];
-        const auto [oc, oe] = edge_between(1 - side, x, y);
-        if (oc < 0 || used_[1 - side].count({oc, oe})) continue;
-        const int k = nearest_sample(oc, oe, node_point(side, j));
-        const int sx = refs_[1 - side][x].node;
-        Piece first = full(oc, oe, sx), second = first;
-        first.i1 = k;
-        second.i0 = k;
-        const Ref rj = refs_[side][j];
-        const auto [c1, e1] = edge_between(side, around[0], j);
-        const auto [c2, e2] = edge_between(side, j, around[1]);
-        const Piece own1 = full(c1, e1, refs_[side][around[0]].node), own2 = full(c2, e2, rj.node);
-        if (side == 1) {
-          add_strip(strips, first, own1);
-          add_strip(strips, second, own2);
-        } else {
-          add_strip(strips, own1, first);
-          add_strip(strips, own2, second);
+    for (int host = 0; host < 2; ++host)
+      for (int c : host ? B_ : A_) {
+        if (!comps_[c].usable || comps_[c].single()) continue;
+        for (std::size_t e = 0; e < comps_[c].edges.size(); ++e) {
+          if (used_[host].count({c, static_cast<int>(e)}) || excluded_[host].count({c, static_cast<int>(e)})) continue;
+          const Edge& E = comps_[c].edges[e];
+          const int x = id_[host].at({c, E.from}), y = id_[host].at({c, E.to});
+          if (related_[host][x].size() != 1 || related_[host][y].size() != 1) continue;
+          const int other = 1 - host, xo = related_[host][x][0], yo = related_[host][y][0];
+          const std::vector<int> path = tree_path(other, xo, yo);
+          if (path.size() < 3) continue;
+          bool inner_free = true;
+          for (std::size_t k = 1; k + 1 < path.size(); ++k)
+            inner_free = inner_free && !is_leaf(refs_[other][path[k]]) && related_[other][path[k]].empty();
+          if (!inner_free) continue;
+          // Split samples along the host edge from x, strictly increasing.
+          const Piece whole = full(c, static_cast<int>(e), E.from);
+          const int step = whole.i1 > whole.i0 ? 1 : -1;
+          std::vector<int> cuts{whole.i0};
+          bool monotone = true;
+          for (std::size_t k = 1; k + 1 < path.size(); ++k) {
+            const int at = nearest_sample(c, static_cast<int>(e), node_point(other, path[k]));
+            monotone = monotone && (at - cuts.back()) * step > 0;
+            cuts.push_back(at);
+          }
+          cuts.push_back(whole.i1);
+          if (!monotone || (cuts[cuts.size() - 1] - cuts[cuts.size() - 2]) * step <= 0) continue;
+          for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+            Piece part = whole;
+            part.i0 = cuts[k];
+            part.i1 = cuts[k + 1];
+            const auto [oc, oe] = edge_between(other, path[k], path[k + 1]);
+            const Piece along = full(oc, oe, refs_[other][path[k]].node);
+            if (host == 0) add_strip(strips, part, along);
+            else add_strip(strips, along, part);
+          }
+          // The branches leaving the path at its inner junctions are what grew (B) or shrank away (A).
+          for (std::size_t k = 1; k + 1 < path.size(); ++k)
+            for (int n : neighbours(other, path[k]))
+              if (n != path[k - 1] && n != path[k + 1]) born_or_gone_[other].insert(edge_between(other, path[k], n));
+          transitions.push_back({host == 0 ? "leaf_creation" : "leaf_annihilation", slice,
+                                 {comps_[host == 0 ? c : refs_[other][xo].comp].id},
+                                 {comps_[host == 0 ? refs_[other][xo].comp : c].id},
+                                 std::to_string(path.size() - 2) + " junction(s) on one host edge"});
         }
-        born_or_gone_[side].insert(edge_between(side, static_cast<int>(l), j));
-        transitions.push_back({side == 1 ? "leaf_creation" : "leaf_annihilation", slice,
-                               {comps_[side == 1 ? oc : rj.comp].id}, {comps_[side == 1 ? rj.comp : oc].id}, ""});
       }
   }
 
@@ -1261,6 +1294,7 @@ GsmResult run_sweep(const std::string& dir, const SweepOptions& options) {
     out.slices.push_back(std::move(status));
   }
   out.timings.push_back({"reconstruction_error", clock.lap()});
+  out.surface = std::move(surface);
   return out;
 }
 

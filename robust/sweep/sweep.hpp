@@ -79,6 +79,7 @@ struct SweepOptions {
 
 struct GsmResult {
   std::string slices_dir, input;
+  mesh::SurfaceMesh surface;  // the solid's boundary (mesh space), from the tet mesh
   std::vector<GsmVertex> vertices;
   std::vector<GsmFace> faces;
   std::vector<Sheet> sheets;
