@@ -127,12 +127,19 @@ if(GSM_BUILD_MESH)
     robust/mesh/topology.cpp)
   target_include_directories(gsm_mesh PUBLIC ${TET_INCLUDE_DIR} ${CHOLMOD_INCLUDE_DIR})
   target_link_libraries(gsm_mesh PUBLIC gsm_robust CGAL::CGAL CGAL::Eigen3_support TBB::tbb ${TET_LIBRARY} ${CHOLMOD_LIBRARY})
-  list(APPEND cli_sources robust/cli/cmd_slices.cpp)
+  # The sweep (issue 10): per-slice mid-structures matched slice to slice into the GSM (gsm sweep, gsm run).
+  gsm_library(gsm_sweep
+    robust/sweep/gsm_output.cpp
+    robust/sweep/slices_dir.cpp
+    robust/sweep/surface_distance.cpp
+    robust/sweep/sweep.cpp)
+  target_link_libraries(gsm_sweep PUBLIC gsm_mesh)
+  list(APPEND cli_sources robust/cli/cmd_slices.cpp robust/cli/cmd_sweep.cpp)
 endif()
 
 # Commands register themselves, so leaving out the mesh commands' sources leaves them out of the CLI.
 add_executable(gsm ${cli_sources})
-target_link_libraries(gsm PRIVATE $<IF:$<BOOL:${GSM_BUILD_MESH}>,gsm_mesh,gsm_robust> gsm_cross_check CLI11::CLI11)
+target_link_libraries(gsm PRIVATE $<IF:$<BOOL:${GSM_BUILD_MESH}>,gsm_sweep,gsm_robust> gsm_cross_check CLI11::CLI11)
 target_compile_definitions(gsm PRIVATE GSM_VERSION="${PROJECT_VERSION}")
 target_compile_options(gsm PRIVATE ${GSM_WARNINGS})
 
@@ -265,6 +272,8 @@ if(GSM_BUILD_MESH)
   gsm_test(test_mesh_reeb gsm_mesh)
   gsm_test(test_mesh_slices gsm_mesh)
   gsm_test(test_mesh_validate gsm_mesh)
+  gsm_test(test_sweep_cli gsm_sweep CLI)
+  gsm_test(test_sweep_gsm gsm_sweep CLI)
 
   # Every bundled mesh, then the shared meshes not bundled (by file name).
   file(GLOB bundled_meshes CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/fixtures/meshes/*.off)
@@ -286,6 +295,17 @@ if(GSM_BUILD_MESH)
     list(PREPEND mesh_names "shared corpus present")
   endif()
   gsm_cases(test_mesh_corpus "no .off mesh found in fixtures/meshes" ${mesh_names})
+  # The sweep's corpus: the same meshes, Medit tet meshes left out (gsm run starts from a surface).
+  set(sweep_names "")
+  foreach(name ${mesh_names})
+    if(name STREQUAL "shared corpus present")
+      list(APPEND sweep_names "${name}")
+    elseif(NOT name MATCHES "\\.mesh$")
+      string(REGEX REPLACE "^(bundled|shared) " "gsm \\1 " sweep_name "${name}")
+      list(APPEND sweep_names "${sweep_name}")
+    endif()
+  endforeach()
+  gsm_cases(test_sweep_gsm "no .off mesh found in fixtures/meshes" ${sweep_names})
 endif()
 
 # The installed package as another project uses it: install into a scratch prefix, build a consumer that checks
