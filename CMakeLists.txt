@@ -86,6 +86,9 @@ gsm_library(gsm_cross_check
   reference/cross_check/distance_critical_ak2.cpp
   reference/cross_check/end_points_ak1.cpp)
 target_link_libraries(gsm_cross_check PUBLIC gsm_reference PRIVATE CGAL::CGAL)
+# GCC 12 reports -Wuse-after-free and -Wmaybe-uninitialized inside CGAL's Handle_with_policy and Curve_analysis_2
+# once inlined here (false positives in CGAL 5.5's headers, not in this code).
+target_compile_options(gsm_cross_check PRIVATE -Wno-use-after-free -Wno-maybe-uninitialized)
 
 # Fast double-precision path, tracing, fitting, rendering.
 gsm_library(gsm_robust

@@ -21,7 +21,6 @@ using Real = Kernel::Algebraic_real_1;
 using Bound = Kernel::Bound;
 
 Rational to_rational(const Bound& b) { return Rational(b.mpq()); }
-Bound to_bound(const Rational& q) { return Bound(q.get_mpq_t()); }
 
 Poly polynomial(const std::vector<CGAL::Gmpz>& coefficients) { return Poly(coefficients.begin(), coefficients.end()); }
 
