@@ -121,7 +121,7 @@ std::string gsm_json(const GsmResult& gsm) {
   for (const auto& s : gsm.slices) {
     Json comps = Json::array();
     for (const auto& c : s.components) {
-      Json e = {{"id", c.id}, {"status", c.status}, {"nodes", c.nodes}, {"edges", c.edges}, {"epsilon", c.epsilon}};
+      Json e = {{"id", c.id}, {"status", c.status}, {"nodes", c.nodes}, {"edges", c.edges}, {"epsilon", c.epsilon}, {"mode", c.mode}};
       if (!c.note.empty()) e["note"] = c.note;
       comps.push_back(e);
       if (c.status != "sheet" && c.status != "curve") {

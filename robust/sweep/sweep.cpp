@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "reference/curve_input.hpp"
+#include "reference/exact_medial.hpp"
 #include "reference/input_error.hpp"
 #include "robust/fast_medial.hpp"
 #include "robust/medial_graph.hpp"
@@ -317,7 +318,20 @@ void build_component(Component& c, const ComponentEntry& entry, const SliceEntry
   MidStructure mid;
   try {
     MedialResult result = solve_fast(curve);
-    const GraphReport graph = add_medial_edges(curve, result);
+    GraphReport graph = add_medial_edges(curve, result);
+    if (!graph.complete) {
+      // The fast path missed or added points (its notes say where): the exact path's boundary walk gives the
+      // certified tree, which the matching needs; kept only when it is complete.
+      MedialResult exact = solve_exact(curve);
+      GraphReport exact_graph = add_medial_edges(curve, exact);
+      if (exact_graph.complete) {
+        c.status.note = "fast path incomplete (" + (graph.notes.empty() ? std::string("no note") : graph.notes.front()) +
+                        "); exact path used";
+        c.status.mode = "exact";
+        result = std::move(exact);
+        graph = std::move(exact_graph);
+      }
+    }
     if (result.points.size() > 1 && result.edges.empty()) {
       c.status.status = "failed";
       c.status.note = "no medial curves traced" + (graph.notes.empty() ? std::string() : ": " + graph.notes.front());
@@ -383,6 +397,7 @@ struct Piece {
 
 struct Strip {
   Piece below, above;
+  bool own_sheet = false;  // a fill of a cluster cell: a sheet of its own, so no sheet gets a third face on an edge
 };
 
 // Matching of the mid-structures of one band component between slices i and i + 1 (Sec. 6.2, 6.3): A the
@@ -684,21 +699,23 @@ class BandMatcher {
       }
       return out;
     };
-    std::vector<bool> used_b(clusters[1].size());
+    // A B cluster can take one A cluster per A component: at a merge both components' junctions meet in it.
+    std::vector<std::set<int>> used_b(clusters[1].size());
     for (const auto& ca : clusters[0]) {
       const auto pa = cluster_branches(0, ca);
       std::set<int> in_a;
       for (const auto& s : pa) in_a.insert(s.begin(), s.end());
       for (std::size_t k = 0; k < clusters[1].size(); ++k) {
         const auto& cb = clusters[1][k];
-        if (used_b[k] || refs_[1][cb[0]].comp != home_[ca[0]]) continue;
+        if (used_b[k].count(refs_[0][ca[0]].comp) || refs_[1][cb[0]].comp != home_[ca[0]]) continue;
         const auto pb = cluster_branches(1, cb);
         std::set<int> in_b, common;
         for (const auto& s : pb) in_b.insert(s.begin(), s.end());
         std::set_intersection(in_a.begin(), in_a.end(), in_b.begin(), in_b.end(), std::inserter(common, common.end()));
         const auto ra = restricted(pa, common), rb = restricted(pb, common);
         if (ra.size() < 3 || ra != rb) continue;
-        used_b[k] = true;
+        const bool first_for_b = used_b[k].empty();
+        used_b[k].insert(refs_[0][ca[0]].comp);
         for (int j : ca)
           for (int q : cb) relate(j, q);
         for (int side = 0; side < 2; ++side) {
@@ -707,7 +724,7 @@ class BandMatcher {
             for (int y : c)
               if (x < y && edge_between(side, x, y).first >= 0) excluded_[side].insert(edge_between(side, x, y));
         }
-        cluster_pairs_.push_back({ca, cb});
+        cluster_pairs_.push_back({ca, cb, first_for_b});
         const bool flip = ca.size() == 2 && cb.size() == 2;
         transitions.push_back({flip ? "flip" : "junction_contraction", slice, {comps_[refs_[0][ca[0]].comp].id},
                                {comps_[refs_[1][cb[0]].comp].id},
@@ -762,8 +779,8 @@ class BandMatcher {
   // The inner edges of matched clusters shrink to (or grow from) a point: a fan from each to the first junction of
   // the other cluster closes the cells the junction curves of the cluster bound.
   void fill_clusters(std::vector<Strip>& strips) {
-    for (const auto& [ca, cb] : cluster_pairs_)
-      for (int side = 0; side < 2; ++side) {
+    for (const auto& [ca, cb, above_fans] : cluster_pairs_)
+      for (int side = 0; side < 1 + above_fans; ++side) {
         const auto& own = side ? cb : ca;
         const Ref apex = refs_[1 - side][(side ? ca : cb)[0]];
         for (int x : own)
@@ -776,6 +793,36 @@ class BandMatcher {
             else add_strip(strips, point, fan);
           }
       }
+    // The apex fans close the cells of the rungs a-b0 and a0-b. Every other rung a-b that the outer strips formed
+    // (one per junction curve) bounds one more cell, a -> b -> ... -> b0 -> a: a fan from a over B's path b ... b0
+    // closes it.
+    for (const auto& [ca, cb, above_fans] : cluster_pairs_) {
+      const std::set<int> in_a(ca.begin(), ca.end()), in_b(cb.begin(), cb.end());
+      std::set<std::pair<int, int>> rungs;
+      auto end_node = [&](int side, const Piece& p, bool start) {
+        const Edge& E = comps_[p.comp].edges[p.edge];
+        const auto it = id_[side].find({p.comp, (start ? p.i0 : p.i1) == 0 ? E.from : E.to});
+        return it == id_[side].end() ? -1 : it->second;  // strips of other band components of this slice pair
+      };
+      for (const auto& st : strips) {
+        if (st.below.edge < 0 || st.above.edge < 0 || st.own_sheet) continue;
+        for (bool start : {true, false}) {
+          const int a = end_node(0, st.below, start), b = end_node(1, st.above, start);
+          if (in_a.count(a) && in_b.count(b) && (a != ca[0] || !above_fans) && b != cb[0]) rungs.insert({a, b});
+        }
+      }
+      // Per a, the B junctions it is already joined to (b0 by its apex fan); a fan stops where its path meets one.
+      std::map<int, std::set<int>> joined;
+      for (const auto& [a, b] : rungs) {
+        auto& done = joined.try_emplace(a, std::set<int>{cb[0]}).first->second;
+        const std::vector<int> path = tree_path(1, b, cb[0]);
+        for (std::size_t k = 0; k + 1 < path.size() && !done.count(path[k]); ++k) {
+          done.insert(path[k]);
+          const auto [c, e] = edge_between(1, path[k], path[k + 1]);
+          strips.push_back({Piece{refs_[0][a].comp, -1, refs_[0][a].node, 0, 0}, full(c, e, refs_[1][path[k]].node), true});
+        }
+      }
+    }
   }
 
   // 3. Edges whose end nodes are matched pairwise.
@@ -881,6 +928,7 @@ class BandMatcher {
             return related_[1][i].empty() ? -1 : refs_[0][related_[1][i][0]].comp;
           };
           if (component_of(x) < 0 || component_of(y) < 0 || component_of(x) == component_of(y)) continue;
+          std::vector<std::pair<int, int>> parts;  // (sample reached from the end, far node r on the other side)
           for (int p : {x, y})
             for (int q : related_[side][p]) {
               int best_r = -1;
@@ -897,9 +945,16 @@ class BandMatcher {
               own.i1 = k;
               const auto [oc, oe] = edge_between(1 - side, q, best_r);
               const Piece other = full(oc, oe, refs_[1 - side][q].node);
-              if (side == 0) add_strip(strips, own, other);
-              else add_strip(strips, other, own);
+              if (side == 0 ? add_strip(strips, own, other) : add_strip(strips, other, own)) parts.push_back({k, best_r});
             }
+          // Partial strips from both ends leave the middle of the edge uncovered; the next strip along the edge
+          // would then be glued on two arcs (a spurious hole). The middle goes to the first far node by a fan.
+          if (parts.size() == 2 && parts[0].first != parts[1].first) {
+            const Ref r = refs_[1 - side][parts[0].second];
+            const Piece middle{c, static_cast<int>(e), -1, parts[0].first, parts[1].first}, apex{r.comp, -1, r.node, 0, 0};
+            if (side == 0) add_strip(strips, middle, apex);
+            else add_strip(strips, apex, middle);
+          }
         }
       }
   }
@@ -966,7 +1021,11 @@ class BandMatcher {
   std::vector<int> home_;
   std::set<std::pair<int, int>> excluded_[2], used_[2], born_or_gone_[2];
   std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> covered_[2];
-  std::vector<std::pair<std::vector<int>, std::vector<int>>> cluster_pairs_;  // sample ranges with a strip
+  struct ClusterPair {
+    std::vector<int> below, above;
+    bool above_fans;  // the first A cluster of this B cluster fans B's inner edges; later ones must not (manifold)
+  };
+  std::vector<ClusterPair> cluster_pairs_;  // sample ranges with a strip
 };
 
 struct UnionFind {
@@ -1191,8 +1250,10 @@ GsmResult run_sweep(const std::string& dir, const SweepOptions& options) {
       sheet_of.join(instance(s.below), instance(s.above));
   std::map<int, int> sheet_id;  // union-find root -> compact id, in order of first strip
   std::vector<std::array<int, 3>> triangles;
+  int fills = 0;
   for (const auto& s : strips) {
-    const int root = sheet_of.find(s.above.edge >= 0 ? instance(s.above) : instance(s.below));
+    // Union-find roots are >= 0; each cell fill gets a key of its own below them.
+    const int root = s.own_sheet ? -1 - fills++ : sheet_of.find(s.above.edge >= 0 ? instance(s.above) : instance(s.below));
     const auto [it, fresh] = sheet_id.emplace(root, static_cast<int>(sheet_id.size()));
     if (fresh) out.sheets.push_back({it->second, comps[s.below.comp].slice, comps[s.above.comp].slice, 0, 0, {}, {}});
     Sheet& sheet = out.sheets[it->second];

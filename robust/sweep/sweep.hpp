@@ -58,6 +58,7 @@ struct Unresolved {
 struct ComponentStatus {
   int id = 0;
   std::string status;  // sheet, curve, no_curve, gap_holes, gap_genus, failed
+  std::string mode = "fast";  // path of the transition points: fast, or exact where the fast tree was incomplete
   int nodes = 0, edges = 0;
   double epsilon = 0;
   std::string note;
