@@ -3,8 +3,8 @@
 // when present (the case "shared corpus present" says plainly when it is not). Per mesh: every vertex inside the
 // closed mesh (CGAL Side_of_triangle_mesh), the written radius equal to the distance to the surface (brute force
 // over all triangles, so also radius <= distance), every sheet a 2-manifold with boundary, the complex connected,
-// its Euler characteristic 1 - genus (genus from the input surface) where no slice has a gap and no slice pair was
-// left unresolved, the reconstruction error recomputed, and gsm.json consistent with the PLY. Also: a scaled and
+// its Euler characteristic 1 - genus (genus from the input surface) where no slice component is a gap (holes, no
+// curve, no mid-structure), the reconstruction error recomputed, and gsm.json consistent with the PLY. Also: a scaled and
 // translated copy gives the same sheet, curve and transition counts.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
@@ -231,12 +231,11 @@ void check_gsm(const fs::path& mesh_path, const fs::path& dir) {
                                         << pieces.size() << " connected piece(s), " << gaps << " gap components, "
                                         << unresolved << " unresolved slice pairs, reconstruction error "
                                         << g.json.at("reconstruction_error").get<double>());
-  if (gaps == 0 && unresolved == 0) {
+  if (gaps == 0) {
     CHECK(pieces.size() == 1);
     CHECK(chi == 1 - genus);
   } else {
-    MESSAGE("connectivity and Euler characteristic not required: slices with gaps or unresolved pairs (no level "
-            "insertion yet)");
+    MESSAGE("connectivity and Euler characteristic not required: components with holes or without a mid-structure");
   }
 
   // Reconstruction error: on meshes with at most 4000 vertices the sweep measures every vertex; recompute it.
