@@ -397,7 +397,7 @@ struct Piece {
 
 struct Strip {
   Piece below, above;
-  bool own_sheet = false;  // a fill of a cluster cell: a sheet of its own, so no sheet gets a third face on an edge
+  bool own_sheet = false;  // a cell fill (cluster or bifurcation): a sheet of its own, so no sheet gets a third face on an edge
 };
 
 // Matching of the mid-structures of one band component between slices i and i + 1 (Sec. 6.2, 6.3): A the
@@ -765,9 +765,9 @@ class BandMatcher {
       if (std::min(hi, b) > std::max(lo, a)) return true;
     return false;
   }
-  bool add_strip(std::vector<Strip>& strips, const Piece& a, const Piece& b) {
+  bool add_strip(std::vector<Strip>& strips, const Piece& a, const Piece& b, bool own_sheet = false) {
     if (overlaps(0, a) || overlaps(1, b)) return false;
-    strips.push_back({a, b});
+    strips.push_back({a, b, own_sheet});
     for (int side = 0; side < 2; ++side) {
       const Piece& p = side ? b : a;
       used_[side].insert({p.comp, p.edge});
@@ -789,8 +789,8 @@ class BandMatcher {
             const auto [c, e] = edge_between(side, x, y);
             if (c < 0) continue;
             const Piece fan = full(c, e, refs_[side][x].node), point{apex.comp, -1, apex.node, 0, 0};
-            if (side == 0) add_strip(strips, fan, point);
-            else add_strip(strips, point, fan);
+            if (side == 0) add_strip(strips, fan, point, true);
+            else add_strip(strips, point, fan, true);
           }
       }
     // The apex fans close the cells of the rungs a-b0 and a0-b. Every other rung a-b that the outer strips formed
@@ -952,8 +952,8 @@ class BandMatcher {
           if (parts.size() == 2 && parts[0].first != parts[1].first) {
             const Ref r = refs_[1 - side][parts[0].second];
             const Piece middle{c, static_cast<int>(e), -1, parts[0].first, parts[1].first}, apex{r.comp, -1, r.node, 0, 0};
-            if (side == 0) add_strip(strips, middle, apex);
-            else add_strip(strips, apex, middle);
+            if (side == 0) add_strip(strips, middle, apex, true);
+            else add_strip(strips, apex, middle, true);
           }
         }
       }
@@ -1262,6 +1262,31 @@ GsmResult run_sweep(const std::string& dir, const SweepOptions& options) {
     triangles.clear();
     zipper(run(s.below), run(s.above), vertices, triangles);
     for (const auto& t : triangles) out.faces.push_back({t, it->second});
+  }
+  // A sheet is connected through its edges: strips of one edge track that touch only at a vertex (partial matches
+  // from both ends of an edge) are separate sheets.
+  {
+    UnionFind pieces(out.faces.size());
+    std::map<std::array<int, 3>, int> first_with;  // (sheet, edge) -> a face
+    for (std::size_t k = 0; k < out.faces.size(); ++k)
+      for (int e = 0; e < 3; ++e) {
+        const int a = out.faces[k].vertices[e], b = out.faces[k].vertices[(e + 1) % 3];
+        const auto [it, fresh] = first_with.emplace(std::array<int, 3>{out.faces[k].sheet, std::min(a, b), std::max(a, b)},
+                                                    static_cast<int>(k));
+        if (!fresh) pieces.join(static_cast<int>(k), it->second);
+      }
+    std::map<int, int> renumber;
+    out.sheets.clear();
+    for (std::size_t k = 0; k < out.faces.size(); ++k) {
+      const auto [it, fresh] = renumber.emplace(pieces.find(static_cast<int>(k)), static_cast<int>(renumber.size()));
+      GsmFace& f = out.faces[k];
+      f.sheet = it->second;
+      if (fresh) out.sheets.push_back({f.sheet, vertices[f.vertices[0]].slice, vertices[f.vertices[0]].slice, 0, 0, {}, {}});
+      for (int v : f.vertices) {
+        out.sheets[f.sheet].first_slice = std::min(out.sheets[f.sheet].first_slice, vertices[v].slice);
+        out.sheets[f.sheet].last_slice = std::max(out.sheets[f.sheet].last_slice, vertices[v].slice);
+      }
+    }
   }
 
   // Curve elements: chains of segments through vertices on exactly two segments.
