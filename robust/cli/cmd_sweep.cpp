@@ -7,6 +7,7 @@
 
 #include "reference/input_error.hpp"
 #include "robust/cli/command.hpp"
+#include "robust/cli/output_contract.hpp"
 #include "robust/mesh/slices.hpp"
 #include "robust/sweep/gsm_output.hpp"
 #include "robust/sweep/slices_dir.hpp"
@@ -16,15 +17,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// DIR must be empty or absent unless --force (which replaces only the gsm.* files); created here.
-void prepare_output(const std::string& dir, bool force) {
+// The files a sweep writes into DIR.
+constexpr const char* gsm_files[] = {"gsm.json", "gsm.ply", "gsm.obj", "gsm.ma", "gsm.svg", "gsm.png"};
+
+// DIR must be empty or absent unless --force (which replaces only the gsm.* files, never `input`); created here.
+void prepare_output(const std::string& dir, bool force, const std::string& input, const std::string& role) {
+  gsm::cli::FileRoles files;
+  files.input(input, role);
+  for (const char* name : gsm_files) files.output((fs::path(dir) / name).string(), "-o");
   std::error_code ec;
   if (fs::exists(dir, ec)) {
     if (!fs::is_directory(dir, ec)) throw gsm::InputError(dir + ": exists and is not a directory");
     if (!fs::is_empty(dir, ec) && !force) throw gsm::InputError(dir + ": output directory is not empty (use --force to overwrite)");
   }
   fs::create_directories(dir, ec);
-  if (ec) throw gsm::InputError(dir + ": cannot create directory (" + ec.message() + ")");
+  if (ec) throw gsm::IoError(dir + ": cannot create directory (" + ec.message() + ")");
 }
 
 int sweep_and_write(const std::string& slices_dir, const std::string& output, const gsm::sweep::SweepOptions& options,
@@ -71,7 +78,7 @@ gsm::cli::Action setup_sweep(CLI::App& sub) {
   add_sweep_options(sub, *a);
   return [a]() {
     gsm::sweep::read_manifest(a->slices_dir);  // refuse a bad input before touching the output directory
-    prepare_output(a->output, a->force);
+    prepare_output(a->output, a->force, (fs::path(a->slices_dir) / "manifest.json").string(), "the slices' manifest");
     return sweep_and_write(a->slices_dir, a->output, a->options, a->timings);
   };
 }
@@ -102,21 +109,14 @@ gsm::cli::Action setup_run(CLI::App& sub) {
       ->check(CLI::Range(8, 100000));
   add_sweep_options(sub, *a);
   return [a, o, solver]() {
-    prepare_output(a->output, a->force);
+    prepare_output(a->output, a->force, o->input, "the mesh");
     o->solver = *solver == "cholmod" ? gsm::mesh::Solver::cholmod : gsm::mesh::Solver::cg;
     o->output_dir = (fs::path(a->output) / "slices").string();
     o->force = a->force;
     o->threads = a->options.threads;
     o->progress = a->options.progress;
     o->timings = a->timings;
-    try {
-      gsm::mesh::run_slices(*o, std::cout);
-    } catch (const gsm::InputError&) {
-      throw;
-    } catch (const std::exception& e) {
-      std::cerr << "error: internal failure in slicing: " << e.what() << "\n";
-      return 1;
-    }
+    gsm::mesh::run_slices(*o, std::cout);
     return sweep_and_write(o->output_dir, a->output, a->options, a->timings);
   };
 }

@@ -10,28 +10,12 @@
 #include <sstream>
 
 #include "reference/input_error.hpp"
+#include "reference/output_file.hpp"
 
 namespace gsm::sweep {
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-void write_atomically(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) {
-      std::remove(temporary.c_str());
-      throw InputError(path + ": cannot write output file");
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw InputError(path + ": cannot write output file");
-  }
-}
 
 // Every edge of the complex once: the faces' edges and the curve segments.
 std::vector<std::array<int, 2>> complex_edges(const GsmResult& gsm) {
@@ -121,7 +105,7 @@ std::string gsm_json(const GsmResult& gsm) {
   for (const auto& s : gsm.slices) {
     Json comps = Json::array();
     for (const auto& c : s.components) {
-      Json e = {{"id", c.id}, {"status", c.status}, {"nodes", c.nodes}, {"edges", c.edges}, {"epsilon", c.epsilon}};
+      Json e = {{"id", c.id}, {"status", c.status}, {"nodes", c.nodes}, {"edges", c.edges}, {"epsilon", c.epsilon}, {"mode", c.mode}};
       if (!c.note.empty()) e["note"] = c.note;
       comps.push_back(e);
       if (c.status != "sheet" && c.status != "curve") {
@@ -273,11 +257,11 @@ std::string gsm_svg(const GsmResult& gsm) {
 
 void write_gsm(const std::string& directory, const GsmResult& gsm) {
   namespace fs = std::filesystem;
-  write_atomically((fs::path(directory) / "gsm.ply").string(), gsm_ply(gsm));
-  write_atomically((fs::path(directory) / "gsm.obj").string(), gsm_obj(gsm));
-  write_atomically((fs::path(directory) / "gsm.ma").string(), gsm_ma(gsm));
-  write_atomically((fs::path(directory) / "gsm.svg").string(), gsm_svg(gsm));
-  write_atomically((fs::path(directory) / "gsm.json").string(), gsm_json(gsm));
+  write_file_atomically((fs::path(directory) / "gsm.ply").string(), gsm_ply(gsm));
+  write_file_atomically((fs::path(directory) / "gsm.obj").string(), gsm_obj(gsm));
+  write_file_atomically((fs::path(directory) / "gsm.ma").string(), gsm_ma(gsm));
+  write_file_atomically((fs::path(directory) / "gsm.svg").string(), gsm_svg(gsm));
+  write_file_atomically((fs::path(directory) / "gsm.json").string(), gsm_json(gsm));
 }
 
 }  // namespace gsm::sweep
