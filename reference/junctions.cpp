@@ -712,8 +712,10 @@ Why triple_exclude(SolverContext& ctx, const Box<I, 3>& W, I& R) {
       const I ey = f[i].p.y + R * f[i].ny - f[j].p.y - R * f[j].ny;
       if (!has_zero(ex) || !has_zero(ey)) return Why::equations;
     }
-  // Centered forms of the pair radii (much tighter than the natural extension on small boxes).
-  {
+  // Centered forms of the pair radii (much tighter than the natural extension on small boxes): first order for
+  // degree 2, second order from degree 3 on (measured: adding the first-order ones there excluded no further box on
+  // the near-circle fixture and cost 40 % of the time).
+  if (tab.p < 3) {
     using D = Dual<3, I>;
     const std::array<I, 3> WW{W[0], W[1], W[2]}, m{mid_point(W[0]), mid_point(W[1]), mid_point(W[2])};
     CurvePoint<D> a[3], mp[3];
@@ -727,9 +729,7 @@ Why triple_exclude(SolverContext& ctx, const Box<I, 3>& W, I& R) {
         const Why c = centered_pair<3, I>(a[i], a[j], mp[i], mp[j], WW, m, R);
         if (c != Why::keep) return c;
       }
-  }
-  // Second-order forms of ρ_ij - ρ_ji where the first-order ones failed (nearly circular stretches).
-  if (tab.p >= 3) {
+  } else {
     using T = Taylor2<1, I>;
     CurvePoint<T> over[3], at_mid[3];
     for (int i = 0; i < 3; ++i) {
