@@ -557,15 +557,21 @@ Taylor2<2, I> as_variable(const Taylor2<1, I>& a, int k) {
   return r;
 }
 template <class I>
-CurvePoint<Taylor2<2, I>> as_variable(const CurvePoint<Taylor2<1, I>>& p, int k) {
+Dual<2, I> as_variable(const Dual<1, I>& a, int k) {
+  Dual<2, I> r(a.v);
+  r.d[static_cast<std::size_t>(k)] = a.d[0];
+  return r;
+}
+template <class T>
+auto as_variable(const CurvePoint<T>& p, int k) -> CurvePoint<decltype(as_variable(p.x, k))> {
   return {as_variable(p.x, k), as_variable(p.y, k), as_variable(p.tx, k), as_variable(p.ty, k)};
 }
 
 // f(m) + ∇f(m) d + ½ d^T H d for d = W - m in the box (H the Hessian enclosure over the box, from `over`).
 template <class I>
-I taylor_form(const Taylor2<2, I>& over, const Taylor2<2, I>& at_mid, const I& di, const I& dj) {
+I taylor_form(const Taylor2<2, I>& over, const Dual<2, I>& at_mid, const I& di, const I& dj) {
   const I quadratic = I(0.5) * (over.h[0] * sqr(di) + over.h[3] * sqr(dj)) + over.h[1] * di * dj;
-  return at_mid.v + at_mid.g[0] * di + at_mid.g[1] * dj + quadratic;
+  return at_mid.v + at_mid.d[0] * di + at_mid.d[1] * dj + quadratic;
 }
 
 // Second-order Taylor forms of the pair radii ρ_ij, ρ_ji and of g = ρ_ij - ρ_ji over a pair of foot intervals. On a
@@ -574,12 +580,14 @@ I taylor_form(const Taylor2<2, I>& over, const Taylor2<2, I>& at_mid, const I& d
 // exclude only boxes of width O(sqrt(|g|)); here only the third derivatives widen H, and boxes of width
 // O(|g|^(1/3)) go. Taylor's theorem with integral remainder needs the radii C1 with bounded second derivatives:
 // true for degree >= 3, where C and C_u are C1 across knots (the caller checks). fi, fj: the feet over their
-// intervals; mi, mj: at the midpoints. False when a foot may lie behind the other's tangent line in the box.
+// intervals; mi, mj: at the midpoints (value and gradient). False when a foot may lie behind the other's tangent
+// line in the box.
 template <class I>
 bool second_order_forms(const CurvePoint<Taylor2<1, I>>& fi, const CurvePoint<Taylor2<1, I>>& fj,
-                        const CurvePoint<Taylor2<1, I>>& mi, const CurvePoint<Taylor2<1, I>>& mj, const I& Wi,
-                        const I& Wj, PairRadiiForms<I>& out) {
-  PairRadii<Taylor2<2, I>> box, mid;
+                        const CurvePoint<Dual<1, I>>& mi, const CurvePoint<Dual<1, I>>& mj, const I& Wi, const I& Wj,
+                        PairRadiiForms<I>& out) {
+  PairRadii<Taylor2<2, I>> box;
+  PairRadii<Dual<2, I>> mid;
   if (!radii_of(as_variable(fi, 0), as_variable(fj, 1), box) || !radii_of(as_variable(mi, 0), as_variable(mj, 1), mid))
     return false;
   const I di = Wi - mid_point(Wi), dj = Wj - mid_point(Wj);
@@ -591,8 +599,8 @@ bool second_order_forms(const CurvePoint<Taylor2<1, I>>& fi, const CurvePoint<Ta
 // Narrows R by the second-order forms; false when ρ_ij - ρ_ji cannot vanish or R becomes empty.
 template <class I>
 bool second_order_pair(const CurvePoint<Taylor2<1, I>>& fi, const CurvePoint<Taylor2<1, I>>& fj,
-                       const CurvePoint<Taylor2<1, I>>& mi, const CurvePoint<Taylor2<1, I>>& mj, const I& Wi,
-                       const I& Wj, I& R) {
+                       const CurvePoint<Dual<1, I>>& mi, const CurvePoint<Dual<1, I>>& mj, const I& Wi, const I& Wj,
+                       I& R) {
   PairRadiiForms<I> forms;
   if (!second_order_forms(fi, fj, mi, mj, Wi, Wj, forms)) return true;
   if (!has_zero(forms.difference)) return false;
@@ -731,10 +739,12 @@ Why triple_exclude(SolverContext& ctx, const Box<I, 3>& W, I& R) {
       }
   } else {
     using T = Taylor2<1, I>;
-    CurvePoint<T> over[3], at_mid[3];
+    using D = Dual<1, I>;
+    CurvePoint<T> over[3];
+    CurvePoint<D> at_mid[3];
     for (int i = 0; i < 3; ++i) {
       over[i] = eval_point(tab, T::variable(W[i], 0));
-      at_mid[i] = eval_point(tab, T::variable(mid_point(W[i]), 0));
+      at_mid[i] = eval_point(tab, D::variable(mid_point(W[i]), 0));
     }
     for (int i = 0; i < 3; ++i)
       for (int j = i + 1; j < 3; ++j) {
@@ -886,9 +896,10 @@ template <class I>
 bool pair_radii_second_order(const CurveTable<I>& tab, const I& Wi, const I& Wj, PairRadiiForms<I>& out) {
   if (tab.p < 3) return false;
   using T = Taylor2<1, I>;
+  using D = Dual<1, I>;
   return second_order_forms(eval_point(tab, T::variable(Wi, 0)), eval_point(tab, T::variable(Wj, 0)),
-                            eval_point(tab, T::variable(mid_point(Wi), 0)),
-                            eval_point(tab, T::variable(mid_point(Wj), 0)), Wi, Wj, out);
+                            eval_point(tab, D::variable(mid_point(Wi), 0)),
+                            eval_point(tab, D::variable(mid_point(Wj), 0)), Wi, Wj, out);
 }
 template bool pair_radii_second_order<Ivl>(const CurveTable<Ivl>&, const Ivl&, const Ivl&, PairRadiiForms<Ivl>&);
 template bool pair_radii_second_order<Mp>(const CurveTable<Mp>&, const Mp&, const Mp&, PairRadiiForms<Mp>&);
