@@ -164,11 +164,24 @@ void check_gsm(const fs::path& mesh_path, const fs::path& dir) {
   CHECK(listed_faces == g.faces.size());
   for (int s : g.sheet) REQUIRE((s >= 0 && static_cast<std::size_t>(s) < sheet_count));
 
-  // Inside the solid.
+  // Inside the solid. The medial axis reaches the surface at sharp convex edges (radius 0, couplingdown has many):
+  // rounding puts such a vertex on either side, so outside is allowed only within 1e-12 of the diagonal.
   const CGAL::Side_of_triangle_mesh<Mesh, K> side(surface);
   std::size_t outside = 0;
-  for (const auto& p : g.points) outside += side(K::Point_3(p[0], p[1], p[2])) == CGAL::ON_UNBOUNDED_SIDE;
-  CHECK_MESSAGE(outside == 0, outside << " of " << g.points.size() << " GSM vertices outside the mesh");
+  double farthest_outside = 0;
+  for (const auto& p : g.points)
+    if (side(K::Point_3(p[0], p[1], p[2])) == CGAL::ON_UNBOUNDED_SIDE) {
+      ++outside;
+      double d = INFINITY;
+      for (const auto& t : triangles) d = std::min(d, point_triangle_distance(p, t[0], t[1], t[2]));
+      farthest_outside = std::max(farthest_outside, d);
+    }
+  CHECK_MESSAGE(farthest_outside <= 1e-12 * diagonal, outside << " of " << g.points.size()
+                                                             << " GSM vertices outside the mesh, the farthest "
+                                                             << farthest_outside / diagonal << " of the diagonal");
+  if (outside > 0)
+    MESSAGE(outside << " GSM vertices on the surface, outside by rounding (at most " << farthest_outside / diagonal
+                    << " of the diagonal)");
 
   // Radius = distance to the surface, by brute force on an evenly strided subset of the vertices.
   const std::size_t stride = std::max<std::size_t>(1, g.points.size() / 300);
