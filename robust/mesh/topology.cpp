@@ -6,18 +6,10 @@
 #include <numeric>
 #include <utility>
 
+#include "robust/mesh/union_find.hpp"
+
 namespace gsm::mesh {
 namespace {
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void join(int a, int b) { parent[find(a)] = find(b); }
-};
 
 // Components of the link vertices in `chosen`, through the given link edges.
 int count_components(const std::vector<int>& link_vertices, const std::vector<char>& chosen,

@@ -22,6 +22,7 @@
 #include "robust/fast_medial.hpp"
 #include "robust/medial_graph.hpp"
 #include "robust/mesh/flow.hpp"
+#include "robust/mesh/union_find.hpp"
 #include "robust/midstructure.hpp"
 #include "robust/sweep/slices_dir.hpp"
 #include "robust/sweep/surface_distance.hpp"
@@ -32,6 +33,18 @@ namespace {
 namespace fs = std::filesystem;
 using mesh::Point2;
 using mesh::Point3;
+using mesh::UnionFind;
+
+// A partition of leaves restricted to the leaves both sides see, parts without such leaves dropped.
+std::set<std::set<int>> restricted_partition(const std::vector<std::set<int>>& parts, const std::set<int>& common) {
+  std::set<std::set<int>> out;
+  for (const auto& s : parts) {
+    std::set<int> r;
+    std::set_intersection(s.begin(), s.end(), common.begin(), common.end(), std::inserter(r, r.end()));
+    if (!r.empty()) out.insert(r);
+  }
+  return out;
+}
 
 Point3 lerp(const Point3& a, const Point3& b, double t) {
   return {a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
@@ -599,16 +612,7 @@ class BandMatcher {
         for (const auto& s : pa) in_a.insert(s.begin(), s.end());
         for (const auto& s : pb) in_b.insert(s.begin(), s.end());
         std::set_intersection(in_a.begin(), in_a.end(), in_b.begin(), in_b.end(), std::inserter(common, common.end()));
-        auto restrict = [&](const std::vector<std::set<int>>& parts) {
-          std::set<std::set<int>> out;
-          for (const auto& s : parts) {
-            std::set<int> r;
-            std::set_intersection(s.begin(), s.end(), common.begin(), common.end(), std::inserter(r, r.end()));
-            if (!r.empty()) out.insert(r);
-          }
-          return out;
-        };
-        const auto ra = restrict(pa), rb = restrict(pb);
+        const auto ra = restricted_partition(pa, common), rb = restricted_partition(pb, common);
         if (ra.size() >= 3 && ra == rb) {
           relate(static_cast<int>(a), static_cast<int>(b));
           done_a[a] = done_b[b] = true;
@@ -689,16 +693,6 @@ class BandMatcher {
         clusters[side].push_back(std::move(cluster));
       }
     }
-    // Partitions restricted to the leaves both sides see, parts without such leaves dropped.
-    auto restricted = [](const std::vector<std::set<int>>& parts, const std::set<int>& common) {
-      std::set<std::set<int>> out;
-      for (const auto& s : parts) {
-        std::set<int> r;
-        std::set_intersection(s.begin(), s.end(), common.begin(), common.end(), std::inserter(r, r.end()));
-        if (!r.empty()) out.insert(r);
-      }
-      return out;
-    };
     // A B cluster can take one A cluster per A component: at a merge both components' junctions meet in it.
     std::vector<std::set<int>> used_b(clusters[1].size());
     for (const auto& ca : clusters[0]) {
@@ -712,7 +706,7 @@ class BandMatcher {
         std::set<int> in_b, common;
         for (const auto& s : pb) in_b.insert(s.begin(), s.end());
         std::set_intersection(in_a.begin(), in_a.end(), in_b.begin(), in_b.end(), std::inserter(common, common.end()));
-        const auto ra = restricted(pa, common), rb = restricted(pb, common);
+        const auto ra = restricted_partition(pa, common), rb = restricted_partition(pb, common);
         if (ra.size() < 3 || ra != rb) continue;
         const bool first_for_b = used_b[k].empty();
         used_b[k].insert(refs_[0][ca[0]].comp);
@@ -1026,16 +1020,6 @@ class BandMatcher {
     bool above_fans;  // the first A cluster of this B cluster fans B's inner edges; later ones must not (manifold)
   };
   std::vector<ClusterPair> cluster_pairs_;  // sample ranges with a strip
-};
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void join(int a, int b) { parent[find(a)] = find(b); }
 };
 
 // Triangles between two polylines (a strip, Sec. 6): advance on the side whose next diagonal is shorter.
