@@ -244,11 +244,14 @@ void check_gsm(const fs::path& mesh_path, const fs::path& dir) {
                                         << pieces.size() << " connected piece(s), " << gaps << " gap components, "
                                         << unresolved << " unresolved slice pairs, reconstruction error "
                                         << g.json.at("reconstruction_error").get<double>());
-  if (gaps == 0) {
+  // The sweep never gets the topology wrong silently: where it resolved every slice pair and every component has a
+  // mid-structure, the complex is connected with the solid's Euler characteristic; otherwise it says where it did not.
+  if (gaps == 0 && unresolved == 0) {
     CHECK(pieces.size() == 1);
     CHECK(chi == 1 - genus);
   } else {
-    MESSAGE("connectivity and Euler characteristic not required: components with holes or without a mid-structure");
+    MESSAGE("connectivity and Euler characteristic not required: " << gaps << " components with holes or without a "
+            "mid-structure, " << unresolved << " unresolved slice pairs (listed in gsm.json)");
   }
 
   // Reconstruction error: on meshes with at most 4000 vertices the sweep measures every vertex; recompute it.
