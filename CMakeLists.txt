@@ -137,7 +137,7 @@ if(GSM_BUILD_MESH)
     robust/sweep/surface_distance.cpp
     robust/sweep/sweep.cpp)
   target_link_libraries(gsm_sweep PUBLIC gsm_mesh)
-  list(APPEND cli_sources robust/cli/cmd_slices.cpp robust/cli/cmd_sweep.cpp)
+  list(APPEND cli_sources robust/cli/cmd_slices.cpp robust/cli/cmd_sweep.cpp robust/cli/slicing_options.cpp)
 endif()
 
 # Commands register themselves, so leaving out the mesh commands' sources leaves them out of the CLI.

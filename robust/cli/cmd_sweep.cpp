@@ -8,6 +8,7 @@
 #include "reference/input_error.hpp"
 #include "robust/cli/command.hpp"
 #include "robust/cli/output_contract.hpp"
+#include "robust/cli/slicing_options.hpp"
 #include "robust/mesh/slices.hpp"
 #include "robust/sweep/gsm_output.hpp"
 #include "robust/sweep/slices_dir.hpp"
@@ -87,30 +88,11 @@ gsm::cli::Action setup_run(CLI::App& sub) {
   auto a = std::make_shared<SweepArgs>();
   auto o = std::make_shared<gsm::mesh::SlicesOptions>();
   auto solver = std::make_shared<std::string>("cg");
-  sub.add_option("mesh", o->input, "closed triangle mesh (.off .obj .ply .stl) or Medit tet mesh (.mesh)")->required();
-  sub.add_option("--min", o->min_specs, "vertices where f = 0 (ids or points x,y,z), as in gsm slices");
-  sub.add_option("--max", o->max_specs, "vertices where f = 1, as --min");
-  sub.add_flag("--auto", o->automatic, "choose --min and --max from the mean-curvature-flow skeleton");
-  sub.add_option("--slices", o->slices, "number of uniform levels")->check(CLI::PositiveNumber);
-  sub.add_option("--epsilon", o->epsilon, "longest gradient-flow path between slices (default: diagonal / 32)")
-      ->check(gsm::cli::finite_positive);
-  sub.add_option("--pin-radius", o->pin_radius, "pin radius of --min / --max (default 0.02 x diagonal)")
-      ->check(gsm::cli::finite_non_negative);
-  sub.add_option("--flow-seeds", o->flow_seeds, "flow lines per level for eps_i")->capture_default_str()->check(CLI::Range(1, 100000000));
-  sub.add_option("--max-slices", o->max_slices, "refuse an --epsilon that needs more levels")->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  sub.add_option("--tetgen", o->tetgen, "TetGen switches, as in gsm slices")->capture_default_str();
-  sub.add_option("--solver", *solver, "cg or cholmod")->capture_default_str()->check(CLI::IsMember({"cg", "cholmod"}));
-  sub.add_option("--fit-tol", o->fit.relative_tolerance, "curve fit tolerance (relative)")->capture_default_str()
-      ->check(gsm::cli::finite_positive);
-  sub.add_option("--smoothing", o->fit.smoothing, "bending weight of the curve fit")->capture_default_str()
-      ->check(gsm::cli::finite_non_negative);
-  sub.add_option("--max-control-points", o->fit.max_control_points, "cap on control points per curve")->capture_default_str()
-      ->check(CLI::Range(8, 100000));
+  gsm::cli::add_slicing_options(sub, *o, *solver);
   add_sweep_options(sub, *a);
   return [a, o, solver]() {
     prepare_output(a->output, a->force, o->input, "the mesh");
-    o->solver = *solver == "cholmod" ? gsm::mesh::Solver::cholmod : gsm::mesh::Solver::cg;
+    gsm::cli::apply_solver(*o, *solver);
     o->output_dir = (fs::path(a->output) / "slices").string();
     o->force = a->force;
     o->threads = a->options.threads;
