@@ -39,6 +39,14 @@ inline CliRun run_cli(const std::string& arguments) {
   return r;
 }
 
+// An empty folder for one test: <temp>/gsm-SUITE-PID/NAME, emptied if an earlier run left it behind.
+inline std::filesystem::path fresh_scratch(const std::string& suite, const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("gsm-" + suite + "-" + std::to_string(::getpid())) / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
 inline std::string fixture(const std::string& relative) { return std::string(GSM_FIXTURES) + "/" + relative; }
 
 }  // namespace gsm::testing

@@ -18,12 +18,7 @@ using gsm::testing::slurp;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("gsm-contract-" + std::to_string(::getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return gsm::testing::fresh_scratch("contract", name); }
 
 // One line on stderr starting "error:", mentioning `what`, and the expected exit code.
 void failed_cleanly(const gsm::testing::CliRun& r, int code, const std::string& what) {

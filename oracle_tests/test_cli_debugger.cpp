@@ -17,12 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("gsm-debugger-" + std::to_string(::getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return gsm::testing::fresh_scratch("debugger", name); }
 
 void check_error(const gsm::testing::CliRun& r, const std::string& must_mention) {
   INFO("stderr: " << r.err);

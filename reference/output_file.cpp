@@ -33,7 +33,7 @@ void AtomicFile::commit() {
   std::FILE* f = file_;
   file_ = nullptr;
   const bool written = std::ferror(f) == 0;
-  const int saved = errno;
+  const int saved = errno;  // the failed write's reason, which a successful fclose may overwrite
   if (std::fclose(f) != 0 || !written) {
     if (!written) errno = saved;
     const std::string why = reason();
