@@ -42,7 +42,7 @@ endif()
 # Warnings are this project's business, not its consumers': flags on the targets below only, never exported.
 set(GSM_WARNINGS -Wall -Wextra $<$<BOOL:${GSM_WERROR}>:-Werror>)
 
-# Installed headers keep their folder (reference/curve.hpp): consumers write #include "reference/curve.hpp".
+# Installed headers keep their folder: consumers write #include "reference/core/curve.hpp".
 function(gsm_library name)
   add_library(${name} STATIC ${ARGN})
   string(REPLACE "gsm_" "" module ${name})
@@ -52,31 +52,38 @@ function(gsm_library name)
   target_compile_options(${name} PRIVATE ${GSM_WARNINGS})
 endfunction()
 
-# Exact path: rationals, certified intervals, exact topology, the checker; and the shared vocabulary.
+# Layers, each linking only the ones below it:
+#   core (the vocabulary both paths speak: curves, results, JSON, errors, atomic files; no exact arithmetic)
+#   <- reference (the exact path: numbers, certification, input, solvers, topology, checker; GMP/MPFR/MPFI)
+#   <- cross_check (a second exact solver on CGAL's algebraic kernels)
+#   core <- fit, render;  reference <- medial (fast path, tracing, mid-structure)  <- mesh <- sweep;  CLI on top.
+gsm_library(gsm_core
+  reference/core/decimal_text.cpp
+  reference/core/explain_log.cpp
+  reference/core/json_exact.cpp
+  reference/core/medial_result.cpp
+  reference/core/output_file.cpp
+  reference/core/sha256.cpp)
+target_link_libraries(gsm_core PUBLIC nlohmann_json::nlohmann_json OpenSSL::Crypto)
+
 gsm_library(gsm_reference
-  reference/checker.cpp
-  reference/curve_input.cpp
-  reference/distance_critical.cpp
-  reference/edge_refinement.cpp
-  reference/end_points.cpp
-  reference/exact_medial.cpp
-  reference/explain_log.cpp
-  reference/interval.cpp
-  reference/interval_curve.cpp
-  reference/interval_solver.cpp
-  reference/json_exact.cpp
-  reference/junctions.cpp
-  reference/maximality.cpp
-  reference/medial_result.cpp
-  reference/medial_topology.cpp
-  reference/output_file.cpp
-  reference/qpoly.cpp
-  reference/rational.cpp
-  reference/sha256.cpp
-  reference/simplicity.cpp
-  reference/unit_frame.cpp)
-target_link_libraries(gsm_reference PUBLIC nlohmann_json::nlohmann_json OpenSSL::Crypto ${MPFI_LIBRARY} ${MPFR_LIBRARY}
-                      ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+  reference/numbers/interval.cpp
+  reference/numbers/qpoly.cpp
+  reference/numbers/rational.cpp
+  reference/certification/interval_curve.cpp
+  reference/certification/interval_solver.cpp
+  reference/certification/maximality.cpp
+  reference/input/curve_input.cpp
+  reference/input/simplicity.cpp
+  reference/input/unit_frame.cpp
+  reference/solvers/distance_critical.cpp
+  reference/solvers/end_points.cpp
+  reference/solvers/exact_medial.cpp
+  reference/solvers/junctions.cpp
+  reference/topology/edge_refinement.cpp
+  reference/topology/medial_topology.cpp
+  reference/checker/checker.cpp)
+target_link_libraries(gsm_reference PUBLIC gsm_core ${MPFI_LIBRARY} ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 target_compile_definitions(gsm_reference PUBLIC CGAL_USE_MPFI)
 
 # The cross-check (gsm medial --cross-check): a second exact solver on CGAL's algebraic kernels, one translation
@@ -90,19 +97,24 @@ target_link_libraries(gsm_cross_check PUBLIC gsm_reference PRIVATE CGAL::CGAL)
 # once inlined here (false positives in CGAL 5.5's headers, not in this code).
 target_compile_options(gsm_cross_check PRIVATE -Wno-use-after-free -Wno-maybe-uninitialized)
 
-# Fast double-precision path, tracing, fitting, rendering.
-gsm_library(gsm_robust
-  robust/curve_eval.cpp
-  robust/fast_medial.cpp
+# Fitting shapes and polylines into curves, and rendering: doubles on the vocabulary only.
+gsm_library(gsm_fit
   robust/fit/periodic_fit.cpp
-  robust/medial_graph.cpp
-  robust/medial_seeding.cpp
-  robust/medial_trace.cpp
-  robust/midstructure.cpp
-  robust/render_svg.cpp
-  robust/shape_fit.cpp
-  robust/shape_input.cpp)
-target_link_libraries(gsm_robust PUBLIC gsm_reference)
+  robust/fit/shape_fit.cpp
+  robust/fit/shape_input.cpp)
+target_link_libraries(gsm_fit PUBLIC gsm_core)
+gsm_library(gsm_render robust/render/render_svg.cpp)
+target_link_libraries(gsm_render PUBLIC gsm_core)
+
+# Fast double-precision path, tracing, mid-structure.
+gsm_library(gsm_medial
+  robust/medial/curve_eval.cpp
+  robust/medial/fast_medial.cpp
+  robust/medial/medial_graph.cpp
+  robust/medial/medial_seeding.cpp
+  robust/medial/medial_trace.cpp
+  robust/medial/midstructure.cpp)
+target_link_libraries(gsm_medial PUBLIC gsm_reference)
 
 set(cli_sources
   robust/cli/cmd_bench.cpp
@@ -129,7 +141,7 @@ if(GSM_BUILD_MESH)
     robust/mesh/tet.cpp
     robust/mesh/topology.cpp)
   target_include_directories(gsm_mesh PUBLIC ${TET_INCLUDE_DIR} ${CHOLMOD_INCLUDE_DIR})
-  target_link_libraries(gsm_mesh PUBLIC gsm_robust CGAL::CGAL CGAL::Eigen3_support TBB::tbb ${TET_LIBRARY} ${CHOLMOD_LIBRARY})
+  target_link_libraries(gsm_mesh PUBLIC gsm_medial gsm_fit CGAL::CGAL CGAL::Eigen3_support TBB::tbb ${TET_LIBRARY} ${CHOLMOD_LIBRARY})
   # The sweep (issue 10): per-slice mid-structures matched slice to slice into the GSM (gsm sweep, gsm run).
   gsm_library(gsm_sweep
     robust/sweep/gsm_output.cpp
@@ -142,18 +154,18 @@ endif()
 
 # Commands register themselves, so leaving out the mesh commands' sources leaves them out of the CLI.
 add_executable(gsm ${cli_sources})
-target_link_libraries(gsm PRIVATE $<IF:$<BOOL:${GSM_BUILD_MESH}>,gsm_sweep,gsm_robust> gsm_cross_check CLI11::CLI11)
+target_link_libraries(gsm PRIVATE $<IF:$<BOOL:${GSM_BUILD_MESH}>,gsm_sweep,gsm_medial> gsm_fit gsm_render gsm_cross_check CLI11::CLI11)
 target_compile_definitions(gsm PRIVATE GSM_VERSION="${PROJECT_VERSION}")
 target_compile_options(gsm PRIVATE ${GSM_WARNINGS})
 
-# find_package(gsm) for other implementations' test suites: gsm::reference (the exact path and the checker) and
-# gsm::robust (the fast path), with their headers.
+# find_package(gsm) for other implementations' test suites: gsm::reference (the exact path and the checker),
+# gsm::medial (the fast path and tracing), gsm::fit, gsm::render and gsm::core beneath them, with their headers.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS gsm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS gsm_reference gsm_robust EXPORT gsmTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS gsm_core gsm_reference gsm_fit gsm_render gsm_medial EXPORT gsmTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY reference robust DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gsm FILES_MATCHING PATTERN "*.hpp"
-        PATTERN "cli" EXCLUDE PATTERN "mesh" EXCLUDE)
+        PATTERN "cli" EXCLUDE PATTERN "mesh" EXCLUDE PATTERN "sweep" EXCLUDE)
 install(EXPORT gsmTargets NAMESPACE gsm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gsm)
 configure_package_config_file(cmake/gsmConfig.cmake.in ${CMAKE_BINARY_DIR}/gsmConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gsm)
@@ -197,24 +209,24 @@ function(gsm_test name module)
   doctest_discover_tests(${name} TEST_PREFIX "${name}:" WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endfunction()
 
-gsm_test(test_exact_cross_check gsm_cross_check CLI)
-gsm_test(test_exact_univariate gsm_reference)
-gsm_test(test_exact_vocabulary gsm_reference)
+gsm_test(test_reference_cross_check gsm_cross_check CLI)
+gsm_test(test_reference_univariate gsm_reference)
+gsm_test(test_reference_vocabulary gsm_reference)
 gsm_test(test_reference_explain gsm_reference)
 gsm_test(test_reference_interval gsm_reference)
 gsm_test(test_reference_medial gsm_reference)
 gsm_test(test_reference_oracle gsm_reference)
 gsm_test(test_reference_simplicity gsm_reference)
 gsm_test(test_reference_unit_frame gsm_reference)
-gsm_test(test_fast_medial gsm_robust)
-gsm_test(test_fit_periodic gsm_robust)
-gsm_test(test_robust_graph gsm_robust)
-gsm_test(test_robust_midstructure gsm_robust)
-gsm_test(test_oracle_corpus gsm_robust)
-gsm_test(test_oracle_metamorphic gsm_robust)
-gsm_test(test_oracle_random gsm_robust)
-gsm_test(test_oracle_similarity gsm_robust)
-gsm_test(test_corpus_mpeg7 gsm_robust)
+gsm_test(test_medial_fast gsm_medial)
+gsm_test(test_fit_periodic gsm_fit)
+gsm_test(test_medial_graph gsm_medial)
+gsm_test(test_medial_midstructure gsm_medial)
+gsm_test(test_oracle_corpus gsm_medial)
+gsm_test(test_oracle_metamorphic gsm_medial)
+gsm_test(test_oracle_random gsm_medial)
+gsm_test(test_oracle_similarity gsm_medial)
+gsm_test(test_oracle_mpeg7 "gsm_medial;gsm_fit")
 
 # Corpus suites: one test per data item, listed here at configure time (a changed list file or folder reconfigures)
 # into BUILD/cases/SUITE.cases, which the suite includes (oracle_tests/corpus_cases.hpp).
@@ -263,11 +275,11 @@ endforeach()
 if(bundled_shapes)
   list(PREPEND shape_names "shared corpus present")
 endif()
-gsm_cases(test_corpus_mpeg7 "no .ctx shape found in fixtures/shapes/mpeg7" ${shape_names})
-gsm_test(test_cli_check gsm_robust CLI)
-gsm_test(test_cli_contract gsm_robust CLI)
-gsm_test(test_cli_debugger gsm_robust CLI)
-gsm_test(test_cli_medial gsm_robust CLI)
+gsm_cases(test_oracle_mpeg7 "no .ctx shape found in fixtures/shapes/mpeg7" ${shape_names})
+gsm_test(test_cli_check gsm_core CLI)
+gsm_test(test_cli_contract gsm_core CLI)
+gsm_test(test_cli_debugger gsm_core CLI)
+gsm_test(test_cli_medial gsm_reference CLI)
 if(GSM_BUILD_MESH)
   gsm_test(test_mesh_cli gsm_mesh CLI)
   gsm_test(test_mesh_corpus gsm_mesh CLI)

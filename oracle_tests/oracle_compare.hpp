@@ -8,8 +8,8 @@
 #include <sstream>
 #include <string>
 
-#include "reference/medial_result.hpp"
-#include "reference/rational.hpp"
+#include "reference/core/medial_result.hpp"
+#include "reference/numbers/rational.hpp"
 
 namespace gsm::oracle {
 

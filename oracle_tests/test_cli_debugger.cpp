@@ -7,7 +7,7 @@
 
 #include "oracle_tests/cli_run.hpp"
 #include "oracle_tests/xml_check.hpp"
-#include "reference/sha256.hpp"
+#include "reference/core/sha256.hpp"
 
 using gsm::testing::fixture;
 using gsm::testing::run_cli;

@@ -4,7 +4,7 @@
 #include <algorithm>
 
 #include "oracle_tests/cli_run.hpp"
-#include "reference/medial_result.hpp"
+#include "reference/core/medial_result.hpp"
 
 using gsm::testing::fixture;
 using gsm::testing::run_cli;

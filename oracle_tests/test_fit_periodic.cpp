@@ -6,9 +6,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "reference/bspline_spans.hpp"
+#include "reference/core/bspline_spans.hpp"
 #include "robust/fit/periodic_fit.hpp"
-#include "robust/shape_input.hpp"
+#include "robust/fit/shape_input.hpp"
 
 using gsm::fit::FitOptions;
 using gsm::fit::fit_periodic_cubic;

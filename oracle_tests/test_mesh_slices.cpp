@@ -7,7 +7,7 @@
 #include <fstream>
 #include <map>
 
-#include "reference/input_error.hpp"
+#include "reference/core/input_error.hpp"
 #include "robust/mesh/slices.hpp"
 #include "robust/mesh/surface_io.hpp"
 #include "robust/mesh/tet.hpp"

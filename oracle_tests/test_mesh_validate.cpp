@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "reference/input_error.hpp"
+#include "reference/core/input_error.hpp"
 #include "robust/mesh/surface_io.hpp"
 
 using gsm::mesh::read_surface;

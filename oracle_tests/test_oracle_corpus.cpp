@@ -9,12 +9,12 @@
 
 #include "oracle_tests/corpus_cases.hpp"
 #include "oracle_tests/oracle_compare.hpp"
-#include "reference/checker.hpp"
-#include "reference/curve_input.hpp"
-#include "reference/exact_medial.hpp"
-#include "reference/input_error.hpp"
-#include "robust/fast_medial.hpp"
-#include "robust/medial_graph.hpp"
+#include "reference/checker/checker.hpp"
+#include "reference/input/curve_input.hpp"
+#include "reference/solvers/exact_medial.hpp"
+#include "reference/core/input_error.hpp"
+#include "robust/medial/fast_medial.hpp"
+#include "robust/medial/medial_graph.hpp"
 
 namespace {
 

@@ -5,9 +5,9 @@
 #include <functional>
 
 #include "oracle_tests/oracle_compare.hpp"
-#include "reference/curve_input.hpp"
-#include "reference/exact_medial.hpp"
-#include "robust/fast_medial.hpp"
+#include "reference/input/curve_input.hpp"
+#include "reference/solvers/exact_medial.hpp"
+#include "robust/medial/fast_medial.hpp"
 
 using namespace gsm;
 

@@ -5,10 +5,10 @@
 #include <random>
 
 #include "oracle_tests/oracle_compare.hpp"
-#include "reference/curve_input.hpp"
-#include "reference/exact_medial.hpp"
-#include "reference/input_error.hpp"
-#include "robust/fast_medial.hpp"
+#include "reference/input/curve_input.hpp"
+#include "reference/solvers/exact_medial.hpp"
+#include "reference/core/input_error.hpp"
+#include "robust/medial/fast_medial.hpp"
 
 using namespace gsm;
 

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "reference/curve_input.hpp"
-#include "reference/exact_medial.hpp"
-#include "reference/explain_log.hpp"
+#include "reference/input/curve_input.hpp"
+#include "reference/solvers/exact_medial.hpp"
+#include "reference/core/explain_log.hpp"
 
 using namespace gsm;
 

@@ -1,8 +1,8 @@
 // Rigorous intervals and Krawczyk (reference/interval.hpp, reference/krawczyk.hpp).
 #include <doctest/doctest.h>
 
-#include "reference/interval.hpp"
-#include "reference/krawczyk.hpp"
+#include "reference/numbers/interval.hpp"
+#include "reference/certification/krawczyk.hpp"
 
 using namespace gsm;
 

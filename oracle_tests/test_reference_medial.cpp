@@ -4,12 +4,12 @@
 #include <cmath>
 #include <random>
 
-#include "reference/bspline_spans.hpp"
-#include "reference/curve_input.hpp"
-#include "reference/distance_critical.hpp"
-#include "reference/exact_medial.hpp"
-#include "reference/junctions.hpp"
-#include "reference/maximality.hpp"
+#include "reference/core/bspline_spans.hpp"
+#include "reference/input/curve_input.hpp"
+#include "reference/solvers/distance_critical.hpp"
+#include "reference/solvers/exact_medial.hpp"
+#include "reference/solvers/junctions.hpp"
+#include "reference/certification/maximality.hpp"
 
 using namespace gsm;
 

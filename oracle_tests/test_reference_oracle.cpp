@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "reference/exact_medial.hpp"
+#include "reference/solvers/exact_medial.hpp"
 
 using namespace gsm;
 

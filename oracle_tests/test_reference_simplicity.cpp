@@ -3,10 +3,10 @@
 
 #include <string>
 
-#include "reference/bspline_spans.hpp"
-#include "reference/curve_input.hpp"
-#include "reference/input_error.hpp"
-#include "reference/simplicity.hpp"
+#include "reference/core/bspline_spans.hpp"
+#include "reference/input/curve_input.hpp"
+#include "reference/core/input_error.hpp"
+#include "reference/input/simplicity.hpp"
 
 using namespace gsm;
 

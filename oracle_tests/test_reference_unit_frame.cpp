@@ -4,10 +4,10 @@
 #include <doctest/doctest.h>
 
 #include "oracle_tests/oracle_compare.hpp"
-#include "reference/bspline_spans.hpp"
-#include "reference/curve_input.hpp"
-#include "reference/exact_medial.hpp"
-#include "reference/input_error.hpp"
+#include "reference/core/bspline_spans.hpp"
+#include "reference/input/curve_input.hpp"
+#include "reference/solvers/exact_medial.hpp"
+#include "reference/core/input_error.hpp"
 
 using namespace gsm;
 

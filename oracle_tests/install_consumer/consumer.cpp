@@ -2,10 +2,10 @@
 // candidate agrees and the same candidate with its first point moved away is caught.
 #include <cstdio>
 
-#include "reference/checker.hpp"
-#include "reference/curve_input.hpp"
-#include "reference/exact_medial.hpp"
-#include "reference/json_exact.hpp"
+#include "reference/checker/checker.hpp"
+#include "reference/input/curve_input.hpp"
+#include "reference/solvers/exact_medial.hpp"
+#include "reference/core/json_exact.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 3) {

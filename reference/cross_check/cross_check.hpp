@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "reference/curve_input.hpp"
-#include "reference/interval_solver.hpp"
-#include "reference/medial_result.hpp"
-#include "reference/qpoly.hpp"
+#include "reference/input/curve_input.hpp"
+#include "reference/certification/interval_solver.hpp"
+#include "reference/core/medial_result.hpp"
+#include "reference/numbers/qpoly.hpp"
 
 namespace gsm {
 

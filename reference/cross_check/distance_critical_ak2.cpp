@@ -10,7 +10,7 @@
 
 #include "reference/cross_check/cross_check.hpp"
 #include "reference/cross_check/integer_polynomials.hpp"
-#include "reference/maximality.hpp"
+#include "reference/certification/maximality.hpp"
 
 namespace gsm {
 

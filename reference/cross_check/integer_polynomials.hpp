@@ -7,7 +7,7 @@
 #include <array>
 #include <vector>
 
-#include "reference/rational.hpp"
+#include "reference/numbers/rational.hpp"
 
 namespace gsm {
 

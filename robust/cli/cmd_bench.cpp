@@ -4,13 +4,13 @@
 #include <chrono>
 #include <cstdio>
 
-#include "reference/checker.hpp"
-#include "reference/curve_input.hpp"
-#include "reference/medial_topology.hpp"
-#include "reference/exact_medial.hpp"
+#include "reference/checker/checker.hpp"
+#include "reference/input/curve_input.hpp"
+#include "reference/topology/medial_topology.hpp"
+#include "reference/solvers/exact_medial.hpp"
 #include "robust/cli/command.hpp"
-#include "robust/fast_medial.hpp"
-#include "robust/medial_trace.hpp"
+#include "robust/medial/fast_medial.hpp"
+#include "robust/medial/medial_trace.hpp"
 
 namespace {
 

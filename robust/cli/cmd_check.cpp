@@ -7,15 +7,15 @@
 #include <iostream>
 #include <sstream>
 
-#include "reference/checker.hpp"
-#include "reference/curve_input.hpp"
-#include "reference/exact_medial.hpp"
-#include "reference/input_error.hpp"
-#include "reference/json_exact.hpp"
-#include "reference/rational.hpp"
+#include "reference/checker/checker.hpp"
+#include "reference/input/curve_input.hpp"
+#include "reference/solvers/exact_medial.hpp"
+#include "reference/core/input_error.hpp"
+#include "reference/core/json_exact.hpp"
+#include "reference/numbers/rational.hpp"
 #include "robust/cli/command.hpp"
 #include "robust/cli/output_contract.hpp"
-#include "robust/medial_graph.hpp"
+#include "robust/medial/medial_graph.hpp"
 
 namespace {
 

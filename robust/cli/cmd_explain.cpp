@@ -6,10 +6,10 @@
 #include <cstdlib>
 #include <iostream>
 
-#include "reference/curve_input.hpp"
-#include "reference/exact_medial.hpp"
-#include "reference/explain_log.hpp"
-#include "reference/input_error.hpp"
+#include "reference/input/curve_input.hpp"
+#include "reference/solvers/exact_medial.hpp"
+#include "reference/core/explain_log.hpp"
+#include "reference/core/input_error.hpp"
 #include "robust/cli/command.hpp"
 
 namespace {

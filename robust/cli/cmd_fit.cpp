@@ -3,10 +3,10 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "reference/input_error.hpp"
+#include "reference/core/input_error.hpp"
 #include "robust/cli/command.hpp"
 #include "robust/cli/output_contract.hpp"
-#include "robust/shape_fit.hpp"
+#include "robust/fit/shape_fit.hpp"
 
 namespace {
 

@@ -1,12 +1,12 @@
 // gsm midstructure CURVE.json --epsilon E [--mode exact|fast] [-o OUT.json]: the slice's mid-structure M_i.
-#include "reference/curve_input.hpp"
-#include "reference/exact_medial.hpp"
-#include "reference/input_error.hpp"
+#include "reference/input/curve_input.hpp"
+#include "reference/solvers/exact_medial.hpp"
+#include "reference/core/input_error.hpp"
 #include "robust/cli/command.hpp"
 #include "robust/cli/output_contract.hpp"
-#include "robust/fast_medial.hpp"
-#include "robust/medial_graph.hpp"
-#include "robust/midstructure.hpp"
+#include "robust/medial/fast_medial.hpp"
+#include "robust/medial/medial_graph.hpp"
+#include "robust/medial/midstructure.hpp"
 
 namespace {
 

@@ -1,11 +1,11 @@
 // gsm render CURVE.json [--result RESULT.json] -o OUT.svg: the slice debugger's picture.
-#include "reference/curve_input.hpp"
-#include "reference/exact_medial.hpp"
-#include "reference/input_error.hpp"
-#include "reference/json_exact.hpp"
+#include "reference/input/curve_input.hpp"
+#include "reference/solvers/exact_medial.hpp"
+#include "reference/core/input_error.hpp"
+#include "reference/core/json_exact.hpp"
 #include "robust/cli/command.hpp"
 #include "robust/cli/output_contract.hpp"
-#include "robust/render_svg.hpp"
+#include "robust/render/render_svg.hpp"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <iostream>
 #include <memory>
 
-#include "reference/input_error.hpp"
+#include "reference/core/input_error.hpp"
 #include "robust/cli/command.hpp"
 #include "robust/cli/output_contract.hpp"
 #include "robust/cli/slicing_options.hpp"

@@ -5,8 +5,8 @@
 #include <iostream>
 #include <map>
 
-#include "reference/input_error.hpp"
-#include "reference/interval_solver.hpp"
+#include "reference/core/input_error.hpp"
+#include "reference/certification/interval_solver.hpp"
 #include "robust/cli/command.hpp"
 
 namespace gsm::cli {

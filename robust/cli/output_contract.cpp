@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <iostream>
 
-#include "reference/input_error.hpp"
-#include "reference/output_file.hpp"
+#include "reference/core/input_error.hpp"
+#include "reference/core/output_file.hpp"
 
 namespace gsm::cli {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "reference/output_file.hpp"
+#include "reference/core/output_file.hpp"
 
 namespace gsm::fit {
 namespace {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "reference/curve.hpp"
+#include "reference/core/curve.hpp"
 
 namespace gsm::fit {
 

@@ -9,7 +9,7 @@
 #include <numeric>
 #include <string>
 
-#include "reference/input_error.hpp"
+#include "reference/core/input_error.hpp"
 #include "robust/mesh/tet.hpp"
 
 namespace gsm::mesh {

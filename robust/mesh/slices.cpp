@@ -18,9 +18,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "reference/curve_input.hpp"
-#include "reference/input_error.hpp"
-#include "reference/output_file.hpp"
+#include "reference/input/curve_input.hpp"
+#include "reference/core/input_error.hpp"
+#include "reference/core/output_file.hpp"
 #include "robust/mesh/skeleton.hpp"
 #include "robust/mesh/surface_io.hpp"
 #include "robust/mesh/tet.hpp"

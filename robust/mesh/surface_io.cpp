@@ -20,7 +20,7 @@
 #include <numeric>
 #include <unordered_map>
 
-#include "reference/input_error.hpp"
+#include "reference/core/input_error.hpp"
 
 namespace gsm::mesh {
 namespace {

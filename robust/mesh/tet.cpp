@@ -11,7 +11,7 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "reference/input_error.hpp"
+#include "reference/core/input_error.hpp"
 
 namespace gsm::mesh {
 

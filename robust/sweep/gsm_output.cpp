@@ -9,8 +9,8 @@
 #include <set>
 #include <sstream>
 
-#include "reference/input_error.hpp"
-#include "reference/output_file.hpp"
+#include "reference/core/input_error.hpp"
+#include "reference/core/output_file.hpp"
 
 namespace gsm::sweep {
 namespace {

@@ -9,7 +9,7 @@
 #include <set>
 #include <sstream>
 
-#include "reference/input_error.hpp"
+#include "reference/core/input_error.hpp"
 
 namespace gsm::sweep {
 namespace {

@@ -16,14 +16,14 @@
 #include <set>
 #include <unistd.h>
 
-#include "reference/curve_input.hpp"
-#include "reference/exact_medial.hpp"
-#include "reference/input_error.hpp"
-#include "robust/fast_medial.hpp"
-#include "robust/medial_graph.hpp"
+#include "reference/input/curve_input.hpp"
+#include "reference/solvers/exact_medial.hpp"
+#include "reference/core/input_error.hpp"
+#include "robust/medial/fast_medial.hpp"
+#include "robust/medial/medial_graph.hpp"
 #include "robust/mesh/flow.hpp"
 #include "robust/mesh/union_find.hpp"
-#include "robust/midstructure.hpp"
+#include "robust/medial/midstructure.hpp"
 #include "robust/sweep/slices_dir.hpp"
 #include "robust/sweep/surface_distance.hpp"
 

@@ -1,0 +1,240 @@
+#include "reference/certification/interval_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <type_traits>
+
+namespace gsm {
+
+namespace {
+Rational horner_q(const std::vector<Rational>& c, const Rational& s) {
+  Rational r = 0;
+  for (auto it = c.rbegin(); it != c.rend(); ++it) r = r * s + *it;
+  return r;
+}
+}  // namespace
+
+namespace {
+// Every limit once, with its range: counts are integers in [lo, hi], caps are box widths in (lo, hi).
+template <class Limits, class Visit>
+void visit_limits(Limits& l, Visit visit) {
+  visit("dc_boxes_per_pair", l.dc_boxes_per_pair, 1.0, 1e15);
+  visit("dc_degenerate_boxes", l.dc_degenerate_boxes, 1.0, 1e15);
+  visit("dc_double_cap", l.dc_double_cap, 0.0, 1.0);
+  visit("dc_mpfi_cap", l.dc_mpfi_cap, 0.0, 1.0);
+  visit("junction_boxes_per_triple", l.junction_boxes_per_triple, 1.0, 1e15);
+  visit("junction_boxes_per_late_triple", l.junction_boxes_per_late_triple, 1.0, 1e15);
+  visit("junction_boxes_early", l.junction_boxes_early, 1.0, 1e15);
+  visit("junction_degenerate_boxes", l.junction_degenerate_boxes, 1.0, 1e15);
+  visit("junction_degenerate_per_triple", l.junction_degenerate_per_triple, 1.0, 1e15);
+  visit("junction_double_cap", l.junction_double_cap, 0.0, 1.0);
+  visit("junction_mpfi_cap", l.junction_mpfi_cap, 0.0, 1.0);
+  visit("fallback_bits", l.fallback_bits, 53.0, 100000.0);
+  visit("maximality_boxes", l.maximality_boxes, 1.0, 1e15);
+  visit("maximality_cap", l.maximality_cap, 0.0, 1.0);
+  visit("tightening_iterations", l.tightening_iterations, 1.0, 1000.0);
+  visit("max_degree", l.max_degree, 2.0, 64.0);
+}
+}  // namespace
+
+std::vector<std::pair<std::string, double>> ExactLimits::listed() const {
+  std::vector<std::pair<std::string, double>> out;
+  visit_limits(*this, [&](const char* name, const auto& field, double, double) {
+    out.push_back({name, static_cast<double>(field)});
+  });
+  return out;
+}
+
+bool ExactLimits::set(const std::string& name, double value) {
+  bool ok = false;  // NaN and infinities fail every range test below
+  visit_limits(*this, [&](const char* n, auto& field, double lo, double hi) {
+    if (name != n) return;
+    if constexpr (std::is_same_v<std::decay_t<decltype(field)>, long>) {
+      ok = value == std::floor(value) && value >= lo && value <= hi;
+      if (ok) field = static_cast<long>(value);
+    } else {
+      ok = value > lo && value < hi;
+      if (ok) field = value;
+    }
+  });
+  return ok;
+}
+
+SolverContext::SolverContext(const std::vector<RationalSpan>& spans, double diag, const ExactLimits& lim)
+    : diagonal(diag), limits(lim) {
+  ex = make_exact_table(spans);
+  ivl = make_ivl_table(ex);
+  const int per_span = 8;
+  for (int j = 0; j < ex.n; ++j)
+    for (int m = 0; m < per_span; ++m) {
+      const Rational s(m, per_span);
+      std::array<Rational, 2> q{horner_q(ex.pos[j][0], s), horner_q(ex.pos[j][1], s)};
+      samples_exact.push_back(q);
+      samples_ivl.push_back({Ivl::of(q[0]), Ivl::of(q[1])});
+      sample_approx.push_back({to_double(q[0]), to_double(q[1])});
+    }
+  // An inscribed disk lies inside the curve's convex hull, so its diameter is at most the hull's width in any
+  // direction d. Each span lies in the hull of its Bernstein coefficients; widths are exact rationals.
+  rmax = diagonal;
+  std::vector<std::array<Rational, 2>> bez;
+  for (int j = 0; j < ex.n; ++j) {
+    const int p = static_cast<int>(ex.pos[j][0].size()) - 1;
+    for (int i = 0; i <= p; ++i) {
+      std::array<Rational, 2> b{Rational(0), Rational(0)};
+      // b_i = sum_{k <= i} C(i, k) / C(p, k) a_k
+      mpz_class cik = 1, cpk = 1;
+      for (int k = 0; k <= i; ++k) {
+        if (k > 0) {
+          cik = cik * (i - k + 1) / k;
+          cpk = cpk * (p - k + 1) / k;
+        }
+        for (int a = 0; a < 2; ++a)
+          if (k < static_cast<int>(ex.pos[j][a].size())) b[a] += Rational(cik, cpk) * ex.pos[j][a][k];
+      }
+      bez.push_back(b);
+    }
+  }
+  const int dirs[8][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}, {1, 2}, {2, 1}, {1, -2}, {2, -1}};
+  for (const auto& d : dirs) {
+    Rational lo, hi;
+    for (std::size_t i = 0; i < bez.size(); ++i) {
+      const Rational v = bez[i][0] * d[0] + bez[i][1] * d[1];
+      if (i == 0 || v < lo) lo = v;
+      if (i == 0 || v > hi) hi = v;
+    }
+    const Rational w = hi - lo;
+    const Rational r2 = w * w / Rational(4 * (d[0] * d[0] + d[1] * d[1]));
+    const double bound = next_up(std::sqrt(to_double_up(r2)));  // sqrt correctly rounded, one ulp up
+    if (bound < rmax) rmax = bound;
+  }
+}
+
+const CurveTable<Mp>& SolverContext::mp_table(mpfr_prec_t precision) {
+  auto& slot = mp_tables_[static_cast<long>(precision)];
+  if (!slot) {
+    const mpfr_prec_t saved = mp_precision();
+    mp_precision() = precision;
+    slot = std::make_unique<CurveTable<Mp>>(make_mp_table(ex));
+    mp_precision() = saved;
+  }
+  return *slot;
+}
+
+const std::vector<std::array<Mp, 2>>& SolverContext::mp_samples(mpfr_prec_t precision) {
+  auto& slot = mp_samples_[static_cast<long>(precision)];
+  if (!slot) {
+    const mpfr_prec_t saved = mp_precision();
+    mp_precision() = precision;
+    slot = std::make_unique<std::vector<std::array<Mp, 2>>>();
+    for (const auto& q : samples_exact) slot->push_back({Mp::of(q[0]), Mp::of(q[1])});
+    mp_precision() = saved;
+  }
+  return *slot;
+}
+
+std::vector<int> nearest_samples(const SolverContext& c, double x, double y, int k) {
+  std::vector<int> best;
+  std::vector<double> dist;
+  for (int i = 0; i < static_cast<int>(c.sample_approx.size()); ++i) {
+    const double dx = c.sample_approx[i][0] - x, dy = c.sample_approx[i][1] - y, d = dx * dx + dy * dy;
+    if (static_cast<int>(best.size()) < k) {
+      best.push_back(i);
+      dist.push_back(d);
+    } else {
+      int worst = 0;
+      for (int j = 1; j < k; ++j)
+        if (dist[j] > dist[worst]) worst = j;
+      if (d < dist[worst]) {
+        best[worst] = i;
+        dist[worst] = d;
+      }
+    }
+  }
+  return best;
+}
+
+Ivl inner_ivl(const Mp& a) {
+  return {mpfr_get_d(&a.v->left, MPFR_RNDU), mpfr_get_d(&a.v->right, MPFR_RNDD)};
+}
+
+RootRecord make_root(int feet, const std::vector<Ivl>& K, const std::vector<Ivl>& X) {
+  RootRecord r;
+  r.feet = feet;
+  for (const auto& k : K) r.K.emplace_back(k);
+  for (const auto& x : X) r.X.emplace_back(x);
+  r.K_out = K;
+  r.X_in = X;
+  return r;
+}
+RootRecord make_root(int feet, const std::vector<Mp>& K, const std::vector<Mp>& X) {
+  RootRecord r;
+  r.feet = feet;
+  r.K = K;
+  r.X = X;
+  for (const auto& k : K) r.K_out.push_back(to_ivl(k));
+  for (const auto& x : X) r.X_in.push_back(inner_ivl(x));
+  return r;
+}
+
+namespace {
+// Order of the feet of a box by their midpoints reduced to [0, n).
+std::vector<int> foot_order(const std::vector<Ivl>& box, int feet, int n) {
+  std::vector<int> idx(static_cast<std::size_t>(feet));
+  std::iota(idx.begin(), idx.end(), 0);
+  auto key = [&](int i) {
+    double m = std::fmod(mid(box[i]), static_cast<double>(n));
+    if (m < 0) m += n;
+    return m;
+  };
+  std::sort(idx.begin(), idx.end(), [&](int a, int b) { return key(a) < key(b); });
+  return idx;
+}
+// True when, for some cyclic rotation of the sorted feet (feet sorted mod n may start at a different foot when a
+// foot sits near w = 0) and shifts by the period, `test(a_i, b_i)` holds for every matched pair of unknowns.
+template <class Test>
+bool under_symmetry(const std::vector<Ivl>& a, const std::vector<Ivl>& b, int feet, int n, Test test) {
+  const auto oa = foot_order(a, feet, n), ob = foot_order(b, feet, n);
+  auto foot_test = [&](const Ivl& x, const Ivl& y) {
+    for (int k = -1; k <= 1; ++k) {
+      const double s = static_cast<double>(k) * n;
+      if (test(Ivl(x.lo + s, x.hi + s), y)) return true;
+    }
+    return false;
+  };
+  for (int rot = 0; rot < feet; ++rot) {
+    bool ok = true;
+    for (int i = 0; i < feet && ok; ++i) ok = foot_test(a[oa[i]], b[ob[(i + rot) % feet]]);
+    for (std::size_t i = feet; i < a.size() && ok; ++i) ok = test(a[i], b[i]);
+    if (ok) return true;
+  }
+  return false;
+}
+bool contained(const std::vector<Ivl>& a, const std::vector<Ivl>& b, int feet, int n) {
+  return under_symmetry(a, b, feet, n, [](const Ivl& x, const Ivl& y) { return y.lo <= x.lo && x.hi <= y.hi; });
+}
+bool overlapping(const std::vector<Ivl>& a, const std::vector<Ivl>& b, int feet, int n) {
+  return under_symmetry(a, b, feet, n, [](const Ivl& x, const Ivl& y) { return x.lo <= y.hi && y.lo <= x.hi; });
+}
+}  // namespace
+
+ProofRelation relation(const RootRecord& a, const RootRecord& b, int n) {
+  if (contained(a.K_out, b.X_in, a.feet, n) || contained(b.K_out, a.X_in, a.feet, n)) return ProofRelation::same_root;
+  return overlapping(a.K_out, b.K_out, a.feet, n) ? ProofRelation::unseparated : ProofRelation::distinct;
+}
+
+bool covered_by(const std::vector<Ivl>& box, const RootRecord& root, int n) {
+  return contained(box, root.X_in, root.feet, n);
+}
+
+bool add_root(std::vector<RootRecord>& roots, RootRecord root, int n, ExactStats& stats) {
+  for (const auto& r : roots)
+    if (contained(root.K_out, r.X_in, root.feet, n) || contained(r.K_out, root.X_in, root.feet, n)) {
+      ++stats.duplicate_roots;
+      return false;
+    }
+  roots.push_back(std::move(root));
+  return true;
+}
+
+}  // namespace gsm

@@ -1,0 +1,201 @@
+#include "reference/certification/maximality.hpp"
+
+#include <cmath>
+
+namespace gsm {
+
+namespace {
+
+// [k, k+1] minus the zones (shifted by multiples of n as needed).
+std::vector<Ivl> free_segments(int k, int n, const std::vector<Ivl>& zones) {
+  std::vector<Ivl> segs{Ivl(k, k + 1)};
+  for (const Ivl& z0 : zones)
+    for (int shift = -2; shift <= 2; ++shift) {
+      // Shifted copies rounded inward: a smaller zone only means more of the curve is checked.
+      const double sh = static_cast<double>(shift) * n;
+      const Ivl z = shift == 0 ? z0 : Ivl(next_up(z0.lo + sh), next_down(z0.hi + sh));
+      if (!(z.lo < z.hi)) continue;
+      std::vector<Ivl> next;
+      for (const Ivl& s : segs) {
+        if (z.hi <= s.lo || z.lo >= s.hi) {
+          next.push_back(s);
+          continue;
+        }
+        if (s.lo < z.lo) next.push_back({s.lo, z.lo});
+        if (z.hi < s.hi) next.push_back({z.hi, s.hi});
+      }
+      segs = std::move(next);
+    }
+  return segs;
+}
+
+}  // namespace
+
+MaximalityResult certify_outside(SolverContext& ctx, const Ivl& cx, const Ivl& cy, const Ivl& R2,
+                                 const std::vector<Ivl>& zones) {
+  const CurveTable<Ivl>& tab = ctx.ivl;
+  const int n = tab.n;
+  std::vector<Ivl> stack;
+  long budget = ctx.limits.maximality_boxes;
+  for (int k = 0; k < n; ++k)
+    for (const Ivl& s : free_segments(k, n, zones)) stack.push_back(s);
+  using D = Dual<1, Ivl>;
+  while (!stack.empty()) {
+    const Ivl W = stack.back();
+    stack.pop_back();
+    Ivl x, y;
+    eval_position(tab, W, x, y);
+    const Ivl d = sqr(x - cx) + sqr(y - cy) - R2;
+    if (d.lo > 0) continue;
+    // Mean-value form around the middle point.
+    const Ivl m = mid_point(W);
+    Ivl xm, ym;
+    eval_position(tab, m, xm, ym);
+    const Ivl dm = sqr(xm - cx) + sqr(ym - cy) - R2;
+    if (dm.hi < 0) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "curve point strictly inside at w = %.6g", m.lo);
+      return {Maximality::not_maximal, buf};
+    }
+    D xd, yd;
+    eval_position(tab, D::variable(W, 0), xd, yd);
+    const D dd = sqr(xd - D(cx)) + sqr(yd - D(cy));
+    const Ivl mv = dm + dd.d[0] * (W - m);
+    if (mv.lo > 0) continue;
+    if (width(W) < ctx.limits.maximality_cap || --budget < 0) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf,
+                    "a further contact point (or a near-contact not separable at the precision cap) near w = %.9g",
+                    m.lo);
+      return {Maximality::undecided, buf};
+    }
+    Ivl a, b;
+    bisect(W, a, b);
+    stack.push_back(a);
+    stack.push_back(b);
+  }
+  return {Maximality::certified, ""};
+}
+
+bool convex_zone(SolverContext& ctx, const Ivl& foot, const Ivl& cx, const Ivl& cy, Ivl& zone) {
+  const CurveTable<Ivl>& tab = ctx.ivl;
+  for (double delta = 0.5; delta > 1.0 / (1 << 20); delta *= 0.5) {
+    const Ivl Z(foot.lo - delta, foot.hi + delta);
+    bool ok = true;
+    const int pieces = 16;
+    for (int i = 0; i < pieces && ok; ++i) {
+      // Sub-intervals covering Z (endpoints rounded outward so the union covers Z).
+      const double a = Z.lo + (Z.hi - Z.lo) * i / pieces, b = Z.lo + (Z.hi - Z.lo) * (i + 1) / pieces;
+      const Ivl sub(i == 0 ? Z.lo : next_down(a), i == pieces - 1 ? Z.hi : next_up(b));
+      const CurvePoint2<Ivl> p = eval_point2(tab, sub);
+      const Ivl d2 = p.tx * p.tx + p.ty * p.ty + (p.x - cx) * p.ax + (p.y - cy) * p.ay;
+      ok = d2.lo > 0;
+    }
+    if (ok) {
+      zone = Z;
+      return true;
+    }
+  }
+  return false;
+}
+
+MaximalityResult certify_contact_disk(SolverContext& ctx, const Ivl& cx, const Ivl& cy, const Ivl& R2,
+                                      const std::vector<Ivl>& feet) {
+  std::vector<Ivl> zones;
+  for (const Ivl& f : feet) {
+    Ivl z;
+    if (!convex_zone(ctx, f, cx, cy, z)) {
+      // Usually the disk is larger than osculating at that foot: the curve enters it right there.
+      std::vector<Ivl> small;
+      for (const Ivl& g : feet) small.push_back(Ivl(g.lo - 1e-4, g.hi + 1e-4));
+      if (certify_outside(ctx, cx, cy, R2, small).status == Maximality::not_maximal)
+        return {Maximality::not_maximal, "curve point strictly inside near a foot"};
+      return {Maximality::undecided,
+              "contact of higher order: the squared distance to the center is not certainly convex at a foot"};
+    }
+    zones.push_back(z);
+  }
+  return certify_outside(ctx, cx, cy, R2, zones);
+}
+
+namespace {
+struct KappaPolys {
+  QPoly cross, M;  // κ = cross / |C'|^3 ; sign(dκ/ds) = sign(M)
+};
+KappaPolys kappa_polys(const ExactTable& ex, int j) {
+  const QPoly x(ex.pos[j][0]), y(ex.pos[j][1]);
+  const QPoly x1 = x.derivative(), y1 = y.derivative(), x2 = x1.derivative(), y2 = y1.derivative();
+  const QPoly x3 = x2.derivative(), y3 = y2.derivative();
+  KappaPolys k;
+  k.cross = x1 * y2 - y1 * x2;
+  k.M = (x1 * y3 - y1 * x3) * (x1 * x1 + y1 * y1) - Rational(3) * k.cross * (x1 * x2 + y1 * y2);
+  return k;
+}
+int roots_in(const QPoly& p, const Rational& a, const Rational& b) {  // distinct roots in [a, b]
+  if (p.is_zero()) return 1 << 20;
+  if (p.degree() == 0) return 0;
+  return count_roots(p, a, b);
+}
+// κ' has sign `want` on (s0, b] (right) resp. [b, s0) (left) and κ > 0 on the closed stretch. s0 is exact or
+// isolated by [lo, hi] (exactly one root of M there).
+bool side_ok(const KappaPolys& k, const Rational& lo, const Rational& hi, const Rational& b, bool right) {
+  if (k.M.is_zero()) return false;
+  const Rational& near = right ? hi : lo;
+  const Rational a0 = right ? lo : b, b0 = right ? b : hi;
+  if (roots_in(k.cross, a0, b0) != 0 || sign(k.cross(a0)) <= 0) return false;
+  const int want = right ? -1 : 1;
+  if (lo == hi) {
+    const int sg = right ? sign_right_of(k.M, lo) : sign_left_of(k.M, lo);
+    if (sg != want) return false;
+    const int at = k.M(lo) == 0 ? 1 : 0;
+    return (right ? roots_in(k.M, lo, b) : roots_in(k.M, b, lo)) - at == 0;
+  }
+  if (sign(k.M(near)) != want) return false;
+  return (right ? roots_in(k.M, hi, b) : roots_in(k.M, b, lo)) == 0;
+}
+}  // namespace
+
+bool end_point_zone(const ExactTable& ex, int span, const IsolatingInterval& s, Rational& w_lo, Rational& w_hi,
+                    std::string& reason) {
+  const int n = ex.n;
+  const KappaPolys here = kappa_polys(ex, span);
+  if (s.lo != s.hi && roots_in(here.M, s.lo, s.hi) != 1) {
+    reason = "curvature extremum not isolated";
+    return false;
+  }
+  // Right stretch.
+  auto find_side = [&](const KappaPolys& k, const Rational& lo, const Rational& hi, bool right, Rational& b) {
+    Rational end = right ? Rational(1) : Rational(0);
+    for (int it = 0; it < 40; ++it) {
+      if (side_ok(k, lo, hi, end, right)) {
+        b = end;
+        return true;
+      }
+      end = right ? (end + hi) / 2 : (end + lo) / 2;
+    }
+    return false;
+  };
+  Rational b, a;
+  bool ok_right, ok_left;
+  if (s.lo == 1 && s.hi == 1) {
+    ok_right = find_side(kappa_polys(ex, (span + 1) % n), 0, 0, true, b);
+    w_hi = Rational(span + 1) + b;
+  } else {
+    ok_right = find_side(here, s.lo, s.hi, true, b);
+    w_hi = Rational(span) + b;
+  }
+  if (s.lo == 0 && s.hi == 0) {
+    ok_left = find_side(kappa_polys(ex, (span + n - 1) % n), 1, 1, false, a);
+    w_lo = Rational(span - 1) + a;
+  } else {
+    ok_left = find_side(here, s.lo, s.hi, false, a);
+    w_lo = Rational(span) + a;
+  }
+  if (!ok_right || !ok_left) {
+    reason = "curvature not certainly strictly decreasing away from the end point (contact of higher order?)";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace gsm

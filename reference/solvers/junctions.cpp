@@ -1,0 +1,999 @@
+#include "reference/solvers/junctions.hpp"
+
+#include "reference/core/explain_log.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
+namespace gsm {
+
+// The derivatives of a foot's center c(w, r) = C + r N̂ over W, per knot piece (hulled):
+//   c_w = (1 - r κ) C_w,  c_r = N̂.
+// Written with the factor (1 - r κ) instead of differentiating C + r N̂ term by term: on a nearly circular stretch
+// the two terms cancel to O(ε) while each varies by O(width), so the term-by-term enclosure is useless there. κ is
+// enclosed by its mean-value form on each piece (κ(m) + κ_s(S) (S - m)), which is O(ε width + width²) wide.
+template <class I>
+struct CenterDerivatives {
+  I cwx, cwy, nx, ny;
+};
+template <class I>
+CenterDerivatives<I> center_derivatives(const CurveTable<I>& tab, const I& W, const I& r) {
+  using D = Dual<1, I>;
+  bool first = true;
+  CenterDerivatives<I> out;
+  for_each_piece<I>(W, tab.n, [&](int j, long, const I& S) {
+    const D s = D::variable(S, 0);
+    const D tx = horner(tab.du[j][0], s), ty = horner(tab.du[j][1], s);
+    const D kappa = curvature(tx, ty, horner(tab.duu[j][0], s), horner(tab.duu[j][1], s));
+    const I m = mid_point(S);
+    const I kappa_mid = curvature(horner(tab.du[j][0], m), horner(tab.du[j][1], m), horner(tab.duu[j][0], m),
+                                  horner(tab.duu[j][1], m));
+    I k;  // both enclose κ(S); an empty intersection (only from non-finite values) keeps the natural one
+    if (!intersect(kappa.v, kappa_mid + kappa.d[0] * (S - m), k)) k = kappa.v;
+    const I factor = I(1.0) - r * k;
+    const I len = sqrt(sqr(tx.v) + sqr(ty.v));
+    const CenterDerivatives<I> c{factor * horner(tab.pos[j][0], s).d[0], factor * horner(tab.pos[j][1], s).d[0],
+                                 -ty.v / len, tx.v / len};
+    out = first ? c : CenterDerivatives<I>{hull(out.cwx, c.cwx), hull(out.cwy, c.cwy), hull(out.nx, c.nx),
+                                           hull(out.ny, c.ny)};
+    first = false;
+  });
+  return out;
+}
+
+template <class I>
+void junction_system(const CurveTable<I>& tab, const Box<I, 4>& X, Box<I, 4>& F, IMat<I, 4>* J) {
+  I fx[3], fy[3];
+  for (int i = 0; i < 3; ++i) {
+    const CurvePoint<I> p = eval_point(tab, X[i]);
+    const I len = sqrt(sqr(p.tx) + sqr(p.ty));
+    fx[i] = p.x - X[3] * p.ty / len;
+    fy[i] = p.y + X[3] * p.tx / len;
+  }
+  F = {fx[0] - fx[1], fy[0] - fy[1], fx[0] - fx[2], fy[0] - fy[2]};
+  if (!J) return;
+  CenterDerivatives<I> d[3];
+  for (int i = 0; i < 3; ++i) d[i] = center_derivatives(tab, X[i], X[3]);
+  // Rows: x and y of c_0 - c_1, then of c_0 - c_2; columns w_0, w_1, w_2, r.
+  const I zero(0.0);
+  for (int pair = 0; pair < 2; ++pair) {
+    const CenterDerivatives<I>& o = d[pair + 1];
+    (*J)[2 * pair] = {d[0].cwx, pair == 0 ? -o.cwx : zero, pair == 1 ? -o.cwx : zero, d[0].nx - o.nx};
+    (*J)[2 * pair + 1] = {d[0].cwy, pair == 0 ? -o.cwy : zero, pair == 1 ? -o.cwy : zero, d[0].ny - o.ny};
+  }
+}
+template void junction_system<Ivl>(const CurveTable<Ivl>&, const Box<Ivl, 4>&, Box<Ivl, 4>&, IMat<Ivl, 4>*);
+template void junction_system<Mp>(const CurveTable<Mp>&, const Box<Mp, 4>&, Box<Mp, 4>&, IMat<Mp, 4>*);
+
+namespace {
+
+enum class Why { keep, equations, side, inside, radius, cone, monotone, vertex };
+
+// Foot data over an interval: point, tangent and unit inward normal.
+template <class I>
+struct FootBox {
+  CurvePoint<I> p;
+  I nx, ny;
+};
+template <class I>
+FootBox<I> foot_box(const CurveTable<I>& tab, const I& W) {
+  FootBox<I> f;
+  f.p = eval_point(tab, W);
+  const I len = sqrt(sqr(f.p.tx) + sqr(f.p.ty));
+  f.nx = -f.p.ty / len;
+  f.ny = f.p.tx / len;
+  return f;
+}
+
+template <class I>
+bool near_pair(const I& a, const I& b, int n) {
+  return width(cyclic_hull(a, b, n)) <= 1.0;
+}
+
+// Narrows R by the radius of the circle tangent at foot i through foot j (and vice versa); side test.
+template <class I>
+Why pair_radius(const FootBox<I>& fi, const FootBox<I>& fj, I& R) {
+  const I dx = fj.p.x - fi.p.x, dy = fj.p.y - fi.p.y;
+  const I si = dx * fi.nx + dy * fi.ny, sj = -(dx * fj.nx + dy * fj.ny);
+  if (upper(si) <= 0 || upper(sj) <= 0) return Why::side;
+  const I d2 = sqr(dx) + sqr(dy);
+  const I two(2.0);
+  // At a solution <d, N̂i> = |d|^2 / (2 r) >= |d|^2 / (2 max R) (and the same for foot j): on a nearly straight or
+  // parallel stretch the feet lie too close to each other's tangent lines for any disk of an admissible radius.
+  if (upper(R) > 0 && std::isfinite(upper(R)) && lower(d2) > 0) {
+    const double least = lower(I(lower(d2)) / (two * I(upper(R))));
+    if (upper(si) < least || upper(sj) < least) return Why::radius;
+  }
+  if (lower(si) > 0 && !intersect(R, d2 / (two * si), R)) return Why::radius;
+  if (lower(sj) > 0 && !intersect(R, d2 / (two * sj), R)) return Why::radius;
+  return Why::keep;
+}
+
+// q strictly inside the disk tangent at foot f (center f + R N̂) for every R in the interval.
+template <class I>
+bool sample_inside(SolverContext& ctx, const FootBox<I>& f, const I& R) {
+  // The disk of the smallest radius lies in all the others (same tangent point and side): try near its center.
+  const double cx = mid(f.p.x) + lower(R) * mid(f.nx), cy = mid(f.p.y) + lower(R) * mid(f.ny);
+  const auto& samples = Tables<I>::samples(ctx);
+  for (int idx : nearest_samples(ctx, cx, cy, 3)) {
+    const auto& q = samples[static_cast<std::size_t>(idx)];
+    const I ex = q[0] - f.p.x, ey = q[1] - f.p.y;
+    const I v = sqr(ex) + sqr(ey) - I(2.0) * R * (ex * f.nx + ey * f.ny);
+    if (upper(v) < 0) return true;
+  }
+  return false;
+}
+
+// Radius cap of a maximal disk tangent at foot f: every sample q with <q - f, N̂> > 0 certainly gives
+// r <= |q - f|^2 / (2 <q - f, N̂>) (else q would be strictly inside). Returns +inf when q gives nothing.
+template <class I>
+double cap_from_sample(const FootBox<I>& f, const I& qx, const I& qy) {
+  const I ex = qx - f.p.x, ey = qy - f.p.y;
+  const I s = ex * f.nx + ey * f.ny;
+  if (!(lower(s) > 0)) return INFINITY;
+  const double b = upper((sqr(ex) + sqr(ey)) / (I(2.0) * s));
+  return std::isfinite(b) ? b : INFINITY;
+}
+
+// Upper radius bound for feet in W from the per-cell caps (rmax when W is not inside two adjacent cells).
+double cell_cap(const SolverContext& ctx, double lo, double hi) {
+  if (ctx.cell_rcap.empty() || !(lo >= 0) || !(hi <= ctx.ex.n)) return ctx.rmax;
+  const int cells = SolverContext::rcap_cells;
+  const int total = ctx.ex.n * cells;
+  const int a = std::clamp(static_cast<int>(std::floor(lo * cells)), 0, total - 1);
+  const int b = std::clamp(static_cast<int>(std::floor(hi * cells)), 0, total - 1);
+  if (b - a > 1) return ctx.rmax;
+  // hi exactly on a cell border belongs to cell b - 1 as well; the max over both is valid either way
+  return std::min(ctx.rmax, std::max(ctx.cell_rcap[a], ctx.cell_rcap[b]));
+}
+
+template <class I>
+I as_type(const Ivl& a);
+template <>
+Ivl as_type<Ivl>(const Ivl& a) {
+  return a;
+}
+template <>
+Mp as_type<Mp>(const Ivl& a) {
+  return Mp(a);
+}
+
+// Narrows R from above by the cell caps of the feet and by the cells' best samples re-evaluated on the box.
+template <class I>
+bool cap_radius(SolverContext& ctx, const FootBox<I>* f, const I* W, int k, I& R) {
+  double cap = upper(R);
+  const int cells = SolverContext::rcap_cells, keep = SolverContext::rcap_keep;
+  const int total = ctx.ex.n * cells;
+  for (int i = 0; i < k; ++i) {
+    cap = std::min(cap, cell_cap(ctx, lower(W[i]), upper(W[i])));
+    if (ctx.cell_rcap_sample.empty()) continue;
+    const double m = mid(W[i]);
+    if (!(m >= 0 && m < ctx.ex.n)) continue;
+    const int c = std::clamp(static_cast<int>(std::floor(m * cells)), 0, total - 1);
+    for (int t = 0; t < keep; ++t) {
+      const int q = ctx.cell_rcap_sample[static_cast<std::size_t>(c * keep + t)];
+      if (q < 0) continue;
+      const auto& s = ctx.rcap_samples[static_cast<std::size_t>(q)];
+      cap = std::min(cap, cap_from_sample(f[i], as_type<I>(s[0]), as_type<I>(s[1])));
+    }
+  }
+  if (cap < lower(R)) return false;
+  if (cap < upper(R)) R = I(lower(R), cap);
+  return true;
+}
+
+// The rcap samples bucketed on a uniform grid by their enclosures' midpoints, so each cell's cap looks only at
+// samples that can beat its current best: cap_from_sample(f, q) >= |q0 - f0| / 2 for the true points f0 in the
+// cell's foot box and q0 in the sample's enclosure (ρ = |d|^2 / (2 <d, N̂>) >= |d| / 2), so a sample farther from
+// the foot than twice the third-best cap so far cannot enter the best three. Scanning every sample per cell made
+// the caps O(n^2) in the number of spans (most of the time on 300-span slice curves).
+struct SampleBuckets {
+  double lo[2] = {0, 0}, size = 1, max_radius = 0;
+  int cols = 1, rows = 1;
+  std::vector<int> start;  // bucket b holds order[start[b] .. start[b + 1])
+  std::vector<int> order;
+  std::vector<std::array<double, 3>> centre;  // per sample: midpoint x, y and half-diagonal of its enclosure
+  int clamp_col(double x) const { return std::clamp(static_cast<int>(std::floor((x - lo[0]) / size)), 0, cols - 1); }
+  int clamp_row(double y) const { return std::clamp(static_cast<int>(std::floor((y - lo[1]) / size)), 0, rows - 1); }
+};
+
+SampleBuckets bucket_samples(const std::vector<std::array<Ivl, 2>>& samples) {
+  SampleBuckets b;
+  const int count = static_cast<int>(samples.size());
+  double hi[2] = {-INFINITY, -INFINITY};
+  b.lo[0] = b.lo[1] = INFINITY;
+  for (const auto& q : samples) {
+    const double x = mid(q[0]), y = mid(q[1]);
+    // Rounded up generously: the bound only decides which samples to evaluate, and must not undercut.
+    const double radius = 0.5 * std::hypot(width(q[0]), width(q[1])) * (1 + 1e-9) + 1e-300;
+    b.centre.push_back({x, y, radius});
+    b.max_radius = std::max(b.max_radius, radius);
+    b.lo[0] = std::min(b.lo[0], x), b.lo[1] = std::min(b.lo[1], y);
+    hi[0] = std::max(hi[0], x), hi[1] = std::max(hi[1], y);
+  }
+  const double extent = std::max(hi[0] - b.lo[0], hi[1] - b.lo[1]);
+  if (!(extent > 0) || !std::isfinite(extent) || count < 16) {
+    // One bucket: every sample evaluated, as in a plain scan.
+    b.size = INFINITY;
+    b.lo[0] = b.lo[1] = 0;
+  } else {
+    const int side = std::max(1, static_cast<int>(std::ceil(std::sqrt(count / 4.0))));
+    b.size = extent / side;
+    b.cols = std::max(1, static_cast<int>(std::ceil((hi[0] - b.lo[0]) / b.size)) + 1);
+    b.rows = std::max(1, static_cast<int>(std::ceil((hi[1] - b.lo[1]) / b.size)) + 1);
+  }
+  std::vector<int> bucket_of(static_cast<std::size_t>(count));
+  b.start.assign(static_cast<std::size_t>(b.cols * b.rows + 1), 0);
+  for (int q = 0; q < count; ++q) {
+    const auto& c = b.centre[static_cast<std::size_t>(q)];
+    const bool placed = std::isfinite(b.size) && std::isfinite(c[0]) && std::isfinite(c[1]);
+    const int k = placed ? b.clamp_row(c[1]) * b.cols + b.clamp_col(c[0]) : 0;
+    bucket_of[static_cast<std::size_t>(q)] = k;
+    ++b.start[static_cast<std::size_t>(k + 1)];
+  }
+  for (std::size_t k = 1; k < b.start.size(); ++k) b.start[k] += b.start[k - 1];
+  b.order.assign(static_cast<std::size_t>(count), 0);
+  std::vector<int> fill(b.start.begin(), b.start.end() - 1);
+  for (int q = 0; q < count; ++q) b.order[static_cast<std::size_t>(fill[bucket_of[q]]++)] = q;
+  return b;
+}
+
+void compute_cell_caps(SolverContext& ctx) {
+  const int cells = SolverContext::rcap_cells, keep = SolverContext::rcap_keep;
+  const int per = SolverContext::rcap_samples_per_span;
+  const int total = ctx.ex.n * cells;
+  ctx.rcap_samples.clear();
+  for (int j = 0; j < ctx.ex.n; ++j)
+    for (int m = 0; m < per; ++m) {
+      // An enclosure of the curve point at the exact double parameter j + m / per.
+      // (index j * per + m; a non-finite enclosure never certifies anything: its comparisons fail)
+      Ivl x, y;
+      eval_position(ctx.ivl, Ivl(j + static_cast<double>(m) / per), x, y);
+      ctx.rcap_samples.push_back({x, y});
+    }
+  const SampleBuckets buckets = bucket_samples(ctx.rcap_samples);
+  ctx.cell_rcap.assign(static_cast<std::size_t>(total), ctx.rmax);
+  ctx.cell_rcap_sample.assign(static_cast<std::size_t>(total * keep), -1);
+  std::vector<std::pair<double, int>> best;
+  for (int c = 0; c < total; ++c) {
+    const Ivl W(static_cast<double>(c) / cells, static_cast<double>(c + 1) / cells);
+    const FootBox<Ivl> f = foot_box(ctx.ivl, W);
+    best.clear();
+    // The three least caps so far; a sample whose lower bound exceeds the third cannot change the selection.
+    double least[3] = {ctx.rmax, ctx.rmax, ctx.rmax};
+    const double fx = mid(f.p.x), fy = mid(f.p.y);
+    const double foot_radius = 0.5 * std::hypot(width(f.p.x), width(f.p.y)) * (1 + 1e-9);
+    const bool usable = std::isfinite(fx) && std::isfinite(fy) && std::isfinite(foot_radius);
+    auto lower_bound = [&](double distance, double radius) {
+      return 0.5 * (distance * (1 - 1e-9) - foot_radius - radius);
+    };
+    auto visit = [&](int bucket) {
+      const auto first = static_cast<std::size_t>(bucket);
+      for (int k = buckets.start[first]; k < buckets.start[first + 1]; ++k) {
+        const int q = buckets.order[static_cast<std::size_t>(k)];
+        const auto& qc = buckets.centre[static_cast<std::size_t>(q)];
+        if (usable && lower_bound(std::hypot(qc[0] - fx, qc[1] - fy), qc[2]) > least[2]) continue;
+        const double b = cap_from_sample(f, ctx.rcap_samples[static_cast<std::size_t>(q)][0],
+                                         ctx.rcap_samples[static_cast<std::size_t>(q)][1]);
+        if (!(b < ctx.rmax)) continue;
+        best.push_back({b, q});
+        if (b < least[2]) {
+          least[2] = b;
+          if (least[2] < least[1]) std::swap(least[1], least[2]);
+          if (least[1] < least[0]) std::swap(least[0], least[1]);
+        }
+      }
+    };
+    if (!usable || !std::isfinite(buckets.size)) {
+      for (int bucket = 0; bucket < buckets.cols * buckets.rows; ++bucket) visit(bucket);
+    } else {
+      // Rings of buckets around the foot's: every sample of ring r is at least (r - 1) * size from the foot.
+      const int c0 = buckets.clamp_col(fx), r0 = buckets.clamp_row(fy);
+      const int rings = std::max(buckets.cols, buckets.rows);
+      for (int ring = 0; ring <= rings; ++ring) {
+        if (ring > 0 && lower_bound((ring - 1) * buckets.size, buckets.max_radius) > least[2]) break;
+        for (int row = r0 - ring; row <= r0 + ring; ++row) {
+          if (row < 0 || row >= buckets.rows) continue;
+          const bool edge_row = row == r0 - ring || row == r0 + ring;
+          for (int col = c0 - ring; col <= c0 + ring; col += edge_row ? 1 : 2 * std::max(ring, 1)) {
+            if (col >= 0 && col < buckets.cols) visit(row * buckets.cols + col);
+            if (ring == 0) break;
+          }
+        }
+      }
+    }
+    const std::size_t kk = std::min<std::size_t>(best.size(), keep);
+    std::partial_sort(best.begin(), best.begin() + static_cast<long>(kk), best.end());
+    for (std::size_t t = 0; t < kk; ++t) ctx.cell_rcap_sample[static_cast<std::size_t>(c * keep) + t] = best[t].second;
+    if (kk > 0) ctx.cell_rcap[static_cast<std::size_t>(c)] = best[0].first;
+  }
+}
+
+// A maximal disk of radius r tangent at a foot needs r κ(foot) <= 1 there (a foot where the curve turns more tightly
+// than the disk would put nearby curve points strictly inside). True when that fails for every r in R.
+template <class I>
+bool too_curved(const CurveTable<I>& tab, const I& W, const I& R) {
+  if (!(lower(R) > 0)) return false;
+  return lower(I(lower(R)) * curvature(eval_point2(tab, W))) > 1.0;
+}
+
+// Three close feet (a short, possibly wiggly stretch): a curve point strictly inside the smallest candidate disk
+// tangent at one of the feet excludes the box; tries the dense samples of the stretch spanned by the feet.
+template <class I>
+bool stretch_inside(SolverContext& ctx, const Box<I, 3>& W, const FootBox<I>* f, const I& R) {
+  const int n = ctx.ex.n, per = SolverContext::rcap_samples_per_span;
+  if (ctx.rcap_samples.empty() || !(lower(R) > 0)) return false;
+  const I H = cyclic_hull(cyclic_hull(W[0], W[1], n), W[2], n);
+  if (!(width(H) <= 3.0)) return false;
+  const long k0 = static_cast<long>(std::floor(lower(H) * per)) - 1, k1 = static_cast<long>(std::ceil(upper(H) * per)) + 1;
+  const long stride = std::max<long>(1, (k1 - k0) / 24);
+  const long total = static_cast<long>(n) * per;
+  for (long k = k0; k <= k1; k += stride) {
+    const auto& q = ctx.rcap_samples[static_cast<std::size_t>(((k % total) + total) % total)];
+    const I qx = as_type<I>(q[0]), qy = as_type<I>(q[1]);
+    for (int i = 0; i < 3; ++i) {
+      const I ex = qx - f[i].p.x, ey = qy - f[i].p.y;
+      const I v = sqr(ex) + sqr(ey) - I(2.0) * R * (ex * f[i].nx + ey * f[i].ny);
+      if (upper(v) < 0) return true;
+    }
+  }
+  return false;
+}
+
+// Near the diagonal: f(wj) - f(wi) = integral of df/dw, df/du = C_u + r N̂_u; 0 must be in its enclosure.
+template <class I>
+bool divided_difference_excludes(const CurveTable<I>& tab, const I& Wa, const I& Wb, const I& R) {
+  const I H = cyclic_hull(Wa, Wb, tab.n);
+  const CurvePoint2<I> q = eval_point2(tab, H);
+  const I sp2 = sqr(q.tx) + sqr(q.ty);
+  const I len = sqrt(sp2);
+  const I dot = q.tx * q.ax + q.ty * q.ay;
+  const I len3 = sp2 * len;
+  // N̂ = (-ty, tx) / |T|;  N̂_u = (-ay, ax) / |T| - (-ty, tx) <T, A> / |T|^3
+  const I nux = -q.ay / len + q.ty * dot / len3;
+  const I nuy = q.ax / len - q.tx * dot / len3;
+  return !has_zero(q.tx + R * nux) || !has_zero(q.ty + R * nuy);
+}
+
+// Two feet wi != wj in H with f(wi) = f(wj), f = C + r N̂: for a fixed direction e, g = <f, e> has equal values,
+// so 0 = g_u(ξ) = |C_u| (1 - r κ(ξ)) <T̂(ξ), e> for some ξ in H (N̂_u = -κ |C_u| T̂). When <T̂, e> > 0 on H this
+// forces r = 1 / κ(ξ): R narrows to 1 / κ(H). Returns false when R becomes empty.
+template <class I>
+bool osculating_radius(const CurveTable<I>& tab, const I& H, I& R) {
+  const CurvePoint2<I> q = eval_point2(tab, H);
+  const double ex = mid(q.tx), ey = mid(q.ty);
+  if (!(lower(q.tx * I(ex) + q.ty * I(ey)) > 0)) return true;  // tangent turns too much: no information
+  const I kappa = curvature(q);
+  if (upper(kappa) <= 0) return false;  // r κ(ξ) = 1 needs κ > 0
+  if (lower(kappa) <= 0) {
+    // Only κ(ξ) <= max κ is known: r >= 1 / max κ.
+    const double rmin = lower(I(1.0) / I(upper(kappa)));
+    if (rmin > upper(R)) return false;
+    return intersect(R, I(rmin, upper(R)), R);
+  }
+  return intersect(R, I(1.0) / kappa, R);
+}
+
+constexpr double vertex_test_spans = 4.0;
+
+// Feet w_a < w_b of one maximal disk on a stretch H where the tangent turns by less than π (<C_w, e> > 0 for a fixed
+// e): g = <C + r N̂, e> is equal at both, and g_w = (1 - r κ) <C_w, e>, so 1 - r κ < 0 somewhere between them (1 - r κ
+// cannot vanish on an interval: no polynomial arc is circular), while r κ <= 1 at each foot (maximality). So κ rises
+// above its values at the feet and falls again: H holds a curvature maximum between every two consecutive feet.
+// True when H certainly holds fewer than feet - 1 separate maxima, so no maximal disk has that many feet in H.
+template <class I>
+bool too_few_vertices(const CurveTable<I>& tab, const I& H, int feet) {
+  if (!(width(H) <= vertex_test_spans)) return false;  // longer stretches rarely turn by less than π
+  I tx, ty;
+  eval_tangent(tab, H, tx, ty);
+  const double ex = mid(tx), ey = mid(ty);
+  if (!(lower(tx * I(ex) + ty * I(ey)) > 0)) return false;
+  SlopeSigns signs;
+  return kappa_slope_signs(tab, H, false, signs) && !has_maxima(signs, feet - 1);
+}
+
+// Centered forms of the two radii of a foot pair: ρ_ij = |d|^2 / (2 <d, N̂_i>) (the circle tangent at foot i
+// through foot j) and ρ_ji, both equal to r at a solution. g(m) + ∇g(box) (W - m) encloses g over the box (mean
+// value theorem; ρ is continuous and piecewise C1 in w where <d, N̂> stays away from 0). Narrows R and returns
+// false when ρ_ij - ρ_ji cannot vanish or R becomes empty.
+template <class D>
+struct PairRadii {
+  D rij, rji;
+};
+template <class D>
+bool radii_of(const CurvePoint<D>& a, const CurvePoint<D>& b, PairRadii<D>& out) {
+  using I = std::decay_t<decltype(value(a.x))>;
+  const D dx = b.x - a.x, dy = b.y - a.y;
+  const D si = dy * a.tx - dx * a.ty, sj = dx * b.ty - dy * b.tx;  // <d, N_i> |T_i|, -<d, N_j> |T_j|
+  if (!(lower(value(si)) > 0) || !(lower(value(sj)) > 0)) return false;
+  const D d2 = sqr(dx) + sqr(dy);
+  const D li = sqrt(sqr(a.tx) + sqr(a.ty)), lj = sqrt(sqr(b.tx) + sqr(b.ty));
+  out.rij = d2 * li / (si * I(2.0));
+  out.rji = d2 * lj / (sj * I(2.0));
+  return true;
+}
+template <int N, class I>
+I centered(const Dual<N, I>& over_box, const I& at_mid, const std::array<I, N>& W, const std::array<I, N>& m) {
+  I acc = at_mid;
+  for (int k = 0; k < N; ++k) acc = acc + over_box.d[k] * (W[k] - m[k]);
+  I out;
+  if (!intersect(acc, over_box.v, out)) return acc;  // cannot happen for true enclosures; keep the valid one
+  return out;
+}
+// feet_box: the feet evaluated as dual variables over the box; feet_mid: at the midpoints (plain values as duals).
+template <int N, class I>
+Why centered_pair(const CurvePoint<Dual<N, I>>& ai, const CurvePoint<Dual<N, I>>& aj,
+                  const CurvePoint<Dual<N, I>>& mi, const CurvePoint<Dual<N, I>>& mj, const std::array<I, N>& W,
+                  const std::array<I, N>& m, I& R) {
+  PairRadii<Dual<N, I>> box, mid;
+  if (!radii_of(ai, aj, box) || !radii_of(mi, mj, mid)) return Why::keep;
+  const I rij = centered<N, I>(box.rij, mid.rij.v, W, m), rji = centered<N, I>(box.rji, mid.rji.v, W, m);
+  const Dual<N, I> g = box.rij - box.rji;
+  const I gc = centered<N, I>(g, mid.rij.v - mid.rji.v, W, m);
+  if (!has_zero(gc)) return Why::radius;
+  if (!intersect(R, rij, R) || !intersect(R, rji, R)) return Why::radius;
+  return Why::keep;
+}
+// Second-order Taylor numbers: value, gradient and Hessian over N variables, every part an interval enclosure.
+// Evaluated over a box they enclose the Hessian of the expression there (hulled over knot pieces, like Dual).
+template <int N, class I>
+struct Taylor2 {
+  I v;
+  std::array<I, N> g;
+  std::array<I, N * N> h;  // symmetric, h[k * N + l]
+  Taylor2() : v(0.0) { clear(); }
+  Taylor2(const I& c) : v(c) { clear(); }  // NOLINT: a constant
+  Taylor2(double c) : v(c) { clear(); }    // NOLINT
+  static Taylor2 variable(const I& value, int k) {
+    Taylor2 r(value);
+    r.g[static_cast<std::size_t>(k)] = I(1.0);
+    return r;
+  }
+
+ private:
+  void clear() {
+    g.fill(I(0.0));
+    h.fill(I(0.0));
+  }
+};
+template <int N, class I>
+Taylor2<N, I> operator+(const Taylor2<N, I>& a, const Taylor2<N, I>& b) {
+  Taylor2<N, I> r;
+  r.v = a.v + b.v;
+  for (int k = 0; k < N; ++k) r.g[k] = a.g[k] + b.g[k];
+  for (int k = 0; k < N * N; ++k) r.h[k] = a.h[k] + b.h[k];
+  return r;
+}
+template <int N, class I>
+Taylor2<N, I> operator-(const Taylor2<N, I>& a, const Taylor2<N, I>& b) {
+  Taylor2<N, I> r;
+  r.v = a.v - b.v;
+  for (int k = 0; k < N; ++k) r.g[k] = a.g[k] - b.g[k];
+  for (int k = 0; k < N * N; ++k) r.h[k] = a.h[k] - b.h[k];
+  return r;
+}
+template <int N, class I>
+Taylor2<N, I> operator-(const Taylor2<N, I>& a) {
+  return Taylor2<N, I>(0.0) - a;
+}
+template <int N, class I>
+Taylor2<N, I> operator+(const Taylor2<N, I>& a, const I& c) {
+  Taylor2<N, I> r = a;
+  r.v = a.v + c;
+  return r;
+}
+template <int N, class I>
+Taylor2<N, I> operator*(const Taylor2<N, I>& a, const I& c) {
+  Taylor2<N, I> r;
+  r.v = a.v * c;
+  for (int k = 0; k < N; ++k) r.g[k] = a.g[k] * c;
+  for (int k = 0; k < N * N; ++k) r.h[k] = a.h[k] * c;
+  return r;
+}
+template <int N, class I>
+Taylor2<N, I> operator*(const Taylor2<N, I>& a, const Taylor2<N, I>& b) {
+  Taylor2<N, I> r;
+  r.v = a.v * b.v;
+  for (int k = 0; k < N; ++k) r.g[k] = a.g[k] * b.v + a.v * b.g[k];
+  for (int k = 0; k < N; ++k)
+    for (int l = k; l < N; ++l) {
+      r.h[k * N + l] = a.h[k * N + l] * b.v + a.g[k] * b.g[l] + a.g[l] * b.g[k] + a.v * b.h[k * N + l];
+      r.h[l * N + k] = r.h[k * N + l];
+    }
+  return r;
+}
+// f(a) from enclosures of f, f' and f'' at a's value: (f o a)'' = f'(a) a'' + f''(a) a' a'^T.
+template <int N, class I>
+Taylor2<N, I> compose(const Taylor2<N, I>& a, const I& f0, const I& f1, const I& f2) {
+  Taylor2<N, I> r;
+  r.v = f0;
+  for (int k = 0; k < N; ++k) r.g[k] = f1 * a.g[k];
+  for (int k = 0; k < N; ++k)
+    for (int l = k; l < N; ++l) {
+      r.h[k * N + l] = f1 * a.h[k * N + l] + f2 * a.g[k] * a.g[l];
+      r.h[l * N + k] = r.h[k * N + l];
+    }
+  return r;
+}
+template <int N, class I>
+Taylor2<N, I> operator/(const Taylor2<N, I>& a, const Taylor2<N, I>& b) {
+  const I inv = I(1.0) / b.v;
+  return a * compose(b, inv, -sqr(inv), I(2.0) * sqr(inv) * inv);
+}
+template <int N, class I>
+Taylor2<N, I> sqr(const Taylor2<N, I>& a) {
+  return compose(a, sqr(a.v), I(2.0) * a.v, I(2.0));
+}
+template <int N, class I>
+Taylor2<N, I> sqrt(const Taylor2<N, I>& a) {
+  const I root = sqrt(a.v), d1 = I(1.0) / (I(2.0) * root);
+  return compose(a, root, d1, -d1 / (I(2.0) * a.v));
+}
+template <int N, class I>
+Taylor2<N, I> hull(const Taylor2<N, I>& a, const Taylor2<N, I>& b) {
+  Taylor2<N, I> r;
+  r.v = hull(a.v, b.v);
+  for (int k = 0; k < N; ++k) r.g[k] = hull(a.g[k], b.g[k]);
+  for (int k = 0; k < N * N; ++k) r.h[k] = hull(a.h[k], b.h[k]);
+  return r;
+}
+template <int N, class I>
+const I& value(const Taylor2<N, I>& a) {
+  return a.v;
+}
+template <int N, class I>
+Taylor2<N, I> with_value(const Taylor2<N, I>& a, const I& v) {
+  Taylor2<N, I> r = a;
+  r.v = v;
+  return r;
+}
+// A one-variable Taylor number as variable k of two.
+template <class I>
+Taylor2<2, I> as_variable(const Taylor2<1, I>& a, int k) {
+  Taylor2<2, I> r(a.v);
+  r.g[static_cast<std::size_t>(k)] = a.g[0];
+  r.h[static_cast<std::size_t>(k * 3)] = a.h[0];
+  return r;
+}
+template <class I>
+Dual<2, I> as_variable(const Dual<1, I>& a, int k) {
+  Dual<2, I> r(a.v);
+  r.d[static_cast<std::size_t>(k)] = a.d[0];
+  return r;
+}
+template <class T>
+auto as_variable(const CurvePoint<T>& p, int k) -> CurvePoint<decltype(as_variable(p.x, k))> {
+  return {as_variable(p.x, k), as_variable(p.y, k), as_variable(p.tx, k), as_variable(p.ty, k)};
+}
+
+// f(m) + ∇f(m) d + ½ d^T H d for d = W - m in the box (H the Hessian enclosure over the box, from `over`).
+template <class I>
+I taylor_form(const Taylor2<2, I>& over, const Dual<2, I>& at_mid, const I& di, const I& dj) {
+  const I quadratic = I(0.5) * (over.h[0] * sqr(di) + over.h[3] * sqr(dj)) + over.h[1] * di * dj;
+  return at_mid.v + at_mid.d[0] * di + at_mid.d[1] * dj + quadratic;
+}
+
+// Second-order Taylor forms of the pair radii ρ_ij, ρ_ji and of g = ρ_ij - ρ_ji over a pair of foot intervals. On a
+// nearly circular stretch the radii nearly agree everywhere and barely vary, but the interval gradient of the
+// first-order forms is as wide as the box times the O(1) second derivatives of terms that cancel, so those forms
+// exclude only boxes of width O(sqrt(|g|)); here only the third derivatives widen H, and boxes of width
+// O(|g|^(1/3)) go. Taylor's theorem with integral remainder needs the radii C1 with bounded second derivatives:
+// true for degree >= 3, where C and C_u are C1 across knots (the caller checks). fi, fj: the feet over their
+// intervals; mi, mj: at the midpoints (value and gradient). False when a foot may lie behind the other's tangent
+// line in the box.
+template <class I>
+bool second_order_forms(const CurvePoint<Taylor2<1, I>>& fi, const CurvePoint<Taylor2<1, I>>& fj,
+                        const CurvePoint<Dual<1, I>>& mi, const CurvePoint<Dual<1, I>>& mj, const I& Wi, const I& Wj,
+                        PairRadiiForms<I>& out) {
+  PairRadii<Taylor2<2, I>> box;
+  PairRadii<Dual<2, I>> mid;
+  if (!radii_of(as_variable(fi, 0), as_variable(fj, 1), box) || !radii_of(as_variable(mi, 0), as_variable(mj, 1), mid))
+    return false;
+  const I di = Wi - mid_point(Wi), dj = Wj - mid_point(Wj);
+  out.difference = taylor_form(box.rij - box.rji, mid.rij - mid.rji, di, dj);
+  out.rij = taylor_form(box.rij, mid.rij, di, dj);
+  out.rji = taylor_form(box.rji, mid.rji, di, dj);
+  return true;
+}
+// Narrows R by the second-order forms; false when ρ_ij - ρ_ji cannot vanish or R becomes empty.
+template <class I>
+bool second_order_pair(const CurvePoint<Taylor2<1, I>>& fi, const CurvePoint<Taylor2<1, I>>& fj,
+                       const CurvePoint<Dual<1, I>>& mi, const CurvePoint<Dual<1, I>>& mj, const I& Wi, const I& Wj,
+                       I& R) {
+  PairRadiiForms<I> forms;
+  if (!second_order_forms(fi, fj, mi, mj, Wi, Wj, forms)) return true;
+  if (!has_zero(forms.difference)) return false;
+  return intersect(R, forms.rij, R) && intersect(R, forms.rji, R);
+}
+
+template <int N, class I>
+CurvePoint<Dual<N, I>> const_point(const CurvePoint<I>& p) {
+  return {Dual<N, I>(p.x), Dual<N, I>(p.y), Dual<N, I>(p.tx), Dual<N, I>(p.ty)};
+}
+
+// ------------------------------------------------------------------------- pair pre-pass
+template <class I>
+Why pair_exclude(SolverContext& ctx, const I& W1, const I& W2) {
+  const CurveTable<I>& tab = Tables<I>::curve(ctx);
+  const FootBox<I> f1 = foot_box(tab, W1), f2 = foot_box(tab, W2);
+  I R(0.0, ctx.rmax);
+  {
+    const FootBox<I> ff[2] = {f1, f2};
+    const I WW[2] = {W1, W2};
+    if (!cap_radius<I>(ctx, ff, WW, 2, R)) return Why::inside;
+  }
+  const Why w = pair_radius(f1, f2, R);
+  if (w != Why::keep) return w;
+  const int n = tab.n;
+  const I H = cyclic_hull(W1, W2, n);
+  if (near_pair(W1, W2, n) && !osculating_radius(tab, H, R)) return Why::radius;
+  if (too_few_vertices(tab, H, 2)) return Why::vertex;
+  {
+    using D = Dual<2, I>;
+    const std::array<I, 2> W{W1, W2}, m{mid_point(W1), mid_point(W2)};
+    const auto a = eval_point(tab, D::variable(W1, 0)), b = eval_point(tab, D::variable(W2, 1));
+    const auto ma = const_point<2, I>(eval_point(tab, m[0])), mb = const_point<2, I>(eval_point(tab, m[1]));
+    const Why c = centered_pair<2, I>(a, b, ma, mb, W, m, R);
+    if (c != Why::keep) return c;
+  }
+  if (sample_inside(ctx, f1, R) || sample_inside(ctx, f2, R)) return Why::inside;
+  if (too_curved<I>(tab, W1, R) || too_curved<I>(tab, W2, R)) return Why::inside;
+  return Why::keep;
+}
+
+void count(ExactStats& st, Why w) {
+  switch (w) {
+    case Why::equations: ++st.excluded_equations; break;
+    case Why::side: ++st.excluded_side; break;
+    case Why::inside: ++st.excluded_inside; break;
+    case Why::radius: ++st.excluded_radius; break;
+    case Why::cone: ++st.excluded_tangent_cone; break;
+    case Why::monotone: ++st.excluded_monotone_curvature; break;
+    case Why::vertex: ++st.excluded_curvature_maxima; break;
+    case Why::keep: break;
+  }
+}
+
+const char* why_text(Why w) {
+  switch (w) {
+    case Why::equations: return "0 not in F: the centers seen from two feet cannot coincide";
+    case Why::side: return "disk on the wrong side (a foot lies behind the other foot's tangent line)";
+    case Why::inside: return "curve point certainly inside the disk (sample point)";
+    case Why::radius: return "radii seen from the feet cannot agree (pair radii, osculating radius)";
+    case Why::cone: return "tangent cone: two close feet admit no common disk";
+    case Why::monotone: return "feet on a stretch of monotone curvature (Tait–Kneser: nested osculating circles)";
+    case Why::vertex:
+      return "feet on a stretch turning by less than pi without a curvature maximum between every two of them";
+    case Why::keep: break;
+  }
+  return "kept";
+}
+
+// Search-box record for the candidate log: the center enclosure seen from the first foot.
+template <class I>
+void log_box(SolverContext& ctx, const Box<I, 3>& W, const I& R, ExplainOutcome o, const char* reason) {
+  if (!ctx.explain || !(upper(R) < ctx.rmax)) return;
+  const FootBox<I> f = foot_box(Tables<I>::curve(ctx), W[0]);
+  const I cx = f.p.x + R * f.nx, cy = f.p.y + R * f.ny;
+  ExplainRecord r;
+  r.stage = "junction search";
+  r.outcome = o;
+  r.reason = reason;
+  r.center = {mid(cx), mid(cy)};
+  r.center_halfwidth = 0.5 * std::max(width(cx), width(cy));
+  r.radius = mid(R);
+  for (int i = 0; i < 3; ++i) r.feet.push_back(mid(W[i]));
+  ctx.explain->add(std::move(r), true);
+}
+
+// ------------------------------------------------------------------------- triple search
+template <class I>
+Why triple_exclude(SolverContext& ctx, const Box<I, 3>& W, I& R) {
+  const CurveTable<I>& tab = Tables<I>::curve(ctx);
+  const int n = tab.n;
+  FootBox<I> f[3];
+  for (int i = 0; i < 3; ++i) f[i] = foot_box(tab, W[i]);
+  R = I(0.0, ctx.rmax);
+  {
+    const I WW[3] = {W[0], W[1], W[2]};
+    if (!cap_radius<I>(ctx, f, WW, 3, R)) return Why::inside;
+  }
+  // Every test below is valid for any box; the divided-difference ones only help near the diagonal.
+  for (int i = 0; i < 3; ++i)
+    for (int j = i + 1; j < 3; ++j) {
+      const Why w = pair_radius(f[i], f[j], R);
+      if (w != Why::keep) return w;
+      if (near_pair(W[i], W[j], n) && !osculating_radius(tab, cyclic_hull(W[i], W[j], n), R)) return Why::radius;
+    }
+  for (int i = 0; i < 3; ++i)
+    for (int j = i + 1; j < 3; ++j) {
+      const I H = cyclic_hull(W[i], W[j], n);
+      if (near_pair(W[i], W[j], n)) {
+        if (divided_difference_excludes(tab, W[i], W[j], R)) return Why::cone;
+        // No maximal disk touches a stretch of strictly monotone curvature (κ > 0) twice (Tait–Kneser: the
+        // osculating circles there are nested, the disk lies in the smaller one and would have to reach the larger).
+        if (kappa_sign_changes(tab, H) == 0) return Why::monotone;
+      }
+      if (too_few_vertices(tab, H, 2)) return Why::vertex;
+      const I ex = f[i].p.x + R * f[i].nx - f[j].p.x - R * f[j].nx;
+      const I ey = f[i].p.y + R * f[i].ny - f[j].p.y - R * f[j].ny;
+      if (!has_zero(ex) || !has_zero(ey)) return Why::equations;
+    }
+  // Centered forms of the pair radii (much tighter than the natural extension on small boxes): first order for
+  // degree 2, second order from degree 3 on (measured: adding the first-order ones there excluded no further box on
+  // the near-circle fixture and cost 40 % of the time).
+  if (tab.p < 3) {
+    using D = Dual<3, I>;
+    const std::array<I, 3> WW{W[0], W[1], W[2]}, m{mid_point(W[0]), mid_point(W[1]), mid_point(W[2])};
+    CurvePoint<D> a[3], mp[3];
+    for (int i = 0; i < 3; ++i) {
+      a[i] = eval_point(tab, D::variable(W[i], i));
+      mp[i] = const_point<3, I>(eval_point(tab, m[i]));
+    }
+    for (int i = 0; i < 3; ++i)
+      for (int j = i + 1; j < 3; ++j) {
+        if (near_pair(W[i], W[j], n) && has_zero(W[i] - W[j])) continue;
+        const Why c = centered_pair<3, I>(a[i], a[j], mp[i], mp[j], WW, m, R);
+        if (c != Why::keep) return c;
+      }
+  } else {
+    using T = Taylor2<1, I>;
+    using D = Dual<1, I>;
+    CurvePoint<T> over[3];
+    CurvePoint<D> at_mid[3];
+    for (int i = 0; i < 3; ++i) {
+      over[i] = eval_point(tab, T::variable(W[i], 0));
+      at_mid[i] = eval_point(tab, D::variable(mid_point(W[i]), 0));
+    }
+    for (int i = 0; i < 3; ++i)
+      for (int j = i + 1; j < 3; ++j) {
+        if (near_pair(W[i], W[j], n) && has_zero(W[i] - W[j])) continue;
+        if (!second_order_pair(over[i], over[j], at_mid[i], at_mid[j], W[i], W[j], R)) return Why::radius;
+      }
+  }
+  // All three feet on a stretch with at most one curvature extremum: two of them share a monotone side.
+  if (near_pair(W[0], W[1], n) && near_pair(W[1], W[2], n) && near_pair(W[0], W[2], n)) {
+    const I H = cyclic_hull(cyclic_hull(W[0], W[1], n), W[2], n);
+    if (width(H) <= 1.5 && kappa_sign_changes(tab, H) >= 0) return Why::monotone;
+  }
+  if (too_few_vertices(tab, cyclic_hull(cyclic_hull(W[0], W[1], n), W[2], n), 3)) return Why::vertex;
+  for (int i = 0; i < 3; ++i)
+      if (sample_inside(ctx, f[i], R)) return Why::inside;
+  if (stretch_inside<I>(ctx, W, f, R)) return Why::inside;
+  for (int i = 0; i < 3; ++i)
+    if (too_curved<I>(tab, W[i], R)) return Why::inside;
+  return Why::keep;
+}
+
+template <class I>
+double cap_width(const ExactLimits& limits) {
+  return std::is_same_v<I, Ivl> ? limits.junction_double_cap : limits.junction_mpfi_cap;
+}
+
+const char* const degenerate_reason =
+    "junction not isolated at the precision cap (a fourth contact point, non-isolated roots or two solutions not "
+    "separable)";
+
+template <class I>
+bool junction_search(SolverContext& ctx, const Box<I, 3>& start, int start_depth, const bool same[2],
+                     SearchResult& out, long& budget) {
+  struct Item {
+    Box<I, 3> w;
+    int depth;
+  };
+  std::vector<Item> stack{{start, start_depth}};
+  ExactStats& st = ctx.stats;
+  const int n = ctx.ex.n;
+  const auto& tab = Tables<I>::curve(ctx);
+  while (!stack.empty()) {
+    Item it = std::move(stack.back());
+    stack.pop_back();
+    ++st.boxes;
+    if (--budget < 0) return false;
+    const Box<I, 3>& W = it.w;
+    if ((same[0] && lower(W[0]) >= upper(W[1])) || (same[1] && lower(W[1]) >= upper(W[2]))) {
+      ++st.excluded_order;
+      continue;
+    }
+    I R;
+    const Why why = triple_exclude<I>(ctx, W, R);
+    if (why != Why::keep) {
+      count(st, why);
+      if (ctx.explain) log_box<I>(ctx, W, R, ExplainOutcome::rejected, why_text(why));
+      continue;
+    }
+    {
+      const std::vector<Ivl> b{to_ivl(W[0]), to_ivl(W[1]), to_ivl(W[2]), to_ivl(R)};
+      bool covered = false;
+      for (const auto& r : out.roots)
+        if (covered_by(b, r, n)) covered = true;
+      if (covered) {
+        ++st.duplicate_roots;
+        continue;
+      }
+    }
+    const double wmax = std::max(std::max(width(W[0]), width(W[1])), width(W[2]));
+    if (it.depth >= 2 && upper(R) < ctx.rmax && lower(R) > 0) {
+      Box<I, 4> X;
+      for (int i = 0; i < 3; ++i) X[i] = W[i] + (W[i] - mid_point(W[i])) * I(0.1);
+      X[3] = R + (R - mid_point(R)) * I(0.1);
+      ++st.krawczyk_attempts;
+      const auto k = krawczyk_step<I, 4>(
+          X, [&](const Box<I, 4>& B, Box<I, 4>& F, IMat<I, 4>* J) { junction_system<I>(tab, B, F, J); });
+      if (k.status == KStatus::proven) {
+        ++st.krawczyk_proofs;
+        if (ctx.explain) log_box<I>(ctx, W, R, ExplainOutcome::certified, "Krawczyk: K(X) inside X, exactly one root");
+        add_root(out.roots,
+                 make_root(3, std::vector<I>{k.K[0], k.K[1], k.K[2], k.K[3]}, std::vector<I>{X[0], X[1], X[2], X[3]}),
+                 n, st);
+        continue;
+      }
+      if (k.status == KStatus::excluded) {
+        ++st.excluded_krawczyk;
+        if (ctx.explain) log_box<I>(ctx, W, R, ExplainOutcome::rejected, "Krawczyk: K(X) misses X, no root");
+        continue;
+      }
+      // Unknown: every root of the box lies in K(X) ∩ X; shrink the box to it and look again while that pays.
+      Box<I, 3> Wc;
+      bool empty = false;
+      for (int i = 0; i < 3 && !empty; ++i) empty = !intersect(W[i], k.K[i], Wc[i]);
+      if (empty) {
+        ++st.excluded_krawczyk;
+        continue;
+      }
+      const double wc = std::max(std::max(width(Wc[0]), width(Wc[1])), width(Wc[2]));
+      if (wc < 0.7 * wmax) {
+        ++st.krawczyk_contractions;
+        stack.push_back({Wc, it.depth});
+        continue;
+      }
+    }
+    if (wmax < cap_width<I>(ctx.limits)) {
+      if constexpr (std::is_same_v<I, Ivl>) {
+        {
+          ++st.mpfi_fallbacks;
+          const mpfr_prec_t saved = mp_precision();
+          mp_precision() = static_cast<mpfr_prec_t>(ctx.limits.fallback_bits);
+          const Box<Mp, 3> b{Mp(W[0]), Mp(W[1]), Mp(W[2])};
+          const bool ok = junction_search<Mp>(ctx, b, it.depth, same, out, budget);
+          mp_precision() = saved;
+          if (ok) continue;
+          if (budget < 0) return false;
+        }
+        ++st.degenerate_boxes;
+        if (ctx.explain) log_box<I>(ctx, W, R, ExplainOutcome::degenerate, degenerate_reason);
+        out.degenerate.push_back({{W[0], W[1], W[2]}, degenerate_reason});
+        if (static_cast<long>(out.degenerate.size()) > ctx.limits.junction_degenerate_boxes) return false;
+        continue;
+      } else {
+        return false;
+      }
+    }
+    // Split the widest foot intervals (all of those within a factor 2 of the widest).
+    I parts[3][2];
+    int count_split[3];
+    for (int i = 0; i < 3; ++i) {
+      if (width(W[i]) * 2 >= wmax) {
+        bisect(W[i], parts[i][0], parts[i][1]);
+        count_split[i] = 2;
+      } else {
+        parts[i][0] = W[i];
+        count_split[i] = 1;
+      }
+    }
+    for (int a = 0; a < count_split[0]; ++a)
+      for (int b = 0; b < count_split[1]; ++b)
+        for (int c = 0; c < count_split[2]; ++c)
+          stack.push_back({{parts[0][a], parts[1][b], parts[2][c]}, it.depth + 1});
+  }
+  return true;
+}
+
+}  // namespace
+
+template <class I>
+bool pair_radii_second_order(const CurveTable<I>& tab, const I& Wi, const I& Wj, PairRadiiForms<I>& out) {
+  if (tab.p < 3) return false;
+  using T = Taylor2<1, I>;
+  using D = Dual<1, I>;
+  return second_order_forms(eval_point(tab, T::variable(Wi, 0)), eval_point(tab, T::variable(Wj, 0)),
+                            eval_point(tab, D::variable(mid_point(Wi), 0)),
+                            eval_point(tab, D::variable(mid_point(Wj), 0)), Wi, Wj, out);
+}
+template bool pair_radii_second_order<Ivl>(const CurveTable<Ivl>&, const Ivl&, const Ivl&, PairRadiiForms<Ivl>&);
+template bool pair_radii_second_order<Mp>(const CurveTable<Mp>&, const Mp&, const Mp&, PairRadiiForms<Mp>&);
+
+PairPass bitangent_pairs(SolverContext& ctx) {
+  PairPass pp;
+  const int n = ctx.ex.n;
+  const int cells = PairPass::cells;
+  pp.n = n;
+  if (ctx.cell_rcap.empty()) compute_cell_caps(ctx);
+  pp.admit.assign(static_cast<std::size_t>(n * n), 0);
+  pp.live.assign(static_cast<std::size_t>(n * n), {});
+  for (int a = 0; a < n; ++a)
+    for (int b = a; b < n; ++b) {
+      ++ctx.stats.pairs_total;
+      std::vector<char> live(static_cast<std::size_t>(cells * cells), 0);
+      bool ok = false;
+      struct Item {
+        int c1, c2, depth;  // cell indices at this depth
+      };
+      std::vector<Item> stack{{0, 0, 0}};
+      while (!stack.empty()) {
+        const Item it = stack.back();
+        stack.pop_back();
+        const double size = 1.0 / (1 << it.depth);
+        const Ivl w1(a + it.c1 * size, a + (it.c1 + 1) * size), w2(b + it.c2 * size, b + (it.c2 + 1) * size);
+        if (a == b && w1.lo >= w2.hi) continue;  // mirror image
+        ++ctx.stats.boxes;
+        const Why w = pair_exclude<Ivl>(ctx, w1, w2);
+        if (w != Why::keep) {
+          count(ctx.stats, w);
+          continue;
+        }
+        if (it.depth == PairPass::depth) {
+          ok = true;
+          live[static_cast<std::size_t>(it.c1 * cells + it.c2)] = 1;
+          continue;
+        }
+        for (int i = 0; i < 2; ++i)
+          for (int j = 0; j < 2; ++j) stack.push_back({2 * it.c1 + i, 2 * it.c2 + j, it.depth + 1});
+      }
+      if (ok) {
+        ++ctx.stats.pairs_admitted;
+        pp.admit[static_cast<std::size_t>(a * n + b)] = pp.admit[static_cast<std::size_t>(b * n + a)] = 1;
+        pp.admitted.push_back({a, b});
+        pp.live[static_cast<std::size_t>(a * n + b)] = std::move(live);
+      }
+    }
+  return pp;
+}
+
+SearchResult find_junctions(SolverContext& ctx, const PairPass& pairs) {
+  SearchResult out;
+  const int n = ctx.ex.n;
+  const int cells = PairPass::cells;
+  const double size = 1.0 / cells;
+  const long boxes_at_start = ctx.stats.boxes;
+  for (int a = 0; a < n; ++a)
+    for (int b = a; b < n; ++b)
+      for (int c = b; c < n; ++c) {
+        ++ctx.stats.triples_total;
+        if (!pairs.admits(a, b) || !pairs.admits(b, c) || !pairs.admits(a, c)) continue;
+        ++ctx.stats.triples_considered;
+        const bool same[2] = {a == b, b == c};
+        // Per-triple budget; once the whole search has spent a lot, later triples get a small one (an undecided
+        // triple is reported degenerate, never dropped).
+        const long spent = ctx.stats.boxes - boxes_at_start;
+        long budget = spent < ctx.limits.junction_boxes_early ? ctx.limits.junction_boxes_per_triple
+                                                               : ctx.limits.junction_boxes_per_late_triple;
+        const std::size_t degenerate_before = out.degenerate.size();
+        bool degenerate = false;
+        // Seeds: cell triples whose three cell pairs all survived the pair pass.
+        for (int c1 = 0; c1 < cells && !degenerate; ++c1)
+          for (int c2 = 0; c2 < cells && !degenerate; ++c2) {
+            if (!pairs.cell_live(a, c1, b, c2)) continue;
+            for (int c3 = 0; c3 < cells && !degenerate; ++c3) {
+              if (!pairs.cell_live(a, c1, c, c3) || !pairs.cell_live(b, c2, c, c3)) continue;
+              const Box<Ivl, 3> start{Ivl(a + c1 * size, a + (c1 + 1) * size), Ivl(b + c2 * size, b + (c2 + 1) * size),
+                                      Ivl(c + c3 * size, c + (c3 + 1) * size)};
+              if (!junction_search<Ivl>(ctx, start, PairPass::depth, same, out, budget)) {
+                out.degenerate.push_back(
+                    {{start[0], start[1], start[2]},
+                     budget < 0 ? "junction search budget exhausted on this span triple (nearly circular stretch?): "
+                                  "junctions with feet there are not decided"
+                                : degenerate_reason});
+                degenerate = true;
+              }
+            }
+          }
+        // Keep a bounded number of degenerate boxes per span triple (solve_exact merges connected ones).
+        const std::size_t kept = degenerate_before + static_cast<std::size_t>(ctx.limits.junction_degenerate_per_triple);
+        if (out.degenerate.size() > kept) out.degenerate.resize(kept);
+      }
+  return out;
+}
+
+}  // namespace gsm

@@ -1,0 +1,906 @@
+// Fast path for medial-axis transition points, all in double precision.
+//
+// Method (CCW curve, inward normal N = rot90(C')):
+//  * End points: per span, the roots of the dκ/ds numerator (paper Eq. 2, a polynomial of degree 4p-6 in the
+//    local parameter) isolated by recursive derivative splitting; at knots, the one-sided signs of dκ/du
+//    (and one-sided κ for p = 2). Candidates are osculating disks, kept when they are inscribed.
+//  * Shrinking-ball seeding: the curve is sampled (FastOptions::samples_per_span per span); every sample foot
+//    gets its maximal tangent disk, radius min_v rho(u, v), rho = |C(v)-C(u)|^2 / (2 <C(v)-C(u), N(u)>), over all
+//    samples, with the minimizing sample v (the partner), found through a bounding-volume tree over the samples
+//    (medial_seeding.hpp: O(log n) per foot, the answer of a scan of all samples). Along u the partner is
+//    continuous except at junction feet (two local minima of rho(u, .) tie) and the chord direction crosses the
+//    foot's normal at distance-critical feet. Jumps are located by bisection on u and refined by Newton on
+//    (u1, u2, u3, r); sign changes of <C(v)-C(u), T(u)> seed Newton on Eq. 3 in (u1, u2). Samples are refined
+//    geometrically around accepted end points (short end branches), and every branch leaving a junction is checked
+//    for a sign change of that sine between its two ends (distance-critical points on branches shorter than a
+//    sample).
+//  * Every candidate disk is checked against the curve (the samples through the same tree, then local minimization
+//    of the distance to the center near the close ones): rejected when a curve point is strictly inside, degenerate
+//    when a further contact (not a foot) touches it.
+#include "robust/medial/fast_medial.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <utility>
+
+#include "reference/core/bspline_spans.hpp"
+#include "reference/core/input_error.hpp"
+#include "robust/medial/medial_seeding.hpp"
+
+namespace gsm {
+namespace {
+
+using V = std::array<double, 2>;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kBig = no_disk_radius;
+
+inline V operator+(V a, V b) { return {a[0] + b[0], a[1] + b[1]}; }
+inline V operator-(V a, V b) { return {a[0] - b[0], a[1] - b[1]}; }
+inline V operator*(double s, V a) { return {s * a[0], s * a[1]}; }
+inline double dot(V a, V b) { return a[0] * b[0] + a[1] * b[1]; }
+inline double cross(V a, V b) { return a[0] * b[1] - a[1] * b[0]; }
+inline double norm(V a) { return std::hypot(a[0], a[1]); }
+inline V rot90(V a) { return {-a[1], a[0]}; }
+
+using Poly = std::vector<double>;  // power basis, c[k] s^k
+
+double peval(const Poly& p, double s) {
+  double r = 0;
+  for (std::size_t k = p.size(); k-- > 0;) r = r * s + p[k];
+  return r;
+}
+Poly pderiv(const Poly& p) {
+  Poly r;
+  for (std::size_t k = 1; k < p.size(); ++k) r.push_back(p[k] * static_cast<double>(k));
+  if (r.empty()) r.push_back(0);
+  return r;
+}
+Poly pmul(const Poly& a, const Poly& b) {
+  Poly r(a.size() + b.size() - 1, 0.0);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < b.size(); ++j) r[i + j] += a[i] * b[j];
+  return r;
+}
+Poly psub(const Poly& a, const Poly& b) {
+  Poly r(std::max(a.size(), b.size()), 0.0);
+  for (std::size_t i = 0; i < a.size(); ++i) r[i] += a[i];
+  for (std::size_t i = 0; i < b.size(); ++i) r[i] -= b[i];
+  return r;
+}
+Poly pscale(const Poly& a, double s) {
+  Poly r = a;
+  for (auto& c : r) c *= s;
+  return r;
+}
+double pmagnitude(const Poly& p) {
+  double m = 0;
+  for (double c : p) m += std::fabs(c);
+  return m;
+}
+
+// Root of p in [a, b] where p(a), p(b) have opposite signs (Illinois regula falsi with bisection fallback).
+double bracket_root(const Poly& p, double a, double b, double fa, double fb) {
+  int side = 0;
+  for (int it = 0; it < 100 && b - a > 1e-16; ++it) {
+    double m = (a * fb - b * fa) / (fb - fa);
+    if (!(m > a && m < b) || it % 8 == 7) m = 0.5 * (a + b);
+    const double fm = peval(p, m);
+    if (fm == 0) return m;
+    if ((fm > 0) == (fa > 0)) {
+      a = m, fa = fm;
+      if (side == -1) fb *= 0.5;
+      side = -1;
+    } else {
+      b = m, fb = fm;
+      if (side == 1) fa *= 0.5;
+      side = 1;
+    }
+  }
+  return 0.5 * (a + b);
+}
+
+// Sign-changing roots of p in the open interval (a, b), by recursion on the derivative's roots.
+struct Root {
+  double s;
+  int left_sign;  // sign of p just left of s
+};
+void poly_roots(const Poly& p, double a, double b, std::vector<Root>& out) {
+  std::size_t deg = p.size() - 1;
+  while (deg > 0 && p[deg] == 0) --deg;
+  if (deg == 0) return;
+  std::vector<double> pts{a};
+  if (deg >= 2) {
+    std::vector<Root> crit;
+    poly_roots(pderiv(Poly(p.begin(), p.begin() + static_cast<long>(deg) + 1)), a, b, crit);
+    for (const auto& c : crit) pts.push_back(c.s);
+  }
+  pts.push_back(b);
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    const double x = pts[i], y = pts[i + 1];
+    const double fx = peval(p, x), fy = peval(p, y);
+    if ((fx < 0 && fy > 0) || (fx > 0 && fy < 0)) out.push_back({bracket_root(p, x, y, fx, fy), fx > 0 ? 1 : -1});
+  }
+}
+
+struct Jet {
+  V c, d1, d2, d3;
+};
+
+class Geometry {
+ public:
+  explicit Geometry(const BSplineCurve<double>& curve) : p_(curve.degree), spans_(power_spans(curve)) {
+    knots_ = curve.knots;
+    t0_ = knots_.front();
+    period_ = knots_.back() - knots_.front();
+  }
+  int degree() const { return p_; }
+  std::size_t spans() const { return spans_.size(); }
+  double t0() const { return t0_; }
+  double period() const { return period_; }
+  double knot(std::size_t j) const { return knots_[j]; }
+  const PowerSpan<double>& span(std::size_t j) const { return spans_[j]; }
+
+  double wrap(double u) const {
+    double w = std::fmod(u - t0_, period_);
+    if (w < 0) w += period_;
+    if (w >= period_) w = 0;
+    return t0_ + w;
+  }
+  // Signed cyclic parameter difference b - a in (-T/2, T/2].
+  double cyclic_diff(double a, double b) const {
+    double d = std::fmod(b - a, period_);
+    if (d > 0.5 * period_) d -= period_;
+    if (d <= -0.5 * period_) d += period_;
+    return d;
+  }
+  std::size_t span_of(double u) const {
+    const auto it = std::upper_bound(knots_.begin(), knots_.end(), u);
+    long j = static_cast<long>(it - knots_.begin()) - 1;
+    j = std::clamp(j, 0L, static_cast<long>(spans_.size()) - 1);
+    return static_cast<std::size_t>(j);
+  }
+  // Derivatives with respect to u on span j at local parameter s (s may be 0 or 1 for one-sided limits).
+  Jet eval_span(std::size_t j, double s) const {
+    const auto& sp = spans_[j];
+    const double h = sp.t1 - sp.t0;
+    Jet r{};
+    for (int a = 0; a < 2; ++a) {
+      const auto& c = sp.coeff[a];
+      double f0 = c.back(), f1 = 0, f2 = 0, f3 = 0;
+      for (std::size_t k = c.size() - 1; k-- > 0;) {
+        f3 = f3 * s + f2;
+        f2 = f2 * s + f1;
+        f1 = f1 * s + f0;
+        f0 = f0 * s + c[k];
+      }
+      r.c[a] = f0;
+      r.d1[a] = f1 / h;
+      r.d2[a] = 2 * f2 / (h * h);
+      r.d3[a] = 6 * f3 / (h * h * h);
+    }
+    return r;
+  }
+  Jet eval(double u) const {
+    u = wrap(u);
+    const std::size_t j = span_of(u);
+    const auto& sp = spans_[j];
+    return eval_span(j, (u - sp.t0) / (sp.t1 - sp.t0));
+  }
+  V point(double u) const { return eval(u).c; }
+
+ private:
+  int p_;
+  std::vector<PowerSpan<double>> spans_;
+  std::vector<double> knots_;
+  double t0_ = 0, period_ = 1;
+};
+
+inline double curvature(const Jet& j) {
+  const double sp = norm(j.d1);
+  return cross(j.d1, j.d2) / (sp * sp * sp);
+}
+inline V unit_normal(const Jet& j) { return (1.0 / norm(j.d1)) * rot90(j.d1); }
+
+double signed_area(const Geometry& g) {
+  double twice = 0;
+  for (std::size_t j = 0; j < g.spans(); ++j) {
+    const auto& sp = g.span(j);
+    const Poly x = sp.coeff[0], y = sp.coeff[1];
+    const Poly integrand = psub(pmul(x, pderiv(y)), pmul(y, pderiv(x)));
+    for (std::size_t k = 0; k < integrand.size(); ++k) twice += integrand[k] / static_cast<double>(k + 1);
+  }
+  return twice / 2;
+}
+
+// Brent minimization of f on [a, b] starting at x.
+template <class F>
+std::pair<double, double> brent_min(F&& f, double a, double b, double x, double tol, int max_iter = 60) {
+  const double cgold = 0.3819660112501051;
+  if (!(x > a && x < b)) x = 0.5 * (a + b);
+  double w = x, v = x, fx = f(x), fw = fx, fv = fx, d = 0, e = 0;
+  for (int it = 0; it < max_iter; ++it) {
+    const double xm = 0.5 * (a + b);
+    const double tol1 = tol * std::fabs(x) + 1e-300 + tol, tol2 = 2 * tol1;
+    if (std::fabs(x - xm) <= tol2 - 0.5 * (b - a)) break;
+    bool golden = true;
+    if (std::fabs(e) > tol1) {
+      double r = (x - w) * (fx - fv), q = (x - v) * (fx - fw), pp = (x - v) * q - (x - w) * r;
+      q = 2 * (q - r);
+      if (q > 0) pp = -pp;
+      q = std::fabs(q);
+      const double etemp = e;
+      e = d;
+      if (!(std::fabs(pp) >= std::fabs(0.5 * q * etemp) || pp <= q * (a - x) || pp >= q * (b - x))) {
+        d = pp / q;
+        const double u = x + d;
+        if (u - a < tol2 || b - u < tol2) d = (xm - x >= 0 ? tol1 : -tol1);
+        golden = false;
+      }
+    }
+    if (golden) {
+      e = (x >= xm ? a - x : b - x);
+      d = cgold * e;
+    }
+    const double u = (std::fabs(d) >= tol1 ? x + d : x + (d >= 0 ? tol1 : -tol1));
+    const double fu = f(u);
+    if (fu <= fx) {
+      if (u >= x) a = x; else b = x;
+      v = w, fv = fw, w = x, fw = fx, x = u, fx = fu;
+    } else {
+      if (u < x) a = u; else b = u;
+      if (fu <= fw || w == x) {
+        v = w, fv = fw, w = u, fw = fu;
+      } else if (fu <= fv || v == x || v == w) {
+        v = u, fv = fu;
+      }
+    }
+  }
+  return {x, fx};
+}
+
+// Solves A x = b (n <= 4) by Gaussian elimination with partial pivoting; false when singular.
+template <int n>
+bool solve_linear(std::array<std::array<double, n>, n> A, std::array<double, n> b, std::array<double, n>& x) {
+  for (int c = 0; c < n; ++c) {
+    int piv = c;
+    for (int r = c + 1; r < n; ++r)
+      if (std::fabs(A[r][c]) > std::fabs(A[piv][c])) piv = r;
+    if (A[piv][c] == 0 || !std::isfinite(A[piv][c])) return false;
+    std::swap(A[piv], A[c]);
+    std::swap(b[piv], b[c]);
+    for (int r = c + 1; r < n; ++r) {
+      const double f = A[r][c] / A[c][c];
+      for (int k = c; k < n; ++k) A[r][k] -= f * A[c][k];
+      b[r] -= f * b[c];
+    }
+  }
+  for (int r = n - 1; r >= 0; --r) {
+    double s = b[r];
+    for (int k = r + 1; k < n; ++k) s -= A[r][k] * x[k];
+    x[r] = s / A[r][r];
+  }
+  for (double v : x)
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+
+struct Candidate {
+  PointType type;
+  std::optional<EndKind> kind;
+  V center;
+  double radius;
+  std::vector<double> feet;
+  bool degenerate = false;
+  std::string reason;
+  double role_s = 0;  // distance-critical: S = κ1/(1-rκ1) + κ2/(1-rκ2), > 0 sink
+};
+
+class Solver {
+ public:
+  Solver(const BSplineCurve<double>& curve, const FastOptions& options, double diagonal)
+      : g_(curve), opt_(options), diag_(diagonal) {
+    end_points();
+    const int m = std::max(options.samples_per_span, 4 * g_.degree());
+    for (std::size_t j = 0; j < g_.spans(); ++j) {
+      const auto& sp = g_.span(j);
+      for (int k = 0; k < m; ++k) base_us_.push_back(sp.t0 + (sp.t1 - sp.t0) * k / m);
+    }
+    set_samples(base_us_);
+  }
+
+  void set_samples(std::vector<double> us) {
+    std::sort(us.begin(), us.end());
+    us.erase(std::unique(us.begin(), us.end()), us.end());
+    std::vector<MedialSample> samples;
+    for (double u : us) {
+      const Jet jt = g_.eval(u);
+      samples.push_back({u, jt.c, (1.0 / norm(jt.d1)) * jt.d1, unit_normal(jt), curvature(jt)});
+    }
+    samples_ = MedialSamples(std::move(samples), g_.period(), (1e-9 * diag_) * (1e-9 * diag_));
+  }
+
+  // Short medial branches ending at an end point have both feet close to its foot: sample densely there.
+  void refine_around_ends() {
+    const int m = std::max(opt_.samples_per_span, 4 * g_.degree());
+    std::vector<double> us = base_us_;
+    for (const auto& c : found_) {
+      if (c.type != PointType::end) continue;
+      const double e = c.feet[0];
+      const auto& sp = g_.span(g_.span_of(e));
+      double h = (sp.t1 - sp.t0) / m;
+      // Capped at 1e-4 of the span: closer samples make rho near the foot cancellation noise.
+      for (int k = 0; k < opt_.end_refinement && 0.5 * h >= 1e-4 * (sp.t1 - sp.t0); ++k) {
+        h *= 0.5;
+        us.push_back(g_.wrap(e - h));
+        us.push_back(g_.wrap(e + h));
+      }
+    }
+    set_samples(std::move(us));
+  }
+
+  std::vector<Candidate> run() {
+    for (auto& c : pending_ends_) add(std::move(c));
+    refine_around_ends();
+    shrinking_balls();
+    branch_distance_critical();
+    return std::move(found_);
+  }
+
+ private:
+  Geometry g_;
+  FastOptions opt_;
+  double diag_;
+  MedialSamples samples_;
+  std::vector<double> base_us_;
+  std::vector<Candidate> found_, pending_ends_;
+
+  double su(long i) const { return samples_.u_extended(i); }
+
+  // ---------------------------------------------------------------- disk test
+  // A disk is inscribed when no curve point is closer to the center than r - tol. Contacts within contact_tol
+  // of the circle that are not near a foot are returned in `extra` (a further contact: degenerate).
+  bool inscribed(V center, double r, const std::vector<double>& feet, std::vector<double>& extra) const {
+    const double tol = opt_.containment_tolerance * diag_;
+    const double contact_tol = 10 * tol;
+    const double max_chord = samples_.max_chord();
+    const double in2 = (r - tol) * (r - tol), near2 = (r + max_chord) * (r + max_chord);
+    if (samples_.any_inside(center, in2)) return false;
+    auto distance2 = [&](long i) {
+      const V q = samples_[samples_.wrap(i)].c - center;
+      return dot(q, q);
+    };
+    std::vector<V> foot_pts;
+    for (double f : feet) foot_pts.push_back(g_.point(f));
+    for (const std::size_t i : samples_.within(center, near2)) {
+      const double di = distance2(static_cast<long>(i));
+      if (di > distance2(static_cast<long>(i) - 1) || di > distance2(static_cast<long>(i) + 1)) continue;
+      const double a = su(static_cast<long>(i) - 1), b = su(static_cast<long>(i) + 1);
+      auto f = [&](double u) {
+        const V q = g_.point(u) - center;
+        return dot(q, q);
+      };
+      const auto [um, dm2] = brent_min(f, a, b, samples_[i].u, 1e-12);
+      const double dm = std::sqrt(dm2);
+      if (dm < r - tol) return false;
+      if (dm < r + contact_tol) {
+        const V q = g_.point(um);
+        bool near_foot = false;
+        for (const V& fp : foot_pts)
+          if (norm(q - fp) <= 2 * max_chord) near_foot = true;
+        for (double e : extra)
+          if (norm(q - g_.point(e)) <= 2 * max_chord) near_foot = true;
+        if (!near_foot) extra.push_back(g_.wrap(um));
+      }
+    }
+    return true;
+  }
+
+  bool same_candidate(const Candidate& a, const Candidate& b) const {
+    const double tol = 1e-7 * diag_;
+    if (a.type != b.type || norm(a.center - b.center) > tol || std::fabs(a.radius - b.radius) > tol) return false;
+    if (a.feet.size() != b.feet.size()) return false;
+    for (double u : a.feet) {
+      bool hit = false;
+      for (double v : b.feet) hit = hit || std::fabs(g_.cyclic_diff(u, v)) < 1e-6 * g_.period();
+      if (!hit) return false;
+    }
+    return true;
+  }
+
+  // True when the candidate is (or duplicates) an accepted point.
+  bool add(Candidate c) {
+    for (const auto& f : found_)
+      if (same_candidate(f, c)) return true;
+    std::vector<double> extra;
+    if (!inscribed(c.center, c.radius, c.feet, extra)) return false;
+    if (!extra.empty()) {
+      if (!c.degenerate) c.reason = "further contact of the disk besides the feet";
+      c.degenerate = true;
+      c.feet.insert(c.feet.end(), extra.begin(), extra.end());
+      for (const auto& f : found_)
+        if (same_candidate(f, c)) return true;
+    }
+    found_.push_back(std::move(c));
+    return true;
+  }
+
+  // ---------------------------------------------------------------- end points
+  void add_end(double u, const Jet& jt, double kappa, EndKind kind, bool degenerate, std::string reason) {
+    pending_ends_.push_back({PointType::end, kind, jt.c + (1.0 / kappa) * unit_normal(jt), 1.0 / kappa,
+                             {g_.wrap(u)}, degenerate, std::move(reason)});
+  }
+
+  void end_points() {
+    const int p = g_.degree();
+    const std::size_t n = g_.spans();
+    std::vector<Poly> f(n);
+    for (std::size_t j = 0; j < n; ++j) {
+      const auto& sp = g_.span(j);
+      const Poly x1 = pderiv(sp.coeff[0]), y1 = pderiv(sp.coeff[1]);
+      const Poly x2 = pderiv(x1), y2 = pderiv(y1), x3 = pderiv(x2), y3 = pderiv(y2);
+      const Poly c13 = psub(pmul(x1, y3), pmul(y1, x3));
+      const Poly speed2 = psub(pmul(x1, x1), pscale(pmul(y1, y1), -1));
+      const Poly c12 = psub(pmul(x1, y2), pmul(y1, x2));
+      const Poly d12 = psub(pmul(x1, x2), pscale(pmul(y1, y2), -1));
+      f[j] = psub(pmul(c13, speed2), pscale(pmul(c12, d12), 3));
+    }
+    // Interior roots: local maxima where dκ/ds goes + -> -.
+    for (std::size_t j = 0; j < n; ++j) {
+      std::vector<Root> roots;
+      poly_roots(f[j], 0, 1, roots);
+      const double scale1 = pmagnitude(pderiv(f[j]));
+      for (const auto& r : roots) {
+        if (r.left_sign < 0 || r.s <= 1e-12 || r.s >= 1 - 1e-12) continue;
+        const Jet jt = g_.eval_span(j, r.s);
+        const double kappa = curvature(jt);
+        if (!(kappa > 0)) continue;
+        const auto& sp = g_.span(j);
+        const bool flat = std::fabs(peval(pderiv(f[j]), r.s)) <= 1e-9 * scale1;
+        add_end(sp.t0 + r.s * (sp.t1 - sp.t0), jt, kappa, EndKind::smooth, flat,
+                flat ? "dκ/du and d²κ/du² both vanish (higher-order contact)" : "");
+      }
+    }
+    // Knots: one-sided signs of dκ/du (and one-sided κ for p = 2).
+    auto side_sign = [](const Poly& q, double s, double dir) {
+      const double v = peval(q, s), tiny = 1e-13 * pmagnitude(q);
+      if (std::fabs(v) > tiny) return v > 0 ? 1 : -1;
+      const double d = dir * peval(pderiv(q), s);
+      return d > 0 ? 1 : (d < 0 ? -1 : 0);
+    };
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t jl = (k + n - 1) % n, jr = k;
+      const int sl = side_sign(f[jl], 1.0, -1.0), sr = side_sign(f[jr], 0.0, 1.0);
+      const Jet L = g_.eval_span(jl, 1.0), R = g_.eval_span(jr, 0.0);
+      const double kl = curvature(L), kr = curvature(R);
+      const double u = g_.knot(k);
+      if (p == 2 && std::fabs(kl - kr) > 1e-12 * std::max(std::fabs(kl), std::fabs(kr))) {
+        const bool max_left = kl > kr && sl > 0, max_right = kr > kl && sr < 0;
+        if (max_left && kl > 0) add_end(u, L, kl, EndKind::knot, true, "degree-2 curvature jump at knot");
+        if (max_right && kr > 0) add_end(u, R, kr, EndKind::knot, true, "degree-2 curvature jump at knot");
+        continue;
+      }
+      if (sl > 0 && sr < 0 && kr > 0) add_end(u, R, kr, p <= 3 ? EndKind::knot : EndKind::smooth, false, "");
+    }
+  }
+
+  // ---------------------------------------------------------------- shrinking balls
+  using Foot = DiskFoot;
+  Foot foot_at(double u) const {
+    const Jet jt = g_.eval(u);
+    return {u, jt.c, unit_normal(jt), curvature(jt), -1};
+  }
+  double rho(const Foot& f, V q) const { return tangent_disk_radius(f, q, samples_.tiny2()); }
+  // Refined partner in the basin of sample j: (v, rho).
+  std::pair<double, double> refine_partner(const Foot& f, std::size_t j) const {
+    const double a = su(static_cast<long>(j) - 1), b = su(static_cast<long>(j) + 1);
+    auto fun = [&](double v) { return rho(f, g_.point(v)); };
+    const auto r = brent_min(fun, a, b, samples_[j].u, 1e-11);
+    return {g_.wrap(r.first), r.second};
+  }
+
+  // Partner parameter from the parabola through rho(f, .) at samples j-1, j, j+1 (no curve evaluation).
+  double parabolic_partner(const Foot& f, std::size_t j) const {
+    const long jl = static_cast<long>(j);
+    const double a = su(jl - 1), b = su(jl), c = su(jl + 1);
+    const double fa = samples_.rho(f, samples_.wrap(jl - 1)), fb = samples_.rho(f, j),
+                 fc = samples_.rho(f, samples_.wrap(jl + 1));
+    if (fa >= kBig || fc >= kBig) return g_.wrap(b);
+    const double p = (b - a) * (fb - fc), q = (b - c) * (fb - fa), den = 2 * (p - q);
+    double x = b;
+    if (den != 0) x = b - ((b - a) * p - (b - c) * q) / den;
+    return g_.wrap(std::clamp(x, a, c));
+  }
+
+  void shrinking_balls() {
+    const std::size_t n = samples_.size();
+    // A sample foot's maximal disk: its partner sample, the disk's radius, the refined partner parameter v and the
+    // chord-vs-tangent sine there.
+    struct Disk {
+      Foot foot;
+      std::size_t arg;
+      double radius, v, sine;
+    };
+    auto analyse = [&](std::size_t i, std::size_t hint) {
+      Disk disk{samples_.foot(i), 0, 0, 0, 0};
+      disk.arg = samples_.partner(disk.foot, hint);
+      disk.radius = samples_.rho(disk.foot, disk.arg);
+      disk.v = parabolic_partner(disk.foot, disk.arg);
+      const V d = g_.point(disk.v) - disk.foot.c;
+      const double dl = norm(d);
+      disk.sine = dl > 0 ? dot(d, samples_[i].t) / dl : 0;
+      return disk;
+    };
+    const Disk first = analyse(0, 0);
+    Disk prev = first;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t k = (i + 1) % n;
+      const Disk cur = k == 0 ? first : analyse(k, prev.arg);
+      const bool cont = samples_.same_basin(cur.foot, prev.arg, cur.arg) &&
+                        samples_.same_basin(prev.foot, cur.arg, prev.arg);
+      const double uk = k == 0 ? samples_[0].u + g_.period() : samples_[k].u;
+      if (cont) {
+        const bool both_disks = prev.radius < kBig && cur.radius < kBig;
+        if (both_disks && prev.sine * cur.sine <= 0 && !(std::fabs(prev.sine) > 0.5 && std::fabs(cur.sine) > 0.5)) {
+          if (!try_dc(samples_[i].u, prev.v)) try_dc(samples_[k].u, cur.v);
+        } else if (both_disks && std::fabs(prev.sine) < near_parallel && std::fabs(cur.sine) < near_parallel) {
+          subdivide_distance_critical(samples_[i].u, prev.v, prev.sine, uk, cur.v, cur.sine, prev.arg);
+        }
+      } else {
+        locate_jump(samples_[i].u, uk, prev.arg, cur.arg, 0);
+      }
+      prev = cur;
+    }
+  }
+
+  // Where the chord is nearly perpendicular at both samples (a tube of nearly constant width), a source and a sink
+  // can fall between two samples and cancel in the sign test: look between them at finer spacing.
+  static constexpr double near_parallel = 0.05;
+  static constexpr int subdivisions = 8;
+  void subdivide_distance_critical(double ul, double vl, double gl, double ur, double vr, double gr,
+                                   std::size_t partner_sample) {
+    double u_prev = ul, v_prev = vl, g_prev = gl;
+    for (int m = 1; m <= subdivisions + 1; ++m) {
+      double u = ur, v = vr, g = gr;
+      if (m <= subdivisions) {
+        u = ul + (ur - ul) * m / (subdivisions + 1);
+        const Foot f = foot_at(u);
+        v = refine_partner(f, partner_sample).first;
+        const V d = g_.point(v) - f.c;
+        const V t{f.n[1], -f.n[0]};  // n = rot90(t)
+        g = norm(d) > 0 ? dot(d, t) / norm(d) : 1.0;
+      }
+      if (g_prev * g <= 0 && !try_dc(u_prev, v_prev)) try_dc(u, v);
+      u_prev = u, v_prev = v, g_prev = g;
+    }
+  }
+
+  // Distance-critical points on short branches (feet between two samples) are invisible to the sampled sign
+  // test. Every branch leaving a junction J through the arc between two consecutive feet (x, y) ends at the point
+  // owning the nearest feet x' after x and y' before y inside that arc. The chord-vs-tangent sine
+  // g(x, y) = <C(y) - C(x), T(x)> / |C(y) - C(x)| changes sign an odd number of times along the branch when
+  // the two ends disagree (at an end point g -> +1); then Newton is seeded along the branch.
+  void branch_distance_critical() {
+    struct FootRef {
+      double u;
+      std::size_t point;
+    };
+    const std::vector<Candidate> points = found_;
+    std::vector<FootRef> feet;
+    for (std::size_t i = 0; i < points.size(); ++i)
+      for (double u : points[i].feet) feet.push_back({u, i});
+    std::sort(feet.begin(), feet.end(), [](const FootRef& a, const FootRef& b) { return a.u < b.u; });
+    const double T = g_.period();
+    auto gsine = [&](double x, double y) {
+      const Jet jx = g_.eval(x);
+      const V d = g_.point(y) - jx.c;
+      const double dl = norm(d);
+      return dl > 0 ? dot(d, jx.d1) / (dl * norm(jx.d1)) : 1.0;
+    };
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (points[i].type != PointType::junction) continue;
+      std::vector<double> jf = points[i].feet;
+      std::sort(jf.begin(), jf.end());
+      for (std::size_t k = 0; k < jf.size(); ++k) {
+        const double x = jf[k], y = k + 1 < jf.size() ? jf[k + 1] : jf[0] + T;
+        // Nearest foot of another point after x and before y, in the arc (x, y).
+        const FootRef* first = nullptr;
+        const FootRef* last = nullptr;
+        double first_off = kInf, last_off = kInf;
+        for (const auto& f : feet) {
+          if (f.point == i) continue;
+          double off = f.u - x;
+          off -= T * std::floor(off / T);
+          if (off <= 0 || off >= y - x) continue;
+          if (off < first_off) first_off = off, first = &f;
+          if (y - x - off < last_off) last_off = y - x - off, last = &f;
+        }
+        if (!first || first->point != last->point) continue;
+        const Candidate& other = points[first->point];
+        const double x2 = x + first_off, y2 = y - last_off;
+        // Points of the branch itself: u1 walks the straight path, (u2, r) are projected onto the bitangent locus
+        // C(u1) + r N(u1) = C(u2) + r N(u2) by Newton (the straight path alone can hide a pair of
+        // distance-critical points, or meet g = 0 at the wrong angle).
+        const double r_start = points[i].radius, r_end = other.radius;
+        auto on_branch = [&](double t) -> std::pair<double, double> {
+          const double a = x + t * (x2 - x);
+          double b = y + t * (y2 - y), r = r_start + t * (r_end - r_start);
+          const Jet A = g_.eval(a);
+          const V na = unit_normal(A);
+          for (int it = 0; it < 12; ++it) {
+            const Jet B = g_.eval(b);
+            const V nb = unit_normal(B);
+            const V f = A.c + r * na - B.c - r * nb;
+            const V c_b = (-(1 - r * curvature(B))) * B.d1, c_r = na - nb;
+            const double det = cross(c_b, c_r);
+            if (!(std::fabs(det) > 1e-300)) return {a, y + t * (y2 - y)};
+            const double db = cross(-1.0 * f, c_r) / det, dr = cross(c_b, -1.0 * f) / det;
+            b += std::clamp(db, -0.05 * T, 0.05 * T);
+            r += dr;
+            if (std::fabs(db) < 1e-13 * T) return {a, b};
+          }
+          return {a, y + t * (y2 - y)};
+        };
+        auto g_at = [&](double t) {
+          const auto [a, b] = on_branch(t);
+          return gsine(a, b);
+        };
+        // g vanishes at a distance-critical end, so that end is judged just off it along the medial branch towards
+        // the junction: a further distance-critical point in between flips the sign.
+        auto g_off_distance_critical = [&]() {
+          const Jet A = g_.eval(x2), B = g_.eval(y2);
+          const double r = other.radius;
+          const V a1 = (1 - r * curvature(A)) * A.d1, a2 = (-(1 - r * curvature(B))) * B.d1;
+          const V a3 = unit_normal(A) - unit_normal(B);
+          // Null vector of the 2x3 Jacobian [a1 a2 a3] of C(u1) + r N(u1) - C(u2) - r N(u2), its (u1, u2) part.
+          double du1 = a2[0] * a3[1] - a3[0] * a2[1], du2 = a3[0] * a1[1] - a1[0] * a3[1];
+          if (du1 * (x - x2) + du2 * (y - y2) < 0) du1 = -du1, du2 = -du2;
+          const double m = std::hypot(du1, du2), step = 1e-7 * (std::fabs(x2 - x) + std::fabs(y2 - y));
+          return m > 0 ? gsine(x2 + step * du1 / m, y2 + step * du2 / m) : 0.0;
+        };
+        const bool dc_end = other.type == PointType::distance_critical;
+        const double t_end = dc_end ? 1 - 1e-6 : 1;
+        const double g_start = gsine(x, y);
+        const double g_end = other.type == PointType::end ? 1.0 : dc_end ? g_off_distance_critical() : g_at(1);
+        // Every sign change of g along the branch is a distance-critical point (a pair cancels in the ends' signs,
+        // so the whole branch is scanned), densest at both ends.
+        static const double ts[] = {0,    1e-5, 1e-4, 1e-3, 1e-2, 0.03, 0.06, 0.1,   0.15,   0.2,    0.25, 0.3, 0.35,
+                                    0.4,  0.45, 0.5,  0.55, 0.6,  0.65, 0.7,  0.75,  0.8,    0.85,   0.9,  0.94, 0.97,
+                                    0.99, 0.999, 0.9999, 0.99999, 1};
+        const std::size_t before = found_.size();
+        double t_prev = ts[0], g_prev = g_start;
+        for (std::size_t q = 1; q < std::size(ts) && t_prev < t_end; ++q) {
+          const double t_next = std::min(ts[q], t_end), g_next = t_next == t_end ? g_end : g_at(t_next);
+          if (g_prev * g_next <= 0) {
+            double lo = t_prev, hi = t_next, g_lo = g_prev;
+            for (int it = 0; it < 40; ++it) {
+              const double mid = 0.5 * (lo + hi), g_mid = g_at(mid);
+              if (g_mid * g_lo <= 0) hi = mid;
+              else lo = mid, g_lo = g_mid;
+            }
+            const auto [a, b] = on_branch(0.5 * (lo + hi));
+            try_dc(a, b);  // may converge to a known point instead: then go on
+          }
+          t_prev = t_next, g_prev = g_next;
+        }
+        // When the ends' signs say one is hidden and the scan missed it, seed Newton along the branch, densest at
+        // the junction, where hidden distance-critical points have been seen.
+        if (g_start * g_end <= 0)
+          for (double t : {1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.25, 0.5, 0.75, 0.9})
+            if (found_.size() == before) {
+              const auto [a, b] = on_branch(t);
+              try_dc(a, b);
+            }
+      }
+    }
+  }
+
+  // A partner jump in (ul, ur): the left basin contains sample jl, the right one jr.
+  void locate_jump(double ul, double ur, std::size_t jl, std::size_t jr, int depth) {
+    while (depth < opt_.junction_bisections) {
+      const double um = 0.5 * (ul + ur);
+      const Foot fm = foot_at(um);
+      ++depth;
+      // The global partner at every step: a third basin winning inside the interval means two jumps (two junctions).
+      const std::size_t jm = samples_.partner(fm, jl);
+      const bool from_left = samples_.same_basin(fm, jl, jm), from_right = samples_.same_basin(fm, jr, jm);
+      if (from_left && !from_right) {
+        ul = um, jl = samples_.walk(fm, jl);
+      } else if (from_right && !from_left) {
+        ur = um, jr = samples_.walk(fm, jr);
+      } else if (!from_left && !from_right) {
+        locate_jump(ul, um, jl, jm, depth);
+        locate_jump(um, ur, jm, jr, depth);
+        return;
+      } else {
+        break;  // both basins merged: no clean jump here
+      }
+    }
+    const double um = 0.5 * (ul + ur);
+    const Foot fm = foot_at(um);
+    const std::size_t a = samples_.walk(fm, jl), b = samples_.walk(fm, jr);
+    if (a == b) return;
+    const auto [va, ra] = refine_partner(fm, a);
+    const auto [vb, rb] = refine_partner(fm, b);
+    if (ra >= kBig || rb >= kBig) return;
+    try_junction(um, va, vb, 0.5 * (ra + rb));
+  }
+
+  // ---------------------------------------------------------------- Newton
+  bool try_dc(double a, double b) {
+    for (int it = 0; it < 40; ++it) {
+      const Jet A = g_.eval(a), B = g_.eval(b);
+      const V D = A.c - B.c;
+      const std::array<double, 2> F{dot(D, A.d1), dot(D, B.d1)};
+      const std::array<std::array<double, 2>, 2> J{{{dot(A.d1, A.d1) + dot(D, A.d2), -dot(B.d1, A.d1)},
+                                                    {dot(A.d1, B.d1), -dot(B.d1, B.d1) + dot(D, B.d2)}}};
+      std::array<double, 2> dx{};
+      if (!solve_linear<2>(J, {-F[0], -F[1]}, dx)) return false;
+      const double lim = 0.25 * g_.period();
+      const double m = std::max(std::fabs(dx[0]), std::fabs(dx[1]));
+      if (m > lim) dx = {dx[0] * lim / m, dx[1] * lim / m};
+      a += dx[0], b += dx[1];
+      if (m < 1e-15 * g_.period()) break;
+    }
+    a = g_.wrap(a), b = g_.wrap(b);
+    const Jet A = g_.eval(a), B = g_.eval(b);
+    const V D = A.c - B.c;
+    const double dl = norm(D);
+    if (dl < 1e-8 * diag_ || std::fabs(g_.cyclic_diff(a, b)) < 1e-9 * g_.period()) return false;
+    if (std::fabs(dot(D, A.d1)) > 1e-12 * dl * norm(A.d1) || std::fabs(dot(D, B.d1)) > 1e-12 * dl * norm(B.d1))
+      return false;
+    const double r = 0.5 * dl;
+    const V c = 0.5 * (A.c + B.c);
+    // Inside: the center lies on the inward side of both feet.
+    if (dot(c - A.c, unit_normal(A)) <= 0 || dot(c - B.c, unit_normal(B)) <= 0) return false;
+    const double k1 = curvature(A), k2 = curvature(B);
+    const double S = k1 / (1 - r * k1) + k2 / (1 - r * k2);
+    Candidate cand{PointType::distance_critical, std::nullopt, c, r, {a, b}, false, "", S};
+    if (!std::isfinite(S) || std::fabs(S) * r < 1e-9) {
+      cand.degenerate = true;
+      cand.reason = "radius is stationary to second order along the medial axis (role undecided)";
+    }
+    return add(std::move(cand));
+  }
+
+  bool try_junction(double u1, double u2, double u3, double r) {
+    for (int it = 0; it < 40; ++it) {
+      const Jet J1 = g_.eval(u1), J2 = g_.eval(u2), J3 = g_.eval(u3);
+      const V n1 = unit_normal(J1), n2 = unit_normal(J2), n3 = unit_normal(J3);
+      const V c1 = J1.c + r * n1, c2 = J2.c + r * n2, c3 = J3.c + r * n3;
+      const V e1 = c1 - c2, e2 = c1 - c3;
+      // d/du (C + r N) = C' (1 - r κ).
+      const double k1 = curvature(J1), k2 = curvature(J2), k3 = curvature(J3);
+      const V a1 = (1 - r * k1) * J1.d1, a2 = (1 - r * k2) * J2.d1, a3 = (1 - r * k3) * J3.d1;
+      const V dn12 = n1 - n2, dn13 = n1 - n3;
+      std::array<std::array<double, 4>, 4> M{{{a1[0], -a2[0], 0, dn12[0]},
+                                              {a1[1], -a2[1], 0, dn12[1]},
+                                              {a1[0], 0, -a3[0], dn13[0]},
+                                              {a1[1], 0, -a3[1], dn13[1]}}};
+      std::array<double, 4> dx{};
+      if (!solve_linear<4>(M, {-e1[0], -e1[1], -e2[0], -e2[1]}, dx)) return false;
+      const double lim = 0.25 * g_.period();
+      double m = std::max({std::fabs(dx[0]), std::fabs(dx[1]), std::fabs(dx[2])});
+      if (m > lim) {
+        for (auto& x : dx) x *= lim / m;
+        m = lim;
+      }
+      u1 += dx[0], u2 += dx[1], u3 += dx[2], r += dx[3];
+      if (m < 1e-15 * g_.period() && std::fabs(dx[3]) < 1e-15 * diag_) break;
+    }
+    u1 = g_.wrap(u1), u2 = g_.wrap(u2), u3 = g_.wrap(u3);
+    if (!(r > 0) || !std::isfinite(r)) return false;
+    const Jet J1 = g_.eval(u1), J2 = g_.eval(u2), J3 = g_.eval(u3);
+    const V c1 = J1.c + r * unit_normal(J1), c2 = J2.c + r * unit_normal(J2), c3 = J3.c + r * unit_normal(J3);
+    if (norm(c1 - c2) > 1e-12 * diag_ || norm(c1 - c3) > 1e-12 * diag_) return false;
+    const double sep = 1e-7 * diag_;
+    if (norm(J1.c - J2.c) < sep || norm(J1.c - J3.c) < sep || norm(J2.c - J3.c) < sep) return false;
+    const V c = (1.0 / 3) * (c1 + c2 + c3);
+    return add({PointType::junction, std::nullopt, c, r, {u1, u2, u3}, false, ""});
+  }
+};
+
+MedialResult solve_ccw(const BSplineCurve<double>& curve, const FastOptions& options, double diagonal) {
+  Solver solver(curve, options, diagonal);
+  std::vector<Candidate> cands = solver.run();
+  Geometry g(curve);
+  MedialResult result;
+  result.mode = "fast";
+  result.diagonal = diagonal;
+  for (std::size_t i = 0; i < cands.size(); ++i) {
+    const auto& c = cands[i];
+    TransitionPoint p;
+    p.type = c.type;
+    p.kind = c.kind;
+    if (c.type == PointType::distance_critical) p.role = c.role_s > 0 ? Role::sink : Role::source;
+    p.center = c.center;
+    p.radius = c.radius;
+    for (double u : c.feet) p.feet.push_back({u, g.point(u)});
+    p.status = c.degenerate ? Status::degenerate : Status::converged;  // only the exact path certifies
+    p.reason = c.reason;
+    result.points.push_back(std::move(p));
+  }
+  return result;
+}
+
+}  // namespace
+
+MedialResult solve_fast(const BSplineCurve<double>& curve, const FastOptions& options) {
+  const double diagonal = control_diagonal(curve);
+  const Geometry g(curve);
+  MedialResult result;
+  if (signed_area(g) < 0) {
+    result = solve_ccw(reversed_curve(curve), options, diagonal);
+    result.reversed = true;
+    const double a = curve.knots.front() + curve.knots.back();
+    for (auto& p : result.points)
+      for (auto& f : p.feet) f.u = g.wrap(a - f.u);
+  } else {
+    result = solve_ccw(curve, options, diagonal);
+  }
+  canonicalize(result);
+  return result;
+}
+
+// The medial axis of a region bounded by one simple curve is a tree; with degree-3 junctions it has exactly two more
+// ends than junctions. A fast result without degenerate points that breaks this has missed or added points (features
+// below the sampling or double precision: a sliver 1e-8 of its size thin gives no point at all); say so.
+void note_broken_tree_count(MedialResult& result) {
+  long ends = 0, junctions = 0;
+  for (const auto& p : result.points) {
+    if (p.status == Status::degenerate) return;
+    ends += p.type == PointType::end;
+    junctions += p.type == PointType::junction;
+  }
+  if (ends - junctions == 2) return;
+  result.notes.push_back("incomplete: " + std::to_string(ends) + " end points and " + std::to_string(junctions) +
+                         " junctions, but the medial tree of a simple closed curve has two more ends than junctions: "
+                         "the fast path missed or added points (features below its resolution); --mode exact decides");
+}
+
+void require_fast_representable(const LoadedCurve& curve) {
+  // Results are written in input coordinates as doubles: their resolution there is an ulp of the curve's offset from
+  // the origin, which must stay well below the checker's tolerances (1e-9 x diagonal by default).
+  const double ratio = curve.frame.offset_ratio();
+  if (ratio > max_fast_offset_ratio) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%.3g times its size from the origin: double precision cannot resolve its "
+                  "transition points there (--mode exact can)", ratio);
+    throw InputError(curve.origin + ": the curve lies " + buf);
+  }
+  if (to_double(curve.frame.scale) < min_fast_size) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%.3g): its results would be subnormal doubles (--mode exact can)",
+                  to_double(curve.frame.scale));
+    throw InputError(curve.origin + ": the curve is below double precision's normal range (size " + buf);
+  }
+}
+
+MedialResult solve_fast(const LoadedCurve& curve, const FastOptions& options) {
+  require_fast_representable(curve);
+  // Solved in the unit frame (see unit_frame.hpp): the same doubles whatever the curve's position and size.
+  const LoadedCurve unit = curve.unit_view();
+  MedialResult result = solve_fast(unit.fast, options);  // unit.fast is counter-clockwise
+  if (curve.reversed) {
+    const double a = to_double(unit.reversal_sum);
+    const double t0 = unit.fast.knots.front(), tn = unit.fast.knots.back();
+    for (auto& p : result.points)
+      for (auto& f : p.feet) {
+        f.u = a - f.u;  // input parameter; kept in [t_0, t_n)
+        if (f.u >= tn) f.u -= tn - t0;
+        if (f.u < t0) f.u += tn - t0;
+      }
+  }
+  result = curve.frame.to_input(result);
+  result.reversed = curve.reversed;
+  result.diagonal = curve.diagonal;
+  canonicalize(result);
+  note_broken_tree_count(result);
+  return result;
+}
+
+}  // namespace gsm

@@ -1,0 +1,344 @@
+#include "robust/medial/medial_trace.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+
+#include "robust/medial/curve_eval.hpp"
+
+namespace gsm {
+
+namespace {
+
+using V = std::array<double, 2>;
+V operator+(V a, V b) { return {a[0] + b[0], a[1] + b[1]}; }
+V operator-(V a, V b) { return {a[0] - b[0], a[1] - b[1]}; }
+V operator*(double s, V a) { return {s * a[0], s * a[1]}; }
+double dot(V a, V b) { return a[0] * b[0] + a[1] * b[1]; }
+double cross(V a, V b) { return a[0] * b[1] - a[1] * b[0]; }
+double norm(V a) { return std::hypot(a[0], a[1]); }
+
+using X = std::array<double, 3>;  // u1, u2, r
+
+struct Local {
+  V c1, c2, n1, n2;  // curve points and inward unit normals at the feet
+  V a1, a2, a3;      // columns of dF/d(u1, u2, r)
+  V f;               // F
+  V center;
+};
+
+class Tracer {
+ public:
+  Tracer(const BSplineCurve<double>& ccw, const MedialResult& points, std::vector<std::vector<double>> ccw_feet,
+         double diagonal, const TraceOptions& options)
+      : eval_(ccw), points_(points), diagonal_(diagonal), options_(options), feet_(std::move(ccw_feet)) {
+    // Dense boundary samples for the inscribed-disk check that catches a junction passed unnoticed.
+    for (std::size_t k = 0; k + 1 < ccw.knots.size(); ++k) min_span_ = std::min(min_span_, ccw.knots[k + 1] - ccw.knots[k]);
+    const int n = static_cast<int>(ccw.span_count()) * 48;
+    for (int k = 0; k < n; ++k) samples_.push_back(eval_.jet(eval_.t0() + eval_.period() * k / n).p);
+  }
+
+  Local local(const X& x) const {
+    Local l;
+    const CurveJet j1 = eval_.jet(x[0]), j2 = eval_.jet(x[1]);
+    const double s1 = norm(j1.d1), s2 = norm(j2.d1);
+    const V t1 = (1 / s1) * j1.d1, t2 = (1 / s2) * j2.d1;
+    const double k1 = cross(j1.d1, j1.d2) / (s1 * s1 * s1), k2 = cross(j2.d1, j2.d2) / (s2 * s2 * s2);
+    l.c1 = j1.p;
+    l.c2 = j2.p;
+    l.n1 = {-t1[1], t1[0]};
+    l.n2 = {-t2[1], t2[0]};
+    l.a1 = (s1 * (1 - x[2] * k1)) * t1;
+    l.a2 = (-s2 * (1 - x[2] * k2)) * t2;
+    l.a3 = l.n1 - l.n2;
+    l.center = l.c1 + x[2] * l.n1;
+    l.f = l.center - (l.c2 + x[2] * l.n2);
+    return l;
+  }
+
+  static X tangent(const Local& l) {
+    // Null vector of the 2x3 Jacobian: the cross product of its rows.
+    const std::array<double, 3> rx{l.a1[0], l.a2[0], l.a3[0]}, ry{l.a1[1], l.a2[1], l.a3[1]};
+    X t{rx[1] * ry[2] - rx[2] * ry[1], rx[2] * ry[0] - rx[0] * ry[2], rx[0] * ry[1] - rx[1] * ry[0]};
+    const double m = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+    return {t[0] / m, t[1] / m, t[2] / m};
+  }
+
+  // Newton on F = 0 with the pseudo-arclength condition t . (x - pred) = 0.
+  std::optional<X> correct(X x, const X& t) const {
+    const X pred = x;
+    for (int it = 0; it < 12; ++it) {
+      const Local l = local(x);
+      const double g = t[0] * (x[0] - pred[0]) + t[1] * (x[1] - pred[1]) + t[2] * (x[2] - pred[2]);
+      const double A[3][3] = {{l.a1[0], l.a2[0], l.a3[0]}, {l.a1[1], l.a2[1], l.a3[1]}, {t[0], t[1], t[2]}};
+      const double b[3] = {-l.f[0], -l.f[1], -g};
+      const double det = A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) -
+                         A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
+                         A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]);
+      if (!(std::abs(det) > 1e-300)) return std::nullopt;
+      X d{};
+      for (int c = 0; c < 3; ++c) {
+        double M[3][3];
+        for (int r = 0; r < 3; ++r)
+          for (int k = 0; k < 3; ++k) M[r][k] = k == c ? b[r] : A[r][k];
+        d[c] = (M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+                M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0])) /
+               det;
+      }
+      for (int c = 0; c < 3; ++c) x[c] += d[c];
+      if (!(std::abs(x[2]) < 1e3 * diagonal_)) return std::nullopt;
+      if (norm(local(x).f) < 1e-12 * diagonal_ && std::abs(d[0]) + std::abs(d[1]) < 1e-10 * eval_.period()) return x;
+    }
+    const Local l = local(x);
+    if (norm(l.f) < 1e-10 * diagonal_) return x;
+    return std::nullopt;
+  }
+
+  double cyclic(double a, double b) const {
+    const double d = std::fmod(std::abs(a - b), eval_.period());
+    return std::min(d, eval_.period() - d);
+  }
+
+  // No boundary sample strictly inside the disk, away from its two feet.
+  bool inscribed(const X& x, const Local& l) const {
+    const double r = std::abs(x[2]);
+    for (const V& q : samples_)
+      if (norm(q - l.center) < r - 1e-6 * diagonal_ && norm(q - l.c1) > 1e-3 * diagonal_ && norm(q - l.c2) > 1e-3 * diagonal_)
+        return false;
+    return true;
+  }
+
+  // The transition point a branch in state x, moving along t, is heading into: its feet all near the two current
+  // feet. Returns its index, or -1.
+  // The start itself never counts: the medial axis is a tree, no curve returns to where it began.
+  int arrival(const X& x, const Local& l, std::size_t start, double step, double foot_tolerance) const {
+    int best = -1;
+    double best_distance = 3 * step;
+    for (std::size_t i = 0; i < points_.points.size(); ++i) {
+      if (i == start) continue;
+      const double d = norm(l.center - V{points_.points[i].center[0], points_.points[i].center[1]});
+      if (d >= best_distance) continue;
+      bool feet_match = true;
+      for (double u : {x[0], x[1]}) {
+        double nearest = 1e300;
+        for (double f : point_feet(i)) nearest = std::min(nearest, cyclic(u, f));
+        feet_match = feet_match && nearest < foot_tolerance;
+      }
+      if (feet_match) {
+        best = static_cast<int>(i);
+        best_distance = d;
+      }
+    }
+    return best;
+  }
+
+  const std::vector<double>& point_feet(std::size_t i) const { return feet_[i]; }
+
+  struct Branch {
+    X x, t;
+  };
+
+  // Initial states of the branches leaving point i.
+  std::vector<Branch> branches(std::size_t i) const {
+    const auto us = point_feet(i);
+    const auto& p = points_.points[i];
+    std::vector<Branch> out;
+    const V center{p.center[0], p.center[1]};
+    if (us.size() == 1) {
+      // End point: step off the osculating disk to a bitangent with feet either side of the foot.
+      const double f = us[0];
+      for (double delta = 1e-3 * min_span_; delta > 1e-9 * min_span_; delta /= 4) {
+        X x{f - delta, f + delta, p.radius};
+        // Solve for (u2, r) with u1 fixed: Newton on the 2x2 system.
+        bool ok = false;
+        for (int it = 0; it < 30; ++it) {
+          const Local l = local(x);
+          const double det = cross(l.a2, l.a3);
+          if (!(std::abs(det) > 1e-300)) break;
+          // a2 du2 + a3 dr = -f, by Cramer's rule.
+          x[1] += cross(-1.0 * l.f, l.a3) / det;
+          x[2] += cross(l.a2, -1.0 * l.f) / det;
+          const Local now = local(x);
+          // Relative to the chord: near the end point F itself is tiny before Newton has done anything.
+          if (norm(now.f) < 1e-11 * norm(now.c1 - now.c2) && std::abs(cross(l.a2, -1.0 * l.f) / det) < 1e-12 * diagonal_) {
+            ok = true;
+            break;
+          }
+        }
+        if (!ok || !(x[1] > f) || !(x[2] > 0)) continue;
+        X t = tangent(local(x));
+        if (t[1] - t[0] < 0) t = {-t[0], -t[1], -t[2]};
+        out.push_back({x, t});
+        break;
+      }
+      return out;
+    }
+    // Distance-critical point or junction: one branch per pair of cyclically consecutive feet (both ways for 2 feet).
+    std::vector<double> sorted = us;
+    std::sort(sorted.begin(), sorted.end());
+    const std::size_t m = sorted.size();
+    for (std::size_t k = 0; k < (m == 2 ? 1 : m); ++k) {
+      const X x{sorted[k], sorted[(k + 1) % m], p.radius};
+      const Local l = local(x);
+      const X t = tangent(l);
+      if (m == 2) {
+        out.push_back({x, t});
+        out.push_back({x, {-t[0], -t[1], -t[2]}});
+        continue;
+      }
+      // Leave the junction so that the remaining feet come off the disk.
+      const V dc = t[0] * l.a1 + t[2] * l.n1;
+      double away = 0;
+      for (std::size_t q = 0; q < m; ++q) {
+        if (q == k || q == (k + 1) % m) continue;
+        const V c3 = eval_.jet(sorted[q]).p;
+        away += dot((1 / norm(center - c3)) * (center - c3), dc) - t[2];
+      }
+      out.push_back({x, away > 0 ? t : X{-t[0], -t[1], -t[2]}});
+    }
+    return out;
+  }
+
+  struct Outcome {
+    int to = -1;
+    std::vector<std::array<double, 5>> samples;  // ccw feet
+    std::string problem;
+  };
+
+  Outcome run(std::size_t start, Branch b) const {
+    Outcome out;
+    const auto& p0 = points_.points[start];
+    auto push = [&](const X& x, const V& c) { out.samples.push_back({c[0], c[1], x[2], x[0], x[1]}); };
+    push(b.x, {p0.center[0], p0.center[1]});
+    double h = options_.step * diagonal_;
+    X x = b.x, t = b.t;
+    int candidate = -1;
+    double candidate_distance = 1e300;
+    for (int step = 0; step < options_.max_steps; ++step) {
+      const Local l0 = local(x);
+      const V dc = t[0] * l0.a1 + t[2] * l0.n1;
+      const double speed = std::max(norm(dc), 1e-12);
+      // Never step past a transition point: short edges between close junctions must be resolved.
+      double nearest = 1e300;
+      for (std::size_t i = 0; i < points_.points.size(); ++i)
+        if (i != start)
+          nearest = std::min(nearest, norm(l0.center - V{points_.points[i].center[0], points_.points[i].center[1]}));
+      double alpha = std::min(h, std::max(0.3 * nearest, options_.min_step * diagonal_)) / speed;
+      // Near an end point the center barely moves while the feet race apart: bound the feet's step too.
+      alpha = std::min(alpha, 0.05 * min_span_ / std::max(std::abs(t[0]) + std::abs(t[1]), 1e-12));
+      const X pred{x[0] + alpha * t[0], x[1] + alpha * t[1], x[2] + alpha * t[2]};
+      const auto next = correct(pred, t);
+      if (!next || (*next)[2] <= 0) {
+        h /= 2;
+        if (h < options_.min_step * diagonal_) {
+          // Near an end point the bitangent locus folds: arriving feet close together end the branch there.
+          const int end = arrival(x, l0, start, 100 * options_.step * diagonal_, 0.01 * eval_.period());
+          if (end >= 0 && points_.points[end].type == PointType::end) return finish(out, end);
+          out.problem = "the corrector failed";
+          return out;
+        }
+        continue;
+      }
+      X tn = tangent(local(*next));
+      if (tn[0] * t[0] + tn[1] * t[1] + tn[2] * t[2] < 0) tn = {-tn[0], -tn[1], -tn[2]};
+      const X previous = x;
+      x = *next;
+      t = tn;
+      const Local l = local(x);
+      push(x, l.center);
+      h = std::min(h * 1.5, options_.step * diagonal_);
+      // Arrival: the distance to a matching point reaches its minimum.
+      const double moved = std::max(norm(l.center - l0.center), 1e-9 * diagonal_);
+      const double foot_moved = std::abs(x[0] - previous[0]) + std::abs(x[1] - previous[1]);
+      const int at = arrival(x, l, start, moved, std::min(4 * foot_moved, 0.05 * min_span_) + 1e-9 * eval_.period());
+      if (at >= 0) {
+        const double d = norm(l.center - V{points_.points[at].center[0], points_.points[at].center[1]});
+        if (at == candidate && d > candidate_distance) return finish(out, at);
+        candidate = at;
+        candidate_distance = d;
+      } else if (candidate >= 0) {
+        return finish(out, candidate);
+      }
+      if (step % 8 == 0 && !inscribed(x, l)) {
+        out.problem = "the disk stopped being inscribed near (" + std::to_string(l.center[0]) + ", " +
+                      std::to_string(l.center[1]) + ") with no transition point there";
+        return out;
+      }
+    }
+    out.problem = "no transition point reached within the step limit";
+    return out;
+  }
+
+  Outcome finish(Outcome out, int at) const {
+    // Drop the samples past the closest approach and end exactly on the point.
+    const V c{points_.points[at].center[0], points_.points[at].center[1]};
+    while (out.samples.size() > 2) {
+      const auto& last = out.samples.back();
+      const auto& prev = out.samples[out.samples.size() - 2];
+      if (norm(V{last[0], last[1]} - c) < norm(V{prev[0], prev[1]} - c)) break;
+      out.samples.pop_back();
+    }
+    const auto& last = out.samples.back();
+    out.samples.push_back({c[0], c[1], points_.points[at].radius, last[3], last[4]});
+    out.to = at;
+    return out;
+  }
+
+ private:
+  CurveEvaluator eval_;
+  const MedialResult& points_;
+  double diagonal_;
+  TraceOptions options_;
+  std::vector<std::vector<double>> feet_;  // per point, its feet in the ccw curve's parameter
+  std::vector<V> samples_;
+  double min_span_ = 1e300;
+};
+
+}  // namespace
+
+TraceReport trace_medial_edges(const LoadedCurve& curve, MedialResult& result, const TraceOptions& options) {
+  const double a = to_double(curve.reversal_sum);
+  auto to_ccw = [&](double u) { return curve.reversed ? a - u : u; };
+  std::vector<std::vector<double>> feet(result.points.size());
+  for (std::size_t i = 0; i < result.points.size(); ++i)
+    for (const auto& f : result.points[i].feet) feet[i].push_back(to_ccw(f.u));
+  const Tracer tracer(curve.fast, result, feet, curve.diagonal, options);
+  CurveEvaluator eval(curve.fast);
+
+  TraceReport report;
+  std::map<std::pair<std::size_t, std::size_t>, MedialEdge> edges;
+  for (std::size_t i = 0; i < result.points.size(); ++i) {
+    const auto starts = tracer.branches(i);
+    // One branch per foot: 1 at an end point, 2 at a distance-critical point, 3 (or more) at a junction.
+    const std::size_t expected = result.points[i].feet.size();
+    for (std::size_t missing = starts.size(); missing < expected; ++missing) {
+      ++report.branches;
+      report.lost.push_back("a branch of " + result.points[i].id + ": no bitangent disk found to leave it by");
+    }
+    for (const auto& branch : starts) {
+      ++report.branches;
+      const auto outcome = tracer.run(i, branch);
+      if (outcome.to < 0) {
+        report.lost.push_back("a branch of " + result.points[i].id + ": " + outcome.problem);
+        continue;
+      }
+      ++report.arrived;
+      const std::size_t j = static_cast<std::size_t>(outcome.to);
+      const auto key = std::make_pair(std::min(i, j), std::max(i, j));
+      if (edges.count(key)) continue;  // the same medial curve traced from its other end
+      MedialEdge e{result.points[i].id, result.points[j].id, {}};
+      for (auto s : outcome.samples) {
+        s[3] = to_ccw(eval.wrap(s[3]));
+        s[4] = to_ccw(eval.wrap(s[4]));
+        e.samples.push_back(s);
+      }
+      edges[key] = std::move(e);
+    }
+  }
+  result.edges.clear();
+  for (auto& [key, e] : edges) result.edges.push_back(std::move(e));
+  return report;
+}
+
+}  // namespace gsm

@@ -1,0 +1,218 @@
+#include "robust/medial/midstructure.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "reference/core/bspline_spans.hpp"
+#include "reference/core/input_error.hpp"
+
+namespace gsm {
+
+namespace {
+
+using Samples = std::vector<std::array<double, 5>>;
+
+double polyline_length(const Samples& s) {
+  double l = 0;
+  for (std::size_t i = 1; i < s.size(); ++i) l += std::hypot(s[i][0] - s[i - 1][0], s[i][1] - s[i - 1][1]);
+  return l;
+}
+
+struct Graph {
+  std::vector<MidNode> nodes;
+  std::vector<bool> alive_node;
+  std::vector<MidEdge> edges;
+  std::vector<std::pair<std::size_t, std::size_t>> ends;  // node indices of each edge
+  std::vector<bool> alive_edge;
+
+  std::vector<std::size_t> incident(std::size_t node) const {
+    std::vector<std::size_t> out;
+    for (std::size_t e = 0; e < edges.size(); ++e)
+      if (alive_edge[e] && (ends[e].first == node || ends[e].second == node)) out.push_back(e);
+    return out;
+  }
+  // Samples of edge e oriented to start at `node`.
+  Samples oriented(std::size_t e, std::size_t node) const {
+    Samples s = edges[e].samples;
+    if (ends[e].first != node) std::reverse(s.begin(), s.end());
+    return s;
+  }
+  std::size_t other(std::size_t e, std::size_t node) const { return ends[e].first == node ? ends[e].second : ends[e].first; }
+  void add_edge(std::size_t a, std::size_t b, Samples s) {
+    MidEdge e;
+    e.length = polyline_length(s);
+    e.samples = std::move(s);
+    edges.push_back(std::move(e));
+    ends.push_back({a, b});
+    alive_edge.push_back(true);
+  }
+
+  // Replaces every node of degree 2 by the concatenation of its two edges.
+  void merge_degree_two() {
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (std::size_t n = 0; n < nodes.size(); ++n) {
+        if (!alive_node[n]) continue;
+        const auto inc = incident(n);
+        if (inc.size() != 2 || other(inc[0], n) == n) continue;
+        const std::size_t a = other(inc[0], n), b = other(inc[1], n);
+        Samples s = oriented(inc[0], a);
+        const Samples tail = oriented(inc[1], n);
+        s.insert(s.end(), tail.begin() + (tail.empty() ? 0 : 1), tail.end());
+        alive_edge[inc[0]] = alive_edge[inc[1]] = false;
+        alive_node[n] = false;
+        add_edge(a, b, std::move(s));
+        changed = true;
+      }
+    }
+  }
+};
+
+}  // namespace
+
+MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, const Vec2& centroid,
+                                   double centroid_radius) {
+  if (result.points.size() > 1 && result.edges.empty())
+    throw InputError("medial result has no edges: the mid-structure needs traced medial curves");
+  Graph g;
+  std::map<std::string, std::size_t> index;
+  for (const auto& p : result.points) {
+    index[p.id] = g.nodes.size();
+    g.nodes.push_back({p.id, p.type == PointType::end ? "end" : "junction", p.center, p.radius, p.feet, {p.id}});
+    g.alive_node.push_back(true);
+  }
+  for (const auto& e : result.edges) {
+    const auto a = index.find(e.from), b = index.find(e.to);
+    if (a == index.end() || b == index.end()) throw InputError("medial edge " + e.from + "-" + e.to + " names an unknown point");
+    g.add_edge(a->second, b->second, e.samples);
+  }
+  g.merge_degree_two();
+
+  auto all_short = [&] {
+    for (std::size_t e = 0; e < g.edges.size(); ++e)
+      if (g.alive_edge[e] && g.edges[e].length >= epsilon) return false;
+    return true;
+  };
+  bool to_centroid = all_short();
+  while (!to_centroid) {
+    std::size_t shortest = g.edges.size();
+    for (std::size_t e = 0; e < g.edges.size(); ++e)
+      if (g.alive_edge[e] && g.edges[e].length < epsilon &&
+          (shortest == g.edges.size() || g.edges[e].length < g.edges[shortest].length))
+        shortest = e;
+    if (shortest == g.edges.size()) break;
+    const auto [a, b] = g.ends[shortest];
+    const bool a_leaf = g.incident(a).size() == 1, b_leaf = g.incident(b).size() == 1;
+    if (a_leaf && b_leaf) {
+      to_centroid = true;  // one short edge is all that is left
+      break;
+    }
+    g.alive_edge[shortest] = false;
+    if (a_leaf || b_leaf) {
+      g.alive_node[a_leaf ? a : b] = false;
+    } else {
+      // Contract: the merged node sits at the middle sample and keeps the feet of both.
+      const Samples& s = g.edges[shortest].samples;
+      MidNode& keep = g.nodes[a];
+      const MidNode& gone = g.nodes[b];
+      if (!s.empty()) {
+        const auto& mid = s[s.size() / 2];
+        keep.center = {mid[0], mid[1]};
+        keep.radius = mid[2];
+      }
+      keep.feet.insert(keep.feet.end(), gone.feet.begin(), gone.feet.end());
+      keep.merged.insert(keep.merged.end(), gone.merged.begin(), gone.merged.end());
+      for (std::size_t e = 0; e < g.edges.size(); ++e)
+        if (g.alive_edge[e]) {
+          if (g.ends[e].first == b) g.ends[e].first = a;
+          if (g.ends[e].second == b) g.ends[e].second = a;
+        }
+      g.alive_node[b] = false;
+    }
+    g.merge_degree_two();
+  }
+
+  MidStructure m;
+  m.epsilon = epsilon;
+  m.mode = result.mode;
+  if (to_centroid || result.points.size() <= 1) {
+    MidNode c{"N0", "centroid", centroid, centroid_radius, {}, {}};
+    for (const auto& p : result.points) {
+      c.feet.insert(c.feet.end(), p.feet.begin(), p.feet.end());
+      c.merged.push_back(p.id);
+    }
+    m.nodes.push_back(std::move(c));
+    return m;
+  }
+  std::map<std::size_t, std::string> names;
+  for (std::size_t n = 0; n < g.nodes.size(); ++n) {
+    if (!g.alive_node[n]) continue;
+    MidNode node = g.nodes[n];
+    node.type = g.incident(n).size() == 1 ? "end" : "junction";
+    node.id = "N" + std::to_string(m.nodes.size());
+    std::sort(node.feet.begin(), node.feet.end(), [](const Foot& x, const Foot& y) { return x.u < y.u; });
+    names[n] = node.id;
+    m.nodes.push_back(std::move(node));
+  }
+  for (std::size_t e = 0; e < g.edges.size(); ++e) {
+    if (!g.alive_edge[e]) continue;
+    MidEdge edge = g.edges[e];
+    edge.from = names.at(g.ends[e].first);
+    edge.to = names.at(g.ends[e].second);
+    m.edges.push_back(std::move(edge));
+  }
+  return m;
+}
+
+Vec2 region_centroid(const BSplineCurve<double>& curve) {
+  // Green: A = 1/2 ∮ x dy - y dx, Cx = 1/(2A) ∮ x^2 dy, Cy = -1/(2A) ∮ y^2 dx; Gauss-Legendre (5 points) is exact
+  // for these polynomial integrands up to degree 9, i.e. p <= 3, and accurate beyond.
+  static const double nodes[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640};
+  static const double weights[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665,
+                                    0.2369268850561891};
+  double area2 = 0, mx = 0, my = 0;
+  for (const auto& span : power_spans(curve)) {
+    for (int q = 0; q < 5; ++q) {
+      const double s = 0.5 * (nodes[q] + 1), w = 0.5 * weights[q];
+      double x = 0, y = 0, dx = 0, dy = 0;
+      for (int k = static_cast<int>(span.coeff[0].size()) - 1; k >= 0; --k) {
+        x = x * s + span.coeff[0][k];
+        y = y * s + span.coeff[1][k];
+        if (k > 0) {
+          dx = dx * s + k * span.coeff[0][k];
+          dy = dy * s + k * span.coeff[1][k];
+        }
+      }
+      area2 += w * (x * dy - y * dx);
+      mx += w * x * x * dy;
+      my -= w * y * y * dx;
+    }
+  }
+  return {mx / area2, my / area2};
+}
+
+std::string to_json_text(const MidStructure& m) {
+  nlohmann::ordered_json j;
+  j["schema"] = "gsm.midstructure/1";
+  j["mode"] = m.mode;
+  j["epsilon"] = m.epsilon;
+  j["nodes"] = nlohmann::ordered_json::array();
+  for (const auto& n : m.nodes) {
+    nlohmann::ordered_json feet = nlohmann::ordered_json::array();
+    for (const auto& f : n.feet) feet.push_back({{"u", f.u}, {"point", {f.point[0], f.point[1]}}});
+    j["nodes"].push_back({{"id", n.id}, {"type", n.type}, {"center", {n.center[0], n.center[1]}}, {"radius", n.radius},
+                          {"feet", feet}, {"merged", n.merged}});
+  }
+  j["edges"] = nlohmann::ordered_json::array();
+  for (const auto& e : m.edges) {
+    nlohmann::ordered_json samples = nlohmann::ordered_json::array();
+    for (const auto& s : e.samples) samples.push_back(s);
+    j["edges"].push_back({{"from", e.from}, {"to", e.to}, {"length", e.length}, {"samples", samples}});
+  }
+  return j.dump(1) + "\n";
+}
+
+}  // namespace gsm

@@ -1,0 +1,46 @@
+#pragma once
+// The slice's mid-structure M_i = G(N_i, E_i) (paper Sec. 5.4): the medial graph simplified with a threshold ε.
+// Leaf edges shorter than ε are deleted, internal ones contracted (junctions may then have degree > 3), nodes of
+// degree 2 (distance-critical points, junctions left with two edges) merged away; when every edge is shorter than
+// ε the structure contracts to the region's centroid. Works on either path's result, once it has edges.
+#include <string>
+#include <vector>
+
+#include "reference/core/curve.hpp"
+#include "reference/core/medial_result.hpp"
+
+namespace gsm {
+
+struct MidNode {
+  std::string id;    // N0, N1, ...
+  std::string type;  // "end", "junction", "centroid"
+  Vec2 center{};
+  double radius = 0;
+  std::vector<Foot> feet;           // every foot of the transition points merged into this node
+  std::vector<std::string> merged;  // ids of those transition points
+};
+
+struct MidEdge {
+  std::string from, to;
+  double length = 0;
+  std::vector<std::array<double, 5>> samples;  // [x, y, r, u1, u2] from `from` to `to`
+};
+
+struct MidStructure {
+  double epsilon = 0;
+  std::string mode;  // of the medial result it came from
+  std::vector<MidNode> nodes;
+  std::vector<MidEdge> edges;
+};
+
+// `result` must carry edges (a single point needs none). `centroid` and `centroid_radius` place the node a
+// structure with only short edges contracts to. Throws InputError when the result has no edges to simplify.
+MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, const Vec2& centroid,
+                                   double centroid_radius);
+
+// Area centroid of the region a counter-clockwise (or clockwise) closed spline bounds.
+Vec2 region_centroid(const BSplineCurve<double>& curve);
+
+std::string to_json_text(const MidStructure& m);
+
+}  // namespace gsm
