@@ -1,5 +1,5 @@
 // The curve corpus (fixtures/curves/corpus.txt), each case registered as its own test: exact result against its
-// golden file and the shape's own expectations, fast path against exact path.
+// golden file, the shape's own expectations and dense sampling, fast path against exact path.
 #include <doctest/doctest.h>
 
 #include <fstream>
@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "oracle_tests/corpus_cases.hpp"
+#include "oracle_tests/disk_sampling.hpp"
 #include "oracle_tests/oracle_compare.hpp"
 #include "reference/checker/checker.hpp"
 #include "reference/input/curve_input.hpp"
@@ -83,6 +84,7 @@ void run_case(const std::string& name) {
   for (const auto& p : exact.points)
     if (p.status == Status::degenerate) MESSAGE(c.name << ": degenerate " << gsm::oracle::describe(p));
   check_expectations(exact, c.expectations);
+  gsm::oracle::check_certified_disks_by_sampling(curve, exact);
   const MedialResult golden =
       medial_result_from_json_text(gsm::oracle::read_file(base + ".expected.json"), base + ".expected.json");
   gsm::oracle::check_against_golden(exact, golden);

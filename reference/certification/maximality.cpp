@@ -120,15 +120,18 @@ MaximalityResult certify_contact_disk(SolverContext& ctx, const Ivl& cx, const I
 
 namespace {
 struct KappaPolys {
-  QPoly cross, M;  // κ = cross / |C'|^3 ; sign(dκ/ds) = sign(M)
+  QPoly cross, M, speed2;  // κ = cross / speed2^(3/2), speed2 = |C'|^2 ; sign(dκ/ds) = sign(M)
 };
 KappaPolys kappa_polys(const ExactTable& ex, int j) {
+  const int n = ex.n;
+  j = ((j % n) + n) % n;
   const QPoly x(ex.pos[j][0]), y(ex.pos[j][1]);
   const QPoly x1 = x.derivative(), y1 = y.derivative(), x2 = x1.derivative(), y2 = y1.derivative();
   const QPoly x3 = x2.derivative(), y3 = y2.derivative();
   KappaPolys k;
   k.cross = x1 * y2 - y1 * x2;
-  k.M = (x1 * y3 - y1 * x3) * (x1 * x1 + y1 * y1) - Rational(3) * k.cross * (x1 * x2 + y1 * y2);
+  k.speed2 = x1 * x1 + y1 * y1;
+  k.M = (x1 * y3 - y1 * x3) * k.speed2 - Rational(3) * k.cross * (x1 * x2 + y1 * y2);
   return k;
 }
 int roots_in(const QPoly& p, const Rational& a, const Rational& b) {  // distinct roots in [a, b]
@@ -153,45 +156,63 @@ bool side_ok(const KappaPolys& k, const Rational& lo, const Rational& hi, const 
   if (sign(k.M(near)) != want) return false;
   return (right ? roots_in(k.M, hi, b) : roots_in(k.M, b, lo)) == 0;
 }
+// The farthest local end b (the span's far end first, then halving towards the start) of a monotone stretch.
+bool find_side(const KappaPolys& k, const Rational& lo, const Rational& hi, bool right, Rational& b) {
+  Rational end = right ? Rational(1) : Rational(0);
+  for (int it = 0; it < 40; ++it) {
+    if (side_ok(k, lo, hi, end, right)) {
+      b = end;
+      return true;
+    }
+    end = right ? (end + hi) / 2 : (end + lo) / 2;
+  }
+  return false;
+}
+// Crossing a knot away from the foot, from `here` at local s_here into `next` at s_next: κ > 0 on both sides and
+// κ(next) <= κ(here), compared exactly as cross^2 / speed2^3.
+bool curvature_not_increasing(const KappaPolys& here, const Rational& s_here, const KappaPolys& next,
+                              const Rational& s_next) {
+  const Rational c_here = here.cross(s_here), c_next = next.cross(s_next);
+  if (sign(c_here) <= 0 || sign(c_next) <= 0) return false;
+  const Rational v_here = here.speed2(s_here), v_next = next.speed2(s_next);
+  return c_next * c_next * v_here * v_here * v_here <= c_here * c_here * v_next * v_next * v_next;
+}
+// The far end (global parameter) of the stretch beside an end point, isolated by [lo, hi] in `span`, on which
+// the curvature strictly decreases away from it. The stretch continues across knots while κ does not increase
+// there: Tait–Kneser's nesting |c(w) - c(u)| < R(w) - R(u) survives a jump of κ in that direction, since the
+// centre of curvature then jumps along the normal by exactly the jump of the radius.
+bool monotone_stretch(const ExactTable& ex, int span, Rational lo, Rational hi, bool right, Rational& w) {
+  const int step = right ? 1 : -1;
+  const Rational near_end = right ? Rational(1) : Rational(0), far_end = right ? Rational(0) : Rational(1);
+  int j = span;
+  if (lo == near_end && hi == near_end) {  // the foot is the knot itself: start in the neighbouring span
+    j += step;
+    lo = hi = far_end;
+  }
+  KappaPolys k = kappa_polys(ex, j);
+  Rational b;
+  if (!find_side(k, lo, hi, right, b)) return false;
+  for (int crossed = 0; b == near_end && crossed < ex.n / 2; ++crossed) {
+    const KappaPolys next = kappa_polys(ex, j + step);
+    Rational next_b;
+    if (!curvature_not_increasing(k, near_end, next, far_end) || !find_side(next, far_end, far_end, right, next_b))
+      break;
+    j += step;
+    k = next;
+    b = next_b;
+  }
+  w = Rational(j) + b;
+  return true;
+}
 }  // namespace
 
 bool end_point_zone(const ExactTable& ex, int span, const IsolatingInterval& s, Rational& w_lo, Rational& w_hi,
                     std::string& reason) {
-  const int n = ex.n;
-  const KappaPolys here = kappa_polys(ex, span);
-  if (s.lo != s.hi && roots_in(here.M, s.lo, s.hi) != 1) {
+  if (s.lo != s.hi && roots_in(kappa_polys(ex, span).M, s.lo, s.hi) != 1) {
     reason = "curvature extremum not isolated";
     return false;
   }
-  // Right stretch.
-  auto find_side = [&](const KappaPolys& k, const Rational& lo, const Rational& hi, bool right, Rational& b) {
-    Rational end = right ? Rational(1) : Rational(0);
-    for (int it = 0; it < 40; ++it) {
-      if (side_ok(k, lo, hi, end, right)) {
-        b = end;
-        return true;
-      }
-      end = right ? (end + hi) / 2 : (end + lo) / 2;
-    }
-    return false;
-  };
-  Rational b, a;
-  bool ok_right, ok_left;
-  if (s.lo == 1 && s.hi == 1) {
-    ok_right = find_side(kappa_polys(ex, (span + 1) % n), 0, 0, true, b);
-    w_hi = Rational(span + 1) + b;
-  } else {
-    ok_right = find_side(here, s.lo, s.hi, true, b);
-    w_hi = Rational(span) + b;
-  }
-  if (s.lo == 0 && s.hi == 0) {
-    ok_left = find_side(kappa_polys(ex, (span + n - 1) % n), 1, 1, false, a);
-    w_lo = Rational(span - 1) + a;
-  } else {
-    ok_left = find_side(here, s.lo, s.hi, false, a);
-    w_lo = Rational(span) + a;
-  }
-  if (!ok_right || !ok_left) {
+  if (!monotone_stretch(ex, span, s.lo, s.hi, true, w_hi) || !monotone_stretch(ex, span, s.lo, s.hi, false, w_lo)) {
     reason = "curvature not certainly strictly decreasing away from the end point (contact of higher order?)";
     return false;
   }
