@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <functional>
 #include <fstream>
+#include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "oracle_tests/cli_run.hpp"
@@ -153,4 +155,52 @@ TEST_CASE("gsm sweep writes the four files and they agree on counts") {
   CHECK(ov == nv);
   CHECK(of == nf);
   CHECK(groups == j["sheets"].size());
+}
+
+TEST_CASE("gsm sweep --exact takes every mid-structure from the exact path and lists exactly its degenerate points") {
+  // The good slices with one curve replaced by a rounded square, whose centre disk touches it four times: a point
+  // the exact path leaves degenerate by construction, so the listing has something to list.
+  const fs::path slices = scratch("exact-slices"), out = scratch("exact");
+  fs::remove_all(slices);
+  fs::remove_all(out);
+  fs::copy(good_slices(), slices, fs::copy_options::recursive);
+  const auto manifest = nlohmann::json::parse(slurp(slices / "manifest.json"));
+  const std::string replaced = manifest["slices"][3]["components"][0]["curve"];
+  fs::copy_file(fixture("curves/rounded-square-center-four-contacts.curve.json"), slices / replaced,
+                fs::copy_options::overwrite_existing);
+  const auto r = run_cli("sweep " + slices.string() + " --exact -o " + out.string());
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  const auto j = nlohmann::json::parse(slurp(out / "gsm.json"));
+  CHECK(j["mode"] == "exact");
+  std::map<std::string, std::set<std::string>> listed;  // curve file -> ids gsm.json calls degenerate
+  CHECK(!j["degenerate_points"].empty());
+  for (const auto& d : j["degenerate_points"]) {
+    listed[d["curve"].get<std::string>()].insert(d["id"].get<std::string>());
+    // The listed command is one a user can paste: it runs and names the point.
+    const std::string command = d["explain"];
+    REQUIRE(command.rfind("gsm explain ", 0) == 0);
+    const auto e = run_cli(command.substr(4));
+    CHECK_MESSAGE(e.exit_code == 0, e.err);
+    CHECK(e.out.find(std::string(d["id"])) != std::string::npos);
+  }
+  std::size_t solved = 0;
+  for (const auto& slice : j["slices"])
+    for (const auto& c : slice["components"]) {
+      if (!c.contains("curve")) continue;
+      INFO("slice " << slice["index"] << " component " << c["id"] << ": " << c.value("note", ""));
+      if (c["status"] == "sheet" || c["status"] == "curve")
+        CHECK((c["mode"] == "exact" || std::string(c.value("note", "")).find("exact tree incomplete") != std::string::npos));
+      // The exact result of the same curve, solved apart: its degenerate points are the ones listed.
+      const fs::path medial = out / ("medial-" + std::to_string(solved++) + ".json");
+      const auto m = run_cli("medial --mode exact " + std::string(c["curve"]) + " -o " + medial.string());
+      REQUIRE_MESSAGE(m.exit_code == 0, m.err);
+      std::set<std::string> degenerate;
+      const auto solved_apart = nlohmann::json::parse(slurp(medial));
+      for (const auto& p : solved_apart["points"])
+        if (p["status"] == "degenerate") degenerate.insert(p["id"].get<std::string>());
+      const std::set<std::string>& in_gsm = listed[c["curve"].get<std::string>()];
+      CHECK_MESSAGE(degenerate == in_gsm, "gsm medial: " << degenerate.size() << " degenerate, gsm.json lists "
+                                                         << in_gsm.size());
+    }
+  CHECK(solved > 0);
 }

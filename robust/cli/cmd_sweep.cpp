@@ -2,8 +2,10 @@
 // DIR/slices, then the sweep): the Generalized Swept Mid-structure (docs/gsm.md).
 #include <cstdlib>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "reference/core/input_error.hpp"
 #include "robust/cli/command.hpp"
@@ -54,6 +56,23 @@ int sweep_and_write(const std::string& slices_dir, const std::string& output, co
             << " (" << gsm.feet_stalled << " flow lines stalled)\nreconstruction error: " << gsm.reconstruction_error
             << " of the diagonal\nwritten: " << output << "/gsm.json gsm.ply gsm.obj gsm.ma gsm.svg"
             << (picture ? " gsm.png" : " (no gsm.png: rsvg-convert failed or is not installed)") << "\n";
+  if (options.exact) {
+    std::size_t points = 0, slices = 0;
+    for (const auto& s : gsm.slices) {
+      bool any = false;
+      for (const auto& c : s.components)
+        for (const auto& p : c.degenerate) {
+          ++points;
+          any = true;
+          std::ostringstream at;
+          at << std::setprecision(17) << p.center[0] << "," << p.center[1];
+          std::cout << "degenerate: slice " << s.index << " component " << c.id << " " << p.id << " (" << p.type
+                    << "): " << p.reason << "\n  gsm explain " << c.curve << " --at " << at.str() << "\n";
+        }
+      slices += any;
+    }
+    std::cout << "exact path: " << points << " degenerate points in " << slices << " slices\n";
+  }
   if (timings)
     for (const auto& [stage, seconds] : gsm.timings) std::cout << "timing " << stage << " " << seconds << "\n";
   return 0;
@@ -70,6 +89,9 @@ void add_sweep_options(CLI::App& sub, SweepArgs& a) {
   sub.add_flag("--force", a.force, "write into a non-empty output directory (replaces its gsm.* files)");
   sub.add_option("--threads", a.options.threads, "worker threads (0: all cores)")->capture_default_str()->check(CLI::NonNegativeNumber);
   sub.add_flag("--progress", a.options.progress, "progress bar on stderr even when it is not a terminal");
+  sub.add_flag("--exact", a.options.exact,
+               "every slice's transition points from the exact path; its degenerate points are listed in gsm.json "
+               "(degenerate_points) with the gsm explain command that shows why");
   sub.add_flag("--timings", a.timings, "print per-stage times (seconds) as 'timing STAGE S' lines");
 }
 

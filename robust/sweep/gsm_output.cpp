@@ -63,6 +63,23 @@ std::string gsm_json(const GsmResult& gsm) {
       "/ bounding-box diagonal";
   j["reconstruction_samples"] = gsm.reconstruction_samples;
   j["feet"] = {{"carried", gsm.feet_carried}, {"stalled", gsm.feet_stalled}};
+  j["mode"] = gsm.exact ? "exact" : "fast";
+  // --exact: every point the exact path left undecided, with the command that shows why.
+  j["degenerate_points"] = Json::array();
+  for (const auto& s : gsm.slices)
+    for (const auto& c : s.components)
+      for (const auto& p : c.degenerate) {
+        auto at = precise();
+        at << p.center[0] << "," << p.center[1];
+        j["degenerate_points"].push_back({{"slice", s.index},
+                                          {"component", c.id},
+                                          {"curve", c.curve},
+                                          {"id", p.id},
+                                          {"type", p.type},
+                                          {"center", {p.center[0], p.center[1]}},
+                                          {"reason", p.reason},
+                                          {"explain", "gsm explain " + c.curve + " --at " + at.str()}});
+      }
   auto level = [&](int slice) { return gsm.slices[slice].value; };
   j["sheets"] = Json::array();
   for (const auto& s : gsm.sheets)
@@ -107,6 +124,7 @@ std::string gsm_json(const GsmResult& gsm) {
     for (const auto& c : s.components) {
       Json e = {{"id", c.id}, {"status", c.status}, {"nodes", c.nodes}, {"edges", c.edges}, {"epsilon", c.epsilon}, {"mode", c.mode}};
       if (!c.note.empty()) e["note"] = c.note;
+      if (!c.curve.empty()) e["curve"] = c.curve;
       comps.push_back(e);
       if (c.status != "sheet" && c.status != "curve") {
         Json g = {{"slice", s.index}, {"component", c.id}, {"status", c.status}};

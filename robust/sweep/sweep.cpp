@@ -303,9 +303,10 @@ std::vector<std::array<double, 5>> resample(const std::vector<std::array<double,
   return out;
 }
 
-// Per-slice mid-structure (Sec. 5.4) on the fast path with ε_i the slice's spacing, mapped to 3D.
+// Per-slice mid-structure (Sec. 5.4) on the fast path (or the exact one, --exact) with ε_i the slice's spacing,
+// mapped to 3D.
 void build_component(Component& c, const ComponentEntry& entry, const SliceEntry& slice, const std::string& dir,
-                     const mesh::TetMesh& m, const Stars& stars, const mesh::Similarity& frame) {
+                     const mesh::TetMesh& m, const Stars& stars, const mesh::Similarity& frame, bool exact_path) {
   c.status.id = entry.id;
   c.status.epsilon = slice.epsilon;
   c.status.note = entry.note;
@@ -327,22 +328,46 @@ void build_component(Component& c, const ComponentEntry& entry, const SliceEntry
   for (auto& p : c.ply.points) p = frame.to_frame(p);
   c.loop = outer_loop(c.ply, ply_path);
   const std::string curve_path = (fs::path(dir) / *entry.curve).string();
+  c.status.curve = curve_path;
   const LoadedCurve curve = load_curve_file(curve_path);
   MidStructure mid;
   try {
-    MedialResult result = solve_fast(curve);
-    GraphReport graph = add_medial_edges(curve, result);
-    if (!graph.complete) {
-      // The fast path missed or added points (its notes say where): the exact path's boundary walk gives the
-      // certified tree, which the matching needs; kept only when it is complete.
-      MedialResult exact = solve_exact(curve);
-      GraphReport exact_graph = add_medial_edges(curve, exact);
-      if (exact_graph.complete) {
-        c.status.note = "fast path incomplete (" + (graph.notes.empty() ? std::string("no note") : graph.notes.front()) +
-                        "); exact path used";
-        c.status.mode = "exact";
-        result = std::move(exact);
-        graph = std::move(exact_graph);
+    MedialResult result;
+    GraphReport graph;
+    if (exact_path) {
+      result = solve_exact(curve);
+      graph = add_medial_edges(curve, result);
+      c.status.mode = "exact";
+      for (const auto& p : result.points)
+        if (p.status == Status::degenerate) c.status.degenerate.push_back({p.id, to_string(p.type), p.reason, p.center});
+      if (!graph.complete) {
+        // Degenerate points leave the boundary walk without a tree; the matching needs one, so the fast path's is
+        // taken when it is complete, and the exact points stay listed.
+        MedialResult fast = solve_fast(curve);
+        GraphReport fast_graph = add_medial_edges(curve, fast);
+        if (fast_graph.complete) {
+          c.status.note = "exact tree incomplete (" + (graph.notes.empty() ? std::string("no note") : graph.notes.front()) +
+                          "); fast path used";
+          c.status.mode = "fast";
+          result = std::move(fast);
+          graph = std::move(fast_graph);
+        }
+      }
+    } else {
+      result = solve_fast(curve);
+      graph = add_medial_edges(curve, result);
+      if (!graph.complete) {
+        // The fast path missed or added points (its notes say where): the exact path's boundary walk gives the
+        // certified tree, which the matching needs; kept only when it is complete.
+        MedialResult exact = solve_exact(curve);
+        GraphReport exact_graph = add_medial_edges(curve, exact);
+        if (exact_graph.complete) {
+          c.status.note = "fast path incomplete (" + (graph.notes.empty() ? std::string("no note") : graph.notes.front()) +
+                          "); exact path used";
+          c.status.mode = "exact";
+          result = std::move(exact);
+          graph = std::move(exact_graph);
+        }
       }
     }
     if (result.points.size() > 1 && result.edges.empty()) {
@@ -1079,6 +1104,7 @@ class Progress {
 GsmResult run_sweep(const std::string& dir, const SweepOptions& options) {
   Stopwatch clock;
   GsmResult out;
+  out.exact = options.exact;
   out.slices_dir = dir;
   const Manifest manifest = read_manifest(dir);
   out.input = manifest.input;
@@ -1127,7 +1153,7 @@ GsmResult run_sweep(const std::string& dir, const SweepOptions& options) {
     tbb::parallel_for(std::size_t(0), comps.size(), [&](std::size_t i) {
       const auto& slice = manifest.slices[entry_of[i].first];
       try {
-        build_component(comps[i], slice.components[entry_of[i].second], slice, dir, unit, stars, frame);
+        build_component(comps[i], slice.components[entry_of[i].second], slice, dir, unit, stars, frame, options.exact);
       } catch (const InputError& e) {
         std::lock_guard lock(error_mutex);
         if (error.empty()) error = e.what();

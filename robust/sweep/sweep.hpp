@@ -55,10 +55,21 @@ struct Unresolved {
   int edges_below = 0, edges_above = 0;  // edges with no strip on that side
 };
 
+// A transition point the exact path left undecided (--exact), with the curve file it belongs to, so that
+// `gsm explain CURVE --at X,Y` shows why.
+struct DegeneratePoint {
+  std::string id, type, reason;
+  std::array<double, 2> center{};  // in the curve file's coordinates
+};
+
 struct ComponentStatus {
   int id = 0;
   std::string status;  // sheet, curve, no_curve, gap_holes, gap_genus, failed
-  std::string mode = "fast";  // path of the transition points: fast, or exact where the fast tree was incomplete
+  // Path of the transition points: fast, or exact (--exact, or where the fast tree was incomplete); with --exact,
+  // fast where the exact tree was incomplete (degenerate points) and the fast one was not.
+  std::string mode = "fast";
+  std::string curve;  // the component's curve file as found (slices directory joined with the manifest's name)
+  std::vector<DegeneratePoint> degenerate;  // --exact only
   int nodes = 0, edges = 0;
   double epsilon = 0;
   std::string note;
@@ -76,10 +87,12 @@ inline constexpr std::size_t reconstruction_samples = 4000;
 struct SweepOptions {
   int threads = 0;  // 0: all cores
   bool progress = false;
+  bool exact = false;  // every mid-structure from the exact path (its degenerate points listed per component)
 };
 
 struct GsmResult {
   std::string slices_dir, input;
+  bool exact = false;  // --exact: per-slice transition points from the exact path
   mesh::SurfaceMesh surface;  // the solid's boundary (mesh space), from the tet mesh
   std::vector<GsmVertex> vertices;
   std::vector<GsmFace> faces;
