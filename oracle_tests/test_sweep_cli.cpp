@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <fstream>
@@ -203,4 +204,31 @@ TEST_CASE("gsm sweep --exact takes every mid-structure from the exact path and l
                                                          << in_gsm.size());
     }
   CHECK(solved > 0);
+}
+
+TEST_CASE("gsm run --max-refine inserts a level between unresolved slice pairs, bounded, and reports each one") {
+  expect_refusal("run " + fixture("meshes/sphere.off") + " --auto --max-refine 9 -o " + scratch("refine-9").string(),
+                 "--max-refine");
+  const fs::path out = scratch("refine");
+  fs::remove_all(out);
+  const auto r = run_cli("run " + fixture("meshes/sphere.off") + " --auto --max-refine 1 -o " + out.string());
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  const auto j = nlohmann::json::parse(slurp(out / "gsm.json"));
+  const auto manifest = nlohmann::json::parse(slurp(out / "slices" / "manifest.json"));
+  std::vector<double> refined;  // levels the slices placed as refinements
+  for (const auto& s : manifest["slices"])
+    if (s["placed"] == "refined") refined.push_back(s["value"]);
+  CHECK(refined.size() == j["refinements"].size());
+  CHECK((r.out.find("refine round 1:") != std::string::npos) == !j["refinements"].empty());
+  for (const auto& f : j["refinements"]) {
+    CHECK(f["round"] == 1);  // bounded by --max-refine 1
+    const double below = f["between_levels"][0], above = f["between_levels"][1], level = f["level"];
+    CHECK(below < level);
+    CHECK(level < above);
+    CHECK(std::any_of(refined.begin(), refined.end(), [&](double v) { return std::fabs(v - level) <= 1e-6; }));
+  }
+  if (j["refinements"].empty()) {
+    // Nothing was refined: every pair left unresolved is a split or a merge, which a level in between only moves.
+    for (const auto& u : j["unresolved"]) CHECK((u["below"].size() != 1 || u["above"].size() != 1));
+  }
 }

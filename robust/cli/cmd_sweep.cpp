@@ -4,7 +4,10 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <limits>
+#include <map>
 #include <memory>
+#include <set>
 #include <sstream>
 
 #include "reference/core/input_error.hpp"
@@ -37,9 +40,8 @@ void prepare_output(const std::string& dir, bool force, const std::string& input
   if (ec) throw gsm::IoError(dir + ": cannot create directory (" + ec.message() + ")");
 }
 
-int sweep_and_write(const std::string& slices_dir, const std::string& output, const gsm::sweep::SweepOptions& options,
-                    bool timings) {
-  const gsm::sweep::GsmResult gsm = gsm::sweep::run_sweep(slices_dir, options);
+int write_and_report(const gsm::sweep::GsmResult& gsm, const std::string& output, const gsm::sweep::SweepOptions& options,
+                     bool timings) {
   gsm::sweep::write_gsm(output, gsm);
   // gsm.png from gsm.svg by rsvg-convert (librsvg2-bin, in scripts/setup), as gsm render's pictures; without it the
   // SVG is still there and the run says so.
@@ -78,9 +80,20 @@ int sweep_and_write(const std::string& slices_dir, const std::string& output, co
   return 0;
 }
 
+// The slice pairs a level in between may resolve: one per pair, however many of its components are unresolved,
+// and not at a split or merge, which such a level only moves to the next pair (the critical vertex stays in one
+// band).
+std::set<int> refinable_pairs(const gsm::sweep::GsmResult& gsm) {
+  std::set<int> pairs;
+  for (const auto& u : gsm.unresolved)
+    if (u.below.size() == 1 && u.above.size() == 1) pairs.insert(u.slice);
+  return pairs;
+}
+
 struct SweepArgs {
   std::string slices_dir, output;
   bool force = false, timings = false;
+  int max_refine = 0;
   gsm::sweep::SweepOptions options;
 };
 
@@ -102,7 +115,7 @@ gsm::cli::Action setup_sweep(CLI::App& sub) {
   return [a]() {
     gsm::sweep::read_manifest(a->slices_dir);  // refuse a bad input before touching the output directory
     prepare_output(a->output, a->force, (fs::path(a->slices_dir) / "manifest.json").string(), "the slices' manifest");
-    return sweep_and_write(a->slices_dir, a->output, a->options, a->timings);
+    return write_and_report(gsm::sweep::run_sweep(a->slices_dir, a->options), a->output, a->options, a->timings);
   };
 }
 
@@ -112,6 +125,11 @@ gsm::cli::Action setup_run(CLI::App& sub) {
   auto solver = std::make_shared<std::string>("cg");
   gsm::cli::add_slicing_options(sub, *o, *solver);
   add_sweep_options(sub, *a);
+  sub.add_option("--max-refine", a->max_refine,
+                 "rounds of refinement: a level inserted halfway between every slice pair the sweep leaves unresolved "
+                 "(more than one change between them), then slices and sweep again; each insertion is listed in "
+                 "gsm.json (refinements)")
+      ->capture_default_str()->check(CLI::Range(0, 8));
   return [a, o, solver]() {
     prepare_output(a->output, a->force, o->input, "the mesh");
     gsm::cli::apply_solver(*o, *solver);
@@ -120,8 +138,34 @@ gsm::cli::Action setup_run(CLI::App& sub) {
     o->threads = a->options.threads;
     o->progress = a->options.progress;
     o->timings = a->timings;
-    gsm::mesh::run_slices(*o, std::cout);
-    return sweep_and_write(o->output_dir, a->output, a->options, a->timings);
+    std::vector<gsm::sweep::Refinement> refinements;
+    std::size_t unresolved_before = std::numeric_limits<std::size_t>::max();
+    for (int round = 1;; ++round) {
+      gsm::mesh::run_slices(*o, std::cout);
+      gsm::sweep::GsmResult gsm = gsm::sweep::run_sweep(o->output_dir, a->options);
+      const std::set<int> pairs = refinable_pairs(gsm);
+      // Stop when out of rounds, or when the last round left as many unresolved pairs as before it: the change there
+      // is not one a level in between separates.
+      const bool stuck = gsm.unresolved.size() >= unresolved_before;
+      if (pairs.empty() || round > a->max_refine || stuck) {
+        if (stuck)
+          std::cout << "refinement stopped: round " << round - 1 << " left " << gsm.unresolved.size()
+                    << " unresolved slice pairs, as many as before it\n";
+        gsm.refinements = refinements;
+        return write_and_report(gsm, a->output, a->options, a->timings);
+      }
+      unresolved_before = gsm.unresolved.size();
+      std::map<int, double> level_of;
+      for (const auto& s : gsm.slices) level_of[s.index] = s.value;
+      for (int slice : pairs) {
+        const double below = level_of.at(slice), above = level_of.at(slice + 1);
+        refinements.push_back({round, below, above, below / 2 + above / 2});
+        o->refine_levels.push_back(below / 2 + above / 2);
+      }
+      std::cout << "refine round " << round << ": " << pairs.size()
+                << " unresolved slice pairs, a level inserted halfway between each; slicing and sweeping again\n";
+      o->force = true;  // DIR/slices is the previous round's, written by gsm slices
+    }
   };
 }
 

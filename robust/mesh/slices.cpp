@@ -568,11 +568,16 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   const std::size_t regular_levels = levels.size();
   struct Placed {
     double value;
-    int critical_vertex;  // -1 for a regular level
+    int critical_vertex;  // -1 for a regular or refined level
     bool below;           // just below the critical value (else just above)
+    bool refined = false;
   };
   std::vector<Placed> placed;
   for (double u : levels) placed.push_back({u, -1, false});
+  for (double u : o.refine_levels) {
+    if (!(u > f_low && u < f_high)) throw InputError("refined level " + std::to_string(u) + " is outside the free range");
+    placed.push_back({separate_level(sorted_f, u, 1e-9), -1, false, true});
+  }
   for (const auto& c : critical) {
     if (!changes_components_or_holes(c.kind) || c.value <= f_low || c.value >= f_high) continue;
     const auto at = std::lower_bound(sorted_f.begin(), sorted_f.end(), c.value);
@@ -630,7 +635,9 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     nlohmann::json sj;
     sj["index"] = i;
     sj["value"] = levels[i];
-    if (placed[i].critical_vertex < 0) {
+    if (placed[i].refined) {
+      sj["placed"] = "refined";
+    } else if (placed[i].critical_vertex < 0) {
       sj["placed"] = "regular";
     } else {
       sj["placed"] = placed[i].below ? "below_critical" : "above_critical";

@@ -67,6 +67,9 @@ struct SlicesOptions {
   fit::FitOptions fit;
   int threads = 0;       // 0: all cores
   bool force = false, progress = false, timings = false;
+  // Levels added on top of the planned ones (gsm run --max-refine: between two slices the sweep could not match),
+  // each moved off vertex values as the regular levels are; "placed": "refined" in the manifest.
+  std::vector<double> refine_levels;
 };
 
 // Runs everything and writes DIR; a human-readable report goes to `report`. Throws InputError for bad input,

@@ -117,6 +117,9 @@ std::string gsm_json(const GsmResult& gsm) {
                                {"above", u.above},
                                {"edges_below", u.edges_below},
                                {"edges_above", u.edges_above}});
+  j["refinements"] = Json::array();
+  for (const auto& r : gsm.refinements)
+    j["refinements"].push_back({{"round", r.round}, {"between_levels", {r.below, r.above}}, {"level", r.level}});
   j["gaps"] = Json::array();
   j["slices"] = Json::array();
   for (const auto& s : gsm.slices) {

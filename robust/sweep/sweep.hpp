@@ -62,6 +62,13 @@ struct DegeneratePoint {
   std::array<double, 2> center{};  // in the curve file's coordinates
 };
 
+// One level gsm run --max-refine inserted between two slices the sweep left unresolved.
+struct Refinement {
+  int round = 0;          // 1, 2, ...: the retry that used it
+  double below = 0, above = 0;  // the levels of the unresolved pair
+  double level = 0;       // the level asked for (halfway); the slice takes it moved off vertex values
+};
+
 struct ComponentStatus {
   int id = 0;
   std::string status;  // sheet, curve, no_curve, gap_holes, gap_genus, failed
@@ -100,6 +107,7 @@ struct GsmResult {
   std::vector<CurveElement> curves;
   std::vector<Transition> transitions;
   std::vector<Unresolved> unresolved;
+  std::vector<Refinement> refinements;  // gsm run --max-refine; empty for gsm sweep
   std::vector<SliceStatus> slices;
   std::size_t feet_carried = 0, feet_stalled = 0;
   double diagonal = 0;                 // of the surface's bounding box (mesh space)
