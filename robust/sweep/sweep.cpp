@@ -303,6 +303,55 @@ std::vector<std::array<double, 5>> resample(const std::vector<std::array<double,
   return out;
 }
 
+// The matching needs the medial graph to be a tree: as many edges as points less one, every edge joining two
+// different parts (so no cycle and one piece), end points as leaves. The tracer's own completeness counts edges only.
+bool medial_tree(const MedialResult& r) {
+  if (r.points.size() <= 1) return true;
+  if (r.edges.size() + 1 != r.points.size()) return false;
+  std::map<std::string, int> index, degree;
+  for (const auto& p : r.points) index[p.id] = static_cast<int>(index.size());
+  UnionFind parts(r.points.size());
+  for (const auto& e : r.edges) {
+    const auto a = index.find(e.from), b = index.find(e.to);
+    if (a == index.end() || b == index.end() || parts.find(a->second) == parts.find(b->second)) return false;
+    parts.join(a->second, b->second);
+    ++degree[e.from];
+    ++degree[e.to];
+  }
+  for (const auto& p : r.points)
+    if (p.type == PointType::end && degree[p.id] != 1) return false;
+  return true;
+}
+
+// One path's medial graph for a component.
+struct Candidate {
+  MedialResult result;
+  GraphReport graph;
+  bool tree = false, solved = false;
+  bool traced_tree() const { return graph.complete && tree; }
+};
+
+// Edges of the exact boundary walk that tracing did not confirm have no samples: a straight segment between the two
+// points' centres and radii instead (feet parameters interpolated between the points' first feet).
+std::size_t straighten_unconfirmed_edges(MedialResult& r) {
+  std::map<std::string, const TransitionPoint*> by_id;
+  for (const auto& p : r.points) by_id[p.id] = &p;
+  std::size_t straightened = 0;
+  for (auto& e : r.edges) {
+    if (!e.samples.empty()) continue;
+    const TransitionPoint &a = *by_id.at(e.from), &b = *by_id.at(e.to);
+    auto foot = [](const TransitionPoint& p, std::size_t k) { return p.feet.empty() ? 0.0 : p.feet[std::min(k, p.feet.size() - 1)].u; };
+    for (int k = 0; k <= 8; ++k) {
+      const double t = k / 8.0;
+      e.samples.push_back({a.center[0] + t * (b.center[0] - a.center[0]), a.center[1] + t * (b.center[1] - a.center[1]),
+                           a.radius + t * (b.radius - a.radius), foot(a, 0) + t * (foot(b, 0) - foot(a, 0)),
+                           foot(a, 1) + t * (foot(b, 1) - foot(a, 1))});
+    }
+    ++straightened;
+  }
+  return straightened;
+}
+
 // Per-slice mid-structure (Sec. 5.4) on the fast path (or the exact one, --exact) with ε_i the slice's spacing,
 // mapped to 3D.
 void build_component(Component& c, const ComponentEntry& entry, const SliceEntry& slice, const std::string& dir,
@@ -332,44 +381,42 @@ void build_component(Component& c, const ComponentEntry& entry, const SliceEntry
   const LoadedCurve curve = load_curve_file(curve_path);
   MidStructure mid;
   try {
-    MedialResult result;
-    GraphReport graph;
-    if (exact_path) {
-      result = solve_exact(curve);
-      graph = add_medial_edges(curve, result);
-      c.status.mode = "exact";
-      for (const auto& p : result.points)
-        if (p.status == Status::degenerate) c.status.degenerate.push_back({p.id, to_string(p.type), p.reason, p.center});
-      if (!graph.complete) {
-        // Degenerate points leave the boundary walk without a tree; the matching needs one, so the fast path's is
-        // taken when it is complete, and the exact points stay listed.
-        MedialResult fast = solve_fast(curve);
-        GraphReport fast_graph = add_medial_edges(curve, fast);
-        if (fast_graph.complete) {
-          c.status.note = "exact tree incomplete (" + (graph.notes.empty() ? std::string("no note") : graph.notes.front()) +
-                          "); fast path used";
-          c.status.mode = "fast";
-          result = std::move(fast);
-          graph = std::move(fast_graph);
-        }
+    // The matching needs a tree. Preferred: the chosen path's traced tree; then the other path's; then the exact
+    // boundary walk's tree with the edges tracing did not confirm drawn straight (only centres and radii of edge
+    // samples are used downstream); failing all, the chosen path's graph as it is.
+    Candidate fast, exact;
+    auto solved = [&](Candidate& k, bool use_exact) -> Candidate& {
+      if (!k.solved) {
+        k.result = use_exact ? solve_exact(curve) : solve_fast(curve);
+        k.graph = add_medial_edges(curve, k.result);
+        k.tree = medial_tree(k.result);
+        k.solved = true;
       }
-    } else {
-      result = solve_fast(curve);
-      graph = add_medial_edges(curve, result);
-      if (!graph.complete) {
-        // The fast path missed or added points (its notes say where): the exact path's boundary walk gives the
-        // certified tree, which the matching needs; kept only when it is complete.
-        MedialResult exact = solve_exact(curve);
-        GraphReport exact_graph = add_medial_edges(curve, exact);
-        if (exact_graph.complete) {
-          c.status.note = "fast path incomplete (" + (graph.notes.empty() ? std::string("no note") : graph.notes.front()) +
-                          "); exact path used";
-          c.status.mode = "exact";
-          result = std::move(exact);
-          graph = std::move(exact_graph);
-        }
+      return k;
+    };
+    if (exact_path)
+      for (const auto& p : solved(exact, true).result.points)
+        if (p.status == Status::degenerate) c.status.degenerate.push_back({p.id, to_string(p.type), p.reason, p.center});
+    Candidate& first = solved(exact_path ? exact : fast, exact_path);
+    Candidate* chosen = &first;
+    if (!first.traced_tree()) {
+      Candidate& second = solved(exact_path ? fast : exact, !exact_path);
+      const std::string why = first.graph.notes.empty() ? (first.tree ? "no note" : "not a tree") : first.graph.notes.front();
+      if (second.traced_tree()) {
+        chosen = &second;
+        c.status.note = std::string(exact_path ? "exact" : "fast") + " path incomplete (" + why + "); " +
+                        (exact_path ? "fast" : "exact") + " path used";
+      } else if (exact.tree) {
+        const std::size_t straight = straighten_unconfirmed_edges(exact.result);
+        chosen = &exact;
+        c.status.note = std::string(exact_path ? "exact" : "fast") + " path incomplete (" + why +
+                        "); the exact boundary walk's tree used" +
+                        (straight ? ", " + std::to_string(straight) + " edges unconfirmed by tracing drawn straight" : "");
       }
     }
+    c.status.mode = chosen == &exact ? "exact" : "fast";
+    MedialResult result = std::move(chosen->result);
+    GraphReport graph = std::move(chosen->graph);
     if (result.points.size() > 1 && result.edges.empty()) {
       c.status.status = "failed";
       c.status.note = "no medial curves traced" + (graph.notes.empty() ? std::string() : ": " + graph.notes.front());
