@@ -61,6 +61,21 @@ bool ExactLimits::set(const std::string& name, double value) {
   return ok;
 }
 
+namespace {
+template <class T>
+const char* name_of_field(const ExactLimits& l, const T& field) {
+  const char* out = nullptr;
+  visit_limits(l, [&](const char* name, const auto& f, double, double) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(f)>, T>)
+      if (&f == &field) out = name;
+  });
+  return out;
+}
+}  // namespace
+
+const char* ExactLimits::name_of(const long& field) const { return name_of_field(*this, field); }
+const char* ExactLimits::name_of(const double& field) const { return name_of_field(*this, field); }
+
 SolverContext::SolverContext(const std::vector<RationalSpan>& spans, double diag, const ExactLimits& lim)
     : diagonal(diag), limits(lim) {
   ex = make_exact_table(spans);

@@ -40,6 +40,9 @@ struct ExactLimits {
   // Sets one limit by name; false when the name is unknown or the value out of range (counts: integers in [1, 1e15],
   // fallback_bits in [53, 100000], tightening_iterations up to 1000; caps: widths in (0, 1)).
   bool set(const std::string& name, double value);
+  // The name of a field of this struct (as listed), for the searches that report under which limit they stopped.
+  const char* name_of(const long& field) const;
+  const char* name_of(const double& field) const;
 };
 
 // Counters of the exact solver (all searches together).

@@ -49,6 +49,7 @@ std::string format_explain(const ExplainLog& log) {
     out += ": " + r.reason + "\n";
   }
   for (const auto& [key, count] : log.omitted) out += "  (" + std::to_string(count) + " more: " + key + ")\n";
+  for (const auto& [key, count] : log.counters) out += "  " + key + ": " + std::to_string(count) + "\n";
   return out;
 }
 

@@ -32,6 +32,9 @@ struct ExplainLog {
   std::size_t max_per_reason = 40;  // search boxes: further records of the same (stage, outcome, reason) are counted
   std::vector<ExplainRecord> records;
   std::map<std::string, long> omitted;  // "stage / outcome / reason" -> records not kept
+  // Search events counted over the whole curve, near `at` or not: "stage: event" -> count (e.g. boxes the double
+  // filter could not decide, handed to MPFI, and what MPFI made of them).
+  std::map<std::string, long> counters;
 
   bool near(double cx, double cy, double halfwidth) const {
     if (radius < 0) return true;

@@ -1,23 +1,13 @@
 #pragma once
 // Distance-critical points (paper Eq. 3): u1 != u2 with <C(u1) - C(u2), C'(ui)> = 0, i = 1, 2, disk on the inside.
-// Exhaustive interval subdivision over span pairs with certified exclusion and Krawczyk proofs.
+// Exhaustive interval subdivision over span pairs (the subdivision driver) with certified exclusion and Krawczyk
+// proofs.
 #include <utility>
 #include <vector>
 
-#include "reference/certification/interval_solver.hpp"
+#include "reference/certification/subdivision.hpp"
 
 namespace gsm {
-
-// An undecided box at the precision cap: reported as a degenerate point.
-struct DegenerateBox {
-  std::vector<Ivl> w;  // foot parameters (global span parameter)
-  std::string reason;
-};
-
-struct SearchResult {
-  std::vector<RootRecord> roots;
-  std::vector<DegenerateBox> degenerate;
-};
 
 // The DC system F(w1, w2) = (<C1 - C2, C_u(w1)>, <C1 - C2, C_u(w2)>) and its Jacobian, over a box.
 template <class I>

@@ -582,7 +582,7 @@ std::vector<DegenerateBox> cluster_degenerate(const std::vector<DegenerateBox>& 
       if (root_of_out[k] == r) slot = k;
     if (slot == out.size()) {
       root_of_out.push_back(r);
-      out.push_back({feet[i], boxes[i].reason});
+      out.push_back({feet[i], boxes[i].reason, boxes[i].limit});
       sizes.push_back(1);
       continue;
     }

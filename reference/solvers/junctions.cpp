@@ -68,8 +68,6 @@ template void junction_system<Mp>(const CurveTable<Mp>&, const Box<Mp, 4>&, Box<
 
 namespace {
 
-enum class Why { keep, equations, side, inside, radius, cone, monotone, vertex };
-
 // Foot data over an interval: point, tangent and unit inward normal.
 template <class I>
 struct FootBox {
@@ -93,21 +91,21 @@ bool near_pair(const I& a, const I& b, int n) {
 
 // Narrows R by the radius of the circle tangent at foot i through foot j (and vice versa); side test.
 template <class I>
-Why pair_radius(const FootBox<I>& fi, const FootBox<I>& fj, I& R) {
+Exclusion pair_radius(const FootBox<I>& fi, const FootBox<I>& fj, I& R) {
   const I dx = fj.p.x - fi.p.x, dy = fj.p.y - fi.p.y;
   const I si = dx * fi.nx + dy * fi.ny, sj = -(dx * fj.nx + dy * fj.ny);
-  if (upper(si) <= 0 || upper(sj) <= 0) return Why::side;
+  if (upper(si) <= 0 || upper(sj) <= 0) return Exclusion::side;
   const I d2 = sqr(dx) + sqr(dy);
   const I two(2.0);
   // At a solution <d, N̂i> = |d|^2 / (2 r) >= |d|^2 / (2 max R) (and the same for foot j): on a nearly straight or
   // parallel stretch the feet lie too close to each other's tangent lines for any disk of an admissible radius.
   if (upper(R) > 0 && std::isfinite(upper(R)) && lower(d2) > 0) {
     const double least = lower(I(lower(d2)) / (two * I(upper(R))));
-    if (upper(si) < least || upper(sj) < least) return Why::radius;
+    if (upper(si) < least || upper(sj) < least) return Exclusion::radius;
   }
-  if (lower(si) > 0 && !intersect(R, d2 / (two * si), R)) return Why::radius;
-  if (lower(sj) > 0 && !intersect(R, d2 / (two * sj), R)) return Why::radius;
-  return Why::keep;
+  if (lower(si) > 0 && !intersect(R, d2 / (two * si), R)) return Exclusion::radius;
+  if (lower(sj) > 0 && !intersect(R, d2 / (two * sj), R)) return Exclusion::radius;
+  return Exclusion::undecided;
 }
 
 // q strictly inside the disk tangent at foot f (center f + R N̂) for every R in the interval.
@@ -423,17 +421,17 @@ I centered(const Dual<N, I>& over_box, const I& at_mid, const std::array<I, N>& 
 }
 // feet_box: the feet evaluated as dual variables over the box; feet_mid: at the midpoints (plain values as duals).
 template <int N, class I>
-Why centered_pair(const CurvePoint<Dual<N, I>>& ai, const CurvePoint<Dual<N, I>>& aj,
+Exclusion centered_pair(const CurvePoint<Dual<N, I>>& ai, const CurvePoint<Dual<N, I>>& aj,
                   const CurvePoint<Dual<N, I>>& mi, const CurvePoint<Dual<N, I>>& mj, const std::array<I, N>& W,
                   const std::array<I, N>& m, I& R) {
   PairRadii<Dual<N, I>> box, mid;
-  if (!radii_of(ai, aj, box) || !radii_of(mi, mj, mid)) return Why::keep;
+  if (!radii_of(ai, aj, box) || !radii_of(mi, mj, mid)) return Exclusion::undecided;
   const I rij = centered<N, I>(box.rij, mid.rij.v, W, m), rji = centered<N, I>(box.rji, mid.rji.v, W, m);
   const Dual<N, I> g = box.rij - box.rji;
   const I gc = centered<N, I>(g, mid.rij.v - mid.rji.v, W, m);
-  if (!has_zero(gc)) return Why::radius;
-  if (!intersect(R, rij, R) || !intersect(R, rji, R)) return Why::radius;
-  return Why::keep;
+  if (!has_zero(gc)) return Exclusion::radius;
+  if (!intersect(R, rij, R) || !intersect(R, rji, R)) return Exclusion::radius;
+  return Exclusion::undecided;
 }
 // Second-order Taylor numbers: value, gradient and Hessian over N variables, every part an interval enclosure.
 // Evaluated over a box they enclose the Hessian of the expression there (hulled over knot pieces, like Dual).
@@ -614,281 +612,237 @@ CurvePoint<Dual<N, I>> const_point(const CurvePoint<I>& p) {
 
 // ------------------------------------------------------------------------- pair pre-pass
 template <class I>
-Why pair_exclude(SolverContext& ctx, const I& W1, const I& W2) {
+Exclusion pair_exclude(SolverContext& ctx, const I& W1, const I& W2) {
   const CurveTable<I>& tab = Tables<I>::curve(ctx);
   const FootBox<I> f1 = foot_box(tab, W1), f2 = foot_box(tab, W2);
   I R(0.0, ctx.rmax);
   {
     const FootBox<I> ff[2] = {f1, f2};
     const I WW[2] = {W1, W2};
-    if (!cap_radius<I>(ctx, ff, WW, 2, R)) return Why::inside;
+    if (!cap_radius<I>(ctx, ff, WW, 2, R)) return Exclusion::inside;
   }
-  const Why w = pair_radius(f1, f2, R);
-  if (w != Why::keep) return w;
+  const Exclusion w = pair_radius(f1, f2, R);
+  if (w != Exclusion::undecided) return w;
   const int n = tab.n;
   const I H = cyclic_hull(W1, W2, n);
-  if (near_pair(W1, W2, n) && !osculating_radius(tab, H, R)) return Why::radius;
-  if (too_few_vertices(tab, H, 2)) return Why::vertex;
+  if (near_pair(W1, W2, n) && !osculating_radius(tab, H, R)) return Exclusion::radius;
+  if (too_few_vertices(tab, H, 2)) return Exclusion::vertex;
   {
     using D = Dual<2, I>;
     const std::array<I, 2> W{W1, W2}, m{mid_point(W1), mid_point(W2)};
     const auto a = eval_point(tab, D::variable(W1, 0)), b = eval_point(tab, D::variable(W2, 1));
     const auto ma = const_point<2, I>(eval_point(tab, m[0])), mb = const_point<2, I>(eval_point(tab, m[1]));
-    const Why c = centered_pair<2, I>(a, b, ma, mb, W, m, R);
-    if (c != Why::keep) return c;
+    const Exclusion c = centered_pair<2, I>(a, b, ma, mb, W, m, R);
+    if (c != Exclusion::undecided) return c;
   }
-  if (sample_inside(ctx, f1, R) || sample_inside(ctx, f2, R)) return Why::inside;
-  if (too_curved<I>(tab, W1, R) || too_curved<I>(tab, W2, R)) return Why::inside;
-  return Why::keep;
+  if (sample_inside(ctx, f1, R) || sample_inside(ctx, f2, R)) return Exclusion::inside;
+  if (too_curved<I>(tab, W1, R) || too_curved<I>(tab, W2, R)) return Exclusion::inside;
+  return Exclusion::undecided;
 }
 
-void count(ExactStats& st, Why w) {
+const char* why_text(Exclusion w) {
   switch (w) {
-    case Why::equations: ++st.excluded_equations; break;
-    case Why::side: ++st.excluded_side; break;
-    case Why::inside: ++st.excluded_inside; break;
-    case Why::radius: ++st.excluded_radius; break;
-    case Why::cone: ++st.excluded_tangent_cone; break;
-    case Why::monotone: ++st.excluded_monotone_curvature; break;
-    case Why::vertex: ++st.excluded_curvature_maxima; break;
-    case Why::keep: break;
-  }
-}
-
-const char* why_text(Why w) {
-  switch (w) {
-    case Why::equations: return "0 not in F: the centers seen from two feet cannot coincide";
-    case Why::side: return "disk on the wrong side (a foot lies behind the other foot's tangent line)";
-    case Why::inside: return "curve point certainly inside the disk (sample point)";
-    case Why::radius: return "radii seen from the feet cannot agree (pair radii, osculating radius)";
-    case Why::cone: return "tangent cone: two close feet admit no common disk";
-    case Why::monotone: return "feet on a stretch of monotone curvature (Tait–Kneser: nested osculating circles)";
-    case Why::vertex:
+    case Exclusion::equations: return "0 not in F: the centers seen from two feet cannot coincide";
+    case Exclusion::side: return "disk on the wrong side (a foot lies behind the other foot's tangent line)";
+    case Exclusion::inside: return "curve point certainly inside the disk (sample point)";
+    case Exclusion::radius: return "radii seen from the feet cannot agree (pair radii, osculating radius)";
+    case Exclusion::cone: return "tangent cone: two close feet admit no common disk";
+    case Exclusion::monotone: return "feet on a stretch of monotone curvature (Tait–Kneser: nested osculating circles)";
+    case Exclusion::vertex:
       return "feet on a stretch turning by less than pi without a curvature maximum between every two of them";
-    case Why::keep: break;
+    case Exclusion::undecided: break;
   }
   return "kept";
 }
 
-// Search-box record for the candidate log: the center enclosure seen from the first foot.
-template <class I>
-void log_box(SolverContext& ctx, const Box<I, 3>& W, const I& R, ExplainOutcome o, const char* reason) {
-  if (!ctx.explain || !(upper(R) < ctx.rmax)) return;
-  const FootBox<I> f = foot_box(Tables<I>::curve(ctx), W[0]);
-  const I cx = f.p.x + R * f.nx, cy = f.p.y + R * f.ny;
-  ExplainRecord r;
-  r.stage = "junction search";
-  r.outcome = o;
-  r.reason = reason;
-  r.center = {mid(cx), mid(cy)};
-  r.center_halfwidth = 0.5 * std::max(width(cx), width(cy));
-  r.radius = mid(R);
-  for (int i = 0; i < 3; ++i) r.feet.push_back(mid(W[i]));
-  ctx.explain->add(std::move(r), true);
-}
-
 // ------------------------------------------------------------------------- triple search
+// One box of the search: the three foot intervals, the feet over them, and the radius interval R the tests narrow
+// (every test below is valid for any box; the divided-difference ones only help near the diagonal).
 template <class I>
-Why triple_exclude(SolverContext& ctx, const Box<I, 3>& W, I& R) {
-  const CurveTable<I>& tab = Tables<I>::curve(ctx);
-  const int n = tab.n;
+struct TripleBox {
+  Box<I, 3> W;
+  const CurveTable<I>& tab;
+  SolverContext& ctx;
   FootBox<I> f[3];
-  for (int i = 0; i < 3; ++i) f[i] = foot_box(tab, W[i]);
-  R = I(0.0, ctx.rmax);
-  {
-    const I WW[3] = {W[0], W[1], W[2]};
-    if (!cap_radius<I>(ctx, f, WW, 3, R)) return Why::inside;
+  I R;
+  TripleBox(const Box<I, 3>& w, const CurveTable<I>& t, SolverContext& c) : W(w), tab(t), ctx(c), R(0.0, c.rmax) {
+    for (int i = 0; i < 3; ++i) f[i] = foot_box(tab, W[i]);
   }
-  // Every test below is valid for any box; the divided-difference ones only help near the diagonal.
-  for (int i = 0; i < 3; ++i)
-    for (int j = i + 1; j < 3; ++j) {
-      const Why w = pair_radius(f[i], f[j], R);
-      if (w != Why::keep) return w;
-      if (near_pair(W[i], W[j], n) && !osculating_radius(tab, cyclic_hull(W[i], W[j], n), R)) return Why::radius;
-    }
-  for (int i = 0; i < 3; ++i)
-    for (int j = i + 1; j < 3; ++j) {
-      const I H = cyclic_hull(W[i], W[j], n);
-      if (near_pair(W[i], W[j], n)) {
-        if (divided_difference_excludes(tab, W[i], W[j], R)) return Why::cone;
-        // No maximal disk touches a stretch of strictly monotone curvature (κ > 0) twice (Tait–Kneser: the
-        // osculating circles there are nested, the disk lies in the smaller one and would have to reach the larger).
-        if (kappa_sign_changes(tab, H) == 0) return Why::monotone;
-      }
-      if (too_few_vertices(tab, H, 2)) return Why::vertex;
-      const I ex = f[i].p.x + R * f[i].nx - f[j].p.x - R * f[j].nx;
-      const I ey = f[i].p.y + R * f[i].ny - f[j].p.y - R * f[j].ny;
-      if (!has_zero(ex) || !has_zero(ey)) return Why::equations;
-    }
-  // Centered forms of the pair radii (much tighter than the natural extension on small boxes): first order for
-  // degree 2, second order from degree 3 on (measured: adding the first-order ones there excluded no further box on
-  // the near-circle fixture and cost 40 % of the time).
-  if (tab.p < 3) {
-    using D = Dual<3, I>;
-    const std::array<I, 3> WW{W[0], W[1], W[2]}, m{mid_point(W[0]), mid_point(W[1]), mid_point(W[2])};
-    CurvePoint<D> a[3], mp[3];
-    for (int i = 0; i < 3; ++i) {
-      a[i] = eval_point(tab, D::variable(W[i], i));
-      mp[i] = const_point<3, I>(eval_point(tab, m[i]));
-    }
+  bool near(int i, int j) const { return near_pair(W[i], W[j], tab.n); }
+};
+
+// The per-cell radius caps and their best samples bound R from above.
+struct RadiusCaps {
+  template <class I>
+  Exclusion operator()(TripleBox<I>& b) const {
+    const I WW[3] = {b.W[0], b.W[1], b.W[2]};
+    return cap_radius<I>(b.ctx, b.f, WW, 3, b.R) ? Exclusion::undecided : Exclusion::inside;
+  }
+};
+
+// Per foot pair: the side test, the radii of the circles tangent at one foot through the other, and near the
+// diagonal the osculating radius.
+struct PairRadiiTest {
+  template <class I>
+  Exclusion operator()(TripleBox<I>& b) const {
     for (int i = 0; i < 3; ++i)
       for (int j = i + 1; j < 3; ++j) {
-        if (near_pair(W[i], W[j], n) && has_zero(W[i] - W[j])) continue;
-        const Why c = centered_pair<3, I>(a[i], a[j], mp[i], mp[j], WW, m, R);
-        if (c != Why::keep) return c;
+        const Exclusion w = pair_radius(b.f[i], b.f[j], b.R);
+        if (w != Exclusion::undecided) return w;
+        if (b.near(i, j) && !osculating_radius(b.tab, cyclic_hull(b.W[i], b.W[j], b.tab.n), b.R))
+          return Exclusion::radius;
       }
-  } else {
+    return Exclusion::undecided;
+  }
+};
+
+// Per foot pair: near the diagonal the divided difference and monotone curvature, then the curvature maxima the
+// stretch between the feet needs, and the centers seen from the two feet.
+struct PairContacts {
+  template <class I>
+  Exclusion operator()(TripleBox<I>& b) const {
+    const int n = b.tab.n;
+    for (int i = 0; i < 3; ++i)
+      for (int j = i + 1; j < 3; ++j) {
+        const I H = cyclic_hull(b.W[i], b.W[j], n);
+        if (b.near(i, j)) {
+          if (divided_difference_excludes(b.tab, b.W[i], b.W[j], b.R)) return Exclusion::cone;
+          // No maximal disk touches a stretch of strictly monotone curvature (κ > 0) twice (Tait–Kneser: the
+          // osculating circles there are nested, the disk lies in the smaller one and would have to reach the larger).
+          if (kappa_sign_changes(b.tab, H) == 0) return Exclusion::monotone;
+        }
+        if (too_few_vertices(b.tab, H, 2)) return Exclusion::vertex;
+        const FootBox<I>&fi = b.f[i], &fj = b.f[j];
+        const I ex = fi.p.x + b.R * fi.nx - fj.p.x - b.R * fj.nx;
+        const I ey = fi.p.y + b.R * fi.ny - fj.p.y - b.R * fj.ny;
+        if (!has_zero(ex) || !has_zero(ey)) return Exclusion::equations;
+      }
+    return Exclusion::undecided;
+  }
+};
+
+// Centered forms of the pair radii (much tighter than the natural extension on small boxes): first order for
+// degree 2, second order from degree 3 on (measured: adding the first-order ones there excluded no further box on
+// the near-circle fixture and cost 40 % of the time).
+struct CenteredPairRadii {
+  template <class I>
+  Exclusion operator()(TripleBox<I>& b) const {
+    const Box<I, 3>& W = b.W;
+    if (b.tab.p < 3) {
+      using D = Dual<3, I>;
+      const std::array<I, 3> m{mid_point(W[0]), mid_point(W[1]), mid_point(W[2])};
+      CurvePoint<D> a[3], mp[3];
+      for (int i = 0; i < 3; ++i) {
+        a[i] = eval_point(b.tab, D::variable(W[i], i));
+        mp[i] = const_point<3, I>(eval_point(b.tab, m[i]));
+      }
+      for (int i = 0; i < 3; ++i)
+        for (int j = i + 1; j < 3; ++j) {
+          if (b.near(i, j) && has_zero(W[i] - W[j])) continue;
+          const Exclusion c = centered_pair<3, I>(a[i], a[j], mp[i], mp[j], W, m, b.R);
+          if (c != Exclusion::undecided) return c;
+        }
+      return Exclusion::undecided;
+    }
     using T = Taylor2<1, I>;
     using D = Dual<1, I>;
     CurvePoint<T> over[3];
     CurvePoint<D> at_mid[3];
     for (int i = 0; i < 3; ++i) {
-      over[i] = eval_point(tab, T::variable(W[i], 0));
-      at_mid[i] = eval_point(tab, D::variable(mid_point(W[i]), 0));
+      over[i] = eval_point(b.tab, T::variable(W[i], 0));
+      at_mid[i] = eval_point(b.tab, D::variable(mid_point(W[i]), 0));
     }
     for (int i = 0; i < 3; ++i)
       for (int j = i + 1; j < 3; ++j) {
-        if (near_pair(W[i], W[j], n) && has_zero(W[i] - W[j])) continue;
-        if (!second_order_pair(over[i], over[j], at_mid[i], at_mid[j], W[i], W[j], R)) return Why::radius;
+        if (b.near(i, j) && has_zero(W[i] - W[j])) continue;
+        if (!second_order_pair(over[i], over[j], at_mid[i], at_mid[j], W[i], W[j], b.R)) return Exclusion::radius;
       }
+    return Exclusion::undecided;
   }
-  // All three feet on a stretch with at most one curvature extremum: two of them share a monotone side.
-  if (near_pair(W[0], W[1], n) && near_pair(W[1], W[2], n) && near_pair(W[0], W[2], n)) {
-    const I H = cyclic_hull(cyclic_hull(W[0], W[1], n), W[2], n);
-    if (width(H) <= 1.5 && kappa_sign_changes(tab, H) >= 0) return Why::monotone;
-  }
-  if (too_few_vertices(tab, cyclic_hull(cyclic_hull(W[0], W[1], n), W[2], n), 3)) return Why::vertex;
-  for (int i = 0; i < 3; ++i)
-      if (sample_inside(ctx, f[i], R)) return Why::inside;
-  if (stretch_inside<I>(ctx, W, f, R)) return Why::inside;
-  for (int i = 0; i < 3; ++i)
-    if (too_curved<I>(tab, W[i], R)) return Why::inside;
-  return Why::keep;
-}
+};
 
-template <class I>
-double cap_width(const ExactLimits& limits) {
-  return std::is_same_v<I, Ivl> ? limits.junction_double_cap : limits.junction_mpfi_cap;
-}
+// All three feet on a stretch with at most one curvature extremum: two of them share a monotone side; and the
+// curvature maxima three feet need.
+struct TripleCurvature {
+  template <class I>
+  Exclusion operator()(TripleBox<I>& b) const {
+    const int n = b.tab.n;
+    const I H = cyclic_hull(cyclic_hull(b.W[0], b.W[1], n), b.W[2], n);
+    if (b.near(0, 1) && b.near(1, 2) && b.near(0, 2) && width(H) <= 1.5 && kappa_sign_changes(b.tab, H) >= 0)
+      return Exclusion::monotone;
+    return too_few_vertices(b.tab, H, 3) ? Exclusion::vertex : Exclusion::undecided;
+  }
+};
+
+// A curve point certainly inside every candidate disk: sample points near the disk, dense samples of a short
+// stretch spanned by the feet, or a foot where the curve turns more tightly than the disk.
+struct InsideDisk {
+  template <class I>
+  Exclusion operator()(TripleBox<I>& b) const {
+    for (int i = 0; i < 3; ++i)
+      if (sample_inside(b.ctx, b.f[i], b.R)) return Exclusion::inside;
+    if (stretch_inside<I>(b.ctx, b.W, b.f, b.R)) return Exclusion::inside;
+    for (int i = 0; i < 3; ++i)
+      if (too_curved<I>(b.tab, b.W[i], b.R)) return Exclusion::inside;
+    return Exclusion::undecided;
+  }
+};
 
 const char* const degenerate_reason =
     "junction not isolated at the precision cap (a fourth contact point, non-isolated roots or two solutions not "
     "separable)";
 
-template <class I>
-bool junction_search(SolverContext& ctx, const Box<I, 3>& start, int start_depth, const bool same[2],
-                     SearchResult& out, long& budget) {
-  struct Item {
-    Box<I, 3> w;
-    int depth;
-  };
-  std::vector<Item> stack{{start, start_depth}};
-  ExactStats& st = ctx.stats;
-  const int n = ctx.ex.n;
-  const auto& tab = Tables<I>::curve(ctx);
-  while (!stack.empty()) {
-    Item it = std::move(stack.back());
-    stack.pop_back();
-    ++st.boxes;
-    if (--budget < 0) return false;
-    const Box<I, 3>& W = it.w;
-    if ((same[0] && lower(W[0]) >= upper(W[1])) || (same[1] && lower(W[1]) >= upper(W[2]))) {
-      ++st.excluded_order;
-      continue;
-    }
-    I R;
-    const Why why = triple_exclude<I>(ctx, W, R);
-    if (why != Why::keep) {
-      count(st, why);
-      if (ctx.explain) log_box<I>(ctx, W, R, ExplainOutcome::rejected, why_text(why));
-      continue;
-    }
-    {
-      const std::vector<Ivl> b{to_ivl(W[0]), to_ivl(W[1]), to_ivl(W[2]), to_ivl(R)};
-      bool covered = false;
-      for (const auto& r : out.roots)
-        if (covered_by(b, r, n)) covered = true;
-      if (covered) {
-        ++st.duplicate_roots;
-        continue;
-      }
-    }
-    const double wmax = std::max(std::max(width(W[0]), width(W[1])), width(W[2]));
-    if (it.depth >= 2 && upper(R) < ctx.rmax && lower(R) > 0) {
-      Box<I, 4> X;
-      for (int i = 0; i < 3; ++i) X[i] = W[i] + (W[i] - mid_point(W[i])) * I(0.1);
-      X[3] = R + (R - mid_point(R)) * I(0.1);
-      ++st.krawczyk_attempts;
-      const auto k = krawczyk_step<I, 4>(
-          X, [&](const Box<I, 4>& B, Box<I, 4>& F, IMat<I, 4>* J) { junction_system<I>(tab, B, F, J); });
-      if (k.status == KStatus::proven) {
-        ++st.krawczyk_proofs;
-        if (ctx.explain) log_box<I>(ctx, W, R, ExplainOutcome::certified, "Krawczyk: K(X) inside X, exactly one root");
-        add_root(out.roots,
-                 make_root(3, std::vector<I>{k.K[0], k.K[1], k.K[2], k.K[3]}, std::vector<I>{X[0], X[1], X[2], X[3]}),
-                 n, st);
-        continue;
-      }
-      if (k.status == KStatus::excluded) {
-        ++st.excluded_krawczyk;
-        if (ctx.explain) log_box<I>(ctx, W, R, ExplainOutcome::rejected, "Krawczyk: K(X) misses X, no root");
-        continue;
-      }
-      // Unknown: every root of the box lies in K(X) ∩ X; shrink the box to it and look again while that pays.
-      Box<I, 3> Wc;
-      bool empty = false;
-      for (int i = 0; i < 3 && !empty; ++i) empty = !intersect(W[i], k.K[i], Wc[i]);
-      if (empty) {
-        ++st.excluded_krawczyk;
-        continue;
-      }
-      const double wc = std::max(std::max(width(Wc[0]), width(Wc[1])), width(Wc[2]));
-      if (wc < 0.7 * wmax) {
-        ++st.krawczyk_contractions;
-        stack.push_back({Wc, it.depth});
-        continue;
-      }
-    }
-    if (wmax < cap_width<I>(ctx.limits)) {
-      if constexpr (std::is_same_v<I, Ivl>) {
-        {
-          ++st.mpfi_fallbacks;
-          const mpfr_prec_t saved = mp_precision();
-          mp_precision() = static_cast<mpfr_prec_t>(ctx.limits.fallback_bits);
-          const Box<Mp, 3> b{Mp(W[0]), Mp(W[1]), Mp(W[2])};
-          const bool ok = junction_search<Mp>(ctx, b, it.depth, same, out, budget);
-          mp_precision() = saved;
-          if (ok) continue;
-          if (budget < 0) return false;
-        }
-        ++st.degenerate_boxes;
-        if (ctx.explain) log_box<I>(ctx, W, R, ExplainOutcome::degenerate, degenerate_reason);
-        out.degenerate.push_back({{W[0], W[1], W[2]}, degenerate_reason});
-        if (static_cast<long>(out.degenerate.size()) > ctx.limits.junction_degenerate_boxes) return false;
-        continue;
-      } else {
-        return false;
-      }
-    }
-    // Split the widest foot intervals (all of those within a factor 2 of the widest).
-    I parts[3][2];
-    int count_split[3];
-    for (int i = 0; i < 3; ++i) {
-      if (width(W[i]) * 2 >= wmax) {
-        bisect(W[i], parts[i][0], parts[i][1]);
-        count_split[i] = 2;
-      } else {
-        parts[i][0] = W[i];
-        count_split[i] = 1;
-      }
-    }
-    for (int a = 0; a < count_split[0]; ++a)
-      for (int b = 0; b < count_split[1]; ++b)
-        for (int c = 0; c < count_split[2]; ++c)
-          stack.push_back({{parts[0][a], parts[1][b], parts[2][c]}, it.depth + 1});
+// The junction search as a problem of the subdivision driver: three feet, the junction system in the feet and the
+// radius; an undecided Krawczyk step that shrinks the box to below 0.7 of its width is searched on the shrunk box.
+struct Junctions {
+  static constexpr int feet = 3, unknowns = 4, krawczyk_depth = 2;
+  static constexpr double contraction = 0.7;
+  static constexpr const char* stage = "junction search";
+  const char* undecided_reason = degenerate_reason;
+  const char* budget_reason =
+      "junction search budget exhausted on this span triple (nearly circular stretch?): junctions with feet there "
+      "are not decided";
+  SolverContext& ctx;
+  std::tuple<RadiusCaps, PairRadiiTest, PairContacts, CenteredPairRadii, TripleCurvature, InsideDisk> tests;
+
+  explicit Junctions(SolverContext& c) : ctx(c) {}
+
+  template <class I>
+  using State = TripleBox<I>;
+  template <class I>
+  State<I> state(const Box<I, 3>& W) {
+    return State<I>(W, Tables<I>::curve(ctx), ctx);
   }
-  return true;
-}
+  template <class I>
+  bool krawczyk_ready(const State<I>& b) const {
+    return upper(b.R) < ctx.rmax && lower(b.R) > 0;
+  }
+  template <class I>
+  Box<I, 4> unknowns_box(const State<I>& b) const {
+    return {b.W[0], b.W[1], b.W[2], b.R};
+  }
+  template <class I>
+  void system(const Box<I, 4>& X, Box<I, 4>& F, IMat<I, 4>* J) {
+    junction_system<I>(Tables<I>::curve(ctx), X, F, J);
+  }
+  // Search-box record for the candidate log: the center enclosure seen from the first foot.
+  template <class I>
+  void log(const State<I>& b, ExplainOutcome o, const char* reason) {
+    if (!(upper(b.R) < ctx.rmax)) return;
+    const FootBox<I>& f = b.f[0];
+    const I cx = f.p.x + b.R * f.nx, cy = f.p.y + b.R * f.ny;
+    ExplainRecord r;
+    r.stage = stage;
+    r.outcome = o;
+    r.reason = reason;
+    r.center = {mid(cx), mid(cy)};
+    r.center_halfwidth = 0.5 * std::max(width(cx), width(cy));
+    r.radius = mid(b.R);
+    for (int i = 0; i < 3; ++i) r.feet.push_back(mid(b.W[i]));
+    ctx.explain->add(std::move(r), true);
+  }
+  const char* text(Exclusion w) const { return why_text(w); }
+};
 
 }  // namespace
 
@@ -928,9 +882,9 @@ PairPass bitangent_pairs(SolverContext& ctx) {
         const Ivl w1(a + it.c1 * size, a + (it.c1 + 1) * size), w2(b + it.c2 * size, b + (it.c2 + 1) * size);
         if (a == b && w1.lo >= w2.hi) continue;  // mirror image
         ++ctx.stats.boxes;
-        const Why w = pair_exclude<Ivl>(ctx, w1, w2);
-        if (w != Why::keep) {
-          count(ctx.stats, w);
+        const Exclusion w = pair_exclude<Ivl>(ctx, w1, w2);
+        if (w != Exclusion::undecided) {
+          count_exclusion(ctx.stats, w);
           continue;
         }
         if (it.depth == PairPass::depth) {
@@ -957,40 +911,37 @@ SearchResult find_junctions(SolverContext& ctx, const PairPass& pairs) {
   const int cells = PairPass::cells;
   const double size = 1.0 / cells;
   const long boxes_at_start = ctx.stats.boxes;
+  const ExactLimits& l = ctx.limits;
+  Junctions problem(ctx);
+  const SubdivisionLimits limits{named(l, l.junction_double_cap), named(l, l.junction_mpfi_cap),
+                                 named(l, l.fallback_bits), named(l, l.junction_degenerate_boxes)};
+  Subdivision<Junctions> driver(problem, limits, n, ctx.stats, ctx.explain, out);
   for (int a = 0; a < n; ++a)
     for (int b = a; b < n; ++b)
       for (int c = b; c < n; ++c) {
         ++ctx.stats.triples_total;
         if (!pairs.admits(a, b) || !pairs.admits(b, c) || !pairs.admits(a, c)) continue;
         ++ctx.stats.triples_considered;
-        const bool same[2] = {a == b, b == c};
         // Per-triple budget; once the whole search has spent a lot, later triples get a small one (an undecided
         // triple is reported degenerate, never dropped).
         const long spent = ctx.stats.boxes - boxes_at_start;
-        long budget = spent < ctx.limits.junction_boxes_early ? ctx.limits.junction_boxes_per_triple
-                                                               : ctx.limits.junction_boxes_per_late_triple;
+        Budget budget = named_budget(l, spent < l.junction_boxes_early ? l.junction_boxes_per_triple
+                                                                       : l.junction_boxes_per_late_triple);
         const std::size_t degenerate_before = out.degenerate.size();
-        bool degenerate = false;
+        bool stopped = false;
         // Seeds: cell triples whose three cell pairs all survived the pair pass.
-        for (int c1 = 0; c1 < cells && !degenerate; ++c1)
-          for (int c2 = 0; c2 < cells && !degenerate; ++c2) {
+        for (int c1 = 0; c1 < cells && !stopped; ++c1)
+          for (int c2 = 0; c2 < cells && !stopped; ++c2) {
             if (!pairs.cell_live(a, c1, b, c2)) continue;
-            for (int c3 = 0; c3 < cells && !degenerate; ++c3) {
+            for (int c3 = 0; c3 < cells && !stopped; ++c3) {
               if (!pairs.cell_live(a, c1, c, c3) || !pairs.cell_live(b, c2, c, c3)) continue;
               const Box<Ivl, 3> start{Ivl(a + c1 * size, a + (c1 + 1) * size), Ivl(b + c2 * size, b + (c2 + 1) * size),
                                       Ivl(c + c3 * size, c + (c3 + 1) * size)};
-              if (!junction_search<Ivl>(ctx, start, PairPass::depth, same, out, budget)) {
-                out.degenerate.push_back(
-                    {{start[0], start[1], start[2]},
-                     budget < 0 ? "junction search budget exhausted on this span triple (nearly circular stretch?): "
-                                  "junctions with feet there are not decided"
-                                : degenerate_reason});
-                degenerate = true;
-              }
+              stopped = driver.search(start, PairPass::depth, {a == b, b == c}, budget).stopped_by != nullptr;
             }
           }
         // Keep a bounded number of degenerate boxes per span triple (solve_exact merges connected ones).
-        const std::size_t kept = degenerate_before + static_cast<std::size_t>(ctx.limits.junction_degenerate_per_triple);
+        const std::size_t kept = degenerate_before + static_cast<std::size_t>(l.junction_degenerate_per_triple);
         if (out.degenerate.size() > kept) out.degenerate.resize(kept);
       }
   return out;
