@@ -204,11 +204,18 @@ class Subdivision {
       }
       const double wmax = widest<I, D>(W);
       if (it.depth >= P::krawczyk_depth && p_.krawczyk_ready(s)) {
-        Box<I, D> contracted;
-        const Verdict k = krawczyk<I>(s, U, contracted);
-        if (k != Verdict::undecided) continue;
+        Box<I, N> K;
+        if (krawczyk<I>(s, U, K) != Verdict::undecided) continue;
         if constexpr (P::contraction > 0) {
-          // Every root of the box lies in K(X) ∩ X: search that instead while it shrinks the box markedly.
+          // Every root of the box lies in K(X) ∩ X: none when the feet miss it; else search K(X) ∩ W instead of
+          // the box while that shrinks it markedly.
+          Box<I, D> contracted;
+          bool empty = false;
+          for (int i = 0; i < D && !empty; ++i) empty = !intersect(W[i], K[i], contracted[i]);
+          if (empty) {
+            ++st_.excluded_krawczyk;
+            continue;
+          }
           if (widest<I, D>(contracted) < P::contraction * wmax) {
             ++st_.krawczyk_contractions;
             stack.push_back({contracted, it.depth});
@@ -218,7 +225,7 @@ class Subdivision {
       }
       if (wmax < width_cap) {
         if constexpr (std::is_same_v<I, Ivl>) {
-          const Stop exact = run_exact(W, it.depth, ordered, budget);
+          const Stop exact = search_exact(W, it.depth, ordered, budget);
           if (exact == Stop::complete) continue;
           if (exact == Stop::budget) return Stop::budget;
           ++st_.degenerate_boxes;
@@ -254,10 +261,9 @@ class Subdivision {
   }
 
   // Krawczyk on the box of unknowns inflated by 10 % (a root on the box's edge lies inside the inflated one):
-  // certified (the root recorded unless known), excluded, or undecided with the feet of K(X) ∩ X in `contracted`
-  // (excluded when that is empty).
+  // certified (the root recorded unless known), excluded, or undecided with K(X) ∩ X in `K`.
   template <class I>
-  Verdict krawczyk(const typename P::template State<I>& s, const Box<I, N>& U, Box<I, D>& contracted) {
+  Verdict krawczyk(const typename P::template State<I>& s, const Box<I, N>& U, Box<I, N>& K) {
     Box<I, N> X;
     for (int i = 0; i < N; ++i) X[i] = U[i] + (U[i] - mid_point(U[i])) * I(0.1);
     ++st_.krawczyk_attempts;
@@ -276,16 +282,12 @@ class Subdivision {
       if (explain_) p_.log(s, ExplainOutcome::rejected, "Krawczyk: K(X) misses X, no root");
       return Verdict::excluded;
     }
-    for (int i = 0; i < D; ++i)
-      if (!intersect(s.W[i], k.K[i], contracted[i])) {
-        ++st_.excluded_krawczyk;
-        return Verdict::excluded;
-      }
+    K = k.K;
     return Verdict::undecided;
   }
 
   // The exact stage on a box the filter left undecided at the filter width.
-  Stop run_exact(const Box<Ivl, D>& W, int depth, const std::array<bool, D - 1>& ordered, Budget& budget) {
+  Stop search_exact(const Box<Ivl, D>& W, int depth, const std::array<bool, D - 1>& ordered, Budget& budget) {
     ++st_.mpfi_fallbacks;
     count(std::string("double filter undecided at ") + limits_.filter_width.name + ", box handed to MPFI");
     const mpfr_prec_t saved = mp_precision();
