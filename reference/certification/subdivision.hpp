@@ -229,7 +229,9 @@ class Subdivision {
           if (exact == Stop::complete) continue;
           if (exact == Stop::budget) return Stop::budget;
           ++st_.degenerate_boxes;
-          if (explain_) p_.log(s, ExplainOutcome::degenerate, p_.undecided_reason);
+          if (explain_)
+            p_.log(s, ExplainOutcome::degenerate,
+                   (std::string(p_.undecided_reason) + " [at " + limits_.exact_width.name + "]").c_str());
           out_.degenerate.push_back({as_ivl(W), p_.undecided_reason, limits_.exact_width.name});
           if (static_cast<long>(out_.degenerate.size()) > limits_.undecided_boxes.value) return Stop::undecided_boxes;
           continue;
