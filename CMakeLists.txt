@@ -85,6 +85,11 @@ gsm_library(gsm_reference
   reference/checker/checker.cpp)
 target_link_libraries(gsm_reference PUBLIC gsm_core ${MPFI_LIBRARY} ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 target_compile_definitions(gsm_reference PUBLIC CGAL_USE_MPFI)
+# The double intervals (CGAL::Interval_nt<false>, reference/numbers/interval.hpp) compute under upward rounding
+# set once per entry point: -frounding-math stops GCC from folding or moving floating-point operations as if the
+# rounding were to nearest. Only the code that computes with them needs it (here, the cross-check through
+# CGAL::CGAL, and the tests that do interval arithmetic themselves); the fast path keeps its optimizations.
+target_compile_options(gsm_reference PRIVATE -frounding-math)
 
 # The cross-check (gsm medial --cross-check): a second exact solver on CGAL's algebraic kernels, one translation
 # unit per kernel (Algebraic_kernel_d_2 alone costs ~25 s and 0.9 GB to compile); its header is free of CGAL.
@@ -215,6 +220,8 @@ gsm_test(test_reference_vocabulary gsm_reference)
 gsm_test(test_reference_explain gsm_reference)
 gsm_test(test_reference_interval gsm_reference)
 gsm_test(test_reference_medial gsm_reference)
+target_compile_options(test_reference_interval PRIVATE -frounding-math)
+target_compile_options(test_reference_medial PRIVATE -frounding-math)
 gsm_test(test_reference_oracle gsm_reference)
 gsm_test(test_reference_simplicity gsm_reference)
 gsm_test(test_reference_unit_frame gsm_reference)

@@ -64,15 +64,20 @@ TEST_CASE("the DC search proves the ellipse's two axis chords and nothing else")
 TEST_CASE("maximality certifies the minor-axis disk and rejects the major-axis one") {
   const LoadedCurve c = curve_of(ellipse_points);
   SolverContext ctx(c.spans, c.diagonal);
-  // C(0) = (0, -28/15), C(4) = (0, 28/15): the disk of radius 28/15 about the origin.
-  const Ivl r2 = sqr(Ivl::of(Rational(28, 15)));
+  // C(0) = (0, -28/15), C(4) = (0, 28/15): the disk of radius 28/15 about the origin. The squares as intervals
+  // under upward rounding; the certificates open their own scopes.
+  const auto squared = [](const Rational& q) {
+    const UpwardRounding upward;
+    return sqr(ivl_of(q));
+  };
+  const Ivl r2 = squared(Rational(28, 15));
   CHECK(certify_contact_disk(ctx, Ivl(0.0), Ivl(0.0), r2, {Ivl(0.0), Ivl(4.0)}).status == Maximality::certified);
   // C(2) = (3.6, 0), C(6) = (-3.6, 0): also distance-critical, but the disk of radius 3.6 holds most of the curve.
-  const Ivl big = sqr(Ivl::of(Rational(18, 5)));
+  const Ivl big = squared(Rational(18, 5));
   CHECK(certify_contact_disk(ctx, Ivl(0.0), Ivl(0.0), big, {Ivl(2.0), Ivl(6.0)}).status == Maximality::not_maximal);
   // (certify_contact_disk presumes the true disk passes through the true feet.) A disk slightly too big around the
   // true center: outside small zones at the feet, the curve is found strictly inside.
-  const Ivl bigger = sqr(Ivl::of(Rational(28, 15) + Rational(1, 1000)));
+  const Ivl bigger = squared(Rational(28, 15) + Rational(1, 1000));
   CHECK(certify_outside(ctx, Ivl(0.0), Ivl(0.0), bigger, {Ivl(-1e-3, 1e-3), Ivl(4 - 1e-3, 4 + 1e-3)}).status ==
         Maximality::not_maximal);
   CHECK(certify_outside(ctx, Ivl(0.0), Ivl(0.0), r2, {Ivl(-1e-3, 1e-3), Ivl(4 - 1e-3, 4 + 1e-3)}).status ==
@@ -223,13 +228,14 @@ Mp point_radius(const CurvePoint<Mp>& p, const CurvePoint<Mp>& q) {
   const Mp dx = q.x - p.x, dy = q.y - p.y, len = sqrt(sqr(p.tx) + sqr(p.ty));
   return (sqr(dx) + sqr(dy)) / (Mp(2.0) * (dy * p.tx - dx * p.ty) / len);
 }
-bool encloses(const Ivl& form, const Mp& value) { return form.lo <= lower(value) && upper(value) <= form.hi; }
+bool encloses(const Ivl& form, const Mp& value) { return form.inf() <= lower(value) && upper(value) <= form.sup(); }
 }  // namespace
 
 TEST_CASE("second-order pair-radius forms enclose both radii and their difference at points of every box") {
   // The near-circle (where the junction search needs these forms) and the ellipse; boxes of widths 0.2 to 0.001
   // spans, some across knots, each tested at its corners and random points.
   mp_precision() = 256;
+  const UpwardRounding upward;  // pair_radii_second_order is the search's building block: it runs inside its scope
   const std::string near_circle = "[[2.0101, 0], [1.7235, 0.9951], [1.0061, 1.7426], [0, 1.9831], [-0.9981, 1.7288],"
                                   " [-1.7412, 1.0053], [-1.9905, 0], [-1.7301, -0.9989], [-0.9953, -1.7239],"
                                   " [0, -2.0074], [1.0033, -1.7378], [1.7364, -1.0025]]";
@@ -281,6 +287,7 @@ TEST_CASE("radius caps: each cell keeps the cap and the three samples a scan of 
     (void)bitangent_pairs(ctx);
     const int cells = SolverContext::rcap_cells, keep = SolverContext::rcap_keep;
     REQUIRE(ctx.rcap_samples.size() > 16);
+    const UpwardRounding upward;  // the scan's own interval arithmetic
     for (int cell = 0; cell < ctx.ex.n * cells; ++cell) {
       const Ivl W(static_cast<double>(cell) / cells, static_cast<double>(cell + 1) / cells);
       const CurvePoint<Ivl> p = eval_point(ctx.ivl, W);

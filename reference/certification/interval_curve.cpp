@@ -129,7 +129,7 @@ ExactTable make_exact_table(const std::vector<RationalSpan>& spans, bool curvatu
 }
 
 CurveTable<Ivl> make_ivl_table(const ExactTable& ex) {
-  return make_table<Ivl>(ex, [](const Rational& q) { return Ivl::of(q); });
+  return make_table<Ivl>(ex, [](const Rational& q) { return ivl_of(q); });
 }
 CurveTable<Mp> make_mp_table(const ExactTable& ex) {
   return make_table<Mp>(ex, [](const Rational& q) { return Mp::of(q); });

@@ -9,6 +9,7 @@
 // whose Jacobian enclosure contains every piece's Jacobian).
 #include <cmath>
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 #include "reference/numbers/interval.hpp"
@@ -83,8 +84,10 @@ CurvePoint2<T> hull(const CurvePoint2<T>& a, const CurvePoint2<T>& b) {
 inline int span_of(long k, int n) { return static_cast<int>(((k % n) + n) % n); }
 
 // Calls piece(j, s) for every span piece of the interval value of w (s = w - k restricted to [k, k+1]).
+// Every curve evaluation goes through here: with double intervals it refuses to run outside an UpwardRounding scope.
 template <class I, class T, class Piece>
 void for_each_piece(const T& w, int n, Piece&& piece) {
+  if constexpr (std::is_same_v<I, Ivl>) require_upward_rounding();
   const I& v = value(w);
   const double lo = lower(v), hi = upper(v);
   long k0 = static_cast<long>(std::floor(lo));

@@ -71,7 +71,7 @@ SolverContext::SolverContext(const std::vector<RationalSpan>& spans, double diag
       const Rational s(m, per_span);
       std::array<Rational, 2> q{horner_q(ex.pos[j][0], s), horner_q(ex.pos[j][1], s)};
       samples_exact.push_back(q);
-      samples_ivl.push_back({Ivl::of(q[0]), Ivl::of(q[1])});
+      samples_ivl.push_back({ivl_of(q[0]), ivl_of(q[1])});
       sample_approx.push_back({to_double(q[0]), to_double(q[1])});
     }
   // An inscribed disk lies inside the curve's convex hull, so its diameter is at most the hull's width in any
@@ -105,7 +105,11 @@ SolverContext::SolverContext(const std::vector<RationalSpan>& spans, double diag
     }
     const Rational w = hi - lo;
     const Rational r2 = w * w / Rational(4 * (d[0] * d[0] + d[1] * d[1]));
-    const double bound = next_up(std::sqrt(to_double_up(r2)));  // sqrt correctly rounded, one ulp up
+    double bound;
+    {
+      const UpwardRounding upward;
+      bound = upper(sqrt(ivl_of(r2)));
+    }
     if (bound < rmax) rmax = bound;
   }
 }
@@ -195,11 +199,10 @@ std::vector<int> foot_order(const std::vector<Ivl>& box, int feet, int n) {
 template <class Test>
 bool under_symmetry(const std::vector<Ivl>& a, const std::vector<Ivl>& b, int feet, int n, Test test) {
   const auto oa = foot_order(a, feet, n), ob = foot_order(b, feet, n);
+  const UpwardRounding upward;  // the shifted copies of a's feet are rounded outward
   auto foot_test = [&](const Ivl& x, const Ivl& y) {
-    for (int k = -1; k <= 1; ++k) {
-      const double s = static_cast<double>(k) * n;
-      if (test(Ivl(x.lo + s, x.hi + s), y)) return true;
-    }
+    for (int k = -1; k <= 1; ++k)
+      if (test(k == 0 ? x : x + Ivl(static_cast<double>(k) * n), y)) return true;
     return false;
   };
   for (int rot = 0; rot < feet; ++rot) {
@@ -211,10 +214,10 @@ bool under_symmetry(const std::vector<Ivl>& a, const std::vector<Ivl>& b, int fe
   return false;
 }
 bool contained(const std::vector<Ivl>& a, const std::vector<Ivl>& b, int feet, int n) {
-  return under_symmetry(a, b, feet, n, [](const Ivl& x, const Ivl& y) { return y.lo <= x.lo && x.hi <= y.hi; });
+  return under_symmetry(a, b, feet, n, [](const Ivl& x, const Ivl& y) { return y.inf() <= x.inf() && x.sup() <= y.sup(); });
 }
 bool overlapping(const std::vector<Ivl>& a, const std::vector<Ivl>& b, int feet, int n) {
-  return under_symmetry(a, b, feet, n, [](const Ivl& x, const Ivl& y) { return x.lo <= y.hi && y.lo <= x.hi; });
+  return under_symmetry(a, b, feet, n, [](const Ivl& x, const Ivl& y) { return x.inf() <= y.sup() && y.inf() <= x.sup(); });
 }
 }  // namespace
 

@@ -4,6 +4,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "reference/certification/interval_curve.hpp"
@@ -120,6 +121,7 @@ std::vector<int> nearest_samples(const SolverContext& c, double x, double y, int
 // Hull of two parameter intervals along the shorter way around the period (b possibly shifted by -n).
 template <class I>
 I cyclic_hull(const I& a, const I& b, int n) {
+  if constexpr (std::is_same_v<I, Ivl>) require_upward_rounding();
   const I direct = hull(a, b);
   const I shifted = b - I(static_cast<double>(n));
   const I wrapped = hull(a, shifted);

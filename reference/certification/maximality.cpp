@@ -11,28 +11,29 @@ std::vector<Ivl> free_segments(int k, int n, const std::vector<Ivl>& zones) {
   std::vector<Ivl> segs{Ivl(k, k + 1)};
   for (const Ivl& z0 : zones)
     for (int shift = -2; shift <= 2; ++shift) {
-      // Shifted copies rounded inward: a smaller zone only means more of the curve is checked.
-      const double sh = static_cast<double>(shift) * n;
-      const Ivl z = shift == 0 ? z0 : Ivl(next_up(z0.lo + sh), next_down(z0.hi + sh));
-      if (!(z.lo < z.hi)) continue;
+      // Shifted copies rounded inward from the exact shift: a smaller zone only means more of the curve is checked.
+      const double lo = shift == 0 ? z0.inf() : to_double_up(Rational(z0.inf()) + shift * n);
+      const double hi = shift == 0 ? z0.sup() : to_double_down(Rational(z0.sup()) + shift * n);
+      if (!(lo < hi)) continue;
       std::vector<Ivl> next;
       for (const Ivl& s : segs) {
-        if (z.hi <= s.lo || z.lo >= s.hi) {
+        if (hi <= s.inf() || lo >= s.sup()) {
           next.push_back(s);
           continue;
         }
-        if (s.lo < z.lo) next.push_back({s.lo, z.lo});
-        if (z.hi < s.hi) next.push_back({z.hi, s.hi});
+        if (s.inf() < lo) next.push_back({s.inf(), lo});
+        if (hi < s.sup()) next.push_back({hi, s.sup()});
       }
       segs = std::move(next);
     }
   return segs;
 }
 
-}  // namespace
-
-MaximalityResult certify_outside(SolverContext& ctx, const Ivl& cx, const Ivl& cy, const Ivl& R2,
-                                 const std::vector<Ivl>& zones) {
+// The subdivision of certify_outside; `at` receives the parameter of the piece that decided a verdict other than
+// certified (printed by the caller, outside the upward-rounding scope).
+Maximality search_outside(SolverContext& ctx, const Ivl& cx, const Ivl& cy, const Ivl& R2,
+                          const std::vector<Ivl>& zones, double& at) {
+  const UpwardRounding upward;
   const CurveTable<Ivl>& tab = ctx.ivl;
   const int n = tab.n;
   std::vector<Ivl> stack;
@@ -46,50 +47,65 @@ MaximalityResult certify_outside(SolverContext& ctx, const Ivl& cx, const Ivl& c
     Ivl x, y;
     eval_position(tab, W, x, y);
     const Ivl d = sqr(x - cx) + sqr(y - cy) - R2;
-    if (d.lo > 0) continue;
+    if (d.inf() > 0) continue;
     // Mean-value form around the middle point.
     const Ivl m = mid_point(W);
     Ivl xm, ym;
     eval_position(tab, m, xm, ym);
     const Ivl dm = sqr(xm - cx) + sqr(ym - cy) - R2;
-    if (dm.hi < 0) {
-      char buf[96];
-      std::snprintf(buf, sizeof buf, "curve point strictly inside at w = %.6g", m.lo);
-      return {Maximality::not_maximal, buf};
+    if (dm.sup() < 0) {
+      at = m.inf();
+      return Maximality::not_maximal;
     }
     D xd, yd;
     eval_position(tab, D::variable(W, 0), xd, yd);
     const D dd = sqr(xd - D(cx)) + sqr(yd - D(cy));
     const Ivl mv = dm + dd.d[0] * (W - m);
-    if (mv.lo > 0) continue;
+    if (mv.inf() > 0) continue;
     if (width(W) < ctx.limits.maximality_cap || --budget < 0) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf,
-                    "a further contact point (or a near-contact not separable at the precision cap) near w = %.9g",
-                    m.lo);
-      return {Maximality::undecided, buf};
+      at = m.inf();
+      return Maximality::undecided;
     }
     Ivl a, b;
     bisect(W, a, b);
     stack.push_back(a);
     stack.push_back(b);
   }
-  return {Maximality::certified, ""};
+  return Maximality::certified;
+}
+
+}  // namespace
+
+MaximalityResult certify_outside(SolverContext& ctx, const Ivl& cx, const Ivl& cy, const Ivl& R2,
+                                 const std::vector<Ivl>& zones) {
+  double at = 0;
+  const Maximality verdict = search_outside(ctx, cx, cy, R2, zones, at);
+  char buf[160];
+  if (verdict == Maximality::not_maximal)
+    std::snprintf(buf, sizeof buf, "curve point strictly inside at w = %.6g", at);
+  else if (verdict == Maximality::undecided)
+    std::snprintf(buf, sizeof buf,
+                  "a further contact point (or a near-contact not separable at the precision cap) near w = %.9g", at);
+  else
+    buf[0] = 0;
+  return {verdict, buf};
 }
 
 bool convex_zone(SolverContext& ctx, const Ivl& foot, const Ivl& cx, const Ivl& cy, Ivl& zone) {
+  const UpwardRounding upward;
   const CurveTable<Ivl>& tab = ctx.ivl;
   for (double delta = 0.5; delta > 1.0 / (1 << 20); delta *= 0.5) {
-    const Ivl Z(foot.lo - delta, foot.hi + delta);
+    const Ivl Z(foot.inf() - delta, foot.sup() + delta);
     bool ok = true;
     const int pieces = 16;
+    // Sub-intervals [t_i, t_i+1] covering Z: neighbours share their end point exactly (t_i is monotone in i under
+    // any rounding), so their union is Z.
+    auto t = [&](int i) { return i == pieces ? Z.sup() : Z.inf() + (Z.sup() - Z.inf()) * i / pieces; };
     for (int i = 0; i < pieces && ok; ++i) {
-      // Sub-intervals covering Z (endpoints rounded outward so the union covers Z).
-      const double a = Z.lo + (Z.hi - Z.lo) * i / pieces, b = Z.lo + (Z.hi - Z.lo) * (i + 1) / pieces;
-      const Ivl sub(i == 0 ? Z.lo : next_down(a), i == pieces - 1 ? Z.hi : next_up(b));
+      const Ivl sub(t(i), t(i + 1));
       const CurvePoint2<Ivl> p = eval_point2(tab, sub);
       const Ivl d2 = p.tx * p.tx + p.ty * p.ty + (p.x - cx) * p.ax + (p.y - cy) * p.ay;
-      ok = d2.lo > 0;
+      ok = d2.inf() > 0;
     }
     if (ok) {
       zone = Z;
@@ -107,7 +123,7 @@ MaximalityResult certify_contact_disk(SolverContext& ctx, const Ivl& cx, const I
     if (!convex_zone(ctx, f, cx, cy, z)) {
       // Usually the disk is larger than osculating at that foot: the curve enters it right there.
       std::vector<Ivl> small;
-      for (const Ivl& g : feet) small.push_back(Ivl(g.lo - 1e-4, g.hi + 1e-4));
+      for (const Ivl& g : feet) small.push_back(Ivl(g.inf() - 1e-4, g.sup() + 1e-4));
       if (certify_outside(ctx, cx, cy, R2, small).status == Maximality::not_maximal)
         return {Maximality::not_maximal, "curve point strictly inside near a foot"};
       return {Maximality::undecided,

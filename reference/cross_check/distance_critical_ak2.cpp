@@ -147,13 +147,19 @@ void decide(SolverContext& ctx, AlgebraicSolution& solution, int inner_a, int in
     solution.reason = "chord tangent to the curve at a foot (zero-radius side test)";
     return;
   }
+  // The disk's enclosure under upward rounding; the certificate opens its own scopes.
   std::vector<Ivl> feet;
-  for (const AlgebraicFoot& f : solution.feet)
-    feet.push_back(Ivl(f.span) + Ivl(to_double_down(f.s.lo), to_double_up(f.s.hi)));
-  const CurvePoint<Ivl> p = eval_point(ctx.ivl, feet[0]), q = eval_point(ctx.ivl, feet[1]);
-  const Ivl half(0.5);
-  const Ivl cx = (p.x + q.x) * half, cy = (p.y + q.y) * half;
-  const Ivl r2 = (sqr(q.x - p.x) + sqr(q.y - p.y)) * Ivl(0.25);
+  Ivl cx(0.0), cy(0.0), r2(0.0);
+  {
+    const UpwardRounding upward;
+    for (const AlgebraicFoot& f : solution.feet)
+      feet.push_back(Ivl(f.span) + Ivl(to_double_down(f.s.lo), to_double_up(f.s.hi)));
+    const CurvePoint<Ivl> p = eval_point(ctx.ivl, feet[0]), q = eval_point(ctx.ivl, feet[1]);
+    const Ivl half(0.5);
+    cx = (p.x + q.x) * half;
+    cy = (p.y + q.y) * half;
+    r2 = (sqr(q.x - p.x) + sqr(q.y - p.y)) * Ivl(0.25);
+  }
   const MaximalityResult m = certify_contact_disk(ctx, cx, cy, r2, feet);
   if (m.status == Maximality::certified) {
     solution.verdict = AlgebraicVerdict::maximal;

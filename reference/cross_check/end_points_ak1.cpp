@@ -110,20 +110,26 @@ int compare_knot_curvature(const SpanCurvature& left, const SpanCurvature& right
 void decide_maximality(SolverContext& ctx, AlgebraicSolution& solution, bool degenerate) {
   const AlgebraicFoot& foot = solution.feet[0];
   const int j = foot.span;
-  const CurveTable<Ivl>& tab = ctx.ivl;
-  const Ivl s(to_double_down(foot.s.lo), to_double_up(foot.s.hi));
-  const Ivl x = horner(tab.pos[j][0], s), y = horner(tab.pos[j][1], s);
-  const Ivl tx = horner(tab.du[j][0], s), ty = horner(tab.du[j][1], s);
-  const Ivl ax = horner(tab.duu[j][0], s), ay = horner(tab.duu[j][1], s);
-  const Ivl speed2 = sqr(tx) + sqr(ty), cross = tx * ay - ty * ax;
-  const Ivl k = speed2 / cross;
-  const Ivl cx = x - ty * k, cy = y + tx * k;
-  const Ivl rho2 = sqr(speed2) * speed2 / sqr(cross);
-  const Ivl w = Ivl(j) + s;
+  // The osculating disk's enclosure under upward rounding; the certificates open their own scopes.
+  struct Disk {
+    Ivl cx, cy, rho2, near_foot;
+  };
+  const Disk disk = [&] {
+    const UpwardRounding upward;
+    const CurveTable<Ivl>& tab = ctx.ivl;
+    const Ivl s(to_double_down(foot.s.lo), to_double_up(foot.s.hi));
+    const Ivl x = horner(tab.pos[j][0], s), y = horner(tab.pos[j][1], s);
+    const Ivl tx = horner(tab.du[j][0], s), ty = horner(tab.du[j][1], s);
+    const Ivl ax = horner(tab.duu[j][0], s), ay = horner(tab.duu[j][1], s);
+    const Ivl speed2 = sqr(tx) + sqr(ty), cross = tx * ay - ty * ax;
+    const Ivl k = speed2 / cross;
+    return Disk{x - ty * k, y + tx * k, sqr(speed2) * speed2 / sqr(cross), Ivl(j) + s + Ivl(-1e-3, 1e-3)};
+  }();
+  const Ivl &cx = disk.cx, &cy = disk.cy, &rho2 = disk.rho2;
   Rational w_lo, w_hi;
   std::string why;
   if (degenerate || !end_point_zone(ctx.ex, j, foot.s, w_lo, w_hi, why)) {
-    const MaximalityResult m = certify_outside(ctx, cx, cy, rho2, {w + Ivl(-1e-3, 1e-3)});
+    const MaximalityResult m = certify_outside(ctx, cx, cy, rho2, {disk.near_foot});
     solution.verdict = m.status == Maximality::not_maximal ? AlgebraicVerdict::rejected : AlgebraicVerdict::undecided;
     if (!degenerate) solution.reason = m.status == Maximality::not_maximal ? "osculating disk not maximal" : why;
     return;

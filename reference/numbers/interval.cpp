@@ -4,7 +4,14 @@
 
 #include <mpfr.h>
 
+#include <stdexcept>
+
 namespace gsm {
+
+void require_upward_rounding() {
+  if (CGAL::FPU_get_cw() != CGAL_FE_UPWARD)
+    throw std::logic_error("double interval arithmetic outside an UpwardRounding scope (it would round to nearest)");
+}
 
 mpfr_prec_t& mp_precision() {
   thread_local mpfr_prec_t precision = 128;

@@ -1,20 +1,19 @@
 #pragma once
 // Rigorous interval arithmetic for the exact path.
-//  - Ivl: double intervals. Every operation is computed in round-to-nearest (error <= 1/2 ulp for + - * / sqrt,
-//    which IEEE 754 rounds correctly) and then widened outward by one ulp, so the result always encloses the exact
-//    value. Used for subdivision and exclusion (fast).
+//  - Ivl: double intervals, CGAL's Interval_nt under directed (upward) rounding, inside UpwardRounding scopes.
+//    Used for subdivision and exclusion (fast).
 //  - Mp: MPFI intervals at a chosen precision (MPFI rounds every endpoint outward itself). Used for the final
 //    tightening of certified roots.
 //  - Dual<N, I>: first-order forward-mode derivatives with interval values, for Jacobian enclosures.
 // All three share a small free-function vocabulary (lower, upper, hull, intersect, mid_point, ...) so the solvers
 // are written once as templates.
+#include <CGAL/FPU.h>
+#include <CGAL/Interval_nt.h>
 #include <mpfi.h>
 
+#include <algorithm>
 #include <array>
-#include <bit>
 #include <cmath>
-#include <cstdint>
-#include <limits>
 #include <string>
 #include <utility>
 
@@ -22,93 +21,63 @@
 
 namespace gsm {
 
-// ---------------------------------------------------------------- outward steps by one ulp
-inline double next_down(double x) {
-  if (!(x > -INFINITY)) return x;  // -inf stays, NaN handled by callers
-  if (x == 0) return -std::numeric_limits<double>::denorm_min();
-  std::uint64_t b = std::bit_cast<std::uint64_t>(x);
-  b = x > 0 ? b - 1 : b + 1;
-  return std::bit_cast<double>(b);
-}
-inline double next_up(double x) {
-  if (!(x < INFINITY)) return x;
-  if (x == 0) return std::numeric_limits<double>::denorm_min();
-  std::uint64_t b = std::bit_cast<std::uint64_t>(x);
-  b = x > 0 ? b + 1 : b - 1;
-  return std::bit_cast<double>(b);
-}
-
 // ---------------------------------------------------------------- Ivl
-struct Ivl {
-  double lo = 0, hi = 0;
-  Ivl() = default;
-  Ivl(double v) : lo(v), hi(v) {}  // NOLINT: an exact double is a point interval
-  Ivl(double l, double h) : lo(l), hi(h) {}
-  static Ivl entire() { return {-INFINITY, INFINITY}; }
-  static Ivl of(const Rational& q) { return {to_double_down(q), to_double_up(q)}; }
-};
+// CGAL's Interval_nt<false>: each operation rounds its lower end down and its upper end up by the FPU's directed
+// rounding, and presumes the FPU already rounds upward (it does not switch the mode itself, which is what makes it
+// fast). So Ivl arithmetic is rigorous only inside an UpwardRounding scope; every entry point of the exact path
+// that computes with Ivl opens one (the list is in README.md, "Interval arithmetic"), and the curve evaluation
+// every search goes through refuses to run outside one (require_upward_rounding). Division by an interval holding
+// zero gives the whole line; NaN never appears (CGAL replaces 0 * inf by the safe bound).
+using Ivl = CGAL::Interval_nt<false>;
 
-// Widens a round-to-nearest result outward; NaN endpoints (inf - inf, 0 * inf) become infinite.
-inline Ivl widen(double lo, double hi) {
-  if (lo != lo) lo = -INFINITY;
-  if (hi != hi) hi = INFINITY;
-  return {next_down(lo), next_up(hi)};
-}
+// RAII: the FPU rounds upward until the end of the scope, then gets back the mode it had (nested scopes are fine).
+// Inside, every plain double operation rounds upward too: plain-double code whose result matters (the fast path,
+// printing and parsing decimals, approximate coordinates reported as output) runs outside the scopes.
+using UpwardRounding = CGAL::Protect_FPU_rounding<true>;
 
-inline Ivl operator+(const Ivl& a, const Ivl& b) { return widen(a.lo + b.lo, a.hi + b.hi); }
-inline Ivl operator-(const Ivl& a, const Ivl& b) { return widen(a.lo - b.hi, a.hi - b.lo); }
-inline Ivl operator-(const Ivl& a) { return {-a.hi, -a.lo}; }
-inline Ivl operator*(const Ivl& a, const Ivl& b) {
-  const double p1 = a.lo * b.lo, p2 = a.lo * b.hi, p3 = a.hi * b.lo, p4 = a.hi * b.hi;
-  if (p1 != p1 || p2 != p2 || p3 != p3 || p4 != p4) return Ivl::entire();
-  return widen(std::min(std::min(p1, p2), std::min(p3, p4)), std::max(std::max(p1, p2), std::max(p3, p4)));
-}
-inline Ivl operator/(const Ivl& a, const Ivl& b) {
-  if (!(b.lo > 0 || b.hi < 0)) return Ivl::entire();
-  const double q1 = a.lo / b.lo, q2 = a.lo / b.hi, q3 = a.hi / b.lo, q4 = a.hi / b.hi;
-  if (q1 != q1 || q2 != q2 || q3 != q3 || q4 != q4) return Ivl::entire();
-  return widen(std::min(std::min(q1, q2), std::min(q3, q4)), std::max(std::max(q1, q2), std::max(q3, q4)));
-}
-inline Ivl& operator+=(Ivl& a, const Ivl& b) { return a = a + b; }
-inline Ivl& operator-=(Ivl& a, const Ivl& b) { return a = a - b; }
-inline Ivl& operator*=(Ivl& a, const Ivl& b) { return a = a * b; }
-inline Ivl sqr(const Ivl& a) {
-  if (a.lo >= 0) return widen(a.lo * a.lo, a.hi * a.hi);
-  if (a.hi <= 0) return widen(a.hi * a.hi, a.lo * a.lo);
-  const double m = std::max(-a.lo, a.hi);
-  return {0.0, next_up(m * m)};
-}
+// Throws std::logic_error unless the FPU rounds upward: Ivl arithmetic outside an UpwardRounding scope would
+// silently round to nearest and lose its rigour.
+void require_upward_rounding();
+
+inline Ivl entire_ivl() { return Ivl::largest(); }
+// The tightest double enclosure of an exact rational.
+inline Ivl ivl_of(const Rational& q) { return {to_double_down(q), to_double_up(q)}; }
+
+inline Ivl sqr(const Ivl& a) { return CGAL::square(a); }
+// Square root of the non-negative part (an enclosure of a non-negative quantity may dip below zero by round-off).
 inline Ivl sqrt(const Ivl& a) {
-  const double l = a.lo > 0 ? std::sqrt(a.lo) : 0.0, h = a.hi > 0 ? std::sqrt(a.hi) : 0.0;
-  return {l > 0 ? next_down(l) : 0.0, next_up(h)};
+  if (!(a.sup() > 0)) return Ivl(0.0);
+  return CGAL::sqrt(a.inf() >= 0 ? a : Ivl(0.0, a.sup()));
 }
 
-inline double lower(const Ivl& a) { return a.lo; }
-inline double upper(const Ivl& a) { return a.hi; }
-inline double width(const Ivl& a) { return a.hi - a.lo; }
-inline bool has_zero(const Ivl& a) { return a.lo <= 0 && 0 <= a.hi; }
-inline Ivl hull(const Ivl& a, const Ivl& b) { return {std::min(a.lo, b.lo), std::max(a.hi, b.hi)}; }
-// Intersection; returns false when empty (then `out` is unspecified).
+inline double lower(const Ivl& a) { return a.inf(); }
+inline double upper(const Ivl& a) { return a.sup(); }
+inline double width(const Ivl& a) { return a.sup() - a.inf(); }
+inline bool has_zero(const Ivl& a) { return a.inf() <= 0 && 0 <= a.sup(); }
+inline Ivl hull(const Ivl& a, const Ivl& b) { return {std::min(a.inf(), b.inf()), std::max(a.sup(), b.sup())}; }
+// Intersection; returns false when empty (then `out` is unchanged).
 inline bool intersect(const Ivl& a, const Ivl& b, Ivl& out) {
-  out = {std::max(a.lo, b.lo), std::min(a.hi, b.hi)};
-  return out.lo <= out.hi;
+  const double lo = std::max(a.inf(), b.inf()), hi = std::min(a.sup(), b.sup());
+  if (!(lo <= hi)) return false;
+  out = Ivl(lo, hi);
+  return true;
 }
-inline bool strictly_inside(const Ivl& a, const Ivl& b) { return b.lo < a.lo && a.hi < b.hi; }
-inline bool disjoint(const Ivl& a, const Ivl& b) { return a.hi < b.lo || b.hi < a.lo; }
-// A point of the interval near its middle (exact double).
+inline bool strictly_inside(const Ivl& a, const Ivl& b) { return b.inf() < a.inf() && a.sup() < b.sup(); }
+inline bool disjoint(const Ivl& a, const Ivl& b) { return a.sup() < b.inf() || b.sup() < a.inf(); }
+// A point of the interval near its middle (exact double, in either rounding mode).
 inline Ivl mid_point(const Ivl& a) {
-  double m = 0.5 * a.lo + 0.5 * a.hi;
-  if (!(m >= a.lo)) m = a.lo;
-  if (!(m <= a.hi)) m = a.hi;
+  double m = 0.5 * a.inf() + 0.5 * a.sup();
+  if (!(m >= a.inf())) m = a.inf();
+  if (!(m <= a.sup())) m = a.sup();
   return Ivl(m);
 }
-inline double mid(const Ivl& a) { return mid_point(a).lo; }
+inline double mid(const Ivl& a) { return lower(mid_point(a)); }
 inline Ivl interval_of(double lo, double hi) { return {lo, hi}; }
 // Splits at an exact middle point: a = [lo, m], b = [m, hi].
 inline void bisect(const Ivl& x, Ivl& a, Ivl& b) {
   const double m = mid(x);
-  a = {x.lo, m};
-  b = {m, x.hi};
+  a = Ivl(x.inf(), m);
+  b = Ivl(m, x.sup());
 }
 
 // ---------------------------------------------------------------- Mp (MPFI)
@@ -128,7 +97,7 @@ struct Mp {
   }
   Mp(const Ivl& a) {  // NOLINT
     mpfi_init2(v, mp_precision());
-    mpfi_interv_d(v, a.lo, a.hi);
+    mpfi_interv_d(v, a.inf(), a.sup());
   }
   static Mp of(const Rational& q) {
     Mp r;

@@ -198,6 +198,8 @@ bool dc_search(SolverContext& ctx, const Box<I, 2>& start, int start_depth, bool
 }  // namespace
 
 SearchResult find_distance_critical(SolverContext& ctx, const std::vector<std::pair<int, int>>& span_pairs) {
+  // The whole search under upward rounding (Ivl); its plain doubles only steer (midpoints, widths, log entries).
+  const UpwardRounding upward;
   SearchResult out;
   for (const auto& [a, b] : span_pairs) {
     long budget = ctx.limits.dc_boxes_per_pair;

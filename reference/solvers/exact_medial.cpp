@@ -108,7 +108,7 @@ struct DegCluster {
   std::vector<Ivl> w;
   std::string reason;
   bool disk = false;
-  Ivl cx{}, cy{}, r{};
+  Ivl cx{0.0}, cy{0.0}, r{0.0};
   int merged = 1;
   Vec2 approx{};        // the cluster's own plain-double estimate of its center and radius (before merging)
   double approx_r = 0;
@@ -118,9 +118,10 @@ struct DegCluster {
 // Center and radius enclosures of every candidate disk of a box: DC feet (disk = the feet's diametral circle),
 // junction feet (r from the pair radii |d|^2 / (2 <d, N̂i>), center Ci + r N̂i for every foot).
 bool disk_enclosure(SolverContext& ctx, DegCluster& c) {
+  const UpwardRounding upward;
   std::vector<CurvePoint<Ivl>> f;
   for (const Ivl& w : c.w) f.push_back(eval_point(ctx.ivl, w));
-  auto finite = [](const Ivl& a) { return std::isfinite(a.lo) && std::isfinite(a.hi); };
+  auto finite = [](const Ivl& a) { return std::isfinite(a.inf()) && std::isfinite(a.sup()); };
   if (f.size() == 2) {
     const Ivl half(0.5);
     c.cx = (f[0].x + f[1].x) * half;
@@ -335,18 +336,27 @@ struct Assembler {
       Ivl u, x, y;
     };
     std::vector<FootBox> feet;
+    std::vector<std::array<Ivl, 2>> at_mid;
+    {
+      // Interval evaluation under upward rounding; the plain-double description below is rounded to nearest.
+      const UpwardRounding upward;
+      for (std::size_t i = 0; i < w.size(); ++i) {
+        Ivl x, y;
+        eval_position(ctx.ivl, mid_point(w[i]), x, y);
+        at_mid.push_back({x, y});
+        Ivl u = parameter_u<Ivl>(ctx.ex, w[i], [](const Rational& q) { return ivl_of(q); });
+        if (curve.reversed) u = ivl_of(curve.reversal_sum) - u;
+        for (int guard = 0; guard < 4 && mid(u) < t_first; ++guard) u = u + Ivl(T);
+        for (int guard = 0; guard < 4 && mid(u) >= t_first + T; ++guard) u = u - Ivl(T);
+        Ivl bx, by;
+        eval_position(ctx.ivl, w[i], bx, by);
+        feet.push_back({{}, u, bx, by});
+      }
+    }
     std::vector<std::array<double, 2>> pts;
     for (std::size_t i = 0; i < w.size(); ++i) {
-      Ivl x, y;
-      eval_position(ctx.ivl, mid_point(w[i]), x, y);
-      pts.push_back({mid(x), mid(y)});
-      Ivl u = parameter_u<Ivl>(ctx.ex, w[i], [](const Rational& q) { return Ivl::of(q); });
-      if (curve.reversed) u = Ivl::of(curve.reversal_sum) - u;
-      for (int guard = 0; guard < 4 && mid(u) < t_first; ++guard) u = u + Ivl(T);
-      for (int guard = 0; guard < 4 && mid(u) >= t_first + T; ++guard) u = u - Ivl(T);
-      Ivl bx, by;
-      eval_position(ctx.ivl, w[i], bx, by);
-      feet.push_back({{std::max(mid(u), t_first), {mid(x), mid(y)}}, u, bx, by});
+      pts.push_back({mid(at_mid[i][0]), mid(at_mid[i][1])});
+      feet[i].foot = {std::max(mid(feet[i].u), t_first), pts.back()};
     }
     std::sort(feet.begin(), feet.end(), [](const FootBox& a, const FootBox& b) { return a.foot.u < b.foot.u; });
     for (const auto& f : feet) p.feet.push_back(f.foot);
@@ -366,14 +376,14 @@ struct Assembler {
     if (known_disk && known_disk->disk) disk = *known_disk;
     else if (!disk_enclosure(ctx, disk)) return;
     auto decimal_of = [](const Ivl& v) {
-      return DecimalInterval{to_decimal_down(Rational(v.lo), 17), to_decimal_up(Rational(v.hi), 17)};
+      return DecimalInterval{to_decimal_down(Rational(v.inf()), 17), to_decimal_up(Rational(v.sup()), 17)};
     };
     Enclosure e;
     e.center = {decimal_of(disk.cx), decimal_of(disk.cy)};
-    e.radius = decimal_of(Ivl(std::max(0.0, disk.r.lo), disk.r.hi));
+    e.radius = decimal_of(Ivl(std::max(0.0, disk.r.inf()), disk.r.sup()));
     for (const auto& f : feet) {
-      if (!std::isfinite(f.u.lo) || !std::isfinite(f.u.hi) || !std::isfinite(f.x.lo) || !std::isfinite(f.x.hi) ||
-          !std::isfinite(f.y.lo) || !std::isfinite(f.y.hi))
+      if (!std::isfinite(f.u.inf()) || !std::isfinite(f.u.sup()) || !std::isfinite(f.x.inf()) ||
+          !std::isfinite(f.x.sup()) || !std::isfinite(f.y.inf()) || !std::isfinite(f.y.sup()))
         return;
       e.feet.push_back({decimal_of(f.u), {decimal_of(f.x), decimal_of(f.y)}});
     }
@@ -479,7 +489,7 @@ struct Assembler {
     fill(p, cx, cy, rho, {w}, {{f.x, f.y, f.tx, f.ty}});
     if (cand.degenerate) {
       // Still drop it when the disk is certainly not maximal.
-      const MaximalityResult m = certify_outside(ctx, to_ivl(cx), to_ivl(cy), to_ivl(rho2), {to_ivl(w) + Ivl(-1e-3, 1e-3)});
+      const MaximalityResult m = certify_outside(ctx, to_ivl(cx), to_ivl(cy), to_ivl(rho2), {to_ivl(w + Mp(-1e-3, 1e-3))});
       if (m.status == Maximality::not_maximal) {
         log(p, "end point", ExplainOutcome::rejected, "osculating disk not maximal: " + m.reason);
         return;
@@ -492,7 +502,7 @@ struct Assembler {
     Rational wl, wh;
     std::string why;
     if (!end_point_zone(ctx.ex, j, cand.s, wl, wh, why)) {
-      const MaximalityResult m = certify_outside(ctx, to_ivl(cx), to_ivl(cy), to_ivl(rho2), {to_ivl(w) + Ivl(-1e-3, 1e-3)});
+      const MaximalityResult m = certify_outside(ctx, to_ivl(cx), to_ivl(cy), to_ivl(rho2), {to_ivl(w + Mp(-1e-3, 1e-3))});
       if (m.status == Maximality::not_maximal) {
         log(p, "end point", ExplainOutcome::rejected, "osculating disk not maximal: " + m.reason);
         return;
@@ -522,21 +532,18 @@ struct Assembler {
   }
 };
 
-// Feet of a box sorted by their midpoints reduced to [0, n).
+// Feet of a box sorted by their midpoints reduced to [0, n) (called under upward rounding).
 std::vector<Ivl> sorted_feet(const std::vector<Ivl>& w, int n) {
   std::vector<Ivl> f = w;
-  for (Ivl& x : f) {
-    const double k = std::floor(mid(x) / n) * n;
-    x = Ivl(next_down(x.lo - k), next_up(x.hi - k));
-  }
-  std::sort(f.begin(), f.end(), [](const Ivl& a, const Ivl& b) { return a.lo < b.lo; });
+  for (Ivl& x : f) x = x - Ivl(std::floor(mid(x) / n) * n);
+  std::sort(f.begin(), f.end(), [](const Ivl& a, const Ivl& b) { return a.inf() < b.inf(); });
   return f;
 }
 double cyclic_gap(const Ivl& a, const Ivl& b, int n) {
   double best = INFINITY;
   for (int k = -1; k <= 1; ++k) {
     const double s = static_cast<double>(k) * n;
-    const double gap = std::max(b.lo + s - a.hi, a.lo - (b.hi + s));
+    const double gap = std::max(b.inf() + s - a.sup(), a.inf() - (b.sup() + s));
     best = std::min(best, std::max(gap, 0.0));
   }
   return best;
@@ -560,6 +567,7 @@ bool connected(const std::vector<Ivl>& a, const std::vector<Ivl>& b, int n) {
 
 // Merges connected undecided boxes into one per cluster: one degenerate point per unresolved configuration.
 std::vector<DegenerateBox> cluster_degenerate(const std::vector<DegenerateBox>& boxes, int n) {
+  const UpwardRounding upward;  // feet reduced and hulled as intervals; the gaps only steer the grouping
   const std::size_t m = boxes.size();
   std::vector<std::size_t> parent(m);
   for (std::size_t i = 0; i < m; ++i) parent[i] = i;
@@ -605,7 +613,7 @@ std::vector<DegenerateBox> cluster_degenerate(const std::vector<DegenerateBox>& 
   return out;
 }
 
-bool overlaps(const Ivl& a, const Ivl& b) { return a.lo <= b.hi && b.lo <= a.hi; }
+bool overlaps(const Ivl& a, const Ivl& b) { return a.inf() <= b.sup() && b.inf() <= a.sup(); }
 
 // Merges degenerate clusters (any type, any span triple) whose disk enclosures overlap: one degenerate point per
 // unresolved disk, listing all its distinct feet.
@@ -617,35 +625,38 @@ std::vector<DegCluster> merge_same_disk(std::vector<DegCluster> cs, int n, doubl
   const double near = 0.005 * diagonal;
   std::vector<DegCluster> out;
   std::vector<std::size_t> seeds;
-  for (std::size_t i = 0; i < m; ++i) {
-    std::size_t slot = out.size();
-    for (std::size_t k = 0; k < seeds.size() && slot == out.size(); ++k) {
-      const DegCluster& a = cs[seeds[k]];
-      const DegCluster& b = cs[i];
-      if (a.disk && b.disk && overlaps(a.cx, b.cx) && overlaps(a.cy, b.cy) && overlaps(a.r, b.r) &&
-          std::hypot(a.approx[0] - b.approx[0], a.approx[1] - b.approx[1]) <= near)
-        slot = k;
-    }
-    if (slot == out.size()) {
-      seeds.push_back(i);
-      out.push_back(cs[i]);
-      continue;
-    }
-    DegCluster& o = out[slot];
-    o.merged += cs[i].merged;
-    if (cs[i].type == PointType::junction) o.type = PointType::junction;
-    o.cx = hull(o.cx, cs[i].cx);
-    o.cy = hull(o.cy, cs[i].cy);
-    o.r = hull(o.r, cs[i].r);
-    for (const Ivl& f : cs[i].w) {
-      bool same = false;
-      for (Ivl& g : o.w)
-        if (cyclic_gap(g, f, n) <= 0.5 * std::max(width(g), width(f))) {
-          g = cyclic_hull(g, f, n);
-          same = true;
-          break;
-        }
-      if (!same) o.w.push_back(f);
+  {
+    const UpwardRounding upward;  // the feet hulled as intervals; the reasons below are worded outside
+    for (std::size_t i = 0; i < m; ++i) {
+      std::size_t slot = out.size();
+      for (std::size_t k = 0; k < seeds.size() && slot == out.size(); ++k) {
+        const DegCluster& a = cs[seeds[k]];
+        const DegCluster& b = cs[i];
+        if (a.disk && b.disk && overlaps(a.cx, b.cx) && overlaps(a.cy, b.cy) && overlaps(a.r, b.r) &&
+            std::hypot(a.approx[0] - b.approx[0], a.approx[1] - b.approx[1]) <= near)
+          slot = k;
+      }
+      if (slot == out.size()) {
+        seeds.push_back(i);
+        out.push_back(cs[i]);
+        continue;
+      }
+      DegCluster& o = out[slot];
+      o.merged += cs[i].merged;
+      if (cs[i].type == PointType::junction) o.type = PointType::junction;
+      o.cx = hull(o.cx, cs[i].cx);
+      o.cy = hull(o.cy, cs[i].cy);
+      o.r = hull(o.r, cs[i].r);
+      for (const Ivl& f : cs[i].w) {
+        bool same = false;
+        for (Ivl& g : o.w)
+          if (cyclic_gap(g, f, n) <= 0.5 * std::max(width(g), width(f))) {
+            g = cyclic_hull(g, f, n);
+            same = true;
+            break;
+          }
+        if (!same) o.w.push_back(f);
+      }
     }
   }
   const double tight = 0.02 * diagonal;
@@ -654,9 +665,10 @@ std::vector<DegCluster> merge_same_disk(std::vector<DegCluster> cs, int n, doubl
       const bool one_disk = width(o.cx) <= tight && width(o.cy) <= tight && width(o.r) <= tight;
       o.one_disk = one_disk;
       char box[200];
-      const Vec2 lo = to_input.point_to_input({o.cx.lo, o.cy.lo}), hi = to_input.point_to_input({o.cx.hi, o.cy.hi});
+      const Vec2 lo = to_input.point_to_input({o.cx.inf(), o.cy.inf()});
+      const Vec2 hi = to_input.point_to_input({o.cx.sup(), o.cy.sup()});
       std::snprintf(box, sizeof box, "center in [%.6g, %.6g] x [%.6g, %.6g], radius in [%.6g, %.6g]", lo[0], hi[0],
-                    lo[1], hi[1], to_input.length_to_input(o.r.lo), to_input.length_to_input(o.r.hi));
+                    lo[1], hi[1], to_input.length_to_input(o.r.inf()), to_input.length_to_input(o.r.sup()));
       o.reason = (one_disk ? "one undecided disk with " + std::to_string(o.w.size()) + " contact points (" + box +
                                  "; "
                            : "undecided region of candidate disks (" + std::string(box) +

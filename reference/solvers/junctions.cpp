@@ -437,6 +437,14 @@ Why centered_pair(const CurvePoint<Dual<N, I>>& ai, const CurvePoint<Dual<N, I>>
 }
 // Second-order Taylor numbers: value, gradient and Hessian over N variables, every part an interval enclosure.
 // Evaluated over a box they enclose the Hessian of the expression there (hulled over knot pieces, like Dual).
+// The Taylor models' sqr, sqrt, hull, value and with_value below would hide the interval types' own (found by ADL
+// only for Mp, which lives in gsm; Ivl is CGAL's).
+using gsm::hull;
+using gsm::sqr;
+using gsm::sqrt;
+using gsm::value;
+using gsm::with_value;
+
 template <int N, class I>
 struct Taylor2 {
   I v;
@@ -905,6 +913,8 @@ template bool pair_radii_second_order<Ivl>(const CurveTable<Ivl>&, const Ivl&, c
 template bool pair_radii_second_order<Mp>(const CurveTable<Mp>&, const Mp&, const Mp&, PairRadiiForms<Mp>&);
 
 PairPass bitangent_pairs(SolverContext& ctx) {
+  // The whole pre-pass under upward rounding (Ivl); its plain doubles only steer (cells, caps' sample choice).
+  const UpwardRounding upward;
   PairPass pp;
   const int n = ctx.ex.n;
   const int cells = PairPass::cells;
@@ -926,7 +936,7 @@ PairPass bitangent_pairs(SolverContext& ctx) {
         stack.pop_back();
         const double size = 1.0 / (1 << it.depth);
         const Ivl w1(a + it.c1 * size, a + (it.c1 + 1) * size), w2(b + it.c2 * size, b + (it.c2 + 1) * size);
-        if (a == b && w1.lo >= w2.hi) continue;  // mirror image
+        if (a == b && w1.inf() >= w2.sup()) continue;  // mirror image
         ++ctx.stats.boxes;
         const Why w = pair_exclude<Ivl>(ctx, w1, w2);
         if (w != Why::keep) {
@@ -952,6 +962,8 @@ PairPass bitangent_pairs(SolverContext& ctx) {
 }
 
 SearchResult find_junctions(SolverContext& ctx, const PairPass& pairs) {
+  // The whole search under upward rounding (Ivl); its plain doubles only steer (midpoints, widths, log entries).
+  const UpwardRounding upward;
   SearchResult out;
   const int n = ctx.ex.n;
   const int cells = PairPass::cells;
