@@ -159,7 +159,8 @@ std::vector<int> nearest_samples(const SolverContext& c, double x, double y, int
 }
 
 Ivl inner_ivl(const Mp& a) {
-  return {mpfr_get_d(&a.v->left, MPFR_RNDU), mpfr_get_d(&a.v->right, MPFR_RNDD)};
+  // Unchecked: an inward rounding may be empty (lo > hi), which CGAL's checked constructor asserts against.
+  return Ivl(mpfr_get_d(&a.v->left, MPFR_RNDU), mpfr_get_d(&a.v->right, MPFR_RNDD), Ivl::no_check_t());
 }
 
 RootRecord make_root(int feet, const std::vector<Ivl>& K, const std::vector<Ivl>& X) {
