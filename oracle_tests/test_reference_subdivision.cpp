@@ -8,6 +8,8 @@
 //                           width's name, after the filter handed it to MPFI (counted in the explain log).
 #include <doctest/doctest.h>
 
+#include <type_traits>
+
 #include <gmpxx.h>
 
 #include <string>
@@ -27,7 +29,8 @@ struct Logged {
 
 template <class I>
 I constant(const Rational& q) {
-  return I::of(q);
+  if constexpr (std::is_same_v<I, Ivl>) return ivl_of(q);
+  else return I::of(q);
 }
 
 // Toy 1D: f(x) = prod (x - r_k) over the given rational roots (a root listed twice is a double root).
@@ -140,7 +143,7 @@ struct Pair2 {
   const char* text(Exclusion) const { return "0 not in F(X)"; }
 };
 
-bool holds(const Ivl& box, const Rational& x) { return Rational(box.lo) <= x && x <= Rational(box.hi); }
+bool holds(const Ivl& box, const Rational& x) { return Rational(lower(box)) <= x && x <= Rational(upper(box)); }
 bool holds(const std::vector<Ivl>& box, const std::vector<Rational>& x) {
   for (std::size_t i = 0; i < box.size(); ++i)
     if (!holds(box[i], x[i])) return false;
@@ -198,6 +201,7 @@ TEST_CASE("subdivision CERTIFIED_ONE_ROOT, EXCLUDED_NO_ROOT, COMPLETE: three sim
   SearchResult out;
   Subdivision<Polynomial1> driver(problem, toy_limits, 1000, stats, &log, out);
   Budget budget{"toy_boxes", 10000};
+  const UpwardRounding upward;  // as the solvers: interval arithmetic only under upward rounding
   const SearchOutcome o = driver.search({Ivl(0.0, 1.0)}, 0, {}, budget);
   CHECK(o.verdict == Verdict::certified);
   CHECK(o.stopped_by == nullptr);
@@ -206,7 +210,7 @@ TEST_CASE("subdivision CERTIFIED_ONE_ROOT, EXCLUDED_NO_ROOT, COMPLETE: three sim
   check_invariants(out, problem.logged, {{roots[0]}, {roots[1]}, {roots[2]}});
   // Independently of the known roots: the cubic changes sign across each certified K.
   for (const RootRecord& r : out.roots)
-    CHECK(sgn(value_at(roots, r.K_out[0].lo)) * sgn(value_at(roots, r.K_out[0].hi)) < 0);
+    CHECK(sgn(value_at(roots, lower(r.K_out[0]))) * sgn(value_at(roots, upper(r.K_out[0]))) < 0);
   CHECK(stats.krawczyk_proofs >= 3);
   CHECK(stats.mpfi_fallbacks == 0);
 }
@@ -218,6 +222,7 @@ TEST_CASE("subdivision EXCLUDED_NO_ROOT: a box without roots is excluded, no roo
   SearchResult out;
   Subdivision<Polynomial1> driver(problem, toy_limits, 1000, stats, &log, out);
   Budget budget{"toy_boxes", 10000};
+  const UpwardRounding upward;  // as the solvers: interval arithmetic only under upward rounding
   const SearchOutcome o = driver.search({Ivl(0.0, 1.0)}, 0, {}, budget);
   CHECK(o.verdict == Verdict::excluded);
   CHECK(out.roots.empty());
@@ -233,6 +238,7 @@ TEST_CASE("subdivision CERTIFIED_ONE_ROOT in 2D: a symmetric system, its mirror 
   SearchResult out;
   Subdivision<Pair2> driver(problem, toy_limits, 1000, stats, &log, out);
   Budget budget{"toy_boxes", 100000};
+  const UpwardRounding upward;  // as the solvers: interval arithmetic only under upward rounding
   const SearchOutcome o = driver.search({Ivl(0.0, 1.0), Ivl(0.0, 1.0)}, 0, {true}, budget);
   CHECK(o.verdict == Verdict::certified);
   CHECK(out.degenerate.empty());
@@ -254,6 +260,7 @@ TEST_CASE("subdivision BUDGET_NAMED: budget exhaustion is undecided under the bu
   SearchResult out;
   Subdivision<Polynomial1> driver(problem, toy_limits, 1000, stats, nullptr, out);
   Budget budget{"toy_boxes", 5};
+  const UpwardRounding upward;  // as the solvers: interval arithmetic only under upward rounding
   const SearchOutcome o = driver.search({Ivl(0.0, 1.0)}, 0, {}, budget);
   CHECK(o.verdict == Verdict::undecided);
   REQUIRE(o.stopped_by != nullptr);
@@ -261,8 +268,8 @@ TEST_CASE("subdivision BUDGET_NAMED: budget exhaustion is undecided under the bu
   REQUIRE(out.degenerate.size() == 1);
   CHECK(std::string(out.degenerate[0].limit) == "toy_boxes");
   CHECK(out.degenerate[0].reason == problem.budget_reason);
-  CHECK(out.degenerate[0].w[0].lo == 0.0);
-  CHECK(out.degenerate[0].w[0].hi == 1.0);
+  CHECK(lower(out.degenerate[0].w[0]) == 0.0);
+  CHECK(upper(out.degenerate[0].w[0]) == 1.0);
 }
 
 TEST_CASE("subdivision EXACT_WIDTH_NAMED: a double root is undecided under the exact width after the MPFI stage") {
@@ -273,6 +280,7 @@ TEST_CASE("subdivision EXACT_WIDTH_NAMED: a double root is undecided under the e
   SearchResult out;
   Subdivision<Polynomial1> driver(problem, toy_limits, 1000, stats, &log, out);
   Budget budget{"toy_boxes", 100000};
+  const UpwardRounding upward;  // as the solvers: interval arithmetic only under upward rounding
   const SearchOutcome o = driver.search({Ivl(0.0, 1.0)}, 0, {}, budget);
   CHECK(o.verdict == Verdict::undecided);
   CHECK(o.stopped_by == nullptr);  // the search ran to its end; the double root's boxes are recorded
@@ -302,6 +310,7 @@ TEST_CASE("subdivision: the undecided-box limit stops a search under its name") 
   limits.undecided_boxes.value = 0;
   Subdivision<Polynomial1> driver(problem, limits, 1000, stats, nullptr, out);
   Budget budget{"toy_boxes", 100000};
+  const UpwardRounding upward;  // as the solvers: interval arithmetic only under upward rounding
   const SearchOutcome o = driver.search({Ivl(0.0, 1.0)}, 0, {}, budget);
   CHECK(o.verdict == Verdict::undecided);
   REQUIRE(o.stopped_by != nullptr);

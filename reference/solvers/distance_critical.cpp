@@ -159,6 +159,8 @@ struct DistanceCritical {
 }  // namespace
 
 SearchResult find_distance_critical(SolverContext& ctx, const std::vector<std::pair<int, int>>& span_pairs) {
+  // The whole search under upward rounding (Ivl); its plain doubles only steer (midpoints, widths, log entries).
+  const UpwardRounding upward;
   SearchResult out;
   DistanceCritical problem(ctx);
   const ExactLimits& l = ctx.limits;
