@@ -56,10 +56,12 @@ endfunction()
 #   core (the vocabulary both paths speak: curves, results, JSON, errors, atomic files; no exact arithmetic)
 #   <- reference (the exact path: numbers, certification, input, solvers, topology, checker; GMP/MPFR/MPFI)
 #   <- cross_check (a second exact solver on CGAL's algebraic kernels)
-#   core <- fit, render;  reference <- medial (fast path, tracing, mid-structure)  <- mesh <- sweep;  CLI on top.
+#   core <- fit, render, medial (fast path, tracing, mid-structure);  reference + medial <- compose <- CLI;
+#   reference + medial + fit <- mesh <- sweep (handed the exact path by the CLI).
 gsm_library(gsm_core
   reference/core/decimal_text.cpp
   reference/core/explain_log.cpp
+  reference/core/fast_curve.cpp
   reference/core/json_exact.cpp
   reference/core/medial_result.cpp
   reference/core/output_file.cpp
@@ -82,6 +84,7 @@ gsm_library(gsm_reference
   reference/solvers/junctions.cpp
   reference/topology/edge_refinement.cpp
   reference/topology/medial_topology.cpp
+  reference/topology/walk_edges.cpp
   reference/checker/checker.cpp)
 target_link_libraries(gsm_reference PUBLIC gsm_core ${MPFI_LIBRARY} ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 target_compile_definitions(gsm_reference PUBLIC CGAL_USE_MPFI)
@@ -114,7 +117,12 @@ gsm_library(gsm_medial
   robust/medial/medial_seeding.cpp
   robust/medial/medial_trace.cpp
   robust/medial/midstructure.cpp)
-target_link_libraries(gsm_medial PUBLIC gsm_reference)
+target_link_libraries(gsm_medial PUBLIC gsm_core)
+
+# The one place the exact and fast paths meet (an exact result's edges: boundary walk confirmed by tracing): the
+# CLI's, a library so the suites comparing the paths link it too.
+gsm_library(gsm_compose robust/cli/medial_edges.cpp)
+target_link_libraries(gsm_compose PUBLIC gsm_medial gsm_reference)
 
 set(cli_sources
   robust/cli/cmd_bench.cpp
@@ -141,7 +149,7 @@ if(GSM_BUILD_MESH)
     robust/mesh/tet.cpp
     robust/mesh/topology.cpp)
   target_include_directories(gsm_mesh PUBLIC ${TET_INCLUDE_DIR} ${CHOLMOD_INCLUDE_DIR})
-  target_link_libraries(gsm_mesh PUBLIC gsm_medial gsm_fit CGAL::CGAL CGAL::Eigen3_support TBB::tbb ${TET_LIBRARY} ${CHOLMOD_LIBRARY})
+  target_link_libraries(gsm_mesh PUBLIC gsm_medial gsm_fit gsm_reference CGAL::CGAL CGAL::Eigen3_support TBB::tbb ${TET_LIBRARY} ${CHOLMOD_LIBRARY})
   # The sweep (issue 10): per-slice mid-structures matched slice to slice into the GSM (gsm sweep, gsm run).
   gsm_library(gsm_sweep
     robust/sweep/gsm_output.cpp
@@ -154,7 +162,7 @@ endif()
 
 # Commands register themselves, so leaving out the mesh commands' sources leaves them out of the CLI.
 add_executable(gsm ${cli_sources})
-target_link_libraries(gsm PRIVATE $<IF:$<BOOL:${GSM_BUILD_MESH}>,gsm_sweep,gsm_medial> gsm_fit gsm_render gsm_cross_check CLI11::CLI11)
+target_link_libraries(gsm PRIVATE $<$<BOOL:${GSM_BUILD_MESH}>:gsm_sweep> gsm_compose gsm_fit gsm_render gsm_cross_check CLI11::CLI11)
 target_compile_definitions(gsm PRIVATE GSM_VERSION="${PROJECT_VERSION}")
 target_compile_options(gsm PRIVATE ${GSM_WARNINGS})
 
@@ -218,15 +226,15 @@ gsm_test(test_reference_medial gsm_reference)
 gsm_test(test_reference_oracle gsm_reference)
 gsm_test(test_reference_simplicity gsm_reference)
 gsm_test(test_reference_unit_frame gsm_reference)
-gsm_test(test_medial_fast gsm_medial)
+gsm_test(test_medial_fast "gsm_medial;gsm_reference")
 gsm_test(test_fit_periodic gsm_fit)
-gsm_test(test_medial_graph gsm_medial)
+gsm_test(test_medial_graph gsm_compose)
 gsm_test(test_medial_midstructure gsm_medial)
-gsm_test(test_oracle_corpus gsm_medial)
-gsm_test(test_oracle_metamorphic gsm_medial)
-gsm_test(test_oracle_random gsm_medial)
-gsm_test(test_oracle_similarity gsm_medial)
-gsm_test(test_oracle_mpeg7 "gsm_medial;gsm_fit")
+gsm_test(test_oracle_corpus gsm_compose)
+gsm_test(test_oracle_metamorphic "gsm_medial;gsm_reference")
+gsm_test(test_oracle_random "gsm_medial;gsm_reference")
+gsm_test(test_oracle_similarity "gsm_medial;gsm_reference")
+gsm_test(test_oracle_mpeg7 "gsm_medial;gsm_fit;gsm_reference")
 
 # Corpus suites: one test per data item, listed here at configure time (a changed list file or folder reconfigures)
 # into BUILD/cases/SUITE.cases, which the suite includes (oracle_tests/corpus_cases.hpp).

@@ -210,12 +210,12 @@ TEST_CASE("a result that breaks #end - #junction = 2 says it is incomplete") {
   // sampling, and it finds no point at all. The complete ellipse result carries no such note.
   const char* thin = R"({"schema": "gsm.curve/1", "degree": 3, "control_points": [[4, 0], [2.8, 1.6e-8], [0, 2e-8],
       [-2.8, 1.6e-8], [-4, 0], [-2.8, -1.6e-8], [0, -2e-8], [2.8, -1.6e-8]]})";
-  const MedialResult broken = solve_fast(load_curve(parse_json_text(thin, "thin"), "thin"));
+  const MedialResult broken = solve_fast(load_curve(parse_json_text(thin, "thin"), "thin").fast_view());
   REQUIRE(broken.notes.size() == 1);
   CHECK(broken.notes[0].rfind("incomplete: ", 0) == 0);
   const char* ellipse = R"({"schema": "gsm.curve/1", "degree": 3, "control_points": [[4, 0], [2.8, 1.6], [0, 2],
       [-2.8, 1.6], [-4, 0], [-2.8, -1.6], [0, -2], [2.8, -1.6]]})";
-  CHECK(solve_fast(load_curve(parse_json_text(ellipse, "ellipse"), "ellipse")).notes.empty());
+  CHECK(solve_fast(load_curve(parse_json_text(ellipse, "ellipse"), "ellipse").fast_view()).notes.empty());
 }
 
 TEST_CASE("ellipse-like curve: two smooth-or-knot ends and one sink") {
@@ -325,7 +325,7 @@ TEST_CASE("LoadedCurve overload: clockwise input, feet in the input's parametriz
   for (double k : cw.knots) input.knots.push_back(Rational(k));
   const LoadedCurve loaded = load_curve(input, "cw-dumbbell");
   REQUIRE(loaded.reversed);
-  const auto r = solve_fast(loaded);
+  const auto r = solve_fast(loaded.fast_view());
   CHECK(r.reversed);
   CHECK(r.diagonal == loaded.diagonal);
   const auto base = solve_fast(ccw);

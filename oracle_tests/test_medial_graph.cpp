@@ -11,7 +11,7 @@
 #include "reference/topology/medial_topology.hpp"
 #include "robust/medial/curve_eval.hpp"
 #include "robust/medial/fast_medial.hpp"
-#include "robust/medial/medial_graph.hpp"
+#include "robust/cli/medial_edges.hpp"
 
 using namespace gsm;
 
@@ -46,7 +46,7 @@ TEST_CASE("the boundary walk's topology equals the traced one") {
     REQUIRE_MESSAGE(walk.valid, walk.reason);
     std::vector<MedialEdge> walk_edges;
     for (const auto& e : walk.edges) walk_edges.push_back({exact.points[e.from].id, exact.points[e.to].id, {}});
-    const TraceReport traced = trace_medial_edges(curve, exact);
+    const TraceReport traced = trace_medial_edges(curve.fast_view(), exact);
     CHECK_MESSAGE(traced.complete(), traced.lost.size() << " branches lost");
     CHECK(pairs_of(exact.edges) == pairs_of(walk_edges));
     CHECK(exact.edges.size() + 1 == exact.points.size());
@@ -57,7 +57,7 @@ TEST_CASE("fast results get a complete tree by tracing, with dense samples endin
   for (const char* name : clean_fixtures) {
     INFO(name);
     const LoadedCurve curve = fixture_curve(name);
-    MedialResult fast = solve_fast(curve);
+    MedialResult fast = solve_fast(curve.fast_view());
     const GraphReport graph = add_medial_edges(curve, fast);
     CHECK(graph.topology_source == "tracing");
     CHECK_MESSAGE(graph.complete, (graph.notes.empty() ? "" : graph.notes.front()));
@@ -112,7 +112,7 @@ TEST_CASE("the checker agrees with the exact result itself and catches planted e
   };
   CHECK(verdicts(exact).agree);
 
-  MedialResult fast = solve_fast(curve);
+  MedialResult fast = solve_fast(curve.fast_view());
   add_medial_edges(curve, fast);
   const CheckReport fast_report = verdicts(fast);
   CHECK_MESSAGE(fast_report.agree, report_summary(fast_report));

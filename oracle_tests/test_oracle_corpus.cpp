@@ -14,7 +14,7 @@
 #include "reference/solvers/exact_medial.hpp"
 #include "reference/core/input_error.hpp"
 #include "robust/medial/fast_medial.hpp"
-#include "robust/medial/medial_graph.hpp"
+#include "robust/cli/medial_edges.hpp"
 
 namespace {
 
@@ -87,10 +87,10 @@ void run_case(const std::string& name) {
       medial_result_from_json_text(gsm::oracle::read_file(base + ".expected.json"), base + ".expected.json");
   gsm::oracle::check_against_golden(exact, golden);
   if (curve.frame.offset_ratio() > max_fast_offset_ratio) {  // doubles cannot resolve its points in place
-    CHECK_THROWS_AS(solve_fast(curve), InputError);
+    CHECK_THROWS_AS(solve_fast(curve.fast_view()), InputError);
     return;
   }
-  MedialResult fast = solve_fast(curve);
+  MedialResult fast = solve_fast(curve.fast_view());
   gsm::oracle::check_fast_against_exact(fast, exact);
   // What a user of gsm check sees: the fast result with its edges agrees (points in degenerate regions unverified,
   // not failed; edges compared in geometry when the exact topology exists, as gsm check does).

@@ -118,5 +118,5 @@ TEST_CASE("exact path: transition points are invariant under rigid motions, scal
 
 TEST_CASE("fast path: transition points are invariant under rigid motions, scaling, reversal and re-starting") {
   for (const char* name : invariance_curves)
-    check_invariance(name, [](const LoadedCurve& c) { return solve_fast(c); }, 1e-9);
+    check_invariance(name, [](const LoadedCurve& c) { return solve_fast(c.fast_view()); }, 1e-9);
 }

@@ -35,7 +35,7 @@ void run_shape(const fs::path& file) {
   REQUIRE_MESSAGE(fitted.converged, "fit did not converge: max error " << fitted.max_error << " > " << fitted.tolerance);
   const LoadedCurve curve = load_curve(exact_copy(fitted.curve), file.string());
   const MedialResult exact = solve_exact(curve);
-  const MedialResult fast = solve_fast(curve);
+  const MedialResult fast = solve_fast(curve.fast_view());
   int counts[3] = {0, 0, 0}, degenerate = 0;
   for (const auto& p : exact.points) {
     ++counts[static_cast<int>(p.type)];

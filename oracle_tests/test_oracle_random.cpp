@@ -51,7 +51,7 @@ TEST_CASE("random curves: every certified exact point is found by the fast path,
       }
       ++curves;
       const MedialResult exact = solve_exact(curve);
-      const MedialResult fast = solve_fast(curve);
+      const MedialResult fast = solve_fast(curve.fast_view());
       gsm::oracle::check_fast_against_exact(fast, exact);
       gsm::oracle::check_tree_count(exact);
       gsm::oracle::check_tree_count(fast);

@@ -267,7 +267,7 @@ void check_exact(const std::string& name, const RationalCurve& input, const Medi
 void check_fast(const std::string& name, const RationalCurve& input, const MedialResult& exact_base, const Similarity& t) {
   INFO(name << " under " << t.name << " (fast)");
   const LoadedCurve moved = load_curve(t.curve(input), name);
-  const MedialResult fast = solve_fast(moved);
+  const MedialResult fast = solve_fast(moved.fast_view());
   // The exact points mapped to doubles; the comparison allows what doubles can resolve at the curve's offset.
   MedialResult expected = exact_base;
   for (auto& p : expected.points) {
@@ -306,7 +306,7 @@ void run_exact(const std::string& name) {
 void run_fast(const std::string& name) {
   const RationalCurve input = fixture(name);
   if (const LoadedCurve far = load_curve(input, name); far.frame.offset_ratio() > max_fast_offset_ratio) {
-    CHECK_THROWS_AS(solve_fast(far), InputError);  // doubles cannot resolve its points where it lies
+    CHECK_THROWS_AS(solve_fast(far.fast_view()), InputError);  // doubles cannot resolve its points where it lies
     return;
   }
   // The fast path against the golden exact result (the corpus test holds the exact path to it).
@@ -323,7 +323,7 @@ void run_fast(const std::string& name) {
   for (const auto& far : {translation("x", 15), scaling(10, -300)}) {
     INFO(name << " under " << far.name << " (fast)");
     const LoadedCurve moved = load_curve(far.curve(input), name);
-    CHECK_THROWS_AS(solve_fast(moved), InputError);
+    CHECK_THROWS_AS(solve_fast(moved.fast_view()), InputError);
   }
 }
 

@@ -160,6 +160,23 @@ LoadedCurve LoadedCurve::unit_view() const {
   return u;
 }
 
+FastCurve LoadedCurve::fast_view() const {
+  FastCurve f;
+  f.origin = origin;
+  f.ccw = fast;
+  f.reversed = reversed;
+  f.reversal_sum = to_double(reversal_sum);
+  f.diagonal = diagonal;
+  f.unit_ccw = unit_fast;
+  f.unit_reversal_sum = to_double(unit_exact.knots.front() + unit_exact.knots.back());
+  f.unit_diagonal = unit_diagonal;
+  f.to_input = frame.input_map();
+  f.to_unit = frame.unit_map();
+  f.offset_ratio = frame.offset_ratio();
+  f.scale = to_double(frame.scale);
+  return f;
+}
+
 LoadedCurve load_curve_file(const std::string& path) { return load_curve(parse_json_file(path), path); }
 
 }  // namespace gsm

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "reference/core/fast_curve.hpp"
 #include "reference/core/json_exact.hpp"
 #include "reference/numbers/rational.hpp"
 #include "reference/input/unit_frame.hpp"
@@ -31,6 +32,8 @@ struct LoadedCurve {
   Rational input_parameter(const Rational& u) const { return reversed ? reversal_sum - u : u; }
   // The curve in its unit frame as a curve of its own (identity frame): what the solvers are handed.
   LoadedCurve unit_view() const;
+  // Its doubles: what the fast path (which knows no exact arithmetic) is handed.
+  FastCurve fast_view() const;
 };
 
 // Parses the fields of a gsm.curve/1 document and checks everything that needs no geometry solver.

@@ -41,20 +41,21 @@ struct AffineMaps {  // x -> offset + scale x per quantity
   Rational point_scale, parameter_offset, parameter_scale;
 };
 
+ResultMap rounded(const AffineMaps& m) {
+  return {{to_double(m.point_offset[0]), to_double(m.point_offset[1])}, to_double(m.point_scale),
+          to_double(m.parameter_offset), to_double(m.parameter_scale)};
+}
+
+AffineMaps input_maps(const UnitFrame& f) { return {f.centre, f.scale, f.t0, f.step}; }
+AffineMaps unit_maps(const UnitFrame& f) {
+  const Rational s = 1 / f.scale;
+  return {{-f.centre[0] * s, -f.centre[1] * s}, s, -f.t0 / f.step, 1 / f.step};
+}
+
+// The doubles through the rounded map (as the fast path maps them), the enclosures exactly.
 MedialResult apply(const MedialResult& in, const AffineMaps& m) {
-  const double px[2] = {to_double(m.point_offset[0]), to_double(m.point_offset[1])};
-  const double ps = to_double(m.point_scale), qo = to_double(m.parameter_offset), qs = to_double(m.parameter_scale);
-  auto point = [&](const Vec2& p) { return Vec2{px[0] + ps * p[0], px[1] + ps * p[1]}; };
-  auto parameter = [&](double u) { return qo + qs * u; };
-  MedialResult out = in;
-  out.diagonal = ps * in.diagonal;
+  MedialResult out = rounded(m).apply(in);
   for (auto& p : out.points) {
-    p.center = point(p.center);
-    p.radius = ps * p.radius;
-    for (auto& f : p.feet) {
-      f.u = parameter(f.u);
-      f.point = point(f.point);
-    }
     if (!p.enclosure) continue;
     Enclosure& e = *p.enclosure;
     for (int a = 0; a < 2; ++a) e.center[a] = map_interval(e.center[a], m.point_offset[a], m.point_scale);
@@ -64,11 +65,6 @@ MedialResult apply(const MedialResult& in, const AffineMaps& m) {
       for (int a = 0; a < 2; ++a) f.point[a] = map_interval(f.point[a], m.point_offset[a], m.point_scale);
     }
   }
-  for (auto& edge : out.edges)
-    for (auto& s : edge.samples) {
-      const Vec2 c = point({s[0], s[1]});
-      s = {c[0], c[1], ps * s[2], parameter(s[3]), parameter(s[4])};
-    }
   return out;
 }
 
@@ -140,14 +136,10 @@ double UnitFrame::length_to_unit(double r) const { return r / to_double(scale); 
 double UnitFrame::parameter_to_input(double u) const { return to_double(t0) + to_double(step) * u; }
 double UnitFrame::parameter_to_unit(double u) const { return (u - to_double(t0)) / to_double(step); }
 
-MedialResult UnitFrame::to_input(const MedialResult& unit) const {
-  return apply(unit, {centre, scale, t0, step});
-}
-
-MedialResult UnitFrame::to_unit(const MedialResult& input) const {
-  const Rational s = 1 / scale;
-  return apply(input, {{-centre[0] * s, -centre[1] * s}, s, -t0 / step, 1 / step});
-}
+ResultMap UnitFrame::input_map() const { return rounded(input_maps(*this)); }
+ResultMap UnitFrame::unit_map() const { return rounded(unit_maps(*this)); }
+MedialResult UnitFrame::to_input(const MedialResult& unit) const { return apply(unit, input_maps(*this)); }
+MedialResult UnitFrame::to_unit(const MedialResult& input) const { return apply(input, unit_maps(*this)); }
 
 double UnitFrame::offset_ratio() const {
   return to_double(std::max(Rational(abs(centre[0])), Rational(abs(centre[1]))) / scale);

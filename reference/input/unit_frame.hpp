@@ -8,6 +8,7 @@
 #include <array>
 #include <string>
 
+#include "reference/core/fast_curve.hpp"
 #include "reference/core/medial_result.hpp"
 #include "reference/numbers/rational.hpp"
 
@@ -35,6 +36,9 @@ struct UnitFrame {
   double parameter_to_input(double u) const;
   double parameter_to_unit(double u) const;
 
+  // The maps of a result's doubles, coefficients rounded once from the exact ones (what the fast path is handed).
+  ResultMap input_map() const;
+  ResultMap unit_map() const;
   // Every double, enclosure (exactly, then outward to decimals) and edge sample of a result, unit -> input and back.
   MedialResult to_input(const MedialResult& unit) const;
   MedialResult to_unit(const MedialResult& input) const;

@@ -40,16 +40,17 @@ gsm::cli::Action setup_bench(CLI::App& sub) {
                 "walk ms", "check ms");
     for (const auto& path : args->curves) {
       const gsm::LoadedCurve curve = gsm::load_curve_file(path);
+      const gsm::FastCurve fast_curve = curve.fast_view();
       gsm::MedialResult fast, exact;
-      const double fast_ms = median_ms(args->repeat, [&] { fast = gsm::solve_fast(curve); });
+      const double fast_ms = median_ms(args->repeat, [&] { fast = gsm::solve_fast(fast_curve); });
       const double exact_ms = median_ms(args->repeat, [&] { exact = gsm::solve_exact(curve); });
       const double trace_ms = median_ms(args->repeat, [&] {
         gsm::MedialResult traced = fast;
-        gsm::trace_medial_edges(curve, traced);
+        gsm::trace_medial_edges(fast_curve, traced);
       });
       gsm::TourTopology walk;
       const double walk_ms = median_ms(args->repeat, [&] { walk = gsm::tour_topology(exact, curve.exact.period()); });
-      gsm::trace_medial_edges(curve, fast);
+      gsm::trace_medial_edges(fast_curve, fast);
       // The checker's own work, the exact solve it starts with excluded (that is the exact column).
       gsm::CheckOptions check_options;
       check_options.period = gsm::to_double(curve.exact.period());

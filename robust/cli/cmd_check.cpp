@@ -15,7 +15,7 @@
 #include "reference/numbers/rational.hpp"
 #include "robust/cli/command.hpp"
 #include "robust/cli/output_contract.hpp"
-#include "robust/medial/medial_graph.hpp"
+#include "robust/cli/medial_edges.hpp"
 
 namespace {
 

@@ -10,7 +10,7 @@
 #include "reference/core/sha256.hpp"
 #include "robust/cli/command.hpp"
 #include "robust/cli/output_contract.hpp"
-#include "robust/medial/medial_graph.hpp"
+#include "robust/cli/medial_edges.hpp"
 
 namespace {
 

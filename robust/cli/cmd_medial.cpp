@@ -10,7 +10,7 @@
 #include "robust/cli/command.hpp"
 #include "robust/cli/output_contract.hpp"
 #include "robust/medial/fast_medial.hpp"
-#include "robust/medial/medial_graph.hpp"
+#include "robust/cli/medial_edges.hpp"
 
 namespace {
 
@@ -46,7 +46,7 @@ gsm::cli::Action setup_medial(CLI::App& sub) {
     gsm::MedialResult result;
     gsm::ExactLimits limits;
     if (args->mode == "fast") {
-      result = gsm::solve_fast(curve);
+      result = gsm::solve_fast(curve.fast_view());
     } else {
       gsm::ExactOptions options;
       options.digits = args->digits;

@@ -5,7 +5,7 @@
 #include "robust/cli/command.hpp"
 #include "robust/cli/output_contract.hpp"
 #include "robust/medial/fast_medial.hpp"
-#include "robust/medial/medial_graph.hpp"
+#include "robust/cli/medial_edges.hpp"
 #include "robust/medial/midstructure.hpp"
 
 namespace {
@@ -28,7 +28,7 @@ gsm::cli::Action setup_midstructure(CLI::App& sub) {
     files.input(args->curve, "the input curve");
     if (!args->output.empty()) files.output(args->output, "-o");
     const gsm::LoadedCurve curve = gsm::load_curve_file(args->curve);
-    gsm::MedialResult result = args->mode == "fast" ? gsm::solve_fast(curve) : gsm::solve_exact(curve);
+    gsm::MedialResult result = args->mode == "fast" ? gsm::solve_fast(curve.fast_view()) : gsm::solve_exact(curve);
     const gsm::GraphReport graph = gsm::add_medial_edges(curve, result);
     if (!graph.complete && result.points.size() > 1 && result.edges.empty())
       throw gsm::InputError(args->curve + ": no medial curves could be traced (" +

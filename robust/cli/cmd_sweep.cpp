@@ -4,9 +4,12 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <utility>
 
 #include "reference/core/input_error.hpp"
+#include "reference/solvers/exact_medial.hpp"
 #include "robust/cli/command.hpp"
+#include "robust/cli/medial_edges.hpp"
 #include "robust/cli/output_contract.hpp"
 #include "robust/cli/slicing_options.hpp"
 #include "robust/mesh/slices.hpp"
@@ -35,8 +38,13 @@ void prepare_output(const std::string& dir, bool force, const std::string& input
   if (ec) throw gsm::IoError(dir + ": cannot create directory (" + ec.message() + ")");
 }
 
-int sweep_and_write(const std::string& slices_dir, const std::string& output, const gsm::sweep::SweepOptions& options,
+int sweep_and_write(const std::string& slices_dir, const std::string& output, gsm::sweep::SweepOptions options,
                     bool timings) {
+  options.solve_exact = [](const gsm::LoadedCurve& curve) {
+    gsm::MedialResult exact = gsm::solve_exact(curve);
+    gsm::GraphReport graph = gsm::add_medial_edges(curve, exact);
+    return std::make_pair(std::move(exact), std::move(graph));
+  };
   const gsm::sweep::GsmResult gsm = gsm::sweep::run_sweep(slices_dir, options);
   gsm::sweep::write_gsm(output, gsm);
   // gsm.png from gsm.svg by rsvg-convert (librsvg2-bin, in scripts/setup), as gsm render's pictures; without it the

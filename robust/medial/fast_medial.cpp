@@ -862,32 +862,29 @@ void note_broken_tree_count(MedialResult& result) {
                          "the fast path missed or added points (features below its resolution); --mode exact decides");
 }
 
-void require_fast_representable(const LoadedCurve& curve) {
+void require_fast_representable(const FastCurve& curve) {
   // Results are written in input coordinates as doubles: their resolution there is an ulp of the curve's offset from
   // the origin, which must stay well below the checker's tolerances (1e-9 x diagonal by default).
-  const double ratio = curve.frame.offset_ratio();
-  if (ratio > max_fast_offset_ratio) {
+  if (curve.offset_ratio > max_fast_offset_ratio) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "%.3g times its size from the origin: double precision cannot resolve its "
-                  "transition points there (--mode exact can)", ratio);
+                  "transition points there (--mode exact can)", curve.offset_ratio);
     throw InputError(curve.origin + ": the curve lies " + buf);
   }
-  if (to_double(curve.frame.scale) < min_fast_size) {
+  if (curve.scale < min_fast_size) {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "%.3g): its results would be subnormal doubles (--mode exact can)",
-                  to_double(curve.frame.scale));
+    std::snprintf(buf, sizeof buf, "%.3g): its results would be subnormal doubles (--mode exact can)", curve.scale);
     throw InputError(curve.origin + ": the curve is below double precision's normal range (size " + buf);
   }
 }
 
-MedialResult solve_fast(const LoadedCurve& curve, const FastOptions& options) {
+MedialResult solve_fast(const FastCurve& curve, const FastOptions& options) {
   require_fast_representable(curve);
   // Solved in the unit frame (see unit_frame.hpp): the same doubles whatever the curve's position and size.
-  const LoadedCurve unit = curve.unit_view();
-  MedialResult result = solve_fast(unit.fast, options);  // unit.fast is counter-clockwise
+  MedialResult result = solve_fast(curve.unit_ccw, options);  // unit_ccw is counter-clockwise
   if (curve.reversed) {
-    const double a = to_double(unit.reversal_sum);
-    const double t0 = unit.fast.knots.front(), tn = unit.fast.knots.back();
+    const double a = curve.unit_reversal_sum;
+    const double t0 = curve.unit_ccw.knots.front(), tn = curve.unit_ccw.knots.back();
     for (auto& p : result.points)
       for (auto& f : p.feet) {
         f.u = a - f.u;  // input parameter; kept in [t_0, t_n)
@@ -895,7 +892,7 @@ MedialResult solve_fast(const LoadedCurve& curve, const FastOptions& options) {
         if (f.u < t0) f.u += tn - t0;
       }
   }
-  result = curve.frame.to_input(result);
+  result = curve.to_input.apply(result);
   result.reversed = curve.reversed;
   result.diagonal = curve.diagonal;
   canonicalize(result);

@@ -3,7 +3,7 @@
 // end points (curvature maxima), distance-critical points (bitangent chords perpendicular at both feet) and
 // junctions (three-contact maximal disks). No exact arithmetic, no enclosures; mode "fast".
 #include "reference/core/curve.hpp"
-#include "reference/input/curve_input.hpp"
+#include "reference/core/fast_curve.hpp"
 #include "reference/core/medial_result.hpp"
 
 namespace gsm {
@@ -27,9 +27,9 @@ MedialResult solve_fast(const BSplineCurve<double>& ccw_curve, const FastOptions
 // Solves the curve in its unit frame, then maps the result to the input's coordinates and parametrization
 // (reversal_sum - u when reversed). Refuses (InputError) curves whose results doubles cannot resolve in input
 // coordinates: farther from the origin than max_fast_offset_ratio times their size, or smaller than min_fast_size.
-MedialResult solve_fast(const LoadedCurve& curve, const FastOptions& options = {});
+MedialResult solve_fast(const FastCurve& curve, const FastOptions& options = {});
 constexpr double max_fast_offset_ratio = 4e9;  // an ulp there is 1e-6 of the size
 constexpr double min_fast_size = 0x1p-968;     // 2^52 above the smallest normal double
-void require_fast_representable(const LoadedCurve& curve);
+void require_fast_representable(const FastCurve& curve);
 
 }  // namespace gsm

@@ -1,12 +1,10 @@
 #pragma once
-// Medial edges for either path's result. Fast results get their topology from tracing alone; exact results get it
-// from the boundary walk (reference/medial_topology.hpp), and tracing, an independent construction, must confirm
-// every edge: the traced curve leaving one end of each walk edge arrives at its other end. Exact results' samples
-// are then refined on the exact curve in MPFR (reference/edge_refinement.hpp).
+// Medial edges of a fast result: tracing (medial_trace.hpp) is its topology. An exact result's edges come from the
+// boundary walk, confirmed by tracing: robust/cli/medial_edges.hpp composes the two.
 #include <string>
 #include <vector>
 
-#include "reference/input/curve_input.hpp"
+#include "reference/core/fast_curve.hpp"
 #include "reference/core/medial_result.hpp"
 #include "robust/medial/medial_trace.hpp"
 
@@ -18,6 +16,7 @@ struct GraphReport {
   std::vector<std::string> notes;  // lost branches, walk/trace disagreements, why the walk failed
 };
 
-GraphReport add_medial_edges(const LoadedCurve& curve, MedialResult& result, const TraceOptions& options = {});
+// Replaces result.edges by the traced ones, the topology of a fast result (topology_source "tracing").
+GraphReport add_medial_edges(const FastCurve& curve, MedialResult& result, const TraceOptions& options = {});
 
 }  // namespace gsm

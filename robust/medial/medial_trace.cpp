@@ -297,14 +297,14 @@ class Tracer {
 
 }  // namespace
 
-TraceReport trace_medial_edges(const LoadedCurve& curve, MedialResult& result, const TraceOptions& options) {
-  const double a = to_double(curve.reversal_sum);
+TraceReport trace_medial_edges(const FastCurve& curve, MedialResult& result, const TraceOptions& options) {
+  const double a = curve.reversal_sum;
   auto to_ccw = [&](double u) { return curve.reversed ? a - u : u; };
   std::vector<std::vector<double>> feet(result.points.size());
   for (std::size_t i = 0; i < result.points.size(); ++i)
     for (const auto& f : result.points[i].feet) feet[i].push_back(to_ccw(f.u));
-  const Tracer tracer(curve.fast, result, feet, curve.diagonal, options);
-  CurveEvaluator eval(curve.fast);
+  const Tracer tracer(curve.ccw, result, feet, curve.diagonal, options);
+  CurveEvaluator eval(curve.ccw);
 
   TraceReport report;
   std::map<std::pair<std::size_t, std::size_t>, MedialEdge> edges;

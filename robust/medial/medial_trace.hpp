@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "reference/input/curve_input.hpp"
+#include "reference/core/fast_curve.hpp"
 #include "reference/core/medial_result.hpp"
 
 namespace gsm {
@@ -26,6 +26,6 @@ struct TraceReport {
 
 // Replaces result.edges by the traced medial curves; samples [x, y, r, u1, u2] with feet in the input's
 // parametrization. `result` holds the transition points (either path's) of `curve`.
-TraceReport trace_medial_edges(const LoadedCurve& curve, MedialResult& result, const TraceOptions& options = {});
+TraceReport trace_medial_edges(const FastCurve& curve, MedialResult& result, const TraceOptions& options = {});
 
 }  // namespace gsm

@@ -17,7 +17,6 @@
 #include <unistd.h>
 
 #include "reference/input/curve_input.hpp"
-#include "reference/solvers/exact_medial.hpp"
 #include "reference/core/input_error.hpp"
 #include "robust/medial/fast_medial.hpp"
 #include "robust/medial/medial_graph.hpp"
@@ -305,7 +304,8 @@ std::vector<std::array<double, 5>> resample(const std::vector<std::array<double,
 
 // Per-slice mid-structure (Sec. 5.4) on the fast path with ε_i the slice's spacing, mapped to 3D.
 void build_component(Component& c, const ComponentEntry& entry, const SliceEntry& slice, const std::string& dir,
-                     const mesh::TetMesh& m, const Stars& stars, const mesh::Similarity& frame) {
+                     const mesh::TetMesh& m, const Stars& stars, const mesh::Similarity& frame,
+                     const SweepOptions& options) {
   c.status.id = entry.id;
   c.status.epsilon = slice.epsilon;
   c.status.note = entry.note;
@@ -330,13 +330,13 @@ void build_component(Component& c, const ComponentEntry& entry, const SliceEntry
   const LoadedCurve curve = load_curve_file(curve_path);
   MidStructure mid;
   try {
-    MedialResult result = solve_fast(curve);
-    GraphReport graph = add_medial_edges(curve, result);
-    if (!graph.complete) {
+    const FastCurve fast = curve.fast_view();
+    MedialResult result = solve_fast(fast);
+    GraphReport graph = add_medial_edges(fast, result);
+    if (!graph.complete && options.solve_exact) {
       // The fast path missed or added points (its notes say where): the exact path's boundary walk gives the
       // certified tree, which the matching needs; kept only when it is complete.
-      MedialResult exact = solve_exact(curve);
-      GraphReport exact_graph = add_medial_edges(curve, exact);
+      auto [exact, exact_graph] = options.solve_exact(curve);
       if (exact_graph.complete) {
         c.status.note = "fast path incomplete (" + (graph.notes.empty() ? std::string("no note") : graph.notes.front()) +
                         "); exact path used";
@@ -1127,7 +1127,7 @@ GsmResult run_sweep(const std::string& dir, const SweepOptions& options) {
     tbb::parallel_for(std::size_t(0), comps.size(), [&](std::size_t i) {
       const auto& slice = manifest.slices[entry_of[i].first];
       try {
-        build_component(comps[i], slice.components[entry_of[i].second], slice, dir, unit, stars, frame);
+        build_component(comps[i], slice.components[entry_of[i].second], slice, dir, unit, stars, frame, options);
       } catch (const InputError& e) {
         std::lock_guard lock(error_mutex);
         if (error.empty()) error = e.what();

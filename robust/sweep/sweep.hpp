@@ -3,9 +3,14 @@
 // per-slice mid-structures, feet carried along the gradient flow of f to the next slice, matching with Type 1 /
 // Type 2 transitions, curve elements and bifurcations, and the welded complex of sheets and curves.
 #include <array>
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "reference/core/medial_result.hpp"
+#include "reference/input/curve_input.hpp"
+#include "robust/medial/medial_graph.hpp"
 #include "robust/mesh/mesh_types.hpp"
 
 namespace gsm::sweep {
@@ -76,6 +81,10 @@ inline constexpr std::size_t reconstruction_samples = 4000;
 struct SweepOptions {
   int threads = 0;  // 0: all cores
   bool progress = false;
+  // A slice curve's exact transition points with their edges, for the slices whose fast tree is incomplete (used
+  // when its graph is complete). Handed in by the CLI, the one place that composes the exact and fast paths;
+  // empty: no fallback.
+  std::function<std::pair<MedialResult, GraphReport>(const LoadedCurve&)> solve_exact;
 };
 
 struct GsmResult {

@@ -1,0 +1,22 @@
+#pragma once
+// An exact result's medial edges: the boundary walk's (medial_topology.hpp), each confirmed by a traced one, the
+// samples then refined on the exact curve in MPFR (edge_refinement.hpp). The tracing is the fast path's; the
+// caller (robust/cli/medial_edges.hpp) runs it first, so this layer needs nothing above it.
+#include <string>
+#include <vector>
+
+#include "reference/core/medial_result.hpp"
+#include "reference/input/curve_input.hpp"
+
+namespace gsm {
+
+struct WalkedEdges {
+  bool confirmed = false;          // the walk gave a tree and tracing found exactly its edges
+  std::vector<std::string> notes;  // why the walk failed, walk/trace disagreements, samples left unrefined
+};
+
+// `result` (exact, with the traced edges) and `curve` in the same frame. Replaces the edges by the walk's, keeping
+// each one's traced samples (none when tracing missed it); leaves the traced edges when the walk fails.
+WalkedEdges walk_medial_edges(const LoadedCurve& curve, MedialResult& result);
+
+}  // namespace gsm
