@@ -59,6 +59,7 @@ endfunction()
 #   core <- fit, render, medial (fast path, tracing, mid-structure);  reference + medial <- compose <- CLI;
 #   reference + medial + fit <- mesh <- sweep (handed the exact path by the CLI).
 gsm_library(gsm_core
+  reference/core/curve_eval.cpp
   reference/core/decimal_text.cpp
   reference/core/explain_log.cpp
   reference/core/fast_curve.cpp
@@ -111,7 +112,6 @@ target_link_libraries(gsm_render PUBLIC gsm_core)
 
 # Fast double-precision path, tracing, mid-structure.
 gsm_library(gsm_medial
-  robust/medial/curve_eval.cpp
   robust/medial/fast_medial.cpp
   robust/medial/medial_graph.cpp
   robust/medial/medial_seeding.cpp
@@ -226,6 +226,7 @@ gsm_test(test_reference_medial gsm_reference)
 gsm_test(test_reference_oracle gsm_reference)
 gsm_test(test_reference_simplicity gsm_reference)
 gsm_test(test_reference_unit_frame gsm_reference)
+gsm_test(test_core_curve_eval gsm_reference)
 gsm_test(test_medial_fast "gsm_medial;gsm_reference")
 gsm_test(test_fit_periodic gsm_fit)
 gsm_test(test_medial_graph gsm_compose)

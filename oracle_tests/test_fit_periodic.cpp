@@ -1,4 +1,4 @@
-// Periodic cubic B-spline fit: tolerance, orientation, simplicity, evaluation against power_spans, JSON, invariance.
+// Periodic cubic B-spline fit: tolerance, orientation, simplicity, the knot convention, JSON, invariance.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -6,13 +6,13 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "reference/core/bspline_spans.hpp"
+#include "reference/core/curve_eval.hpp"
 #include "robust/fit/periodic_fit.hpp"
 #include "robust/fit/shape_input.hpp"
 
 using gsm::fit::FitOptions;
 using gsm::fit::fit_periodic_cubic;
-using Poly = std::vector<std::array<double, 2>>;
+using Poly = std::vector<gsm::Vec2>;
 
 namespace {
 Poly flower(int m, double a = 0.3, int petals = 5) {
@@ -24,10 +24,11 @@ Poly flower(int m, double a = 0.3, int petals = 5) {
   return p;
 }
 double sampled_area(const gsm::BSplineCurve<double>& c) {
+  const gsm::CurveEvaluator eval(c);
   double area = 0;
   const int k = 64 * static_cast<int>(c.span_count());
   for (int i = 0; i < k; ++i) {
-    const auto a = gsm::fit::evaluate(c, c.period() * i / k), b = gsm::fit::evaluate(c, c.period() * (i + 1) / k);
+    const auto a = eval.point(c.period() * i / k), b = eval.point(c.period() * (i + 1) / k);
     area += a[0] * b[1] - a[1] * b[0];
   }
   return area / 2;
@@ -68,18 +69,11 @@ TEST_CASE("tighter tolerance gives more control points and smaller error") {
   CHECK(b.max_error < a.max_error);
 }
 
-TEST_CASE("evaluate agrees with the shared power-form spans (gsm.curve/1 convention)") {
+TEST_CASE("fits are degree-3 curves with knots 0, 1, ..., n (gsm.curve/1)") {
   const auto r = fit_periodic_cubic(flower(300), {});
-  const auto spans = gsm::power_spans(r.curve);
-  for (std::size_t j = 0; j < spans.size(); ++j)
-    for (double s : {0.0, 0.25, 0.7}) {
-      const auto p = gsm::fit::evaluate(r.curve, spans[j].t0 + s * (spans[j].t1 - spans[j].t0));
-      for (int axis = 0; axis < 2; ++axis) {
-        double v = 0, x = 1;
-        for (double c : spans[j].coeff[axis]) v += c * x, x *= s;
-        CHECK(p[axis] == doctest::Approx(v).epsilon(1e-12));
-      }
-    }
+  CHECK(r.curve.degree == 3);
+  REQUIRE(r.curve.knots.size() == r.curve.control_points.size() + 1);
+  for (std::size_t i = 0; i < r.curve.knots.size(); ++i) CHECK(r.curve.knots[i] == static_cast<double>(i));
 }
 
 TEST_CASE("rigid motion and uniform scaling keep the control count and scale the error") {
@@ -127,7 +121,7 @@ TEST_CASE("max_vertex_deviation (grid search) equals the brute-force nearest-ver
     return static_cast<double>(state >> 11) / 9007199254740992.0;
   };
   for (int trial = 0; trial < 20; ++trial) {
-    std::vector<std::array<double, 2>> a, b;
+    std::vector<gsm::Vec2> a, b;
     const int na = 1 + trial * 7, nb = 1 + (trial * 13) % 97;
     for (int i = 0; i < nb; ++i) b.push_back({next() * 10 - 5, next() * (trial % 3 == 0 ? 0.01 : 3)});
     for (int i = 0; i < na; ++i) a.push_back({next() * 30 - 15, next() * 12 - 6});  // many outside b's box

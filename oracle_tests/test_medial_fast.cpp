@@ -17,7 +17,7 @@ using namespace gsm;
 
 namespace {
 
-using Pts = std::vector<std::array<double, 2>>;
+using Pts = std::vector<Vec2>;
 
 BSplineCurve<double> make_curve(int degree, const Pts& pts, std::vector<double> knots = {}) {
   BSplineCurve<double> c;
@@ -31,7 +31,7 @@ BSplineCurve<double> make_curve(int degree, const Pts& pts, std::vector<double> 
 
 struct Expected {
   PointType type;
-  std::array<double, 2> center;
+  Vec2 center;
   double radius;
   std::vector<double> feet;
 };
@@ -255,14 +255,14 @@ TEST_CASE("metamorphic: rotation, translation, scaling, reversal, shifted start"
     SUBCASE("rotation and translation") {
       const double angle = 0.7312, cs = std::cos(angle), sn = std::sin(angle);
       const auto t = solve_fast(transformed(c, angle, 1.0, 3.25, -1.5));
-      check_same(base, t, [&](std::array<double, 2> p) {
-        return std::array<double, 2>{cs * p[0] - sn * p[1] + 3.25, sn * p[0] + cs * p[1] - 1.5};
+      check_same(base, t, [&](Vec2 p) {
+        return Vec2{cs * p[0] - sn * p[1] + 3.25, sn * p[0] + cs * p[1] - 1.5};
       }, 1.0);
     }
     SUBCASE("scaling by powers of two") {
       for (double s : {0.125, 4.0}) {
         const auto t = solve_fast(transformed(c, 0, s, 0, 0));
-        check_same(base, t, [&](std::array<double, 2> p) { return std::array<double, 2>{s * p[0], s * p[1]}; }, s);
+        check_same(base, t, [&](Vec2 p) { return Vec2{s * p[0], s * p[1]}; }, s);
         // Exact scaling by 2^k: identical feet.
         REQUIRE(t.points.size() == base.points.size());
         for (std::size_t i = 0; i < t.points.size(); ++i)
@@ -274,7 +274,7 @@ TEST_CASE("metamorphic: rotation, translation, scaling, reversal, shifted start"
       const auto rc = reversed_curve(c);
       const auto t = solve_fast(rc);
       CHECK(t.reversed);
-      check_same(base, t, [](std::array<double, 2> p) { return p; }, 1.0);
+      check_same(base, t, [](Vec2 p) { return p; }, 1.0);
       // Feet map by u -> t0 + tn - u.
       const double a = c.knots.front() + c.knots.back(), period = c.period();
       for (const auto& p : base.points)
@@ -289,7 +289,7 @@ TEST_CASE("metamorphic: rotation, translation, scaling, reversal, shifted start"
     SUBCASE("shifted start of the parametrization") {
       for (long s : {1L, 3L}) {
         const auto t = solve_fast(shifted_curve(c, s));
-        check_same(base, t, [](std::array<double, 2> p) { return p; }, 1.0);
+        check_same(base, t, [](Vec2 p) { return p; }, 1.0);
       }
     }
   }
@@ -329,7 +329,7 @@ TEST_CASE("LoadedCurve overload: clockwise input, feet in the input's parametriz
   CHECK(r.reversed);
   CHECK(r.diagonal == loaded.diagonal);
   const auto base = solve_fast(ccw);
-  check_same(base, r, [](std::array<double, 2> p) { return p; }, 1.0);
+  check_same(base, r, [](Vec2 p) { return p; }, 1.0);
   // Each foot's u evaluates (on the clockwise input) to the foot's point.
   const auto direct = solve_fast(cw);  // reversed internally: same parametrization as the loaded input
   REQUIRE(direct.points.size() == r.points.size());
@@ -352,7 +352,7 @@ TEST_CASE("sampling density does not change the result") {
     const int degree = 2 + trial % 4;
     const auto c = random_star(rng, degree, 8 + trial * 2);
     CAPTURE(trial);
-    check_same(solve_fast(c), solve_fast(c, dense), [](std::array<double, 2> p) { return p; }, 1.0);
+    check_same(solve_fast(c), solve_fast(c, dense), [](Vec2 p) { return p; }, 1.0);
   }
 }
 

@@ -9,7 +9,7 @@
 #include "reference/input/curve_input.hpp"
 #include "reference/solvers/exact_medial.hpp"
 #include "reference/topology/medial_topology.hpp"
-#include "robust/medial/curve_eval.hpp"
+#include "reference/core/curve_eval.hpp"
 #include "robust/medial/fast_medial.hpp"
 #include "robust/cli/medial_edges.hpp"
 

@@ -23,6 +23,7 @@
 
 #include "oracle_tests/corpus_cases.hpp"
 #include "oracle_tests/reeb_oracle.hpp"
+#include "reference/core/vec2.hpp"
 
 namespace {
 
@@ -111,27 +112,25 @@ std::vector<std::vector<int>> boundary_loops(const Ply& ply) {
   return loops;
 }
 
-using P2 = std::array<double, 2>;
-
 // Cox-de Boor on the periodically extended knots t_j = j: C(u) = sum_j P_(j mod n) N_(j,3)(u), written out
 // independently of the fitter's span formulas.
-P2 cox_de_boor(const std::vector<P2>& control, double u) {
+gsm::Vec2 cox_de_boor(const std::vector<gsm::Vec2>& control, double u) {
   const int n = static_cast<int>(control.size());
   const int span = static_cast<int>(std::floor(u));
-  P2 c{0, 0};
+  gsm::Vec2 c{0, 0};
   for (int j = span - 3; j <= span; ++j) {
     // N_(j,0..3) at u by the recursion, on the knots j..j+4.
     double N[4];
     for (int i = 0; i < 4; ++i) N[i] = (u >= j + i && u < j + i + 1) ? 1 : 0;
     for (int d = 1; d <= 3; ++d)
       for (int i = 0; i + d < 4; ++i) N[i] = (u - (j + i)) / d * N[i] + ((j + i + d + 1) - u) / d * N[i + 1];
-    const P2& p = control[((j % n) + n) % n];
+    const gsm::Vec2& p = control[((j % n) + n) % n];
     c[0] += N[0] * p[0], c[1] += N[0] * p[1];
   }
   return c;
 }
 
-double point_segment(const P2& p, const P2& a, const P2& b) {
+double point_segment(const gsm::Vec2& p, const gsm::Vec2& a, const gsm::Vec2& b) {
   const double dx = b[0] - a[0], dy = b[1] - a[1], l2 = dx * dx + dy * dy;
   const double t = l2 > 0 ? std::clamp(((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2, 0.0, 1.0) : 0;
   return std::hypot(a[0] + t * dx - p[0], a[1] + t * dy - p[1]);
@@ -140,12 +139,12 @@ double point_segment(const P2& p, const P2& a, const P2& b) {
 // Both closed polygons are subdivided to pieces <= h and every sample's distance to the other polygon's segments
 // is taken. Segments are sorted by their smallest x; a query starts from the segment nearest to the previous
 // sample and scans only the segments whose x range can come within its current best.
-double hausdorff(const std::vector<P2>& a, const std::vector<P2>& b, double h) {
-  auto directed = [h](const std::vector<P2>& from, const std::vector<P2>& to) {
-    std::vector<std::array<P2, 2>> segments;
+double hausdorff(const std::vector<gsm::Vec2>& a, const std::vector<gsm::Vec2>& b, double h) {
+  auto directed = [h](const std::vector<gsm::Vec2>& from, const std::vector<gsm::Vec2>& to) {
+    std::vector<std::array<gsm::Vec2, 2>> segments;
     double widest = 0;
     for (std::size_t i = 0; i < to.size(); ++i) {
-      P2 p = to[i], q = to[(i + 1) % to.size()];
+      gsm::Vec2 p = to[i], q = to[(i + 1) % to.size()];
       if (q[0] < p[0]) std::swap(p, q);
       segments.push_back({p, q});
       widest = std::max(widest, q[0] - p[0]);
@@ -157,10 +156,10 @@ double hausdorff(const std::vector<P2>& a, const std::vector<P2>& b, double h) {
     double worst = 0;
     std::size_t previous = 0;
     for (std::size_t i = 0; i < from.size(); ++i) {
-      const P2 &p = from[i], &q = from[(i + 1) % from.size()];
+      const gsm::Vec2 &p = from[i], &q = from[(i + 1) % from.size()];
       const int pieces = std::max(1, static_cast<int>(std::ceil(std::hypot(q[0] - p[0], q[1] - p[1]) / h)));
       for (int k = 0; k < pieces; ++k) {
-        const P2 x{p[0] + (q[0] - p[0]) * k / pieces, p[1] + (q[1] - p[1]) * k / pieces};
+        const gsm::Vec2 x{p[0] + (q[0] - p[0]) * k / pieces, p[1] + (q[1] - p[1]) * k / pieces};
         double best = point_segment(x, segments[previous][0], segments[previous][1]);
         for (auto it = first_from(x[0] - best - widest); it != segments.end() && (*it)[0][0] <= x[0] + best; ++it) {
           const double d = point_segment(x, (*it)[0], (*it)[1]);
@@ -177,15 +176,15 @@ double hausdorff(const std::vector<P2>& a, const std::vector<P2>& b, double h) {
 // The written curve against the outer boundary (uv loop of largest area) of its PLY: the Hausdorff distance by
 // the sampler above, curve sampled with chords <= h.
 double curve_to_boundary(const nlohmann::json& curve, const Ply& ply, double h) {
-  std::vector<P2> control;
+  std::vector<gsm::Vec2> control;
   for (const auto& p : curve["control_points"]) control.push_back({p[0].get<double>(), p[1].get<double>()});
   REQUIRE(curve["degree"] == 3);
   REQUIRE(curve["knots"].size() == control.size() + 1);
   for (std::size_t i = 0; i < curve["knots"].size(); ++i) REQUIRE(curve["knots"][i].get<double>() == double(i));
-  std::vector<P2> outer;
+  std::vector<gsm::Vec2> outer;
   double best_area = -1;
   for (const auto& loop : boundary_loops(ply)) {
-    std::vector<P2> uv;
+    std::vector<gsm::Vec2> uv;
     double area = 0;
     for (int v : loop) uv.push_back({ply.vertices[v][3], ply.vertices[v][4]});
     for (std::size_t i = 0; i < uv.size(); ++i)
@@ -194,13 +193,13 @@ double curve_to_boundary(const nlohmann::json& curve, const Ply& ply, double h) 
   }
   const int n = static_cast<int>(control.size());
   int per_span = 64;
-  std::vector<P2> samples;
+  std::vector<gsm::Vec2> samples;
   for (bool fine = false; !fine;) {
     samples.clear();
     for (int i = 0; i < per_span * n; ++i) samples.push_back(cox_de_boor(control, double(i) / per_span));
     double longest = 0;
     for (std::size_t i = 0; i < samples.size(); ++i) {
-      const P2 &p = samples[i], &q = samples[(i + 1) % samples.size()];
+      const gsm::Vec2 &p = samples[i], &q = samples[(i + 1) % samples.size()];
       longest = std::max(longest, std::hypot(q[0] - p[0], q[1] - p[1]));
     }
     fine = longest <= h;

@@ -20,14 +20,14 @@ LoadedCurve curve_of(const std::string& points) {
   return load_curve(parse_json_text(doc, "test"), "test");
 }
 // The input curve evaluated in doubles at its own parameter u (uniform knots 0..n).
-std::array<double, 2> input_point(const std::string& points, double u) {
+Vec2 input_point(const std::string& points, double u) {
   const std::string doc = R"({"schema": "gsm.curve/1", "degree": 3, "control_points": )" + points + "}";
   const auto spans = power_spans(parse_curve(parse_json_text(doc, "test"), "test"));
   const double n = static_cast<double>(spans.size());
   u = std::fmod(std::fmod(u, n) + n, n);
   const std::size_t j = std::min(spans.size() - 1, static_cast<std::size_t>(u));
   const double s = u - static_cast<double>(j);
-  std::array<double, 2> p{};
+  Vec2 p{};
   for (int a = 0; a < 2; ++a) {
     double r = 0;
     for (std::size_t k = spans[j].coeff[a].size(); k-- > 0;) r = r * s + to_double(spans[j].coeff[a][k]);

@@ -3,11 +3,12 @@
 // and why each candidate was kept (certified), rejected (which exclusion test) or declared degenerate.
 // Records are appended only when an ExplainLog is handed in (ExactOptions::explain); with none the cost is one
 // pointer test per candidate.
-#include <array>
 #include <cmath>
 #include <map>
 #include <string>
 #include <vector>
+
+#include "reference/core/vec2.hpp"
 
 namespace gsm {
 
@@ -18,7 +19,7 @@ struct ExplainRecord {
   std::string stage;    // "distance-critical", "junction", "end point" (final candidates) or "... search" (boxes)
   ExplainOutcome outcome = ExplainOutcome::rejected;
   std::string reason;   // the exclusion test, the certificate or the degeneracy reason
-  std::array<double, 2> center{};   // approximate center (midpoint of its enclosure)
+  Vec2 center{};   // approximate center (midpoint of its enclosure)
   double center_halfwidth = 0;      // half the larger side of the center enclosure (0: a point)
   double radius = 0;
   std::vector<double> feet;         // foot parameters: global span parameter w (search) or input u (final)
@@ -27,7 +28,7 @@ struct ExplainRecord {
 struct ExplainLog {
   // Only candidates whose center enclosure comes within `radius` of `at` are recorded (radius < 0: all;
   // 0: solve_exact sets 2% of the curve's diagonal).
-  std::array<double, 2> at{};
+  Vec2 at{};
   double radius = 0;
   std::size_t max_per_reason = 40;  // search boxes: further records of the same (stage, outcome, reason) are counted
   std::vector<ExplainRecord> records;

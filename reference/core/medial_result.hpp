@@ -6,9 +6,9 @@
 #include <utility>
 #include <vector>
 
-namespace gsm {
+#include "reference/core/vec2.hpp"
 
-using Vec2 = std::array<double, 2>;
+namespace gsm {
 
 enum class PointType { end, distance_critical, junction };
 enum class EndKind { smooth, knot };  // knot: curvature peaks on a knot where dκ/du jumps sign (or κ jumps, p = 2)

@@ -21,7 +21,7 @@ struct ExplainArgs {
 };
 
 // "X,Y" with two finite numbers; anything else is an InputError naming the value.
-std::array<double, 2> parse_point(const std::string& text) {
+gsm::Vec2 parse_point(const std::string& text) {
   const auto comma = text.find(',');
   auto number = [&](const std::string& part, double& out) {
     if (part.empty()) return false;
@@ -29,7 +29,7 @@ std::array<double, 2> parse_point(const std::string& text) {
     out = std::strtod(part.c_str(), &end);
     return end == part.c_str() + part.size() && std::isfinite(out);
   };
-  std::array<double, 2> p{};
+  gsm::Vec2 p{};
   if (comma == std::string::npos || !number(text.substr(0, comma), p[0]) || !number(text.substr(comma + 1), p[1]))
     throw gsm::InputError("--at: '" + text + "' is not a point X,Y (two finite numbers separated by a comma)");
   return p;
@@ -43,7 +43,7 @@ gsm::cli::Action setup_explain(CLI::App& sub) {
       ->check(gsm::cli::finite_non_negative);
   gsm::cli::add_limit_option(sub, args->limits);
   return [args]() {
-    const std::array<double, 2> at = parse_point(args->at);
+    const gsm::Vec2 at = parse_point(args->at);
     const gsm::LoadedCurve curve = gsm::load_curve_file(args->curve);
     gsm::ExplainLog log;
     log.at = at;

@@ -4,33 +4,36 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "reference/core/curve_eval.hpp"
 #include "reference/core/output_file.hpp"
 
 namespace gsm::fit {
 namespace {
 
-using Vec2 = std::array<double, 2>;
-
-// Uniform cubic B-spline basis on one span, local parameter s in [0, 1): weights of P_{k-3..k}.
-void basis(double s, double b[4], double d[4]) {
+// Uniform cubic B-spline basis on one span, local parameter s in [0, 1): weights of P_{k-3..k}, the rows of the
+// least-squares system (curves are evaluated by CurveEvaluator).
+void basis(double s, double b[4]) {
   const double t = 1 - s;
   b[0] = t * t * t / 6;
   b[1] = (3 * s * s * s - 6 * s * s + 4) / 6;
   b[2] = (-3 * s * s * s + 3 * s * s + 3 * s + 1) / 6;
   b[3] = s * s * s / 6;
-  if (d) {
-    d[0] = -t * t / 2;
-    d[1] = (3 * s * s - 4 * s) / 2;
-    d[2] = (-3 * s * s + 2 * s + 1) / 2;
-    d[3] = s * s / 2;
-  }
 }
 
-// Splits u into span k in [0, n) and local s.
+// Splits u into span k in [0, n) and local s, by CurveEvaluator's period rule on knots 0, 1, ..., n.
 void locate(double u, int n, int& k, double& s) {
   const double w = u - n * std::floor(u / n);
   k = std::min(static_cast<int>(w), n - 1);
   s = w - k;
+}
+
+// A degree-3 uniform periodic curve (knots 0, 1, ..., n) on the given control points.
+BSplineCurve<double> uniform_cubic(const std::vector<Vec2>& control) {
+  BSplineCurve<double> curve;
+  curve.degree = 3;
+  curve.control_points = control;
+  for (std::size_t i = 0; i <= control.size(); ++i) curve.knots.push_back(static_cast<double>(i));
+  return curve;
 }
 
 // Cholesky solve of a symmetric positive definite cyclic-banded matrix (half-bandwidth 3) with two right-hand
@@ -216,12 +219,13 @@ double directed_distance(const std::vector<Vec2>& from_dense, const std::vector<
 // Uniform-parameter samples of the curve with chords <= spacing (and at least 16 per span).
 std::vector<Vec2> curve_polygon(const BSplineCurve<double>& curve, double spacing) {
   const int n = static_cast<int>(curve.control_points.size());
+  const CurveEvaluator eval(curve);
   int per_span = 16;
   for (int round = 0; round < 2; ++round) {
     double longest = 0;
-    Vec2 prev = evaluate(curve, 0);
+    Vec2 prev = eval.point(0);
     for (int i = 1; i <= per_span * n; ++i) {
-      const Vec2 c = evaluate(curve, double(i) / per_span);
+      const Vec2 c = eval.point(double(i) / per_span);
       longest = std::max(longest, std::hypot(c[0] - prev[0], c[1] - prev[1]));
       prev = c;
     }
@@ -229,7 +233,7 @@ std::vector<Vec2> curve_polygon(const BSplineCurve<double>& curve, double spacin
     per_span = std::min(4096, static_cast<int>(std::ceil(per_span * longest / spacing * 1.25)));
   }
   std::vector<Vec2> samples(std::size_t(per_span) * n);
-  for (std::size_t i = 0; i < samples.size(); ++i) samples[i] = evaluate(curve, double(i) / per_span);
+  for (std::size_t i = 0; i < samples.size(); ++i) samples[i] = eval.point(double(i) / per_span);
   return samples;
 }
 
@@ -249,7 +253,7 @@ Attempt fit_fixed(const std::vector<Vec2>& pts, std::vector<double> u, int n, do
       int k;
       double s;
       locate(u[j], n, k, s);
-      basis(s, b, nullptr);
+      basis(s, b);
       for (int a = 0; a < 4; ++a) {
         for (int c = 0; c <= a; ++c) A.add(k - 3 + a, k - 3 + c, b[a] * b[c] / m);
         for (int x = 0; x < 2; ++x) rhs[((k - 3 + a) % n + n) % n][x] += b[a] * pts[j][x] / m;
@@ -267,12 +271,11 @@ Attempt fit_fixed(const std::vector<Vec2>& pts, std::vector<double> u, int n, do
     at.control = rhs;
     if (iter == iterations) break;
     // Project every point onto the curve by Newton on (C(u) - p) . C'(u), starting at its current parameter.
-    BSplineCurve<double> curve;
-    curve.control_points = at.control;
+    const CurveEvaluator eval(uniform_cubic(at.control));
     for (int j = 0; j < m; ++j) {
       double best_u = u[j];
-      Vec2 d;
-      Vec2 c = evaluate(curve, best_u, &d);
+      CurveJet jet = eval.jet(best_u);
+      Vec2 c = jet.p, d = jet.d1;
       double best = std::hypot(c[0] - pts[j][0], c[1] - pts[j][1]);
       double uu = best_u;
       for (int it = 0; it < 6; ++it) {
@@ -280,7 +283,8 @@ Attempt fit_fixed(const std::vector<Vec2>& pts, std::vector<double> u, int n, do
         const double g = e[0] * d[0] + e[1] * d[1], h = d[0] * d[0] + d[1] * d[1];
         if (!(h > 0)) break;
         uu -= std::clamp(g / h, -0.5, 0.5);
-        c = evaluate(curve, uu, &d);
+        jet = eval.jet(uu);
+        c = jet.p, d = jet.d1;
         const double dd = std::hypot(c[0] - pts[j][0], c[1] - pts[j][1]);
         if (dd < best) best = dd, best_u = uu;
       }
@@ -292,22 +296,7 @@ Attempt fit_fixed(const std::vector<Vec2>& pts, std::vector<double> u, int n, do
 
 }  // namespace
 
-std::array<double, 2> evaluate(const BSplineCurve<double>& curve, double u, std::array<double, 2>* derivative) {
-  const int n = static_cast<int>(curve.control_points.size());
-  int k;
-  double s, b[4], d[4];
-  locate(u, n, k, s);
-  basis(s, b, d);
-  Vec2 p{0, 0}, dp{0, 0};
-  for (int a = 0; a < 4; ++a) {
-    const auto& P = curve.control(k - 3 + a);
-    for (int x = 0; x < 2; ++x) p[x] += b[a] * P[x], dp[x] += d[a] * P[x];
-  }
-  if (derivative) *derivative = dp;
-  return p;
-}
-
-FitResult fit_periodic_cubic(const std::vector<std::array<double, 2>>& closed_polyline, const FitOptions& options) {
+FitResult fit_periodic_cubic(const std::vector<Vec2>& closed_polyline, const FitOptions& options) {
   std::vector<Vec2> pts;
   for (const auto& p : closed_polyline) {
     if (!std::isfinite(p[0]) || !std::isfinite(p[1])) throw UnfittablePolyline("a non-finite coordinate");
@@ -345,20 +334,18 @@ FitResult fit_periodic_cubic(const std::vector<std::array<double, 2>>& closed_po
     }
     const Attempt at = fit_fixed(data, u, n, smoothing, options.parameter_iterations);
     if (!at.control.empty()) {
-      result.curve.degree = 3;
-      result.curve.control_points = at.control;
-      result.curve.knots.resize(n + 1);
-      for (int i = 0; i <= n; ++i) result.curve.knots[i] = i;
+      result.curve = uniform_cubic(at.control);
       result.control_points = n;
       // Beyond the tolerance the exact figure matters only for the last attempt (recomputed below).
       result.max_error = hausdorff_distance(result.curve, pts, result.tolerance / 4, result.tolerance);
       // Dense sampling: 16 points per span for the simplicity and speed checks.
+      const CurveEvaluator eval(result.curve);
       std::vector<Vec2> samples(16 * n);
       result.min_speed = INFINITY;
       for (int i = 0; i < 16 * n; ++i) {
-        Vec2 d;
-        samples[i] = evaluate(result.curve, i / 16.0, &d);
-        result.min_speed = std::min(result.min_speed, std::hypot(d[0], d[1]));
+        const CurveJet jet = eval.jet(i / 16.0);
+        samples[i] = jet.p;
+        result.min_speed = std::min(result.min_speed, norm(jet.d1));
       }
       result.simple = polygon_is_simple(samples);
       result.converged = result.max_error <= result.tolerance && result.simple && result.min_speed > 1e-12 * length;
@@ -377,7 +364,7 @@ FitResult fit_periodic_cubic(const std::vector<std::array<double, 2>>& closed_po
   return result;
 }
 
-double hausdorff_distance(const BSplineCurve<double>& curve, const std::vector<std::array<double, 2>>& closed_polyline,
+double hausdorff_distance(const BSplineCurve<double>& curve, const std::vector<Vec2>& closed_polyline,
                           double spacing, double cutoff) {
   const std::vector<Vec2> polygon = curve_polygon(curve, spacing);
   Vec2 lo = polygon[0], hi = polygon[0];

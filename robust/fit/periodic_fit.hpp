@@ -1,12 +1,12 @@
 #pragma once
 // Least-squares fit of a closed periodic cubic B-spline to a closed polyline (slice boundaries, silhouettes).
-#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "reference/core/curve.hpp"
+#include "reference/core/vec2.hpp"
 
 namespace gsm::fit {
 
@@ -40,16 +40,13 @@ struct UnfittablePolyline : std::runtime_error {
 };
 
 // Throws UnfittablePolyline for fewer than 3 distinct points, non-finite coordinates or zero enclosed area.
-FitResult fit_periodic_cubic(const std::vector<std::array<double, 2>>& closed_polyline, const FitOptions& options);
-
-// Point and first derivative of a degree-3 uniform periodic curve (knots t_i = i) at parameter u.
-std::array<double, 2> evaluate(const BSplineCurve<double>& curve, double u, std::array<double, 2>* derivative = nullptr);
+FitResult fit_periodic_cubic(const std::vector<Vec2>& closed_polyline, const FitOptions& options);
 
 // Two-sided Hausdorff distance between the curve and the closed polyline (its segments), measured densely: the
 // curve is replaced by the polygon of its samples with chords <= `spacing`, both sides are sampled at <= `spacing`
 // and each sample's distance to the other side's segments is exact, so the result is within about spacing / 2
 // of the true distance. Above `cutoff` it stops early and returns some value > cutoff (a lower bound).
-double hausdorff_distance(const BSplineCurve<double>& curve, const std::vector<std::array<double, 2>>& closed_polyline,
+double hausdorff_distance(const BSplineCurve<double>& curve, const std::vector<Vec2>& closed_polyline,
                           double spacing, double cutoff = INFINITY);
 
 // gsm.curve/1 JSON with an extra "fit_error" field, written atomically; IoError when it cannot be written.

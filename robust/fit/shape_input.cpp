@@ -32,7 +32,7 @@ std::vector<std::string> tags(const std::string& xml, const std::string& name) {
   return out;
 }
 
-double shoelace(const std::vector<std::array<double, 2>>& p) {
+double shoelace(const std::vector<Vec2>& p) {
   double a = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const auto& q = p[i];
@@ -73,7 +73,7 @@ Shape read_ctx_outer_contour(const std::string& path) {
     long x = 0, y = 0;
     if (!(codes >> x >> y)) throw InputError(path + ": contour " + id + ": chain has no start pixel");
     static const int dx[8] = {1, 1, 0, -1, -1, -1, 0, 1}, dy[8] = {0, 1, 1, 1, 0, -1, -1, -1};
-    std::vector<std::array<double, 2>> polygon{{double(x), -double(y)}};
+    std::vector<Vec2> polygon{{double(x), -double(y)}};
     for (int c; codes >> c;) {
       if (c < 0 || c > 7) throw InputError(path + ": contour " + id + ": chain code " + std::to_string(c) + " is not 0..7");
       x += dx[c];
@@ -112,7 +112,7 @@ Shape read_polygon_json(const std::string& path) {
     const std::string field = path + ": points[" + std::to_string(i) + "]";
     if (!p.is_array() || p.size() != 2) throw InputError(field + ": not a pair [x, y]");
     if (!p[0].is_number() || !p[1].is_number()) throw InputError(field + ": not numeric");
-    const std::array<double, 2> q{p[0].get<double>(), p[1].get<double>()};
+    const Vec2 q{p[0].get<double>(), p[1].get<double>()};
     if (!std::isfinite(q[0]) || !std::isfinite(q[1])) throw InputError(field + ": not finite");
     shape.polygon.push_back(q);
   }
@@ -120,13 +120,13 @@ Shape read_polygon_json(const std::string& path) {
   return shape;
 }
 
-std::vector<std::array<double, 2>> smooth_closed_polygon(const std::vector<std::array<double, 2>>& p, double sigma) {
+std::vector<Vec2> smooth_closed_polygon(const std::vector<Vec2>& p, double sigma) {
   if (sigma <= 0 || p.size() < 3) return p;
   const long n = static_cast<long>(p.size()), w = std::min<long>(static_cast<long>(std::ceil(3 * sigma)), (n - 1) / 2);
   std::vector<double> g(static_cast<std::size_t>(2 * w + 1));
   double total = 0;
   for (long k = -w; k <= w; ++k) total += g[static_cast<std::size_t>(k + w)] = std::exp(-0.5 * k * k / (sigma * sigma));
-  std::vector<std::array<double, 2>> out(p.size(), {0, 0});
+  std::vector<Vec2> out(p.size(), {0, 0});
   for (long i = 0; i < n; ++i)
     for (long k = -w; k <= w; ++k) {
       const auto& q = p[static_cast<std::size_t>(((i + k) % n + n) % n)];
@@ -137,7 +137,7 @@ std::vector<std::array<double, 2>> smooth_closed_polygon(const std::vector<std::
   return out;
 }
 
-double max_vertex_deviation(const std::vector<std::array<double, 2>>& a, const std::vector<std::array<double, 2>>& b) {
+double max_vertex_deviation(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
   if (b.empty()) return a.empty() ? 0 : INFINITY;
   // Nearest vertex of b by a uniform grid of about one vertex per cell, searched in rings of growing Chebyshev
   // distance: after ring r every unvisited vertex is at least r cells away (linear instead of |a| |b|).

@@ -1,14 +1,15 @@
 #pragma once
 // Planar shapes to fit: MPEG-7 CE-Shape-1 contour files (.ctx, Freeman chain codes) and polygons in gsm.polygon/1:
 //   {"schema":"gsm.polygon/1","points":[[x,y],...]}   (closed implicitly; either orientation)
-#include <array>
 #include <string>
 #include <vector>
+
+#include "reference/core/vec2.hpp"
 
 namespace gsm {
 
 struct Shape {
-  std::vector<std::array<double, 2>> polygon;  // closed implicitly
+  std::vector<Vec2> polygon;  // closed implicitly
   std::string note;                            // e.g. which contour of several was taken
 };
 
@@ -20,8 +21,8 @@ Shape read_shape(const std::string& path);
 
 // Gaussian smoothing along a closed polygon (σ in vertices): takes pixel staircases down to the shape they
 // sample before a fit, so steps do not become curvature wiggles and spurious medial branches.
-std::vector<std::array<double, 2>> smooth_closed_polygon(const std::vector<std::array<double, 2>>& polygon, double sigma);
+std::vector<Vec2> smooth_closed_polygon(const std::vector<Vec2>& polygon, double sigma);
 // Largest distance from a vertex of `a` to the nearest vertex of `b` (both dense): how far smoothing moved it.
-double max_vertex_deviation(const std::vector<std::array<double, 2>>& a, const std::vector<std::array<double, 2>>& b);
+double max_vertex_deviation(const std::vector<Vec2>& a, const std::vector<Vec2>& b);
 
 }  // namespace gsm

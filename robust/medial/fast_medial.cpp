@@ -28,24 +28,15 @@
 #include <tuple>
 #include <utility>
 
-#include "reference/core/bspline_spans.hpp"
+#include "reference/core/curve_eval.hpp"
 #include "reference/core/input_error.hpp"
 #include "robust/medial/medial_seeding.hpp"
 
 namespace gsm {
 namespace {
 
-using V = std::array<double, 2>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kBig = no_disk_radius;
-
-inline V operator+(V a, V b) { return {a[0] + b[0], a[1] + b[1]}; }
-inline V operator-(V a, V b) { return {a[0] - b[0], a[1] - b[1]}; }
-inline V operator*(double s, V a) { return {s * a[0], s * a[1]}; }
-inline double dot(V a, V b) { return a[0] * b[0] + a[1] * b[1]; }
-inline double cross(V a, V b) { return a[0] * b[1] - a[1] * b[0]; }
-inline double norm(V a) { return std::hypot(a[0], a[1]); }
-inline V rot90(V a) { return {-a[1], a[0]}; }
 
 using Poly = std::vector<double>;  // power basis, c[k] s^k
 
@@ -127,88 +118,15 @@ void poly_roots(const Poly& p, double a, double b, std::vector<Root>& out) {
   }
 }
 
-struct Jet {
-  V c, d1, d2, d3;
-};
-
-class Geometry {
- public:
-  explicit Geometry(const BSplineCurve<double>& curve) : p_(curve.degree), spans_(power_spans(curve)) {
-    knots_ = curve.knots;
-    t0_ = knots_.front();
-    period_ = knots_.back() - knots_.front();
-  }
-  int degree() const { return p_; }
-  std::size_t spans() const { return spans_.size(); }
-  double t0() const { return t0_; }
-  double period() const { return period_; }
-  double knot(std::size_t j) const { return knots_[j]; }
-  const PowerSpan<double>& span(std::size_t j) const { return spans_[j]; }
-
-  double wrap(double u) const {
-    double w = std::fmod(u - t0_, period_);
-    if (w < 0) w += period_;
-    if (w >= period_) w = 0;
-    return t0_ + w;
-  }
-  // Signed cyclic parameter difference b - a in (-T/2, T/2].
-  double cyclic_diff(double a, double b) const {
-    double d = std::fmod(b - a, period_);
-    if (d > 0.5 * period_) d -= period_;
-    if (d <= -0.5 * period_) d += period_;
-    return d;
-  }
-  std::size_t span_of(double u) const {
-    const auto it = std::upper_bound(knots_.begin(), knots_.end(), u);
-    long j = static_cast<long>(it - knots_.begin()) - 1;
-    j = std::clamp(j, 0L, static_cast<long>(spans_.size()) - 1);
-    return static_cast<std::size_t>(j);
-  }
-  // Derivatives with respect to u on span j at local parameter s (s may be 0 or 1 for one-sided limits).
-  Jet eval_span(std::size_t j, double s) const {
-    const auto& sp = spans_[j];
-    const double h = sp.t1 - sp.t0;
-    Jet r{};
-    for (int a = 0; a < 2; ++a) {
-      const auto& c = sp.coeff[a];
-      double f0 = c.back(), f1 = 0, f2 = 0, f3 = 0;
-      for (std::size_t k = c.size() - 1; k-- > 0;) {
-        f3 = f3 * s + f2;
-        f2 = f2 * s + f1;
-        f1 = f1 * s + f0;
-        f0 = f0 * s + c[k];
-      }
-      r.c[a] = f0;
-      r.d1[a] = f1 / h;
-      r.d2[a] = 2 * f2 / (h * h);
-      r.d3[a] = 6 * f3 / (h * h * h);
-    }
-    return r;
-  }
-  Jet eval(double u) const {
-    u = wrap(u);
-    const std::size_t j = span_of(u);
-    const auto& sp = spans_[j];
-    return eval_span(j, (u - sp.t0) / (sp.t1 - sp.t0));
-  }
-  V point(double u) const { return eval(u).c; }
-
- private:
-  int p_;
-  std::vector<PowerSpan<double>> spans_;
-  std::vector<double> knots_;
-  double t0_ = 0, period_ = 1;
-};
-
-inline double curvature(const Jet& j) {
+inline double curvature(const CurveJet& j) {
   const double sp = norm(j.d1);
   return cross(j.d1, j.d2) / (sp * sp * sp);
 }
-inline V unit_normal(const Jet& j) { return (1.0 / norm(j.d1)) * rot90(j.d1); }
+inline Vec2 unit_normal(const CurveJet& j) { return (1.0 / norm(j.d1)) * rot90(j.d1); }
 
-double signed_area(const Geometry& g) {
+double signed_area(const CurveEvaluator& g) {
   double twice = 0;
-  for (std::size_t j = 0; j < g.spans(); ++j) {
+  for (std::size_t j = 0; j < g.span_count(); ++j) {
     const auto& sp = g.span(j);
     const Poly x = sp.coeff[0], y = sp.coeff[1];
     const Poly integrand = psub(pmul(x, pderiv(y)), pmul(y, pderiv(x)));
@@ -292,7 +210,7 @@ bool solve_linear(std::array<std::array<double, n>, n> A, std::array<double, n> 
 struct Candidate {
   PointType type;
   std::optional<EndKind> kind;
-  V center;
+  Vec2 center;
   double radius;
   std::vector<double> feet;
   bool degenerate = false;
@@ -306,7 +224,7 @@ class Solver {
       : g_(curve), opt_(options), diag_(diagonal) {
     end_points();
     const int m = std::max(options.samples_per_span, 4 * g_.degree());
-    for (std::size_t j = 0; j < g_.spans(); ++j) {
+    for (std::size_t j = 0; j < g_.span_count(); ++j) {
       const auto& sp = g_.span(j);
       for (int k = 0; k < m; ++k) base_us_.push_back(sp.t0 + (sp.t1 - sp.t0) * k / m);
     }
@@ -318,8 +236,8 @@ class Solver {
     us.erase(std::unique(us.begin(), us.end()), us.end());
     std::vector<MedialSample> samples;
     for (double u : us) {
-      const Jet jt = g_.eval(u);
-      samples.push_back({u, jt.c, (1.0 / norm(jt.d1)) * jt.d1, unit_normal(jt), curvature(jt)});
+      const CurveJet jt = g_.jet(u);
+      samples.push_back({u, jt.p, (1.0 / norm(jt.d1)) * jt.d1, unit_normal(jt), curvature(jt)});
     }
     samples_ = MedialSamples(std::move(samples), g_.period(), (1e-9 * diag_) * (1e-9 * diag_));
   }
@@ -352,7 +270,7 @@ class Solver {
   }
 
  private:
-  Geometry g_;
+  CurveEvaluator g_;
   FastOptions opt_;
   double diag_;
   MedialSamples samples_;
@@ -364,33 +282,33 @@ class Solver {
   // ---------------------------------------------------------------- disk test
   // A disk is inscribed when no curve point is closer to the center than r - tol. Contacts within contact_tol
   // of the circle that are not near a foot are returned in `extra` (a further contact: degenerate).
-  bool inscribed(V center, double r, const std::vector<double>& feet, std::vector<double>& extra) const {
+  bool inscribed(Vec2 center, double r, const std::vector<double>& feet, std::vector<double>& extra) const {
     const double tol = opt_.containment_tolerance * diag_;
     const double contact_tol = 10 * tol;
     const double max_chord = samples_.max_chord();
     const double in2 = (r - tol) * (r - tol), near2 = (r + max_chord) * (r + max_chord);
     if (samples_.any_inside(center, in2)) return false;
     auto distance2 = [&](long i) {
-      const V q = samples_[samples_.wrap(i)].c - center;
+      const Vec2 q = samples_[samples_.wrap(i)].c - center;
       return dot(q, q);
     };
-    std::vector<V> foot_pts;
+    std::vector<Vec2> foot_pts;
     for (double f : feet) foot_pts.push_back(g_.point(f));
     for (const std::size_t i : samples_.within(center, near2)) {
       const double di = distance2(static_cast<long>(i));
       if (di > distance2(static_cast<long>(i) - 1) || di > distance2(static_cast<long>(i) + 1)) continue;
       const double a = su(static_cast<long>(i) - 1), b = su(static_cast<long>(i) + 1);
       auto f = [&](double u) {
-        const V q = g_.point(u) - center;
+        const Vec2 q = g_.point(u) - center;
         return dot(q, q);
       };
       const auto [um, dm2] = brent_min(f, a, b, samples_[i].u, 1e-12);
       const double dm = std::sqrt(dm2);
       if (dm < r - tol) return false;
       if (dm < r + contact_tol) {
-        const V q = g_.point(um);
+        const Vec2 q = g_.point(um);
         bool near_foot = false;
-        for (const V& fp : foot_pts)
+        for (const Vec2& fp : foot_pts)
           if (norm(q - fp) <= 2 * max_chord) near_foot = true;
         for (double e : extra)
           if (norm(q - g_.point(e)) <= 2 * max_chord) near_foot = true;
@@ -430,14 +348,14 @@ class Solver {
   }
 
   // ---------------------------------------------------------------- end points
-  void add_end(double u, const Jet& jt, double kappa, EndKind kind, bool degenerate, std::string reason) {
-    pending_ends_.push_back({PointType::end, kind, jt.c + (1.0 / kappa) * unit_normal(jt), 1.0 / kappa,
+  void add_end(double u, const CurveJet& jt, double kappa, EndKind kind, bool degenerate, std::string reason) {
+    pending_ends_.push_back({PointType::end, kind, jt.p + (1.0 / kappa) * unit_normal(jt), 1.0 / kappa,
                              {g_.wrap(u)}, degenerate, std::move(reason)});
   }
 
   void end_points() {
     const int p = g_.degree();
-    const std::size_t n = g_.spans();
+    const std::size_t n = g_.span_count();
     std::vector<Poly> f(n);
     for (std::size_t j = 0; j < n; ++j) {
       const auto& sp = g_.span(j);
@@ -456,7 +374,7 @@ class Solver {
       const double scale1 = pmagnitude(pderiv(f[j]));
       for (const auto& r : roots) {
         if (r.left_sign < 0 || r.s <= 1e-12 || r.s >= 1 - 1e-12) continue;
-        const Jet jt = g_.eval_span(j, r.s);
+        const CurveJet jt = g_.span_jet(j, r.s);
         const double kappa = curvature(jt);
         if (!(kappa > 0)) continue;
         const auto& sp = g_.span(j);
@@ -475,7 +393,7 @@ class Solver {
     for (std::size_t k = 0; k < n; ++k) {
       const std::size_t jl = (k + n - 1) % n, jr = k;
       const int sl = side_sign(f[jl], 1.0, -1.0), sr = side_sign(f[jr], 0.0, 1.0);
-      const Jet L = g_.eval_span(jl, 1.0), R = g_.eval_span(jr, 0.0);
+      const CurveJet L = g_.span_jet(jl, 1.0), R = g_.span_jet(jr, 0.0);
       const double kl = curvature(L), kr = curvature(R);
       const double u = g_.knot(k);
       if (p == 2 && std::fabs(kl - kr) > 1e-12 * std::max(std::fabs(kl), std::fabs(kr))) {
@@ -491,10 +409,10 @@ class Solver {
   // ---------------------------------------------------------------- shrinking balls
   using Foot = DiskFoot;
   Foot foot_at(double u) const {
-    const Jet jt = g_.eval(u);
-    return {u, jt.c, unit_normal(jt), curvature(jt), -1};
+    const CurveJet jt = g_.jet(u);
+    return {u, jt.p, unit_normal(jt), curvature(jt), -1};
   }
-  double rho(const Foot& f, V q) const { return tangent_disk_radius(f, q, samples_.tiny2()); }
+  double rho(const Foot& f, Vec2 q) const { return tangent_disk_radius(f, q, samples_.tiny2()); }
   // Refined partner in the basin of sample j: (v, rho).
   std::pair<double, double> refine_partner(const Foot& f, std::size_t j) const {
     const double a = su(static_cast<long>(j) - 1), b = su(static_cast<long>(j) + 1);
@@ -530,7 +448,7 @@ class Solver {
       disk.arg = samples_.partner(disk.foot, hint);
       disk.radius = samples_.rho(disk.foot, disk.arg);
       disk.v = parabolic_partner(disk.foot, disk.arg);
-      const V d = g_.point(disk.v) - disk.foot.c;
+      const Vec2 d = g_.point(disk.v) - disk.foot.c;
       const double dl = norm(d);
       disk.sine = dl > 0 ? dot(d, samples_[i].t) / dl : 0;
       return disk;
@@ -570,8 +488,8 @@ class Solver {
         u = ul + (ur - ul) * m / (subdivisions + 1);
         const Foot f = foot_at(u);
         v = refine_partner(f, partner_sample).first;
-        const V d = g_.point(v) - f.c;
-        const V t{f.n[1], -f.n[0]};  // n = rot90(t)
+        const Vec2 d = g_.point(v) - f.c;
+        const Vec2 t{f.n[1], -f.n[0]};  // n = rot90(t)
         g = norm(d) > 0 ? dot(d, t) / norm(d) : 1.0;
       }
       if (g_prev * g <= 0 && !try_dc(u_prev, v_prev)) try_dc(u, v);
@@ -596,8 +514,8 @@ class Solver {
     std::sort(feet.begin(), feet.end(), [](const FootRef& a, const FootRef& b) { return a.u < b.u; });
     const double T = g_.period();
     auto gsine = [&](double x, double y) {
-      const Jet jx = g_.eval(x);
-      const V d = g_.point(y) - jx.c;
+      const CurveJet jx = g_.jet(x);
+      const Vec2 d = g_.point(y) - jx.p;
       const double dl = norm(d);
       return dl > 0 ? dot(d, jx.d1) / (dl * norm(jx.d1)) : 1.0;
     };
@@ -629,13 +547,13 @@ class Solver {
         auto on_branch = [&](double t) -> std::pair<double, double> {
           const double a = x + t * (x2 - x);
           double b = y + t * (y2 - y), r = r_start + t * (r_end - r_start);
-          const Jet A = g_.eval(a);
-          const V na = unit_normal(A);
+          const CurveJet A = g_.jet(a);
+          const Vec2 na = unit_normal(A);
           for (int it = 0; it < 12; ++it) {
-            const Jet B = g_.eval(b);
-            const V nb = unit_normal(B);
-            const V f = A.c + r * na - B.c - r * nb;
-            const V c_b = (-(1 - r * curvature(B))) * B.d1, c_r = na - nb;
+            const CurveJet B = g_.jet(b);
+            const Vec2 nb = unit_normal(B);
+            const Vec2 f = A.p + r * na - B.p - r * nb;
+            const Vec2 c_b = (-(1 - r * curvature(B))) * B.d1, c_r = na - nb;
             const double det = cross(c_b, c_r);
             if (!(std::fabs(det) > 1e-300)) return {a, y + t * (y2 - y)};
             const double db = cross(-1.0 * f, c_r) / det, dr = cross(c_b, -1.0 * f) / det;
@@ -652,10 +570,10 @@ class Solver {
         // g vanishes at a distance-critical end, so that end is judged just off it along the medial branch towards
         // the junction: a further distance-critical point in between flips the sign.
         auto g_off_distance_critical = [&]() {
-          const Jet A = g_.eval(x2), B = g_.eval(y2);
+          const CurveJet A = g_.jet(x2), B = g_.jet(y2);
           const double r = other.radius;
-          const V a1 = (1 - r * curvature(A)) * A.d1, a2 = (-(1 - r * curvature(B))) * B.d1;
-          const V a3 = unit_normal(A) - unit_normal(B);
+          const Vec2 a1 = (1 - r * curvature(A)) * A.d1, a2 = (-(1 - r * curvature(B))) * B.d1;
+          const Vec2 a3 = unit_normal(A) - unit_normal(B);
           // Null vector of the 2x3 Jacobian [a1 a2 a3] of C(u1) + r N(u1) - C(u2) - r N(u2), its (u1, u2) part.
           double du1 = a2[0] * a3[1] - a3[0] * a2[1], du2 = a3[0] * a1[1] - a1[0] * a3[1];
           if (du1 * (x - x2) + du2 * (y - y2) < 0) du1 = -du1, du2 = -du2;
@@ -733,8 +651,8 @@ class Solver {
   // ---------------------------------------------------------------- Newton
   bool try_dc(double a, double b) {
     for (int it = 0; it < 40; ++it) {
-      const Jet A = g_.eval(a), B = g_.eval(b);
-      const V D = A.c - B.c;
+      const CurveJet A = g_.jet(a), B = g_.jet(b);
+      const Vec2 D = A.p - B.p;
       const std::array<double, 2> F{dot(D, A.d1), dot(D, B.d1)};
       const std::array<std::array<double, 2>, 2> J{{{dot(A.d1, A.d1) + dot(D, A.d2), -dot(B.d1, A.d1)},
                                                     {dot(A.d1, B.d1), -dot(B.d1, B.d1) + dot(D, B.d2)}}};
@@ -747,16 +665,16 @@ class Solver {
       if (m < 1e-15 * g_.period()) break;
     }
     a = g_.wrap(a), b = g_.wrap(b);
-    const Jet A = g_.eval(a), B = g_.eval(b);
-    const V D = A.c - B.c;
+    const CurveJet A = g_.jet(a), B = g_.jet(b);
+    const Vec2 D = A.p - B.p;
     const double dl = norm(D);
     if (dl < 1e-8 * diag_ || std::fabs(g_.cyclic_diff(a, b)) < 1e-9 * g_.period()) return false;
     if (std::fabs(dot(D, A.d1)) > 1e-12 * dl * norm(A.d1) || std::fabs(dot(D, B.d1)) > 1e-12 * dl * norm(B.d1))
       return false;
     const double r = 0.5 * dl;
-    const V c = 0.5 * (A.c + B.c);
+    const Vec2 c = 0.5 * (A.p + B.p);
     // Inside: the center lies on the inward side of both feet.
-    if (dot(c - A.c, unit_normal(A)) <= 0 || dot(c - B.c, unit_normal(B)) <= 0) return false;
+    if (dot(c - A.p, unit_normal(A)) <= 0 || dot(c - B.p, unit_normal(B)) <= 0) return false;
     const double k1 = curvature(A), k2 = curvature(B);
     const double S = k1 / (1 - r * k1) + k2 / (1 - r * k2);
     Candidate cand{PointType::distance_critical, std::nullopt, c, r, {a, b}, false, "", S};
@@ -769,14 +687,14 @@ class Solver {
 
   bool try_junction(double u1, double u2, double u3, double r) {
     for (int it = 0; it < 40; ++it) {
-      const Jet J1 = g_.eval(u1), J2 = g_.eval(u2), J3 = g_.eval(u3);
-      const V n1 = unit_normal(J1), n2 = unit_normal(J2), n3 = unit_normal(J3);
-      const V c1 = J1.c + r * n1, c2 = J2.c + r * n2, c3 = J3.c + r * n3;
-      const V e1 = c1 - c2, e2 = c1 - c3;
+      const CurveJet J1 = g_.jet(u1), J2 = g_.jet(u2), J3 = g_.jet(u3);
+      const Vec2 n1 = unit_normal(J1), n2 = unit_normal(J2), n3 = unit_normal(J3);
+      const Vec2 c1 = J1.p + r * n1, c2 = J2.p + r * n2, c3 = J3.p + r * n3;
+      const Vec2 e1 = c1 - c2, e2 = c1 - c3;
       // d/du (C + r N) = C' (1 - r κ).
       const double k1 = curvature(J1), k2 = curvature(J2), k3 = curvature(J3);
-      const V a1 = (1 - r * k1) * J1.d1, a2 = (1 - r * k2) * J2.d1, a3 = (1 - r * k3) * J3.d1;
-      const V dn12 = n1 - n2, dn13 = n1 - n3;
+      const Vec2 a1 = (1 - r * k1) * J1.d1, a2 = (1 - r * k2) * J2.d1, a3 = (1 - r * k3) * J3.d1;
+      const Vec2 dn12 = n1 - n2, dn13 = n1 - n3;
       std::array<std::array<double, 4>, 4> M{{{a1[0], -a2[0], 0, dn12[0]},
                                               {a1[1], -a2[1], 0, dn12[1]},
                                               {a1[0], 0, -a3[0], dn13[0]},
@@ -794,12 +712,12 @@ class Solver {
     }
     u1 = g_.wrap(u1), u2 = g_.wrap(u2), u3 = g_.wrap(u3);
     if (!(r > 0) || !std::isfinite(r)) return false;
-    const Jet J1 = g_.eval(u1), J2 = g_.eval(u2), J3 = g_.eval(u3);
-    const V c1 = J1.c + r * unit_normal(J1), c2 = J2.c + r * unit_normal(J2), c3 = J3.c + r * unit_normal(J3);
+    const CurveJet J1 = g_.jet(u1), J2 = g_.jet(u2), J3 = g_.jet(u3);
+    const Vec2 c1 = J1.p + r * unit_normal(J1), c2 = J2.p + r * unit_normal(J2), c3 = J3.p + r * unit_normal(J3);
     if (norm(c1 - c2) > 1e-12 * diag_ || norm(c1 - c3) > 1e-12 * diag_) return false;
     const double sep = 1e-7 * diag_;
-    if (norm(J1.c - J2.c) < sep || norm(J1.c - J3.c) < sep || norm(J2.c - J3.c) < sep) return false;
-    const V c = (1.0 / 3) * (c1 + c2 + c3);
+    if (norm(J1.p - J2.p) < sep || norm(J1.p - J3.p) < sep || norm(J2.p - J3.p) < sep) return false;
+    const Vec2 c = (1.0 / 3) * (c1 + c2 + c3);
     return add({PointType::junction, std::nullopt, c, r, {u1, u2, u3}, false, ""});
   }
 };
@@ -807,7 +725,7 @@ class Solver {
 MedialResult solve_ccw(const BSplineCurve<double>& curve, const FastOptions& options, double diagonal) {
   Solver solver(curve, options, diagonal);
   std::vector<Candidate> cands = solver.run();
-  Geometry g(curve);
+  CurveEvaluator g(curve);
   MedialResult result;
   result.mode = "fast";
   result.diagonal = diagonal;
@@ -831,7 +749,7 @@ MedialResult solve_ccw(const BSplineCurve<double>& curve, const FastOptions& opt
 
 MedialResult solve_fast(const BSplineCurve<double>& curve, const FastOptions& options) {
   const double diagonal = control_diagonal(curve);
-  const Geometry g(curve);
+  const CurveEvaluator g(curve);
   MedialResult result;
   if (signed_area(g) < 0) {
     result = solve_ccw(reversed_curve(curve), options, diagonal);

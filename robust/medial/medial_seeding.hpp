@@ -9,14 +9,13 @@
 // Every answer is the one a scan of all samples in index order gives, bit for bit: the tree only skips nodes that
 // provably hold no sample that could change it (with a safety margin far above rounding), and per-sample values use
 // the scan's formulas.
-#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
-namespace gsm {
+#include "reference/core/vec2.hpp"
 
-using Vec2 = std::array<double, 2>;
+namespace gsm {
 
 // rho of a sample on the far side of the foot's tangent: no disk tangent there passes through it.
 constexpr double no_disk_radius = 1e300;

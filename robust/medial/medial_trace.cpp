@@ -5,27 +5,19 @@
 #include <map>
 #include <optional>
 
-#include "robust/medial/curve_eval.hpp"
+#include "reference/core/curve_eval.hpp"
 
 namespace gsm {
 
 namespace {
 
-using V = std::array<double, 2>;
-V operator+(V a, V b) { return {a[0] + b[0], a[1] + b[1]}; }
-V operator-(V a, V b) { return {a[0] - b[0], a[1] - b[1]}; }
-V operator*(double s, V a) { return {s * a[0], s * a[1]}; }
-double dot(V a, V b) { return a[0] * b[0] + a[1] * b[1]; }
-double cross(V a, V b) { return a[0] * b[1] - a[1] * b[0]; }
-double norm(V a) { return std::hypot(a[0], a[1]); }
-
 using X = std::array<double, 3>;  // u1, u2, r
 
 struct Local {
-  V c1, c2, n1, n2;  // curve points and inward unit normals at the feet
-  V a1, a2, a3;      // columns of dF/d(u1, u2, r)
-  V f;               // F
-  V center;
+  Vec2 c1, c2, n1, n2;  // curve points and inward unit normals at the feet
+  Vec2 a1, a2, a3;      // columns of dF/d(u1, u2, r)
+  Vec2 f;               // F
+  Vec2 center;
 };
 
 class Tracer {
@@ -43,7 +35,7 @@ class Tracer {
     Local l;
     const CurveJet j1 = eval_.jet(x[0]), j2 = eval_.jet(x[1]);
     const double s1 = norm(j1.d1), s2 = norm(j2.d1);
-    const V t1 = (1 / s1) * j1.d1, t2 = (1 / s2) * j2.d1;
+    const Vec2 t1 = (1 / s1) * j1.d1, t2 = (1 / s2) * j2.d1;
     const double k1 = cross(j1.d1, j1.d2) / (s1 * s1 * s1), k2 = cross(j2.d1, j2.d2) / (s2 * s2 * s2);
     l.c1 = j1.p;
     l.c2 = j2.p;
@@ -103,7 +95,7 @@ class Tracer {
   // No boundary sample strictly inside the disk, away from its two feet.
   bool inscribed(const X& x, const Local& l) const {
     const double r = std::abs(x[2]);
-    for (const V& q : samples_)
+    for (const Vec2& q : samples_)
       if (norm(q - l.center) < r - 1e-6 * diagonal_ && norm(q - l.c1) > 1e-3 * diagonal_ && norm(q - l.c2) > 1e-3 * diagonal_)
         return false;
     return true;
@@ -117,7 +109,7 @@ class Tracer {
     double best_distance = 3 * step;
     for (std::size_t i = 0; i < points_.points.size(); ++i) {
       if (i == start) continue;
-      const double d = norm(l.center - V{points_.points[i].center[0], points_.points[i].center[1]});
+      const double d = norm(l.center - Vec2{points_.points[i].center[0], points_.points[i].center[1]});
       if (d >= best_distance) continue;
       bool feet_match = true;
       for (double u : {x[0], x[1]}) {
@@ -144,7 +136,7 @@ class Tracer {
     const auto us = point_feet(i);
     const auto& p = points_.points[i];
     std::vector<Branch> out;
-    const V center{p.center[0], p.center[1]};
+    const Vec2 center{p.center[0], p.center[1]};
     if (us.size() == 1) {
       // End point: step off the osculating disk to a bitangent with feet either side of the foot.
       const double f = us[0];
@@ -188,11 +180,11 @@ class Tracer {
         continue;
       }
       // Leave the junction so that the remaining feet come off the disk.
-      const V dc = t[0] * l.a1 + t[2] * l.n1;
+      const Vec2 dc = t[0] * l.a1 + t[2] * l.n1;
       double away = 0;
       for (std::size_t q = 0; q < m; ++q) {
         if (q == k || q == (k + 1) % m) continue;
-        const V c3 = eval_.jet(sorted[q]).p;
+        const Vec2 c3 = eval_.jet(sorted[q]).p;
         away += dot((1 / norm(center - c3)) * (center - c3), dc) - t[2];
       }
       out.push_back({x, away > 0 ? t : X{-t[0], -t[1], -t[2]}});
@@ -209,7 +201,7 @@ class Tracer {
   Outcome run(std::size_t start, Branch b) const {
     Outcome out;
     const auto& p0 = points_.points[start];
-    auto push = [&](const X& x, const V& c) { out.samples.push_back({c[0], c[1], x[2], x[0], x[1]}); };
+    auto push = [&](const X& x, const Vec2& c) { out.samples.push_back({c[0], c[1], x[2], x[0], x[1]}); };
     push(b.x, {p0.center[0], p0.center[1]});
     double h = options_.step * diagonal_;
     X x = b.x, t = b.t;
@@ -217,13 +209,13 @@ class Tracer {
     double candidate_distance = 1e300;
     for (int step = 0; step < options_.max_steps; ++step) {
       const Local l0 = local(x);
-      const V dc = t[0] * l0.a1 + t[2] * l0.n1;
+      const Vec2 dc = t[0] * l0.a1 + t[2] * l0.n1;
       const double speed = std::max(norm(dc), 1e-12);
       // Never step past a transition point: short edges between close junctions must be resolved.
       double nearest = 1e300;
       for (std::size_t i = 0; i < points_.points.size(); ++i)
         if (i != start)
-          nearest = std::min(nearest, norm(l0.center - V{points_.points[i].center[0], points_.points[i].center[1]}));
+          nearest = std::min(nearest, norm(l0.center - Vec2{points_.points[i].center[0], points_.points[i].center[1]}));
       double alpha = std::min(h, std::max(0.3 * nearest, options_.min_step * diagonal_)) / speed;
       // Near an end point the center barely moves while the feet race apart: bound the feet's step too.
       alpha = std::min(alpha, 0.05 * min_span_ / std::max(std::abs(t[0]) + std::abs(t[1]), 1e-12));
@@ -253,7 +245,7 @@ class Tracer {
       const double foot_moved = std::abs(x[0] - previous[0]) + std::abs(x[1] - previous[1]);
       const int at = arrival(x, l, start, moved, std::min(4 * foot_moved, 0.05 * min_span_) + 1e-9 * eval_.period());
       if (at >= 0) {
-        const double d = norm(l.center - V{points_.points[at].center[0], points_.points[at].center[1]});
+        const double d = norm(l.center - Vec2{points_.points[at].center[0], points_.points[at].center[1]});
         if (at == candidate && d > candidate_distance) return finish(out, at);
         candidate = at;
         candidate_distance = d;
@@ -272,11 +264,11 @@ class Tracer {
 
   Outcome finish(Outcome out, int at) const {
     // Drop the samples past the closest approach and end exactly on the point.
-    const V c{points_.points[at].center[0], points_.points[at].center[1]};
+    const Vec2 c{points_.points[at].center[0], points_.points[at].center[1]};
     while (out.samples.size() > 2) {
       const auto& last = out.samples.back();
       const auto& prev = out.samples[out.samples.size() - 2];
-      if (norm(V{last[0], last[1]} - c) < norm(V{prev[0], prev[1]} - c)) break;
+      if (norm(Vec2{last[0], last[1]} - c) < norm(Vec2{prev[0], prev[1]} - c)) break;
       out.samples.pop_back();
     }
     const auto& last = out.samples.back();
@@ -291,7 +283,7 @@ class Tracer {
   double diagonal_;
   TraceOptions options_;
   std::vector<std::vector<double>> feet_;  // per point, its feet in the ccw curve's parameter
-  std::vector<V> samples_;
+  std::vector<Vec2> samples_;
   double min_span_ = 1e300;
 };
 

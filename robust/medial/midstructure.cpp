@@ -6,7 +6,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "reference/core/bspline_spans.hpp"
+#include "reference/core/curve_eval.hpp"
 #include "reference/core/input_error.hpp"
 
 namespace gsm {
@@ -173,22 +173,16 @@ Vec2 region_centroid(const BSplineCurve<double>& curve) {
   static const double nodes[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640};
   static const double weights[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665,
                                     0.2369268850561891};
+  const CurveEvaluator eval(curve);
   double area2 = 0, mx = 0, my = 0;
-  for (const auto& span : power_spans(curve)) {
+  for (std::size_t j = 0; j < eval.span_count(); ++j) {
+    const double h = eval.span(j).t1 - eval.span(j).t0;
     for (int q = 0; q < 5; ++q) {
-      const double s = 0.5 * (nodes[q] + 1), w = 0.5 * weights[q];
-      double x = 0, y = 0, dx = 0, dy = 0;
-      for (int k = static_cast<int>(span.coeff[0].size()) - 1; k >= 0; --k) {
-        x = x * s + span.coeff[0][k];
-        y = y * s + span.coeff[1][k];
-        if (k > 0) {
-          dx = dx * s + k * span.coeff[0][k];
-          dy = dy * s + k * span.coeff[1][k];
-        }
-      }
-      area2 += w * (x * dy - y * dx);
-      mx += w * x * x * dy;
-      my -= w * y * y * dx;
+      const double s = 0.5 * (nodes[q] + 1), w = 0.5 * weights[q] * h;
+      const CurveJet c = eval.span_jet(j, s);
+      area2 += w * cross(c.p, c.d1);
+      mx += w * c.p[0] * c.p[0] * c.d1[1];
+      my -= w * c.p[1] * c.p[1] * c.d1[0];
     }
   }
   return {mx / area2, my / area2};

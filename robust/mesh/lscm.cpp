@@ -107,7 +107,7 @@ Flattening flatten_lscm(const SliceMesh& mesh) {
   const Eigen::VectorXd x = solver.solve(A.transpose() * r);
   result.uv.resize(n);
   for (int v = 0; v < n; ++v)
-    result.uv[v] = index[v] >= 0 ? Point2{x[2 * index[v]], x[2 * index[v] + 1]} : Point2{pin_u[pin_of(v)], 0.0};
+    result.uv[v] = index[v] >= 0 ? Vec2{x[2 * index[v]], x[2 * index[v] + 1]} : Vec2{pin_u[pin_of(v)], 0.0};
 
   auto signed_area = [&](const std::array<int, 3>& t) {
     const auto &p = result.uv[t[0]], &q = result.uv[t[1]], &s = result.uv[t[2]];
@@ -135,14 +135,14 @@ Flattening flatten_lscm(const SliceMesh& mesh) {
 
 namespace {
 
-double cross2(const Point2& a, const Point2& b, const Point2& c) {
+double cross2(const Vec2& a, const Vec2& b, const Vec2& c) {
   return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
 }
 
-bool segments_meet(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+bool segments_meet(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
   const double d1 = cross2(c, d, a), d2 = cross2(c, d, b), d3 = cross2(a, b, c), d4 = cross2(a, b, d);
   if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
-  auto on = [](const Point2& p, const Point2& q, const Point2& r, double o) {  // r on segment pq, collinear
+  auto on = [](const Vec2& p, const Vec2& q, const Vec2& r, double o) {  // r on segment pq, collinear
     return o == 0 && std::min(p[0], q[0]) <= r[0] && r[0] <= std::max(p[0], q[0]) && std::min(p[1], q[1]) <= r[1] &&
            r[1] <= std::max(p[1], q[1]);
   };
@@ -151,7 +151,7 @@ bool segments_meet(const Point2& a, const Point2& b, const Point2& c, const Poin
 
 }  // namespace
 
-bool polygon_is_simple(const std::vector<Point2>& uv, const std::vector<int>& loop) {
+bool polygon_is_simple(const std::vector<Vec2>& uv, const std::vector<int>& loop) {
   const std::size_t n = loop.size();
   if (n < 3) return false;
   // Sweep in x: edges sorted by their left end, each compared with the later ones that start before it ends.
@@ -203,7 +203,7 @@ Flattening flatten_convex(const SliceMesh& mesh, const std::vector<std::vector<i
   const int total = static_cast<int>(points.size());
   const auto& ring = loops[outer];
   std::vector<int> index(total, -1);
-  std::vector<Point2> uv(total);
+  std::vector<Vec2> uv(total);
   const double L = loop_length(ring);
   if (!(L > 0)) {
     result.failure = "boundary has no extent";
@@ -227,8 +227,8 @@ Flattening flatten_convex(const SliceMesh& mesh, const std::vector<std::vector<i
   for (const auto& t : tris)
     for (int k = 0; k < 3; ++k) mean_edge += distance(points[t[k]], points[t[(k + 1) % 3]]) / (3.0 * tris.size());
 
-  auto area_of = [&](const std::vector<Point2>& q, const std::array<int, 3>& t) { return 0.5 * cross2(q[t[0]], q[t[1]], q[t[2]]); };
-  auto solve = [&](bool mean_value, std::vector<Point2>& q) {
+  auto area_of = [&](const std::vector<Vec2>& q, const std::array<int, 3>& t) { return 0.5 * cross2(q[t[0]], q[t[1]], q[t[2]]); };
+  auto solve = [&](bool mean_value, std::vector<Vec2>& q) {
     // Row i: sum_j w_ij (x_i - x_j) = 0, w_ij > 0; boundary neighbours move to the right-hand side.
     std::vector<Eigen::Triplet<double>> entries;
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(m, 2);
@@ -278,12 +278,12 @@ Flattening flatten_convex(const SliceMesh& mesh, const std::vector<std::vector<i
       if (index[v] >= 0) q[v] = {x(index[v], 0), x(index[v], 1)};
     return true;
   };
-  auto flips = [&](const std::vector<Point2>& q) {
+  auto flips = [&](const std::vector<Vec2>& q) {
     std::size_t count = 0;
     for (const auto& t : tris) count += !(area_of(q, t) > 0);
     return count;
   };
-  std::vector<Point2> q;
+  std::vector<Vec2> q;
   result.method = "mean_value";
   if (!solve(true, q) || flips(q) > 0) {
     result.method = "tutte";
@@ -295,11 +295,11 @@ Flattening flatten_convex(const SliceMesh& mesh, const std::vector<std::vector<i
 
   // Towards the LSCM map while the filled disk stays injective.
   if (lscm && lscm->uv.size() == mesh.points.size()) {
-    std::vector<Point2> target(total);
+    std::vector<Vec2> target(total);
     for (int v = 0; v < n; ++v) target[v] = lscm->uv[v];
     for (std::size_t l = 0, cv = n; l < loops.size(); ++l) {
       if (l == outer) continue;
-      Point2 c{0, 0};
+      Vec2 c{0, 0};
       for (int v : loops[l]) c[0] += target[v][0] / loops[l].size(), c[1] += target[v][1] / loops[l].size();
       target[cv++] = c;
     }
@@ -324,10 +324,10 @@ Flattening flatten_convex(const SliceMesh& mesh, const std::vector<std::vector<i
       // Per triangle, 2 area(t) = c0 + c1 t + c2 t^2; the blend is safe below its smallest root in (0, 1].
       double t_max = 1;
       for (const auto& t : tris) {
-        const Point2 e1{q[t[1]][0] - q[t[0]][0], q[t[1]][1] - q[t[0]][1]}, e2{q[t[2]][0] - q[t[0]][0], q[t[2]][1] - q[t[0]][1]};
-        const Point2 d1{target[t[1]][0] - target[t[0]][0] - e1[0], target[t[1]][1] - target[t[0]][1] - e1[1]};
-        const Point2 d2{target[t[2]][0] - target[t[0]][0] - e2[0], target[t[2]][1] - target[t[0]][1] - e2[1]};
-        auto cr = [](const Point2& x, const Point2& y) { return x[0] * y[1] - x[1] * y[0]; };
+        const Vec2 e1{q[t[1]][0] - q[t[0]][0], q[t[1]][1] - q[t[0]][1]}, e2{q[t[2]][0] - q[t[0]][0], q[t[2]][1] - q[t[0]][1]};
+        const Vec2 d1{target[t[1]][0] - target[t[0]][0] - e1[0], target[t[1]][1] - target[t[0]][1] - e1[1]};
+        const Vec2 d2{target[t[2]][0] - target[t[0]][0] - e2[0], target[t[2]][1] - target[t[0]][1] - e2[1]};
+        auto cr = [](const Vec2& x, const Vec2& y) { return x[0] * y[1] - x[1] * y[0]; };
         const double c0 = cr(e1, e2), c1 = cr(e1, d2) + cr(d1, e2), c2 = cr(d1, d2);
         auto consider = [&](double r) {
           if (r > 0 && r < t_max) t_max = r;
@@ -344,7 +344,7 @@ Flattening flatten_convex(const SliceMesh& mesh, const std::vector<std::vector<i
         }
       }
       for (double t = (t_max < 1 ? 0.75 * t_max : 1.0); t > 1.0 / 1024; t /= 2) {
-        std::vector<Point2> blend(total);
+        std::vector<Vec2> blend(total);
         for (int v = 0; v < total; ++v)
           blend[v] = {(1 - t) * q[v][0] + t * target[v][0], (1 - t) * q[v][1] + t * target[v][1]};
         if (flips(blend) == 0 && polygon_is_simple(blend, ring)) {

@@ -7,7 +7,7 @@
 namespace gsm::mesh {
 
 struct Flattening {
-  std::vector<Point2> uv;     // one per component vertex, same units as the 3D mesh (total areas equal)
+  std::vector<Vec2> uv;     // one per component vertex, same units as the 3D mesh (total areas equal)
   std::size_t flipped = 0;    // triangles with non-positive signed area in uv
   std::string failure;        // non-empty when no map could be computed
   std::string method = "lscm";  // "lscm", "mean_value" or "tutte" (see flatten_convex)
@@ -31,6 +31,6 @@ Flattening flatten_convex(const SliceMesh& mesh, const std::vector<std::vector<i
                           const Flattening* lscm = nullptr);
 
 // Whether the closed polygon through uv[loop[0]], uv[loop[1]], ... has no two non-adjacent edges that meet.
-bool polygon_is_simple(const std::vector<Point2>& uv, const std::vector<int>& loop);
+bool polygon_is_simple(const std::vector<Vec2>& uv, const std::vector<int>& loop);
 
 }  // namespace gsm::mesh

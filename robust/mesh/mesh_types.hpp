@@ -3,10 +3,11 @@
 #include <array>
 #include <vector>
 
+#include "reference/core/vec2.hpp"
+
 namespace gsm::mesh {
 
 using Point3 = std::array<double, 3>;
-using Point2 = std::array<double, 2>;
 
 struct SurfaceMesh {
   std::vector<Point3> points;

@@ -44,7 +44,7 @@ double dist2(const Point3& a, const Point3& b) {
   return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
 }
 
-void write_ply(const std::string& path, const SliceMesh& m, const std::vector<Point2>& uv) {
+void write_ply(const std::string& path, const SliceMesh& m, const std::vector<Vec2>& uv) {
   AtomicFile file(path);
   std::FILE* f = file.file();
   std::fprintf(f, "ply\nformat ascii 1.0\ncomment gsm slice component: x y z in mesh space%s\n",

@@ -44,7 +44,7 @@ struct ProcessedComponent {
   Flattening flat;               // empty uv when not flattened; flat.method says which map was kept
   std::size_t lscm_flipped = 0;  // flips of the LSCM map when the convex fallback replaced it
   std::string lscm_failure;      // why LSCM gave no map, when it did not
-  std::vector<Point2> boundary;  // the fitted polyline: the outer boundary in uv (unit frame)
+  std::vector<Vec2> boundary;  // the fitted polyline: the outer boundary in uv (unit frame)
   fit::FitResult fit;            // valid when has_curve
   bool has_curve = false;
   std::string note;              // why no curve, when there is none

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "reference/core/bspline_spans.hpp"
+#include "reference/core/curve_eval.hpp"
 
 namespace gsm {
 
@@ -34,19 +34,13 @@ const char* color(const TransitionPoint& p) {
   return p.role == Role::source ? "#2ca02c" : "#1f77b4";
 }
 
-double eval(const std::vector<double>& c, double s) {
-  double r = 0;
-  for (auto it = c.rbegin(); it != c.rend(); ++it) r = r * s + *it;
-  return r;
-}
-
 }  // namespace
 
 std::string render_svg(const BSplineCurve<double>& curve, const MedialResult& result, const RenderOptions& options) {
-  const auto spans = power_spans(curve);
+  const CurveEvaluator eval(curve);
   std::vector<Vec2> outline;
-  for (const auto& span : spans)
-    for (int k = 0; k < 64; ++k) outline.push_back({eval(span.coeff[0], k / 64.0), eval(span.coeff[1], k / 64.0)});
+  for (std::size_t j = 0; j < eval.span_count(); ++j)
+    for (int k = 0; k < 64; ++k) outline.push_back(eval.span_jet(j, k / 64.0).p);
   double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
   auto grow = [&](double x, double y) {
     lo[0] = std::min(lo[0], x), hi[0] = std::max(hi[0], x), lo[1] = std::min(lo[1], y), hi[1] = std::max(hi[1], y);

@@ -54,7 +54,7 @@ TetMeshWithF read_tet_mesh(const std::string& path);
 
 struct SlicePly {
   std::vector<mesh::Point3> points;
-  std::vector<mesh::Point2> uv;                 // empty when the component was not flattened
+  std::vector<Vec2> uv;                 // empty when the component was not flattened
   std::vector<std::array<int, 2>> tet_edge;     // edge_below, edge_above
   std::vector<std::array<int, 3>> triangles;
 };

@@ -30,7 +30,6 @@ namespace gsm::sweep {
 namespace {
 
 namespace fs = std::filesystem;
-using mesh::Point2;
 using mesh::Point3;
 using mesh::UnionFind;
 
@@ -49,7 +48,7 @@ Point3 lerp(const Point3& a, const Point3& b, double t) {
   return {a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
 }
 double distance(const Point3& a, const Point3& b) { return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]); }
-double distance2(const Point2& a, const Point2& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
+double distance2(const Vec2& a, const Vec2& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
 
 // Closest point to q on segment ab: the parameter t in [0, 1].
 template <class P>
@@ -64,10 +63,10 @@ double segment_parameter(const P& a, const P& b, const P& q) {
 // the nearest triangle. A uniform grid over the triangles' boxes keeps lookups local.
 class UvMap {
  public:
-  UvMap(const std::vector<Point2>& uv, const std::vector<Point3>& xyz, const std::vector<std::array<int, 3>>& triangles)
+  UvMap(const std::vector<Vec2>& uv, const std::vector<Point3>& xyz, const std::vector<std::array<int, 3>>& triangles)
       : uv_(uv), xyz_(xyz), tri_(triangles) {
     lo_ = {INFINITY, INFINITY};
-    Point2 hi{-INFINITY, -INFINITY};
+    Vec2 hi{-INFINITY, -INFINITY};
     for (const auto& p : uv)
       for (int a = 0; a < 2; ++a) lo_[a] = std::min(lo_[a], p[a]), hi[a] = std::max(hi[a], p[a]);
     n_ = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(triangles.size()) / 2)));
@@ -84,7 +83,7 @@ class UvMap {
     }
   }
 
-  Point3 operator()(const Point2& q) const {
+  Point3 operator()(const Vec2& q) const {
     const int ci = cell(0, q[0]), cj = cell(1, q[1]);
     double best = INFINITY;
     Point3 result{};
@@ -109,9 +108,9 @@ class UvMap {
   int cell(int axis, double x) const { return std::clamp(static_cast<int>((x - lo_[axis]) / cell_), 0, n_ - 1); }
 
   // Distance from q to uv triangle t, and the 3D image of the closest point.
-  double triangle_distance(int t, const Point2& q, Point3& image) const {
+  double triangle_distance(int t, const Vec2& q, Point3& image) const {
     const auto& T = tri_[t];
-    const Point2 &a = uv_[T[0]], &b = uv_[T[1]], &c = uv_[T[2]];
+    const Vec2 &a = uv_[T[0]], &b = uv_[T[1]], &c = uv_[T[2]];
     const double det = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
     if (det != 0) {
       const double l1 = ((q[0] - a[0]) * (c[1] - a[1]) - (q[1] - a[1]) * (c[0] - a[0])) / det;
@@ -126,17 +125,17 @@ class UvMap {
     for (int e = 0; e < 3; ++e) {
       const int i = T[e], j = T[(e + 1) % 3];
       const double s = segment_parameter(uv_[i], uv_[j], q);
-      const Point2 p{uv_[i][0] + s * (uv_[j][0] - uv_[i][0]), uv_[i][1] + s * (uv_[j][1] - uv_[i][1])};
+      const Vec2 p{uv_[i][0] + s * (uv_[j][0] - uv_[i][0]), uv_[i][1] + s * (uv_[j][1] - uv_[i][1])};
       const double d = distance2(p, q);
       if (d < best) best = d, image = lerp(xyz_[i], xyz_[j], s);
     }
     return best;
   }
 
-  const std::vector<Point2>& uv_;
+  const std::vector<Vec2>& uv_;
   const std::vector<Point3>& xyz_;
   const std::vector<std::array<int, 3>>& tri_;
-  Point2 lo_{};
+  Vec2 lo_{};
   int n_ = 1;
   double cell_ = 1;
   std::vector<std::vector<int>> grid_;
@@ -253,7 +252,7 @@ int containing_tet(const SlicePly& ply, int triangle, const mesh::TetMesh& m, co
 }
 
 // uv point q on the outer loop: the closest point of the loop's uv polyline.
-FootPosition locate_on_loop(const Component& c, const Point2& q, const mesh::TetMesh& m, const Stars& stars) {
+FootPosition locate_on_loop(const Component& c, const Vec2& q, const mesh::TetMesh& m, const Stars& stars) {
   const auto& L = c.loop;
   const std::size_t n = L.vertices.size();
   double best = INFINITY;

@@ -1,4 +1,4 @@
-#include "robust/medial/curve_eval.hpp"
+#include "reference/core/curve_eval.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,19 +8,29 @@
 namespace gsm {
 
 CurveEvaluator::CurveEvaluator(const BSplineCurve<double>& curve)
-    : spans_(power_spans(curve)), knots_(curve.knots), t0_(curve.knots.front()), period_(curve.period()) {}
+    : degree_(curve.degree), spans_(power_spans(curve)), knots_(curve.knots), t0_(curve.knots.front()),
+      period_(curve.period()) {}
 
 double CurveEvaluator::wrap(double u) const {
   double w = u - period_ * std::floor((u - t0_) / period_);
   return w >= t0_ + period_ ? t0_ : w;
 }
 
-CurveJet CurveEvaluator::jet(double u) const {
-  const double w = wrap(u);
+std::size_t CurveEvaluator::span_of(double w) const {
   const auto it = std::upper_bound(knots_.begin(), knots_.end(), w);
-  const std::size_t j = std::min<std::size_t>(std::max<std::ptrdiff_t>(it - knots_.begin() - 1, 0), spans_.size() - 1);
+  return std::min<std::size_t>(std::max<std::ptrdiff_t>(it - knots_.begin() - 1, 0), spans_.size() - 1);
+}
+
+double CurveEvaluator::cyclic_diff(double a, double b) const {
+  double d = std::fmod(b - a, period_);
+  if (d > 0.5 * period_) d -= period_;
+  if (d <= -0.5 * period_) d += period_;
+  return d;
+}
+
+CurveJet CurveEvaluator::span_jet(std::size_t j, double s) const {
   const auto& span = spans_[j];
-  const double h = span.t1 - span.t0, s = (w - span.t0) / h;
+  const double h = span.t1 - span.t0;
   CurveJet out{};
   for (int a = 0; a < 2; ++a) {
     const auto& c = span.coeff[a];
@@ -31,6 +41,12 @@ CurveJet CurveEvaluator::jet(double u) const {
     out.d2[a] /= h * h;
   }
   return out;
+}
+
+CurveJet CurveEvaluator::jet(double u) const {
+  const double w = wrap(u);
+  const std::size_t j = span_of(w);
+  return span_jet(j, (w - spans_[j].t0) / (spans_[j].t1 - spans_[j].t0));
 }
 
 }  // namespace gsm
