@@ -17,6 +17,11 @@
 //  * Every candidate disk is checked against the curve (the samples through the same tree, then local minimization
 //    of the distance to the center near the close ones): rejected when a curve point is strictly inside, degenerate
 //    when a further contact (not a foot) touches it.
+//
+// One piece per job: base_parameters / refined_around_ends / make_samples (the samples), end_point_candidates,
+// AcceptedPoints (the disk test and the dedupe every candidate passes), refine_distance_critical and refine_junction
+// (Newton per kind), CandidateSearch (the shrinking-ball scan and what it seeds), assemble (the result); solve_ccw
+// runs them in that order.
 #include "robust/medial/fast_medial.hpp"
 
 #include <algorithm>
@@ -218,68 +223,145 @@ struct Candidate {
   double role_s = 0;  // distance-critical: S = κ1/(1-rκ1) + κ2/(1-rκ2), > 0 sink
 };
 
-class Solver {
+// ---------------------------------------------------------------- samples
+// Foot parameters of the seeding: FastOptions::samples_per_span per span (at least 4 * degree), evenly in each.
+std::vector<double> base_parameters(const CurveEvaluator& g, const FastOptions& opt) {
+  const int m = std::max(opt.samples_per_span, 4 * g.degree());
+  std::vector<double> us;
+  for (std::size_t j = 0; j < g.span_count(); ++j) {
+    const auto& sp = g.span(j);
+    for (int k = 0; k < m; ++k) us.push_back(sp.t0 + (sp.t1 - sp.t0) * k / m);
+  }
+  return us;
+}
+
+// Short medial branches ending at an end point have both feet close to its foot: sample densely there.
+std::vector<double> refined_around_ends(const CurveEvaluator& g, const FastOptions& opt, std::vector<double> us,
+                                        const std::vector<Candidate>& points) {
+  const int m = std::max(opt.samples_per_span, 4 * g.degree());
+  for (const auto& c : points) {
+    if (c.type != PointType::end) continue;
+    const double e = c.feet[0];
+    const auto& sp = g.span(g.span_of(e));
+    double h = (sp.t1 - sp.t0) / m;
+    // Capped at 1e-4 of the span: closer samples make rho near the foot cancellation noise.
+    for (int k = 0; k < opt.end_refinement && 0.5 * h >= 1e-4 * (sp.t1 - sp.t0); ++k) {
+      h *= 0.5;
+      us.push_back(g.wrap(e - h));
+      us.push_back(g.wrap(e + h));
+    }
+  }
+  return us;
+}
+
+MedialSamples make_samples(const CurveEvaluator& g, std::vector<double> us, double diag) {
+  std::sort(us.begin(), us.end());
+  us.erase(std::unique(us.begin(), us.end()), us.end());
+  std::vector<MedialSample> samples;
+  for (double u : us) {
+    const CurveJet jt = g.jet(u);
+    samples.push_back({u, jt.p, (1.0 / norm(jt.d1)) * jt.d1, unit_normal(jt), curvature(jt)});
+  }
+  return MedialSamples(std::move(samples), g.period(), (1e-9 * diag) * (1e-9 * diag));
+}
+
+// ---------------------------------------------------------------- end points
+// Osculating disks at the curvature maxima, inside spans (roots of the dκ/ds numerator) and at knots.
+std::vector<Candidate> end_point_candidates(const CurveEvaluator& g) {
+  std::vector<Candidate> ends;
+  auto add_end = [&](double u, const CurveJet& jt, double kappa, EndKind kind, bool degenerate, std::string reason) {
+    ends.push_back({PointType::end, kind, jt.p + (1.0 / kappa) * unit_normal(jt), 1.0 / kappa, {g.wrap(u)}, degenerate,
+                    std::move(reason)});
+  };
+  const int p = g.degree();
+  const std::size_t n = g.span_count();
+  std::vector<Poly> f(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const auto& sp = g.span(j);
+    const Poly x1 = pderiv(sp.coeff[0]), y1 = pderiv(sp.coeff[1]);
+    const Poly x2 = pderiv(x1), y2 = pderiv(y1), x3 = pderiv(x2), y3 = pderiv(y2);
+    const Poly c13 = psub(pmul(x1, y3), pmul(y1, x3));
+    const Poly speed2 = psub(pmul(x1, x1), pscale(pmul(y1, y1), -1));
+    const Poly c12 = psub(pmul(x1, y2), pmul(y1, x2));
+    const Poly d12 = psub(pmul(x1, x2), pscale(pmul(y1, y2), -1));
+    f[j] = psub(pmul(c13, speed2), pscale(pmul(c12, d12), 3));
+  }
+  // Interior roots: local maxima where dκ/ds goes + -> -.
+  for (std::size_t j = 0; j < n; ++j) {
+    std::vector<Root> roots;
+    poly_roots(f[j], 0, 1, roots);
+    const double scale1 = pmagnitude(pderiv(f[j]));
+    for (const auto& r : roots) {
+      if (r.left_sign < 0 || r.s <= 1e-12 || r.s >= 1 - 1e-12) continue;
+      const CurveJet jt = g.span_jet(j, r.s);
+      const double kappa = curvature(jt);
+      if (!(kappa > 0)) continue;
+      const auto& sp = g.span(j);
+      const bool flat = std::fabs(peval(pderiv(f[j]), r.s)) <= 1e-9 * scale1;
+      add_end(sp.t0 + r.s * (sp.t1 - sp.t0), jt, kappa, EndKind::smooth, flat,
+              flat ? "dκ/du and d²κ/du² both vanish (higher-order contact)" : "");
+    }
+  }
+  // Knots: one-sided signs of dκ/du (and one-sided κ for p = 2).
+  auto side_sign = [](const Poly& q, double s, double dir) {
+    const double v = peval(q, s), tiny = 1e-13 * pmagnitude(q);
+    if (std::fabs(v) > tiny) return v > 0 ? 1 : -1;
+    const double d = dir * peval(pderiv(q), s);
+    return d > 0 ? 1 : (d < 0 ? -1 : 0);
+  };
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t jl = (k + n - 1) % n, jr = k;
+    const int sl = side_sign(f[jl], 1.0, -1.0), sr = side_sign(f[jr], 0.0, 1.0);
+    const CurveJet L = g.span_jet(jl, 1.0), R = g.span_jet(jr, 0.0);
+    const double kl = curvature(L), kr = curvature(R);
+    const double u = g.knot(k);
+    if (p == 2 && std::fabs(kl - kr) > 1e-12 * std::max(std::fabs(kl), std::fabs(kr))) {
+      const bool max_left = kl > kr && sl > 0, max_right = kr > kl && sr < 0;
+      if (max_left && kl > 0) add_end(u, L, kl, EndKind::knot, true, "degree-2 curvature jump at knot");
+      if (max_right && kr > 0) add_end(u, R, kr, EndKind::knot, true, "degree-2 curvature jump at knot");
+      continue;
+    }
+    if (sl > 0 && sr < 0 && kr > 0) add_end(u, R, kr, p <= 3 ? EndKind::knot : EndKind::smooth, false, "");
+  }
+  return ends;
+}
+
+// ---------------------------------------------------------------- maximality and dedupe
+// The points accepted so far: a candidate is kept when its disk is inscribed in the current samples' curve (a
+// further contact makes it degenerate) and it is no duplicate of a kept point.
+class AcceptedPoints {
  public:
-  Solver(const BSplineCurve<double>& curve, const FastOptions& options, double diagonal)
-      : g_(curve), opt_(options), diag_(diagonal) {
-    end_points();
-    const int m = std::max(options.samples_per_span, 4 * g_.degree());
-    for (std::size_t j = 0; j < g_.span_count(); ++j) {
-      const auto& sp = g_.span(j);
-      for (int k = 0; k < m; ++k) base_us_.push_back(sp.t0 + (sp.t1 - sp.t0) * k / m);
-    }
-    set_samples(base_us_);
-  }
+  AcceptedPoints(const CurveEvaluator& g, const FastOptions& opt, double diag, const MedialSamples& samples)
+      : g_(g), opt_(opt), diag_(diag), samples_(samples) {}
+  const std::vector<Candidate>& points() const { return found_; }
+  std::vector<Candidate> take() { return std::move(found_); }
 
-  void set_samples(std::vector<double> us) {
-    std::sort(us.begin(), us.end());
-    us.erase(std::unique(us.begin(), us.end()), us.end());
-    std::vector<MedialSample> samples;
-    for (double u : us) {
-      const CurveJet jt = g_.jet(u);
-      samples.push_back({u, jt.p, (1.0 / norm(jt.d1)) * jt.d1, unit_normal(jt), curvature(jt)});
+  // True when the candidate is (or duplicates) an accepted point.
+  bool add(Candidate c) {
+    for (const auto& f : found_)
+      if (same_candidate(f, c)) return true;
+    std::vector<double> extra;
+    if (!inscribed(c.center, c.radius, c.feet, extra)) return false;
+    if (!extra.empty()) {
+      if (!c.degenerate) c.reason = "further contact of the disk besides the feet";
+      c.degenerate = true;
+      c.feet.insert(c.feet.end(), extra.begin(), extra.end());
+      for (const auto& f : found_)
+        if (same_candidate(f, c)) return true;
     }
-    samples_ = MedialSamples(std::move(samples), g_.period(), (1e-9 * diag_) * (1e-9 * diag_));
-  }
-
-  // Short medial branches ending at an end point have both feet close to its foot: sample densely there.
-  void refine_around_ends() {
-    const int m = std::max(opt_.samples_per_span, 4 * g_.degree());
-    std::vector<double> us = base_us_;
-    for (const auto& c : found_) {
-      if (c.type != PointType::end) continue;
-      const double e = c.feet[0];
-      const auto& sp = g_.span(g_.span_of(e));
-      double h = (sp.t1 - sp.t0) / m;
-      // Capped at 1e-4 of the span: closer samples make rho near the foot cancellation noise.
-      for (int k = 0; k < opt_.end_refinement && 0.5 * h >= 1e-4 * (sp.t1 - sp.t0); ++k) {
-        h *= 0.5;
-        us.push_back(g_.wrap(e - h));
-        us.push_back(g_.wrap(e + h));
-      }
-    }
-    set_samples(std::move(us));
-  }
-
-  std::vector<Candidate> run() {
-    for (auto& c : pending_ends_) add(std::move(c));
-    refine_around_ends();
-    shrinking_balls();
-    branch_distance_critical();
-    return std::move(found_);
+    found_.push_back(std::move(c));
+    return true;
   }
 
  private:
-  CurveEvaluator g_;
-  FastOptions opt_;
+  const CurveEvaluator& g_;
+  const FastOptions& opt_;
   double diag_;
-  MedialSamples samples_;
-  std::vector<double> base_us_;
-  std::vector<Candidate> found_, pending_ends_;
+  const MedialSamples& samples_;
+  std::vector<Candidate> found_;
 
   double su(long i) const { return samples_.u_extended(i); }
 
-  // ---------------------------------------------------------------- disk test
   // A disk is inscribed when no curve point is closer to the center than r - tol. Contacts within contact_tol
   // of the circle that are not near a foot are returned in `extra` (a further contact: degenerate).
   bool inscribed(Vec2 center, double r, const std::vector<double>& feet, std::vector<double>& extra) const {
@@ -329,110 +411,93 @@ class Solver {
     }
     return true;
   }
+};
 
-  // True when the candidate is (or duplicates) an accepted point.
-  bool add(Candidate c) {
-    for (const auto& f : found_)
-      if (same_candidate(f, c)) return true;
-    std::vector<double> extra;
-    if (!inscribed(c.center, c.radius, c.feet, extra)) return false;
-    if (!extra.empty()) {
-      if (!c.degenerate) c.reason = "further contact of the disk besides the feet";
-      c.degenerate = true;
-      c.feet.insert(c.feet.end(), extra.begin(), extra.end());
-      for (const auto& f : found_)
-        if (same_candidate(f, c)) return true;
+// ---------------------------------------------------------------- Newton, per kind
+// A distance-critical point from feet near (a, b): Newton on <C(a) - C(b), C'(a)> = <C(a) - C(b), C'(b)> = 0, then
+// kept when the chord is a diameter of a disk on the inward side of both feet.
+std::optional<Candidate> refine_distance_critical(const CurveEvaluator& g, double diag, double a, double b) {
+  for (int it = 0; it < 40; ++it) {
+    const CurveJet A = g.jet(a), B = g.jet(b);
+    const Vec2 D = A.p - B.p;
+    const std::array<double, 2> F{dot(D, A.d1), dot(D, B.d1)};
+    const std::array<std::array<double, 2>, 2> J{{{dot(A.d1, A.d1) + dot(D, A.d2), -dot(B.d1, A.d1)},
+                                                  {dot(A.d1, B.d1), -dot(B.d1, B.d1) + dot(D, B.d2)}}};
+    std::array<double, 2> dx{};
+    if (!solve_linear<2>(J, {-F[0], -F[1]}, dx)) return std::nullopt;
+    const double lim = 0.25 * g.period();
+    const double m = std::max(std::fabs(dx[0]), std::fabs(dx[1]));
+    if (m > lim) dx = {dx[0] * lim / m, dx[1] * lim / m};
+    a += dx[0], b += dx[1];
+    if (m < 1e-15 * g.period()) break;
+  }
+  a = g.wrap(a), b = g.wrap(b);
+  const CurveJet A = g.jet(a), B = g.jet(b);
+  const Vec2 D = A.p - B.p;
+  const double dl = norm(D);
+  if (dl < 1e-8 * diag || std::fabs(g.cyclic_diff(a, b)) < 1e-9 * g.period()) return std::nullopt;
+  if (std::fabs(dot(D, A.d1)) > 1e-12 * dl * norm(A.d1) || std::fabs(dot(D, B.d1)) > 1e-12 * dl * norm(B.d1))
+    return std::nullopt;
+  const double r = 0.5 * dl;
+  const Vec2 c = 0.5 * (A.p + B.p);
+  // Inside: the center lies on the inward side of both feet.
+  if (dot(c - A.p, unit_normal(A)) <= 0 || dot(c - B.p, unit_normal(B)) <= 0) return std::nullopt;
+  const double k1 = curvature(A), k2 = curvature(B);
+  const double S = k1 / (1 - r * k1) + k2 / (1 - r * k2);
+  Candidate cand{PointType::distance_critical, std::nullopt, c, r, {a, b}, false, "", S};
+  if (!std::isfinite(S) || std::fabs(S) * r < 1e-9) {
+    cand.degenerate = true;
+    cand.reason = "radius is stationary to second order along the medial axis (role undecided)";
+  }
+  return cand;
+}
+
+// A junction from feet near (u1, u2, u3) and radius near r: Newton on C(u_i) + r N(u_i) equal for i = 1, 2, 3.
+std::optional<Candidate> refine_junction(const CurveEvaluator& g, double diag, double u1, double u2, double u3,
+                                         double r) {
+  for (int it = 0; it < 40; ++it) {
+    const CurveJet J1 = g.jet(u1), J2 = g.jet(u2), J3 = g.jet(u3);
+    const Vec2 n1 = unit_normal(J1), n2 = unit_normal(J2), n3 = unit_normal(J3);
+    const Vec2 c1 = J1.p + r * n1, c2 = J2.p + r * n2, c3 = J3.p + r * n3;
+    const Vec2 e1 = c1 - c2, e2 = c1 - c3;
+    // d/du (C + r N) = C' (1 - r κ).
+    const double k1 = curvature(J1), k2 = curvature(J2), k3 = curvature(J3);
+    const Vec2 a1 = (1 - r * k1) * J1.d1, a2 = (1 - r * k2) * J2.d1, a3 = (1 - r * k3) * J3.d1;
+    const Vec2 dn12 = n1 - n2, dn13 = n1 - n3;
+    std::array<std::array<double, 4>, 4> M{{{a1[0], -a2[0], 0, dn12[0]},
+                                            {a1[1], -a2[1], 0, dn12[1]},
+                                            {a1[0], 0, -a3[0], dn13[0]},
+                                            {a1[1], 0, -a3[1], dn13[1]}}};
+    std::array<double, 4> dx{};
+    if (!solve_linear<4>(M, {-e1[0], -e1[1], -e2[0], -e2[1]}, dx)) return std::nullopt;
+    const double lim = 0.25 * g.period();
+    double m = std::max({std::fabs(dx[0]), std::fabs(dx[1]), std::fabs(dx[2])});
+    if (m > lim) {
+      for (auto& x : dx) x *= lim / m;
+      m = lim;
     }
-    found_.push_back(std::move(c));
-    return true;
+    u1 += dx[0], u2 += dx[1], u3 += dx[2], r += dx[3];
+    if (m < 1e-15 * g.period() && std::fabs(dx[3]) < 1e-15 * diag) break;
   }
+  u1 = g.wrap(u1), u2 = g.wrap(u2), u3 = g.wrap(u3);
+  if (!(r > 0) || !std::isfinite(r)) return std::nullopt;
+  const CurveJet J1 = g.jet(u1), J2 = g.jet(u2), J3 = g.jet(u3);
+  const Vec2 c1 = J1.p + r * unit_normal(J1), c2 = J2.p + r * unit_normal(J2), c3 = J3.p + r * unit_normal(J3);
+  if (norm(c1 - c2) > 1e-12 * diag || norm(c1 - c3) > 1e-12 * diag) return std::nullopt;
+  const double sep = 1e-7 * diag;
+  if (norm(J1.p - J2.p) < sep || norm(J1.p - J3.p) < sep || norm(J2.p - J3.p) < sep) return std::nullopt;
+  const Vec2 c = (1.0 / 3) * (c1 + c2 + c3);
+  return Candidate{PointType::junction, std::nullopt, c, r, {u1, u2, u3}, false, ""};
+}
 
-  // ---------------------------------------------------------------- end points
-  void add_end(double u, const CurveJet& jt, double kappa, EndKind kind, bool degenerate, std::string reason) {
-    pending_ends_.push_back({PointType::end, kind, jt.p + (1.0 / kappa) * unit_normal(jt), 1.0 / kappa,
-                             {g_.wrap(u)}, degenerate, std::move(reason)});
-  }
-
-  void end_points() {
-    const int p = g_.degree();
-    const std::size_t n = g_.span_count();
-    std::vector<Poly> f(n);
-    for (std::size_t j = 0; j < n; ++j) {
-      const auto& sp = g_.span(j);
-      const Poly x1 = pderiv(sp.coeff[0]), y1 = pderiv(sp.coeff[1]);
-      const Poly x2 = pderiv(x1), y2 = pderiv(y1), x3 = pderiv(x2), y3 = pderiv(y2);
-      const Poly c13 = psub(pmul(x1, y3), pmul(y1, x3));
-      const Poly speed2 = psub(pmul(x1, x1), pscale(pmul(y1, y1), -1));
-      const Poly c12 = psub(pmul(x1, y2), pmul(y1, x2));
-      const Poly d12 = psub(pmul(x1, x2), pscale(pmul(y1, y2), -1));
-      f[j] = psub(pmul(c13, speed2), pscale(pmul(c12, d12), 3));
-    }
-    // Interior roots: local maxima where dκ/ds goes + -> -.
-    for (std::size_t j = 0; j < n; ++j) {
-      std::vector<Root> roots;
-      poly_roots(f[j], 0, 1, roots);
-      const double scale1 = pmagnitude(pderiv(f[j]));
-      for (const auto& r : roots) {
-        if (r.left_sign < 0 || r.s <= 1e-12 || r.s >= 1 - 1e-12) continue;
-        const CurveJet jt = g_.span_jet(j, r.s);
-        const double kappa = curvature(jt);
-        if (!(kappa > 0)) continue;
-        const auto& sp = g_.span(j);
-        const bool flat = std::fabs(peval(pderiv(f[j]), r.s)) <= 1e-9 * scale1;
-        add_end(sp.t0 + r.s * (sp.t1 - sp.t0), jt, kappa, EndKind::smooth, flat,
-                flat ? "dκ/du and d²κ/du² both vanish (higher-order contact)" : "");
-      }
-    }
-    // Knots: one-sided signs of dκ/du (and one-sided κ for p = 2).
-    auto side_sign = [](const Poly& q, double s, double dir) {
-      const double v = peval(q, s), tiny = 1e-13 * pmagnitude(q);
-      if (std::fabs(v) > tiny) return v > 0 ? 1 : -1;
-      const double d = dir * peval(pderiv(q), s);
-      return d > 0 ? 1 : (d < 0 ? -1 : 0);
-    };
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t jl = (k + n - 1) % n, jr = k;
-      const int sl = side_sign(f[jl], 1.0, -1.0), sr = side_sign(f[jr], 0.0, 1.0);
-      const CurveJet L = g_.span_jet(jl, 1.0), R = g_.span_jet(jr, 0.0);
-      const double kl = curvature(L), kr = curvature(R);
-      const double u = g_.knot(k);
-      if (p == 2 && std::fabs(kl - kr) > 1e-12 * std::max(std::fabs(kl), std::fabs(kr))) {
-        const bool max_left = kl > kr && sl > 0, max_right = kr > kl && sr < 0;
-        if (max_left && kl > 0) add_end(u, L, kl, EndKind::knot, true, "degree-2 curvature jump at knot");
-        if (max_right && kr > 0) add_end(u, R, kr, EndKind::knot, true, "degree-2 curvature jump at knot");
-        continue;
-      }
-      if (sl > 0 && sr < 0 && kr > 0) add_end(u, R, kr, p <= 3 ? EndKind::knot : EndKind::smooth, false, "");
-    }
-  }
-
-  // ---------------------------------------------------------------- shrinking balls
-  using Foot = DiskFoot;
-  Foot foot_at(double u) const {
-    const CurveJet jt = g_.jet(u);
-    return {u, jt.p, unit_normal(jt), curvature(jt), -1};
-  }
-  double rho(const Foot& f, Vec2 q) const { return tangent_disk_radius(f, q, samples_.tiny2()); }
-  // Refined partner in the basin of sample j: (v, rho).
-  std::pair<double, double> refine_partner(const Foot& f, std::size_t j) const {
-    const double a = su(static_cast<long>(j) - 1), b = su(static_cast<long>(j) + 1);
-    auto fun = [&](double v) { return rho(f, g_.point(v)); };
-    const auto r = brent_min(fun, a, b, samples_[j].u, 1e-11);
-    return {g_.wrap(r.first), r.second};
-  }
-
-  // Partner parameter from the parabola through rho(f, .) at samples j-1, j, j+1 (no curve evaluation).
-  double parabolic_partner(const Foot& f, std::size_t j) const {
-    const long jl = static_cast<long>(j);
-    const double a = su(jl - 1), b = su(jl), c = su(jl + 1);
-    const double fa = samples_.rho(f, samples_.wrap(jl - 1)), fb = samples_.rho(f, j),
-                 fc = samples_.rho(f, samples_.wrap(jl + 1));
-    if (fa >= kBig || fc >= kBig) return g_.wrap(b);
-    const double p = (b - a) * (fb - fc), q = (b - c) * (fb - fa), den = 2 * (p - q);
-    double x = b;
-    if (den != 0) x = b - ((b - a) * p - (b - c) * q) / den;
-    return g_.wrap(std::clamp(x, a, c));
-  }
+// ---------------------------------------------------------------- candidates from the samples
+// The shrinking-ball scan over the samples and what it seeds: distance-critical points where the chord turns
+// perpendicular, junctions where the partner jumps, and the branch scan for distance-critical points between samples.
+class CandidateSearch {
+ public:
+  CandidateSearch(const CurveEvaluator& g, const FastOptions& opt, double diag, const MedialSamples& samples,
+                  AcceptedPoints& accepted)
+      : g_(g), opt_(opt), diag_(diag), samples_(samples), accepted_(accepted) {}
 
   void shrinking_balls() {
     const std::size_t n = samples_.size();
@@ -475,28 +540,6 @@ class Solver {
     }
   }
 
-  // Where the chord is nearly perpendicular at both samples (a tube of nearly constant width), a source and a sink
-  // can fall between two samples and cancel in the sign test: look between them at finer spacing.
-  static constexpr double near_parallel = 0.05;
-  static constexpr int subdivisions = 8;
-  void subdivide_distance_critical(double ul, double vl, double gl, double ur, double vr, double gr,
-                                   std::size_t partner_sample) {
-    double u_prev = ul, v_prev = vl, g_prev = gl;
-    for (int m = 1; m <= subdivisions + 1; ++m) {
-      double u = ur, v = vr, g = gr;
-      if (m <= subdivisions) {
-        u = ul + (ur - ul) * m / (subdivisions + 1);
-        const Foot f = foot_at(u);
-        v = refine_partner(f, partner_sample).first;
-        const Vec2 d = g_.point(v) - f.c;
-        const Vec2 t{f.n[1], -f.n[0]};  // n = rot90(t)
-        g = norm(d) > 0 ? dot(d, t) / norm(d) : 1.0;
-      }
-      if (g_prev * g <= 0 && !try_dc(u_prev, v_prev)) try_dc(u, v);
-      u_prev = u, v_prev = v, g_prev = g;
-    }
-  }
-
   // Distance-critical points on short branches (feet between two samples) are invisible to the sampled sign
   // test. Every branch leaving a junction J through the arc between two consecutive feet (x, y) ends at the point
   // owning the nearest feet x' after x and y' before y inside that arc. The chord-vs-tangent sine
@@ -507,7 +550,7 @@ class Solver {
       double u;
       std::size_t point;
     };
-    const std::vector<Candidate> points = found_;
+    const std::vector<Candidate> points = accepted_.points();
     std::vector<FootRef> feet;
     for (std::size_t i = 0; i < points.size(); ++i)
       for (double u : points[i].feet) feet.push_back({u, i});
@@ -589,7 +632,7 @@ class Solver {
         static const double ts[] = {0,    1e-5, 1e-4, 1e-3, 1e-2, 0.03, 0.06, 0.1,   0.15,   0.2,    0.25, 0.3, 0.35,
                                     0.4,  0.45, 0.5,  0.55, 0.6,  0.65, 0.7,  0.75,  0.8,    0.85,   0.9,  0.94, 0.97,
                                     0.99, 0.999, 0.9999, 0.99999, 1};
-        const std::size_t before = found_.size();
+        const std::size_t before = accepted_.points().size();
         double t_prev = ts[0], g_prev = g_start;
         for (std::size_t q = 1; q < std::size(ts) && t_prev < t_end; ++q) {
           const double t_next = std::min(ts[q], t_end), g_next = t_next == t_end ? g_end : g_at(t_next);
@@ -609,11 +652,61 @@ class Solver {
         // the junction, where hidden distance-critical points have been seen.
         if (g_start * g_end <= 0)
           for (double t : {1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.25, 0.5, 0.75, 0.9})
-            if (found_.size() == before) {
+            if (accepted_.points().size() == before) {
               const auto [a, b] = on_branch(t);
               try_dc(a, b);
             }
       }
+    }
+  }
+
+ private:
+  using Foot = DiskFoot;
+  Foot foot_at(double u) const {
+    const CurveJet jt = g_.jet(u);
+    return {u, jt.p, unit_normal(jt), curvature(jt), -1};
+  }
+  double rho(const Foot& f, Vec2 q) const { return tangent_disk_radius(f, q, samples_.tiny2()); }
+  // Refined partner in the basin of sample j: (v, rho).
+  std::pair<double, double> refine_partner(const Foot& f, std::size_t j) const {
+    const double a = su(static_cast<long>(j) - 1), b = su(static_cast<long>(j) + 1);
+    auto fun = [&](double v) { return rho(f, g_.point(v)); };
+    const auto r = brent_min(fun, a, b, samples_[j].u, 1e-11);
+    return {g_.wrap(r.first), r.second};
+  }
+
+  // Partner parameter from the parabola through rho(f, .) at samples j-1, j, j+1 (no curve evaluation).
+  double parabolic_partner(const Foot& f, std::size_t j) const {
+    const long jl = static_cast<long>(j);
+    const double a = su(jl - 1), b = su(jl), c = su(jl + 1);
+    const double fa = samples_.rho(f, samples_.wrap(jl - 1)), fb = samples_.rho(f, j),
+                 fc = samples_.rho(f, samples_.wrap(jl + 1));
+    if (fa >= kBig || fc >= kBig) return g_.wrap(b);
+    const double p = (b - a) * (fb - fc), q = (b - c) * (fb - fa), den = 2 * (p - q);
+    double x = b;
+    if (den != 0) x = b - ((b - a) * p - (b - c) * q) / den;
+    return g_.wrap(std::clamp(x, a, c));
+  }
+
+  // Where the chord is nearly perpendicular at both samples (a tube of nearly constant width), a source and a sink
+  // can fall between two samples and cancel in the sign test: look between them at finer spacing.
+  static constexpr double near_parallel = 0.05;
+  static constexpr int subdivisions = 8;
+  void subdivide_distance_critical(double ul, double vl, double gl, double ur, double vr, double gr,
+                                   std::size_t partner_sample) {
+    double u_prev = ul, v_prev = vl, g_prev = gl;
+    for (int m = 1; m <= subdivisions + 1; ++m) {
+      double u = ur, v = vr, g = gr;
+      if (m <= subdivisions) {
+        u = ul + (ur - ul) * m / (subdivisions + 1);
+        const Foot f = foot_at(u);
+        v = refine_partner(f, partner_sample).first;
+        const Vec2 d = g_.point(v) - f.c;
+        const Vec2 t{f.n[1], -f.n[0]};  // n = rot90(t)
+        g = norm(d) > 0 ? dot(d, t) / norm(d) : 1.0;
+      }
+      if (g_prev * g <= 0 && !try_dc(u_prev, v_prev)) try_dc(u, v);
+      u_prev = u, v_prev = v, g_prev = g;
     }
   }
 
@@ -648,89 +741,30 @@ class Solver {
     try_junction(um, va, vb, 0.5 * (ra + rb));
   }
 
-  // ---------------------------------------------------------------- Newton
-  bool try_dc(double a, double b) {
-    for (int it = 0; it < 40; ++it) {
-      const CurveJet A = g_.jet(a), B = g_.jet(b);
-      const Vec2 D = A.p - B.p;
-      const std::array<double, 2> F{dot(D, A.d1), dot(D, B.d1)};
-      const std::array<std::array<double, 2>, 2> J{{{dot(A.d1, A.d1) + dot(D, A.d2), -dot(B.d1, A.d1)},
-                                                    {dot(A.d1, B.d1), -dot(B.d1, B.d1) + dot(D, B.d2)}}};
-      std::array<double, 2> dx{};
-      if (!solve_linear<2>(J, {-F[0], -F[1]}, dx)) return false;
-      const double lim = 0.25 * g_.period();
-      const double m = std::max(std::fabs(dx[0]), std::fabs(dx[1]));
-      if (m > lim) dx = {dx[0] * lim / m, dx[1] * lim / m};
-      a += dx[0], b += dx[1];
-      if (m < 1e-15 * g_.period()) break;
-    }
-    a = g_.wrap(a), b = g_.wrap(b);
-    const CurveJet A = g_.jet(a), B = g_.jet(b);
-    const Vec2 D = A.p - B.p;
-    const double dl = norm(D);
-    if (dl < 1e-8 * diag_ || std::fabs(g_.cyclic_diff(a, b)) < 1e-9 * g_.period()) return false;
-    if (std::fabs(dot(D, A.d1)) > 1e-12 * dl * norm(A.d1) || std::fabs(dot(D, B.d1)) > 1e-12 * dl * norm(B.d1))
-      return false;
-    const double r = 0.5 * dl;
-    const Vec2 c = 0.5 * (A.p + B.p);
-    // Inside: the center lies on the inward side of both feet.
-    if (dot(c - A.p, unit_normal(A)) <= 0 || dot(c - B.p, unit_normal(B)) <= 0) return false;
-    const double k1 = curvature(A), k2 = curvature(B);
-    const double S = k1 / (1 - r * k1) + k2 / (1 - r * k2);
-    Candidate cand{PointType::distance_critical, std::nullopt, c, r, {a, b}, false, "", S};
-    if (!std::isfinite(S) || std::fabs(S) * r < 1e-9) {
-      cand.degenerate = true;
-      cand.reason = "radius is stationary to second order along the medial axis (role undecided)";
-    }
-    return add(std::move(cand));
-  }
+  const CurveEvaluator& g_;
+  const FastOptions& opt_;
+  double diag_;
+  const MedialSamples& samples_;
+  AcceptedPoints& accepted_;
 
+  double su(long i) const { return samples_.u_extended(i); }
+  // True when Newton converged to an accepted (possibly already known) point.
+  bool try_dc(double a, double b) {
+    auto c = refine_distance_critical(g_, diag_, a, b);
+    return c && accepted_.add(std::move(*c));
+  }
   bool try_junction(double u1, double u2, double u3, double r) {
-    for (int it = 0; it < 40; ++it) {
-      const CurveJet J1 = g_.jet(u1), J2 = g_.jet(u2), J3 = g_.jet(u3);
-      const Vec2 n1 = unit_normal(J1), n2 = unit_normal(J2), n3 = unit_normal(J3);
-      const Vec2 c1 = J1.p + r * n1, c2 = J2.p + r * n2, c3 = J3.p + r * n3;
-      const Vec2 e1 = c1 - c2, e2 = c1 - c3;
-      // d/du (C + r N) = C' (1 - r κ).
-      const double k1 = curvature(J1), k2 = curvature(J2), k3 = curvature(J3);
-      const Vec2 a1 = (1 - r * k1) * J1.d1, a2 = (1 - r * k2) * J2.d1, a3 = (1 - r * k3) * J3.d1;
-      const Vec2 dn12 = n1 - n2, dn13 = n1 - n3;
-      std::array<std::array<double, 4>, 4> M{{{a1[0], -a2[0], 0, dn12[0]},
-                                              {a1[1], -a2[1], 0, dn12[1]},
-                                              {a1[0], 0, -a3[0], dn13[0]},
-                                              {a1[1], 0, -a3[1], dn13[1]}}};
-      std::array<double, 4> dx{};
-      if (!solve_linear<4>(M, {-e1[0], -e1[1], -e2[0], -e2[1]}, dx)) return false;
-      const double lim = 0.25 * g_.period();
-      double m = std::max({std::fabs(dx[0]), std::fabs(dx[1]), std::fabs(dx[2])});
-      if (m > lim) {
-        for (auto& x : dx) x *= lim / m;
-        m = lim;
-      }
-      u1 += dx[0], u2 += dx[1], u3 += dx[2], r += dx[3];
-      if (m < 1e-15 * g_.period() && std::fabs(dx[3]) < 1e-15 * diag_) break;
-    }
-    u1 = g_.wrap(u1), u2 = g_.wrap(u2), u3 = g_.wrap(u3);
-    if (!(r > 0) || !std::isfinite(r)) return false;
-    const CurveJet J1 = g_.jet(u1), J2 = g_.jet(u2), J3 = g_.jet(u3);
-    const Vec2 c1 = J1.p + r * unit_normal(J1), c2 = J2.p + r * unit_normal(J2), c3 = J3.p + r * unit_normal(J3);
-    if (norm(c1 - c2) > 1e-12 * diag_ || norm(c1 - c3) > 1e-12 * diag_) return false;
-    const double sep = 1e-7 * diag_;
-    if (norm(J1.p - J2.p) < sep || norm(J1.p - J3.p) < sep || norm(J2.p - J3.p) < sep) return false;
-    const Vec2 c = (1.0 / 3) * (c1 + c2 + c3);
-    return add({PointType::junction, std::nullopt, c, r, {u1, u2, u3}, false, ""});
+    auto c = refine_junction(g_, diag_, u1, u2, u3, r);
+    return c && accepted_.add(std::move(*c));
   }
 };
 
-MedialResult solve_ccw(const BSplineCurve<double>& curve, const FastOptions& options, double diagonal) {
-  Solver solver(curve, options, diagonal);
-  std::vector<Candidate> cands = solver.run();
-  CurveEvaluator g(curve);
+// ---------------------------------------------------------------- result
+MedialResult assemble(const CurveEvaluator& g, const std::vector<Candidate>& cands, double diagonal) {
   MedialResult result;
   result.mode = "fast";
   result.diagonal = diagonal;
-  for (std::size_t i = 0; i < cands.size(); ++i) {
-    const auto& c = cands[i];
+  for (const auto& c : cands) {
     TransitionPoint p;
     p.type = c.type;
     p.kind = c.kind;
@@ -743,6 +777,19 @@ MedialResult solve_ccw(const BSplineCurve<double>& curve, const FastOptions& opt
     result.points.push_back(std::move(p));
   }
   return result;
+}
+
+MedialResult solve_ccw(const BSplineCurve<double>& curve, const FastOptions& options, double diagonal) {
+  const CurveEvaluator g(curve);
+  const std::vector<double> base = base_parameters(g, options);
+  MedialSamples samples = make_samples(g, base, diagonal);
+  AcceptedPoints accepted(g, options, diagonal, samples);
+  for (auto& c : end_point_candidates(g)) accepted.add(std::move(c));
+  samples = make_samples(g, refined_around_ends(g, options, base, accepted.points()), diagonal);
+  CandidateSearch search(g, options, diagonal, samples, accepted);
+  search.shrinking_balls();
+  search.branch_distance_critical();
+  return assemble(g, accepted.take(), diagonal);
 }
 
 }  // namespace
