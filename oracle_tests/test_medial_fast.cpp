@@ -17,7 +17,7 @@ using namespace gsm;
 
 namespace {
 
-using Pts = std::vector<std::array<double, 2>>;
+using Pts = std::vector<Vec2>;
 
 BSplineCurve<double> make_curve(int degree, const Pts& pts, std::vector<double> knots = {}) {
   BSplineCurve<double> c;
@@ -31,7 +31,7 @@ BSplineCurve<double> make_curve(int degree, const Pts& pts, std::vector<double> 
 
 struct Expected {
   PointType type;
-  std::array<double, 2> center;
+  Vec2 center;
   double radius;
   std::vector<double> feet;
 };
@@ -210,12 +210,12 @@ TEST_CASE("a result that breaks #end - #junction = 2 says it is incomplete") {
   // sampling, and it finds no point at all. The complete ellipse result carries no such note.
   const char* thin = R"({"schema": "gsm.curve/1", "degree": 3, "control_points": [[4, 0], [2.8, 1.6e-8], [0, 2e-8],
       [-2.8, 1.6e-8], [-4, 0], [-2.8, -1.6e-8], [0, -2e-8], [2.8, -1.6e-8]]})";
-  const MedialResult broken = solve_fast(load_curve(parse_json_text(thin, "thin"), "thin"));
+  const MedialResult broken = solve_fast(load_curve(parse_json_text(thin, "thin"), "thin").fast_view());
   REQUIRE(broken.notes.size() == 1);
   CHECK(broken.notes[0].rfind("incomplete: ", 0) == 0);
   const char* ellipse = R"({"schema": "gsm.curve/1", "degree": 3, "control_points": [[4, 0], [2.8, 1.6], [0, 2],
       [-2.8, 1.6], [-4, 0], [-2.8, -1.6], [0, -2], [2.8, -1.6]]})";
-  CHECK(solve_fast(load_curve(parse_json_text(ellipse, "ellipse"), "ellipse")).notes.empty());
+  CHECK(solve_fast(load_curve(parse_json_text(ellipse, "ellipse"), "ellipse").fast_view()).notes.empty());
 }
 
 TEST_CASE("ellipse-like curve: two smooth-or-knot ends and one sink") {
@@ -255,14 +255,14 @@ TEST_CASE("metamorphic: rotation, translation, scaling, reversal, shifted start"
     SUBCASE("rotation and translation") {
       const double angle = 0.7312, cs = std::cos(angle), sn = std::sin(angle);
       const auto t = solve_fast(transformed(c, angle, 1.0, 3.25, -1.5));
-      check_same(base, t, [&](std::array<double, 2> p) {
-        return std::array<double, 2>{cs * p[0] - sn * p[1] + 3.25, sn * p[0] + cs * p[1] - 1.5};
+      check_same(base, t, [&](Vec2 p) {
+        return Vec2{cs * p[0] - sn * p[1] + 3.25, sn * p[0] + cs * p[1] - 1.5};
       }, 1.0);
     }
     SUBCASE("scaling by powers of two") {
       for (double s : {0.125, 4.0}) {
         const auto t = solve_fast(transformed(c, 0, s, 0, 0));
-        check_same(base, t, [&](std::array<double, 2> p) { return std::array<double, 2>{s * p[0], s * p[1]}; }, s);
+        check_same(base, t, [&](Vec2 p) { return Vec2{s * p[0], s * p[1]}; }, s);
         // Exact scaling by 2^k: identical feet.
         REQUIRE(t.points.size() == base.points.size());
         for (std::size_t i = 0; i < t.points.size(); ++i)
@@ -274,7 +274,7 @@ TEST_CASE("metamorphic: rotation, translation, scaling, reversal, shifted start"
       const auto rc = reversed_curve(c);
       const auto t = solve_fast(rc);
       CHECK(t.reversed);
-      check_same(base, t, [](std::array<double, 2> p) { return p; }, 1.0);
+      check_same(base, t, [](Vec2 p) { return p; }, 1.0);
       // Feet map by u -> t0 + tn - u.
       const double a = c.knots.front() + c.knots.back(), period = c.period();
       for (const auto& p : base.points)
@@ -289,7 +289,7 @@ TEST_CASE("metamorphic: rotation, translation, scaling, reversal, shifted start"
     SUBCASE("shifted start of the parametrization") {
       for (long s : {1L, 3L}) {
         const auto t = solve_fast(shifted_curve(c, s));
-        check_same(base, t, [](std::array<double, 2> p) { return p; }, 1.0);
+        check_same(base, t, [](Vec2 p) { return p; }, 1.0);
       }
     }
   }
@@ -325,11 +325,11 @@ TEST_CASE("LoadedCurve overload: clockwise input, feet in the input's parametriz
   for (double k : cw.knots) input.knots.push_back(Rational(k));
   const LoadedCurve loaded = load_curve(input, "cw-dumbbell");
   REQUIRE(loaded.reversed);
-  const auto r = solve_fast(loaded);
+  const auto r = solve_fast(loaded.fast_view());
   CHECK(r.reversed);
   CHECK(r.diagonal == loaded.diagonal);
   const auto base = solve_fast(ccw);
-  check_same(base, r, [](std::array<double, 2> p) { return p; }, 1.0);
+  check_same(base, r, [](Vec2 p) { return p; }, 1.0);
   // Each foot's u evaluates (on the clockwise input) to the foot's point.
   const auto direct = solve_fast(cw);  // reversed internally: same parametrization as the loaded input
   REQUIRE(direct.points.size() == r.points.size());
@@ -352,7 +352,7 @@ TEST_CASE("sampling density does not change the result") {
     const int degree = 2 + trial % 4;
     const auto c = random_star(rng, degree, 8 + trial * 2);
     CAPTURE(trial);
-    check_same(solve_fast(c), solve_fast(c, dense), [](std::array<double, 2> p) { return p; }, 1.0);
+    check_same(solve_fast(c), solve_fast(c, dense), [](Vec2 p) { return p; }, 1.0);
   }
 }
 

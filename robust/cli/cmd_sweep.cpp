@@ -9,9 +9,12 @@
 #include <memory>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "reference/core/input_error.hpp"
+#include "reference/solvers/exact_medial.hpp"
 #include "robust/cli/command.hpp"
+#include "robust/cli/medial_edges.hpp"
 #include "robust/cli/output_contract.hpp"
 #include "robust/cli/slicing_options.hpp"
 #include "robust/mesh/slices.hpp"
@@ -38,6 +41,16 @@ void prepare_output(const std::string& dir, bool force, const std::string& input
   }
   fs::create_directories(dir, ec);
   if (ec) throw gsm::IoError(dir + ": cannot create directory (" + ec.message() + ")");
+}
+
+// The sweep's options with the exact solver handed in: the CLI is the one place that composes the two paths.
+gsm::sweep::SweepOptions with_exact_solver(gsm::sweep::SweepOptions options) {
+  options.solve_exact = [](const gsm::LoadedCurve& curve) {
+    gsm::MedialResult exact = gsm::solve_exact(curve);
+    gsm::GraphReport graph = gsm::add_medial_edges(curve, exact);
+    return std::make_pair(std::move(exact), std::move(graph));
+  };
+  return options;
 }
 
 int write_and_report(const gsm::sweep::GsmResult& gsm, const std::string& output, const gsm::sweep::SweepOptions& options,
@@ -115,7 +128,7 @@ gsm::cli::Action setup_sweep(CLI::App& sub) {
   return [a]() {
     gsm::sweep::read_manifest(a->slices_dir);  // refuse a bad input before touching the output directory
     prepare_output(a->output, a->force, (fs::path(a->slices_dir) / "manifest.json").string(), "the slices' manifest");
-    return write_and_report(gsm::sweep::run_sweep(a->slices_dir, a->options), a->output, a->options, a->timings);
+    return write_and_report(gsm::sweep::run_sweep(a->slices_dir, with_exact_solver(a->options)), a->output, a->options, a->timings);
   };
 }
 
@@ -142,7 +155,7 @@ gsm::cli::Action setup_run(CLI::App& sub) {
     std::size_t unresolved_before = std::numeric_limits<std::size_t>::max();
     for (int round = 1;; ++round) {
       gsm::mesh::run_slices(*o, std::cout);
-      gsm::sweep::GsmResult gsm = gsm::sweep::run_sweep(o->output_dir, a->options);
+      gsm::sweep::GsmResult gsm = gsm::sweep::run_sweep(o->output_dir, with_exact_solver(a->options));
       const std::set<int> pairs = refinable_pairs(gsm);
       // Stop when out of rounds, or when the last round left as many unresolved pairs as before it: the change there
       // is not one a level in between separates.
