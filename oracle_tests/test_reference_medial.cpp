@@ -1,6 +1,7 @@
 // Modules of the exact solver: tangent-cone exclusion, maximality certificates, end-point zones, output mapping.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -306,6 +307,40 @@ TEST_CASE("radius caps: each cell keeps the cap and the three samples a scan of 
       for (int t = 0; t < keep; ++t)
         CHECK(ctx.cell_rcap_sample[static_cast<std::size_t>(cell * keep + t)] ==
               (t < static_cast<int>(caps.size()) ? caps[static_cast<std::size_t>(t)].second : -1));
+    }
+  }
+}
+
+TEST_CASE("nearest_samples: the grid finds the same k nearest samples as a scan of all of them") {
+  // The scan a grid must agree with: samples in index order, a later one kept only when strictly nearer.
+  auto scan = [](const SolverContext& ctx, double x, double y, int k) {
+    std::vector<std::pair<double, int>> all;
+    for (int i = 0; i < static_cast<int>(ctx.sample_approx.size()); ++i) {
+      const double dx = ctx.sample_approx[i][0] - x, dy = ctx.sample_approx[i][1] - y;
+      all.push_back({dx * dx + dy * dy, i});
+    }
+    std::sort(all.begin(), all.end());
+    std::vector<int> out;
+    for (int j = 0; j < k && j < static_cast<int>(all.size()); ++j) out.push_back(all[j].second);
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  const LoadedCurve c = load_curve_file(std::string(GSM_FIXTURES) + "/curves/random-star-32-spans.curve.json");
+  SolverContext ctx(c.spans, c.diagonal);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> near(-1.5 * c.diagonal, 1.5 * c.diagonal), far(-1e6, 1e6);
+  std::vector<std::array<double, 2>> queries{{0, 0}, {1e300, -1e300}, {NAN, 0}, {INFINITY, 1}};
+  for (int q = 0; q < 2000; ++q) queries.push_back({near(rng), near(rng)});
+  for (int q = 0; q < 50; ++q) queries.push_back({far(rng), far(rng)});
+  for (const auto& s : ctx.sample_approx) queries.push_back(s);  // ties: the query on a sample
+  for (const auto& [x, y] : queries) {
+    std::vector<int> got = nearest_samples(ctx, x, y, 3);
+    std::sort(got.begin(), got.end());
+    if (std::isfinite(x) && std::isfinite(y) && std::fabs(x) < 1e100) {
+      INFO("query (" << x << ", " << y << ")");
+      CHECK(got == scan(ctx, x, y, 3));
+    } else {
+      CHECK(got == std::vector<int>{0, 1, 2});  // every distance infinite or NaN: a scan keeps the first three
     }
   }
 }

@@ -89,6 +89,7 @@ SolverContext::SolverContext(const std::vector<RationalSpan>& spans, double diag
       samples_ivl.push_back({ivl_of(q[0]), ivl_of(q[1])});
       sample_approx.push_back({to_double(q[0]), to_double(q[1])});
     }
+  build_sample_grid();
   // An inscribed disk lies inside the curve's convex hull, so its diameter is at most the hull's width in any
   // direction d. Each span lies in the hull of its Bernstein coefficients; widths are exact rationals.
   rmax = diagonal;
@@ -152,25 +153,95 @@ const std::vector<std::array<Mp, 2>>& SolverContext::mp_samples(mpfr_prec_t prec
   return *slot;
 }
 
-std::vector<int> nearest_samples(const SolverContext& c, double x, double y, int k) {
-  std::vector<int> best;
+namespace {
+// The k samples nearest to (x, y), smallest (distance, index) first in the sense of a set: the same set a scan of all
+// samples in index order keeps (a later sample replaces one only when strictly nearer), with the distance computed
+// by the same expression, so the grid changes no answer.
+struct NearestK {
+  int k;
+  std::vector<int> index;
   std::vector<double> dist;
-  for (int i = 0; i < static_cast<int>(c.sample_approx.size()); ++i) {
+  void offer(const SolverContext& c, int i, double x, double y) {
     const double dx = c.sample_approx[i][0] - x, dy = c.sample_approx[i][1] - y, d = dx * dx + dy * dy;
-    if (static_cast<int>(best.size()) < k) {
-      best.push_back(i);
+    if (static_cast<int>(index.size()) < k) {
+      index.push_back(i);
       dist.push_back(d);
-    } else {
-      int worst = 0;
-      for (int j = 1; j < k; ++j)
-        if (dist[j] > dist[worst]) worst = j;
-      if (d < dist[worst]) {
-        best[worst] = i;
-        dist[worst] = d;
-      }
+      return;
+    }
+    int worst = 0;
+    for (int j = 1; j < k; ++j)
+      if (later(j, worst)) worst = j;
+    if (d < dist[worst] || (d == dist[worst] && i < index[worst])) {
+      index[worst] = i;
+      dist[worst] = d;
     }
   }
-  return best;
+  bool later(int a, int b) const { return dist[a] > dist[b] || (dist[a] == dist[b] && index[a] > index[b]); }
+  double kth() const {
+    double m = -INFINITY;
+    for (double d : dist) m = std::max(m, d);
+    return m;
+  }
+};
+}  // namespace
+
+void SolverContext::build_sample_grid() {
+  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+  for (const auto& q : sample_approx)
+    for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], q[a]), hi[a] = std::max(hi[a], q[a]);
+  const double w = std::max(hi[0] - lo[0], hi[1] - lo[1]);
+  const int side = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(sample_approx.size()) / 2)));
+  grid_cell = w > 0 ? w / side : 1;
+  grid_x0 = lo[0];
+  grid_y0 = lo[1];
+  grid_nx = std::max(1, static_cast<int>((hi[0] - lo[0]) / grid_cell) + 1);
+  grid_ny = std::max(1, static_cast<int>((hi[1] - lo[1]) / grid_cell) + 1);
+  auto cell_of = [&](const std::array<double, 2>& q) {
+    const int i = std::clamp(static_cast<int>((q[0] - grid_x0) / grid_cell), 0, grid_nx - 1);
+    const int j = std::clamp(static_cast<int>((q[1] - grid_y0) / grid_cell), 0, grid_ny - 1);
+    return j * grid_nx + i;
+  };
+  grid_start.assign(static_cast<std::size_t>(grid_nx) * grid_ny + 1, 0);
+  for (const auto& q : sample_approx) ++grid_start[cell_of(q) + 1];
+  for (std::size_t c = 1; c < grid_start.size(); ++c) grid_start[c] += grid_start[c - 1];
+  grid_samples.assign(sample_approx.size(), 0);
+  std::vector<int> fill(grid_start.begin(), grid_start.end() - 1);
+  for (int i = 0; i < static_cast<int>(sample_approx.size()); ++i) grid_samples[fill[cell_of(sample_approx[i])]++] = i;
+}
+
+std::vector<int> nearest_samples(const SolverContext& c, double x, double y, int k) {
+  NearestK best{k, {}, {}};
+  const double fi = (x - c.grid_x0) / c.grid_cell, fj = (y - c.grid_y0) / c.grid_cell;
+  const double reach = c.grid_nx + c.grid_ny;
+  if (!(std::fabs(fi) < reach && std::fabs(fj) < reach)) {  // far off (or not finite): every sample, in order
+    for (int i = 0; i < static_cast<int>(c.sample_approx.size()); ++i) best.offer(c, i, x, y);
+    return best.index;
+  }
+  const int qi = static_cast<int>(std::floor(fi)), qj = static_cast<int>(std::floor(fj));
+  for (int r = 0;; ++r) {
+    // Ring r: the cells at Chebyshev distance r from (qi, qj) that lie in the grid.
+    auto visit = [&](int i, int j) {
+      if (i < 0 || i >= c.grid_nx || j < 0 || j >= c.grid_ny) return;
+      const int cell = j * c.grid_nx + i;
+      for (int s = c.grid_start[cell]; s < c.grid_start[cell + 1]; ++s) best.offer(c, c.grid_samples[s], x, y);
+    };
+    const int i0 = std::max(qi - r, 0), i1 = std::min(qi + r, c.grid_nx - 1);
+    for (int i = i0; i <= i1; ++i) {
+      visit(i, qj - r);
+      if (r > 0) visit(i, qj + r);
+    }
+    const int j0 = std::max(qj - r + 1, 0), j1 = std::min(qj + r - 1, c.grid_ny - 1);
+    for (int j = j0; j <= j1; ++j) {
+      visit(qi - r, j);
+      if (r > 0) visit(qi + r, j);
+    }
+    const bool everything = qi - r <= 0 && qj - r <= 0 && qi + r >= c.grid_nx - 1 && qj + r >= c.grid_ny - 1;
+    // Cells beyond ring r are at least (r - 1) cells away whatever the rounding of the cell index; a margin on
+    // top keeps a sample there from tying with the k-th best.
+    const double beyond = std::max(0, r - 1) * c.grid_cell;
+    if (everything || (static_cast<int>(best.index.size()) == k && best.kth() < 0.5 * beyond * beyond)) break;
+  }
+  return best.index;
 }
 
 Ivl inner_ivl(const Mp& a) {
