@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <optional>
 #include <random>
+#include <stdexcept>
 
 #include "reference/core/bspline_spans.hpp"
 #include "reference/input/curve_input.hpp"
@@ -311,8 +314,9 @@ TEST_CASE("radius caps: each cell keeps the cap and the three samples a scan of 
   }
 }
 
-TEST_CASE("nearest_samples: the grid finds the same k nearest samples as a scan of all of them") {
-  // The scan a grid must agree with: samples in index order, a later one kept only when strictly nearer.
+TEST_CASE("nearest_samples: the tree finds the same k nearest samples as a scan of all of them") {
+  // The scan the tree must agree with: the k least (distance, index), i.e. samples in index order, a later one kept
+  // only when strictly nearer.
   auto scan = [](const SolverContext& ctx, double x, double y, int k) {
     std::vector<std::pair<double, int>> all;
     for (int i = 0; i < static_cast<int>(ctx.sample_approx.size()); ++i) {
@@ -325,22 +329,38 @@ TEST_CASE("nearest_samples: the grid finds the same k nearest samples as a scan 
     std::sort(out.begin(), out.end());
     return out;
   };
-  const LoadedCurve c = load_curve_file(std::string(GSM_FIXTURES) + "/curves/random-star-32-spans.curve.json");
-  SolverContext ctx(c.spans, c.diagonal);
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> near(-1.5 * c.diagonal, 1.5 * c.diagonal), far(-1e6, 1e6);
-  std::vector<std::array<double, 2>> queries{{0, 0}, {1e300, -1e300}, {NAN, 0}, {INFINITY, 1}};
-  for (int q = 0; q < 2000; ++q) queries.push_back({near(rng), near(rng)});
-  for (int q = 0; q < 50; ++q) queries.push_back({far(rng), far(rng)});
-  for (const auto& s : ctx.sample_approx) queries.push_back(s);  // ties: the query on a sample
-  for (const auto& [x, y] : queries) {
-    std::vector<int> got = nearest_samples(ctx, x, y, 3);
-    std::sort(got.begin(), got.end());
-    if (std::isfinite(x) && std::isfinite(y) && std::fabs(x) < 1e100) {
-      INFO("query (" << x << ", " << y << ")");
-      CHECK(got == scan(ctx, x, y, 3));
-    } else {
-      CHECK(got == std::vector<int>{0, 1, 2});  // every distance infinite or NaN: a scan keeps the first three
+  // A star (32 spans) and a longer curve whose tree is several levels deep (62 spans); both rounding modes the
+  // solvers call it under; k = 1, the solvers' 3, and the largest k.
+  for (const char* name : {"random-star-32-spans", "heart10-sink-beside-junction"}) {
+    CAPTURE(name);
+    const LoadedCurve c = load_curve_file(std::string(GSM_FIXTURES) + "/curves/" + name + ".curve.json");
+    SolverContext ctx(c.spans, c.diagonal);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> near(-1.5 * c.diagonal, 1.5 * c.diagonal), far(-1e6, 1e6);
+    std::vector<std::array<double, 2>> queries{{0, 0}, {1e300, -1e300}, {NAN, 0}, {INFINITY, 1}};
+    for (int q = 0; q < 2000; ++q) queries.push_back({near(rng), near(rng)});
+    for (int q = 0; q < 50; ++q) queries.push_back({far(rng), far(rng)});
+    for (const auto& s : ctx.sample_approx) queries.push_back(s);  // ties: the query on a sample
+    CHECK_THROWS_AS(nearest_samples(ctx, 0, 0, 9), std::invalid_argument);
+    for (bool upward : {false, true}) {
+      CAPTURE(upward);
+      std::optional<UpwardRounding> mode;
+      if (upward) mode.emplace();
+      for (int k : {1, 3, 8}) {
+        CAPTURE(k);
+        for (const auto& [x, y] : queries) {
+          std::vector<int> got = nearest_samples(ctx, x, y, k);
+          std::sort(got.begin(), got.end());
+          if (std::isfinite(x) && std::isfinite(y) && std::fabs(x) < 1e100) {
+            INFO("query (" << x << ", " << y << ")");
+            CHECK(got == scan(ctx, x, y, k));
+          } else {  // every distance infinite or NaN: a scan keeps the first k
+            std::vector<int> first(static_cast<std::size_t>(k));
+            std::iota(first.begin(), first.end(), 0);
+            CHECK(got == first);
+          }
+        }
+      }
     }
   }
 }

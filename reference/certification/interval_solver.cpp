@@ -89,7 +89,7 @@ SolverContext::SolverContext(const std::vector<RationalSpan>& spans, double diag
       samples_ivl.push_back({ivl_of(q[0]), ivl_of(q[1])});
       sample_approx.push_back({to_double(q[0]), to_double(q[1])});
     }
-  build_sample_grid();
+  build_sample_tree();
   // An inscribed disk lies inside the curve's convex hull, so its diameter is at most the hull's width in any
   // direction d. Each span lies in the hull of its Bernstein coefficients; widths are exact rationals.
   rmax = diagonal;
@@ -158,14 +158,15 @@ namespace {
 // samples in index order keeps (a later sample replaces one only when strictly nearer), with the distance computed
 // by the same expression, so the grid changes no answer.
 struct NearestK {
-  int k;
-  std::vector<int> index;
-  std::vector<double> dist;
+  static constexpr int max_k = 8;
+  int k, size = 0;
+  std::array<int, max_k> index{};
+  std::array<double, max_k> dist{};
   void offer(const SolverContext& c, int i, double x, double y) {
     const double dx = c.sample_approx[i][0] - x, dy = c.sample_approx[i][1] - y, d = dx * dx + dy * dy;
-    if (static_cast<int>(index.size()) < k) {
-      index.push_back(i);
-      dist.push_back(d);
+    if (size < k) {
+      index[size] = i;
+      dist[size++] = d;
       return;
     }
     int worst = 0;
@@ -177,71 +178,78 @@ struct NearestK {
     }
   }
   bool later(int a, int b) const { return dist[a] > dist[b] || (dist[a] == dist[b] && index[a] > index[b]); }
+  bool full() const { return size == k; }
   double kth() const {
     double m = -INFINITY;
-    for (double d : dist) m = std::max(m, d);
+    for (int j = 0; j < size; ++j) m = std::max(m, dist[j]);
     return m;
   }
 };
 }  // namespace
 
-void SolverContext::build_sample_grid() {
-  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
-  for (const auto& q : sample_approx)
-    for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], q[a]), hi[a] = std::max(hi[a], q[a]);
-  const double w = std::max(hi[0] - lo[0], hi[1] - lo[1]);
-  const int side = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(sample_approx.size()) / 2)));
-  grid_cell = w > 0 ? w / side : 1;
-  grid_x0 = lo[0];
-  grid_y0 = lo[1];
-  grid_nx = std::max(1, static_cast<int>((hi[0] - lo[0]) / grid_cell) + 1);
-  grid_ny = std::max(1, static_cast<int>((hi[1] - lo[1]) / grid_cell) + 1);
-  auto cell_of = [&](const std::array<double, 2>& q) {
-    const int i = std::clamp(static_cast<int>((q[0] - grid_x0) / grid_cell), 0, grid_nx - 1);
-    const int j = std::clamp(static_cast<int>((q[1] - grid_y0) / grid_cell), 0, grid_ny - 1);
-    return j * grid_nx + i;
-  };
-  grid_start.assign(static_cast<std::size_t>(grid_nx) * grid_ny + 1, 0);
-  for (const auto& q : sample_approx) ++grid_start[cell_of(q) + 1];
-  for (std::size_t c = 1; c < grid_start.size(); ++c) grid_start[c] += grid_start[c - 1];
-  grid_samples.assign(sample_approx.size(), 0);
-  std::vector<int> fill(grid_start.begin(), grid_start.end() - 1);
-  for (int i = 0; i < static_cast<int>(sample_approx.size()); ++i) grid_samples[fill[cell_of(sample_approx[i])]++] = i;
+void SolverContext::build_sample_tree() {
+  tree_samples.resize(sample_approx.size());
+  std::iota(tree_samples.begin(), tree_samples.end(), 0);
+  tree.clear();
+  // Nodes in heap order, built breadth first so that node b exists before its children.
+  std::vector<std::array<int, 3>> pending{{0, 0, static_cast<int>(tree_samples.size())}};  // node, begin, end
+  for (std::size_t next = 0; next < pending.size(); ++next) {
+    const auto [node, begin, end] = pending[next];
+    TreeNode t{{INFINITY, INFINITY}, {-INFINITY, -INFINITY}, begin, end};
+    for (int s = begin; s < end; ++s)
+      for (int a = 0; a < 2; ++a) {
+        t.lo[a] = std::min(t.lo[a], sample_approx[tree_samples[s]][a]);
+        t.hi[a] = std::max(t.hi[a], sample_approx[tree_samples[s]][a]);
+      }
+    if (tree.size() <= static_cast<std::size_t>(node)) tree.resize(static_cast<std::size_t>(node) + 1);
+    tree[static_cast<std::size_t>(node)] = t;
+    if (end - begin <= tree_leaf) continue;
+    const int axis = t.hi[0] - t.lo[0] >= t.hi[1] - t.lo[1] ? 0 : 1, middle = begin + (end - begin) / 2;
+    std::nth_element(tree_samples.begin() + begin, tree_samples.begin() + middle, tree_samples.begin() + end,
+                     [&](int i, int j) { return sample_approx[i][axis] < sample_approx[j][axis]; });
+    pending.push_back({2 * node + 1, begin, middle});
+    pending.push_back({2 * node + 2, middle, end});
+  }
 }
 
 std::vector<int> nearest_samples(const SolverContext& c, double x, double y, int k) {
-  NearestK best{k, {}, {}};
-  const double fi = (x - c.grid_x0) / c.grid_cell, fj = (y - c.grid_y0) / c.grid_cell;
-  const double reach = c.grid_nx + c.grid_ny;
-  if (!(std::fabs(fi) < reach && std::fabs(fj) < reach)) {  // far off (or not finite): every sample, in order
+  if (k < 1 || k > NearestK::max_k) throw std::invalid_argument("nearest_samples: k out of range");
+  NearestK best{k};
+  if (!(std::isfinite(x) && std::isfinite(y)) || c.tree.empty()) {  // every distance NaN: the scan keeps the first k
     for (int i = 0; i < static_cast<int>(c.sample_approx.size()); ++i) best.offer(c, i, x, y);
-    return best.index;
+    return std::vector<int>(best.index.begin(), best.index.begin() + best.size);
   }
-  const int qi = static_cast<int>(std::floor(fi)), qj = static_cast<int>(std::floor(fj));
-  for (int r = 0;; ++r) {
-    // Ring r: the cells at Chebyshev distance r from (qi, qj) that lie in the grid.
-    auto visit = [&](int i, int j) {
-      if (i < 0 || i >= c.grid_nx || j < 0 || j >= c.grid_ny) return;
-      const int cell = j * c.grid_nx + i;
-      for (int s = c.grid_start[cell]; s < c.grid_start[cell + 1]; ++s) best.offer(c, c.grid_samples[s], x, y);
-    };
-    const int i0 = std::max(qi - r, 0), i1 = std::min(qi + r, c.grid_nx - 1);
-    for (int i = i0; i <= i1; ++i) {
-      visit(i, qj - r);
-      if (r > 0) visit(i, qj + r);
+  // Squared distance from (x, y) to a node's box, by the same monotone operations as a sample's distance, so it is
+  // at most any of its samples' distances up to the rounding of each (a relative margin covers that): a node farther
+  // than the k-th best holds no sample that would enter, nor tie with it.
+  auto box_distance = [&](const SolverContext::TreeNode& t) {
+    const double dx = std::max({0.0, t.lo[0] - x, x - t.hi[0]}), dy = std::max({0.0, t.lo[1] - y, y - t.hi[1]});
+    return dx * dx + dy * dy;
+  };
+  auto beyond_kth = [&](double d) { return best.full() && d > best.kth() * (1 + 1e-9); };
+  std::array<std::pair<double, int>, 64> stack;  // (box distance, node): two per level of a balanced tree of < 2^31
+  int top = 0;
+  stack[top++] = {box_distance(c.tree[0]), 0};
+  while (top > 0) {
+    const auto [d, node] = stack[--top];
+    if (beyond_kth(d)) continue;
+    const auto& t = c.tree[static_cast<std::size_t>(node)];
+    if (t.end - t.begin <= SolverContext::tree_leaf) {
+      for (int s = t.begin; s < t.end; ++s) best.offer(c, c.tree_samples[s], x, y);
+      continue;
     }
-    const int j0 = std::max(qj - r + 1, 0), j1 = std::min(qj + r - 1, c.grid_ny - 1);
-    for (int j = j0; j <= j1; ++j) {
-      visit(qi - r, j);
-      if (r > 0) visit(qi + r, j);
+    const std::size_t left = 2 * static_cast<std::size_t>(node) + 1;
+    // The nearer child goes on top of the stack, so it is searched first and tightens the k-th best.
+    const double dl = box_distance(c.tree[left]), dr = box_distance(c.tree[left + 1]);
+    if (dl <= dr) {
+      stack[top++] = {dr, static_cast<int>(left + 1)};
+      stack[top++] = {dl, static_cast<int>(left)};
+    } else {
+      stack[top++] = {dl, static_cast<int>(left)};
+      stack[top++] = {dr, static_cast<int>(left + 1)};
     }
-    const bool everything = qi - r <= 0 && qj - r <= 0 && qi + r >= c.grid_nx - 1 && qj + r >= c.grid_ny - 1;
-    // Cells beyond ring r are at least (r - 1) cells away whatever the rounding of the cell index; a margin on
-    // top keeps a sample there from tying with the k-th best.
-    const double beyond = std::max(0, r - 1) * c.grid_cell;
-    if (everything || (static_cast<int>(best.index.size()) == k && best.kth() < 0.5 * beyond * beyond)) break;
   }
-  return best.index;
+  return std::vector<int>(best.index.begin(), best.index.begin() + best.size);
 }
 
 Ivl inner_ivl(const Mp& a) {

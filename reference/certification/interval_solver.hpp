@@ -76,11 +76,15 @@ struct SolverContext {
   ExactTable ex;
   CurveTable<Ivl> ivl;
   std::vector<std::array<double, 2>> sample_approx;
-  // sample_approx bucketed in a uniform grid (about two samples a cell) for nearest_samples: cell (i, j) holds
-  // grid_samples[grid_start[j * grid_nx + i] .. grid_start[j * grid_nx + i + 1]).
-  double grid_x0 = 0, grid_y0 = 0, grid_cell = 1;
-  int grid_nx = 1, grid_ny = 1;
-  std::vector<int> grid_start, grid_samples;
+  // sample_approx in a 2-d tree for nearest_samples: node b holds tree_samples[begin, end) inside its box
+  // [lo, hi]; children 2b + 1 and 2b + 2 split that range at its middle, a node of at most tree_leaf samples is a leaf.
+  struct TreeNode {
+    std::array<double, 2> lo, hi;
+    int begin, end;
+  };
+  static constexpr int tree_leaf = 8;
+  std::vector<TreeNode> tree;
+  std::vector<int> tree_samples;
   std::vector<std::array<Ivl, 2>> samples_ivl;
   std::vector<std::array<Rational, 2>> samples_exact;
   double diagonal = 0;
@@ -101,7 +105,7 @@ struct SolverContext {
   ExplainLog* explain = nullptr;  // candidate log (gsm explain); null: nothing recorded
 
   explicit SolverContext(const std::vector<RationalSpan>& spans, double diagonal, const ExactLimits& limits = {});
-  void build_sample_grid();
+  void build_sample_tree();
   // MPFI tables per precision (built on first use).
   const CurveTable<Mp>& mp_table(mpfr_prec_t precision);
   const std::vector<std::array<Mp, 2>>& mp_samples(mpfr_prec_t precision);

@@ -134,16 +134,18 @@ double cap_from_sample(const FootBox<I>& f, const I& qx, const I& qy) {
   return std::isfinite(b) ? b : INFINITY;
 }
 
-// Upper radius bound for feet in W from the per-cell caps (rmax when W is not inside two adjacent cells).
+// Upper radius bound for feet in W from the per-cell caps: the largest cap of the cells W meets.
 double cell_cap(const SolverContext& ctx, double lo, double hi) {
   if (ctx.cell_rcap.empty() || !(lo >= 0) || !(hi <= ctx.ex.n)) return ctx.rmax;
   const int cells = SolverContext::rcap_cells;
   const int total = ctx.ex.n * cells;
   const int a = std::clamp(static_cast<int>(std::floor(lo * cells)), 0, total - 1);
   const int b = std::clamp(static_cast<int>(std::floor(hi * cells)), 0, total - 1);
-  if (b - a > 1) return ctx.rmax;
-  // hi exactly on a cell border belongs to cell b - 1 as well; the max over both is valid either way
-  return std::min(ctx.rmax, std::max(ctx.cell_rcap[a], ctx.cell_rcap[b]));
+  if (b - a > 2 * cells) return ctx.rmax;  // wide boxes are few; a scan of their cells would cost more than it saves
+  // hi exactly on a cell border belongs to cell b - 1 as well; including cell b is valid either way
+  double cap = 0;
+  for (int c = a; c <= b && cap < ctx.rmax; ++c) cap = std::max(cap, ctx.cell_rcap[static_cast<std::size_t>(c)]);
+  return std::min(ctx.rmax, cap);
 }
 
 template <class I>
@@ -876,15 +878,17 @@ PairPass bitangent_pairs(SolverContext& ctx) {
   if (ctx.cell_rcap.empty()) compute_cell_caps(ctx);
   pp.admit.assign(static_cast<std::size_t>(n * n), 0);
   pp.live.assign(static_cast<std::size_t>(n * n), {});
+  struct Item {
+    int c1, c2, depth;  // cell indices at this depth
+  };
+  std::vector<Item> stack;
+  std::vector<char> live;
   for (int a = 0; a < n; ++a)
     for (int b = a; b < n; ++b) {
       ++ctx.stats.pairs_total;
-      std::vector<char> live(static_cast<std::size_t>(cells * cells), 0);
+      live.assign(static_cast<std::size_t>(cells * cells), 0);
       bool ok = false;
-      struct Item {
-        int c1, c2, depth;  // cell indices at this depth
-      };
-      std::vector<Item> stack{{0, 0, 0}};
+      stack.assign(1, {0, 0, 0});
       while (!stack.empty()) {
         const Item it = stack.back();
         stack.pop_back();
@@ -909,7 +913,7 @@ PairPass bitangent_pairs(SolverContext& ctx) {
         ++ctx.stats.pairs_admitted;
         pp.admit[static_cast<std::size_t>(a * n + b)] = pp.admit[static_cast<std::size_t>(b * n + a)] = 1;
         pp.admitted.push_back({a, b});
-        pp.live[static_cast<std::size_t>(a * n + b)] = std::move(live);
+        pp.live[static_cast<std::size_t>(a * n + b)] = live;
       }
     }
   return pp;
