@@ -28,14 +28,6 @@ BSplineCurve<double> test_curve(int degree) {
   return c;
 }
 
-RationalCurve exact_copy(const BSplineCurve<double>& c) {
-  RationalCurve r;
-  r.degree = c.degree;
-  for (const auto& p : c.control_points) r.control_points.push_back({Rational(p[0]), Rational(p[1])});
-  for (double t : c.knots) r.knots.push_back(Rational(t));
-  return r;
-}
-
 struct ExactJet {
   Rational p[2], d1[2], d2[2];
 };

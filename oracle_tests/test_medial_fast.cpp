@@ -319,11 +319,7 @@ TEST_CASE("LoadedCurve overload: clockwise input, feet in the input's parametriz
   const std::vector<double> knots{2, 3, 4.5, 5, 6, 7.25, 8, 9, 10, 11.5, 12, 13, 14};
   const auto ccw = make_curve(3, kDumbbell, knots);
   const auto cw = reversed_curve(ccw);
-  RationalCurve input;
-  input.degree = 3;
-  for (const auto& p : cw.control_points) input.control_points.push_back({Rational(p[0]), Rational(p[1])});
-  for (double k : cw.knots) input.knots.push_back(Rational(k));
-  const LoadedCurve loaded = load_curve(input, "cw-dumbbell");
+  const LoadedCurve loaded = load_curve(exact_copy(cw), "cw-dumbbell");
   REQUIRE(loaded.reversed);
   const auto r = solve_fast(loaded.fast_view());
   CHECK(r.reversed);

@@ -21,14 +21,6 @@ namespace fs = std::filesystem;
 const fs::path bundled = fs::path(GSM_FIXTURES) / "shapes" / "mpeg7";
 const fs::path shared = fs::path(GSM_SHARED) / "shapes" / "mpeg7";
 
-RationalCurve exact_copy(const BSplineCurve<double>& c) {
-  RationalCurve r;
-  r.degree = c.degree;
-  for (const auto& p : c.control_points) r.control_points.push_back({Rational(p[0]), Rational(p[1])});
-  for (double t : c.knots) r.knots.push_back(Rational(t));
-  return r;
-}
-
 void run_shape(const fs::path& file) {
   INFO("shape " << file.string());
   const fit::FitResult fitted = fit_shape(file.string()).fit;

@@ -104,4 +104,12 @@ double to_double_up(const Rational& q) { return to_double_rounded(q, MPFR_RNDU);
 std::string to_decimal_down(const Rational& q, int digits) { return to_decimal(q, digits, MPFR_RNDD); }
 std::string to_decimal_up(const Rational& q, int digits) { return to_decimal(q, digits, MPFR_RNDU); }
 
+RationalCurve exact_copy(const BSplineCurve<double>& c) {
+  RationalCurve r;
+  r.degree = c.degree;
+  for (const auto& p : c.control_points) r.control_points.push_back({Rational(p[0]), Rational(p[1])});
+  for (double t : c.knots) r.knots.push_back(Rational(t));
+  return r;
+}
+
 }  // namespace gsm

@@ -22,5 +22,7 @@ double to_double_up(const Rational& q);
 // Decimal string of q with `digits` significant digits, rounded toward -inf (down) or +inf (up).
 std::string to_decimal_down(const Rational& q, int digits);
 std::string to_decimal_up(const Rational& q, int digits);
+// The same curve with exact coordinates and knots (every double is a rational).
+RationalCurve exact_copy(const BSplineCurve<double>& c);
 
 }  // namespace gsm

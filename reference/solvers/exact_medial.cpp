@@ -242,6 +242,24 @@ struct Assembler {
     result.points.push_back(p);
   }
 
+  // Counts a maximality verdict and applies it: false when the point is rejected (logged, not kept); an undecided
+  // verdict makes p degenerate with its reason.
+  bool settle_maximality(TransitionPoint& p, const char* stage, const MaximalityResult& m, const std::string& rejected) {
+    if (m.status == Maximality::not_maximal) {
+      ++ctx.stats.maximality_rejected;
+      log(p, stage, ExplainOutcome::rejected, rejected + m.reason);
+      return false;
+    }
+    if (m.status == Maximality::undecided) {
+      ++ctx.stats.maximality_undecided;
+      p.status = Status::degenerate;
+      p.reason = m.reason;
+    } else {
+      ++ctx.stats.maximality_certified;
+    }
+    return true;
+  }
+
   // ------------------------------------------------------------ distance-critical points
   void distance_critical(RootRecord root) {
     PrecisionScope scope(prec.bits);
@@ -278,19 +296,11 @@ struct Assembler {
     }
     const MaximalityResult m =
         certify_contact_disk(ctx, to_ivl(cx), to_ivl(cy), to_ivl(r2), {to_ivl(root.K[0]), to_ivl(root.K[1])});
-    if (m.status == Maximality::not_maximal) {
-      ++ctx.stats.maximality_rejected;
-      log(p, stage, ExplainOutcome::rejected, "Krawczyk-proven root, not maximal: " + m.reason);
-      return;
-    }
-    if (m.status == Maximality::undecided) {
-      ++ctx.stats.maximality_undecided;
-      p.status = Status::degenerate;
-      p.reason = m.reason;
+    if (!settle_maximality(p, stage, m, "Krawczyk-proven root, not maximal: ")) return;
+    if (p.status == Status::degenerate) {
       keep(p, stage, "");
       return;
     }
-    ++ctx.stats.maximality_certified;
     // Role from the local model: S = sum κi / (1 - r κi).
     Mp S(0.0);
     for (const CurvePoint2<Mp>* f : {&a, &b}) {
@@ -446,18 +456,7 @@ struct Assembler {
     }
     const MaximalityResult m = certify_contact_disk(ctx, to_ivl(cx), to_ivl(cy), to_ivl(sqr(r)),
                                                     {to_ivl(root.K[0]), to_ivl(root.K[1]), to_ivl(root.K[2])});
-    if (m.status == Maximality::not_maximal) {
-      ++ctx.stats.maximality_rejected;
-      log(p, stage, ExplainOutcome::rejected, "Krawczyk-proven root, not maximal: " + m.reason);
-      return;
-    }
-    if (m.status == Maximality::undecided) {
-      ++ctx.stats.maximality_undecided;
-      p.status = Status::degenerate;
-      p.reason = m.reason;
-    } else {
-      ++ctx.stats.maximality_certified;
-    }
+    if (!settle_maximality(p, stage, m, "Krawczyk-proven root, not maximal: ")) return;
     keep(p, stage,
          "Krawczyk: exactly one root (w1, w2, w3, r); maximality certified (convex zones at the feet, no curve point "
          "inside elsewhere)");
@@ -514,18 +513,7 @@ struct Assembler {
     }
     const Ivl zone(to_double_up(wl), to_double_down(wh));  // inward: stays inside the proven stretch
     const MaximalityResult m = certify_outside(ctx, to_ivl(cx), to_ivl(cy), to_ivl(rho2), {zone});
-    if (m.status == Maximality::not_maximal) {
-      ++ctx.stats.maximality_rejected;
-      log(p, "end point", ExplainOutcome::rejected, "curvature maximum, but the osculating disk is not maximal: " + m.reason);
-      return;
-    }
-    if (m.status == Maximality::undecided) {
-      ++ctx.stats.maximality_undecided;
-      p.status = Status::degenerate;
-      p.reason = m.reason;
-    } else {
-      ++ctx.stats.maximality_certified;
-    }
+    if (!settle_maximality(p, "end point", m, "curvature maximum, but the osculating disk is not maximal: ")) return;
     keep(p, "end point",
          "exact curvature maximum (Sturm); Tait–Kneser zone around the foot, no curve point inside the osculating disk "
          "elsewhere");
