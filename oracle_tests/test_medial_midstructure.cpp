@@ -71,6 +71,25 @@ TEST_CASE("a short leaf is deleted and the junction left with two edges is merge
   for (const auto& e : m.edges) CHECK(e.length > 0.5);
 }
 
+TEST_CASE("a leaf whose disks grow as fast as they move is thin by erosion thickness however long") {
+  // A blunt corner's branch: E0 at (-3, 0) with radius 1 to J0 at the origin with radius 3.9, so its erosion
+  // thickness is 3 - 2.9 = 0.1 < ε = 0.5 though it is 3 long; the other leaves keep their radius (protrusions).
+  MedialResult r = h_shape(5);
+  r.points[0].center = {-3, 0};
+  r.edges[0] = straight("J0", {0, 0}, "E0", {-3, 0});
+  for (std::size_t k = 0; k < r.edges[0].samples.size(); ++k) r.edges[0].samples[k][2] = 3.9 - 0.29 * double(k);
+  const MidStructure eroded = simplify_medial_graph(r, 0.5, {0, 0}, 1);
+  CHECK(eroded.leaf_measure == LeafMeasure::erosion);
+  CHECK(eroded.nodes.size() == 4);  // E0 deleted, J0 merged away
+  CHECK(eroded.edges.size() == 3);
+  CHECK(std::none_of(eroded.nodes.begin(), eroded.nodes.end(), [](const MidNode& n) { return n.merged == std::vector<std::string>{"E0"}; }));
+  const MidStructure by_length = simplify_medial_graph(r, 0.5, {0, 0}, 1, LeafMeasure::length);
+  CHECK(by_length.nodes.size() == 6);
+  CHECK(by_length.edges.size() == 5);
+  CHECK(leaf_measure_from_string("length") == LeafMeasure::length);
+  CHECK_THROWS_AS(leaf_measure_from_string("depth"), InputError);
+}
+
 TEST_CASE("a distance-critical point between two edges is merged into one edge") {
   MedialResult r;
   r.mode = "exact";

@@ -87,6 +87,8 @@ TEST_CASE("gsm sweep names the manifest field that is wrong") {
       {"mesh-escape", "components[0].mesh", [](nlohmann::json& j) { j["slices"][0]["components"][0]["mesh"] = "../x.ply"; }},
       {"missing-slices", "slices", [](nlohmann::json& j) { j.erase("slices"); }},
       {"tet-mesh", "tet_mesh", [](nlohmann::json& j) { j["tet_mesh"]["file"] = 3; }},
+      {"placed", "slices[2].placed", [](nlohmann::json& j) { j["slices"][2]["placed"] = "sideways"; }},
+      {"placed-missing", "slices[1].placed", [](nlohmann::json& j) { j["slices"][1].erase("placed"); }},
   };
   for (const auto& c : cases) {
     CAPTURE(c.name);
@@ -95,6 +97,31 @@ TEST_CASE("gsm sweep names the manifest field that is wrong") {
     expect_refusal("sweep " + d.string() + " -o " + scratch("out-" + c.name).string(), c.mention);
     CHECK(slurp(d / "manifest.json") == before);
   }
+}
+
+TEST_CASE("levels placed at critical values are simplified at the whole regular gap they lie in") {
+  // Slice 2 marked as placed below a critical value: slices 1 and 2 form one run from the regular level 1 to the
+  // next regular level 3, and both are simplified at ε1 + ε2; every other level at its own ε.
+  const fs::path d = broken_manifest("placed-critical", [](nlohmann::json& j) { j["slices"][2]["placed"] = "below_critical"; });
+  const nlohmann::json manifest = nlohmann::json::parse(slurp(d / "manifest.json"));
+  const fs::path out = scratch("out-placed-critical");
+  fs::remove_all(out);
+  const auto r = run_cli("sweep " + d.string() + " -o " + out.string() + " --leaf-measure length");
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  const nlohmann::json gsm = nlohmann::json::parse(slurp(out / "gsm.json"));
+  CHECK(gsm["leaf_measure"] == "length");
+  const nlohmann::json& slices = manifest["slices"];
+  for (const auto& s : gsm["slices"]) {
+    const int i = s["index"];
+    const double own = slices[i]["epsilon"];
+    const double expected = i == 1 || i == 2 ? double(slices[1]["epsilon"]) + double(slices[2]["epsilon"]) : own;
+    for (const auto& c : s["components"]) {
+      CAPTURE(i);
+      CHECK(double(c["epsilon"]) == doctest::Approx(expected).epsilon(1e-12));
+    }
+  }
+  expect_refusal("sweep " + d.string() + " -o " + scratch("out-bad-measure").string() + " --leaf-measure depth",
+                 "--leaf-measure");
 }
 
 TEST_CASE("gsm sweep refuses broken PLY files of the slices directory") {

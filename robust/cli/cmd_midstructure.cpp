@@ -11,17 +11,20 @@
 namespace {
 
 struct MidArgs {
-  std::string curve, output, mode = "fast";
+  std::string curve, output, mode = "fast", leaf_measure = "erosion";
   double epsilon = 0;
 };
 
 gsm::cli::Action setup_midstructure(CLI::App& sub) {
   auto args = std::make_shared<MidArgs>();
   sub.add_option("curve", args->curve, "closed B-spline in gsm.curve/1")->required();
-  sub.add_option("--epsilon", args->epsilon, "edges shorter than this are simplified away (curve units)")
+  sub.add_option("--epsilon", args->epsilon, "edges smaller than this are simplified away (curve units)")
       ->required()
       ->check(gsm::cli::finite_non_negative);
   sub.add_option("--mode", args->mode, "fast (default) or exact transition points")->check(CLI::IsMember({"exact", "fast"}));
+  sub.add_option("--leaf-measure", args->leaf_measure,
+                 "leaf edges measured by erosion thickness (default: length less the radius growth) or length (the paper)")
+      ->check(CLI::IsMember({"erosion", "length"}));
   sub.add_option("-o,--output", args->output, "write gsm.midstructure/1 here instead of stdout");
   return [args]() {
     gsm::cli::FileRoles files;
@@ -37,7 +40,8 @@ gsm::cli::Action setup_midstructure(CLI::App& sub) {
     // The centroid node's radius: the largest transition-point radius is a lower bound of the inradius.
     double radius = 0;
     for (const auto& p : result.points) radius = std::max(radius, p.radius);
-    gsm::MidStructure m = gsm::simplify_medial_graph(result, args->epsilon, centroid, radius);
+    gsm::MidStructure m = gsm::simplify_medial_graph(result, args->epsilon, centroid, radius,
+                                                      gsm::leaf_measure_from_string(args->leaf_measure));
     std::string text = gsm::to_json_text(m);
     gsm::cli::write_output(args->output, text);
     return 0;

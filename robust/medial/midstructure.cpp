@@ -50,6 +50,16 @@ struct Graph {
     alive_edge.push_back(true);
   }
 
+  // What is compared with ε: a leaf edge's erosion thickness (or length), any other edge's length.
+  double size(std::size_t e, LeafMeasure measure) const {
+    const MidEdge& edge = edges[e];
+    const bool first_leaf = incident(ends[e].first).size() == 1, second_leaf = incident(ends[e].second).size() == 1;
+    if (measure == LeafMeasure::length || first_leaf == second_leaf || edge.samples.empty()) return edge.length;
+    const double r_leaf = (first_leaf ? edge.samples.front() : edge.samples.back())[2];
+    const double r_inner = (first_leaf ? edge.samples.back() : edge.samples.front())[2];
+    return std::max(0.0, edge.length - (r_inner - r_leaf));
+  }
+
   // Replaces every node of degree 2 by the concatenation of its two edges.
   void merge_degree_two() {
     for (bool changed = true; changed;) {
@@ -73,8 +83,16 @@ struct Graph {
 
 }  // namespace
 
+const char* to_string(LeafMeasure m) { return m == LeafMeasure::erosion ? "erosion" : "length"; }
+
+LeafMeasure leaf_measure_from_string(const std::string& text) {
+  if (text == "erosion") return LeafMeasure::erosion;
+  if (text == "length") return LeafMeasure::length;
+  throw InputError("leaf measure \"" + text + "\": expected erosion or length");
+}
+
 MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, const Vec2& centroid,
-                                   double centroid_radius) {
+                                   double centroid_radius, LeafMeasure leaf_measure) {
   if (result.points.size() > 1 && result.edges.empty())
     throw InputError("medial result has no edges: the mid-structure needs traced medial curves");
   Graph g;
@@ -99,10 +117,12 @@ MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, c
   bool to_centroid = all_short();
   while (!to_centroid) {
     std::size_t shortest = g.edges.size();
-    for (std::size_t e = 0; e < g.edges.size(); ++e)
-      if (g.alive_edge[e] && g.edges[e].length < epsilon &&
-          (shortest == g.edges.size() || g.edges[e].length < g.edges[shortest].length))
-        shortest = e;
+    double least = 0;
+    for (std::size_t e = 0; e < g.edges.size(); ++e) {
+      if (!g.alive_edge[e]) continue;
+      const double size = g.size(e, leaf_measure);
+      if (size < epsilon && (shortest == g.edges.size() || size < least)) shortest = e, least = size;
+    }
     if (shortest == g.edges.size()) break;
     const auto [a, b] = g.ends[shortest];
     const bool a_leaf = g.incident(a).size() == 1, b_leaf = g.incident(b).size() == 1;
@@ -137,6 +157,7 @@ MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, c
 
   MidStructure m;
   m.epsilon = epsilon;
+  m.leaf_measure = leaf_measure;
   m.mode = result.mode;
   if (to_centroid || result.points.size() <= 1) {
     MidNode c{"N0", "centroid", centroid, centroid_radius, {}, {}};
@@ -193,6 +214,7 @@ std::string to_json_text(const MidStructure& m) {
   j["schema"] = "gsm.midstructure/1";
   j["mode"] = m.mode;
   j["epsilon"] = m.epsilon;
+  j["leaf_measure"] = to_string(m.leaf_measure);
   j["nodes"] = nlohmann::ordered_json::array();
   for (const auto& n : m.nodes) {
     nlohmann::ordered_json feet = nlohmann::ordered_json::array();

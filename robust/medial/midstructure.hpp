@@ -1,8 +1,9 @@
 #pragma once
 // The slice's mid-structure M_i = G(N_i, E_i) (paper Sec. 5.4): the medial graph simplified with a threshold ε.
-// Leaf edges shorter than ε are deleted, internal ones contracted (junctions may then have degree > 3), nodes of
-// degree 2 (distance-critical points, junctions left with two edges) merged away; when every edge is shorter than
-// ε the structure contracts to the region's centroid. Works on either path's result, once it has edges.
+// Leaf edges smaller than ε are deleted, internal ones shorter than ε contracted (junctions may then have degree
+// > 3), nodes of degree 2 (distance-critical points, junctions left with two edges) merged away; when every edge is
+// shorter than ε the structure contracts to the region's centroid. Works on either path's result, once it has edges.
+// A leaf edge's size is its erosion thickness by default (ours), its length as in the paper on request.
 #include <string>
 #include <vector>
 
@@ -26,8 +27,16 @@ struct MidEdge {
   std::vector<std::array<double, 5>> samples;  // [x, y, r, u1, u2] from `from` to `to`
 };
 
+// How a leaf edge is measured against ε. `erosion`: its length less the growth of the radius along it, from the leaf
+// to its inner end (the depth of the boundary feature it stands for: a blunt corner's branch, whose disks grow
+// about as fast as they move, is thin however long; a protrusion's keeps its length). `length`: the paper's rule.
+enum class LeafMeasure { erosion, length };
+const char* to_string(LeafMeasure m);
+LeafMeasure leaf_measure_from_string(const std::string& text);  // throws InputError naming the value
+
 struct MidStructure {
   double epsilon = 0;
+  LeafMeasure leaf_measure = LeafMeasure::erosion;
   std::string mode;  // of the medial result it came from
   std::vector<MidNode> nodes;
   std::vector<MidEdge> edges;
@@ -36,7 +45,7 @@ struct MidStructure {
 // `result` must carry edges (a single point needs none). `centroid` and `centroid_radius` place the node a
 // structure with only short edges contracts to. Throws InputError when the result has no edges to simplify.
 MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, const Vec2& centroid,
-                                   double centroid_radius);
+                                   double centroid_radius, LeafMeasure leaf_measure = LeafMeasure::erosion);
 
 // Area centroid of the region a counter-clockwise (or clockwise) closed spline bounds.
 Vec2 region_centroid(const BSplineCurve<double>& curve);

@@ -64,6 +64,7 @@ std::string gsm_json(const GsmResult& gsm) {
   j["reconstruction_samples"] = gsm.reconstruction_samples;
   j["feet"] = {{"carried", gsm.feet_carried}, {"stalled", gsm.feet_stalled}};
   j["mode"] = gsm.exact ? "exact" : "fast";
+  j["leaf_measure"] = to_string(gsm.leaf_measure);
   // --exact: every point the exact path left undecided, with the command that shows why.
   j["degenerate_points"] = Json::array();
   for (const auto& s : gsm.slices)

@@ -210,6 +210,11 @@ Manifest read_manifest(const std::string& directory) {
     if (i > 0 && !(s.value > m.slices.back().value)) fail(w + ".value", "levels must increase");
     s.epsilon = number(field(slices[i], "epsilon", w), w + ".epsilon");
     if (!(s.epsilon > 0)) fail(w + ".epsilon", "must be > 0");
+    const Json& placed = field(slices[i], "placed", w);
+    if (!placed.is_string()) fail(w + ".placed", "expected a string");
+    s.placed = placed.get<std::string>();
+    if (s.placed != "regular" && s.placed != "below_critical" && s.placed != "above_critical" && s.placed != "refined")
+      fail(w + ".placed", "expected regular, below_critical, above_critical or refined, not \"" + s.placed + "\"");
     const Json& comps = field(slices[i], "components", w);
     if (!comps.is_array()) fail(w + ".components", "expected an array");
     std::set<int> ids;
@@ -230,6 +235,17 @@ Manifest read_manifest(const std::string& directory) {
     }
     m.slices.push_back(std::move(s));
   }
+  // Runs: a regular level with the levels above it up to the next regular one (levels below the first regular one
+  // join the first run); every level of a run is simplified at the run's whole gap.
+  std::vector<std::size_t> run(m.slices.size());
+  std::size_t regular_seen = 0;
+  for (std::size_t k = 0; k < m.slices.size(); ++k) {
+    if (m.slices[k].placed == "regular") ++regular_seen;
+    run[k] = regular_seen == 0 ? 0 : regular_seen - 1;
+  }
+  std::vector<double> gap(std::max<std::size_t>(regular_seen, 1), 0.0);
+  for (std::size_t k = 0; k < m.slices.size(); ++k) gap[run[k]] += m.slices[k].epsilon;
+  for (std::size_t k = 0; k < m.slices.size(); ++k) m.slices[k].simplify_epsilon = gap[run[k]];
   // Links must name components of the neighbouring slices, both ways.
   auto find = [&](std::size_t slice, int id) -> const ComponentEntry* {
     for (const auto& c : m.slices[slice].components)

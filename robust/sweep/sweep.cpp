@@ -352,13 +352,13 @@ std::size_t straighten_unconfirmed_edges(MedialResult& r) {
   return straightened;
 }
 
-// Per-slice mid-structure (Sec. 5.4) on the fast path (or the exact one, --exact) with ε_i the slice's spacing,
-// mapped to 3D.
+// Per-slice mid-structure (Sec. 5.4) on the fast path (or the exact one, --exact) with ε_i the regular spacing
+// around the slice (SliceEntry::simplify_epsilon), mapped to 3D.
 void build_component(Component& c, const ComponentEntry& entry, const SliceEntry& slice, const std::string& dir,
                      const mesh::TetMesh& m, const Stars& stars, const mesh::Similarity& frame,
                      const SweepOptions& options) {
   c.status.id = entry.id;
-  c.status.epsilon = slice.epsilon;
+  c.status.epsilon = slice.simplify_epsilon;
   c.status.note = entry.note;
   if (entry.genus > 0) {
     c.status.status = "gap_genus";
@@ -433,7 +433,7 @@ void build_component(Component& c, const ComponentEntry& entry, const SliceEntry
     double radius = 0;
     for (const auto& p : result.points) radius = std::max(radius, p.radius);
     // ε_i is a 3D length; the flattening is scaled to the slice's 3D area, so uv lengths are comparable.
-    mid = simplify_medial_graph(result, slice.epsilon, region_centroid(curve.fast), radius);
+    mid = simplify_medial_graph(result, slice.simplify_epsilon, region_centroid(curve.fast), radius, options.leaf_measure);
   } catch (const InputError& e) {
     c.status.status = "failed";
     c.status.note = e.what();
@@ -526,6 +526,7 @@ class BandMatcher {
              std::vector<Unresolved>& unresolved, int slice) {
     index_nodes();
     match_ends();
+    match_leftover_leaves();
     match_junctions();
     match_clusters(transitions, slice);
     match_edges(strips);
@@ -617,6 +618,43 @@ class BandMatcher {
       const int b = closest(0, static_cast<int>(a));
       if (b >= 0 && closest(1, b) == static_cast<int>(a)) relate(static_cast<int>(a), b);
     }
+  }
+
+  // 1b. (ours) Where both sides have as many leaves, a leaf of each left alone in the same gap between matched leaves
+  // along a loop is one leaf that moved too far for the closest-feet rule: the ends of a near-round slice's
+  // structure wander along its boundary as the slice's long axis turns. The order of the leaves along the boundary
+  // is what a sweep without a leaf change keeps, so they are matched.
+  void match_leftover_leaves() {
+    std::size_t leaves[2] = {0, 0};
+    for (int side = 0; side < 2; ++side)
+      for (const Ref& r : refs_[side]) leaves[side] += is_leaf(r);
+    if (leaves[0] != leaves[1]) return;
+    // The position of node i on its component's loop (its first foot there), or none.
+    auto where = [&](int side, int i) -> std::optional<std::pair<int, double>> {
+      for (const auto& p : positions(side, i))
+        if (p.first == comp_of(side, i)) return p;
+      return std::nullopt;
+    };
+    std::map<int, std::vector<double>> matched;  // per loop, the positions of B's matched leaves
+    for (std::size_t b = 0; b < refs_[1].size(); ++b)
+      if (is_leaf(refs_[1][b]) && !related_[1][b].empty())
+        if (const auto p = where(1, static_cast<int>(b))) matched[p->first].push_back(p->second);
+    for (auto& [loop, arcs] : matched) std::sort(arcs.begin(), arcs.end());
+    // Gap of a position: the index of the matched leaf before it along its loop (cyclically), -1 on a loop without.
+    auto gap_of = [&](const std::pair<int, double>& p) {
+      const auto it = matched.find(p.first);
+      if (it == matched.end()) return std::make_pair(p.first, -1);
+      const auto& arcs = it->second;
+      const long k = std::upper_bound(arcs.begin(), arcs.end(), p.second) - arcs.begin();
+      return std::make_pair(p.first, static_cast<int>((k + static_cast<long>(arcs.size()) - 1) % arcs.size()));
+    };
+    std::map<std::pair<int, int>, std::array<std::vector<int>, 2>> alone;
+    for (int side = 0; side < 2; ++side)
+      for (std::size_t i = 0; i < refs_[side].size(); ++i)
+        if (is_leaf(refs_[side][i]) && related_[side][i].empty())
+          if (const auto p = where(side, static_cast<int>(i))) alone[gap_of(*p)][side].push_back(static_cast<int>(i));
+    for (const auto& [gap, sides] : alone)
+      if (sides[0].size() == 1 && sides[1].size() == 1) relate(sides[0][0], sides[1][0]);
   }
 
   // Leaves (as B ids) reachable through each edge of node i of `side`; A leaves count through their matches.
@@ -1060,7 +1098,20 @@ class BandMatcher {
               fanned = true;
             }
         }
-        if (fanned) transitions.push_back({ca.single() ? "curve_to_sheet" : "sheet_to_curve", slice, {ca.id}, {cb.id}, ""});
+        if (fanned) {
+          transitions.push_back({ca.single() ? "curve_to_sheet" : "sheet_to_curve", slice, {ca.id}, {cb.id}, ""});
+          continue;
+        }
+        // Every edge of the sheet side is swept from the other branch of a split or merge: the curve joins the sheet
+        // at the structure's point nearest to the curve's node (Sec. 6.3's partial matching for a single node).
+        const Component &curve = ca.single() ? ca : cb, &sheet = ca.single() ? cb : ca;
+        const Point3& from = curve.vertices[static_cast<std::size_t>(curve.nodes[0].vertex)].point;
+        std::size_t nearest = 0;
+        for (std::size_t v = 1; v < sheet.vertices.size(); ++v)
+          if (distance(sheet.vertices[v].point, from) < distance(sheet.vertices[nearest].point, from)) nearest = v;
+        segments.push_back({curve.vertex_offset + curve.nodes[0].vertex, sheet.vertex_offset + static_cast<int>(nearest)});
+        transitions.push_back({ca.single() ? "curve_to_sheet" : "sheet_to_curve", slice, {ca.id}, {cb.id},
+                               "at a split or merge: the curve joins the other branch's structure at its nearest point"});
       }
   }
 
@@ -1162,6 +1213,7 @@ GsmResult run_sweep(const std::string& dir, const SweepOptions& options) {
     throw std::logic_error("run_sweep: exact mid-structures asked for, but no exact solver handed in");
   GsmResult out;
   out.exact = options.exact;
+  out.leaf_measure = options.leaf_measure;
   out.slices_dir = dir;
   const Manifest manifest = read_manifest(dir);
   out.input = manifest.input;

@@ -11,6 +11,7 @@
 #include "reference/core/medial_result.hpp"
 #include "reference/input/curve_input.hpp"
 #include "robust/medial/medial_graph.hpp"
+#include "robust/medial/midstructure.hpp"
 #include "robust/mesh/mesh_types.hpp"
 
 namespace gsm::sweep {
@@ -100,6 +101,7 @@ struct SweepOptions {
   int threads = 0;  // 0: all cores
   bool progress = false;
   bool exact = false;  // every mid-structure from the exact path (its degenerate points listed per component)
+  LeafMeasure leaf_measure = LeafMeasure::erosion;  // how the mid-structures measure leaf edges against ε_i
   // A slice curve's exact transition points with their edges, for the slices whose fast tree is incomplete (used
   // when its graph is complete). Handed in by the CLI, the one place that composes the exact and fast paths;
   // empty: no fallback.
@@ -109,6 +111,7 @@ struct SweepOptions {
 struct GsmResult {
   std::string slices_dir, input;
   bool exact = false;  // --exact: per-slice transition points from the exact path
+  LeafMeasure leaf_measure = LeafMeasure::erosion;
   mesh::SurfaceMesh surface;  // the solid's boundary (mesh space), from the tet mesh
   std::vector<GsmVertex> vertices;
   std::vector<GsmFace> faces;
