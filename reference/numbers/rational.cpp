@@ -2,8 +2,7 @@
 
 #include "reference/core/decimal_text.hpp"
 #include "reference/numbers/decimal.hpp"
-
-#include <mpfr.h>
+#include "reference/numbers/mpfr_number.hpp"
 
 #include <cctype>
 #include <optional>
@@ -36,22 +35,16 @@ bool parse_decimal(const std::string& text, Rational& out) {
 }
 
 double to_double_rounded(const Rational& q, mpfr_rnd_t mode) {
-  mpfr_t x;
-  mpfr_init2(x, 53);
-  mpfr_set_q(x, q.get_mpq_t(), mode);
-  const double d = mpfr_get_d(x, mode);
-  mpfr_clear(x);
-  return d;
+  MpfrNumber x = mpfr_number(53);
+  mpfr_set_q(x.data(), q.get_mpq_t(), mode);
+  return mpfr_get_d(x.data(), mode);
 }
 
 std::string to_decimal(const Rational& q, int digits, mpfr_rnd_t mode) {
   // Enough binary precision that rounding to `digits` decimals is decided by the second, directed rounding.
-  mpfr_t x;
-  mpfr_init2(x, static_cast<mpfr_prec_t>(digits * 3.33) + 64);
-  mpfr_set_q(x, q.get_mpq_t(), mode);
-  std::string s = mpfr_decimal(x, digits, mode);
-  mpfr_clear(x);
-  return s;
+  MpfrNumber x = mpfr_number(static_cast<mpfr_prec_t>(digits * 3.33) + 64);
+  mpfr_set_q(x.data(), q.get_mpq_t(), mode);
+  return mpfr_decimal(x.data(), digits, mode);
 }
 }  // namespace
 
