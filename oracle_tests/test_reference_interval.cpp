@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <thread>
 
 using namespace gsm;
 
@@ -78,14 +79,39 @@ TEST_CASE("curve evaluation refuses double intervals outside an UpwardRounding s
 }
 
 TEST_CASE("MPFI intervals enclose 1/3 at high precision") {
-  mp_precision() = 200;
+  const MpPrecision scope(200);
   const Mp third = Mp(1.0) / Mp(3.0);
+  CHECK(third.bits() == 200);
   CHECK(has_zero(third - Mp::of(Rational(1, 3))));
   CHECK(width(third) > 0);
   CHECK(width(third) < 1e-55);
   CHECK(decimal_down(third, 20) == "3.3333333333333333333e-1");
   CHECK(decimal_up(third, 20) == "3.3333333333333333334e-1");
-  mp_precision() = 128;
+}
+
+TEST_CASE("MPFI precision: per thread for new values, the highest of the operands for results") {
+  CHECK(MpPrecision::bits() == 128);
+  Mp wide;
+  {
+    const MpPrecision outer(300);
+    wide = Mp(1.0) / Mp(3.0);
+    {
+      const MpPrecision inner(60);
+      CHECK(Mp::of(Rational(1, 3)).bits() == 60);
+      CHECK((Mp(1.0) + wide).bits() == 300);  // the result keeps the wider operand's precision
+      mpfr_prec_t elsewhere = 0;
+      std::thread([&] { elsewhere = MpPrecision::bits(); }).join();
+      CHECK(elsewhere == 128);  // other threads are not affected
+    }
+    CHECK(MpPrecision::bits() == 300);
+  }
+  CHECK(MpPrecision::bits() == 128);
+  CHECK(Mp(wide, 64).bits() == 64);
+  CHECK(has_zero(Mp(wide, 64) - Mp::of(Rational(1, 3))));  // rounded outward
+  const Mp& same = wide;
+  wide = same;  // self-assignment keeps the value
+  CHECK(has_zero(wide - Mp::of(Rational(1, 3))));
+  CHECK(width(wide) < 1e-85);
 }
 
 TEST_CASE("dual numbers carry interval derivatives") {

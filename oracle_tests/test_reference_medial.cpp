@@ -235,7 +235,7 @@ bool encloses(const Ivl& form, const Mp& value) { return form.inf() <= lower(val
 TEST_CASE("second-order pair-radius forms enclose both radii and their difference at points of every box") {
   // The near-circle (where the junction search needs these forms) and the ellipse; boxes of widths 0.2 to 0.001
   // spans, some across knots, each tested at its corners and random points.
-  mp_precision() = 256;
+  const MpPrecision scope(256);
   const UpwardRounding upward;  // pair_radii_second_order is the search's building block: it runs inside its scope
   const std::string near_circle = "[[2.0101, 0], [1.7235, 0.9951], [1.0061, 1.7426], [0, 1.9831], [-0.9981, 1.7288],"
                                   " [-1.7412, 1.0053], [-1.9905, 0], [-1.7301, -0.9989], [-0.9953, -1.7239],"

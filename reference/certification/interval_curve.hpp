@@ -53,7 +53,7 @@ struct ExactTable {
 // position and derivative evaluation only (simplicity, where the curvature work was most of the loading time).
 ExactTable make_exact_table(const std::vector<RationalSpan>& spans, bool curvature = true);
 CurveTable<Ivl> make_ivl_table(const ExactTable& exact);
-CurveTable<Mp> make_mp_table(const ExactTable& exact);  // at the current mp_precision()
+CurveTable<Mp> make_mp_table(const ExactTable& exact);  // at the thread's MpPrecision
 
 template <class T, class I>
 T horner(const std::vector<I>& c, const T& s) {

@@ -133,10 +133,8 @@ SolverContext::SolverContext(const std::vector<RationalSpan>& spans, double diag
 const CurveTable<Mp>& SolverContext::mp_table(mpfr_prec_t precision) {
   auto& slot = mp_tables_[static_cast<long>(precision)];
   if (!slot) {
-    const mpfr_prec_t saved = mp_precision();
-    mp_precision() = precision;
+    const MpPrecision scope(precision);
     slot = std::make_unique<CurveTable<Mp>>(make_mp_table(ex));
-    mp_precision() = saved;
   }
   return *slot;
 }
@@ -144,11 +142,9 @@ const CurveTable<Mp>& SolverContext::mp_table(mpfr_prec_t precision) {
 const std::vector<std::array<Mp, 2>>& SolverContext::mp_samples(mpfr_prec_t precision) {
   auto& slot = mp_samples_[static_cast<long>(precision)];
   if (!slot) {
-    const mpfr_prec_t saved = mp_precision();
-    mp_precision() = precision;
+    const MpPrecision scope(precision);
     slot = std::make_unique<std::vector<std::array<Mp, 2>>>();
     for (const auto& q : samples_exact) slot->push_back({Mp::of(q[0]), Mp::of(q[1])});
-    mp_precision() = saved;
   }
   return *slot;
 }
@@ -246,7 +242,7 @@ std::vector<int> nearest_samples(const SolverContext& c, double x, double y, int
 
 Ivl inner_ivl(const Mp& a) {
   // Unchecked: an inward rounding may be empty (lo > hi), which CGAL's checked constructor asserts against.
-  return Ivl(mpfr_get_d(&a.v->left, MPFR_RNDU), mpfr_get_d(&a.v->right, MPFR_RNDD), Ivl::no_check_t());
+  return Ivl(mpfr_get_d(a.v.left_data(), MPFR_RNDU), mpfr_get_d(a.v.right_data(), MPFR_RNDD), Ivl::no_check_t());
 }
 
 RootRecord make_root(int feet, const std::vector<Ivl>& K, const std::vector<Ivl>& X) {

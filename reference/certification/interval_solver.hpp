@@ -120,8 +120,8 @@ struct Tables<Ivl> {
 };
 template <>
 struct Tables<Mp> {
-  static const CurveTable<Mp>& curve(SolverContext& c) { return c.mp_table(mp_precision()); }
-  static const std::vector<std::array<Mp, 2>>& samples(SolverContext& c) { return c.mp_samples(mp_precision()); }
+  static const CurveTable<Mp>& curve(SolverContext& c) { return c.mp_table(MpPrecision::bits()); }
+  static const std::vector<std::array<Mp, 2>>& samples(SolverContext& c) { return c.mp_samples(MpPrecision::bits()); }
 };
 
 // Indices of the k samples nearest to an approximate point (plain doubles: only chooses which samples to try).

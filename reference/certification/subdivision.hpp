@@ -292,12 +292,10 @@ class Subdivision {
   Stop search_exact(const Box<Ivl, D>& W, int depth, const std::array<bool, D - 1>& ordered, Budget& budget) {
     ++st_.mpfi_fallbacks;
     count(std::string("double filter undecided at ") + limits_.filter_width.name + ", box handed to MPFI");
-    const mpfr_prec_t saved = mp_precision();
-    mp_precision() = static_cast<mpfr_prec_t>(limits_.exact_bits.value);
+    const MpPrecision scope(static_cast<mpfr_prec_t>(limits_.exact_bits.value));
     Box<Mp, D> b;
     for (int i = 0; i < D; ++i) b[i] = Mp(W[i]);
     const Stop stop = run<Mp>(b, depth, ordered, budget);
-    mp_precision() = saved;
     if (stop == Stop::complete) count("decided by MPFI");
     else if (stop == Stop::exact_width) count(std::string("undecided by MPFI at ") + limits_.exact_width.name);
     return stop;

@@ -2,14 +2,14 @@
 // Rigorous interval arithmetic for the exact path.
 //  - Ivl: double intervals, CGAL's Interval_nt under directed (upward) rounding, inside UpwardRounding scopes.
 //    Used for subdivision and exclusion (fast).
-//  - Mp: MPFI intervals at a chosen precision (MPFI rounds every endpoint outward itself). Used for the final
-//    tightening of certified roots.
+//  - Mp: MPFI intervals held by Boost.Multiprecision, each at its own precision (MPFI rounds every endpoint
+//    outward itself). Used for the final tightening of certified roots and where double intervals cannot decide.
 //  - Dual<N, I>: first-order forward-mode derivatives with interval values, for Jacobian enclosures.
 // All three share a small free-function vocabulary (lower, upper, hull, intersect, mid_point, ...) so the solvers
 // are written once as templates.
 #include <CGAL/FPU.h>
 #include <CGAL/Interval_nt.h>
-#include <mpfi.h>
+#include <boost/multiprecision/mpfi.hpp>
 
 #include <algorithm>
 #include <array>
@@ -81,59 +81,65 @@ inline void bisect(const Ivl& x, Ivl& a, Ivl& b) {
 }
 
 // ---------------------------------------------------------------- Mp (MPFI)
-// Working precision for newly created Mp values (per thread).
-mpfr_prec_t& mp_precision();
+// The precision, in bits, of Mp values made from doubles or rationals on this thread: 128 outside any scope, else
+// that of the innermost MpPrecision. Boost 1.74 has no per-thread default precision (a later Boost's
+// thread_default_precision and scoped_precision are this): its one default is process-wide, so it is never set.
+class MpPrecision {
+ public:
+  explicit MpPrecision(mpfr_prec_t bits);
+  ~MpPrecision();
+  MpPrecision(const MpPrecision&) = delete;
+  MpPrecision& operator=(const MpPrecision&) = delete;
+  static mpfr_prec_t bits();
 
+ private:
+  mpfr_prec_t saved_;
+};
+
+// An MPFI interval in Boost.Multiprecision's backend, which owns it (allocation, copies, moves, assignment); each
+// value keeps its precision in bits, and an operation's result gets the highest precision of its operands, as
+// Boost's number<> front end gives it. That front end is not used: in Boost 1.74 every one of its operations on
+// operands whose precision differs from the process-wide default rewrites that default while it runs
+// (detail/precision.hpp), a race once slices are solved on several threads, and it counts precision in decimal
+// digits, which cannot express the working precisions (196 bits; --limit fallback_bits=N). A moved-from Mp holds
+// nothing (Boost's move): it may only be destroyed or moved into.
 struct Mp {
-  mpfi_t v;
-  Mp() { mpfi_init2(v, mp_precision()); }
-  Mp(double d) {  // NOLINT
-    mpfi_init2(v, mp_precision());
-    mpfi_set_d(v, d);
-  }
-  Mp(double lo, double hi) {
-    mpfi_init2(v, mp_precision());
-    mpfi_interv_d(v, lo, hi);
-  }
-  Mp(const Ivl& a) {  // NOLINT
-    mpfi_init2(v, mp_precision());
-    mpfi_interv_d(v, a.inf(), a.sup());
-  }
-  static Mp of(const Rational& q) {
-    Mp r;
-    mpfi_set_q(r.v, q.get_mpq_t());
-    return r;
-  }
-  Mp(const Mp& o) {
-    mpfi_init2(v, mpfi_get_prec(o.v));
-    mpfi_set(v, o.v);
-  }
-  Mp(Mp&& o) noexcept {
-    mpfi_init2(v, mpfi_get_prec(o.v));
-    mpfi_swap(v, o.v);
-  }
-  Mp& operator=(const Mp& o) {
-    if (this != &o) {
-      if (mpfi_get_prec(v) != mpfi_get_prec(o.v)) mpfi_set_prec(v, mpfi_get_prec(o.v));
-      mpfi_set(v, o.v);
-    }
-    return *this;
-  }
-  Mp& operator=(Mp&& o) noexcept {
-    mpfi_swap(v, o.v);
-    return *this;
-  }
-  ~Mp() { mpfi_clear(v); }
+  using Backend = boost::multiprecision::backends::mpfi_float_backend<0>;
+  Backend v;
+
+  Mp();  // [0, 0]
+  Mp(double d);  // NOLINT
+  Mp(double lo, double hi);
+  Mp(const Ivl& a) : Mp(a.inf(), a.sup()) {}  // NOLINT
+  // a rounded outward to `bits` bits.
+  Mp(const Mp& a, mpfr_prec_t bits);
+  Mp(const Mp&) = default;
+  Mp(Mp&&) noexcept = default;
+  Mp& operator=(const Mp& o);
+  Mp& operator=(Mp&&) noexcept = default;
+  // The tightest enclosure of q, and of [lo, hi].
+  static Mp of(const Rational& q);
+  static Mp of(const Rational& lo, const Rational& hi);
+
+  mpfr_prec_t bits() const { return mpfr_get_prec(v.left_data()); }  // MPFI keeps both ends at one precision
 };
 
 Mp operator+(const Mp& a, const Mp& b);
+Mp operator+(Mp&& a, const Mp& b);
+Mp operator+(const Mp& a, Mp&& b);
+Mp operator+(Mp&& a, Mp&& b);
 Mp operator-(const Mp& a, const Mp& b);
-Mp operator-(const Mp& a);
+Mp operator-(Mp&& a, const Mp& b);
+Mp operator-(Mp a);
 Mp operator*(const Mp& a, const Mp& b);
+Mp operator*(Mp&& a, const Mp& b);
+Mp operator*(const Mp& a, Mp&& b);
+Mp operator*(Mp&& a, Mp&& b);
 Mp operator/(const Mp& a, const Mp& b);
-inline Mp& operator+=(Mp& a, const Mp& b) { return a = a + b; }
-inline Mp& operator-=(Mp& a, const Mp& b) { return a = a - b; }
-inline Mp& operator*=(Mp& a, const Mp& b) { return a = a * b; }
+Mp operator/(Mp&& a, const Mp& b);
+Mp& operator+=(Mp& a, const Mp& b);
+Mp& operator-=(Mp& a, const Mp& b);
+Mp& operator*=(Mp& a, const Mp& b);
 Mp sqr(const Mp& a);
 Mp sqrt(const Mp& a);
 double lower(const Mp& a);  // rounded down to double
@@ -146,7 +152,6 @@ bool strictly_inside(const Mp& a, const Mp& b);
 bool disjoint(const Mp& a, const Mp& b);
 Mp mid_point(const Mp& a);
 double mid(const Mp& a);  // nearest double to the midpoint
-Mp mp_interval_of(double lo, double hi);
 void bisect(const Mp& x, Mp& a, Mp& b);
 // Outward-rounded decimal endpoints with `digits` significant digits.
 std::string decimal_down(const Mp& a, int digits);

@@ -63,26 +63,13 @@ struct Precision {
   double rel() const { return std::pow(10.0, -digits); }
 };
 
-// Scoped MPFI working precision.
-struct PrecisionScope {
-  mpfr_prec_t saved;
-  explicit PrecisionScope(mpfr_prec_t p) : saved(mp_precision()) { mp_precision() = p; }
-  ~PrecisionScope() { mp_precision() = saved; }
-};
-
-Mp at_precision(const Mp& a) {
-  Mp r;  // current precision
-  mpfi_set(r.v, a.v);
-  return r;
-}
-
 DecimalInterval decimal(const Mp& a, int digits) { return {decimal_down(a, digits), decimal_up(a, digits)}; }
 
 // Krawczyk iterations in MPFI starting from a box known to hold exactly one root: K(X) ∩ X always holds it.
 template <int N, class Sys>
 bool tighten(RootRecord& r, Sys&& sys, double target, ExactStats& st, const ExactLimits& limits) {
   Box<Mp, N> X;
-  for (int i = 0; i < N; ++i) X[i] = at_precision(r.K[i]);
+  for (int i = 0; i < N; ++i) X[i] = Mp(r.K[i], MpPrecision::bits());  // at the working precision
   for (long it = 0; it < limits.tightening_iterations; ++it) {
     double w = 0;
     for (int i = 0; i < N; ++i) w = std::max(w, width(X[i]));
@@ -244,7 +231,7 @@ struct Assembler {
 
   // ------------------------------------------------------------ distance-critical points
   void distance_critical(RootRecord root) {
-    PrecisionScope scope(prec.bits);
+    const MpPrecision scope(prec.bits);
     const CurveTable<Mp>& tab = ctx.mp_table(prec.bits);
     auto sys = [&](const Box<Mp, 2>& B, Box<Mp, 2>& F, IMat<Mp, 2>* J) { dc_system<Mp>(tab, B, F, J); };
     TransitionPoint p;
@@ -392,7 +379,7 @@ struct Assembler {
 
   // ------------------------------------------------------------ junctions
   void junction(RootRecord root) {
-    PrecisionScope scope(prec.bits);
+    const MpPrecision scope(prec.bits);
     const CurveTable<Mp>& tab = ctx.mp_table(prec.bits);
     auto sys = [&](const Box<Mp, 4>& B, Box<Mp, 4>& F, IMat<Mp, 4>* J) { junction_system<Mp>(tab, B, F, J); };
     TransitionPoint p;
@@ -465,19 +452,17 @@ struct Assembler {
 
   // ------------------------------------------------------------ end points
   void end_point(EndPointCandidate cand) {
-    PrecisionScope scope(prec.bits);
+    const MpPrecision scope(prec.bits);
     const CurveTable<Mp>& tab = ctx.mp_table(prec.bits);
     TransitionPoint p;
     p.type = PointType::end;
     p.kind = cand.kind;
     const int j = static_cast<int>(cand.span);
     if (cand.s.lo != cand.s.hi) refine(cand, Rational(mpz_class(1), mpz_class(1) << static_cast<unsigned>(prec.bits - 8)));
-    Mp w;
-    mpfi_interv_q(w.v, Rational(Rational(j) + cand.s.lo).get_mpq_t(), Rational(Rational(j) + cand.s.hi).get_mpq_t());
+    const Mp w = Mp::of(Rational(j) + cand.s.lo, Rational(j) + cand.s.hi);
     // Evaluate on the candidate's own span: at a knot where degree 2 has a curvature jump, the osculating circle is
     // the one of the side the curvature maximum is reached from (eval_point2 at an integer w takes the right side).
-    Mp s;
-    mpfi_interv_q(s.v, cand.s.lo.get_mpq_t(), cand.s.hi.get_mpq_t());
+    const Mp s = Mp::of(cand.s.lo, cand.s.hi);
     const CurvePoint2<Mp> f{horner(tab.pos[j][0], s), horner(tab.pos[j][1], s), horner(tab.du[j][0], s),
                             horner(tab.du[j][1], s),  horner(tab.duu[j][0], s), horner(tab.duu[j][1], s)};
     const Mp sp2 = sqr(f.tx) + sqr(f.ty);
