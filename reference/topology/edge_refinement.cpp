@@ -4,17 +4,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace gsm {
 
 namespace {
 
-// Boost.Multiprecision's MPFR number with its precision per object (Boost 1.74 has no scoped default precision):
-// every number here is made by `real` at the refinement's precision, and Boost gives an expression's result the
-// highest precision among its operands, so the whole Newton iteration runs at that precision and the global default
-// is never touched.
-using Real = boost::multiprecision::mpfr_float;
+// Boost.Multiprecision's MPFR number at a fixed 48 decimal digits (161 bits). Not the variable-precision mpfr_float:
+// in Boost 1.74 each of its operations on numbers whose precision differs from the process-wide default sets that
+// default for the time of the operation (detail/precision.hpp), so refinements running on several of the sweep's
+// threads would make each other's intermediate results at the wrong precision.
+using Real = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<48>>;
 
 struct Jet {
   Real x, y, dx, dy, ddx, ddy;
@@ -22,7 +23,7 @@ struct Jet {
 
 class ExactCurve {
  public:
-  ExactCurve(const std::vector<RationalSpan>& spans, unsigned digits) : digits_(digits) {
+  explicit ExactCurve(const std::vector<RationalSpan>& spans) {
     for (const auto& span : spans) {
       Span s{real(span.t0), real(Rational(span.t1 - span.t0)), {}};
       for (int a = 0; a < 2; ++a)
@@ -34,10 +35,9 @@ class ExactCurve {
     period_ = to_double(spans.back().t1) - t0_;
   }
 
-  // A number at the refinement's precision.
-  Real real(double v) const { return Real(v, digits_); }
-  Real real(const Rational& q) const {
-    Real r = real(0.0);
+  static Real real(double v) { return Real(v); }
+  static Real real(const Rational& q) {
+    Real r;
     r.backend() = q.get_mpq_t();  // the backend's own assignment from a GMP rational (mpfr_set_q, to nearest)
     return r;
   }
@@ -76,7 +76,6 @@ class ExactCurve {
     Real t0, h;
     std::vector<Real> c[2];
   };
-  unsigned digits_;
   std::vector<Span> spans_;
   std::vector<double> knots_;
   double t0_ = 0, period_ = 1;
@@ -87,9 +86,8 @@ bool newton(const ExactCurve& curve, const Real& u1, Real& u2, Real& r) {
   const Jet a = curve.jet(u1);
   const Real s1 = hypot(a.dx, a.dy);
   const Real n1x = -a.dy / s1, n1y = a.dx / s1;
-  // Converged when the step is below 2^-(bits - 24), in the working precision's bits: Boost 1.74's precision()
-  // answers in decimal digits, so the bits are read from the MPFR number underneath.
-  const double tolerance = std::ldexp(1.0, 24 - static_cast<int>(mpfr_get_prec(u1.backend().data())));
+  // Converged when the step is below 2^-(bits - 24).
+  const double tolerance = std::ldexp(1.0, 24 - std::numeric_limits<Real>::digits);
   for (int it = 0; it < 40; ++it) {
     const Jet b = curve.jet(u2);
     const Real s2 = hypot(b.dx, b.dy);
@@ -116,10 +114,9 @@ bool newton(const ExactCurve& curve, const Real& u1, Real& u2, Real& r) {
 
 }  // namespace
 
-RefinementReport refine_edge_samples(const LoadedCurve& curve, MedialResult& result, int digits) {
+RefinementReport refine_edge_samples(const LoadedCurve& curve, MedialResult& result) {
   RefinementReport report;
-  const unsigned d = static_cast<unsigned>(digits);
-  const ExactCurve exact(curve.spans, d);
+  const ExactCurve exact(curve.spans);
   const double a = to_double(curve.reversal_sum);
   auto to_ccw = [&](double u) { return curve.reversed ? a - u : u; };
   for (auto& edge : result.edges) {

@@ -1,7 +1,7 @@
 #pragma once
 // High-precision refinement of traced medial-curve samples on the exact curve: for each sample, u1 is kept and
-// (u2, r) solve C(u1) + r N(u1) = C(u2) + r N(u2) by Newton in MPFR (Boost.Multiprecision's mpfr_float) on the
-// exact rational spans, so the written doubles are the correctly rounded values of a point of the true medial axis
+// (u2, r) solve C(u1) + r N(u1) = C(u2) + r N(u2) by Newton in MPFR (Boost.Multiprecision's mpfr_float_backend<48>) on
+// the exact rational spans, so the written doubles are the correctly rounded values of a point of the true medial axis
 // (to the precision below).
 #include <cstddef>
 
@@ -15,9 +15,8 @@ struct RefinementReport {
   std::size_t kept = 0;     // samples left as traced (next to end points the system is singular)
 };
 
-// Refines every sample of every edge of `result` (feet in the input's parametrization) at `digits` significant
-// decimal digits (Boost.Multiprecision's unit of precision: 48 digits are 161 bits); the end samples, which are
-// transition points, are left alone.
-RefinementReport refine_edge_samples(const LoadedCurve& curve, MedialResult& result, int digits = 48);
+// Refines every sample of every edge of `result` (feet in the input's parametrization) at 48 significant decimal
+// digits (161 bits); the end samples, which are transition points, are left alone.
+RefinementReport refine_edge_samples(const LoadedCurve& curve, MedialResult& result);
 
 }  // namespace gsm
