@@ -131,6 +131,32 @@ class Tracer {
     X x, t;
   };
 
+  // The bitangent disk with one foot held at f - delta (held = 0) or f + delta (held = 1), the other foot and r
+  // solved for by Newton from the mirror image. At a knot the curvature has a corner, so the partner can lie much
+  // farther from f than delta on the flatter side, where Newton from the mirror image runs off to an unrelated
+  // bitangent disk far away; holding the foot on the flatter side instead puts the partner within delta. So the
+  // solved foot must stay on its own side within 4 delta of f, and r within half the osculating radius of it.
+  std::optional<X> step_off(double f, double delta, int held, double r0) const {
+    X x{f - delta, f + delta, r0};
+    const int free = 1 - held;
+    const double lo = free == 1 ? f : f - 4 * delta, hi = free == 1 ? f + 4 * delta : f;
+    for (int it = 0; it < 30; ++it) {
+      const Local l = local(x);
+      const Vec2 a_free = free == 1 ? l.a2 : l.a1;
+      const double det = cross(a_free, l.a3);
+      if (!(std::abs(det) > 1e-300)) return std::nullopt;
+      // a_free du + a3 dr = -F, by Cramer's rule.
+      const double du = cross(-1.0 * l.f, l.a3) / det, dr = cross(a_free, -1.0 * l.f) / det;
+      x[free] += du;
+      x[2] += dr;
+      if (!(x[free] > lo && x[free] < hi) || !(std::abs(x[2] - r0) < 0.5 * r0)) return std::nullopt;
+      // Relative to the chord: near the end point F itself is tiny before Newton has done anything.
+      const Local now = local(x);
+      if (norm(now.f) < 1e-11 * norm(now.c1 - now.c2) && std::abs(dr) < 1e-12 * diagonal_) return x;
+    }
+    return std::nullopt;
+  }
+
   // Initial states of the branches leaving point i.
   std::vector<Branch> branches(std::size_t i) const {
     const auto us = point_feet(i);
@@ -140,30 +166,14 @@ class Tracer {
     if (us.size() == 1) {
       // End point: step off the osculating disk to a bitangent with feet either side of the foot.
       const double f = us[0];
-      for (double delta = 1e-3 * min_span_; delta > 1e-9 * min_span_; delta /= 4) {
-        X x{f - delta, f + delta, p.radius};
-        // Solve for (u2, r) with u1 fixed: Newton on the 2x2 system.
-        bool ok = false;
-        for (int it = 0; it < 30; ++it) {
-          const Local l = local(x);
-          const double det = cross(l.a2, l.a3);
-          if (!(std::abs(det) > 1e-300)) break;
-          // a2 du2 + a3 dr = -f, by Cramer's rule.
-          x[1] += cross(-1.0 * l.f, l.a3) / det;
-          x[2] += cross(l.a2, -1.0 * l.f) / det;
-          const Local now = local(x);
-          // Relative to the chord: near the end point F itself is tiny before Newton has done anything.
-          if (norm(now.f) < 1e-11 * norm(now.c1 - now.c2) && std::abs(cross(l.a2, -1.0 * l.f) / det) < 1e-12 * diagonal_) {
-            ok = true;
-            break;
+      for (double delta = 1e-3 * min_span_; delta > 1e-9 * min_span_; delta /= 4)
+        for (int held = 0; held < 2; ++held)
+          if (const auto x = step_off(f, delta, held, p.radius)) {
+            X t = tangent(local(*x));
+            if (t[1] - t[0] < 0) t = {-t[0], -t[1], -t[2]};
+            out.push_back({*x, t});
+            return out;
           }
-        }
-        if (!ok || !(x[1] > f) || !(x[2] > 0)) continue;
-        X t = tangent(local(x));
-        if (t[1] - t[0] < 0) t = {-t[0], -t[1], -t[2]};
-        out.push_back({x, t});
-        break;
-      }
       return out;
     }
     // Distance-critical point or junction: one branch per pair of cyclically consecutive feet (both ways for 2 feet).
