@@ -92,11 +92,14 @@ class Tracer {
     return std::min(d, eval_.period() - d);
   }
 
-  // No boundary sample strictly inside the disk, away from its two feet.
+  // No boundary sample strictly inside the disk, away from its two feet. Squared distances: this scans all samples
+  // every few steps of every branch.
   bool inscribed(const X& x, const Local& l) const {
-    const double r = std::abs(x[2]);
+    const double inner = std::abs(x[2]) - 1e-6 * diagonal_, away = 1e-3 * diagonal_;
+    if (!(inner > 0)) return true;
     for (const Vec2& q : samples_)
-      if (norm(q - l.center) < r - 1e-6 * diagonal_ && norm(q - l.c1) > 1e-3 * diagonal_ && norm(q - l.c2) > 1e-3 * diagonal_)
+      if (dot(q - l.center, q - l.center) < inner * inner && dot(q - l.c1, q - l.c1) > away * away &&
+          dot(q - l.c2, q - l.c2) > away * away)
         return false;
     return true;
   }
@@ -106,11 +109,12 @@ class Tracer {
   // The start itself never counts: the medial axis is a tree, no curve returns to where it began.
   int arrival(const X& x, const Local& l, std::size_t start, double step, double foot_tolerance) const {
     int best = -1;
-    double best_distance = 3 * step;
+    double best_distance2 = 9 * step * step;
     for (std::size_t i = 0; i < points_.points.size(); ++i) {
       if (i == start) continue;
-      const double d = norm(l.center - Vec2{points_.points[i].center[0], points_.points[i].center[1]});
-      if (d >= best_distance) continue;
+      const Vec2 to = l.center - Vec2{points_.points[i].center[0], points_.points[i].center[1]};
+      const double d2 = dot(to, to);
+      if (d2 >= best_distance2) continue;
       bool feet_match = true;
       for (double u : {x[0], x[1]}) {
         double nearest = 1e300;
@@ -119,7 +123,7 @@ class Tracer {
       }
       if (feet_match) {
         best = static_cast<int>(i);
-        best_distance = d;
+        best_distance2 = d2;
       }
     }
     return best;
@@ -222,10 +226,13 @@ class Tracer {
       const Vec2 dc = t[0] * l0.a1 + t[2] * l0.n1;
       const double speed = std::max(norm(dc), 1e-12);
       // Never step past a transition point: short edges between close junctions must be resolved.
-      double nearest = 1e300;
+      double nearest2 = 1e300;
       for (std::size_t i = 0; i < points_.points.size(); ++i)
-        if (i != start)
-          nearest = std::min(nearest, norm(l0.center - Vec2{points_.points[i].center[0], points_.points[i].center[1]}));
+        if (i != start) {
+          const Vec2 to = l0.center - Vec2{points_.points[i].center[0], points_.points[i].center[1]};
+          nearest2 = std::min(nearest2, dot(to, to));
+        }
+      const double nearest = std::sqrt(nearest2);
       double alpha = std::min(h, std::max(0.3 * nearest, options_.min_step * diagonal_)) / speed;
       // Near an end point the center barely moves while the feet race apart: bound the feet's step too.
       alpha = std::min(alpha, 0.05 * min_span_ / std::max(std::abs(t[0]) + std::abs(t[1]), 1e-12));
