@@ -12,8 +12,10 @@ struct FastOptions {
   // Foot samples per span for the shrinking-ball seeding (each sample gets its maximal disk against all samples).
   // Raised to at least 4 * degree internally.
   int samples_per_span = 16;
-  // Bisection steps locating a partner jump (junction foot) between two samples before Newton.
-  int junction_bisections = 10;
+  // Bisection steps locating a partner jump (junction foot) between two samples before Newton. 20 narrow a sample
+  // spacing to 1e-6 of it: nearly circular curves have clusters of junctions whose feet lie 2e-5 of a span apart,
+  // two jumps that ten steps saw as one (one junction missing, the tree count broken).
+  int junction_bisections = 20;
   // Extra samples at foot ± h/2, h/4, ... (h = sample spacing) around every curvature maximum, this many levels.
   int end_refinement = 6;
   // A curve point closer to the center than radius - containment_tolerance * diagonal rejects a disk as
