@@ -72,6 +72,44 @@ TEST_CASE("fast results get a complete tree by tracing, with dense samples endin
   }
 }
 
+// Nearly circular slice curves of the bundled torus and sphere (fixtures/slice-curves/SOURCES.md), each of which
+// once left the fast tree incomplete; the checker compares against the exact points and the boundary walk.
+TEST_CASE("nearly circular slice curves: the fast path's traced tree is complete and the checker accepts it") {
+  int accounted = 0;
+  for (const char* name : {"torus-slice0-c0", "torus-slice1-c0", "torus-slice22-c1", "sphere-slice0-c0"}) {
+    INFO(name);
+    const LoadedCurve curve = load_curve_file(std::string(GSM_FIXTURES) + "/slice-curves/" + name + ".curve.json");
+    MedialResult exact = solve_exact(curve);
+    add_medial_edges(curve, exact);
+    const TourTopology walk = tour_topology(exact, curve.exact.period());
+    REQUIRE_MESSAGE(walk.valid, walk.reason);
+    MedialResult fast = solve_fast(curve.fast_view());
+    CHECK(fast.notes.empty());
+    const GraphReport graph = add_medial_edges(curve, fast);
+    CHECK_MESSAGE(graph.complete, (graph.notes.empty() ? "" : graph.notes.front()));
+    for (const auto& note : graph.notes) accounted += note.find("accounted for by the curve traced from") != std::string::npos;
+    CheckOptions options;
+    options.period = to_double(curve.exact.period());
+    const CheckReport report = check_candidate(exact, walk, fast, options);
+    CHECK_MESSAGE(report.agree, report_summary(report));
+  }
+  CHECK(accounted >= 1);  // a branch lost from its own point and traced from the other end is among them
+}
+
+TEST_CASE("a lost branch that no curve from its other end accounts for leaves the traced graph incomplete") {
+  // Without one of its end points, the branch of a junction towards it arrives nowhere.
+  const LoadedCurve curve = load_curve_file(std::string(GSM_FIXTURES) + "/slice-curves/torus-slice0-c0.curve.json");
+  MedialResult fast = solve_fast(curve.fast_view());
+  REQUIRE(add_medial_edges(curve, fast).complete);
+  const auto end = std::find_if(fast.points.begin(), fast.points.end(), [](const auto& p) { return p.type == PointType::end; });
+  fast.points.erase(end);
+  const GraphReport graph = add_medial_edges(curve, fast);
+  CHECK_FALSE(graph.complete);
+  CHECK(fast.edges.size() + 1 == fast.points.size());  // edges alone would not tell
+  REQUIRE_FALSE(graph.notes.empty());
+  CHECK(graph.notes.front().find("accounted for") == std::string::npos);
+}
+
 TEST_CASE("exact results: every boundary-walk edge is confirmed by tracing") {
   const LoadedCurve curve = fixture_curve("dumbbell-neck-source");
   MedialResult exact = solve_exact(curve);

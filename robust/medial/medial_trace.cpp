@@ -1,6 +1,7 @@
 #include "robust/medial/medial_trace.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -317,24 +318,26 @@ TraceReport trace_medial_edges(const FastCurve& curve, MedialResult& result, con
 
   TraceReport report;
   std::map<std::pair<std::size_t, std::size_t>, MedialEdge> edges;
+  std::map<std::pair<std::size_t, std::size_t>, std::array<bool, 2>> traced_from;  // by the lower / higher index
+  std::vector<int> arrived(result.points.size(), 0);
+  std::vector<std::vector<std::string>> lost(result.points.size());
   for (std::size_t i = 0; i < result.points.size(); ++i) {
     const auto starts = tracer.branches(i);
     // One branch per foot: 1 at an end point, 2 at a distance-critical point, 3 (or more) at a junction.
     const std::size_t expected = result.points[i].feet.size();
-    for (std::size_t missing = starts.size(); missing < expected; ++missing) {
-      ++report.branches;
-      report.lost.push_back("a branch of " + result.points[i].id + ": no bitangent disk found to leave it by");
-    }
+    for (std::size_t missing = starts.size(); missing < expected; ++missing)
+      lost[i].push_back("no bitangent disk found to leave it by");
+    report.branches += static_cast<int>(std::max(expected, starts.size()));
     for (const auto& branch : starts) {
-      ++report.branches;
       const auto outcome = tracer.run(i, branch);
       if (outcome.to < 0) {
-        report.lost.push_back("a branch of " + result.points[i].id + ": " + outcome.problem);
+        lost[i].push_back(outcome.problem);
         continue;
       }
-      ++report.arrived;
+      ++arrived[i];
       const std::size_t j = static_cast<std::size_t>(outcome.to);
       const auto key = std::make_pair(std::min(i, j), std::max(i, j));
+      traced_from[key][i == key.first ? 0 : 1] = true;
       if (edges.count(key)) continue;  // the same medial curve traced from its other end
       MedialEdge e{result.points[i].id, result.points[j].id, {}};
       for (auto s : outcome.samples) {
@@ -344,6 +347,29 @@ TraceReport trace_medial_edges(const FastCurve& curve, MedialResult& result, con
       }
       edges[key] = std::move(e);
     }
+  }
+  // A branch lost from its own point (near an end point of a nearly circular curve the bitangent locus is flat to
+  // rounding: no step off it converges) is accounted for by the medial curve traced into the point from its other
+  // end: when the point's edges traced from itself are as many as its arrived branches (no two reached the same
+  // point) and those traced only from the other end exactly as many as its lost branches.
+  std::vector<int> own(result.points.size(), 0), foreign(result.points.size(), 0);
+  std::vector<std::vector<std::string>> from_other(result.points.size());
+  for (const auto& [key, by] : traced_from)
+    for (int side = 0; side < 2; ++side) {
+      const std::size_t at = side == 0 ? key.first : key.second, other = side == 0 ? key.second : key.first;
+      if (by[side]) ++own[at];
+      else ++foreign[at], from_other[at].push_back(result.points[other].id);
+    }
+  for (std::size_t i = 0; i < result.points.size(); ++i) {
+    report.arrived += arrived[i];
+    const bool covered = !lost[i].empty() && own[i] == arrived[i] && foreign[i] == static_cast<int>(lost[i].size());
+    std::string by;
+    if (covered) {
+      report.covered += static_cast<int>(lost[i].size());
+      for (const auto& id : from_other[i]) by += (by.empty() ? " (accounted for by the curve traced from " : ", ") + id;
+      by += ")";
+    }
+    for (const auto& why : lost[i]) report.lost.push_back("a branch of " + result.points[i].id + ": " + why + by);
   }
   result.edges.clear();
   for (auto& [key, e] : edges) result.edges.push_back(std::move(e));

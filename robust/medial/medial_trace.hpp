@@ -20,8 +20,9 @@ struct TraceOptions {
 struct TraceReport {
   int branches = 0;              // branches started (1 per end point foot, 2 per distance-critical point, 3 per junction)
   int arrived = 0;               // of them, those that reached another transition point
-  std::vector<std::string> lost;  // one line per branch that did not
-  bool complete() const { return arrived == branches; }
+  int covered = 0;                // of the others, those whose medial curve was traced from its other end instead
+  std::vector<std::string> lost;  // one line per branch that did not arrive
+  bool complete() const { return arrived + covered == branches; }
 };
 
 // Replaces result.edges by the traced medial curves; samples [x, y, r, u1, u2] with feet in the input's
