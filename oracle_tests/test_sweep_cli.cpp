@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "oracle_tests/cli_run.hpp"
+#include "robust/sweep/gsm_output.hpp"
 
 namespace {
 
@@ -231,4 +232,46 @@ TEST_CASE("gsm run --max-refine inserts a level between unresolved slice pairs, 
     // Nothing was refined: every pair left unresolved is a split or a merge, which a level in between only moves.
     for (const auto& u : j["unresolved"]) CHECK((u["below"].size() != 1 || u["above"].size() != 1));
   }
+}
+
+namespace {
+// A zigzag strip of `faces` triangles, the first half in sheet 0, the rest in sheet 1, inside a tetrahedron.
+gsm::sweep::GsmResult strip(std::size_t faces) {
+  gsm::sweep::GsmResult g;
+  g.surface.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  g.surface.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  for (std::size_t k = 0; k < faces + 2; ++k) {
+    gsm::sweep::GsmVertex v;
+    v.point = {0.1 + 0.5 * static_cast<double>(k) / static_cast<double>(faces), 0.1 + 0.05 * static_cast<double>(k % 2), 0.2};
+    g.vertices.push_back(v);
+  }
+  for (std::size_t k = 0; k < faces; ++k)
+    g.faces.push_back({{static_cast<int>(k), static_cast<int>(k + 1), static_cast<int>(k + 2)}, k < faces / 2 ? 0 : 1});
+  g.sheets.resize(2);
+  return g;
+}
+
+// Triangles drawn: one per <polygon>, one per subpath ("M") of every <path>; and the number of shapes.
+std::pair<std::size_t, std::size_t> drawn(const std::string& svg) {
+  std::size_t triangles = 0, shapes = 0;
+  for (std::size_t at = svg.find('<'); at != std::string::npos; at = svg.find('<', at + 1)) {
+    if (svg.compare(at, 9, "<polygon ") == 0) ++triangles, ++shapes;
+    if (svg.compare(at, 9, "<path d=\"") != 0) continue;
+    ++shapes;
+    const std::size_t end = svg.find('"', at + 9);
+    triangles += static_cast<std::size_t>(std::count(svg.begin() + static_cast<long>(at), svg.begin() + static_cast<long>(end), 'M'));
+  }
+  return {triangles, shapes};
+}
+}  // namespace
+
+TEST_CASE("gsm.svg draws every face: one polygon each up to max_picture_faces, beyond that as many in fewer shapes") {
+  using gsm::sweep::max_picture_faces;
+  const auto [small_triangles, small_shapes] = drawn(gsm::sweep::gsm_svg(strip(1000)));
+  CHECK(small_triangles == 1000 + 4);  // the surface's 4 triangles too
+  CHECK(small_shapes == 1000 + 4);
+  const std::size_t faces = 3 * max_picture_faces + 7;
+  const auto [triangles, shapes] = drawn(gsm::sweep::gsm_svg(strip(faces)));
+  CHECK(triangles == faces + 4);
+  CHECK(shapes <= max_picture_faces + 2 + 4);  // a run ends at a sheet change too
 }

@@ -247,17 +247,42 @@ std::string gsm_svg(const GsmResult& gsm) {
     const auto& t = S.triangles[k];
     polygon(S.points[t[0]], S.points[t[1]], S.points[t[2]], "fill=\"#7a7a7a\" fill-opacity=\"0.035\"");
   }
-  for (const auto& f : gsm.faces) {
-    const P &a = gsm.vertices[f.vertices[0]].point, &b = gsm.vertices[f.vertices[1]].point, &c = gsm.vertices[f.vertices[2]].point;
-    const P n = cross(P{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, P{c[0] - a[0], c[1] - a[1], c[2] - a[2]});
-    const double len = std::hypot(n[0], n[1], n[2]);
-    const double shade = 0.45 + 0.55 * (len > 0 ? std::fabs(dot(n, view)) / len : 0);
-    const auto col = sheet_colour(f.sheet);
-    std::ostringstream style;
-    style << "fill=\"rgb(" << static_cast<int>(col[0] * shade) << ',' << static_cast<int>(col[1] * shade) << ','
-          << static_cast<int>(col[2] * shade) << ")\" stroke=\"rgb(" << static_cast<int>(col[0] * shade) << ','
-          << static_cast<int>(col[1] * shade) << ',' << static_cast<int>(col[2] * shade) << ")\" stroke-width=\"0.3\"";
-    polygon(a, b, c, style.str());
+  // At most max_picture_faces elements for the sheets: runs of consecutive faces of one sheet (neighbours in their
+  // strip) become one path, shaded by their area-weighted mean and sorted by their mean depth. rsvg-convert's time
+  // grows faster than the element count (armadillo's 352k faces: 53 s; a ninth of them: 2 s).
+  const std::size_t group = std::max<std::size_t>(1, (gsm.faces.size() + max_picture_faces - 1) / max_picture_faces);
+  for (std::size_t first = 0; first < gsm.faces.size();) {
+    const int sheet = gsm.faces[first].sheet;
+    std::size_t end = first + 1;
+    while (end < gsm.faces.size() && end - first < group && gsm.faces[end].sheet == sheet) ++end;
+    double lit = 0, area = 0, depth = 0;
+    std::ostringstream path;
+    path << std::fixed << std::setprecision(1);
+    for (std::size_t k = first; k < end; ++k) {
+      const auto& f = gsm.faces[k];
+      const P &a = gsm.vertices[f.vertices[0]].point, &b = gsm.vertices[f.vertices[1]].point, &c = gsm.vertices[f.vertices[2]].point;
+      const P n = cross(P{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, P{c[0] - a[0], c[1] - a[1], c[2] - a[2]});
+      const double len = std::hypot(n[0], n[1], n[2]);
+      lit += std::fabs(dot(n, view)), area += len;
+      const auto A = screen(a);
+      auto B = screen(b), C = screen(c);
+      depth += -(A[2] + B[2] + C[2]) / 3;
+      // One winding for every triangle of a path: under the nonzero rule overlapping opposite ones would cancel.
+      if (end - first > 1 && (B[0] - A[0]) * (C[1] - A[1]) - (B[1] - A[1]) * (C[0] - A[0]) < 0) std::swap(B, C);
+      if (end - first == 1)
+        path << "<polygon points=\"" << A[0] << ',' << A[1] << ' ' << B[0] << ',' << B[1] << ' ' << C[0] << ',' << C[1] << '"';
+      else
+        path << (k == first ? "<path d=\"" : " ") << 'M' << A[0] << ',' << A[1] << 'L' << B[0] << ',' << B[1] << 'L' << C[0]
+             << ',' << C[1] << 'Z';
+    }
+    if (end - first > 1) path << '"';
+    const double shade = 0.45 + 0.55 * (area > 0 ? lit / area : 0);
+    const auto col = sheet_colour(sheet);
+    const int r = static_cast<int>(col[0] * shade), g = static_cast<int>(col[1] * shade), b = static_cast<int>(col[2] * shade);
+    path << " fill=\"rgb(" << r << ',' << g << ',' << b << ")\" stroke=\"rgb(" << r << ',' << g << ',' << b
+         << ")\" stroke-width=\"0.3\"/>\n";
+    items.push_back({depth / static_cast<double>(end - first), path.str()});
+    first = end;
   }
   for (const auto& curve : gsm.curves)
     for (const auto& e : curve.segments) {
