@@ -1,5 +1,6 @@
 // gsm sweep SLICES_DIR -o DIR, and gsm run MESH (--min ... --max ... | --auto) [slicing options] -o DIR (slices into
 // DIR/slices, then the sweep): the Generalized Swept Mid-structure (docs/gsm.md).
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <iomanip>
@@ -55,12 +56,20 @@ gsm::sweep::SweepOptions with_exact_solver(gsm::sweep::SweepOptions options) {
 
 int write_and_report(const gsm::sweep::GsmResult& gsm, const std::string& output, const gsm::sweep::SweepOptions& options,
                      bool timings) {
+  // Writing and the picture are timed here: gsm.json, written first, holds the sweep's own stages only.
+  const auto clock = std::chrono::steady_clock::now();
+  auto since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
   gsm::sweep::write_gsm(output, gsm);
+  const double write_seconds = since(clock);
+  const auto picture_clock = std::chrono::steady_clock::now();
   // gsm.png from gsm.svg by rsvg-convert (librsvg2-bin, in scripts/setup), as gsm render's pictures; without it the
   // SVG is still there and the run says so.
   const std::string svg = (fs::path(output) / "gsm.svg").string(), png = (fs::path(output) / "gsm.png").string();
   const std::string convert = "rsvg-convert -o '" + png + "' '" + svg + "' 2>/dev/null";
   const bool picture = output.find('\'') == std::string::npos && std::system(convert.c_str()) == 0;
+  const double picture_seconds = since(picture_clock);
   std::size_t gaps = 0;
   for (const auto& s : gsm.slices)
     for (const auto& c : s.components) gaps += c.status != "sheet" && c.status != "curve";
@@ -88,8 +97,10 @@ int write_and_report(const gsm::sweep::GsmResult& gsm, const std::string& output
     }
     std::cout << "exact path: " << points << " degenerate points in " << slices << " slices\n";
   }
-  if (timings)
+  if (timings) {
     for (const auto& [stage, seconds] : gsm.timings) std::cout << "timing " << stage << " " << seconds << "\n";
+    std::cout << "timing write_gsm " << write_seconds << "\ntiming picture " << picture_seconds << "\n";
+  }
   return 0;
 }
 
