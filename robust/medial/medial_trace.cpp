@@ -30,6 +30,16 @@ class Tracer {
     for (std::size_t k = 0; k + 1 < ccw.knots.size(); ++k) min_span_ = std::min(min_span_, ccw.knots[k + 1] - ccw.knots[k]);
     const int n = static_cast<int>(ccw.span_count()) * 48;
     for (int k = 0; k < n; ++k) samples_.push_back(eval_.jet(eval_.t0() + eval_.period() * k / n).p);
+    for (std::size_t begin = 0; begin < samples_.size(); begin += 48) {
+      Chunk c{{}, 0, begin, std::min(begin + 48, samples_.size())};
+      Vec2 lo = samples_[begin], hi = lo;
+      for (std::size_t k = begin; k < c.end; ++k)
+        for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], samples_[k][a]), hi[a] = std::max(hi[a], samples_[k][a]);
+      c.centre = 0.5 * (lo + hi);
+      for (std::size_t k = begin; k < c.end; ++k) c.radius = std::max(c.radius, norm(samples_[k] - c.centre));
+      c.radius = c.radius * (1 + 1e-9) + 1e-12 * diagonal_;  // far above the rounding of the distances it bounds
+      chunks_.push_back(c);
+    }
   }
 
   Local local(const X& x) const {
@@ -98,10 +108,17 @@ class Tracer {
   bool inscribed(const X& x, const Local& l) const {
     const double inner = std::abs(x[2]) - 1e-6 * diagonal_, away = 1e-3 * diagonal_;
     if (!(inner > 0)) return true;
-    for (const Vec2& q : samples_)
-      if (dot(q - l.center, q - l.center) < inner * inner && dot(q - l.c1, q - l.c1) > away * away &&
-          dot(q - l.c2, q - l.c2) > away * away)
-        return false;
+    for (const Chunk& c : chunks_) {
+      // A chunk whose bounding circle lies outside the disk shrunk by the tolerance holds no sample inside it.
+      const Vec2 to = c.centre - l.center;
+      if (dot(to, to) > (inner + c.radius) * (inner + c.radius)) continue;
+      for (std::size_t k = c.begin; k < c.end; ++k) {
+        const Vec2& q = samples_[k];
+        if (dot(q - l.center, q - l.center) < inner * inner && dot(q - l.c1, q - l.c1) > away * away &&
+            dot(q - l.c2, q - l.c2) > away * away)
+          return false;
+      }
+    }
     return true;
   }
 
@@ -302,6 +319,13 @@ class Tracer {
   TraceOptions options_;
   std::vector<std::vector<double>> feet_;  // per point, its feet in the ccw curve's parameter
   std::vector<Vec2> samples_;
+  // Runs of 48 consecutive samples (one span's) with a circle around each, so the disk test skips whole runs.
+  struct Chunk {
+    Vec2 centre;
+    double radius;
+    std::size_t begin, end;
+  };
+  std::vector<Chunk> chunks_;
   double min_span_ = 1e300;
 };
 
