@@ -1,6 +1,7 @@
 #include "robust/medial/medial_trace.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -29,6 +30,16 @@ class Tracer {
     for (std::size_t k = 0; k + 1 < ccw.knots.size(); ++k) min_span_ = std::min(min_span_, ccw.knots[k + 1] - ccw.knots[k]);
     const int n = static_cast<int>(ccw.span_count()) * 48;
     for (int k = 0; k < n; ++k) samples_.push_back(eval_.jet(eval_.t0() + eval_.period() * k / n).p);
+    for (std::size_t begin = 0; begin < samples_.size(); begin += 48) {
+      Chunk c{{}, 0, begin, std::min(begin + 48, samples_.size())};
+      Vec2 lo = samples_[begin], hi = lo;
+      for (std::size_t k = begin; k < c.end; ++k)
+        for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], samples_[k][a]), hi[a] = std::max(hi[a], samples_[k][a]);
+      c.centre = 0.5 * (lo + hi);
+      for (std::size_t k = begin; k < c.end; ++k) c.radius = std::max(c.radius, norm(samples_[k] - c.centre));
+      c.radius = c.radius * (1 + 1e-9) + 1e-12 * diagonal_;  // far above the rounding of the distances it bounds
+      chunks_.push_back(c);
+    }
   }
 
   Local local(const X& x) const {
@@ -92,12 +103,22 @@ class Tracer {
     return std::min(d, eval_.period() - d);
   }
 
-  // No boundary sample strictly inside the disk, away from its two feet.
+  // No boundary sample strictly inside the disk, away from its two feet. Squared distances: this scans all samples
+  // every few steps of every branch.
   bool inscribed(const X& x, const Local& l) const {
-    const double r = std::abs(x[2]);
-    for (const Vec2& q : samples_)
-      if (norm(q - l.center) < r - 1e-6 * diagonal_ && norm(q - l.c1) > 1e-3 * diagonal_ && norm(q - l.c2) > 1e-3 * diagonal_)
-        return false;
+    const double inner = std::abs(x[2]) - 1e-6 * diagonal_, away = 1e-3 * diagonal_;
+    if (!(inner > 0)) return true;
+    for (const Chunk& c : chunks_) {
+      // A chunk whose bounding circle lies outside the disk shrunk by the tolerance holds no sample inside it.
+      const Vec2 to = c.centre - l.center;
+      if (dot(to, to) > (inner + c.radius) * (inner + c.radius)) continue;
+      for (std::size_t k = c.begin; k < c.end; ++k) {
+        const Vec2& q = samples_[k];
+        if (dot(q - l.center, q - l.center) < inner * inner && dot(q - l.c1, q - l.c1) > away * away &&
+            dot(q - l.c2, q - l.c2) > away * away)
+          return false;
+      }
+    }
     return true;
   }
 
@@ -106,11 +127,12 @@ class Tracer {
   // The start itself never counts: the medial axis is a tree, no curve returns to where it began.
   int arrival(const X& x, const Local& l, std::size_t start, double step, double foot_tolerance) const {
     int best = -1;
-    double best_distance = 3 * step;
+    double best_distance2 = 9 * step * step;
     for (std::size_t i = 0; i < points_.points.size(); ++i) {
       if (i == start) continue;
-      const double d = norm(l.center - Vec2{points_.points[i].center[0], points_.points[i].center[1]});
-      if (d >= best_distance) continue;
+      const Vec2 to = l.center - Vec2{points_.points[i].center[0], points_.points[i].center[1]};
+      const double d2 = dot(to, to);
+      if (d2 >= best_distance2) continue;
       bool feet_match = true;
       for (double u : {x[0], x[1]}) {
         double nearest = 1e300;
@@ -119,7 +141,7 @@ class Tracer {
       }
       if (feet_match) {
         best = static_cast<int>(i);
-        best_distance = d;
+        best_distance2 = d2;
       }
     }
     return best;
@@ -131,6 +153,32 @@ class Tracer {
     X x, t;
   };
 
+  // The bitangent disk with one foot held at f - delta (held = 0) or f + delta (held = 1), the other foot and r
+  // solved for by Newton from the mirror image. At a knot the curvature has a corner, so the partner can lie much
+  // farther from f than delta on the flatter side, where Newton from the mirror image runs off to an unrelated
+  // bitangent disk far away; holding the foot on the flatter side instead puts the partner within delta. So the
+  // solved foot must stay on its own side within 4 delta of f, and r within half the osculating radius of it.
+  std::optional<X> step_off(double f, double delta, int held, double r0) const {
+    X x{f - delta, f + delta, r0};
+    const int free = 1 - held;
+    const double lo = free == 1 ? f : f - 4 * delta, hi = free == 1 ? f + 4 * delta : f;
+    for (int it = 0; it < 30; ++it) {
+      const Local l = local(x);
+      const Vec2 a_free = free == 1 ? l.a2 : l.a1;
+      const double det = cross(a_free, l.a3);
+      if (!(std::abs(det) > 1e-300)) return std::nullopt;
+      // a_free du + a3 dr = -F, by Cramer's rule.
+      const double du = cross(-1.0 * l.f, l.a3) / det, dr = cross(a_free, -1.0 * l.f) / det;
+      x[free] += du;
+      x[2] += dr;
+      if (!(x[free] > lo && x[free] < hi) || !(std::abs(x[2] - r0) < 0.5 * r0)) return std::nullopt;
+      // Relative to the chord: near the end point F itself is tiny before Newton has done anything.
+      const Local now = local(x);
+      if (norm(now.f) < 1e-11 * norm(now.c1 - now.c2) && std::abs(dr) < 1e-12 * diagonal_) return x;
+    }
+    return std::nullopt;
+  }
+
   // Initial states of the branches leaving point i.
   std::vector<Branch> branches(std::size_t i) const {
     const auto us = point_feet(i);
@@ -140,30 +188,14 @@ class Tracer {
     if (us.size() == 1) {
       // End point: step off the osculating disk to a bitangent with feet either side of the foot.
       const double f = us[0];
-      for (double delta = 1e-3 * min_span_; delta > 1e-9 * min_span_; delta /= 4) {
-        X x{f - delta, f + delta, p.radius};
-        // Solve for (u2, r) with u1 fixed: Newton on the 2x2 system.
-        bool ok = false;
-        for (int it = 0; it < 30; ++it) {
-          const Local l = local(x);
-          const double det = cross(l.a2, l.a3);
-          if (!(std::abs(det) > 1e-300)) break;
-          // a2 du2 + a3 dr = -f, by Cramer's rule.
-          x[1] += cross(-1.0 * l.f, l.a3) / det;
-          x[2] += cross(l.a2, -1.0 * l.f) / det;
-          const Local now = local(x);
-          // Relative to the chord: near the end point F itself is tiny before Newton has done anything.
-          if (norm(now.f) < 1e-11 * norm(now.c1 - now.c2) && std::abs(cross(l.a2, -1.0 * l.f) / det) < 1e-12 * diagonal_) {
-            ok = true;
-            break;
+      for (double delta = 1e-3 * min_span_; delta > 1e-9 * min_span_; delta /= 4)
+        for (int held = 0; held < 2; ++held)
+          if (const auto x = step_off(f, delta, held, p.radius)) {
+            X t = tangent(local(*x));
+            if (t[1] - t[0] < 0) t = {-t[0], -t[1], -t[2]};
+            out.push_back({*x, t});
+            return out;
           }
-        }
-        if (!ok || !(x[1] > f) || !(x[2] > 0)) continue;
-        X t = tangent(local(x));
-        if (t[1] - t[0] < 0) t = {-t[0], -t[1], -t[2]};
-        out.push_back({x, t});
-        break;
-      }
       return out;
     }
     // Distance-critical point or junction: one branch per pair of cyclically consecutive feet (both ways for 2 feet).
@@ -212,10 +244,13 @@ class Tracer {
       const Vec2 dc = t[0] * l0.a1 + t[2] * l0.n1;
       const double speed = std::max(norm(dc), 1e-12);
       // Never step past a transition point: short edges between close junctions must be resolved.
-      double nearest = 1e300;
+      double nearest2 = 1e300;
       for (std::size_t i = 0; i < points_.points.size(); ++i)
-        if (i != start)
-          nearest = std::min(nearest, norm(l0.center - Vec2{points_.points[i].center[0], points_.points[i].center[1]}));
+        if (i != start) {
+          const Vec2 to = l0.center - Vec2{points_.points[i].center[0], points_.points[i].center[1]};
+          nearest2 = std::min(nearest2, dot(to, to));
+        }
+      const double nearest = std::sqrt(nearest2);
       double alpha = std::min(h, std::max(0.3 * nearest, options_.min_step * diagonal_)) / speed;
       // Near an end point the center barely moves while the feet race apart: bound the feet's step too.
       alpha = std::min(alpha, 0.05 * min_span_ / std::max(std::abs(t[0]) + std::abs(t[1]), 1e-12));
@@ -284,6 +319,13 @@ class Tracer {
   TraceOptions options_;
   std::vector<std::vector<double>> feet_;  // per point, its feet in the ccw curve's parameter
   std::vector<Vec2> samples_;
+  // Runs of 48 consecutive samples (one span's) with a circle around each, so the disk test skips whole runs.
+  struct Chunk {
+    Vec2 centre;
+    double radius;
+    std::size_t begin, end;
+  };
+  std::vector<Chunk> chunks_;
   double min_span_ = 1e300;
 };
 
@@ -300,24 +342,26 @@ TraceReport trace_medial_edges(const FastCurve& curve, MedialResult& result, con
 
   TraceReport report;
   std::map<std::pair<std::size_t, std::size_t>, MedialEdge> edges;
+  std::map<std::pair<std::size_t, std::size_t>, std::array<bool, 2>> traced_from;  // by the lower / higher index
+  std::vector<int> arrived(result.points.size(), 0);
+  std::vector<std::vector<std::string>> lost(result.points.size());
   for (std::size_t i = 0; i < result.points.size(); ++i) {
     const auto starts = tracer.branches(i);
     // One branch per foot: 1 at an end point, 2 at a distance-critical point, 3 (or more) at a junction.
     const std::size_t expected = result.points[i].feet.size();
-    for (std::size_t missing = starts.size(); missing < expected; ++missing) {
-      ++report.branches;
-      report.lost.push_back("a branch of " + result.points[i].id + ": no bitangent disk found to leave it by");
-    }
+    for (std::size_t missing = starts.size(); missing < expected; ++missing)
+      lost[i].push_back("no bitangent disk found to leave it by");
+    report.branches += static_cast<int>(std::max(expected, starts.size()));
     for (const auto& branch : starts) {
-      ++report.branches;
       const auto outcome = tracer.run(i, branch);
       if (outcome.to < 0) {
-        report.lost.push_back("a branch of " + result.points[i].id + ": " + outcome.problem);
+        lost[i].push_back(outcome.problem);
         continue;
       }
-      ++report.arrived;
+      ++arrived[i];
       const std::size_t j = static_cast<std::size_t>(outcome.to);
       const auto key = std::make_pair(std::min(i, j), std::max(i, j));
+      traced_from[key][i == key.first ? 0 : 1] = true;
       if (edges.count(key)) continue;  // the same medial curve traced from its other end
       MedialEdge e{result.points[i].id, result.points[j].id, {}};
       for (auto s : outcome.samples) {
@@ -327,6 +371,29 @@ TraceReport trace_medial_edges(const FastCurve& curve, MedialResult& result, con
       }
       edges[key] = std::move(e);
     }
+  }
+  // A branch lost from its own point (near an end point of a nearly circular curve the bitangent locus is flat to
+  // rounding: no step off it converges) is accounted for by the medial curve traced into the point from its other
+  // end: when the point's edges traced from itself are as many as its arrived branches (no two reached the same
+  // point) and those traced only from the other end exactly as many as its lost branches.
+  std::vector<int> own(result.points.size(), 0), foreign(result.points.size(), 0);
+  std::vector<std::vector<std::string>> from_other(result.points.size());
+  for (const auto& [key, by] : traced_from)
+    for (int side = 0; side < 2; ++side) {
+      const std::size_t at = side == 0 ? key.first : key.second, other = side == 0 ? key.second : key.first;
+      if (by[side]) ++own[at];
+      else ++foreign[at], from_other[at].push_back(result.points[other].id);
+    }
+  for (std::size_t i = 0; i < result.points.size(); ++i) {
+    report.arrived += arrived[i];
+    const bool covered = !lost[i].empty() && own[i] == arrived[i] && foreign[i] == static_cast<int>(lost[i].size());
+    std::string by;
+    if (covered) {
+      report.covered += static_cast<int>(lost[i].size());
+      for (const auto& id : from_other[i]) by += (by.empty() ? " (accounted for by the curve traced from " : ", ") + id;
+      by += ")";
+    }
+    for (const auto& why : lost[i]) report.lost.push_back("a branch of " + result.points[i].id + ": " + why + by);
   }
   result.edges.clear();
   for (auto& [key, e] : edges) result.edges.push_back(std::move(e));
