@@ -102,7 +102,8 @@ TEST_CASE("gsm sweep names the manifest field that is wrong") {
 
 TEST_CASE("levels placed at critical values are simplified at the whole regular gap they lie in") {
   // Slice 2 marked as placed below a critical value: slices 1 and 2 form one run from the regular level 1 to the
-  // next regular level 3, and both are simplified at ε1 + ε2; every other level at its own ε.
+  // next regular level 3, and both are simplified at ε1 + ε2; every other level at its own ε, but the last, whose
+  // gap ends at the top of the free range, at least at the gap below it.
   const fs::path d = broken_manifest("placed-critical", [](nlohmann::json& j) { j["slices"][2]["placed"] = "below_critical"; });
   const nlohmann::json manifest = nlohmann::json::parse(slurp(d / "manifest.json"));
   const fs::path out = scratch("out-placed-critical");
@@ -115,7 +116,10 @@ TEST_CASE("levels placed at critical values are simplified at the whole regular 
   for (const auto& s : gsm["slices"]) {
     const int i = s["index"];
     const double own = slices[i]["epsilon"];
-    const double expected = i == 1 || i == 2 ? double(slices[1]["epsilon"]) + double(slices[2]["epsilon"]) : own;
+    const std::size_t last = slices.size() - 1;
+    const double expected = i == 1 || i == 2                       ? double(slices[1]["epsilon"]) + double(slices[2]["epsilon"])
+                            : static_cast<std::size_t>(i) == last ? std::max(own, double(slices[last - 1]["epsilon"]))
+                                                                   : own;
     for (const auto& c : s["components"]) {
       CAPTURE(i);
       CHECK(double(c["epsilon"]) == doctest::Approx(expected).epsilon(1e-12));

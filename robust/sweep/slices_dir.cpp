@@ -245,6 +245,8 @@ Manifest read_manifest(const std::string& directory) {
   }
   std::vector<double> gap(std::max<std::size_t>(regular_seen, 1), 0.0);
   for (std::size_t k = 0; k < m.slices.size(); ++k) gap[run[k]] += m.slices[k].epsilon;
+  // The last run ends at the top of the free range, not at a regular level: a remainder, not the spacing.
+  if (gap.size() > 1) gap.back() = std::max(gap.back(), gap[gap.size() - 2]);
   for (std::size_t k = 0; k < m.slices.size(); ++k) m.slices[k].simplify_epsilon = gap[run[k]];
   // Links must name components of the neighbouring slices, both ways.
   auto find = [&](std::size_t slice, int id) -> const ComponentEntry* {

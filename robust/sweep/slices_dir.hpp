@@ -26,7 +26,8 @@ struct SliceEntry {
   double epsilon = 0;  // longest gradient-flow path to the next level
   std::string placed;  // regular, below_critical, above_critical or refined
   // The mid-structure's threshold: the regular gap the level lies in (the sum of ε from its regular level up to the
-  // next one), so that levels added at critical values or by refinement do not shrink the scale of the structure.
+  // next one; the last run, which ends at the top of the free range, at least the gap of the run below), so that
+  // levels added at critical values or by refinement do not shrink the scale of the structure.
   double simplify_epsilon = 0;
   std::vector<ComponentEntry> components;
 };
