@@ -152,7 +152,7 @@ const std::vector<std::array<Mp, 2>>& SolverContext::mp_samples(mpfr_prec_t prec
 namespace {
 // The k samples nearest to (x, y), smallest (distance, index) first in the sense of a set: the same set a scan of all
 // samples in index order keeps (a later sample replaces one only when strictly nearer), with the distance computed
-// by the same expression, so the grid changes no answer.
+// by the same expression, so the tree changes no answer.
 struct NearestK {
   static constexpr int max_k = 8;
   int k, size = 0;

@@ -878,17 +878,15 @@ PairPass bitangent_pairs(SolverContext& ctx) {
   if (ctx.cell_rcap.empty()) compute_cell_caps(ctx);
   pp.admit.assign(static_cast<std::size_t>(n * n), 0);
   pp.live.assign(static_cast<std::size_t>(n * n), {});
-  struct Item {
-    int c1, c2, depth;  // cell indices at this depth
-  };
-  std::vector<Item> stack;
-  std::vector<char> live;
   for (int a = 0; a < n; ++a)
     for (int b = a; b < n; ++b) {
       ++ctx.stats.pairs_total;
-      live.assign(static_cast<std::size_t>(cells * cells), 0);
+      std::vector<char> live(static_cast<std::size_t>(cells * cells), 0);
       bool ok = false;
-      stack.assign(1, {0, 0, 0});
+      struct Item {
+        int c1, c2, depth;  // cell indices at this depth
+      };
+      std::vector<Item> stack{{0, 0, 0}};
       while (!stack.empty()) {
         const Item it = stack.back();
         stack.pop_back();
@@ -913,7 +911,7 @@ PairPass bitangent_pairs(SolverContext& ctx) {
         ++ctx.stats.pairs_admitted;
         pp.admit[static_cast<std::size_t>(a * n + b)] = pp.admit[static_cast<std::size_t>(b * n + a)] = 1;
         pp.admitted.push_back({a, b});
-        pp.live[static_cast<std::size_t>(a * n + b)] = live;
+        pp.live[static_cast<std::size_t>(a * n + b)] = std::move(live);
       }
     }
   return pp;

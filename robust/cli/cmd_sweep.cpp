@@ -118,7 +118,6 @@ struct SweepArgs {
   std::string slices_dir, output;
   bool force = false, timings = false;
   int max_refine = 0;
-  std::string leaf_measure = "erosion";
   gsm::sweep::SweepOptions options;
 };
 
@@ -130,10 +129,10 @@ void add_sweep_options(CLI::App& sub, SweepArgs& a) {
   sub.add_flag("--exact", a.options.exact,
                "every slice's transition points from the exact path; its degenerate points are listed in gsm.json "
                "(degenerate_points) with the gsm explain command that shows why");
-  sub.add_option("--leaf-measure", a.leaf_measure,
-                 "leaf edges of the mid-structures measured by erosion thickness (default) or length (the paper's rule)")
-      ->check(CLI::IsMember({"erosion", "length"}))
-      ->each([&a](const std::string& v) { a.options.leaf_measure = gsm::leaf_measure_from_string(v); });
+  sub.add_option_function<std::string>(
+         "--leaf-measure", [&a](const std::string& v) { a.options.leaf_measure = gsm::leaf_measure_from_string(v); },
+         "leaf edges of the mid-structures measured by erosion thickness (default) or length (the paper's rule)")
+      ->check(CLI::IsMember({"erosion", "length"}));
   sub.add_flag("--timings", a.timings, "print per-stage times (seconds) as 'timing STAGE S' lines");
 }
 

@@ -1098,8 +1098,9 @@ class BandMatcher {
               fanned = true;
             }
         }
+        const char* kind = ca.single() ? "curve_to_sheet" : "sheet_to_curve";
         if (fanned) {
-          transitions.push_back({ca.single() ? "curve_to_sheet" : "sheet_to_curve", slice, {ca.id}, {cb.id}, ""});
+          transitions.push_back({kind, slice, {ca.id}, {cb.id}, ""});
           continue;
         }
         // Every edge of the sheet side is swept from the other branch of a split or merge: the curve joins the sheet
@@ -1110,8 +1111,8 @@ class BandMatcher {
         for (std::size_t v = 1; v < sheet.vertices.size(); ++v)
           if (distance(sheet.vertices[v].point, from) < distance(sheet.vertices[nearest].point, from)) nearest = v;
         segments.push_back({curve.vertex_offset + curve.nodes[0].vertex, sheet.vertex_offset + static_cast<int>(nearest)});
-        transitions.push_back({ca.single() ? "curve_to_sheet" : "sheet_to_curve", slice, {ca.id}, {cb.id},
-                               "at a split or merge: the curve joins the other branch's structure at its nearest point"});
+        transitions.push_back(
+            {kind, slice, {ca.id}, {cb.id}, "at a split or merge: the curve joins the other branch's structure at its nearest point"});
       }
   }
 
