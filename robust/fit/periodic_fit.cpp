@@ -151,6 +151,8 @@ class SegmentGrid {
   // Exact when the distance is <= cutoff; otherwise some value > cutoff.
   double distance(const Vec2& p, double cutoff) const {
     const int px = cx(p[0]), py = cy(p[1]);
+    const double fx = p[0] - lo_[0] - px * cell_, fy = p[1] - lo_[1] - py * cell_;
+    const double border = std::max(0.0, std::min({fx, cell_ - fx, fy, cell_ - fy}));
     double best2 = INFINITY;
     for (int r = 0; r <= std::max(nx_, ny_); ++r) {
       for (int y = std::max(0, py - r); y <= std::min(ny_ - 1, py + r); ++y) {
@@ -164,8 +166,9 @@ class SegmentGrid {
           }
         }
       }
-      // Every cell outside the rings visited so far is at least r cells away from p's cell.
-      const double reach = r * cell_;
+      // Every cell outside the rings visited so far is at least r cells, plus p's distance to its own cell's border,
+      // away from p; a segment not yet measured lies wholly in such cells.
+      const double reach = r * cell_ + border;
       if (best2 <= reach * reach || reach > cutoff) break;
     }
     return std::sqrt(best2);
@@ -209,6 +212,11 @@ double directed_distance(const std::vector<Vec2>& from_dense, const std::vector<
                          double cutoff) {
   const SegmentGrid grid(closed_segments(to), lo, hi);
   double worst = 0;
+  // A rejected fit is usually off by far more than the cutoff somewhere: a first pass over every 16th sample finds
+  // that place at a sixteenth of the cost. The maximum over all samples is the same either way.
+  if (std::isfinite(cutoff))
+    for (std::size_t i = 0; i < from_dense.size(); i += 16)
+      if ((worst = std::max(worst, grid.distance(from_dense[i], cutoff))) > cutoff) return worst;
   for (const auto& q : from_dense) {
     worst = std::max(worst, grid.distance(q, cutoff));
     if (worst > cutoff) break;
@@ -216,24 +224,26 @@ double directed_distance(const std::vector<Vec2>& from_dense, const std::vector<
   return worst;
 }
 
-// Uniform-parameter samples of the curve with chords <= spacing (and at least 16 per span).
+// Uniform-parameter samples of the curve with chords <= spacing (and at least 16 per span): at most two
+// refinements of the sample count, each measured on the samples it replaces.
 std::vector<Vec2> curve_polygon(const BSplineCurve<double>& curve, double spacing) {
   const int n = static_cast<int>(curve.control_points.size());
   const CurveEvaluator eval(curve);
   int per_span = 16;
-  for (int round = 0; round < 2; ++round) {
+  std::vector<Vec2> samples;
+  for (int round = 0;; ++round) {
+    samples.resize(std::size_t(per_span) * n);
+    for (std::size_t i = 0; i < samples.size(); ++i) samples[i] = eval.point(double(i) / per_span);
+    if (round == 2) break;
+    const Vec2 end = eval.point(double(samples.size()) / per_span);
     double longest = 0;
-    Vec2 prev = eval.point(0);
-    for (int i = 1; i <= per_span * n; ++i) {
-      const Vec2 c = eval.point(double(i) / per_span);
-      longest = std::max(longest, std::hypot(c[0] - prev[0], c[1] - prev[1]));
-      prev = c;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const Vec2& c = i + 1 < samples.size() ? samples[i + 1] : end;
+      longest = std::max(longest, std::hypot(c[0] - samples[i][0], c[1] - samples[i][1]));
     }
     if (longest <= spacing) break;
     per_span = std::min(4096, static_cast<int>(std::ceil(per_span * longest / spacing * 1.25)));
   }
-  std::vector<Vec2> samples(std::size_t(per_span) * n);
-  for (std::size_t i = 0; i < samples.size(); ++i) samples[i] = eval.point(double(i) / per_span);
   return samples;
 }
 
