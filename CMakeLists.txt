@@ -148,6 +148,7 @@ if(GSM_BUILD_MESH)
     robust/mesh/harmonic.cpp
     robust/mesh/level_set.cpp
     robust/mesh/lscm.cpp
+    robust/mesh/auto_pins.cpp
     robust/mesh/skeleton.cpp
     robust/mesh/slices.cpp
     robust/mesh/surface_io.cpp

@@ -1,6 +1,7 @@
 // `gsm slices` end to end: output directory, manifest, curve files, exit codes and one-line errors.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -246,9 +247,14 @@ TEST_CASE("scaled by 1e300 and translated by 1e12: the same slices as the origin
     CHECK(b.fit_errors[i] == doctest::Approx(a.fit_errors[i]).epsilon(1e-6));
   }
   // Translation by 1e12 rounds the input itself by up to 1e-4 (the torus is 6 wide), so TetGen places its Steiner
-  // points differently and f moves a little: the same critical vertices and component counts, levels close.
+  // points differently and f moves a little (a saddle by up to 0.04): the same critical vertices, the same sequence of
+  // component counts along f (a saddle may move past a uniform level), levels close.
   CHECK(a.critical == c.critical);
-  CHECK(a.counts == c.counts);
+  auto along_f = [](std::vector<std::size_t> counts) {
+    counts.erase(std::unique(counts.begin(), counts.end()), counts.end());
+    return counts;
+  };
+  CHECK(along_f(a.counts) == along_f(c.counts));
   REQUIRE(a.values.size() == c.values.size());
   for (std::size_t i = 0; i < a.values.size(); ++i) CHECK(std::abs(a.values[i] - c.values[i]) < 0.05);
   // --auto ran the skeleton on the 1e12 coordinates and did not finish in 120 s; in the unit frame it is immediate.

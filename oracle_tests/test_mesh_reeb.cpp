@@ -1,5 +1,6 @@
 // Components linked across levels against the Reeb graph: `gsm slices` on meshes of genus 1, 2, 1 and 4 with pins
-// whose f runs through every handle (the vertices --auto picks on them, given as ids so no skeleton runs); the graph
+// whose f runs through every handle (given as ids; kitten's and fertility's are the pairs an earlier, skeleton-based
+// --auto picked, the eight's keep its first and last saddles out of the pins' tets); the graph
 // of the manifest's components and prev/next links with degree-2 chains contracted must equal the Reeb graph of f
 // computed by oracle_tests/reeb_oracle.hpp from all vertices of the written tet mesh, labels included (critical
 // vertex per split, merge, birth and death), and have genus-many independent cycles. The slice PLYs' tet edges
@@ -102,6 +103,6 @@ const fs::path shared = fs::path(GSM_SHARED) / "meshes";
 }  // namespace
 
 TEST_CASE("Reeb graph: torus, genus 1, pins 559 and 16 (opposite sides of the hole)") { check_reeb({bundled / "torus.off", "559", "16", 1}); }
-TEST_CASE("Reeb graph: eight, genus 2, pins 27 and 34 (the two ends of the long axis)") { check_reeb({bundled / "eight.off", "27", "34", 2}); }
+TEST_CASE("Reeb graph: eight, genus 2, pins 65 and 54 (near the two ends of the long axis)") { check_reeb({bundled / "eight.off", "65", "54", 2}); }
 TEST_CASE("Reeb graph: kitten, genus 1, pins 17554 and 14471 (the --auto pair)") { check_reeb({shared / "kitten.off", "17554", "14471", 1}); }
 TEST_CASE("Reeb graph: fertility, genus 4, pins 284 and 3599 (the --auto pair)") { check_reeb({shared / "fertility.off", "284", "3599", 4}); }

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -293,42 +294,76 @@ void run_case(const std::string& name) {
 
 #include "test_sweep_gsm.cases"
 
-TEST_CASE("a scaled and translated sphere gives the same sheets, curves and transitions") {
-  // Scale 8 and integer offsets: exact in doubles, so only the unit frame's rounding separates the two runs.
-  std::ifstream in(bundled / "sphere.off");
+// A copy of a bundled OFF mesh with every vertex moved by `motion`, at 17 digits.
+fs::path moved_copy(const std::string& name, const std::function<P3(const P3&)>& motion, const std::string& tag) {
+  std::ifstream in(bundled / (name + ".off"));
   std::string header;
   std::size_t nv = 0, nf = 0, ne = 0;
   in >> header >> nv >> nf >> ne;
-  const fs::path copy = fs::temp_directory_path() / ("gsm-sweep-scaled-" + std::to_string(::getpid()) + ".off");
-  {
-    std::ofstream out(copy);
-    out.precision(17);
-    out << "OFF\n" << nv << ' ' << nf << " 0\n";
-    for (std::size_t k = 0; k < nv; ++k) {
-      double x, y, z;
-      in >> x >> y >> z;
-      out << 8 * x + 5 << ' ' << 8 * y - 3 << ' ' << 8 * z + 3 << '\n';
-    }
-    std::string rest;
-    std::getline(in, rest);
-    while (std::getline(in, rest)) out << rest << '\n';
+  const fs::path copy = fs::temp_directory_path() / ("gsm-sweep-" + tag + "-" + std::to_string(::getpid()) + ".off");
+  std::ofstream out(copy);
+  out.precision(17);
+  out << "OFF\n" << nv << ' ' << nf << " 0\n";
+  for (std::size_t k = 0; k < nv; ++k) {
+    P3 p;
+    in >> p[0] >> p[1] >> p[2];
+    const P3 q = motion(p);
+    out << q[0] << ' ' << q[1] << ' ' << q[2] << '\n';
   }
+  std::string rest;
+  std::getline(in, rest);
+  while (std::getline(in, rest)) out << rest << '\n';
+  return copy;
+}
+
+// gsm run on the bundled mesh and on its moved copy with the same pin options; the two GSMs must agree in every
+// count, in the levels each sheet spans and (for --auto) in the pins chosen.
+void check_same_gsm(const std::string& name, const fs::path& copy, const std::string& pins) {
   const fs::path a = fs::temp_directory_path() / ("gsm-sweep-a-" + std::to_string(::getpid()));
   const fs::path b = fs::temp_directory_path() / ("gsm-sweep-b-" + std::to_string(::getpid()));
   fs::remove_all(a);
   fs::remove_all(b);
-  // The same pins by id (not --auto) so both runs solve the same problem.
-  const auto ra = gsm::testing::run_cli("run " + (bundled / "sphere.off").string() + " --min 108 --max 160 -o " + a.string());
-  const auto rb = gsm::testing::run_cli("run " + copy.string() + " --min 108 --max 160 -o " + b.string());
+  const auto ra = gsm::testing::run_cli("run " + (bundled / (name + ".off")).string() + " " + pins + " -o " + a.string());
+  const auto rb = gsm::testing::run_cli("run " + copy.string() + " " + pins + " -o " + b.string());
   REQUIRE_MESSAGE(ra.exit_code == 0, ra.err);
   REQUIRE_MESSAGE(rb.exit_code == 0, rb.err);
   const GsmFiles ga = read_gsm(a), gb = read_gsm(b);
-  CHECK(ga.json.at("sheets").size() == gb.json.at("sheets").size());
-  CHECK(ga.json.at("curves").size() == gb.json.at("curves").size());
-  CHECK(ga.json.at("transitions").size() == gb.json.at("transitions").size());
-  MESSAGE("faces " << ga.faces.size() << " and " << gb.faces.size() << ", unresolved pairs "
-                   << ga.json.at("unresolved").size() << " and " << gb.json.at("unresolved").size());
+  for (const char* key : {"sheets", "curves", "euler_characteristic", "transitions", "unresolved"})
+    CHECK_MESSAGE(ga.json.at("counts").at(key) == gb.json.at("counts").at(key), key);
+  REQUIRE(ga.json.at("sheets").size() == gb.json.at("sheets").size());
+  for (std::size_t k = 0; k < ga.json.at("sheets").size(); ++k)
+    CHECK(ga.json.at("sheets")[k].at("slices") == gb.json.at("sheets")[k].at("slices"));
+  std::ifstream ma(a / "slices" / "manifest.json"), mb(b / "slices" / "manifest.json");
+  const auto ja = nlohmann::json::parse(ma), jb = nlohmann::json::parse(mb);
+  for (const char* key : {"min", "max"})
+    for (std::size_t k = 0; k < ja.at("constraints").at(key).size(); ++k)
+      CHECK(ja.at("constraints").at(key)[k].at("vertex") == jb.at("constraints").at(key)[k].at("vertex"));
+  CHECK(ja.at("slices").size() == jb.at("slices").size());
+  MESSAGE(name << ": faces " << ga.faces.size() << " and " << gb.faces.size());
   fs::remove_all(a);
   fs::remove_all(b);
   fs::remove(copy);
+}
+
+TEST_CASE("a scaled and translated sphere gives the same GSM") {
+  // Scale 8 and integer offsets: exact in doubles, so only the unit frame's rounding separates the two runs.
+  const auto motion = [](const P3& p) { return P3{8 * p[0] + 5, 8 * p[1] - 3, 8 * p[2] + 3}; };
+  check_same_gsm("sphere", moved_copy("sphere", motion, "scaled"), "--min 108 --max 160");
+}
+
+// A rotation changes every coordinate's rounding; the pipeline turns the mesh onto its own canonical axes before
+// TetGen, and --auto picks its pins from intrinsic distances, so the GSM must not change (before, the torus had 6
+// sheets rotated and 5 upright, and --auto's skeleton picked different pins from run to run).
+TEST_CASE("rotated, scaled and translated copies give the same GSM") {
+  const auto quarter_turn = [](const P3& p) { return P3{-p[1], p[0], p[2]}; };
+  const auto generic = [](const P3& p) {
+    const double cx = std::cos(0.3), sx = std::sin(0.3), cz = std::cos(0.7), sz = std::sin(0.7);
+    const P3 q{p[0], cx * p[1] - sx * p[2], sx * p[1] + cx * p[2]};
+    return P3{7.3 * (cz * q[0] - sz * q[1]) + 11, 7.3 * (sz * q[0] + cz * q[1]) - 4, 7.3 * q[2] + 2};
+  };
+  for (const std::string name : {"torus", "bunny"}) {
+    INFO(name);
+    check_same_gsm(name, moved_copy(name, quarter_turn, "quarter"), "--auto");
+    check_same_gsm(name, moved_copy(name, generic, "generic"), "--auto");
+  }
 }

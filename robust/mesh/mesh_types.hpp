@@ -14,20 +14,29 @@ struct SurfaceMesh {
   std::vector<std::array<int, 3>> triangles;  // consistently oriented, outward normals
 };
 
-// The similarity the pipeline computes in: mesh space moved so the bounding box's centre is the origin and divided by
-// half its largest extent (coordinates in [-1, 1]). Scaled and translated copies of a mesh then give TetGen, the
+// The similarity the pipeline computes in: mesh space moved to the centre of the bounding box of the mesh's canonical
+// axes, turned onto those axes and divided by half the box's largest extent (coordinates in [-1, 1]). The axes come
+// from the points themselves (unit_frame_of), so scaled, translated and rotated copies of a mesh give TetGen, the
 // skeleton and the solver the same numbers up to rounding (which slices.cpp clears), and no product of coordinates
 // overflows.
 struct Similarity {
   Point3 centre{0, 0, 0};
   double scale = 1;
+  std::array<Point3, 3> axes{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};  // the frame's x, y, z in mesh space: orthonormal, right-handed
   Point3 to_frame(const Point3& p) const {
-    return {(p[0] - centre[0]) / scale, (p[1] - centre[1]) / scale, (p[2] - centre[2]) / scale};
+    const Point3 d{p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]};
+    Point3 q;
+    for (int k = 0; k < 3; ++k) q[k] = (axes[k][0] * d[0] + axes[k][1] * d[1] + axes[k][2] * d[2]) / scale;
+    return q;
   }
-  Point3 to_mesh(const Point3& p) const {
-    return {centre[0] + p[0] * scale, centre[1] + p[1] * scale, centre[2] + p[2] * scale};
+  Point3 to_mesh(const Point3& q) const {
+    Point3 p;
+    for (int j = 0; j < 3; ++j) p[j] = centre[j] + (axes[0][j] * q[0] + axes[1][j] * q[1] + axes[2][j] * q[2]) * scale;
+    return p;
   }
 };
+// Canonical axes: x towards the point farthest from the points' mean, y towards the point farthest from that axis,
+// z = x × y; near-ties (within 1e-3 relative) go to the lowest index, so a rotated copy picks the same points.
 Similarity unit_frame_of(const std::vector<Point3>& points);
 
 struct TetMesh {

@@ -12,7 +12,6 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <future>
 #include <iostream>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -21,7 +20,7 @@
 #include "reference/input/curve_input.hpp"
 #include "reference/core/input_error.hpp"
 #include "reference/core/output_file.hpp"
-#include "robust/mesh/skeleton.hpp"
+#include "robust/mesh/auto_pins.hpp"
 #include "robust/mesh/surface_io.hpp"
 #include "robust/mesh/tet.hpp"
 #include "robust/mesh/topology.hpp"
@@ -375,15 +374,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   LoadTimes load;
   SurfaceMesh surface;
   TetMesh mesh;
-  // --auto needs only the surface, so the skeleton runs on its own thread while TetGen meshes the volume.
-  std::future<AutoConstraints> automatic;
   double constraint_seconds = 0;
-  auto run_auto = [&] {
-    const auto t0 = Clock::now();
-    AutoConstraints a = auto_constraints(surface);
-    constraint_seconds = seconds_since(t0);
-    return a;
-  };
   // Everything from here on computes in the unit frame; what is written is mapped back to mesh space.
   Similarity frame;
   std::vector<Point3> input_points;  // mesh-space coordinates of the input vertices, written as they were read
@@ -403,7 +394,6 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     input_points = surface.points;
     frame = unit_frame_of(surface.points);
     for (auto& p : surface.points) p = snapped(frame.to_frame(p));
-    if (o.automatic) automatic = std::async(std::launch::async, run_auto);
     t0 = Clock::now();
     mesh = tetrahedralize(surface, o.tetgen);
     load.tetrahedralize = seconds_since(t0);
@@ -414,7 +404,9 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   std::vector<int> zero, one;
   nlohmann::json constraints;
   if (o.automatic) {
-    const AutoConstraints a = automatic.valid() ? automatic.get() : run_auto();
+    const auto t0 = Clock::now();
+    const AutoConstraints a = auto_constraints(surface);
+    constraint_seconds = seconds_since(t0);
     zero = {a.min_vertex};
     one = {a.max_vertex};
     constraints["mode"] = "auto";
@@ -560,7 +552,10 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     }
   }
   // A level just below and just above every critical value where the level's components or holes can change,
-  // halfway to the nearest other vertex value, so no uniform step can pass over a narrow critical band.
+  // halfway to the nearest other vertex value, so no uniform step can pass over a narrow critical band. Critical
+  // values inside the pins' tets count too: next to a one-vertex pin on a coarse mesh a handle's first split can lie
+  // there (the eight with --auto: 0.1758 where the free range starts at 0.1775), and without its levels the sweep
+  // saw no handle and reported a GSM of the wrong Euler characteristic as complete.
   const std::vector<CriticalVertex> all_critical = critical_vertices(mesh, harmonic.values);
   std::vector<CriticalVertex> critical;  // free vertices only: the pinned sets are the ends of the range
   for (const auto& c : all_critical)
@@ -579,7 +574,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     placed.push_back({separate_level(sorted_f, u, 1e-9), -1, false, true});
   }
   for (const auto& c : critical) {
-    if (!changes_components_or_holes(c.kind) || c.value <= f_low || c.value >= f_high) continue;
+    if (!changes_components_or_holes(c.kind)) continue;
     const auto at = std::lower_bound(sorted_f.begin(), sorted_f.end(), c.value);
     const auto past = std::upper_bound(sorted_f.begin(), sorted_f.end(), c.value);
     const double lower = at == sorted_f.begin() ? 0 : *(at - 1), upper = past == sorted_f.end() ? 1 : *past;
@@ -601,9 +596,13 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   std::vector<FlowGap> gaps(n);
   tbb::task_arena flow_arena(o.threads > 0 ? o.threads : tbb::task_arena::automatic);
   flow_arena.execute([&] {
-    tbb::parallel_for(0, n, [&](int i) { gaps[i] = tracer.gap(levels[i], i + 1 < n ? levels[i + 1] : f_high, seeds); });
+    // The top of the range: f_high, or halfway to 1 when a critical level lies above it.
+    const double top = levels[n - 1] < f_high ? f_high : levels[n - 1] / 2 + 0.5;
+    tbb::parallel_for(0, n, [&](int i) { gaps[i] = tracer.gap(levels[i], i + 1 < n ? levels[i + 1] : top, seeds); });
   });
-  FlowGap first_gap = tracer.gap(f_low > 0 ? f_low : std::min(1e-6, levels[0] / 2), levels[0], seeds);
+  // Likewise the bottom: f_low, or halfway from 0 when a critical level lies below it.
+  const double bottom = !(f_low > 0) ? std::min(1e-6, levels[0] / 2) : f_low < levels[0] ? f_low : levels[0] / 2;
+  FlowGap first_gap = tracer.gap(bottom, levels[0], seeds);
   const double flow_seconds = seconds_since(start);
   first_gap.epsilon *= frame.scale;  // lengths in mesh space from here on
   for (auto& g : gaps) g.epsilon *= frame.scale;

@@ -146,16 +146,65 @@ void validate_surface(SurfaceMesh& mesh, const std::string& origin) {
 }
 
 Similarity unit_frame_of(const std::vector<Point3>& points) {
+  // Working unit: half the largest extent of the input's own box, so squares neither overflow nor underflow.
   Point3 lo = points.at(0), hi = points.at(0);
   for (const auto& p : points)
     for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  double unit = 0;
+  for (int k = 0; k < 3; ++k) unit = std::max(unit, hi[k] / 2 - lo[k] / 2);
+  if (!(unit > 0)) unit = 1;
+  Point3 mean{0, 0, 0};
+  for (const auto& p : points)
+    for (int k = 0; k < 3; ++k) mean[k] += p[k] / static_cast<double>(points.size());
+  std::vector<Point3> d(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (int k = 0; k < 3; ++k) d[i][k] = (points[i][k] - mean[k]) / unit;
+  auto dot = [](const Point3& a, const Point3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+  auto unit_vector = [&](const Point3& a) {
+    const double n = std::sqrt(dot(a, a));
+    return Point3{a[0] / n, a[1] / n, a[2] / n};
+  };
+  // The lowest index whose measure is within 1e-3 of the largest; -1 when every measure is 0. On a symmetric shape
+  // (a torus's outer ring) many points nearly tie; the loose margin keeps the choice, hence the frame and TetGen's
+  // tets, the same under rounding and under small perturbations of the input (a copy translated by 1e12, whose
+  // coordinates are rounded by 1e-4).
+  auto farthest = [&](auto&& measure) {
+    double best = 0;
+    for (const auto& q : d) best = std::max(best, measure(q));
+    if (!(best > 0)) return -1;
+    for (std::size_t i = 0; i < d.size(); ++i)
+      if (measure(d[i]) >= best * (1 - 1e-3)) return static_cast<int>(i);
+    return -1;
+  };
   Similarity frame;
-  double extent = 0;
-  for (int k = 0; k < 3; ++k) {
-    frame.centre[k] = lo[k] / 2 + hi[k] / 2;
-    extent = std::max(extent, hi[k] / 2 - lo[k] / 2);
+  const int a = farthest([&](const Point3& q) { return dot(q, q); });
+  if (a >= 0) {
+    const Point3 x = unit_vector(d[a]);
+    auto off_axis = [&](const Point3& q) {
+      const double t = dot(q, x);
+      return Point3{q[0] - t * x[0], q[1] - t * x[1], q[2] - t * x[2]};
+    };
+    const int b = farthest([&](const Point3& q) { const Point3 w = off_axis(q); return dot(w, w); });
+    if (b >= 0) {
+      const Point3 y = unit_vector(off_axis(d[b]));
+      frame.axes = {x, y, {x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]}};
+    }
   }
-  frame.scale = extent > 0 ? extent : 1;
+  // The box on the canonical axes, in the working unit; its centre back in mesh space.
+  Point3 rlo{INFINITY, INFINITY, INFINITY}, rhi{-INFINITY, -INFINITY, -INFINITY};
+  for (const auto& q : d)
+    for (int k = 0; k < 3; ++k) {
+      const double r = dot(frame.axes[k], q);
+      rlo[k] = std::min(rlo[k], r), rhi[k] = std::max(rhi[k], r);
+    }
+  double extent = 0;
+  for (int k = 0; k < 3; ++k) extent = std::max(extent, rhi[k] / 2 - rlo[k] / 2);
+  for (int j = 0; j < 3; ++j) {
+    double offset = 0;
+    for (int k = 0; k < 3; ++k) offset += frame.axes[k][j] * (rlo[k] / 2 + rhi[k] / 2);
+    frame.centre[j] = mean[j] + offset * unit;
+  }
+  frame.scale = extent > 0 ? extent * unit : 1;
   return frame;
 }
 
