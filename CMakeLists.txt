@@ -109,6 +109,7 @@ target_compile_options(gsm_cross_check PRIVATE -Wno-use-after-free -Wno-maybe-un
 # Fitting shapes and polylines into curves, and rendering: doubles on the vocabulary only.
 gsm_library(gsm_fit
   robust/fit/periodic_fit.cpp
+  robust/fit/region_fit.cpp
   robust/fit/shape_fit.cpp
   robust/fit/shape_input.cpp)
 target_link_libraries(gsm_fit PUBLIC gsm_core)

@@ -23,7 +23,7 @@ const fs::path shared = fs::path(GSM_SHARED) / "shapes" / "mpeg7";
 
 void run_shape(const fs::path& file) {
   INFO("shape " << file.string());
-  const fit::FitResult fitted = fit_shape(file.string()).fit;
+  const fit::FitResult fitted = fit_shape(file.string()).fit.outer;
   REQUIRE_MESSAGE(fitted.converged, "fit did not converge: max error " << fitted.max_error << " > " << fitted.tolerance);
   const LoadedCurve curve = load_curve(exact_copy(fitted.curve), file.string());
   const MedialResult exact = solve_exact(curve);

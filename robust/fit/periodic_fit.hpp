@@ -49,6 +49,10 @@ FitResult fit_periodic_cubic(const std::vector<Vec2>& closed_polyline, const Fit
 double hausdorff_distance(const BSplineCurve<double>& curve, const std::vector<Vec2>& closed_polyline,
                           double spacing, double cutoff = INFINITY);
 
+// Samples of a fit's curve (knots 0, 1, ..., n) at uniform parameter steps with chords <= `spacing` (and at least
+// 16 per span), as a closed polygon: what hausdorff_distance and the region layout check measure.
+std::vector<Vec2> sample_curve_polygon(const BSplineCurve<double>& curve, double spacing);
+
 // gsm.curve/1 JSON with an extra "fit_error" field, written atomically; IoError when it cannot be written.
 void write_curve_json(const std::string& path, const FitResult& fit);
 

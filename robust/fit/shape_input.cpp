@@ -32,7 +32,25 @@ std::vector<std::string> tags(const std::string& xml, const std::string& name) {
   return out;
 }
 
-double shoelace(const std::vector<Vec2>& p) {
+// A JSON array of at least 3 finite [x, y] pairs; `field` names it in messages ("FILE: holes[2]").
+std::vector<Vec2> read_points(const nlohmann::json& points, const std::string& field) {
+  std::vector<Vec2> out;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto& p = points[i];
+    const std::string at = field + "[" + std::to_string(i) + "]";
+    if (!p.is_array() || p.size() != 2) throw InputError(at + ": not a pair [x, y]");
+    if (!p[0].is_number() || !p[1].is_number()) throw InputError(at + ": not numeric");
+    const Vec2 q{p[0].get<double>(), p[1].get<double>()};
+    if (!std::isfinite(q[0]) || !std::isfinite(q[1])) throw InputError(at + ": not finite");
+    out.push_back(q);
+  }
+  if (out.size() < 3) throw InputError(field + ": fewer than 3 points");
+  return out;
+}
+
+}  // namespace
+
+double polygon_area(const std::vector<Vec2>& p) {
   double a = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const auto& q = p[i];
@@ -42,34 +60,28 @@ double shoelace(const std::vector<Vec2>& p) {
   return a / 2;
 }
 
-}  // namespace
-
-Shape read_ctx_outer_contour(const std::string& path) {
+Shape read_ctx_shape(const std::string& path) {
   const std::string xml = read_text_file(path);
   const auto silhouettes = tags(xml, "silhouette");
   if (silhouettes.empty()) throw InputError(path + ": no <silhouette> element (not an MPEG-7 .ctx contour file)");
   std::set<std::string> outer;
   std::istringstream list(attribute(silhouettes[0], "outer-contour-list"));
   for (std::string id; list >> id;) outer.insert(id);
+  struct Contour {
+    std::string id, parent;
+    std::vector<Vec2> polygon;
+    double area;
+  };
   // The contour tags and their <path> tags alternate; pair each path with the contour before it.
-  std::vector<std::pair<std::string, std::string>> contours;  // id, chain
+  std::vector<Contour> contours;
   std::size_t at = 0;
   while ((at = xml.find("<contour ", at)) != std::string::npos) {
     const std::string contour_tag = xml.substr(at, xml.find('>', at) - at);
+    const std::string id = attribute(contour_tag, "id");
     const auto path_at = xml.find("<path ", at);
-    if (path_at == std::string::npos) throw InputError(path + ": contour " + attribute(contour_tag, "id") + " has no <path>");
+    if (path_at == std::string::npos) throw InputError(path + ": contour " + id + " has no <path>");
     const std::string path_tag = xml.substr(path_at, xml.find('>', path_at) - path_at);
-    contours.emplace_back(attribute(contour_tag, "id"), attribute(path_tag, "chain"));
-    at = path_at;
-  }
-  if (contours.empty()) throw InputError(path + ": no <contour> with a <path chain=...>");
-  Shape best;
-  double best_area = -1;
-  int outer_count = 0;
-  for (const auto& [id, chain] : contours) {
-    if (!outer.empty() && !outer.count(id)) continue;  // a hole
-    ++outer_count;
-    std::istringstream codes(chain);
+    std::istringstream codes(attribute(path_tag, "chain"));
     long x = 0, y = 0;
     if (!(codes >> x >> y)) throw InputError(path + ": contour " + id + ": chain has no start pixel");
     static const int dx[8] = {1, 1, 0, -1, -1, -1, 0, 1}, dy[8] = {0, 1, 1, 1, 0, -1, -1, -1};
@@ -82,16 +94,32 @@ Shape read_ctx_outer_contour(const std::string& path) {
     }
     if (!codes.eof()) throw InputError(path + ": contour " + id + ": chain has a non-numeric code");
     if (polygon.size() > 1 && polygon.back() == polygon.front()) polygon.pop_back();
-    const double area = std::abs(shoelace(polygon));
-    if (area > best_area) {
-      best_area = area;
-      best.polygon = std::move(polygon);
-      best.note = "outer contour " + id;
-    }
+    const double area = std::abs(polygon_area(polygon));
+    contours.push_back({id, attribute(contour_tag, "parent"), std::move(polygon), area});
+    at = path_at;
   }
-  if (outer_count > 1) best.note += " (the largest of " + std::to_string(outer_count) + " outer contours)";
-  if (best.polygon.size() < 3) throw InputError(path + ": the outer contour has fewer than 3 pixels");
-  return best;
+  if (contours.empty()) throw InputError(path + ": no <contour> with a <path chain=...>");
+  const Contour* best = nullptr;
+  int outer_count = 0;
+  for (const auto& contour : contours) {
+    if (!outer.empty() ? !outer.count(contour.id) : !contour.parent.empty()) continue;  // a hole
+    ++outer_count;
+    if (!best || contour.area > best->area) best = &contour;
+  }
+  if (!best) throw InputError(path + ": no outer contour (every contour has a parent)");
+  Shape shape;
+  shape.polygon = best->polygon;
+  shape.note = "outer contour " + best->id;
+  if (outer_count > 1) shape.note += " (the largest of " + std::to_string(outer_count) + " outer contours)";
+  if (shape.polygon.size() < 3) throw InputError(path + ": the outer contour has fewer than 3 pixels");
+  std::set<std::string> hole_ids;
+  for (const auto& contour : contours)
+    if (contour.parent == best->id) {
+      hole_ids.insert(contour.id);
+      shape.holes.push_back({contour.polygon, "contour " + contour.id, contour.area});
+    }
+  for (const auto& contour : contours) shape.islands += hole_ids.count(contour.parent) ? 1 : 0;
+  return shape;
 }
 
 Shape read_polygon_json(const std::string& path) {
@@ -107,16 +135,16 @@ Shape read_polygon_json(const std::string& path) {
   if (j["schema"] != "gsm.polygon/1") throw InputError(path + ": schema: expected \"gsm.polygon/1\", found " + j["schema"].dump());
   if (!j.contains("points") || !j["points"].is_array()) throw InputError(path + ": points: missing or not an array");
   Shape shape;
-  for (std::size_t i = 0; i < j["points"].size(); ++i) {
-    const auto& p = j["points"][i];
-    const std::string field = path + ": points[" + std::to_string(i) + "]";
-    if (!p.is_array() || p.size() != 2) throw InputError(field + ": not a pair [x, y]");
-    if (!p[0].is_number() || !p[1].is_number()) throw InputError(field + ": not numeric");
-    const Vec2 q{p[0].get<double>(), p[1].get<double>()};
-    if (!std::isfinite(q[0]) || !std::isfinite(q[1])) throw InputError(field + ": not finite");
-    shape.polygon.push_back(q);
+  shape.polygon = read_points(j["points"], path + ": points");
+  if (!j.contains("holes")) return shape;
+  if (!j["holes"].is_array()) throw InputError(path + ": holes: not an array");
+  for (std::size_t k = 0; k < j["holes"].size(); ++k) {
+    const std::string field = "holes[" + std::to_string(k) + "]";
+    if (!j["holes"][k].is_array()) throw InputError(path + ": " + field + ": not an array of points");
+    auto polygon = read_points(j["holes"][k], path + ": " + field);
+    const double area = std::abs(polygon_area(polygon));
+    shape.holes.push_back({std::move(polygon), field, area});
   }
-  if (shape.polygon.size() < 3) throw InputError(path + ": points: fewer than 3");
   return shape;
 }
 
@@ -177,7 +205,7 @@ double max_vertex_deviation(const std::vector<Vec2>& a, const std::vector<Vec2>&
 
 Shape read_shape(const std::string& path) {
   const bool ctx = path.size() > 4 && path.compare(path.size() - 4, 4, ".ctx") == 0;
-  return ctx ? read_ctx_outer_contour(path) : read_polygon_json(path);
+  return ctx ? read_ctx_shape(path) : read_polygon_json(path);
 }
 
 }  // namespace gsm

@@ -1,0 +1,132 @@
+#include "robust/fit/region_fit.hpp"
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+#include "reference/core/output_file.hpp"
+
+namespace gsm::fit {
+namespace {
+
+double cross(const Vec2& a, const Vec2& b, const Vec2& c) {
+  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+}
+
+bool segments_cross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  const double d1 = cross(a, b, c), d2 = cross(a, b, d), d3 = cross(c, d, a), d4 = cross(c, d, b);
+  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 && d4 != 0;
+}
+
+// Crossing number of a horizontal ray from p.
+bool inside(const Vec2& p, const std::vector<Vec2>& loop) {
+  bool in = false;
+  for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
+    const Vec2 &a = loop[i], &b = loop[j];
+    if ((a[1] > p[1]) != (b[1] > p[1]) && p[0] < a[0] + (p[1] - a[1]) * (b[0] - a[0]) / (b[1] - a[1])) in = !in;
+  }
+  return in;
+}
+
+nlohmann::json curve_json(const FitResult& fit) {
+  nlohmann::json j;
+  j["degree"] = fit.curve.degree;
+  j["control_points"] = fit.curve.control_points;
+  j["knots"] = fit.curve.knots;
+  j["fit_error"] = fit.max_error;
+  return j;
+}
+
+}  // namespace
+
+std::string region_layout_problem(const std::vector<std::vector<Vec2>>& loops, const std::vector<std::string>& names) {
+  struct Edge {
+    int loop, index;
+    double lo, hi;
+  };
+  std::vector<Edge> edges;
+  for (int l = 0; l < static_cast<int>(loops.size()); ++l) {
+    const auto& p = loops[l];
+    for (int i = 0; i < static_cast<int>(p.size()); ++i) {
+      const Vec2 &a = p[i], &b = p[(i + 1) % p.size()];
+      edges.push_back({l, i, std::min(a[0], b[0]), std::max(a[0], b[0])});
+    }
+  }
+  // Sweep in x: only edges whose x ranges overlap are compared.
+  std::sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) { return a.lo < b.lo; });
+  auto end = [&](const Edge& e, int k) -> const Vec2& {
+    const auto& p = loops[e.loop];
+    return p[(e.index + k) % p.size()];
+  };
+  for (std::size_t a = 0; a < edges.size(); ++a)
+    for (std::size_t b = a + 1; b < edges.size() && edges[b].lo <= edges[a].hi; ++b) {
+      const Edge &e = edges[a], &f = edges[b];
+      const int m = static_cast<int>(loops[e.loop].size());
+      if (e.loop == f.loop && ((e.index + 1) % m == f.index || (f.index + 1) % m == e.index)) continue;
+      if (!segments_cross(end(e, 0), end(e, 1), end(f, 0), end(f, 1))) continue;
+      if (e.loop == f.loop) return names[e.loop] + " crosses itself";
+      const auto [first, second] = std::minmax(e.loop, f.loop);
+      return names[first] + " and " + names[second] + " cross";
+    }
+  for (std::size_t k = 1; k < loops.size(); ++k) {
+    if (!inside(loops[k][0], loops[0])) return names[k] + " lies outside " + names[0];
+    for (std::size_t j = 1; j < loops.size(); ++j)
+      if (j != k && inside(loops[k][0], loops[j])) return names[k] + " lies inside " + names[j];
+  }
+  return "";
+}
+
+RegionFit fit_region(const std::vector<std::vector<Vec2>>& loops, const std::vector<std::string>& names,
+                     const FitOptions& options) {
+  RegionFit region;
+  auto fit_loop = [&](std::size_t k, const FitOptions& loop_options) {
+    try {
+      return fit_periodic_cubic(loops[k], loop_options);
+    } catch (const UnfittablePolyline& e) {
+      if (k == 0) throw;  // the caller names the outer loop with the file or component
+      throw UnfittablePolyline(names[k] + ": " + e.what());
+    }
+  };
+  region.outer = fit_loop(0, options);
+  FitOptions hole_options = options;
+  hole_options.tolerance = region.outer.tolerance;
+  for (std::size_t k = 1; k < loops.size(); ++k) {
+    region.holes.push_back(fit_loop(k, hole_options));
+    auto& control = region.holes.back().curve.control_points;
+    std::reverse(control.begin(), control.end());  // uniform knots: the same curve, run clockwise
+  }
+  auto unconverged = [&](const FitResult& fit, std::size_t k) {
+    return names[k] + ": no simple fit within tolerance " + std::to_string(fit.tolerance) + " up to " +
+           std::to_string(fit.control_points) + " control points (max error " + std::to_string(fit.max_error) + ")";
+  };
+  if (!region.outer.converged) {
+    region.problem = unconverged(region.outer, 0);
+    return region;
+  }
+  for (std::size_t k = 0; k < region.holes.size(); ++k)
+    if (!region.holes[k].converged) {
+      region.problem = unconverged(region.holes[k], k + 1);
+      return region;
+    }
+  if (region.holes.empty()) return region;
+  const double spacing = region.outer.tolerance / 4;
+  std::vector<std::vector<Vec2>> sampled{sample_curve_polygon(region.outer.curve, spacing)};
+  std::vector<std::string> fitted_names{"the fitted curve of " + names[0]};
+  for (std::size_t k = 0; k < region.holes.size(); ++k) {
+    sampled.push_back(sample_curve_polygon(region.holes[k].curve, spacing));
+    fitted_names.push_back("the fitted curve of " + names[k + 1]);
+  }
+  region.problem = region_layout_problem(sampled, fitted_names);
+  return region;
+}
+
+void write_region_json(const std::string& path, const RegionFit& region) {
+  nlohmann::json j;
+  j["schema"] = "gsm.region/1";
+  j["outer"] = curve_json(region.outer);
+  j["holes"] = nlohmann::json::array();
+  for (const auto& hole : region.holes) j["holes"].push_back(curve_json(hole));
+  // nlohmann writes doubles in the shortest form that reads back to the same value.
+  write_file_atomically(path, j.dump() + "\n");
+}
+
+}  // namespace gsm::fit
