@@ -1,6 +1,7 @@
 // `gsm slices` end to end: output directory, manifest, curve files, exit codes and one-line errors.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -255,4 +256,53 @@ TEST_CASE("scaled by 1e300 and translated by 1e12: the same slices as the origin
   fs::remove_all(moved);
   CHECK(gsm(meshes + "similar/torus_translated_1e12.off --auto --slices 5 -o " + moved.string(), "similar").code == 0);
   for (const auto& d : {base, scaled, moved}) fs::remove_all(d);
+}
+
+TEST_CASE("a torus cut across its axis: every annulus is also written as gsm.region/1 with its hole") {
+  const fs::path dir = scratch / "torus_annuli";
+  fs::remove_all(dir);
+  // The bottom and the top circle of the torus (axis z, tube radius 0.316, centre radius 0.684) as constraints,
+  // so the levels are horizontal: annuli.
+  std::ostringstream args;
+  args << meshes << "torus.off --slices 3 -o " << dir.string();
+  for (int k = 0; k < 8; ++k) {
+    const double x = 0.684 * std::cos(k * M_PI / 4), y = 0.684 * std::sin(k * M_PI / 4);
+    args << " --min " << x << "," << y << ",-0.316 --max " << x << "," << y << ",0.316";
+  }
+  REQUIRE(gsm(args.str(), "torus_annuli").code == 0);
+  std::ifstream in(dir / "manifest.json");
+  const auto m = nlohmann::json::parse(in);
+  int regions = 0;
+  for (const auto& s : m["slices"])
+    for (const auto& c : s["components"]) {
+      CAPTURE(c["mesh"].get<std::string>());
+      REQUIRE(c["holes"] == 1);
+      REQUIRE(c["region"].is_string());
+      ++regions;
+      std::ifstream cf(dir / c["curve"].get<std::string>()), rf(dir / c["region"].get<std::string>());
+      const auto curve = nlohmann::json::parse(cf), region = nlohmann::json::parse(rf);
+      CHECK(curve["schema"] == "gsm.curve/1");
+      CHECK(region["schema"] == "gsm.region/1");
+      CHECK(region["outer"]["control_points"] == curve["control_points"]);
+      REQUIRE(region["holes"].size() == 1);
+      const double tolerance = c["fit_tolerance"].get<double>();
+      CHECK(c["region_fit_error"].get<double>() <= tolerance);
+      CHECK(region["holes"][0]["fit_error"].get<double>() <= tolerance);
+      // The hole's control polygon runs clockwise around the centre of the outer one (an annulus).
+      auto centre_and_turn = [](const nlohmann::json& points, double& cx, double& cy) {
+        cx = cy = 0;
+        for (const auto& p : points) cx += p[0].get<double>() / points.size(), cy += p[1].get<double>() / points.size();
+        double area = 0;
+        for (std::size_t i = 0; i < points.size(); ++i) {
+          const auto &a = points[i], &b = points[(i + 1) % points.size()];
+          area += a[0].get<double>() * b[1].get<double>() - a[1].get<double>() * b[0].get<double>();
+        }
+        return area;
+      };
+      double ox, oy, hx, hy;
+      CHECK(centre_and_turn(region["outer"]["control_points"], ox, oy) > 0);
+      CHECK(centre_and_turn(region["holes"][0]["control_points"], hx, hy) < 0);
+      CHECK(std::hypot(hx - ox, hy - oy) < 0.1 * std::sqrt(std::abs(centre_and_turn(curve["control_points"], ox, oy))));
+    }
+  CHECK(regions >= 3);
 }

@@ -173,24 +173,31 @@ double hausdorff(const std::vector<gsm::Vec2>& a, const std::vector<gsm::Vec2>& 
   return std::max(directed(a, b), directed(b, a));
 }
 
-// The written curve against the outer boundary (uv loop of largest area) of its PLY: the Hausdorff distance by
-// the sampler above, curve sampled with chords <= h.
-double curve_to_boundary(const nlohmann::json& curve, const Ply& ply, double h) {
+double signed_area(const std::vector<gsm::Vec2>& p) {
+  double area = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) area += p[i][0] * p[(i + 1) % p.size()][1] - p[i][1] * p[(i + 1) % p.size()][0];
+  return area / 2;
+}
+
+// The uv loops of a PLY, the outer boundary (loop of largest area) first.
+std::vector<std::vector<gsm::Vec2>> uv_loops(const Ply& ply) {
+  std::vector<std::vector<gsm::Vec2>> loops;
+  for (const auto& loop : boundary_loops(ply)) {
+    loops.emplace_back();
+    for (int v : loop) loops.back().push_back({ply.vertices[v][3], ply.vertices[v][4]});
+  }
+  std::stable_sort(loops.begin(), loops.end(),
+                   [](const auto& a, const auto& b) { return std::abs(signed_area(a)) > std::abs(signed_area(b)); });
+  return loops;
+}
+
+// A written curve (degree 3, knots 0..n) sampled with chords <= h.
+std::vector<gsm::Vec2> curve_samples(const nlohmann::json& curve, double h) {
   std::vector<gsm::Vec2> control;
   for (const auto& p : curve["control_points"]) control.push_back({p[0].get<double>(), p[1].get<double>()});
   REQUIRE(curve["degree"] == 3);
   REQUIRE(curve["knots"].size() == control.size() + 1);
   for (std::size_t i = 0; i < curve["knots"].size(); ++i) REQUIRE(curve["knots"][i].get<double>() == double(i));
-  std::vector<gsm::Vec2> outer;
-  double best_area = -1;
-  for (const auto& loop : boundary_loops(ply)) {
-    std::vector<gsm::Vec2> uv;
-    double area = 0;
-    for (int v : loop) uv.push_back({ply.vertices[v][3], ply.vertices[v][4]});
-    for (std::size_t i = 0; i < uv.size(); ++i)
-      area += uv[i][0] * uv[(i + 1) % uv.size()][1] - uv[i][1] * uv[(i + 1) % uv.size()][0];
-    if (std::abs(area) > best_area) best_area = std::abs(area), outer = uv;
-  }
   const int n = static_cast<int>(control.size());
   int per_span = 64;
   std::vector<gsm::Vec2> samples;
@@ -205,7 +212,61 @@ double curve_to_boundary(const nlohmann::json& curve, const Ply& ply, double h) 
     fine = longest <= h;
     per_span *= 2;
   }
-  return hausdorff(samples, outer, h);
+  return samples;
+}
+
+// The written curve against the outer boundary (uv loop of largest area) of its PLY: the Hausdorff distance by
+// the sampler above, curve sampled with chords <= h.
+double curve_to_boundary(const nlohmann::json& curve, const Ply& ply, double h) {
+  return hausdorff(curve_samples(curve, h), uv_loops(ply).front(), h);
+}
+
+int winding(const gsm::Vec2& p, const std::vector<gsm::Vec2>& loop) {
+  double turn = 0;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const gsm::Vec2 &a = loop[i], &b = loop[(i + 1) % loop.size()];
+    turn += std::atan2((a[0] - p[0]) * (b[1] - p[1]) - (a[1] - p[1]) * (b[0] - p[0]),
+                       (a[0] - p[0]) * (b[0] - p[0]) + (a[1] - p[1]) * (b[1] - p[1]));
+  }
+  return static_cast<int>(std::lround(turn / (2 * M_PI)));
+}
+
+// A component's gsm.region/1 file against its PLY: the outer curve is the component's curve file; every hole curve
+// runs clockwise inside the outer curve and outside the other holes, and lies within the tolerance (as the
+// sampler sees it) of a hole loop of its own. Returns the worst hole distance / tolerance.
+double check_region(const fs::path& dir, const nlohmann::json& c, const nlohmann::json& curve, const Ply& ply) {
+  REQUIRE(c["region"].is_string());
+  std::ifstream in(dir / c["region"].get<std::string>());
+  REQUIRE(in);
+  const auto region = nlohmann::json::parse(in);
+  CHECK(region["schema"] == "gsm.region/1");
+  CHECK(region["outer"]["control_points"] == curve["control_points"]);
+  REQUIRE(region["holes"].size() == c["holes"].get<std::size_t>());
+  const double tolerance = c["fit_tolerance"].get<double>();
+  CHECK(c["region_fit_error"].get<double>() <= tolerance);
+  const auto loops = uv_loops(ply);
+  const auto outer = curve_samples(curve, tolerance / 8);
+  std::vector<std::vector<gsm::Vec2>> holes;
+  for (const auto& hole : region["holes"]) holes.push_back(curve_samples(hole, tolerance / 8));
+  std::set<std::size_t> matched;
+  double worst = 0;
+  for (std::size_t k = 0; k < holes.size(); ++k) {
+    CAPTURE(k);
+    CHECK(signed_area(holes[k]) < 0);
+    CHECK(winding(holes[k][0], outer) == 1);
+    for (std::size_t j = 0; j < holes.size(); ++j)
+      if (j != k) CHECK(winding(holes[k][0], holes[j]) == 0);
+    double best = INFINITY;
+    std::size_t best_loop = 0;
+    for (std::size_t l = 1; l < loops.size(); ++l) {
+      const double d = hausdorff(holes[k], loops[l], tolerance / 8);
+      if (d < best) best = d, best_loop = l;
+    }
+    CHECK(best <= tolerance * (1 + 1.0 / 16));
+    CHECK(matched.insert(best_loop).second);
+    worst = std::max(worst, best / tolerance);
+  }
+  return worst;
 }
 
 void run_mesh(const fs::path& file) {
@@ -278,7 +339,7 @@ void run_mesh(const fs::path& file) {
         CHECK(found == 1);
       }
 
-  int components = 0, notes = 0, fallbacks = 0, not_flattened = 0, curves = 0;
+  int components = 0, notes = 0, fallbacks = 0, not_flattened = 0, curves = 0, regions = 0;
   double worst_fit = 0;  // largest Hausdorff distance curve <-> boundary found by the test's sampler, / tolerance
   double eps_max = 0;
   for (const auto& s : m["slices"]) {
@@ -312,9 +373,11 @@ void run_mesh(const fs::path& file) {
         CHECK((method == "lscm" || method == "mean_value" || method == "tutte"));
         fallbacks += method != "lscm";
       }
+      if (c["holes"].get<int>() == 0) CHECK_FALSE(c.contains("region"));
       if (c.contains("note")) {
         ++notes;
         CHECK(c["curve"].is_null());
+        if (c["holes"].get<int>() > 0) CHECK(c["region"].is_null());
       } else {
         REQUIRE(!c["curve"].is_null());
         const double tolerance = c["fit_tolerance"].get<double>();
@@ -326,6 +389,11 @@ void run_mesh(const fs::path& file) {
         CHECK(measured <= tolerance * (1 + 1.0 / 16));
         worst_fit = std::max(worst_fit, measured / tolerance);
         ++curves;
+        if (c["holes"].get<int>() > 0) {
+          std::ifstream again(dir / c["curve"].get<std::string>());
+          worst_fit = std::max(worst_fit, check_region(dir, c, nlohmann::json::parse(again), ply));
+          ++regions;
+        }
       }
     }
   }
@@ -370,7 +438,7 @@ void run_mesh(const fs::path& file) {
                                    << h["interior_extrema"] << " free vertices without a lower or higher neighbour; "
                                    << components << " components, " << fallbacks << " flattened by the convex fallback, "
                                    << not_flattened << " of genus > 0, " << notes << " with a note; " << curves
-                                   << " curves, worst Hausdorff / tolerance " << worst_fit << "; eps_i up to "
+                                   << " curves, " << regions << " regions, worst Hausdorff / tolerance " << worst_fit << "; eps_i up to "
                                    << eps_max << ", " << spacing["stalled_lines"] << " stalled flow lines");
   fs::remove_all(dir);
   fs::remove(log);

@@ -101,23 +101,49 @@ void to_mesh_space(ProcessedComponent& pc, const Similarity& frame) {
   for (auto& p : pc.component.mesh.points) p = frame.to_mesh(p);
   for (auto& q : pc.flat.uv) q = {q[0] * frame.scale, q[1] * frame.scale};
   const double unit_tolerance = pc.fit.tolerance;
-  pc.fit.tolerance *= frame.scale;
-  pc.fit.max_error *= frame.scale;
-  if (!pc.has_curve) return;
-  const double per_unit = std::pow(10.0, -std::floor(std::log10(pc.fit.tolerance / 1000)));
-  BSplineCurve<double> unit = pc.fit.curve;  // the rounded curve back in the unit frame, where distances cannot overflow
-  for (std::size_t i = 0; i < unit.control_points.size(); ++i) {
-    auto& c = pc.fit.curve.control_points[i];
-    c = {std::nearbyint(c[0] * frame.scale * per_unit) / per_unit, std::nearbyint(c[1] * frame.scale * per_unit) / per_unit};
-    unit.control_points[i] = {c[0] / frame.scale, c[1] / frame.scale};
+  // One curve to mesh space, rounded; its unit-frame copy of the rounded control points is returned.
+  auto round_curve = [&](fit::FitResult& fit, const std::vector<Vec2>& boundary) {
+    fit.tolerance *= frame.scale;
+    fit.max_error *= frame.scale;
+    const double per_unit = std::pow(10.0, -std::floor(std::log10(fit.tolerance / 1000)));
+    BSplineCurve<double> unit = fit.curve;  // the rounded curve back in the unit frame, where distances cannot overflow
+    for (std::size_t i = 0; i < unit.control_points.size(); ++i) {
+      auto& c = fit.curve.control_points[i];
+      c = {std::nearbyint(c[0] * frame.scale * per_unit) / per_unit, std::nearbyint(c[1] * frame.scale * per_unit) / per_unit};
+      unit.control_points[i] = {c[0] / frame.scale, c[1] / frame.scale};
+    }
+    fit.max_error = fit::hausdorff_distance(unit, boundary, unit_tolerance / 4) * frame.scale;
+    return unit;
+  };
+  if (!pc.has_curve) {
+    pc.fit.tolerance *= frame.scale;
+    pc.fit.max_error *= frame.scale;
+    return;
   }
-  pc.fit.max_error = fit::hausdorff_distance(unit, pc.boundary, unit_tolerance / 4) * frame.scale;
-  if (pc.fit.max_error > pc.fit.tolerance) {
+  std::vector<BSplineCurve<double>> unit_curves{round_curve(pc.fit, pc.boundary)};
+  for (std::size_t k = 0; k < pc.hole_fits.size(); ++k) unit_curves.push_back(round_curve(pc.hole_fits[k], pc.hole_boundaries[k]));
+  for (std::size_t k = 0; k < unit_curves.size(); ++k) {
+    const fit::FitResult& fit = k == 0 ? pc.fit : pc.hole_fits[k - 1];
+    if (fit.max_error > fit.tolerance) {
+      pc.has_curve = false;
+      std::ostringstream why;
+      why << "no curve: Hausdorff error " << fit.max_error << " > tolerance " << fit.tolerance
+          << (k == 0 ? "" : " on holes[" + std::to_string(k - 1) + "]") << " once the control points are rounded to decimals";
+      pc.note = why.str();
+      return;
+    }
+  }
+  if (pc.hole_fits.empty()) return;
+  // Rounding moved the curves: they must still be laid out as a region.
+  std::vector<std::vector<Vec2>> sampled;
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < unit_curves.size(); ++k) {
+    sampled.push_back(fit::sample_curve_polygon(unit_curves[k], unit_tolerance / 4));
+    names.push_back(k == 0 ? "the outer curve" : "holes[" + std::to_string(k - 1) + "]");
+  }
+  if (const std::string problem = fit::region_layout_problem(sampled, names); !problem.empty()) {
     pc.has_curve = false;
-    std::ostringstream why;
-    why << "no curve: Hausdorff error " << pc.fit.max_error << " > tolerance " << pc.fit.tolerance
-        << " once the control points are rounded to decimals";
-    pc.note = why.str();
+    pc.note = "no curve: once the control points are rounded to decimals, " + problem;
   }
 }
 
@@ -335,16 +361,35 @@ ProcessedComponent process_component(SliceComponent component, const fit::FitOpt
     if (std::abs(area) > best) best = std::abs(area), outer = &loop;
   }
   for (int v : *outer) out.boundary.push_back(out.flat.uv[v]);
+  std::vector<std::vector<Vec2>> loops{out.boundary};
+  std::vector<std::string> names{"the outer boundary"};
+  for (const auto& loop : comp.boundary_loops) {
+    if (&loop == outer) continue;
+    names.push_back("holes[" + std::to_string(out.hole_boundaries.size()) + "]");
+    out.hole_boundaries.emplace_back();
+    for (int v : loop) out.hole_boundaries.back().push_back(out.flat.uv[v]);
+    loops.push_back(out.hole_boundaries.back());
+  }
+  // A map without flipped triangles can still overlap itself globally; loops that do are no region to fit.
+  if (loops.size() > 1)
+    if (const std::string problem = fit::region_layout_problem(loops, names); !problem.empty()) {
+      out.note = "no curve: the uv boundary loops are no region: " + problem;
+      return out;
+    }
   start = Clock::now();
   try {
-    out.fit = fit::fit_periodic_cubic(out.boundary, fit_options);
-    out.has_curve = out.fit.converged;
+    fit::RegionFit region = fit::fit_region(loops, names, fit_options);
+    out.fit = std::move(region.outer);
+    out.hole_fits = std::move(region.holes);
+    out.has_curve = region.problem.empty();
     if (!out.fit.converged) {
       std::ostringstream why;
       why << "no curve: fit not converged at " << out.fit.control_points << " control points: Hausdorff error "
           << out.fit.max_error << (out.fit.max_error > out.fit.tolerance ? " > " : " <= ") << "tolerance "
           << out.fit.tolerance << (out.fit.simple ? "" : ", self-intersecting");
       out.note = why.str();
+    } else if (!region.problem.empty()) {
+      out.note = "no curve: " + region.problem;
     }
   } catch (const fit::UnfittablePolyline& e) {
     out.note = std::string("boundary cannot be fitted: ") + e.what();
@@ -673,16 +718,30 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
         cj["lscm_blend"] = pc.flat.lscm_blend;
         if (!pc.lscm_failure.empty()) cj["lscm_failure"] = pc.lscm_failure;
       }
+      const std::string region_file = std::string(stem) + ".region.json";
       if (pc.has_curve) {
         // The manifest names only curves gsm medial accepts: the written file goes through its loader (exact
-        // checks, certified simplicity), and a refused curve is removed.
+        // checks, certified simplicity), and a refused curve is removed. So does every hole curve of a region
+        // (the layout of its curves is checked in doubles, by fit_region and to_mesh_space).
         const std::string curve_path = (fs::path(o.output_dir) / (std::string(stem) + ".json")).string();
+        const std::string region_path = (fs::path(o.output_dir) / region_file).string();
         fit::write_curve_json(curve_path, pc.fit);
         try {
           load_curve_file(curve_path);
+          if (!pc.hole_fits.empty()) {
+            fit::write_region_json(region_path, {pc.fit, pc.hole_fits, ""});
+            for (std::size_t k = 0; k < pc.hole_fits.size(); ++k) {
+              const auto& curve = pc.hole_fits[k].curve;
+              const nlohmann::json doc{{"schema", "gsm.curve/1"}, {"degree", curve.degree},
+                                       {"control_points", curve.control_points}, {"knots", curve.knots}};
+              const std::string origin = region_path + ": holes[" + std::to_string(k) + "]";
+              load_curve(parse_json_text(doc.dump(), origin), origin);
+            }
+          }
         } catch (const InputError& e) {
           std::error_code ignored;
           fs::remove(curve_path, ignored);
+          fs::remove(region_path, ignored);
           pc.has_curve = false;
           pc.note = std::string("no curve: gsm medial refuses the fitted curve: ") + e.what();
         }
@@ -695,6 +754,12 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
       } else {
         cj["curve"] = nullptr;
         cj["fit_error"] = nullptr;
+      }
+      if (pc.component.holes() > 0) {
+        cj["region"] = pc.has_curve ? nlohmann::json(region_file) : nlohmann::json();
+        double worst = pc.fit.max_error;
+        for (const auto& hole : pc.hole_fits) worst = std::max(worst, hole.max_error);
+        cj["region_fit_error"] = pc.has_curve ? nlohmann::json(worst) : nlohmann::json();
       }
       if (!pc.note.empty()) {
         cj["note"] = pc.note;

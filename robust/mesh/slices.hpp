@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "robust/fit/periodic_fit.hpp"
+#include "robust/fit/region_fit.hpp"
 #include "robust/mesh/flow.hpp"
 #include "robust/mesh/harmonic.hpp"
 #include "robust/mesh/level_set.hpp"
@@ -46,11 +46,16 @@ struct ProcessedComponent {
   std::string lscm_failure;      // why LSCM gave no map, when it did not
   std::vector<Vec2> boundary;  // the fitted polyline: the outer boundary in uv (unit frame)
   fit::FitResult fit;            // valid when has_curve
+  // Components with holes: the other uv loops and their curves (clockwise), fitted at the outer curve's
+  // tolerance; when has_curve they are laid out as a region with `fit` (simple, disjoint, inside it).
+  std::vector<std::vector<Vec2>> hole_boundaries;
+  std::vector<fit::FitResult> hole_fits;
   bool has_curve = false;
   std::string note;              // why no curve, when there is none
   double flatten_seconds = 0, fit_seconds = 0;
 };
-// Flattens a genus-0 component (LSCM; flatten_convex when LSCM flips or fails) and fits its outer boundary (the uv loop of largest area) in uv.
+// Flattens a genus-0 component (LSCM; flatten_convex when LSCM flips or fails) and fits its outer boundary (the uv
+// loop of largest area) in uv, and every other loop (its holes) when there are any.
 ProcessedComponent process_component(SliceComponent component, const fit::FitOptions& fit_options);
 
 struct SlicesOptions {
