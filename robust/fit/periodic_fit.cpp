@@ -216,9 +216,8 @@ double directed_distance(const std::vector<Vec2>& from_dense, const std::vector<
   return worst;
 }
 
-}  // namespace
-
-std::vector<Vec2> sample_curve_polygon(const BSplineCurve<double>& curve, double spacing) {
+// Uniform-parameter samples of the curve with chords <= spacing (and at least 16 per span).
+std::vector<Vec2> curve_polygon(const BSplineCurve<double>& curve, double spacing) {
   const int n = static_cast<int>(curve.control_points.size());
   const CurveEvaluator eval(curve);
   int per_span = 16;
@@ -237,8 +236,6 @@ std::vector<Vec2> sample_curve_polygon(const BSplineCurve<double>& curve, double
   for (std::size_t i = 0; i < samples.size(); ++i) samples[i] = eval.point(double(i) / per_span);
   return samples;
 }
-
-namespace {
 
 struct Attempt {
   std::vector<Vec2> control;
@@ -369,7 +366,7 @@ FitResult fit_periodic_cubic(const std::vector<Vec2>& closed_polyline, const Fit
 
 double hausdorff_distance(const BSplineCurve<double>& curve, const std::vector<Vec2>& closed_polyline,
                           double spacing, double cutoff) {
-  const std::vector<Vec2> polygon = sample_curve_polygon(curve, spacing);
+  const std::vector<Vec2> polygon = curve_polygon(curve, spacing);
   Vec2 lo = polygon[0], hi = polygon[0];
   for (const auto* set : {&polygon, &closed_polyline})
     for (const auto& p : *set)
@@ -377,6 +374,10 @@ double hausdorff_distance(const BSplineCurve<double>& curve, const std::vector<V
   const double there = directed_distance(polygon, closed_polyline, lo, hi, cutoff);
   if (there > cutoff) return there;
   return std::max(there, directed_distance(densify(closed_polyline, spacing), polygon, lo, hi, cutoff));
+}
+
+std::vector<Vec2> sample_curve_polygon(const BSplineCurve<double>& curve, double spacing) {
+  return curve_polygon(curve, spacing);
 }
 
 void write_curve_json(const std::string& path, const FitResult& fit) {
