@@ -1,8 +1,12 @@
 // Mid-structure simplification on hand-made medial graphs: leaf deletion, internal contraction (degree > 3),
-// degree-2 merging, contraction to the centroid; and the region centroid of a symmetric curve.
+// degree-2 merging, contraction to the centroid, the cycles of regions with holes (kept unless shorter than ε,
+// counted independently by union-find); and the region centroid of a symmetric curve.
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
 
 #include "reference/core/input_error.hpp"
 #include "robust/medial/midstructure.hpp"
@@ -125,4 +129,105 @@ TEST_CASE("the centroid of a symmetric ellipse-like curve is its center") {
   const Vec2 g = region_centroid(c);
   CHECK(g[0] == doctest::Approx(1).epsilon(1e-12));
   CHECK(g[1] == doctest::Approx(1).epsilon(1e-12));
+}
+
+namespace {
+// Independent cycle rank of a mid-structure: edges - nodes + connected components (union-find on the ids).
+int cycle_rank(const MidStructure& m) {
+  std::map<std::string, std::string> parent;
+  for (const auto& n : m.nodes) parent[n.id] = n.id;
+  std::function<std::string(const std::string&)> root = [&](const std::string& id) {
+    return parent.at(id) == id ? id : parent[id] = root(parent.at(id));
+  };
+  int components = static_cast<int>(m.nodes.size());
+  for (const auto& e : m.edges)
+    if (root(e.from) != root(e.to)) parent[root(e.from)] = root(e.to), --components;
+  return static_cast<int>(m.edges.size()) - static_cast<int>(m.nodes.size()) + components;
+}
+
+// The medial graph of an annulus-like region with `holes` holes: a ring of junctions J0..J(k-1) around each hole
+// (square of side `side` per hole, rings side by side joined by a bridge of length `bridge`), every junction with
+// a leaf of length `leaf` pointing outwards.
+MedialResult rings(int holes, double side, double leaf, double bridge) {
+  MedialResult r;
+  r.mode = "fast";
+  int next = 0;
+  std::vector<std::string> first_of_ring;
+  for (int h = 0; h < holes; ++h) {
+    const double x0 = h * (side + bridge);
+    const Vec2 corners[4] = {{x0, 0}, {x0 + side, 0}, {x0 + side, side}, {x0, side}};
+    const Vec2 out[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    std::vector<std::string> ids;
+    for (int k = 0; k < 4; ++k) {
+      const std::string j = "J" + std::to_string(next), e = "E" + std::to_string(next);
+      ++next;
+      r.points.push_back(node(j, PointType::junction, corners[k], 3));
+      const Vec2 tip{corners[k][0] + leaf * out[k][0] / std::sqrt(2.0), corners[k][1] + leaf * out[k][1] / std::sqrt(2.0)};
+      r.points.push_back(node(e, PointType::end, tip, 1));
+      r.edges.push_back(straight(j, corners[k], e, tip));
+      ids.push_back(j);
+    }
+    for (int k = 0; k < 4; ++k) r.edges.push_back(straight(ids[k], corners[k], ids[(k + 1) % 4], corners[(k + 1) % 4]));
+    first_of_ring.push_back(ids[1]);  // the ring's lower right corner
+    if (h > 0) {
+      const std::string left = "J" + std::to_string(4 * (h - 1) + 1), right = "J" + std::to_string(4 * h);
+      r.edges.push_back(straight(left, {x0 - bridge, 0}, right, {x0, 0}));
+    }
+  }
+  return r;
+}
+}  // namespace
+
+TEST_CASE("a region's cycles stay when their edges are short but the cycle is not, and its leaves go") {
+  for (int holes : {1, 2, 3}) {
+    CAPTURE(holes);
+    // Ring edges of 0.4 below epsilon 0.5, each ring 1.6 long; leaves 0.3 go.
+    const MidStructure m = simplify_medial_graph(rings(holes, 0.4, 0.3, 2), 0.5, {0, 0}, 1);
+    CHECK(cycle_rank(m) == holes);
+    for (const auto& n : m.nodes) CHECK(n.type != "centroid");
+    int ends = 0;
+    for (const auto& n : m.nodes) ends += n.type == "end";
+    CHECK(ends == 0);
+    // The rings and the long bridges are all that is left, at their full length.
+    double length = 0;
+    for (const auto& e : m.edges) length += e.length;
+    CHECK(length == doctest::Approx(holes * 1.6 + (holes - 1) * 2.0));
+  }
+}
+
+TEST_CASE("a cycle shorter than epsilon is contracted as a whole, and then a short bridge too") {
+  // One ring of total length 0.4 (edges 0.1) below epsilon 0.5 with long leaves: the ring becomes one junction of
+  // degree 4 holding the feet of all four ring junctions.
+  const MidStructure one = simplify_medial_graph(rings(1, 0.1, 3, 2), 0.5, {0, 0}, 1);
+  CHECK(cycle_rank(one) == 0);
+  REQUIRE(one.nodes.size() == 5);
+  CHECK(one.edges.size() == 4);
+  const auto junction = std::find_if(one.nodes.begin(), one.nodes.end(), [](const MidNode& n) { return n.type == "junction"; });
+  REQUIRE(junction != one.nodes.end());
+  CHECK(junction->merged.size() == 4);
+  CHECK(junction->feet.size() == 12);
+  // Two short rings and a short bridge, everything short: the centroid.
+  const MidStructure all = simplify_medial_graph(rings(2, 0.1, 0.1, 0.1), 0.5, {3, 4}, 2);
+  REQUIRE(all.nodes.size() == 1);
+  CHECK(all.nodes[0].type == "centroid");
+  CHECK(all.nodes[0].merged.size() == 16);
+  // The same with rings of 1.6: both cycles are kept, so no centroid.
+  const MidStructure kept = simplify_medial_graph(rings(2, 0.4, 0.1, 0.1), 0.5, {3, 4}, 2);
+  CHECK(cycle_rank(kept) == 2);
+  for (const auto& n : kept.nodes) CHECK(n.type != "centroid");
+}
+
+TEST_CASE("a short cycle edge is not contracted while an equally short bridge is") {
+  // Two rings of edges 0.4 (cycles 1.6 > epsilon 0.5) with long leaves, joined by a bridge of 0.4: the bridge is
+  // contracted into one junction of degree 6 (two ring edges and a leaf from each side), the ring edges stay.
+  const MidStructure m = simplify_medial_graph(rings(2, 0.4, 3, 0.4), 0.5, {0, 0}, 1);
+  CHECK(cycle_rank(m) == 2);
+  std::map<int, int> degrees;
+  for (const auto& n : m.nodes) {
+    int degree = 0;
+    for (const auto& e : m.edges) degree += (e.from == n.id) + (e.to == n.id);
+    ++degrees[degree];
+  }
+  CHECK(degrees == std::map<int, int>{{1, 8}, {3, 6}, {6, 1}});
+  CHECK(m.edges.size() == 16);
 }

@@ -41,6 +41,47 @@ struct Graph {
     return s;
   }
   std::size_t other(std::size_t e, std::size_t node) const { return ends[e].first == node ? ends[e].second : ends[e].first; }
+  // Edge ends at the node: a loop (an edge from the node to itself, a cycle of one edge) counts twice.
+  std::size_t degree(std::size_t node) const {
+    std::size_t d = 0;
+    for (std::size_t e : incident(node)) d += ends[e].first == ends[e].second ? 2 : 1;
+    return d;
+  }
+  // Whether the alive edges close a cycle (union-find over the nodes).
+  bool has_cycle() const {
+    std::vector<std::size_t> parent(nodes.size());
+    for (std::size_t n = 0; n < nodes.size(); ++n) parent[n] = n;
+    auto root = [&](std::size_t n) {
+      while (parent[n] != n) n = parent[n] = parent[parent[n]];
+      return n;
+    };
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+      if (!alive_edge[e]) continue;
+      const std::size_t a = root(ends[e].first), b = root(ends[e].second);
+      if (a == b) return true;
+      parent[a] = b;
+    }
+    return false;
+  }
+  // Length of the shortest cycle through edge e (its length plus the shortest path between its ends without it),
+  // infinite when e is a bridge: in a tree every edge is one. Dijkstra on the alive edges.
+  double shortest_cycle_through(std::size_t e) const {
+    const auto [from, to] = ends[e];
+    if (from == to) return edges[e].length;
+    std::vector<double> dist(nodes.size(), INFINITY);
+    std::vector<bool> done(nodes.size(), false);
+    dist[from] = 0;
+    for (;;) {
+      std::size_t u = nodes.size();
+      for (std::size_t n = 0; n < nodes.size(); ++n)
+        if (alive_node[n] && !done[n] && std::isfinite(dist[n]) && (u == nodes.size() || dist[n] < dist[u])) u = n;
+      if (u == nodes.size()) return INFINITY;
+      if (u == to) return dist[to] + edges[e].length;
+      done[u] = true;
+      for (std::size_t f : incident(u))
+        if (f != e) dist[other(f, u)] = std::min(dist[other(f, u)], dist[u] + edges[f].length);
+    }
+  }
   void add_edge(std::size_t a, std::size_t b, Samples s) {
     MidEdge e;
     e.length = polyline_length(s);
@@ -53,7 +94,7 @@ struct Graph {
   // What is compared with ε: a leaf edge's erosion thickness (or length), any other edge's length.
   double size(std::size_t e, LeafMeasure measure) const {
     const MidEdge& edge = edges[e];
-    const bool first_leaf = incident(ends[e].first).size() == 1, second_leaf = incident(ends[e].second).size() == 1;
+    const bool first_leaf = degree(ends[e].first) == 1, second_leaf = degree(ends[e].second) == 1;
     if (measure == LeafMeasure::length || first_leaf == second_leaf || edge.samples.empty()) return edge.length;
     const double r_leaf = (first_leaf ? edge.samples.front() : edge.samples.back())[2];
     const double r_inner = (first_leaf ? edge.samples.back() : edge.samples.front())[2];
@@ -67,7 +108,7 @@ struct Graph {
       for (std::size_t n = 0; n < nodes.size(); ++n) {
         if (!alive_node[n]) continue;
         const auto inc = incident(n);
-        if (inc.size() != 2 || other(inc[0], n) == n) continue;
+        if (inc.size() != 2 || other(inc[0], n) == n || other(inc[1], n) == n) continue;
         const std::size_t a = other(inc[0], n), b = other(inc[1], n);
         Samples s = oriented(inc[0], a);
         const Samples tail = oriented(inc[1], n);
@@ -109,23 +150,40 @@ MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, c
   }
   g.merge_degree_two();
 
+  // A region with holes has a medial graph with cycles (one per hole). A cycle is what a hole is, so its edges
+  // are contracted only when the whole cycle is shorter than ε; a tree has none and every edge is a bridge.
   auto all_short = [&] {
     for (std::size_t e = 0; e < g.edges.size(); ++e)
       if (g.alive_edge[e] && g.edges[e].length >= epsilon) return false;
-    return true;
+    return !g.has_cycle();
   };
   bool to_centroid = all_short();
   while (!to_centroid) {
-    std::size_t shortest = g.edges.size();
-    double least = 0;
+    // The smallest edge below ε that may go: a bridge, or an edge whose shortest cycle is shorter than ε.
+    std::vector<std::pair<double, std::size_t>> small;
     for (std::size_t e = 0; e < g.edges.size(); ++e) {
       if (!g.alive_edge[e]) continue;
       const double size = g.size(e, leaf_measure);
-      if (size < epsilon && (shortest == g.edges.size() || size < least)) shortest = e, least = size;
+      if (size < epsilon) small.push_back({size, e});
+    }
+    std::stable_sort(small.begin(), small.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    std::size_t shortest = g.edges.size();
+    const bool cycles = g.has_cycle();
+    for (const auto& [size, e] : small) {
+      const double cycle = cycles ? g.shortest_cycle_through(e) : INFINITY;  // a bridge's is infinite
+      if (std::isinf(cycle) || cycle < epsilon) {
+        shortest = e;
+        break;
+      }
     }
     if (shortest == g.edges.size()) break;
     const auto [a, b] = g.ends[shortest];
-    const bool a_leaf = g.incident(a).size() == 1, b_leaf = g.incident(b).size() == 1;
+    if (a == b) {
+      g.alive_edge[shortest] = false;  // a whole cycle shorter than ε: the node stays, the hole is gone
+      g.merge_degree_two();
+      continue;
+    }
+    const bool a_leaf = g.degree(a) == 1, b_leaf = g.degree(b) == 1;
     if (a_leaf && b_leaf) {
       to_centroid = true;  // one short edge is all that is left
       break;
@@ -154,6 +212,8 @@ MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, c
     }
     g.merge_degree_two();
   }
+  // Every cycle was shorter than ε and contracted with the rest: one node and no edge left.
+  if (std::none_of(g.alive_edge.begin(), g.alive_edge.end(), [](bool alive) { return alive; })) to_centroid = true;
 
   MidStructure m;
   m.epsilon = epsilon;
@@ -172,7 +232,7 @@ MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, c
   for (std::size_t n = 0; n < g.nodes.size(); ++n) {
     if (!g.alive_node[n]) continue;
     MidNode node = g.nodes[n];
-    node.type = g.incident(n).size() == 1 ? "end" : "junction";
+    node.type = g.degree(n) == 1 ? "end" : "junction";
     node.id = "N" + std::to_string(m.nodes.size());
     std::sort(node.feet.begin(), node.feet.end(), [](const Foot& x, const Foot& y) { return x.u < y.u; });
     names[n] = node.id;

@@ -2,7 +2,11 @@
 // The slice's mid-structure M_i = G(N_i, E_i) (paper Sec. 5.4): the medial graph simplified with a threshold ε.
 // Leaf edges smaller than ε are deleted, internal ones shorter than ε contracted (junctions may then have degree
 // > 3), nodes of degree 2 (distance-critical points, junctions left with two edges) merged away; when every edge is
-// shorter than ε the structure contracts to the region's centroid. Works on either path's result, once it has edges.
+// shorter than ε the structure contracts to the region's centroid. The medial graph of a region with h holes has h
+// independent cycles: an edge on a cycle is contracted only when its shortest cycle is shorter than ε (the cycle
+// then goes as a whole; a long cycle of short edges stays, down to a single node with a loop edge), so the
+// centroid is reached only when no cycle of length ε or more is left. Works on either path's result, once it has
+// edges.
 // A leaf edge's size is its erosion thickness by default (ours), its length as in the paper on request.
 #include <string>
 #include <vector>
