@@ -344,6 +344,15 @@ TEST_CASE("gsm fit on .ctx shapes reports the holes kept, dropped and the island
   const CliRun horseshoe = run_cli("fit " + region_fixture("horseshoe-11") + " -o " + (dir / "horseshoe.json").string());
   REQUIRE(horseshoe.exit_code == 0);
   CHECK(horseshoe.err.find("dropped 6 islands inside holes") != std::string::npos);
+  // A region that cannot be written: exit 4, one error line, no partial file left.
+  fs::create_directories(dir / "taken" / "inside");
+  const CliRun taken = run_cli("fit " + region_fixture("cup-7") + " -o " + (dir / "taken").string());
+  CHECK(taken.exit_code == 4);
+  CHECK(taken.err.rfind("error: ", 0) == 0);
+  CHECK(std::count(taken.err.begin(), taken.err.end(), '\n') == 1);
+  CHECK(taken.err.find("cannot write") != std::string::npos);
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+    CHECK(entry.path().filename().string().find(".gsm-partial") == std::string::npos);
 }
 
 TEST_CASE("bad holes in gsm.polygon/1 and fits that break the layout are refused, naming the hole") {
