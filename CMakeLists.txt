@@ -109,6 +109,7 @@ target_compile_options(gsm_cross_check PRIVATE -Wno-use-after-free -Wno-maybe-un
 # Fitting shapes and polylines into curves, and rendering: doubles on the vocabulary only.
 gsm_library(gsm_fit
   robust/fit/periodic_fit.cpp
+  robust/fit/region_fit.cpp
   robust/fit/shape_fit.cpp
   robust/fit/shape_input.cpp)
 target_link_libraries(gsm_fit PUBLIC gsm_core)
@@ -240,6 +241,7 @@ target_compile_options(test_reference_subdivision PRIVATE -frounding-math)
 gsm_test(test_core_curve_eval gsm_reference)
 gsm_test(test_medial_fast "gsm_medial;gsm_reference")
 gsm_test(test_fit_periodic gsm_fit)
+gsm_test(test_fit_region gsm_fit CLI)
 gsm_test(test_medial_graph gsm_compose)
 gsm_test(test_medial_midstructure gsm_medial)
 gsm_test(test_oracle_corpus gsm_compose)

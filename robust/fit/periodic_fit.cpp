@@ -386,6 +386,10 @@ double hausdorff_distance(const BSplineCurve<double>& curve, const std::vector<V
   return std::max(there, directed_distance(densify(closed_polyline, spacing), polygon, lo, hi, cutoff));
 }
 
+std::vector<Vec2> sample_curve_polygon(const BSplineCurve<double>& curve, double spacing) {
+  return curve_polygon(curve, spacing);
+}
+
 void write_curve_json(const std::string& path, const FitResult& fit) {
   nlohmann::json j;
   j["schema"] = "gsm.curve/1";
