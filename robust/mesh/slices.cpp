@@ -597,10 +597,12 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     }
   }
   // A level just below and just above every critical value where the level's components or holes can change,
-  // halfway to the nearest other vertex value, so no uniform step can pass over a narrow critical band. Critical
-  // values inside the pins' tets count too: next to a one-vertex pin on a coarse mesh a handle's first split can lie
-  // there (the eight with --auto: 0.1758 where the free range starts at 0.1775), and without its levels the sweep
-  // saw no handle and reported a GSM of the wrong Euler characteristic as complete.
+  // halfway to the nearest other vertex value, so no uniform step can pass over a narrow critical band. Inside the
+  // pins' tets only the changes a pin cannot cause count: next to a one-vertex pin on a coarse mesh a handle's first
+  // split can lie there (the eight with --auto: 0.1758 where the free range starts at 0.1775), and without its
+  // levels the sweep saw no handle and reported a GSM of the wrong Euler characteristic as complete; but the caps
+  // rising from several f = 0 pin points merge and close rings there (8 points on a circle of the torus), which is
+  // the pins' doing. Next to the f = 1 pins it is the other way round.
   const std::vector<CriticalVertex> all_critical = critical_vertices(mesh, harmonic.values);
   std::vector<CriticalVertex> critical;  // free vertices only: the pinned sets are the ends of the range
   for (const auto& c : all_critical)
@@ -620,6 +622,8 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   }
   for (const auto& c : critical) {
     if (!changes_components_or_holes(c.kind)) continue;
+    if (c.value <= f_low && c.kind != "split" && c.kind != "merge_split" && c.kind != "hole_closed") continue;
+    if (c.value >= f_high && c.kind != "merge" && c.kind != "merge_split" && c.kind != "hole_born") continue;
     const auto at = std::lower_bound(sorted_f.begin(), sorted_f.end(), c.value);
     const auto past = std::upper_bound(sorted_f.begin(), sorted_f.end(), c.value);
     const double lower = at == sorted_f.begin() ? 0 : *(at - 1), upper = past == sorted_f.end() ? 1 : *past;
