@@ -77,6 +77,8 @@ gsm_library(gsm_reference
   reference/certification/interval_solver.cpp
   reference/certification/maximality.cpp
   reference/input/curve_input.cpp
+  reference/input/region_checks.cpp
+  reference/input/region_input.cpp
   reference/input/simplicity.cpp
   reference/input/unit_frame.cpp
   reference/solvers/distance_critical.cpp
@@ -229,6 +231,7 @@ gsm_test(test_reference_explain gsm_reference)
 gsm_test(test_reference_interval gsm_reference)
 gsm_test(test_reference_medial gsm_reference)
 gsm_test(test_reference_oracle gsm_reference)
+gsm_test(test_reference_region gsm_reference CLI)
 gsm_test(test_reference_simplicity gsm_reference)
 gsm_test(test_reference_subdivision gsm_reference)
 gsm_test(test_reference_unit_frame gsm_reference)

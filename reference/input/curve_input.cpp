@@ -35,7 +35,11 @@ RationalCurve parse_curve(const JsonValue& doc, const std::string& origin) {
   if (!schema) refuse(origin, "schema: missing (expected \"gsm.curve/1\")");
   if (!schema->is_string() || schema->text != "gsm.curve/1")
     refuse(origin, "schema: expected \"gsm.curve/1\", found " + (schema->is_string() ? "\"" + schema->text + "\"" : "a non-string"));
+  return parse_curve_fields(doc, origin);
+}
 
+RationalCurve parse_curve_fields(const JsonValue& doc, const std::string& origin) {
+  if (!doc.is_object()) refuse(origin, "not a JSON object (expected a curve: degree, control_points, knots)");
   RationalCurve curve;
   const JsonValue* degree = doc.find("degree");
   if (!degree) refuse(origin, "degree: missing");
@@ -103,9 +107,16 @@ BSplineCurve<double> rounded(const RationalCurve& c) {
 }  // namespace
 
 LoadedCurve load_curve(RationalCurve input, const std::string& origin) {
+  const UnitFrame own = UnitFrame::of(input);
+  return load_curve(std::move(input), origin, CurvePlacement{own.centre, own.scale, false});
+}
+
+LoadedCurve load_curve(RationalCurve input, const std::string& origin, const CurvePlacement& placement) {
   LoadedCurve loaded;
   loaded.origin = origin;
   loaded.frame = UnitFrame::of(input);
+  loaded.frame.centre = placement.centre;
+  loaded.frame.scale = placement.scale;
   RationalCurve unit = loaded.frame.to_unit(input);
   std::vector<RationalSpan> spans = power_spans(input);
   // Zero area first: a curve along a line also stops where it turns, but "zero area" says more.
@@ -124,7 +135,7 @@ LoadedCurve load_curve(RationalCurve input, const std::string& origin) {
   std::vector<RationalSpan> unit_spans = loaded.frame.to_unit(spans);
   require_simple(unit_spans, origin, loaded.frame);
 
-  loaded.reversed = loaded.area < 0;
+  loaded.reversed = placement.clockwise ? loaded.area > 0 : loaded.area < 0;
   loaded.reversal_sum = input.knots.front() + input.knots.back();
   if (loaded.reversed) {
     input = reversed_curve(input);

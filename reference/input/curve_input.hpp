@@ -1,5 +1,6 @@
 #pragma once
 // Reading and validating gsm.curve/1: every refusal is an InputError naming the file and the field or value.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -12,7 +13,7 @@ namespace gsm {
 
 struct LoadedCurve {
   std::string origin;         // file name, for messages
-  RationalCurve exact;        // counter-clockwise: reversed when the input was clockwise
+  RationalCurve exact;        // counter-clockwise (a region's hole: clockwise), reversed when the input was not
   BSplineCurve<double> fast;  // `exact` rounded to double: the fast path's input
   std::vector<RationalSpan> spans;  // power forms of `exact`
   bool reversed = false;
@@ -38,9 +39,21 @@ struct LoadedCurve {
 
 // Parses the fields of a gsm.curve/1 document and checks everything that needs no geometry solver.
 RationalCurve parse_curve(const JsonValue& document, const std::string& origin);
+// The same without the schema field (a curve inside a gsm.region/1 document, where "schema" is optional).
+RationalCurve parse_curve_fields(const JsonValue& document, const std::string& origin);
 // parse_curve, then the exact geometric checks: zero speed, zero area, orientation, simplicity.
 LoadedCurve load_curve(const JsonValue& document, const std::string& origin);
 LoadedCurve load_curve(RationalCurve input, const std::string& origin);
+
+// Where a curve of a region is solved: in the region's common unit frame (the outer curve's centre and scale; the
+// knots map is each curve's own), oriented so that the region lies on its left (holes clockwise).
+struct CurvePlacement {
+  std::array<Rational, 2> centre;
+  Rational scale;
+  bool clockwise = false;
+};
+// load_curve with the frame's centre and scale and the orientation from `placement`.
+LoadedCurve load_curve(RationalCurve input, const std::string& origin, const CurvePlacement& placement);
 LoadedCurve load_curve_file(const std::string& path);
 
 Rational signed_area(const std::vector<RationalSpan>& spans);

@@ -5,6 +5,7 @@
 
 #include "reference/cross_check/cross_check.hpp"
 #include "reference/input/curve_input.hpp"
+#include "reference/input/region_input.hpp"
 #include "reference/solvers/exact_medial.hpp"
 #include "reference/core/input_error.hpp"
 #include "robust/cli/command.hpp"
@@ -23,7 +24,7 @@ struct MedialArgs {
 
 gsm::cli::Action setup_medial(CLI::App& sub) {
   auto args = std::make_shared<MedialArgs>();
-  sub.add_option("curve", args->curve, "closed B-spline in gsm.curve/1")->required();
+  sub.add_option("curve", args->curve, "closed B-spline in gsm.curve/1, or a region with holes in gsm.region/1")->required();
   sub.add_option("--mode", args->mode, "exact (certified enclosures) or fast (double precision)")
       ->check(CLI::IsMember({"exact", "fast"}));
   sub.add_option("--digits", args->digits,
@@ -42,7 +43,10 @@ gsm::cli::Action setup_medial(CLI::App& sub) {
     if (!args->output.empty()) files.output(args->output, "-o");
     if (args->cross_check && args->mode != "exact")
       throw gsm::InputError("--cross-check: compares two exact solvers; it needs --mode exact");
-    const gsm::LoadedCurve curve = gsm::load_curve_file(args->curve);
+    const gsm::LoadedRegion region = gsm::load_region_file(args->curve);
+    if (region.hole_count() > 0)
+      throw gsm::InputError(args->curve + ": a region with holes: not solved yet (only its curves are validated)");
+    const gsm::LoadedCurve& curve = region.outer();
     gsm::MedialResult result;
     gsm::ExactLimits limits;
     if (args->mode == "fast") {

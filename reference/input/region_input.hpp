@@ -1,0 +1,32 @@
+#pragma once
+// Reading and validating gsm.region/1: {"schema":"gsm.region/1","outer":CURVE,"holes":[CURVE,...]}, each CURVE
+// with the fields of gsm.curve/1 ("schema" optional there). A gsm.curve/1 document is the region of one curve.
+// Every refusal is an InputError naming the file and the curve (outer, holes[i]) with the field or value.
+#include <string>
+#include <vector>
+
+#include "reference/input/curve_input.hpp"
+
+namespace gsm {
+
+struct LoadedRegion {
+  std::string origin;       // file name, for messages
+  bool region_schema = false;  // the input was gsm.region/1 (else one gsm.curve/1 curve)
+  // curves[0]: the outer curve, counter-clockwise; curves[1 + i]: holes[i], clockwise; each `reversed` when its
+  // input ran the other way. All in one unit frame: the outer curve's centre and scale (each keeps its own knot
+  // map), so the region on the left of every curve is one shape in one frame.
+  std::vector<LoadedCurve> curves;
+
+  const LoadedCurve& outer() const { return curves.front(); }
+  std::size_t hole_count() const { return curves.size() - 1; }
+  // "outer" or "holes[i]" for curve index k, as messages and the result name it.
+  static std::string curve_name(std::size_t k);
+};
+
+// Each curve as load_curve checks it (zero speed, zero area, simplicity), then, certified: no two curves meet,
+// every hole lies inside the outer curve and outside every other hole.
+LoadedRegion load_region(const JsonValue& document, const std::string& origin);
+// gsm.region/1, or gsm.curve/1 as a region without holes (loaded exactly as load_curve_file does).
+LoadedRegion load_region_file(const std::string& path);
+
+}  // namespace gsm
