@@ -199,7 +199,7 @@ TEST_CASE("subdivision CERTIFIED_ONE_ROOT, EXCLUDED_NO_ROOT, COMPLETE: three sim
   ExactStats stats;
   ExplainLog log;
   SearchResult out;
-  Subdivision<Polynomial1> driver(problem, toy_limits, 1000, stats, &log, out);
+  Subdivision<Polynomial1> driver(problem, toy_limits, SpanLayout::of({1000}), stats, &log, out);
   Budget budget{"toy_boxes", 10000};
   const UpwardRounding upward;  // as the solvers: interval arithmetic only under upward rounding
   const SearchOutcome o = driver.search({Ivl(0.0, 1.0)}, 0, {}, budget);
@@ -220,7 +220,7 @@ TEST_CASE("subdivision EXCLUDED_NO_ROOT: a box without roots is excluded, no roo
   ExactStats stats;
   ExplainLog log;
   SearchResult out;
-  Subdivision<Polynomial1> driver(problem, toy_limits, 1000, stats, &log, out);
+  Subdivision<Polynomial1> driver(problem, toy_limits, SpanLayout::of({1000}), stats, &log, out);
   Budget budget{"toy_boxes", 10000};
   const UpwardRounding upward;  // as the solvers: interval arithmetic only under upward rounding
   const SearchOutcome o = driver.search({Ivl(0.0, 1.0)}, 0, {}, budget);
@@ -236,7 +236,7 @@ TEST_CASE("subdivision CERTIFIED_ONE_ROOT in 2D: a symmetric system, its mirror 
   ExactStats stats;
   ExplainLog log;
   SearchResult out;
-  Subdivision<Pair2> driver(problem, toy_limits, 1000, stats, &log, out);
+  Subdivision<Pair2> driver(problem, toy_limits, SpanLayout::of({1000}), stats, &log, out);
   Budget budget{"toy_boxes", 100000};
   const UpwardRounding upward;  // as the solvers: interval arithmetic only under upward rounding
   const SearchOutcome o = driver.search({Ivl(0.0, 1.0), Ivl(0.0, 1.0)}, 0, {true}, budget);
@@ -258,7 +258,7 @@ TEST_CASE("subdivision BUDGET_NAMED: budget exhaustion is undecided under the bu
   Polynomial1 problem(roots);
   ExactStats stats;
   SearchResult out;
-  Subdivision<Polynomial1> driver(problem, toy_limits, 1000, stats, nullptr, out);
+  Subdivision<Polynomial1> driver(problem, toy_limits, SpanLayout::of({1000}), stats, nullptr, out);
   Budget budget{"toy_boxes", 5};
   const UpwardRounding upward;  // as the solvers: interval arithmetic only under upward rounding
   const SearchOutcome o = driver.search({Ivl(0.0, 1.0)}, 0, {}, budget);
@@ -278,7 +278,7 @@ TEST_CASE("subdivision EXACT_WIDTH_NAMED: a double root is undecided under the e
   ExactStats stats;
   ExplainLog log;
   SearchResult out;
-  Subdivision<Polynomial1> driver(problem, toy_limits, 1000, stats, &log, out);
+  Subdivision<Polynomial1> driver(problem, toy_limits, SpanLayout::of({1000}), stats, &log, out);
   Budget budget{"toy_boxes", 100000};
   const UpwardRounding upward;  // as the solvers: interval arithmetic only under upward rounding
   const SearchOutcome o = driver.search({Ivl(0.0, 1.0)}, 0, {}, budget);
@@ -308,7 +308,7 @@ TEST_CASE("subdivision: the undecided-box limit stops a search under its name") 
   SearchResult out;
   SubdivisionLimits limits = toy_limits;
   limits.undecided_boxes.value = 0;
-  Subdivision<Polynomial1> driver(problem, limits, 1000, stats, nullptr, out);
+  Subdivision<Polynomial1> driver(problem, limits, SpanLayout::of({1000}), stats, nullptr, out);
   Budget budget{"toy_boxes", 100000};
   const UpwardRounding upward;  // as the solvers: interval arithmetic only under upward rounding
   const SearchOutcome o = driver.search({Ivl(0.0, 1.0)}, 0, {}, budget);

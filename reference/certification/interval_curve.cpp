@@ -17,6 +17,7 @@ CurveTable<I> make_table(const ExactTable& ex, From from) {
   CurveTable<I> t;
   t.n = ex.n;
   t.p = ex.p;
+  t.layout = ex.layout;
   auto convert = [&](const std::vector<std::array<std::vector<Rational>, 2>>& src,
                      std::vector<std::array<std::vector<I>, 2>>& dst) {
     dst.resize(src.size());
@@ -45,16 +46,40 @@ CurveTable<I> make_table(const ExactTable& ex, From from) {
 }
 }  // namespace
 
-ExactTable make_exact_table(const std::vector<RationalSpan>& spans, bool curvature) {
+SpanLayout SpanLayout::of(const std::vector<int>& counts) {
+  SpanLayout l;
+  l.first.clear();
+  l.count = counts;
+  l.offset.clear();
+  int largest = 0, stored = 0;
+  for (int c : counts) largest = std::max(largest, c);
+  l.stride = counts.size() == 1 ? 0 : 4L * largest + 4;
+  for (std::size_t c = 0; c < counts.size(); ++c) {
+    l.first.push_back(stored);
+    l.offset.push_back(static_cast<long>(c) * l.stride);
+    stored += counts[c];
+  }
+  return l;
+}
+
+ExactTable make_exact_table(const std::vector<RationalSpan>& spans, bool curvature,
+                            const std::vector<int>& curve_counts) {
   ExactTable ex;
   ex.n = static_cast<int>(spans.size());
+  ex.layout = SpanLayout::of(curve_counts.empty() ? std::vector<int>{ex.n} : curve_counts);
+  for (int c = 0; c < ex.layout.curves(); ++c) {
+    Rational period = 0;
+    for (int j = 0; j < ex.layout.count[static_cast<std::size_t>(c)]; ++j) {
+      const auto& sp = spans[static_cast<std::size_t>(ex.layout.first[static_cast<std::size_t>(c)] + j)];
+      period += sp.t1 - sp.t0;
+    }
+    ex.curve_period.push_back(period);
+  }
   ex.p = spans.empty() ? 0 : static_cast<int>(spans[0].coeff[0].size()) - 1;
-  ex.period = 0;
   for (const auto& sp : spans) {
     const Rational h = sp.t1 - sp.t0;
     ex.t0.push_back(sp.t0);
     ex.h.push_back(h);
-    ex.period += h;
     std::array<std::vector<Rational>, 2> pos, du, duu;
     for (int a = 0; a < 2; ++a) {
       pos[a] = sp.coeff[a];
@@ -100,7 +125,7 @@ ExactTable make_exact_table(const std::vector<RationalSpan>& spans, bool curvatu
   }
   // Curvature jumps at the knots: κ^2 = cross^2 / speed2^3 is rational, signs and squares decide.
   for (int j = 0; curvature && j < ex.n; ++j) {
-    const int i = (j + ex.n - 1) % ex.n;
+    const int i = ex.layout.span_of(static_cast<long>(ex.layout.w_of_span(j)) - 1);  // the span before, on j's curve
     auto at = [](const std::vector<Rational>& c, const Rational& s) -> Rational {
       Rational r = 0;
       for (auto it = c.rbegin(); it != c.rend(); ++it) r = r * s + *it;

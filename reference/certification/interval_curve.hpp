@@ -7,6 +7,7 @@
 // at the knots and takes the hull of the pieces; values and w-derivatives (Dual) are then valid enclosures over
 // the whole interval, which is what the mean-value form behind Krawczyk needs (a continuous, piecewise-C1 map
 // whose Jacobian enclosure contains every piece's Jacobian).
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <type_traits>
@@ -17,9 +18,70 @@
 
 namespace gsm {
 
+// Where the spans of one or several closed curves (a region's boundary) lie in the global span parameter w.
+// Curve c's span j, stored at index first[c] + j of every table, covers w in [offset[c] + j, offset[c] + j + 1),
+// and w is periodic per curve with period count[c]. Curves lie `stride` apart (stride >= 4 x the largest count), so
+// the curve of any w within a curve's length of its spans is unambiguous: evaluation, hulls across a curve's seam
+// and shifts by its period never reach another curve. One curve: offset 0, w periodic with period n, as always.
+struct SpanLayout {
+  std::vector<int> first{0}, count{0};
+  std::vector<long> offset{0};
+  long stride = 0;
+
+  static SpanLayout of(const std::vector<int>& counts);
+  int curves() const { return static_cast<int>(count.size()); }
+  // The curve of the piece [k, k + 1) of w, and the storage index of its span.
+  int curve_of_piece(long k) const {
+    if (count.size() == 1) return 0;
+    long c = (k + stride / 4) / stride - ((k + stride / 4) % stride < 0 ? 1 : 0);
+    return static_cast<int>(std::clamp<long>(c, 0, curves() - 1));
+  }
+  int span_of(long k) const {
+    const int c = curve_of_piece(k);
+    const long n = count[static_cast<std::size_t>(c)], local = k - offset[static_cast<std::size_t>(c)];
+    return first[static_cast<std::size_t>(c)] + static_cast<int>(((local % n) + n) % n);
+  }
+  // Whole periods of curve c between the piece k and its span's home position.
+  long periods_of_piece(long k) const {
+    const int c = curve_of_piece(k);
+    const long n = count[static_cast<std::size_t>(c)], local = k - offset[static_cast<std::size_t>(c)];
+    return (local - ((local % n) + n) % n) / n;
+  }
+  int curve_of(double w) const {
+    if (count.size() == 1 || !std::isfinite(w)) return 0;
+    return curve_of_piece(static_cast<long>(std::floor(w)));
+  }
+  int period_at(double w) const { return count[static_cast<std::size_t>(curve_of(w))]; }
+  int curve_of_span(int stored) const {
+    int c = 0;
+    while (c + 1 < curves() && stored >= first[static_cast<std::size_t>(c + 1)]) ++c;
+    return c;
+  }
+  // The w of the start of a stored span.
+  double w_of_span(int stored) const {
+    const int c = curve_of_span(stored);
+    return static_cast<double>(offset[static_cast<std::size_t>(c)] + (stored - first[static_cast<std::size_t>(c)]));
+  }
+  // w reduced by whole periods of its curve into [offset, offset + count).
+  double reduce(double w) const {
+    const std::size_t c = static_cast<std::size_t>(curve_of(w));
+    double m = std::fmod(w - static_cast<double>(offset[c]), static_cast<double>(count[c]));
+    if (m < 0) m += count[c];
+    return static_cast<double>(offset[c]) + m;
+  }
+  // The stored position of a w in curve c's home [offset, offset + count]: first[c] + (w - offset[c]), the
+  // concatenated parameter of the stored spans (w itself for one curve).
+  double stored_position(double w) const {
+    const std::size_t c = static_cast<std::size_t>(curve_of(w));
+    return w - static_cast<double>(offset[c] - first[c]);
+  }
+  bool same_curve(double a, double b) const { return count.size() == 1 || curve_of(a) == curve_of(b); }
+};
+
 template <class I>
 struct CurveTable {
   int n = 0, p = 0;
+  SpanLayout layout;
   // Per span, per axis, power coefficients in s of C, C_u = C_s / h and C_uu = C_ss / h^2.
   std::vector<std::array<std::vector<I>, 2>> pos, du, duu;
   // Per span, in s: cross = x'y'' - y'x'' (sign of κ), M = numerator of dκ/ds (sign of κ'), Ms = dM/ds.
@@ -39,8 +101,9 @@ struct CurveTable {
 // Exact rational per-span polynomials (the same three), from which the interval tables are rounded.
 struct ExactTable {
   int n = 0, p = 0;
+  SpanLayout layout;
   std::vector<Rational> t0, h;
-  Rational period;
+  std::vector<Rational> curve_period;  // per curve
   std::vector<std::array<std::vector<Rational>, 2>> pos, du, duu;
   std::vector<std::vector<Rational>> kcross, kM, kMs;
   std::vector<int> kjump;
@@ -51,7 +114,9 @@ struct ExactTable {
 // `curvature`: also the curvature polynomials, knot jumps and isolated roots of κ' and κ per span (exact Sturm
 // isolation, the costly part on high degrees). Without it every curvature member is empty and the table serves
 // position and derivative evaluation only (simplicity, where the curvature work was most of the loading time).
-ExactTable make_exact_table(const std::vector<RationalSpan>& spans, bool curvature = true);
+// `curve_counts`: the span counts of the curves the spans are the concatenation of (empty: one curve).
+ExactTable make_exact_table(const std::vector<RationalSpan>& spans, bool curvature = true,
+                            const std::vector<int>& curve_counts = {});
 CurveTable<Ivl> make_ivl_table(const ExactTable& exact);
 CurveTable<Mp> make_mp_table(const ExactTable& exact);  // at the thread's MpPrecision
 
@@ -81,12 +146,10 @@ CurvePoint2<T> hull(const CurvePoint2<T>& a, const CurvePoint2<T>& b) {
   return {hull(a.x, b.x), hull(a.y, b.y), hull(a.tx, b.tx), hull(a.ty, b.ty), hull(a.ax, b.ax), hull(a.ay, b.ay)};
 }
 
-inline int span_of(long k, int n) { return static_cast<int>(((k % n) + n) % n); }
-
 // Calls piece(j, s) for every span piece of the interval value of w (s = w - k restricted to [k, k+1]).
 // Every curve evaluation goes through here: with double intervals it refuses to run outside an UpwardRounding scope.
 template <class I, class T, class Piece>
-void for_each_piece(const T& w, int n, Piece&& piece) {
+void for_each_piece(const T& w, const SpanLayout& layout, Piece&& piece) {
   if constexpr (std::is_same_v<I, Ivl>) require_upward_rounding();
   const I& v = value(w);
   const double lo = lower(v), hi = upper(v);
@@ -101,7 +164,7 @@ void for_each_piece(const T& w, int n, Piece&& piece) {
       if (!intersect(v, cell, part)) continue;
     }
     const T s = with_value(w, part - I(static_cast<double>(k)));
-    piece(span_of(k, n), k, s);
+    piece(layout.span_of(k), k, s);
   }
 }
 
@@ -109,7 +172,7 @@ template <class I, class T>
 CurvePoint<T> eval_point(const CurveTable<I>& tab, const T& w) {
   bool first = true;
   CurvePoint<T> out;
-  for_each_piece<I>(w, tab.n, [&](int j, long, const T& s) {
+  for_each_piece<I>(w, tab.layout, [&](int j, long, const T& s) {
     CurvePoint<T> c{horner(tab.pos[j][0], s), horner(tab.pos[j][1], s), horner(tab.du[j][0], s),
                     horner(tab.du[j][1], s)};
     out = first ? c : hull(out, c);
@@ -133,7 +196,7 @@ template <class I, class T>
 CurvePoint2<T> eval_point2(const CurveTable<I>& tab, const T& w) {
   bool first = true;
   CurvePoint2<T> out;
-  for_each_piece<I>(w, tab.n, [&](int j, long, const T& s) {
+  for_each_piece<I>(w, tab.layout, [&](int j, long, const T& s) {
     CurvePoint2<T> c{horner(tab.pos[j][0], s), horner(tab.pos[j][1], s), horner(tab.du[j][0], s),
                      horner(tab.du[j][1], s),  horner(tab.duu[j][0], s), horner(tab.duu[j][1], s)};
     out = first ? c : hull(out, c);
@@ -146,7 +209,7 @@ CurvePoint2<T> eval_point2(const CurveTable<I>& tab, const T& w) {
 template <class I, class T>
 void eval_position(const CurveTable<I>& tab, const T& w, T& x, T& y) {
   bool first = true;
-  for_each_piece<I>(w, tab.n, [&](int j, long, const T& s) {
+  for_each_piece<I>(w, tab.layout, [&](int j, long, const T& s) {
     T a = horner(tab.pos[j][0], s), b = horner(tab.pos[j][1], s);
     if (first) {
       x = a;
@@ -163,7 +226,7 @@ void eval_position(const CurveTable<I>& tab, const T& w, T& x, T& y) {
 template <class I, class T>
 void eval_tangent(const CurveTable<I>& tab, const T& w, T& tx, T& ty) {
   bool first = true;
-  for_each_piece<I>(w, tab.n, [&](int j, long, const T& s) {
+  for_each_piece<I>(w, tab.layout, [&](int j, long, const T& s) {
     T a = horner(tab.du[j][0], s), b = horner(tab.du[j][1], s);
     if (first) {
       tx = a;
@@ -178,10 +241,10 @@ void eval_tangent(const CurveTable<I>& tab, const T& w, T& tx, T& ty) {
 
 // A scalar per-span polynomial table over an interval of w (hull over the pieces).
 template <class I, class T>
-T eval_scalar(const std::vector<std::vector<I>>& table, int n, const T& w) {
+T eval_scalar(const std::vector<std::vector<I>>& table, const SpanLayout& layout, const T& w) {
   bool first = true;
   T out;
-  for_each_piece<I>(w, n, [&](int j, long, const T& s) {
+  for_each_piece<I>(w, layout, [&](int j, long, const T& s) {
     T v = horner(table[j], s);
     out = first ? v : hull(out, v);
     first = false;
@@ -210,7 +273,7 @@ bool kappa_slope_signs(const CurveTable<I>& tab, const I& H, bool convex, SlopeS
     if (count == 0 || signs[count - 1] != sg) signs[count++] = sg;
   };
   const bool exact = !tab.kM_changes.empty();
-  for_each_piece<I>(H, tab.n, [&](int j, long, const I& S) {
+  for_each_piece<I>(H, tab.layout, [&](int j, long, const I& S) {
     if (!ok) return;
     // Entering span j across its knot: a curvature jump counts like a stretch of κ' of its sign.
     if (!first && !tab.kjump.empty() && tab.kjump[j] != 0) push(tab.kjump[j]);
@@ -300,10 +363,11 @@ template <class I>
 I parameter_u(const ExactTable& ex, const I& w, I (*from_rational)(const Rational&)) {
   bool first = true;
   I out;
-  for_each_piece<I>(w, ex.n, [&](int j, long k, const I& s) {
-    // u = t0_j + s h_j, plus whole periods for pieces outside [0, n).
-    const long q = (k - j) / ex.n;
-    I u = from_rational(ex.t0[j] + Rational(q) * ex.period) + s * from_rational(ex.h[j]);
+  for_each_piece<I>(w, ex.layout, [&](int j, long k, const I& s) {
+    // u = t0_j + s h_j, plus whole periods of the curve for pieces outside its spans.
+    const long q = ex.layout.periods_of_piece(k);
+    const Rational& period = ex.curve_period[static_cast<std::size_t>(ex.layout.curve_of_piece(k))];
+    I u = from_rational(ex.t0[j] + Rational(q) * period) + s * from_rational(ex.h[j]);
     out = first ? u : hull(out, u);
     first = false;
   });

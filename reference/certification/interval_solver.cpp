@@ -76,9 +76,10 @@ const char* name_of_field(const ExactLimits& l, const T& field) {
 const char* ExactLimits::name_of(const long& field) const { return name_of_field(*this, field); }
 const char* ExactLimits::name_of(const double& field) const { return name_of_field(*this, field); }
 
-SolverContext::SolverContext(const std::vector<RationalSpan>& spans, double diag, const ExactLimits& lim)
+SolverContext::SolverContext(const std::vector<RationalSpan>& spans, double diag, const ExactLimits& lim,
+                             const std::vector<int>& curve_counts)
     : diagonal(diag), limits(lim) {
-  ex = make_exact_table(spans);
+  ex = make_exact_table(spans, true, curve_counts);
   ivl = make_ivl_table(ex);
   const int per_span = 8;
   for (int j = 0; j < ex.n; ++j)
@@ -273,25 +274,22 @@ RootRecord make_root(int feet, const std::vector<Mp>& K, const std::vector<Mp>& 
 }
 
 namespace {
-// Order of the feet of a box by their midpoints reduced to [0, n).
-std::vector<int> foot_order(const std::vector<Ivl>& box, int feet, int n) {
+// Order of the feet of a box by their midpoints reduced to their curves' spans.
+std::vector<int> foot_order(const std::vector<Ivl>& box, int feet, const SpanLayout& layout) {
   std::vector<int> idx(static_cast<std::size_t>(feet));
   std::iota(idx.begin(), idx.end(), 0);
-  auto key = [&](int i) {
-    double m = std::fmod(mid(box[i]), static_cast<double>(n));
-    if (m < 0) m += n;
-    return m;
-  };
+  auto key = [&](int i) { return layout.reduce(mid(box[i])); };
   std::sort(idx.begin(), idx.end(), [&](int a, int b) { return key(a) < key(b); });
   return idx;
 }
 // True when, for some cyclic rotation of the sorted feet (feet sorted mod n may start at a different foot when a
-// foot sits near w = 0) and shifts by the period, `test(a_i, b_i)` holds for every matched pair of unknowns.
+// foot sits near w = 0) and shifts by their curve's period, `test(a_i, b_i)` holds for every matched pair of unknowns.
 template <class Test>
-bool under_symmetry(const std::vector<Ivl>& a, const std::vector<Ivl>& b, int feet, int n, Test test) {
-  const auto oa = foot_order(a, feet, n), ob = foot_order(b, feet, n);
+bool under_symmetry(const std::vector<Ivl>& a, const std::vector<Ivl>& b, int feet, const SpanLayout& layout, Test test) {
+  const auto oa = foot_order(a, feet, layout), ob = foot_order(b, feet, layout);
   const UpwardRounding upward;  // the shifted copies of a's feet are rounded outward
   auto foot_test = [&](const Ivl& x, const Ivl& y) {
+    const int n = layout.period_at(mid(x));
     for (int k = -1; k <= 1; ++k)
       if (test(k == 0 ? x : x + Ivl(static_cast<double>(k) * n), y)) return true;
     return false;
@@ -304,26 +302,26 @@ bool under_symmetry(const std::vector<Ivl>& a, const std::vector<Ivl>& b, int fe
   }
   return false;
 }
-bool contained(const std::vector<Ivl>& a, const std::vector<Ivl>& b, int feet, int n) {
-  return under_symmetry(a, b, feet, n, [](const Ivl& x, const Ivl& y) { return y.inf() <= x.inf() && x.sup() <= y.sup(); });
+bool contained(const std::vector<Ivl>& a, const std::vector<Ivl>& b, int feet, const SpanLayout& layout) {
+  return under_symmetry(a, b, feet, layout, [](const Ivl& x, const Ivl& y) { return y.inf() <= x.inf() && x.sup() <= y.sup(); });
 }
-bool overlapping(const std::vector<Ivl>& a, const std::vector<Ivl>& b, int feet, int n) {
-  return under_symmetry(a, b, feet, n, [](const Ivl& x, const Ivl& y) { return x.inf() <= y.sup() && y.inf() <= x.sup(); });
+bool overlapping(const std::vector<Ivl>& a, const std::vector<Ivl>& b, int feet, const SpanLayout& layout) {
+  return under_symmetry(a, b, feet, layout, [](const Ivl& x, const Ivl& y) { return x.inf() <= y.sup() && y.inf() <= x.sup(); });
 }
 }  // namespace
 
-ProofRelation relation(const RootRecord& a, const RootRecord& b, int n) {
-  if (contained(a.K_out, b.X_in, a.feet, n) || contained(b.K_out, a.X_in, a.feet, n)) return ProofRelation::same_root;
-  return overlapping(a.K_out, b.K_out, a.feet, n) ? ProofRelation::unseparated : ProofRelation::distinct;
+ProofRelation relation(const RootRecord& a, const RootRecord& b, const SpanLayout& layout) {
+  if (contained(a.K_out, b.X_in, a.feet, layout) || contained(b.K_out, a.X_in, a.feet, layout)) return ProofRelation::same_root;
+  return overlapping(a.K_out, b.K_out, a.feet, layout) ? ProofRelation::unseparated : ProofRelation::distinct;
 }
 
-bool covered_by(const std::vector<Ivl>& box, const RootRecord& root, int n) {
-  return contained(box, root.X_in, root.feet, n);
+bool covered_by(const std::vector<Ivl>& box, const RootRecord& root, const SpanLayout& layout) {
+  return contained(box, root.X_in, root.feet, layout);
 }
 
-bool add_root(std::vector<RootRecord>& roots, RootRecord root, int n, ExactStats& stats) {
+bool add_root(std::vector<RootRecord>& roots, RootRecord root, const SpanLayout& layout, ExactStats& stats) {
   for (const auto& r : roots)
-    if (contained(root.K_out, r.X_in, root.feet, n) || contained(r.K_out, root.X_in, root.feet, n)) {
+    if (contained(root.K_out, r.X_in, root.feet, layout) || contained(r.K_out, root.X_in, root.feet, layout)) {
       ++stats.duplicate_roots;
       return false;
     }

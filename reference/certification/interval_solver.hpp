@@ -104,7 +104,9 @@ struct SolverContext {
   ExactLimits limits;
   ExplainLog* explain = nullptr;  // candidate log (gsm explain); null: nothing recorded
 
-  explicit SolverContext(const std::vector<RationalSpan>& spans, double diagonal, const ExactLimits& limits = {});
+  // `curve_counts`: the span counts of the curves `spans` concatenates (a region's boundary); empty: one curve.
+  explicit SolverContext(const std::vector<RationalSpan>& spans, double diagonal, const ExactLimits& limits = {},
+                         const std::vector<int>& curve_counts = {});
   void build_sample_tree();
   // MPFI tables per precision (built on first use).
   const CurveTable<Mp>& mp_table(mpfr_prec_t precision);
@@ -131,11 +133,14 @@ struct Tables<Mp> {
 // Indices of the k samples nearest to an approximate point (plain doubles: only chooses which samples to try).
 std::vector<int> nearest_samples(const SolverContext& c, double x, double y, int k);
 
-// Hull of two parameter intervals along the shorter way around the period (b possibly shifted by -n).
+// Hull of two parameter intervals along the shorter way around their curve's period (b possibly shifted by it);
+// of intervals on two different curves, their plain hull (wide: no stretch of one curve).
 template <class I>
-I cyclic_hull(const I& a, const I& b, int n) {
+I cyclic_hull(const I& a, const I& b, const SpanLayout& layout) {
   if constexpr (std::is_same_v<I, Ivl>) require_upward_rounding();
   const I direct = hull(a, b);
+  if (!layout.same_curve(mid(a), mid(b))) return direct;
+  const int n = layout.period_at(mid(a));
   const I shifted = b - I(static_cast<double>(n));
   const I wrapped = hull(a, shifted);
   const I shifted2 = b + I(static_cast<double>(n));
@@ -163,14 +168,14 @@ RootRecord make_root(int feet, const std::vector<Mp>& K, const std::vector<Mp>& 
 
 // True when `box` (a double box over the same unknowns, feet in any order/shift) lies inside the X of `root`
 // up to the symmetry of the system: then every solution in `box` is that root's solution.
-bool covered_by(const std::vector<Ivl>& box, const RootRecord& root, int n);
+bool covered_by(const std::vector<Ivl>& box, const RootRecord& root, const SpanLayout& layout);
 // Two proofs of the same system: the same root (one's K inside the other's X: the other's X holds exactly one root),
 // certainly distinct roots (their K boxes disjoint under every symmetry), or neither (overlapping K boxes, neither
 // inside the other's X). Decisive on tightened K boxes, where overlap without containment means a root on the edge
 // of a proof box.
 enum class ProofRelation { distinct, same_root, unseparated };
-ProofRelation relation(const RootRecord& a, const RootRecord& b, int n);
+ProofRelation relation(const RootRecord& a, const RootRecord& b, const SpanLayout& layout);
 // Adds `root` unless it is a known one (its K inside another's X or vice versa); returns true when added.
-bool add_root(std::vector<RootRecord>& roots, RootRecord root, int n, ExactStats& stats);
+bool add_root(std::vector<RootRecord>& roots, RootRecord root, const SpanLayout& layout, ExactStats& stats);
 
 }  // namespace gsm

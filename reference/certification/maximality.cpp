@@ -6,9 +6,11 @@ namespace gsm {
 
 namespace {
 
-// [k, k+1] minus the zones (shifted by multiples of n as needed).
-std::vector<Ivl> free_segments(int k, int n, const std::vector<Ivl>& zones) {
-  std::vector<Ivl> segs{Ivl(k, k + 1)};
+// Stored span k's piece of w minus the zones (shifted by multiples of its curve's period n as needed).
+std::vector<Ivl> free_segments(int k, const SpanLayout& layout, const std::vector<Ivl>& zones) {
+  const double w = layout.w_of_span(k);
+  const int n = layout.count[static_cast<std::size_t>(layout.curve_of_span(k))];
+  std::vector<Ivl> segs{Ivl(w, w + 1)};
   for (const Ivl& z0 : zones)
     for (int shift = -2; shift <= 2; ++shift) {
       // Shifted copies rounded inward from the exact shift: a smaller zone only means more of the curve is checked.
@@ -39,7 +41,7 @@ Maximality search_outside(SolverContext& ctx, const Ivl& cx, const Ivl& cy, cons
   std::vector<Ivl> stack;
   long budget = ctx.limits.maximality_boxes;
   for (int k = 0; k < n; ++k)
-    for (const Ivl& s : free_segments(k, n, zones)) stack.push_back(s);
+    for (const Ivl& s : free_segments(k, tab.layout, zones)) stack.push_back(s);
   using D = Dual<1, Ivl>;
   while (!stack.empty()) {
     const Ivl W = stack.back();
@@ -138,9 +140,9 @@ namespace {
 struct KappaPolys {
   QPoly cross, M, speed2;  // κ = cross / speed2^(3/2), speed2 = |C'|^2 ; sign(dκ/ds) = sign(M)
 };
-KappaPolys kappa_polys(const ExactTable& ex, int j) {
-  const int n = ex.n;
-  j = ((j % n) + n) % n;
+// The curvature polynomials of the span holding the piece [piece, piece + 1) of w.
+KappaPolys kappa_polys(const ExactTable& ex, long piece) {
+  const int j = ex.layout.span_of(piece);
   const QPoly x(ex.pos[j][0]), y(ex.pos[j][1]);
   const QPoly x1 = x.derivative(), y1 = y.derivative(), x2 = x1.derivative(), y2 = y1.derivative();
   const QPoly x3 = x2.derivative(), y3 = y2.derivative();
@@ -200,7 +202,8 @@ bool curvature_not_increasing(const KappaPolys& here, const Rational& s_here, co
 bool monotone_stretch(const ExactTable& ex, int span, Rational lo, Rational hi, bool right, Rational& w) {
   const int step = right ? 1 : -1;
   const Rational near_end = right ? Rational(1) : Rational(0), far_end = right ? Rational(0) : Rational(1);
-  int j = span;
+  long j = static_cast<long>(ex.layout.w_of_span(span));  // pieces of w, on the span's own curve
+  const int n = ex.layout.count[static_cast<std::size_t>(ex.layout.curve_of_span(span))];
   if (lo == near_end && hi == near_end) {  // the foot is the knot itself: start in the neighbouring span
     j += step;
     lo = hi = far_end;
@@ -208,7 +211,7 @@ bool monotone_stretch(const ExactTable& ex, int span, Rational lo, Rational hi, 
   KappaPolys k = kappa_polys(ex, j);
   Rational b;
   if (!find_side(k, lo, hi, right, b)) return false;
-  for (int crossed = 0; b == near_end && crossed < ex.n / 2; ++crossed) {
+  for (int crossed = 0; b == near_end && crossed < n / 2; ++crossed) {
     const KappaPolys next = kappa_polys(ex, j + step);
     Rational next_b;
     if (!curvature_not_increasing(k, near_end, next, far_end) || !find_side(next, far_end, far_end, right, next_b))
@@ -224,7 +227,7 @@ bool monotone_stretch(const ExactTable& ex, int span, Rational lo, Rational hi, 
 
 bool end_point_zone(const ExactTable& ex, int span, const IsolatingInterval& s, Rational& w_lo, Rational& w_hi,
                     std::string& reason) {
-  if (s.lo != s.hi && roots_in(kappa_polys(ex, span).M, s.lo, s.hi) != 1) {
+  if (s.lo != s.hi && roots_in(kappa_polys(ex, static_cast<long>(ex.layout.w_of_span(span))).M, s.lo, s.hi) != 1) {
     reason = "curvature extremum not isolated";
     return false;
   }

@@ -123,11 +123,11 @@ class Subdivision {
  public:
   static constexpr int D = P::feet, N = P::unknowns;
 
-  // period: the number of spans (feet are compared up to shifts by it); out collects roots and undecided boxes of
-  // every search run through this driver.
-  Subdivision(P& problem, const SubdivisionLimits& limits, int period, ExactStats& stats, ExplainLog* explain,
-              SearchResult& out)
-      : p_(problem), limits_(limits), n_(period), st_(stats), explain_(explain), out_(out) {}
+  // layout: where the curves' spans lie (feet are compared up to shifts by their curve's period); out collects
+  // roots and undecided boxes of every search run through this driver.
+  Subdivision(P& problem, const SubdivisionLimits& limits, const SpanLayout& layout, ExactStats& stats,
+              ExplainLog* explain, SearchResult& out)
+      : p_(problem), limits_(limits), layout_(layout), st_(stats), explain_(explain), out_(out) {}
 
   // Searches `start` (subdivision depth `depth`); ordered[i]: feet i and i + 1 lie on one span, only W_i < W_{i+1}
   // is searched.
@@ -196,7 +196,7 @@ class Subdivision {
         std::vector<Ivl> b;
         for (const I& x : U) b.push_back(to_ivl(x));
         bool covered = false;
-        for (const auto& r : out_.roots) covered = covered || covered_by(b, r, n_);
+        for (const auto& r : out_.roots) covered = covered || covered_by(b, r, layout_);
         if (covered) {
           ++st_.duplicate_roots;
           continue;
@@ -276,7 +276,7 @@ class Subdivision {
       ++st_.krawczyk_proofs;
       if (explain_) p_.log(s, ExplainOutcome::certified, "Krawczyk: K(X) inside X, exactly one root");
       add_root(out_.roots, make_root(D, std::vector<I>(k.K.begin(), k.K.end()), std::vector<I>(X.begin(), X.end())),
-               n_, st_);
+               layout_, st_);
       return Verdict::certified;
     }
     if (k.status == KStatus::excluded) {
@@ -303,7 +303,7 @@ class Subdivision {
 
   P& p_;
   SubdivisionLimits limits_;
-  int n_;
+  SpanLayout layout_;
   ExactStats& st_;
   ExplainLog* explain_;
   SearchResult& out_;

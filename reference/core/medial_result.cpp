@@ -31,12 +31,13 @@ const char* to_string(Status s) {
 
 void canonicalize(MedialResult& result) {
   auto key = [](const TransitionPoint& p) {
-    std::vector<double> us;
-    for (const auto& f : p.feet) us.push_back(f.u);
+    std::vector<std::pair<int, double>> us;
+    for (const auto& f : p.feet) us.push_back({f.curve, f.u});
     return std::make_tuple(static_cast<int>(p.type), us, p.center[0], p.center[1]);
   };
   for (auto& p : result.points)
-    std::sort(p.feet.begin(), p.feet.end(), [](const Foot& a, const Foot& b) { return a.u < b.u; });
+    std::sort(p.feet.begin(), p.feet.end(),
+              [](const Foot& a, const Foot& b) { return std::make_pair(a.curve, a.u) < std::make_pair(b.curve, b.u); });
   std::stable_sort(result.points.begin(), result.points.end(),
                    [&](const TransitionPoint& a, const TransitionPoint& b) { return key(a) < key(b); });
   int counts[3] = {0, 0, 0};
@@ -53,7 +54,7 @@ using nlohmann::ordered_json;
 
 ordered_json interval_json(const DecimalInterval& i) { return ordered_json::array({i.lo, i.hi}); }
 
-ordered_json point_json(const TransitionPoint& p) {
+ordered_json point_json(const TransitionPoint& p, bool region) {
   ordered_json j;
   j["id"] = p.id;
   j["type"] = to_string(p.type);
@@ -62,7 +63,13 @@ ordered_json point_json(const TransitionPoint& p) {
   j["center"] = {p.center[0], p.center[1]};
   j["radius"] = p.radius;
   j["feet"] = ordered_json::array();
-  for (const auto& f : p.feet) j["feet"].push_back({{"u", f.u}, {"point", {f.point[0], f.point[1]}}});
+  for (const auto& f : p.feet) {
+    ordered_json foot;
+    if (region) foot["curve"] = f.curve;
+    foot["u"] = f.u;
+    foot["point"] = {f.point[0], f.point[1]};
+    j["feet"].push_back(foot);
+  }
   if (p.enclosure) {
     ordered_json e;
     // explicit arrays: nlohmann would read a braced list of [string, x] pairs as an object
@@ -120,6 +127,7 @@ std::string to_json_text(const MedialResult& result) {
   j["schema"] = "gsm.medial/1";
   j["mode"] = result.mode;
   j["reversed"] = result.reversed;
+  if (!result.holes_reversed.empty()) j["holes_reversed"] = result.holes_reversed;
   j["diagonal"] = result.diagonal;
   if (!result.limits.empty()) {
     ordered_json limits = ordered_json::object();
@@ -129,7 +137,7 @@ std::string to_json_text(const MedialResult& result) {
     j["limits"] = limits;
   }
   j["points"] = ordered_json::array();
-  for (const auto& p : result.points) j["points"].push_back(point_json(p));
+  for (const auto& p : result.points) j["points"].push_back(point_json(p, !result.holes_reversed.empty()));
   if (!result.notes.empty()) j["notes"] = result.notes;
   if (!result.edges.empty()) {
     j["edges"] = ordered_json::array();
@@ -164,6 +172,13 @@ MedialResult medial_result_from_json_text(const std::string& text, const std::st
   if (j.contains("reversed")) {
     if (!j["reversed"].is_boolean()) bad(origin, "reversed", "not a boolean");
     r.reversed = j["reversed"].get<bool>();
+  }
+  if (j.contains("holes_reversed")) {
+    if (!j["holes_reversed"].is_array()) bad(origin, "holes_reversed", "not an array");
+    for (std::size_t k = 0; k < j["holes_reversed"].size(); ++k) {
+      if (!j["holes_reversed"][k].is_boolean()) bad(origin, "holes_reversed[" + std::to_string(k) + "]", "not a boolean");
+      r.holes_reversed.push_back(j["holes_reversed"][k].get<bool>());
+    }
   }
   if (j.contains("diagonal")) r.diagonal = number(j["diagonal"], origin, "diagonal");
   if (j.contains("limits")) {
@@ -209,6 +224,12 @@ MedialResult medial_result_from_json_text(const std::string& text, const std::st
         const std::string fw = where + "feet[" + std::to_string(k) + "].";
         const auto& fj = pj["feet"][k];
         Foot f;
+        if (fj.contains("curve")) {
+          if (!fj["curve"].is_number_integer() || fj["curve"].get<long long>() < 0 ||
+              fj["curve"].get<long long>() > static_cast<long long>(r.holes_reversed.size()))
+            bad(origin, fw + "curve", "expected 0 (the outer curve) or 1 + i (holes[i]) of this region");
+          f.curve = fj["curve"].get<int>();
+        }
         f.u = number(require(fj, "u", origin, fw), origin, fw + "u");
         f.point = pair(require(fj, "point", origin, fw), origin, fw + "point");
         p.feet.push_back(f);

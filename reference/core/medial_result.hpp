@@ -36,6 +36,7 @@ struct Enclosure {
 struct Foot {
   double u = 0;  // parameter in the input curve's own parametrization (also when the curve was reversed)
   Vec2 point{};
+  int curve = 0;  // a region's boundary curve the foot lies on: 0 the outer curve, 1 + i holes[i]
 };
 
 struct TransitionPoint {
@@ -45,7 +46,7 @@ struct TransitionPoint {
   std::optional<Role> role;     // distance-critical points only
   Vec2 center{};
   double radius = 0;
-  std::vector<Foot> feet;  // sorted by u
+  std::vector<Foot> feet;  // sorted by (curve, u)
   std::optional<Enclosure> enclosure;  // exact mode only
   Status status = Status::certified;
   std::string reason;  // why a point is degenerate
@@ -65,6 +66,9 @@ struct MedialEdge {
 struct MedialResult {
   std::string mode;  // "exact" or "fast" (this project's paths), "external" (any other implementation's result)
   bool reversed = false;  // the input was clockwise and was reversed before solving
+  // A region with holes: per hole, whether its input ran counter-clockwise and was reversed (holes are solved
+  // clockwise). Not empty: the result is a region's, and every foot carries its "curve".
+  std::vector<bool> holes_reversed;
   double diagonal = 0;    // bounding-box diagonal of the control polygon
   // Exact mode: every budget and precision cap the solver ran under (ExactLimits, plus the working precision), so
   // a degenerate verdict says under which limits it was reached. Empty (not written) in fast mode.

@@ -45,7 +45,7 @@ struct DcBox {
 struct TangentCone {
   template <class I>
   Exclusion operator()(DcBox<I>& b) const {
-    const I H = cyclic_hull(b.W[0], b.W[1], b.tab.n);
+    const I H = cyclic_hull(b.W[0], b.W[1], b.tab.layout);
     if (!(width(H) <= 1.0)) return Exclusion::undecided;
     I hx, hy, t1x, t1y, t2x, t2y;
     eval_tangent(b.tab, H, hx, hy);
@@ -166,10 +166,11 @@ SearchResult find_distance_critical(SolverContext& ctx, const std::vector<std::p
   const ExactLimits& l = ctx.limits;
   const SubdivisionLimits limits{named(l, l.dc_double_cap), named(l, l.dc_mpfi_cap), named(l, l.fallback_bits),
                                  named(l, l.dc_degenerate_boxes)};
-  Subdivision<DistanceCritical> driver(problem, limits, ctx.ex.n, ctx.stats, ctx.explain, out);
+  Subdivision<DistanceCritical> driver(problem, limits, ctx.ex.layout, ctx.stats, ctx.explain, out);
   for (const auto& [a, b] : span_pairs) {
     Budget budget = named_budget(l, l.dc_boxes_per_pair);
-    driver.search({Ivl(a, a + 1), Ivl(b, b + 1)}, 0, {a == b}, budget);
+    const double wa = ctx.ex.layout.w_of_span(a), wb = ctx.ex.layout.w_of_span(b);
+    driver.search({Ivl(wa, wa + 1), Ivl(wb, wb + 1)}, 0, {a == b}, budget);
   }
   return out;
 }

@@ -145,8 +145,20 @@ bool disk_enclosure(SolverContext& ctx, DegCluster& c) {
   return width(c.cx) <= tol && width(c.cy) <= tol && width(c.r) <= tol;
 }
 
+// How a foot's parameter w becomes its curve's input parameter, per boundary curve (all in the unit frame): the
+// curve's own parameter (reversed when its input ran the other way), shifted by whole periods into
+// [t_first, t_first + period), then mapped exactly onto the outer curve's knot map (u -> offset + scale u; the
+// identity for the outer curve itself), which the result's map to the input then undoes.
+struct CurveParameters {
+  bool reversed = false;
+  Rational reversal_sum, period;
+  double t_first = 0;
+  bool outer = true;
+  Rational offset = 0, scale = 1;
+};
+
 struct Assembler {
-  const LoadedCurve& curve;
+  const std::vector<CurveParameters>& curves;
   SolverContext& ctx;
   const UnitFrame& to_input;  // for coordinates in messages only
   Precision prec{};
@@ -158,7 +170,7 @@ struct Assembler {
   enum class Proof { first, duplicate, unseparated };
   Proof classify(std::vector<RootRecord>& proven, const RootRecord& root) {
     for (const auto& other : proven) {
-      const ProofRelation rel = relation(root, other, ctx.ex.n);
+      const ProofRelation rel = relation(root, other, ctx.ex.layout);
       if (rel == ProofRelation::same_root) {
         ++ctx.stats.duplicate_roots;
         return Proof::duplicate;
@@ -171,14 +183,23 @@ struct Assembler {
   static constexpr const char* unseparated_reason =
       "two Krawczyk proofs whose tightened enclosures overlap without either lying inside the other's proof box "
       "(one root on the edge of a box, or two roots closer than the enclosures)";
-  // The input's parameter period [t0, t0 + T) (the same for a reversed curve: t0 + tn - [t0, tn] = [t0, tn]).
-  Rational period_q = curve.exact.knots.back() - curve.exact.knots.front();
-  double t_first = to_double_up(curve.exact.knots.front());
-
-  Mp input_u(const Mp& w) {
+  int curve_of(const Mp& w) const { return ctx.ex.layout.curve_of(mid(w)); }
+  int curve_of(const Ivl& w) const { return ctx.ex.layout.curve_of(mid(w)); }
+  // Curve c's own (input-orientation) parameter of w, in its period [t0, t0 + T) (the same for a reversed curve:
+  // t0 + tn - [t0, tn] = [t0, tn]).
+  Mp input_u(const Mp& w, const CurveParameters& c) {
     Mp u = parameter_u<Mp>(ctx.ex, w, [](const Rational& q) { return Mp::of(q); });
-    if (curve.reversed) u = Mp::of(curve.reversal_sum) - u;
+    if (c.reversed) u = Mp::of(c.reversal_sum) - u;
+    const Mp T = Mp::of(c.period);
+    for (int guard = 0; guard < 4 && mid(u) < c.t_first; ++guard) u = u + T;
+    for (int guard = 0; guard < 4 && mid(u) >= c.t_first + to_double(c.period); ++guard) u = u - T;
     return u;
+  }
+  static Mp on_outer_knots(const Mp& u, const CurveParameters& c) {
+    return c.outer ? u : Mp::of(c.offset) + Mp::of(c.scale) * u;
+  }
+  static Ivl on_outer_knots(const Ivl& u, const CurveParameters& c) {
+    return c.outer ? u : ivl_of(c.offset) + ivl_of(c.scale) * u;
   }
 
   void fill(TransitionPoint& p, const Mp& cx, const Mp& cy, const Mp& r, const std::vector<Mp>& feet_w,
@@ -188,24 +209,22 @@ struct Assembler {
     Enclosure e;
     e.center = {decimal(cx, prec.print_digits), decimal(cy, prec.print_digits)};
     e.radius = decimal(r, prec.print_digits);
-    std::vector<std::pair<double, std::size_t>> order;
+    std::vector<std::tuple<int, double, std::size_t>> order;
     std::vector<Mp> us;
     for (std::size_t i = 0; i < feet_w.size(); ++i) {
-      Mp u = input_u(feet_w[i]);
-      // Shift whole periods so the enclosure's midpoint lies in [t0, t0 + T).
-      const Mp T = Mp::of(period_q);
-      for (int guard = 0; guard < 4 && mid(u) < t_first; ++guard) u = u + T;
-      for (int guard = 0; guard < 4 && mid(u) >= t_first + to_double(period_q); ++guard) u = u - T;
-      us.push_back(u);
-      order.push_back({mid(us.back()), i});
+      const int c = curve_of(feet_w[i]);
+      us.push_back(input_u(feet_w[i], curves[static_cast<std::size_t>(c)]));
+      order.push_back({c, mid(us.back()), i});
     }
     std::sort(order.begin(), order.end());
-    for (auto [um, i] : order) {
+    for (auto [c, um, i] : order) {
+      const CurveParameters& cp = curves[static_cast<std::size_t>(c)];
       // Feet are reported in [t0, t0 + T): an enclosure straddling t0 keeps its (valid) endpoints, and the
       // reported double is clamped into the half-open period (t0 lies inside the enclosure then).
-      if (um < t_first) um = t_first;
-      p.feet.push_back({um, {mid(feet_p[i].x), mid(feet_p[i].y)}});
-      e.feet.push_back({decimal(us[i], prec.print_digits),
+      if (um < cp.t_first) um = cp.t_first;
+      if (!cp.outer) um = to_double(cp.offset) + to_double(cp.scale) * um;
+      p.feet.push_back({um, {mid(feet_p[i].x), mid(feet_p[i].y)}, c});
+      e.feet.push_back({decimal(on_outer_knots(us[i], cp), prec.print_digits),
                         {decimal(feet_p[i].x, prec.print_digits), decimal(feet_p[i].y, prec.print_digits)}});
     }
     p.enclosure = e;
@@ -327,7 +346,6 @@ struct Assembler {
   // every disk the box admits (when that bound is finite and tighter than the shape).
   void approximate(TransitionPoint& p, const std::vector<Ivl>& w, const DegCluster* known_disk = nullptr) {
     p.approximate = true;
-    const double T = to_double(period_q);
     struct FootBox {
       Foot foot;
       Ivl u, x, y;
@@ -341,21 +359,35 @@ struct Assembler {
         Ivl x, y;
         eval_position(ctx.ivl, mid_point(w[i]), x, y);
         at_mid.push_back({x, y});
+        const int c = curve_of(w[i]);
+        const CurveParameters& cp = curves[static_cast<std::size_t>(c)];
+        const double T = to_double(cp.period);
         Ivl u = parameter_u<Ivl>(ctx.ex, w[i], [](const Rational& q) { return ivl_of(q); });
-        if (curve.reversed) u = ivl_of(curve.reversal_sum) - u;
-        for (int guard = 0; guard < 4 && mid(u) < t_first; ++guard) u = u + Ivl(T);
-        for (int guard = 0; guard < 4 && mid(u) >= t_first + T; ++guard) u = u - Ivl(T);
+        if (cp.reversed) u = ivl_of(cp.reversal_sum) - u;
+        for (int guard = 0; guard < 4 && mid(u) < cp.t_first; ++guard) u = u + Ivl(T);
+        for (int guard = 0; guard < 4 && mid(u) >= cp.t_first + T; ++guard) u = u - Ivl(T);
         Ivl bx, by;
         eval_position(ctx.ivl, w[i], bx, by);
-        feet.push_back({{}, u, bx, by});
+        FootBox f{{}, u, bx, by};
+        f.foot.curve = c;
+        feet.push_back(f);
       }
     }
     std::vector<std::array<double, 2>> pts;
     for (std::size_t i = 0; i < w.size(); ++i) {
       pts.push_back({mid(at_mid[i][0]), mid(at_mid[i][1])});
-      feet[i].foot = {std::max(mid(feet[i].u), t_first), pts.back()};
+      const CurveParameters& cp = curves[static_cast<std::size_t>(feet[i].foot.curve)];
+      feet[i].foot.u = std::max(mid(feet[i].u), cp.t_first);
+      feet[i].foot.point = pts.back();
+      if (!cp.outer) {
+        const UpwardRounding upward;
+        feet[i].u = on_outer_knots(feet[i].u, cp);
+      }
+      if (!cp.outer) feet[i].foot.u = to_double(cp.offset) + to_double(cp.scale) * feet[i].foot.u;
     }
-    std::sort(feet.begin(), feet.end(), [](const FootBox& a, const FootBox& b) { return a.foot.u < b.foot.u; });
+    std::sort(feet.begin(), feet.end(), [](const FootBox& a, const FootBox& b) {
+      return std::make_pair(a.foot.curve, a.foot.u) < std::make_pair(b.foot.curve, b.foot.u);
+    });
     for (const auto& f : feet) p.feet.push_back(f.foot);
     if (pts.size() == 2) {
       p.center = {(pts[0][0] + pts[1][0]) / 2, (pts[0][1] + pts[1][1]) / 2};
@@ -458,7 +490,8 @@ struct Assembler {
     p.kind = cand.kind;
     const int j = static_cast<int>(cand.span);
     if (cand.s.lo != cand.s.hi) refine(cand, Rational(mpz_class(1), mpz_class(1) << static_cast<unsigned>(prec.bits - 8)));
-    const Mp w = Mp::of(Rational(j) + cand.s.lo, Rational(j) + cand.s.hi);
+    const Rational w_span(static_cast<long>(ctx.ex.layout.w_of_span(j)));
+    const Mp w = Mp::of(w_span + cand.s.lo, w_span + cand.s.hi);
     // Evaluate on the candidate's own span: at a knot where degree 2 has a curvature jump, the osculating circle is
     // the one of the side the curvature maximum is reached from (eval_point2 at an integer w takes the right side).
     const Mp s = Mp::of(cand.s.lo, cand.s.hi);
@@ -505,16 +538,23 @@ struct Assembler {
   }
 };
 
-// Feet of a box sorted by their midpoints reduced to [0, n) (called under upward rounding).
-std::vector<Ivl> sorted_feet(const std::vector<Ivl>& w, int n) {
+// Feet of a box sorted by their midpoints reduced to their curves' spans (called under upward rounding).
+std::vector<Ivl> sorted_feet(const std::vector<Ivl>& w, const SpanLayout& layout) {
   std::vector<Ivl> f = w;
-  for (Ivl& x : f) x = x - Ivl(std::floor(mid(x) / n) * n);
+  for (Ivl& x : f) {
+    const std::size_t c = static_cast<std::size_t>(layout.curve_of(mid(x)));
+    const double n = layout.count[c], offset = static_cast<double>(layout.offset[c]);
+    x = x - Ivl(std::floor((mid(x) - offset) / n) * n);
+  }
   std::sort(f.begin(), f.end(), [](const Ivl& a, const Ivl& b) { return a.inf() < b.inf(); });
   return f;
 }
-double cyclic_gap(const Ivl& a, const Ivl& b, int n) {
+// The gap between two foot intervals the shorter way around their curve (feet on two curves: the plain gap).
+double cyclic_gap(const Ivl& a, const Ivl& b, const SpanLayout& layout) {
   double best = INFINITY;
-  for (int k = -1; k <= 1; ++k) {
+  const bool same = layout.same_curve(mid(a), mid(b));
+  const int n = layout.period_at(mid(a));
+  for (int k = same ? -1 : 0; k <= (same ? 1 : 0); ++k) {
     const double s = static_cast<double>(k) * n;
     const double gap = std::max(b.inf() + s - a.sup(), a.inf() - (b.sup() + s));
     best = std::min(best, std::max(gap, 0.0));
@@ -523,7 +563,7 @@ double cyclic_gap(const Ivl& a, const Ivl& b, int n) {
 }
 // Two undecided boxes are connected when, for some cyclic matching of their sorted feet, every pair of foot
 // intervals overlaps or nearly touches (gap <= half the wider one).
-bool connected(const std::vector<Ivl>& a, const std::vector<Ivl>& b, int n) {
+bool connected(const std::vector<Ivl>& a, const std::vector<Ivl>& b, const SpanLayout& n) {
   if (a.size() != b.size()) return false;
   const std::size_t k = a.size();
   for (std::size_t rot = 0; rot < k; ++rot) {
@@ -539,7 +579,7 @@ bool connected(const std::vector<Ivl>& a, const std::vector<Ivl>& b, int n) {
 }
 
 // Merges connected undecided boxes into one per cluster: one degenerate point per unresolved configuration.
-std::vector<DegenerateBox> cluster_degenerate(const std::vector<DegenerateBox>& boxes, int n) {
+std::vector<DegenerateBox> cluster_degenerate(const std::vector<DegenerateBox>& boxes, const SpanLayout& n) {
   const UpwardRounding upward;  // feet reduced and hulled as intervals; the gaps only steer the grouping
   const std::size_t m = boxes.size();
   std::vector<std::size_t> parent(m);
@@ -590,7 +630,8 @@ bool overlaps(const Ivl& a, const Ivl& b) { return a.inf() <= b.sup() && b.inf()
 
 // Merges degenerate clusters (any type, any span triple) whose disk enclosures overlap: one degenerate point per
 // unresolved disk, listing all its distinct feet.
-std::vector<DegCluster> merge_same_disk(std::vector<DegCluster> cs, int n, double diagonal, const UnitFrame& to_input) {
+std::vector<DegCluster> merge_same_disk(std::vector<DegCluster> cs, const SpanLayout& n, double diagonal,
+                                        const UnitFrame& to_input) {
   // Greedy grouping around seeds (in the deterministic search order): a cluster joins the first group whose seed's
   // disk enclosure overlaps its own and whose seed's estimated center is within 0.5% of the diagonal of its own, so
   // a group's representative (the seed's estimate) stays near every member's.
@@ -655,13 +696,21 @@ std::vector<DegCluster> merge_same_disk(std::vector<DegCluster> cs, int n, doubl
   return out;
 }
 
-MedialResult solve_in_unit_frame(const LoadedCurve& curve, const ExactOptions& options, ExactStats* stats,
-                                 const UnitFrame& to_input) {
+// The boundary curves in the unit frame (unit views; [0] the outer curve, then the holes), solved as one region.
+MedialResult solve_in_unit_frame(const std::vector<LoadedCurve>& curves, const std::vector<CurveParameters>& parameters,
+                                 const ExactOptions& options, ExactStats* stats, const UnitFrame& to_input) {
   const auto t_start = Clock::now();
-  SolverContext ctx(curve.spans, curve.diagonal, options.limits);
+  const LoadedCurve& curve = curves.front();
+  std::vector<RationalSpan> spans;
+  std::vector<int> counts;
+  for (const auto& c : curves) {
+    spans.insert(spans.end(), c.spans.begin(), c.spans.end());
+    counts.push_back(static_cast<int>(c.spans.size()));
+  }
+  SolverContext ctx(spans, curve.diagonal, options.limits, counts);
   ctx.explain = options.explain;
   if (ctx.explain && ctx.explain->radius == 0) ctx.explain->radius = 0.02 * curve.diagonal;
-  Assembler as{curve, ctx, to_input};
+  Assembler as{parameters, ctx, to_input};
   as.prec.digits = options.digits > 0 ? options.digits : 30;
   as.prec.bits = static_cast<mpfr_prec_t>(std::ceil(as.prec.digits * 3.33)) + 96;
   as.prec.print_digits = as.prec.digits + 12;
@@ -689,9 +738,9 @@ MedialResult solve_in_unit_frame(const LoadedCurve& curve, const ExactOptions& o
   for (const auto& r : jn.roots) as.junction(r);
   {
     std::vector<DegCluster> cs;
-    for (const auto& d : cluster_degenerate(dc.degenerate, ctx.ex.n))
+    for (const auto& d : cluster_degenerate(dc.degenerate, ctx.ex.layout))
       cs.push_back({PointType::distance_critical, d.w, d.reason});
-    for (const auto& d : cluster_degenerate(jn.degenerate, ctx.ex.n))
+    for (const auto& d : cluster_degenerate(jn.degenerate, ctx.ex.layout))
       cs.push_back({PointType::junction, d.w, d.reason});
     for (auto& c : cs) {
       c.disk = disk_enclosure(ctx, c);
@@ -700,7 +749,7 @@ MedialResult solve_in_unit_frame(const LoadedCurve& curve, const ExactOptions& o
       c.approx = p.center;
       c.approx_r = p.radius;
     }
-    for (const auto& c : merge_same_disk(std::move(cs), ctx.ex.n, ctx.diagonal, to_input)) {
+    for (const auto& c : merge_same_disk(std::move(cs), ctx.ex.layout, ctx.diagonal, to_input)) {
       TransitionPoint p;
       p.type = c.type;
       as.approximate(p, c.w, &c);
@@ -721,7 +770,12 @@ MedialResult solve_in_unit_frame(const LoadedCurve& curve, const ExactOptions& o
   ctx.stats.seconds_certify = seconds_since(t);
 
   t = Clock::now();
-  for (auto& c : end_point_candidates(curve.spans)) as.end_point(c);
+  // Curvature maxima per curve (κ towards the region, on the left: a hole's convex stretches have κ < 0).
+  for (std::size_t k = 0; k < curves.size(); ++k)
+    for (auto& c : end_point_candidates(curves[k].spans)) {
+      c.span += static_cast<std::size_t>(ctx.ex.layout.first[k]);
+      as.end_point(c);
+    }
   ctx.stats.seconds_end_points = seconds_since(t);
 
   for (auto& p : as.result.points) make_finite(p);
@@ -748,7 +802,10 @@ MedialResult solve_exact(const LoadedCurve& curve, const ExactOptions& options, 
     log->at = frame.point_to_unit(log->at);
     if (log->radius > 0) log->radius = frame.length_to_unit(log->radius);
   }
-  MedialResult result = frame.to_input(solve_in_unit_frame(curve.unit_view(), options, stats, frame));
+  const LoadedCurve unit = curve.unit_view();
+  const CurveParameters parameters{unit.reversed, unit.reversal_sum, unit.exact.period(),
+                                   to_double_up(unit.exact.knots.front())};
+  MedialResult result = frame.to_input(solve_in_unit_frame({unit}, {parameters}, options, stats, frame));
   result.diagonal = curve.diagonal;
   if (log) {
     log->at = asked_at;
@@ -763,6 +820,38 @@ MedialResult solve_exact(const LoadedCurve& curve, const ExactOptions& options, 
         for (double& u : r.feet) u = frame.parameter_to_input(u);
     }
   }
+  require_distinct_certified(result);
+  return result;
+}
+
+MedialResult solve_exact(const LoadedRegion& region, const ExactOptions& options, ExactStats* stats) {
+  if (region.hole_count() == 0) return solve_exact(region.outer(), options, stats);
+  if (options.explain) throw InputError(region.origin + ": the candidate log does not take regions with holes yet");
+  for (const auto& c : region.curves)
+    if (c.exact.degree > options.limits.max_degree)
+      throw InputError(c.origin + ": degree " + std::to_string(c.exact.degree) + " is above the exact path's max_degree " +
+                       std::to_string(options.limits.max_degree) + "; --limit max_degree=" +
+                       std::to_string(c.exact.degree) + " solves it anyway");
+  const UnitFrame& frame = region.outer().frame;
+  std::vector<LoadedCurve> units;
+  std::vector<CurveParameters> parameters;
+  for (std::size_t k = 0; k < region.curves.size(); ++k) {
+    const LoadedCurve& c = region.curves[k];
+    units.push_back(c.unit_view());
+    const LoadedCurve& unit = units.back();
+    CurveParameters p{unit.reversed, unit.reversal_sum, unit.exact.period(), to_double_up(unit.exact.knots.front())};
+    if (k > 0) {
+      // Curve k's unit parameter u is c.frame's t0 + step u in its input, i.e. the outer frame's
+      // (t0_k - t0) / step + (step_k / step) u.
+      p.outer = false;
+      p.offset = (c.frame.t0 - frame.t0) / frame.step;
+      p.scale = c.frame.step / frame.step;
+    }
+    parameters.push_back(p);
+  }
+  MedialResult result = frame.to_input(solve_in_unit_frame(units, parameters, options, stats, frame));
+  result.diagonal = region.outer().diagonal;
+  for (std::size_t k = 1; k < region.curves.size(); ++k) result.holes_reversed.push_back(region.curves[k].reversed);
   require_distinct_certified(result);
   return result;
 }

@@ -22,7 +22,7 @@ CenterDerivatives<I> center_derivatives(const CurveTable<I>& tab, const I& W, co
   using D = Dual<1, I>;
   bool first = true;
   CenterDerivatives<I> out;
-  for_each_piece<I>(W, tab.n, [&](int j, long, const I& S) {
+  for_each_piece<I>(W, tab.layout, [&](int j, long, const I& S) {
     const D s = D::variable(S, 0);
     const D tx = horner(tab.du[j][0], s), ty = horner(tab.du[j][1], s);
     const D kappa = curvature(tx, ty, horner(tab.duu[j][0], s), horner(tab.duu[j][1], s));
@@ -85,8 +85,8 @@ FootBox<I> foot_box(const CurveTable<I>& tab, const I& W) {
 }
 
 template <class I>
-bool near_pair(const I& a, const I& b, int n) {
-  return width(cyclic_hull(a, b, n)) <= 1.0;
+bool near_pair(const I& a, const I& b, const SpanLayout& layout) {
+  return width(cyclic_hull(a, b, layout)) <= 1.0;
 }
 
 // Narrows R by the radius of the circle tangent at foot i through foot j (and vice versa); side test.
@@ -134,9 +134,20 @@ double cap_from_sample(const FootBox<I>& f, const I& qx, const I& qy) {
   return std::isfinite(b) ? b : INFINITY;
 }
 
+// [lo, hi] as stored positions (the concatenated parameter of the stored spans, see SpanLayout) when it lies within
+// one curve's spans without wrapping; false otherwise.
+bool stored_range(const SpanLayout& layout, double lo, double hi, double& stored_lo, double& stored_hi) {
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !layout.same_curve(lo, hi)) return false;
+  const std::size_t c = static_cast<std::size_t>(layout.curve_of(lo));
+  stored_lo = layout.stored_position(lo);
+  stored_hi = layout.stored_position(hi);
+  return stored_lo >= layout.first[c] && stored_hi <= layout.first[c] + layout.count[c];
+}
+
 // Upper radius bound for feet in W from the per-cell caps: the largest cap of the cells W meets.
-double cell_cap(const SolverContext& ctx, double lo, double hi) {
-  if (ctx.cell_rcap.empty() || !(lo >= 0) || !(hi <= ctx.ex.n)) return ctx.rmax;
+double cell_cap(const SolverContext& ctx, double w_lo, double w_hi) {
+  double lo, hi;
+  if (ctx.cell_rcap.empty() || !stored_range(ctx.ex.layout, w_lo, w_hi, lo, hi)) return ctx.rmax;
   const int cells = SolverContext::rcap_cells;
   const int total = ctx.ex.n * cells;
   const int a = std::clamp(static_cast<int>(std::floor(lo * cells)), 0, total - 1);
@@ -168,8 +179,12 @@ bool cap_radius(SolverContext& ctx, const FootBox<I>* f, const I* W, int k, I& R
   for (int i = 0; i < k; ++i) {
     cap = std::min(cap, cell_cap(ctx, lower(W[i]), upper(W[i])));
     if (ctx.cell_rcap_sample.empty()) continue;
-    const double m = mid(W[i]);
-    if (!(m >= 0 && m < ctx.ex.n)) continue;
+    // The cell of the midpoint, on the midpoint's own curve.
+    const SpanLayout& layout = ctx.ex.layout;
+    double m, same_m;
+    if (!stored_range(layout, mid(W[i]), mid(W[i]), m, same_m)) continue;
+    const std::size_t curve = static_cast<std::size_t>(layout.curve_of(mid(W[i])));
+    if (!(m < layout.first[curve] + layout.count[curve])) continue;
     const int c = std::clamp(static_cast<int>(std::floor(m * cells)), 0, total - 1);
     for (int t = 0; t < keep; ++t) {
       const int q = ctx.cell_rcap_sample[static_cast<std::size_t>(c * keep + t)];
@@ -246,10 +261,10 @@ void compute_cell_caps(SolverContext& ctx) {
   ctx.rcap_samples.clear();
   for (int j = 0; j < ctx.ex.n; ++j)
     for (int m = 0; m < per; ++m) {
-      // An enclosure of the curve point at the exact double parameter j + m / per.
+      // An enclosure of the curve point at the exact double parameter w_j + m / per.
       // (index j * per + m; a non-finite enclosure never certifies anything: its comparisons fail)
       Ivl x, y;
-      eval_position(ctx.ivl, Ivl(j + static_cast<double>(m) / per), x, y);
+      eval_position(ctx.ivl, Ivl(ctx.ex.layout.w_of_span(j) + static_cast<double>(m) / per), x, y);
       ctx.rcap_samples.push_back({x, y});
     }
   const SampleBuckets buckets = bucket_samples(ctx.rcap_samples);
@@ -257,7 +272,8 @@ void compute_cell_caps(SolverContext& ctx) {
   ctx.cell_rcap_sample.assign(static_cast<std::size_t>(total * keep), -1);
   std::vector<std::pair<double, int>> best;
   for (int c = 0; c < total; ++c) {
-    const Ivl W(static_cast<double>(c) / cells, static_cast<double>(c + 1) / cells);
+    const double w_span = ctx.ex.layout.w_of_span(c / cells);
+    const Ivl W(w_span + static_cast<double>(c % cells) / cells, w_span + static_cast<double>(c % cells + 1) / cells);
     const FootBox<Ivl> f = foot_box(ctx.ivl, W);
     best.clear();
     // The three least caps so far; a sample whose lower bound exceeds the third cannot change the selection.
@@ -322,15 +338,20 @@ bool too_curved(const CurveTable<I>& tab, const I& W, const I& R) {
 // tangent at one of the feet excludes the box; tries the dense samples of the stretch spanned by the feet.
 template <class I>
 bool stretch_inside(SolverContext& ctx, const Box<I, 3>& W, const FootBox<I>* f, const I& R) {
-  const int n = ctx.ex.n, per = SolverContext::rcap_samples_per_span;
+  const SpanLayout& layout = ctx.ex.layout;
+  const int per = SolverContext::rcap_samples_per_span;
   if (ctx.rcap_samples.empty() || !(lower(R) > 0)) return false;
-  const I H = cyclic_hull(cyclic_hull(W[0], W[1], n), W[2], n);
+  const I H = cyclic_hull(cyclic_hull(W[0], W[1], layout), W[2], layout);
   if (!(width(H) <= 3.0)) return false;
-  const long k0 = static_cast<long>(std::floor(lower(H) * per)) - 1, k1 = static_cast<long>(std::ceil(upper(H) * per)) + 1;
+  // The samples of H's curve, k counted from its first span's start (rcap_samples hold per samples per span).
+  const std::size_t curve = static_cast<std::size_t>(layout.curve_of(mid(H)));
+  const long origin = layout.offset[curve] * per, first = static_cast<long>(layout.first[curve]) * per;
+  const long k0 = static_cast<long>(std::floor(lower(H) * per)) - 1 - origin;
+  const long k1 = static_cast<long>(std::ceil(upper(H) * per)) + 1 - origin;
   const long stride = std::max<long>(1, (k1 - k0) / 24);
-  const long total = static_cast<long>(n) * per;
+  const long total = static_cast<long>(layout.count[curve]) * per;
   for (long k = k0; k <= k1; k += stride) {
-    const auto& q = ctx.rcap_samples[static_cast<std::size_t>(((k % total) + total) % total)];
+    const auto& q = ctx.rcap_samples[static_cast<std::size_t>(first + ((k % total) + total) % total)];
     const I qx = as_type<I>(q[0]), qy = as_type<I>(q[1]);
     for (int i = 0; i < 3; ++i) {
       const I ex = qx - f[i].p.x, ey = qy - f[i].p.y;
@@ -344,7 +365,7 @@ bool stretch_inside(SolverContext& ctx, const Box<I, 3>& W, const FootBox<I>* f,
 // Near the diagonal: f(wj) - f(wi) = integral of df/dw, df/du = C_u + r N̂_u; 0 must be in its enclosure.
 template <class I>
 bool divided_difference_excludes(const CurveTable<I>& tab, const I& Wa, const I& Wb, const I& R) {
-  const I H = cyclic_hull(Wa, Wb, tab.n);
+  const I H = cyclic_hull(Wa, Wb, tab.layout);
   const CurvePoint2<I> q = eval_point2(tab, H);
   const I sp2 = sqr(q.tx) + sqr(q.ty);
   const I len = sqrt(sp2);
@@ -633,9 +654,8 @@ Exclusion pair_exclude(SolverContext& ctx, const I& W1, const I& W2) {
   }
   const Exclusion w = pair_radius(f1, f2, R);
   if (w != Exclusion::undecided) return w;
-  const int n = tab.n;
-  const I H = cyclic_hull(W1, W2, n);
-  if (near_pair(W1, W2, n) && !osculating_radius(tab, H, R)) return Exclusion::radius;
+  const I H = cyclic_hull(W1, W2, tab.layout);
+  if (near_pair(W1, W2, tab.layout) && !osculating_radius(tab, H, R)) return Exclusion::radius;
   if (too_few_vertices(tab, H, 2)) return Exclusion::vertex;
   {
     using D = Dual<2, I>;
@@ -678,7 +698,7 @@ struct TripleBox {
   TripleBox(const Box<I, 3>& w, const CurveTable<I>& t, SolverContext& c) : W(w), tab(t), ctx(c), R(0.0, c.rmax) {
     for (int i = 0; i < 3; ++i) f[i] = foot_box(tab, W[i]);
   }
-  bool near(int i, int j) const { return near_pair(W[i], W[j], tab.n); }
+  bool near(int i, int j) const { return near_pair(W[i], W[j], tab.layout); }
 };
 
 // The per-cell radius caps and their best samples bound R from above.
@@ -699,7 +719,7 @@ struct PairRadiiTest {
       for (int j = i + 1; j < 3; ++j) {
         const Exclusion w = pair_radius(b.f[i], b.f[j], b.R);
         if (w != Exclusion::undecided) return w;
-        if (b.near(i, j) && !osculating_radius(b.tab, cyclic_hull(b.W[i], b.W[j], b.tab.n), b.R))
+        if (b.near(i, j) && !osculating_radius(b.tab, cyclic_hull(b.W[i], b.W[j], b.tab.layout), b.R))
           return Exclusion::radius;
       }
     return Exclusion::undecided;
@@ -711,10 +731,10 @@ struct PairRadiiTest {
 struct PairContacts {
   template <class I>
   Exclusion operator()(TripleBox<I>& b) const {
-    const int n = b.tab.n;
+    const SpanLayout& layout = b.tab.layout;
     for (int i = 0; i < 3; ++i)
       for (int j = i + 1; j < 3; ++j) {
-        const I H = cyclic_hull(b.W[i], b.W[j], n);
+        const I H = cyclic_hull(b.W[i], b.W[j], layout);
         if (b.near(i, j)) {
           if (divided_difference_excludes(b.tab, b.W[i], b.W[j], b.R)) return Exclusion::cone;
           // No maximal disk touches a stretch of strictly monotone curvature (κ > 0) twice (Tait–Kneser: the
@@ -776,8 +796,8 @@ struct CenteredPairRadii {
 struct TripleCurvature {
   template <class I>
   Exclusion operator()(TripleBox<I>& b) const {
-    const int n = b.tab.n;
-    const I H = cyclic_hull(cyclic_hull(b.W[0], b.W[1], n), b.W[2], n);
+    const SpanLayout& layout = b.tab.layout;
+    const I H = cyclic_hull(cyclic_hull(b.W[0], b.W[1], layout), b.W[2], layout);
     if (b.near(0, 1) && b.near(1, 2) && b.near(0, 2) && width(H) <= 1.5 && kappa_sign_changes(b.tab, H) >= 0)
       return Exclusion::monotone;
     return too_few_vertices(b.tab, H, 3) ? Exclusion::vertex : Exclusion::undecided;
@@ -891,7 +911,8 @@ PairPass bitangent_pairs(SolverContext& ctx) {
         const Item it = stack.back();
         stack.pop_back();
         const double size = 1.0 / (1 << it.depth);
-        const Ivl w1(a + it.c1 * size, a + (it.c1 + 1) * size), w2(b + it.c2 * size, b + (it.c2 + 1) * size);
+        const double wa = ctx.ex.layout.w_of_span(a), wb = ctx.ex.layout.w_of_span(b);
+        const Ivl w1(wa + it.c1 * size, wa + (it.c1 + 1) * size), w2(wb + it.c2 * size, wb + (it.c2 + 1) * size);
         if (a == b && w1.inf() >= w2.sup()) continue;  // mirror image
         ++ctx.stats.boxes;
         const Exclusion w = pair_exclude<Ivl>(ctx, w1, w2);
@@ -929,7 +950,7 @@ SearchResult find_junctions(SolverContext& ctx, const PairPass& pairs) {
   Junctions problem(ctx);
   const SubdivisionLimits limits{named(l, l.junction_double_cap), named(l, l.junction_mpfi_cap),
                                  named(l, l.fallback_bits), named(l, l.junction_degenerate_boxes)};
-  Subdivision<Junctions> driver(problem, limits, n, ctx.stats, ctx.explain, out);
+  Subdivision<Junctions> driver(problem, limits, ctx.ex.layout, ctx.stats, ctx.explain, out);
   for (int a = 0; a < n; ++a)
     for (int b = a; b < n; ++b)
       for (int c = b; c < n; ++c) {
@@ -949,8 +970,10 @@ SearchResult find_junctions(SolverContext& ctx, const PairPass& pairs) {
             if (!pairs.cell_live(a, c1, b, c2)) continue;
             for (int c3 = 0; c3 < cells && !stopped; ++c3) {
               if (!pairs.cell_live(a, c1, c, c3) || !pairs.cell_live(b, c2, c, c3)) continue;
-              const Box<Ivl, 3> start{Ivl(a + c1 * size, a + (c1 + 1) * size), Ivl(b + c2 * size, b + (c2 + 1) * size),
-                                      Ivl(c + c3 * size, c + (c3 + 1) * size)};
+              const double wa = ctx.ex.layout.w_of_span(a), wb = ctx.ex.layout.w_of_span(b),
+                           wc = ctx.ex.layout.w_of_span(c);
+              const Box<Ivl, 3> start{Ivl(wa + c1 * size, wa + (c1 + 1) * size), Ivl(wb + c2 * size, wb + (c2 + 1) * size),
+                                      Ivl(wc + c3 * size, wc + (c3 + 1) * size)};
               stopped = driver.search(start, PairPass::depth, {a == b, b == c}, budget).stopped_by != nullptr;
             }
           }

@@ -97,4 +97,101 @@ TourTopology tour_topology(const MedialResult& exact, const Rational& period) {
   return t;
 }
 
+TourTopology region_tour_topology(const MedialResult& exact, const std::vector<Rational>& periods) {
+  TourTopology t;
+  struct Entry {
+    FootRef ref;
+    Rational lo, hi;
+  };
+  std::vector<std::vector<Entry>> walks(periods.size());
+  for (std::size_t i = 0; i < exact.points.size(); ++i) {
+    const auto& p = exact.points[i];
+    if (!p.enclosure || p.enclosure->feet.size() != p.feet.size()) {
+      t.reason = p.id + " has no foot enclosures: the tour needs an exact result";
+      return t;
+    }
+    for (std::size_t k = 0; k < p.feet.size(); ++k) {
+      const auto c = static_cast<std::size_t>(p.feet[k].curve);
+      if (c >= walks.size()) {
+        t.reason = p.id + " has a foot on curve " + std::to_string(c) + " of a region of " +
+                   std::to_string(walks.size()) + " curves";
+        return t;
+      }
+      walks[c].push_back({{i, k}, bound(p.enclosure->feet[k].u.lo), bound(p.enclosure->feet[k].u.hi)});
+    }
+  }
+  // Sides of edges: the ordered owner pairs of consecutive feet on each curve's walk.
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<std::pair<FootRef, FootRef>>> sides;
+  for (std::size_t c = 0; c < walks.size(); ++c) {
+    auto& feet = walks[c];
+    if (feet.empty()) {
+      t.reason = "no foot on curve " + std::to_string(c) + ": no maximal disk touches it";
+      return t;
+    }
+    std::sort(feet.begin(), feet.end(), [](const Entry& a, const Entry& b) { return a.lo < b.lo; });
+    for (std::size_t k = 0; k < feet.size(); ++k) {
+      const Entry& a = feet[k];
+      const Entry& b = feet[(k + 1) % feet.size()];
+      const bool ordered = k + 1 < feet.size() ? a.hi < b.lo : a.hi < b.lo + periods[c];
+      if (!ordered) {
+        t.reason = "feet " + name(exact, a.ref) + " and " + name(exact, b.ref) + " cannot be separated";
+        return t;
+      }
+      t.tour.push_back(a.ref);
+      const std::size_t x = a.ref.point, y = b.ref.point;
+      sides[{std::min(x, y), std::max(x, y)}].push_back(x <= y ? std::make_pair(a.ref, b.ref) : std::make_pair(b.ref, a.ref));
+    }
+  }
+  std::vector<std::size_t> degree(exact.points.size(), 0), parent(exact.points.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  auto find = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (const auto& [pair, at] : sides) {
+    if (at.size() != 2) {
+      t.reason = "edge " + exact.points[pair.first].id + "-" + exact.points[pair.second].id + " met " +
+                 std::to_string(at.size()) + " times on the boundary walks (an edge is met twice)";
+      t.edges.clear();
+      return t;
+    }
+    TourEdge e;
+    e.from = pair.first;
+    e.to = pair.second;
+    for (int side = 0; side < 2; ++side) {
+      e.start[side] = at[static_cast<std::size_t>(side)].first;
+      e.end[side] = at[static_cast<std::size_t>(side)].second;
+    }
+    t.edges.push_back(e);
+    ++degree[e.from];
+    ++degree[e.to];
+    parent[find(e.from)] = find(e.to);
+  }
+  const std::size_t holes = periods.size() - 1;
+  if (t.edges.size() + 1 != exact.points.size() + holes) {
+    t.reason = std::to_string(t.edges.size()) + " edges on " + std::to_string(exact.points.size()) +
+               " points: not a graph with " + std::to_string(holes) + " independent cycles";
+    t.edges.clear();
+    return t;
+  }
+  for (std::size_t i = 0; i < parent.size(); ++i)
+    if (find(i) != find(0)) {
+      t.reason = exact.points[i].id + " is not connected to " + exact.points[0].id;
+      t.edges.clear();
+      return t;
+    }
+  for (std::size_t i = 0; i < exact.points.size(); ++i) {
+    const auto& p = exact.points[i];
+    const std::size_t expected = p.type == PointType::end ? 1 : p.type == PointType::distance_critical ? 2 : 3;
+    if (p.status == Status::certified && (p.feet.size() != expected || degree[i] != expected)) {
+      t.reason = p.id + " has " + std::to_string(p.feet.size()) + " feet and degree " + std::to_string(degree[i]) +
+                 "; a certified " + to_string(p.type) + " has " + std::to_string(expected);
+      t.edges.clear();
+      return t;
+    }
+  }
+  t.valid = true;
+  return t;
+}
+
 }  // namespace gsm

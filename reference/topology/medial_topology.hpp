@@ -31,4 +31,12 @@ struct TourTopology {
 // Requires an exact result (feet enclosures); `period` is t_n - t_0 of the curve.
 TourTopology tour_topology(const MedialResult& exact, const Rational& period);
 
+// The boundary walk of a region with holes (feet carry their curve; `periods[k]`: t_n - t_0 of curve k): one cyclic
+// order of feet per curve, the walks glued at the points whose feet lie on several curves. Consecutive owners on a
+// curve are the two ends of the edge sweeping the arc between them (one point twice: a loop, a cycle through that
+// point alone). Valid when every edge is met twice over all walks, the graph is connected with exactly h
+// independent cycles (#edges = #points - 1 + h) and the degrees are end 1, distance-critical 2, junction 3 (a loop
+// counts twice); `tour` is the walks one after the other.
+TourTopology region_tour_topology(const MedialResult& exact, const std::vector<Rational>& periods);
+
 }  // namespace gsm

@@ -52,4 +52,20 @@ WalkedEdges walk_medial_edges(const LoadedCurve& curve, MedialResult& result) {
   return report;
 }
 
+WalkedEdges walk_region_edges(const LoadedRegion& region, MedialResult& result) {
+  WalkedEdges report;
+  std::vector<Rational> periods;
+  for (const auto& c : region.curves) periods.push_back(c.exact.period());
+  const TourTopology walk = region_tour_topology(result, periods);
+  result.edges.clear();
+  if (!walk.valid) {
+    report.notes.push_back("boundary walk: " + walk.reason + "; no edges");
+    return report;
+  }
+  for (const auto& w : walk.edges) result.edges.push_back({result.points[w.from].id, result.points[w.to].id, {}});
+  report.notes.push_back("edges from the boundary walks of the " + std::to_string(region.curves.size()) +
+                         " curves, not confirmed by tracing (the tracer follows a single curve) and without samples");
+  return report;
+}
+
 }  // namespace gsm

@@ -7,6 +7,7 @@
 
 #include "reference/core/medial_result.hpp"
 #include "reference/input/curve_input.hpp"
+#include "reference/input/region_input.hpp"
 
 namespace gsm {
 
@@ -18,5 +19,10 @@ struct WalkedEdges {
 // `result` (exact, with the traced edges) and `curve` in the same frame. Replaces the edges by the walk's, keeping
 // each one's traced samples (none when tracing missed it); leaves the traced edges when the walk fails.
 WalkedEdges walk_medial_edges(const LoadedCurve& curve, MedialResult& result);
+
+// A region with holes (`result` its exact result, feet on their curves): the edges of the region's boundary walk
+// (medial_topology.hpp), without samples and unconfirmed (the tracer follows a single curve), a note saying so; or
+// notes saying why the walk gave no graph (then no edges).
+WalkedEdges walk_region_edges(const LoadedRegion& region, MedialResult& result);
 
 }  // namespace gsm

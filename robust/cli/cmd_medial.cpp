@@ -12,6 +12,7 @@
 #include "robust/cli/output_contract.hpp"
 #include "robust/medial/fast_medial.hpp"
 #include "robust/cli/medial_edges.hpp"
+#include "reference/topology/walk_edges.hpp"
 
 namespace {
 
@@ -44,8 +45,19 @@ gsm::cli::Action setup_medial(CLI::App& sub) {
     if (args->cross_check && args->mode != "exact")
       throw gsm::InputError("--cross-check: compares two exact solvers; it needs --mode exact");
     const gsm::LoadedRegion region = gsm::load_region_file(args->curve);
-    if (region.hole_count() > 0)
-      throw gsm::InputError(args->curve + ": a region with holes: not solved yet (only its curves are validated)");
+    if (region.hole_count() > 0) {
+      if (args->mode == "fast" || args->cross_check)
+        throw gsm::InputError(args->curve + ": a region with holes: the fast path and --cross-check take a single "
+                              "curve so far (use the default --mode exact, without --cross-check)");
+      gsm::ExactOptions options;
+      options.digits = args->digits;
+      options.limits = gsm::cli::exact_limits(args->limits);
+      gsm::MedialResult result = gsm::solve_exact(region, options);
+      if (args->edges)
+        for (const auto& note : gsm::walk_region_edges(region, result).notes) result.notes.push_back(note);
+      gsm::cli::write_output(args->output, gsm::to_json_text(result));
+      return 0;
+    }
     const gsm::LoadedCurve& curve = region.outer();
     gsm::MedialResult result;
     gsm::ExactLimits limits;
