@@ -347,6 +347,26 @@ TEST_CASE("region medial: ring-concentric: every certified point checked indepen
     if (p.status == Status::degenerate) CHECK_FALSE(p.reason.empty());
 }
 
+TEST_CASE("region medial: frame-parallel-edges: constant width between parallel straight pieces is degenerate, not certified") {
+  const Shape s = read_shape("frame-parallel-edges");
+  const MedialResult r = solve(s);
+  check_independently(s, r);
+  int degenerate_dc = 0;
+  for (const auto& p : r.points) {
+    if (p.type != PointType::distance_critical) continue;
+    INFO(p.id);
+    // Every distance-critical disk here has one foot on each curve, on a pair of parallel straight sides.
+    CHECK(p.status == Status::degenerate);
+    CHECK(p.reason.find("not isolated") != std::string::npos);
+    std::vector<int> curves;
+    for (const auto& f : p.feet) curves.push_back(f.curve);
+    CHECK(std::count(curves.begin(), curves.end(), 0) >= 1);
+    CHECK(std::count(curves.begin(), curves.end(), 1) >= 1);
+    degenerate_dc += p.status == Status::degenerate;
+  }
+  CHECK(degenerate_dc == 4);  // one per side
+}
+
 TEST_CASE("region medial: ellipse-two-holes: similarities, reversed curves and hole order change nothing") {
   check_metamorphic("ellipse-two-holes");
 }
