@@ -2,6 +2,8 @@
 // orientation, and the exact cross-curve checks (certified disjointness, exact winding numbers).
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <fstream>
 #include <string>
 
 #include "oracle_tests/cli_run.hpp"
@@ -135,4 +137,58 @@ TEST_CASE("find_contact: disjoint, crossing and touching curves") {
   const auto shifted = spans_of(R"({"degree": 3, "control_points": [[10, 0], [8.8, 1.6], [6, 2], [3.2, 1.6], [2, 0], [3.2, -1.6], [6, -2], [8.8, -1.6]]})");
   CHECK(find_contact(outer, shifted).kind == Contact::crossing);
   CHECK(find_contact(shifted, outer).kind == Contact::crossing);
+}
+
+TEST_CASE("region CLI: gsm medial, render and golden take regions; check, midstructure and explain refuse holes") {
+  const std::string region = fixture("regions/ellipse-two-holes.region.json");
+  const auto dir = gsm::testing::fresh_scratch("region", "cli");
+  const auto medial = run_cli("medial --edges " + region);
+  CHECK(medial.exit_code == 0);
+  const MedialResult result = medial_result_from_json_text(medial.out, "out");
+  CHECK(result.holes_reversed.size() == 2);
+  CHECK(result.edges.size() == result.points.size() + 1);  // two independent cycles
+  const auto render = run_cli("render " + region + " -o " + (dir / "r.svg").string());
+  CHECK(render.exit_code == 0);
+  const std::string svg = gsm::testing::slurp(dir / "r.svg");
+  std::size_t cut_outs = 0;
+  for (std::size_t at = svg.find("fill=\"white\" stroke=\"black\""); at != std::string::npos;
+       at = svg.find("fill=\"white\" stroke=\"black\"", at + 1))
+    ++cut_outs;
+  CHECK(cut_outs == 2);  // one per hole
+  const auto golden = run_cli("golden " + region + " -o " + (dir / "golden").string());
+  CHECK(golden.exit_code == 0);
+  CHECK(gsm::testing::slurp(dir / "golden" / "ellipse-two-holes.region.json") == gsm::testing::slurp(region));
+  CHECK(gsm::testing::slurp(dir / "golden" / "ellipse-two-holes.golden.json").find("\"curve\": \"gsm.region/1\"") !=
+        std::string::npos);
+  const MedialResult expected =
+      medial_result_from_json_text(gsm::testing::slurp(dir / "golden" / "ellipse-two-holes.expected.json"), "golden");
+  CHECK(expected.points.size() == result.points.size());
+  const std::pair<std::string, const char*> refused[] = {
+      {"check --curve " + region + " " + (dir / "golden" / "ellipse-two-holes.expected.json").string(),
+       "a region with holes: not supported by the fast path yet"},
+      {"midstructure " + region + " --epsilon 0.1", "a region with holes: not supported by the fast path yet"},
+      {"medial --mode fast " + region, "a region with holes: not supported by the fast path yet"},
+      {"explain " + region + " --at 0,0", "a region with holes: gsm explain takes a single curve so far"},
+  };
+  for (const auto& [arguments, expected_error] : refused) {
+    const auto r = run_cli(arguments);
+    INFO("gsm " << arguments << "\nstderr: " << r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.rfind("error: " + region + ": ", 0) == 0);
+    CHECK(r.err.find(expected_error) != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  }
+}
+
+TEST_CASE("region CLI: a region without holes gives its curve's output byte for byte") {
+  const std::string curve = fixture("curves/dumbbell-neck-source.curve.json");
+  const auto dir = gsm::testing::fresh_scratch("region", "no-holes");
+  const std::string path = (dir / "plain.region.json").string();
+  {
+    std::ofstream out(path);
+    out << R"({"schema": "gsm.region/1", "holes": [], "outer": )" << gsm::testing::slurp(curve) << "}";
+  }
+  const auto a = run_cli("medial --edges " + path), b = run_cli("medial --edges " + curve);
+  CHECK(a.exit_code == 0);
+  CHECK(a.out == b.out);
 }

@@ -9,6 +9,7 @@
 
 #include "reference/checker/checker.hpp"
 #include "reference/input/curve_input.hpp"
+#include "reference/input/region_input.hpp"
 #include "reference/solvers/exact_medial.hpp"
 #include "reference/core/input_error.hpp"
 #include "reference/core/json_exact.hpp"
@@ -66,7 +67,11 @@ gsm::cli::Action setup_check(CLI::App& sub) {
     gsm::CheckOptions options;
     options.relative_tolerance = args->tolerance;
     options.types = parse_types(args->types);
-    const gsm::LoadedCurve curve = gsm::load_curve_file(args->curve);
+    const gsm::LoadedRegion region = gsm::load_region_file(args->curve);
+    if (region.hole_count() > 0)
+      throw gsm::InputError(args->curve + ": a region with holes: not supported by the fast path yet"
+                            " (gsm check holds a candidate to the exact path on single curves)");
+    const gsm::LoadedCurve& curve = region.outer();
     const gsm::MedialResult candidate = gsm::medial_result_from_json_text(gsm::read_text_file(args->candidate), args->candidate);
     // A point of a type the candidate says it does not compute is a contradiction, unless asked to ignore it.
     if (!args->ignore_other_types)

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "reference/input/curve_input.hpp"
+#include "reference/input/region_input.hpp"
 #include "reference/solvers/exact_medial.hpp"
 #include "reference/core/explain_log.hpp"
 #include "reference/core/input_error.hpp"
@@ -44,7 +45,11 @@ gsm::cli::Action setup_explain(CLI::App& sub) {
   gsm::cli::add_limit_option(sub, args->limits);
   return [args]() {
     const gsm::Vec2 at = parse_point(args->at);
-    const gsm::LoadedCurve curve = gsm::load_curve_file(args->curve);
+    const gsm::LoadedRegion region = gsm::load_region_file(args->curve);
+    if (region.hole_count() > 0)
+      throw gsm::InputError(args->curve + ": a region with holes: gsm explain takes a single curve so far"
+                            " (gsm medial solves regions)");
+    const gsm::LoadedCurve& curve = region.outer();
     gsm::ExplainLog log;
     log.at = at;
     log.radius = args->radius > 0 ? args->radius : 0.02 * curve.diagonal;

@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include "reference/input/curve_input.hpp"
+#include "reference/input/region_input.hpp"
+#include "reference/topology/walk_edges.hpp"
 #include "reference/solvers/exact_medial.hpp"
 #include "reference/core/input_error.hpp"
 #include "reference/core/json_exact.hpp"
@@ -21,10 +23,10 @@ struct GoldenArgs {
   int digits = 0;
 };
 
-// NAME of NAME.curve.json (or of NAME.json).
+// NAME of NAME.curve.json, NAME.region.json (or of NAME.json).
 std::string stem(const std::string& path) {
   std::string name = std::filesystem::path(path).filename().string();
-  for (const std::string suffix : {".curve.json", ".json"})
+  for (const std::string suffix : {".curve.json", ".region.json", ".json"})
     if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
       return name.substr(0, name.size() - suffix.size());
   return name;
@@ -32,8 +34,9 @@ std::string stem(const std::string& path) {
 
 gsm::cli::Action setup_golden(CLI::App& sub) {
   auto args = std::make_shared<GoldenArgs>();
-  sub.add_option("curves", args->curves, "curves in gsm.curve/1")->required();
-  sub.add_option("-o,--output", args->directory, "directory for NAME.curve.json, NAME.expected.json, NAME.golden.json")
+  sub.add_option("curves", args->curves, "curves in gsm.curve/1 or regions with holes in gsm.region/1")->required();
+  sub.add_option("-o,--output", args->directory,
+                 "directory for NAME.curve.json (a region: NAME.region.json), NAME.expected.json, NAME.golden.json")
       ->required();
   sub.add_flag("--force", args->force, "replace golden files that already exist");
   sub.add_option("--digits", args->digits, "significant digits of the enclosures (default: width <= 1e-30 x diagonal)")
@@ -46,12 +49,27 @@ gsm::cli::Action setup_golden(CLI::App& sub) {
     // files) or a target that is an input are refused before any solving.
     gsm::cli::FileRoles files;
     for (const auto& path : args->curves) files.input(path, "an input curve");
-    auto copies_curve = [&](const std::string& path) {
-      return !fs::equivalent(path, dir / (stem(path) + ".curve.json"), ec);  // already its golden copy: not copied
-    };
+    // A region's copy is NAME.region.json, a curve's NAME.curve.json: the schema decides (inputs read once, here).
+    std::vector<std::string> inputs;
+    std::vector<gsm::JsonValue> documents;
     for (const auto& path : args->curves) {
+      inputs.push_back(gsm::read_text_file(path));
+      documents.push_back(gsm::parse_json_text(inputs.back(), path));
+    }
+    auto is_region = [&](std::size_t i) {
+      const gsm::JsonValue* schema = documents[i].find("schema");
+      return schema && schema->is_string() && schema->text == "gsm.region/1";
+    };
+    auto copy_name = [&](std::size_t i) {
+      return stem(args->curves[i]) + (is_region(i) ? ".region.json" : ".curve.json");
+    };
+    auto copies_curve = [&](std::size_t i) {
+      return !fs::equivalent(args->curves[i], dir / copy_name(i), ec);  // already its golden copy: not copied
+    };
+    for (std::size_t i = 0; i < args->curves.size(); ++i) {
+      const std::string& path = args->curves[i];
       const std::string owner = "curve " + path;
-      if (copies_curve(path)) files.output((dir / (stem(path) + ".curve.json")).string(), owner);
+      if (copies_curve(i)) files.output((dir / copy_name(i)).string(), owner);
       files.output((dir / (stem(path) + ".expected.json")).string(), owner);
       files.output((dir / (stem(path) + ".golden.json")).string(), owner);
     }
@@ -62,25 +80,29 @@ gsm::cli::Action setup_golden(CLI::App& sub) {
       std::string path, text;
     };
     std::vector<Output> outputs;
-    for (const auto& path : args->curves) {
-      const std::string input = gsm::read_text_file(path);
-      const gsm::LoadedCurve curve = gsm::load_curve(gsm::parse_json_text(input, path), path);
+    for (std::size_t i = 0; i < args->curves.size(); ++i) {
+      const std::string& path = args->curves[i];
+      const std::string& input = inputs[i];
+      const gsm::LoadedRegion region = gsm::load_region(documents[i], path);
       gsm::ExactOptions options;
       options.digits = args->digits;
-      gsm::MedialResult result = gsm::solve_exact(curve, options);
-      // Edges: the boundary walk's exact topology, each confirmed by tracing; samples traced in double.
-      for (const auto& note : gsm::add_medial_edges(curve, result).notes) result.notes.push_back(note);
+      gsm::MedialResult result = gsm::solve_exact(region, options);
+      // Edges: the boundary walk's exact topology, each confirmed by tracing (one curve; a region's walk is not
+      // traced yet); samples traced in double.
+      const auto notes = region.hole_count() > 0 ? gsm::walk_region_edges(region, result).notes
+                                                 : gsm::add_medial_edges(region.outer(), result).notes;
+      for (const auto& note : notes) result.notes.push_back(note);
       const std::string name = stem(path);
       nlohmann::ordered_json meta;
       meta["schema"] = "gsm.golden/1";
       meta["tool"] = "gsm " GSM_VERSION;
-      meta["schemas"] = {{"curve", "gsm.curve/1"}, {"result", "gsm.medial/1"}};
-      meta["curve"] = name + ".curve.json";
+      meta["schemas"] = {{"curve", is_region(i) ? "gsm.region/1" : "gsm.curve/1"}, {"result", "gsm.medial/1"}};
+      meta["curve"] = copy_name(i);
       meta["result"] = name + ".expected.json";
       meta["curve_sha256"] = gsm::sha256_hex(input);
       meta["mode"] = "exact";
       meta["digits"] = args->digits;
-      if (copies_curve(path)) outputs.push_back({(dir / (name + ".curve.json")).string(), input});
+      if (copies_curve(i)) outputs.push_back({(dir / copy_name(i)).string(), input});
       outputs.push_back({(dir / (name + ".expected.json")).string(), gsm::to_json_text(result)});
       outputs.push_back({(dir / (name + ".golden.json")).string(), meta.dump(1) + "\n"});
     }

@@ -47,8 +47,8 @@ gsm::cli::Action setup_medial(CLI::App& sub) {
     const gsm::LoadedRegion region = gsm::load_region_file(args->curve);
     if (region.hole_count() > 0) {
       if (args->mode == "fast" || args->cross_check)
-        throw gsm::InputError(args->curve + ": a region with holes: the fast path and --cross-check take a single "
-                              "curve so far (use the default --mode exact, without --cross-check)");
+        throw gsm::InputError(args->curve + ": a region with holes: not supported by the fast path yet, nor by "
+                              "--cross-check (use the default --mode exact, without --cross-check)");
       gsm::ExactOptions options;
       options.digits = args->digits;
       options.limits = gsm::cli::exact_limits(args->limits);

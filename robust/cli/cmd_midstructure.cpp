@@ -1,5 +1,6 @@
 // gsm midstructure CURVE.json --epsilon E [--mode exact|fast] [-o OUT.json]: the slice's mid-structure M_i.
 #include "reference/input/curve_input.hpp"
+#include "reference/input/region_input.hpp"
 #include "reference/solvers/exact_medial.hpp"
 #include "reference/core/input_error.hpp"
 #include "robust/cli/command.hpp"
@@ -30,7 +31,11 @@ gsm::cli::Action setup_midstructure(CLI::App& sub) {
     gsm::cli::FileRoles files;
     files.input(args->curve, "the input curve");
     if (!args->output.empty()) files.output(args->output, "-o");
-    const gsm::LoadedCurve curve = gsm::load_curve_file(args->curve);
+    const gsm::LoadedRegion region = gsm::load_region_file(args->curve);
+    if (region.hole_count() > 0)
+      throw gsm::InputError(args->curve + ": a region with holes: not supported by the fast path yet"
+                            " (the mid-structure takes a single curve)");
+    const gsm::LoadedCurve& curve = region.outer();
     gsm::MedialResult result = args->mode == "fast" ? gsm::solve_fast(curve.fast_view()) : gsm::solve_exact(curve);
     const gsm::GraphReport graph = gsm::add_medial_edges(curve, result);
     if (!graph.complete && result.points.size() > 1 && result.edges.empty())

@@ -65,10 +65,22 @@ std::string render_svg(const BSplineCurve<double>& curve, const MedialResult& re
   s << "\"/>\n";
   for (const auto& p : curve.control_points)
     s << "<circle cx=\"" << f.x(p[0]) << "\" cy=\"" << f.y(p[1]) << "\" r=\"2\" fill=\"#bbbbbb\"/>\n";
-  // The curve.
+  // The curve, and a region's holes cut out of its shape.
   s << "<polygon fill=\"#f4f4f4\" stroke=\"black\" stroke-width=\"1.5\" points=\"";
   for (const auto& p : outline) s << f.x(p[0]) << "," << f.y(p[1]) << " ";
   s << "\"/>\n";
+  for (const auto& hole : options.holes) {
+    const CurveEvaluator h(hole);
+    s << "<polygon fill=\"white\" stroke=\"black\" stroke-width=\"1.5\" points=\"";
+    for (std::size_t j = 0; j < h.span_count(); ++j)
+      for (int k = 0; k < 64; ++k) {
+        const Vec2 p = h.span_jet(j, k / 64.0).p;
+        s << f.x(p[0]) << "," << f.y(p[1]) << " ";
+      }
+    s << "\"/>\n<polygon fill=\"none\" stroke=\"#bbbbbb\" stroke-dasharray=\"4 3\" points=\"";
+    for (const auto& p : hole.control_points) s << f.x(p[0]) << "," << f.y(p[1]) << " ";
+    s << "\"/>\n";
+  }
   // Medial edges.
   for (const auto& e : result.edges) {
     s << "<polyline fill=\"none\" stroke=\"#ff7f0e\" stroke-width=\"2\" points=\"";
