@@ -24,9 +24,10 @@ using gsm::testing::fixture;
 namespace {
 
 using Point = std::array<Rational, 2>;
-// A region as control polygons (degree 3, uniform knots): [0] the outer curve, then the holes.
+// A region as control polygons (degree 3): [0] the outer curve, then the holes; knots per curve (empty: 0, 1, ..., n).
 struct Shape {
   std::vector<std::vector<Point>> curves;
+  std::vector<std::vector<Rational>> knots;
 };
 
 Shape read_shape(const std::string& name) {
@@ -43,18 +44,26 @@ Shape read_shape(const std::string& name) {
   };
   read(*doc.find("outer"));
   for (const auto& h : doc.find("holes")->items) read(h);
+  s.knots.resize(s.curves.size());
   return s;
 }
 
 std::string text(const Shape& s) {
-  auto curve = [](const std::vector<Point>& pts) {
+  auto curve = [&](std::size_t k) {
+    const std::vector<Point>& pts = s.curves[k];
     std::string t = R"({"degree": 3, "control_points": [)";
     for (std::size_t i = 0; i < pts.size(); ++i)
       t += (i ? ", " : "") + std::string("[\"") + pts[i][0].get_str() + "\", \"" + pts[i][1].get_str() + "\"]";
-    return t + "]}";
+    t += "]";
+    if (!s.knots[k].empty()) {
+      t += R"(, "knots": [)";
+      for (std::size_t i = 0; i < s.knots[k].size(); ++i) t += (i ? ", \"" : "\"") + s.knots[k][i].get_str() + "\"";
+      t += "]";
+    }
+    return t + "}";
   };
-  std::string t = R"({"schema": "gsm.region/1", "outer": )" + curve(s.curves[0]) + R"(, "holes": [)";
-  for (std::size_t k = 1; k < s.curves.size(); ++k) t += (k > 1 ? ", " : "") + curve(s.curves[k]);
+  std::string t = R"({"schema": "gsm.region/1", "outer": )" + curve(0) + R"(, "holes": [)";
+  for (std::size_t k = 1; k < s.curves.size(); ++k) t += (k > 1 ? ", " : "") + curve(k);
   return t + "]}";
 }
 
@@ -62,11 +71,12 @@ MedialResult solve(const Shape& s) { return solve_exact(load_region(parse_json_t
 
 std::vector<CurveEvaluator> evaluators(const Shape& s) {
   std::vector<CurveEvaluator> out;
-  for (const auto& pts : s.curves) {
+  for (std::size_t k = 0; k < s.curves.size(); ++k) {
     BSplineCurve<double> c;
     c.degree = 3;
-    for (const auto& p : pts) c.control_points.push_back({to_double(p[0]), to_double(p[1])});
-    for (std::size_t i = 0; i <= pts.size(); ++i) c.knots.push_back(static_cast<double>(i));
+    for (const auto& p : s.curves[k]) c.control_points.push_back({to_double(p[0]), to_double(p[1])});
+    for (std::size_t i = 0; i <= s.curves[k].size(); ++i)
+      c.knots.push_back(s.knots[k].empty() ? static_cast<double>(i) : to_double(s.knots[k][i]));
     out.emplace_back(c);
   }
   return out;
@@ -93,7 +103,7 @@ void check_independently(const Shape& s, const MedialResult& r) {
     std::vector<Vec2> poly;
     const int per = 400;
     for (std::size_t k = 0; k < e.span_count() * per; ++k) {
-      poly.push_back(e.point(static_cast<double>(k) / per));
+      poly.push_back(e.point(e.t0() + e.period() * static_cast<double>(k) / static_cast<double>(e.span_count() * per)));
       for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], poly.back()[a]), hi[a] = std::max(hi[a], poly.back()[a]);
     }
     dense.push_back(poly);
@@ -198,10 +208,17 @@ double shape_size(const Shape& s) {
   return std::hypot(hi[0] - lo[0], hi[1] - lo[1]);
 }
 
-void check_region(const std::string& name, int holes) {
+// `ends_on`: the curves that carry end points (a convex hole has none: its curvature towards the region is < 0).
+void check_region(const std::string& name, int holes, const std::vector<int>& ends_on = {0}) {
   const Shape s = read_shape(name);
   REQUIRE(static_cast<int>(s.curves.size()) == holes + 1);
   const MedialResult r = solve(s);
+  std::vector<int> with_ends;
+  for (const auto& p : r.points)
+    if (p.type == PointType::end) with_ends.push_back(p.feet.front().curve);
+  std::sort(with_ends.begin(), with_ends.end());
+  with_ends.erase(std::unique(with_ends.begin(), with_ends.end()), with_ends.end());
+  CHECK(with_ends == ends_on);
   REQUIRE(r.holes_reversed.size() == static_cast<std::size_t>(holes));
   check_independently(s, r);
   const Counts c = counts(r);
@@ -239,6 +256,24 @@ void check_metamorphic(const std::string& name) {
     check_same_points(r, f, {}, identity, size);
     if (k > 0) CHECK(f.holes_reversed[k - 1] != r.holes_reversed[k - 1]);
     else CHECK(f.reversed != r.reversed);
+  }
+  // Knots of the last hole mapped by u -> 100 + u / 3: the same points, its feet at the mapped parameters.
+  {
+    Shape reknotted = s;
+    const std::size_t k = s.curves.size() - 1;
+    for (std::size_t i = 0; i <= s.curves[k].size(); ++i) reknotted.knots[k].push_back(100 + Rational(static_cast<long>(i), 3));
+    const MedialResult f = solve(reknotted);
+    check_same_points(r, f, {}, identity, size);
+    for (std::size_t i = 0; i < r.points.size() && i < f.points.size(); ++i) {
+      if (r.points[i].status != Status::certified || r.points[i].feet.size() != f.points[i].feet.size()) continue;
+      for (std::size_t j = 0; j < r.points[i].feet.size(); ++j) {
+        const Foot &a = r.points[i].feet[j], &b = f.points[i].feet[j];
+        INFO(r.points[i].id << " foot " << j);
+        CHECK(b.curve == a.curve);
+        const double expected = a.curve == static_cast<int>(k) ? 100 + a.u / 3 : a.u;
+        CHECK(std::fabs(b.u - expected) < 1e-9 * (1 + std::fabs(expected)));
+      }
+    }
   }
   // Holes in the opposite order: curve k becomes curve 1 + (h - k).
   Shape permuted = s;
@@ -332,9 +367,32 @@ void check_walk(const std::string& name, int holes) {
 }  // namespace
 
 TEST_CASE("region medial: ellipse-one-hole: certified, checked independently, one cycle") { check_region("ellipse-one-hole", 1); }
-TEST_CASE("region medial: ellipse-two-holes: certified, checked independently, two cycles") { check_region("ellipse-two-holes", 2); }
-TEST_CASE("region medial: ellipse-three-holes: certified, checked independently, three cycles") { check_region("ellipse-three-holes", 3); }
+TEST_CASE("region medial: ellipse-two-holes: certified, checked independently, two cycles") { check_region("ellipse-two-holes", 2, {}); }
+TEST_CASE("region medial: ellipse-three-holes: certified, checked independently, three cycles") { check_region("ellipse-three-holes", 3, {}); }
 TEST_CASE("region medial: plate-two-holes: certified, checked independently, two cycles") { check_region("plate-two-holes", 2); }
+TEST_CASE("region medial: ellipse-dumbbell-hole: end points on the hole's neck, checked independently, one cycle") {
+  check_region("ellipse-dumbbell-hole", 1, {0, 1});
+}
+TEST_CASE("region medial: ellipse-dumbbell-hole-symmetric: a junction foot on a hole's knot is never a wrong certified point") {
+  // The subdivision proves these junctions twice from tiny boxes on both sides of the knot: a degenerate duplicate
+  // beside the certified one (see fixtures/regions/README.md); every certified point is still right.
+  const Shape s = read_shape("ellipse-dumbbell-hole-symmetric");
+  const MedialResult r = solve(s);
+  check_independently(s, r);
+  for (const auto& p : r.points)
+    if (p.status == Status::degenerate) {
+      INFO(p.id);
+      CHECK_FALSE(p.reason.empty());
+      bool beside_certified = false;
+      for (const auto& q : r.points)
+        beside_certified = beside_certified || (q.status == Status::certified && q.type == p.type &&
+                                                std::hypot(q.center[0] - p.center[0], q.center[1] - p.center[1]) < 1e-6);
+      CHECK(beside_certified);
+    }
+}
+TEST_CASE("region medial: ellipse-dumbbell-hole: similarities, reversed curves, knots and hole order change nothing") {
+  check_metamorphic("ellipse-dumbbell-hole");
+}
 
 TEST_CASE("region medial: ring-concentric: every certified point checked independently, one cycle") {
   // Nearly constant width (two scaled copies of one near-circle): many close sinks and sources along the cycle.

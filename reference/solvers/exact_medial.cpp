@@ -332,10 +332,15 @@ struct Assembler {
              (p.role ? to_string(*p.role) : "?"));
   }
 
+  // The foot intervals of a root's box (a junction's box also holds its radius).
+  static std::vector<Ivl> feet_of(const RootRecord& root) {
+    return {root.K_out.begin(), root.K_out.begin() + root.feet};
+  }
+
   void degenerate_dc(const RootRecord& root, const std::string& reason) {
     TransitionPoint p;
     p.type = PointType::distance_critical;
-    approximate(p, root.K_out);
+    approximate(p, feet_of(root));
     p.status = Status::degenerate;
     p.reason = reason;
     keep(p, "distance-critical", "");
@@ -428,7 +433,7 @@ struct Assembler {
     p.type = PointType::junction;
     const double target = prec.rel() * 1e-3;
     if (!tighten<4>(root, sys, target, ctx.stats, ctx.limits)) {
-      approximate(p, root.K_out);
+      approximate(p, feet_of(root));
       p.status = Status::degenerate;
       p.reason = "tightening failed";
       result.points.push_back(p);
@@ -437,7 +442,7 @@ struct Assembler {
     switch (classify(proven_jn, root)) {
       case Proof::duplicate: return;
       case Proof::unseparated:
-        approximate(p, root.K_out);
+        approximate(p, feet_of(root));
         p.status = Status::degenerate;
         p.reason = unseparated_reason;
         keep(p, "junction", "");
