@@ -405,6 +405,27 @@ TEST_CASE("region medial: ring-concentric: every certified point checked indepen
     if (p.status == Status::degenerate) CHECK_FALSE(p.reason.empty());
 }
 
+TEST_CASE("region medial: ring-near-circles-32: a nearly circular ring is decided, every point checked independently") {
+  const Shape s = read_shape("ring-near-circles-32");
+  const MedialResult r = solve(s);
+  check_independently(s, r);
+  const Counts c = counts(r);
+  CHECK(c.degenerate == 0);
+  CHECK(c.end == 0);
+  CHECK(c.junction == 0);
+  // One foot on each circle per point, sinks and sources alternating around the cycle.
+  std::vector<std::pair<double, Role>> around;
+  for (const auto& p : r.points) {
+    REQUIRE(p.type == PointType::distance_critical);
+    REQUIRE(p.feet.size() == 2);
+    CHECK(p.feet[0].curve != p.feet[1].curve);
+    around.push_back({std::atan2(p.center[1], p.center[0]), *p.role});
+  }
+  CHECK(around.size() == 64);
+  std::sort(around.begin(), around.end());
+  for (std::size_t i = 0; i < around.size(); ++i) CHECK(around[i].second != around[(i + 1) % around.size()].second);
+}
+
 TEST_CASE("region medial: frame-parallel-edges: constant width between parallel straight pieces is degenerate, not certified") {
   const Shape s = read_shape("frame-parallel-edges");
   const MedialResult r = solve(s);
