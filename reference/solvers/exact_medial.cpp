@@ -385,10 +385,12 @@ struct Assembler {
       feet[i].foot.u = std::max(mid(feet[i].u), cp.t_first);
       feet[i].foot.point = pts.back();
       if (!cp.outer) {
-        const UpwardRounding upward;
-        feet[i].u = on_outer_knots(feet[i].u, cp);
+        {
+          const UpwardRounding upward;
+          feet[i].u = on_outer_knots(feet[i].u, cp);
+        }
+        feet[i].foot.u = to_double(cp.offset) + to_double(cp.scale) * feet[i].foot.u;
       }
-      if (!cp.outer) feet[i].foot.u = to_double(cp.offset) + to_double(cp.scale) * feet[i].foot.u;
     }
     std::sort(feet.begin(), feet.end(), [](const FootBox& a, const FootBox& b) {
       return std::make_pair(a.foot.curve, a.foot.u) < std::make_pair(b.foot.curve, b.foot.u);
