@@ -139,7 +139,7 @@ TEST_CASE("find_contact: disjoint, crossing and touching curves") {
   CHECK(find_contact(shifted, outer).kind == Contact::crossing);
 }
 
-TEST_CASE("region CLI: gsm medial, render and golden take regions; check, midstructure and explain refuse holes") {
+TEST_CASE("region CLI: gsm medial, render, golden and explain take regions; check and midstructure refuse holes") {
   const std::string region = fixture("regions/ellipse-two-holes.region.json");
   const auto dir = gsm::testing::fresh_scratch("region", "cli");
   const auto medial = run_cli("medial --edges " + region);
@@ -168,8 +168,17 @@ TEST_CASE("region CLI: gsm medial, render and golden take regions; check, midstr
        "a region with holes: not supported by the fast path yet"},
       {"midstructure " + region + " --epsilon 0.1", "a region with holes: not supported by the fast path yet"},
       {"medial --mode fast " + region, "a region with holes: not supported by the fast path yet"},
-      {"explain " + region + " --at 0,0", "a region with holes: gsm explain takes a single curve so far"},
   };
+  // gsm explain near a junction whose feet lie on all three curves: it is listed, with the candidates there.
+  const TransitionPoint* junction = nullptr;
+  for (const auto& p : result.points)
+    if (p.type == PointType::junction && p.status == Status::certified) junction = &p;
+  REQUIRE(junction != nullptr);
+  const auto explain = run_cli("explain " + region + " --at " + std::to_string(junction->center[0]) + "," +
+                               std::to_string(junction->center[1]) + " --radius 0.01");
+  CHECK(explain.exit_code == 0);
+  CHECK(explain.out.find("  " + junction->id + " junction certified center") != std::string::npos);
+  CHECK(explain.out.find("certified  junction") != std::string::npos);
   for (const auto& [arguments, expected_error] : refused) {
     const auto r = run_cli(arguments);
     INFO("gsm " << arguments << "\nstderr: " << r.err);

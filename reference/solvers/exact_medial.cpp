@@ -794,13 +794,13 @@ MedialResult solve_in_unit_frame(const std::vector<LoadedCurve>& curves, const s
 
 }  // namespace
 
-MedialResult solve_exact(const LoadedCurve& curve, const ExactOptions& options, ExactStats* stats) {
-  if (curve.exact.degree > options.limits.max_degree)
-    throw InputError(curve.origin + ": degree " + std::to_string(curve.exact.degree) +
-                     " is above the exact path's max_degree " + std::to_string(options.limits.max_degree) +
-                     " (its cost grows steeply with the degree); --limit max_degree=" +
-                     std::to_string(curve.exact.degree) + " solves it anyway, --mode fast has no such limit");
-  const UnitFrame& frame = curve.frame;
+namespace {
+
+// Solves the curves' unit views in the frame of the outer one and maps the result, and the candidate log's
+// records, back to the input (a point asked about is mapped into the frame first).
+MedialResult solve_mapped(const UnitFrame& frame, double diagonal, const std::vector<LoadedCurve>& units,
+                          const std::vector<CurveParameters>& parameters, const ExactOptions& options,
+                          ExactStats* stats) {
   ExplainLog* log = options.explain;
   const std::size_t logged_before = log ? log->records.size() : 0;
   const double asked_radius = log ? log->radius : 0;
@@ -809,11 +809,8 @@ MedialResult solve_exact(const LoadedCurve& curve, const ExactOptions& options, 
     log->at = frame.point_to_unit(log->at);
     if (log->radius > 0) log->radius = frame.length_to_unit(log->radius);
   }
-  const LoadedCurve unit = curve.unit_view();
-  const CurveParameters parameters{unit.reversed, unit.reversal_sum, unit.exact.period(),
-                                   to_double_up(unit.exact.knots.front())};
-  MedialResult result = frame.to_input(solve_in_unit_frame({unit}, {parameters}, options, stats, frame));
-  result.diagonal = curve.diagonal;
+  MedialResult result = frame.to_input(solve_in_unit_frame(units, parameters, options, stats, frame));
+  result.diagonal = diagonal;
   if (log) {
     log->at = asked_at;
     log->radius = asked_radius < 0 ? asked_radius : frame.length_to_input(log->radius);
@@ -822,7 +819,8 @@ MedialResult solve_exact(const LoadedCurve& curve, const ExactOptions& options, 
       r.center = frame.point_to_input(r.center);
       r.center_halfwidth = frame.length_to_input(r.center_halfwidth);
       r.radius = frame.length_to_input(r.radius);
-      // Search boxes carry the span parameter w, final candidates the input's parameter u (here: the unit frame's).
+      // Search boxes carry the span parameter w, final candidates the input's parameter u (here: the unit frame's,
+      // a hole's on the outer curve's knot map).
       if (r.stage.find("search") == std::string::npos)
         for (double& u : r.feet) u = frame.parameter_to_input(u);
     }
@@ -831,14 +829,27 @@ MedialResult solve_exact(const LoadedCurve& curve, const ExactOptions& options, 
   return result;
 }
 
+void require_solvable_degree(const LoadedCurve& curve, const ExactLimits& limits) {
+  if (curve.exact.degree > limits.max_degree)
+    throw InputError(curve.origin + ": degree " + std::to_string(curve.exact.degree) +
+                     " is above the exact path's max_degree " + std::to_string(limits.max_degree) +
+                     " (its cost grows steeply with the degree); --limit max_degree=" +
+                     std::to_string(curve.exact.degree) + " solves it anyway, --mode fast has no such limit");
+}
+
+}  // namespace
+
+MedialResult solve_exact(const LoadedCurve& curve, const ExactOptions& options, ExactStats* stats) {
+  require_solvable_degree(curve, options.limits);
+  const LoadedCurve unit = curve.unit_view();
+  const CurveParameters parameters{unit.reversed, unit.reversal_sum, unit.exact.period(),
+                                   to_double_up(unit.exact.knots.front())};
+  return solve_mapped(curve.frame, curve.diagonal, {unit}, {parameters}, options, stats);
+}
+
 MedialResult solve_exact(const LoadedRegion& region, const ExactOptions& options, ExactStats* stats) {
   if (region.hole_count() == 0) return solve_exact(region.outer(), options, stats);
-  if (options.explain) throw InputError(region.origin + ": the candidate log does not take regions with holes yet");
-  for (const auto& c : region.curves)
-    if (c.exact.degree > options.limits.max_degree)
-      throw InputError(c.origin + ": degree " + std::to_string(c.exact.degree) + " is above the exact path's max_degree " +
-                       std::to_string(options.limits.max_degree) + "; --limit max_degree=" +
-                       std::to_string(c.exact.degree) + " solves it anyway");
+  for (const auto& c : region.curves) require_solvable_degree(c, options.limits);
   const UnitFrame& frame = region.outer().frame;
   std::vector<LoadedCurve> units;
   std::vector<CurveParameters> parameters;
@@ -856,10 +867,8 @@ MedialResult solve_exact(const LoadedRegion& region, const ExactOptions& options
     }
     parameters.push_back(p);
   }
-  MedialResult result = frame.to_input(solve_in_unit_frame(units, parameters, options, stats, frame));
-  result.diagonal = region.outer().diagonal;
+  MedialResult result = solve_mapped(frame, region.outer().diagonal, units, parameters, options, stats);
   for (std::size_t k = 1; k < region.curves.size(); ++k) result.holes_reversed.push_back(region.curves[k].reversed);
-  require_distinct_certified(result);
   return result;
 }
 

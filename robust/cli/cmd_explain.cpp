@@ -38,7 +38,7 @@ gsm::Vec2 parse_point(const std::string& text) {
 
 gsm::cli::Action setup_explain(CLI::App& sub) {
   auto args = std::make_shared<ExplainArgs>();
-  sub.add_option("curve", args->curve, "closed B-spline in gsm.curve/1")->required();
+  sub.add_option("curve", args->curve, "closed B-spline in gsm.curve/1, or a region with holes in gsm.region/1")->required();
   sub.add_option("--at", args->at, "the point X,Y to explain (coordinates of the curve)")->required();
   sub.add_option("--radius", args->radius, "report candidates whose center comes within this distance (default: 2% of the diagonal)")
       ->check(gsm::cli::finite_non_negative);
@@ -46,9 +46,6 @@ gsm::cli::Action setup_explain(CLI::App& sub) {
   return [args]() {
     const gsm::Vec2 at = parse_point(args->at);
     const gsm::LoadedRegion region = gsm::load_region_file(args->curve);
-    if (region.hole_count() > 0)
-      throw gsm::InputError(args->curve + ": a region with holes: gsm explain takes a single curve so far"
-                            " (gsm medial solves regions)");
     const gsm::LoadedCurve& curve = region.outer();
     gsm::ExplainLog log;
     log.at = at;
@@ -56,7 +53,7 @@ gsm::cli::Action setup_explain(CLI::App& sub) {
     gsm::ExactOptions options;
     options.explain = &log;
     options.limits = gsm::cli::exact_limits(args->limits);
-    const gsm::MedialResult result = gsm::solve_exact(curve, options);
+    const gsm::MedialResult result = gsm::solve_exact(region, options);
     std::printf("explain %s at (%.9g, %.9g), radius %.6g%s\n", args->curve.c_str(), at[0], at[1], log.radius,
                 curve.reversed ? " (clockwise input reversed; feet u in the input's parameters)" : "");
     std::printf("transition points near it:\n");
