@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "reference/input/curve_input.hpp"
+#include "reference/input/region_input.hpp"
 #include "reference/solvers/exact_medial.hpp"
 #include "reference/core/explain_log.hpp"
 #include "reference/core/input_error.hpp"
@@ -37,21 +38,22 @@ gsm::Vec2 parse_point(const std::string& text) {
 
 gsm::cli::Action setup_explain(CLI::App& sub) {
   auto args = std::make_shared<ExplainArgs>();
-  sub.add_option("curve", args->curve, "closed B-spline in gsm.curve/1")->required();
+  sub.add_option("curve", args->curve, "closed B-spline in gsm.curve/1, or a region with holes in gsm.region/1")->required();
   sub.add_option("--at", args->at, "the point X,Y to explain (coordinates of the curve)")->required();
   sub.add_option("--radius", args->radius, "report candidates whose center comes within this distance (default: 2% of the diagonal)")
       ->check(gsm::cli::finite_non_negative);
   gsm::cli::add_limit_option(sub, args->limits);
   return [args]() {
     const gsm::Vec2 at = parse_point(args->at);
-    const gsm::LoadedCurve curve = gsm::load_curve_file(args->curve);
+    const gsm::LoadedRegion region = gsm::load_region_file(args->curve);
+    const gsm::LoadedCurve& curve = region.outer();
     gsm::ExplainLog log;
     log.at = at;
     log.radius = args->radius > 0 ? args->radius : 0.02 * curve.diagonal;
     gsm::ExactOptions options;
     options.explain = &log;
     options.limits = gsm::cli::exact_limits(args->limits);
-    const gsm::MedialResult result = gsm::solve_exact(curve, options);
+    const gsm::MedialResult result = gsm::solve_exact(region, options);
     std::printf("explain %s at (%.9g, %.9g), radius %.6g%s\n", args->curve.c_str(), at[0], at[1], log.radius,
                 curve.reversed ? " (clockwise input reversed; feet u in the input's parameters)" : "");
     std::printf("transition points near it:\n");

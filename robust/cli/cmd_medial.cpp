@@ -5,12 +5,14 @@
 
 #include "reference/cross_check/cross_check.hpp"
 #include "reference/input/curve_input.hpp"
+#include "reference/input/region_input.hpp"
 #include "reference/solvers/exact_medial.hpp"
 #include "reference/core/input_error.hpp"
 #include "robust/cli/command.hpp"
 #include "robust/cli/output_contract.hpp"
 #include "robust/medial/fast_medial.hpp"
 #include "robust/cli/medial_edges.hpp"
+#include "reference/topology/walk_edges.hpp"
 
 namespace {
 
@@ -23,7 +25,7 @@ struct MedialArgs {
 
 gsm::cli::Action setup_medial(CLI::App& sub) {
   auto args = std::make_shared<MedialArgs>();
-  sub.add_option("curve", args->curve, "closed B-spline in gsm.curve/1")->required();
+  sub.add_option("curve", args->curve, "closed B-spline in gsm.curve/1, or a region with holes in gsm.region/1")->required();
   sub.add_option("--mode", args->mode, "exact (certified enclosures) or fast (double precision)")
       ->check(CLI::IsMember({"exact", "fast"}));
   sub.add_option("--digits", args->digits,
@@ -42,7 +44,21 @@ gsm::cli::Action setup_medial(CLI::App& sub) {
     if (!args->output.empty()) files.output(args->output, "-o");
     if (args->cross_check && args->mode != "exact")
       throw gsm::InputError("--cross-check: compares two exact solvers; it needs --mode exact");
-    const gsm::LoadedCurve curve = gsm::load_curve_file(args->curve);
+    const gsm::LoadedRegion region = gsm::load_region_file(args->curve);
+    if (region.hole_count() > 0) {
+      if (args->mode == "fast" || args->cross_check)
+        throw gsm::InputError(args->curve + ": a region with holes: not supported by the fast path yet, nor by "
+                              "--cross-check (use the default --mode exact, without --cross-check)");
+      gsm::ExactOptions options;
+      options.digits = args->digits;
+      options.limits = gsm::cli::exact_limits(args->limits);
+      gsm::MedialResult result = gsm::solve_exact(region, options);
+      if (args->edges)
+        for (const auto& note : gsm::walk_region_edges(region, result).notes) result.notes.push_back(note);
+      gsm::cli::write_output(args->output, gsm::to_json_text(result));
+      return 0;
+    }
+    const gsm::LoadedCurve& curve = region.outer();
     gsm::MedialResult result;
     gsm::ExactLimits limits;
     if (args->mode == "fast") {
