@@ -139,7 +139,7 @@ TEST_CASE("find_contact: disjoint, crossing and touching curves") {
   CHECK(find_contact(shifted, outer).kind == Contact::crossing);
 }
 
-TEST_CASE("region CLI: gsm medial, render, golden and explain take regions; check and midstructure refuse holes") {
+TEST_CASE("region CLI: gsm medial, render, golden and explain take regions, check and midstructure refuse holes") {
   const std::string region = fixture("regions/ellipse-two-holes.region.json");
   const auto dir = gsm::testing::fresh_scratch("region", "cli");
   const auto medial = run_cli("medial --edges " + region);
