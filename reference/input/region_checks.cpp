@@ -4,6 +4,7 @@
 
 #include "reference/certification/interval_curve.hpp"
 #include "reference/certification/krawczyk.hpp"
+#include "reference/certification/point_difference.hpp"
 #include "reference/numbers/qpoly.hpp"
 
 namespace gsm {
@@ -32,23 +33,7 @@ Contact find_contact(const std::vector<RationalSpan>& a, const std::vector<Ratio
   const CurveTable<Ivl> ta = make_ivl_table(exa), tb = make_ivl_table(exb);
 
   // C_a(w_a) - C_b(w_b) = 0: two different curves, so every solution is a common point (no trivial diagonal).
-  auto eval_F = [&](const Box<Ivl, 2>& X, Box<Ivl, 2>& F, IMat<Ivl, 2>* J) {
-    if (!J) {
-      Ivl x1, y1, x2, y2;
-      eval_position(ta, X[0], x1, y1);
-      eval_position(tb, X[1], x2, y2);
-      F = {x1 - x2, y1 - y2};
-      return;
-    }
-    using D = Dual<2, Ivl>;
-    D x1, y1, x2, y2;
-    eval_position(ta, D::variable(X[0], 0), x1, y1);
-    eval_position(tb, D::variable(X[1], 1), x2, y2);
-    const D fx = x1 - x2, fy = y1 - y2;
-    F = {fx.v, fy.v};
-    (*J)[0] = {fx.d[0], fx.d[1]};
-    (*J)[1] = {fy.d[0], fy.d[1]};
-  };
+  auto eval_F = [&](const Box<Ivl, 2>& X, Box<Ivl, 2>& F, IMat<Ivl, 2>* J) { eval_point_difference(ta, tb, X, F, J); };
 
   // Broad phase: span pairs with disjoint position enclosures are dropped at once.
   std::vector<std::array<Ivl, 2>> box_a(static_cast<std::size_t>(ta.n)), box_b(static_cast<std::size_t>(tb.n));

@@ -7,6 +7,7 @@
 #include "reference/core/input_error.hpp"
 #include "reference/certification/interval_curve.hpp"
 #include "reference/certification/krawczyk.hpp"
+#include "reference/certification/point_difference.hpp"
 
 namespace gsm {
 
@@ -59,23 +60,7 @@ Refusal find_refusal(const ExactTable& ex) {
   const CurveTable<Ivl> tab = make_ivl_table(ex);
   const int n = tab.n;
 
-  auto eval_F = [&](const Box<Ivl, 2>& X, Box<Ivl, 2>& F, IMat<Ivl, 2>* J) {
-    if (!J) {
-      Ivl x1, y1, x2, y2;
-      eval_position(tab, X[0], x1, y1);
-      eval_position(tab, X[1], x2, y2);
-      F = {x1 - x2, y1 - y2};
-      return;
-    }
-    using D = Dual<2, Ivl>;
-    D x1, y1, x2, y2;
-    eval_position(tab, D::variable(X[0], 0), x1, y1);
-    eval_position(tab, D::variable(X[1], 1), x2, y2);
-    const D fx = x1 - x2, fy = y1 - y2;
-    F = {fx.v, fy.v};
-    (*J)[0] = {fx.d[0], fx.d[1]};
-    (*J)[1] = {fy.d[0], fy.d[1]};
-  };
+  auto eval_F = [&](const Box<Ivl, 2>& X, Box<Ivl, 2>& F, IMat<Ivl, 2>* J) { eval_point_difference(tab, tab, X, F, J); };
 
   // Broad phase: span pairs whose position enclosures are disjoint are the ones the subdivision below drops at depth
   // 0 anyway; sweeping the spans by their x extent finds the others in O(n log n + pairs) instead of n^2 tests.
