@@ -6,6 +6,9 @@
 #include <filesystem>
 
 #include "reference/core/input_error.hpp"
+#include "reference/core/json_exact.hpp"
+#include "reference/core/output_file.hpp"
+#include "reference/input/region_input.hpp"
 #include "robust/cli/command.hpp"
 #include "robust/cli/output_contract.hpp"
 #include "robust/fit/shape_fit.hpp"
@@ -57,10 +60,15 @@ gsm::cli::Action setup_fit(CLI::App& sub) {
                             std::to_string(fit.max_error) + ")");
     if (!result.fit.problem.empty()) throw gsm::InputError(args->shape + ": " + result.fit.problem);
     const auto& holes = result.fit.holes;
-    if (holes.empty())
+    if (holes.empty()) {
       gsm::fit::write_curve_json(args->output, fit);
-    else
-      gsm::fit::write_region_json(args->output, result.fit);
+    } else {
+      // The fitter checked the layout in doubles; what is written must pass gsm medial's region loader (certified).
+      const std::string text = gsm::fit::region_json_text(result.fit);
+      const std::string origin = args->shape + ": the fitted region";
+      gsm::load_region(gsm::parse_json_text(text, origin), origin);
+      gsm::write_file_atomically(args->output, text);
+    }
     double worst = fit.max_error;
     int control_points = fit.control_points;
     for (const auto& hole : holes) worst = std::max(worst, hole.max_error), control_points += hole.control_points;

@@ -119,14 +119,16 @@ RegionFit fit_region(const std::vector<std::vector<Vec2>>& loops, const std::vec
   return region;
 }
 
-void write_region_json(const std::string& path, const RegionFit& region) {
+std::string region_json_text(const RegionFit& region) {
   nlohmann::json j;
   j["schema"] = "gsm.region/1";
   j["outer"] = curve_json(region.outer);
   j["holes"] = nlohmann::json::array();
   for (const auto& hole : region.holes) j["holes"].push_back(curve_json(hole));
   // nlohmann writes doubles in the shortest form that reads back to the same value.
-  write_file_atomically(path, j.dump() + "\n");
+  return j.dump() + "\n";
 }
+
+void write_region_json(const std::string& path, const RegionFit& region) { write_file_atomically(path, region_json_text(region)); }
 
 }  // namespace gsm::fit

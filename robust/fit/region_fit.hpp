@@ -28,8 +28,10 @@ struct RegionFit {
 RegionFit fit_region(const std::vector<std::vector<Vec2>>& loops, const std::vector<std::string>& names,
                      const FitOptions& options);
 
-// gsm.region/1, written atomically: {"schema":"gsm.region/1","outer":CURVE,"holes":[CURVE,...]}, each CURVE with
-// the fields of gsm.curve/1 and its "fit_error". IoError when it cannot be written.
+// The gsm.region/1 document of a fit: {"schema":"gsm.region/1","outer":CURVE,"holes":[CURVE,...]}, each CURVE with
+// the fields of gsm.curve/1 and its "fit_error"; outer counter-clockwise, holes clockwise.
+std::string region_json_text(const RegionFit& region);
+// That document, written atomically. IoError when it cannot be written.
 void write_region_json(const std::string& path, const RegionFit& region);
 
 }  // namespace gsm::fit

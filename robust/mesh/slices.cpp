@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "reference/input/curve_input.hpp"
+#include "reference/input/region_input.hpp"
 #include "reference/core/input_error.hpp"
 #include "reference/core/output_file.hpp"
 #include "robust/mesh/auto_pins.hpp"
@@ -724,22 +725,17 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
       const std::string region_file = std::string(stem) + ".region.json";
       if (pc.has_curve) {
         // The manifest names only curves gsm medial accepts: the written file goes through its loader (exact
-        // checks, certified simplicity), and a refused curve is removed. So does every hole curve of a region
-        // (the layout of its curves is checked in doubles, by fit_region and to_mesh_space).
+        // checks, certified simplicity), and a refused curve is removed. A region goes through the region loader
+        // before it is written (every curve simple, the holes disjoint and inside the outer curve, certified).
         const std::string curve_path = (fs::path(o.output_dir) / (std::string(stem) + ".json")).string();
         const std::string region_path = (fs::path(o.output_dir) / region_file).string();
         fit::write_curve_json(curve_path, pc.fit);
         try {
           load_curve_file(curve_path);
           if (!pc.hole_fits.empty()) {
-            fit::write_region_json(region_path, {pc.fit, pc.hole_fits, ""});
-            for (std::size_t k = 0; k < pc.hole_fits.size(); ++k) {
-              const auto& curve = pc.hole_fits[k].curve;
-              const nlohmann::json doc{{"schema", "gsm.curve/1"}, {"degree", curve.degree},
-                                       {"control_points", curve.control_points}, {"knots", curve.knots}};
-              const std::string origin = region_path + ": holes[" + std::to_string(k) + "]";
-              load_curve(parse_json_text(doc.dump(), origin), origin);
-            }
+            const std::string text = fit::region_json_text({pc.fit, pc.hole_fits, ""});
+            load_region(parse_json_text(text, region_path), region_path);
+            write_file_atomically(region_path, text);
           }
         } catch (const InputError& e) {
           std::error_code ignored;
