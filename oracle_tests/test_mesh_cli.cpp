@@ -311,4 +311,20 @@ TEST_CASE("a torus cut across its axis: every annulus is also written as gsm.reg
       CHECK(std::hypot(hx - ox, hy - oy) < 0.1 * std::sqrt(std::abs(centre_and_turn(curve["control_points"], ox, oy))));
     }
   CHECK(regions >= 3);
+  // Written regions are what gsm medial solves: the middle level's annulus on the exact path, every point certified,
+  // and as many end points as junctions (#end - #junction = 2 - 2h, h = 1), counted here from its output.
+  const auto& middle = m["slices"][m["slices"].size() / 2]["components"][0];
+  const fs::path result = dir / "middle.medial.json";
+  const std::string command = std::string(GSM_CLI) + " medial " + (dir / middle["region"].get<std::string>()).string() +
+                              " -o " + result.string() + " 2> /dev/null";
+  REQUIRE(std::system(command.c_str()) == 0);
+  std::ifstream rin(result);
+  const auto medial = nlohmann::json::parse(rin);
+  int ends = 0, junctions = 0;
+  for (const auto& p : medial["points"]) {
+    CHECK(p["status"] == "certified");
+    ends += p["type"] == "end", junctions += p["type"] == "junction";
+  }
+  CHECK(ends == junctions);
+  CHECK(medial["points"].size() > 0);
 }
