@@ -1,4 +1,5 @@
-// Real silhouettes: MPEG-7 CE-Shape-1 contours fitted by a periodic cubic, then exact and fast transition points.
+// Real silhouettes: MPEG-7 CE-Shape-1 contours fitted by a periodic cubic, then exact and fast transition points;
+// shapes with holes above gsm fit's area threshold also as regions on the exact path.
 // Each shape is its own test: the five bundled in fixtures/shapes/mpeg7 always, the 400 of ../shared/shapes/mpeg7
 // when that folder is present (the test "shared corpus present" says plainly when it is not).
 #include <doctest/doctest.h>
@@ -9,8 +10,10 @@
 #include "oracle_tests/corpus_cases.hpp"
 #include "oracle_tests/oracle_compare.hpp"
 #include "reference/input/curve_input.hpp"
+#include "reference/input/region_input.hpp"
 #include "reference/solvers/exact_medial.hpp"
 #include "robust/medial/fast_medial.hpp"
+#include "robust/fit/region_fit.hpp"
 #include "robust/fit/shape_fit.hpp"
 
 namespace {
@@ -21,9 +24,35 @@ namespace fs = std::filesystem;
 const fs::path bundled = fs::path(GSM_FIXTURES) / "shapes" / "mpeg7";
 const fs::path shared = fs::path(GSM_SHARED) / "shapes" / "mpeg7";
 
+// A shape whose kept holes make it a region: the region gsm fit would write, on the exact path. Every point is
+// certified or degenerate with a reason; with none degenerate the graph has h independent cycles
+// (#end - #junction = 2 - 2h), and every hole is touched by some maximal disk.
+void run_region(const ShapeFit& shape, const fs::path& file) {
+  const std::string origin = file.string() + " (region)";
+  const LoadedRegion region = load_region(parse_json_text(fit::region_json_text(shape.fit), origin), origin);
+  const MedialResult exact = solve_exact(region);
+  const int holes = static_cast<int>(region.hole_count());
+  int ends = 0, junctions = 0, degenerate = 0;
+  std::vector<bool> touched(region.curves.size(), false);
+  for (const auto& p : exact.points) {
+    ends += p.type == PointType::end, junctions += p.type == PointType::junction;
+    if (p.status == Status::degenerate) {
+      ++degenerate;
+      CHECK_MESSAGE(!p.reason.empty(), "a degenerate point without a reason");
+    }
+    for (const auto& f : p.feet) touched.at(static_cast<std::size_t>(f.curve)) = true;
+  }
+  MESSAGE(file.filename().string() << ": region with " << holes << " holes: " << ends << " end, " << junctions
+                                   << " junctions, " << exact.points.size() << " points, " << degenerate << " degenerate");
+  if (degenerate == 0) CHECK(ends - junctions == 2 - 2 * holes);
+  for (std::size_t k = 0; k < touched.size(); ++k) CHECK_MESSAGE(touched[k], "no maximal disk touches curve " << k);
+}
+
 void run_shape(const fs::path& file) {
   INFO("shape " << file.string());
-  const fit::FitResult fitted = fit_shape(file.string()).fit.outer;
+  const ShapeFit shape = fit_shape(file.string());
+  if (!shape.fit.holes.empty()) run_region(shape, file);
+  const fit::FitResult& fitted = shape.fit.outer;
   REQUIRE_MESSAGE(fitted.converged, "fit did not converge: max error " << fitted.max_error << " > " << fitted.tolerance);
   const LoadedCurve curve = load_curve(exact_copy(fitted.curve), file.string());
   const MedialResult exact = solve_exact(curve);
