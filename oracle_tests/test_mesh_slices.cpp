@@ -8,6 +8,7 @@
 #include <map>
 
 #include "reference/core/input_error.hpp"
+#include "robust/mesh/auto_pins.hpp"
 #include "robust/mesh/slices.hpp"
 #include "robust/mesh/surface_io.hpp"
 #include "robust/mesh/tet.hpp"
@@ -209,4 +210,34 @@ TEST_CASE("epsilon spacing on the torus: more levels for a smaller epsilon, ever
   }
   CHECK(tracer.gap(fine.back(), 1.0, default_flow_seeds).epsilon <= total / 12 * (1 + 1e-9));
   CHECK_THROWS_AS(epsilon_spacing(tracer, total / 12, 5, default_flow_seeds), gsm::InputError);
+}
+
+TEST_CASE("--auto pins: far apart, and the same vertices when the mesh is turned and moved") {
+  for (const std::string name : {"torus.off", "eight.off", "bunny.off", "sphere.off"}) {
+    INFO(name);
+    const SurfaceMesh surface = read_surface(meshes + name);
+    const AutoConstraints pins = auto_constraints(surface);
+    REQUIRE(pins.min_vertex >= 0);
+    REQUIRE(pins.max_vertex >= 0);
+    CHECK(pins.min_vertex != pins.max_vertex);
+    // The ends of a geodesic diameter lie far apart in space too: measured against the largest distance between
+    // any two vertices, found here by brute force.
+    auto dist = [&](int a, int b) {
+      const auto &p = surface.points[a], &q = surface.points[b];
+      return std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+    };
+    double diameter = 0;
+    for (int a = 0; a < static_cast<int>(surface.points.size()); ++a)
+      for (int b = a + 1; b < static_cast<int>(surface.points.size()); ++b) diameter = std::max(diameter, dist(a, b));
+    MESSAGE(name << ": pins " << pins.min_vertex << " and " << pins.max_vertex << ", " << dist(pins.min_vertex, pins.max_vertex)
+                 << " apart; vertex diameter " << diameter);
+    CHECK(dist(pins.min_vertex, pins.max_vertex) >= 0.9 * diameter);
+    // Turned about an oblique axis and moved: the same two vertices.
+    SurfaceMesh turned = surface;
+    const double c = std::cos(1.1), s = std::sin(1.1);
+    for (auto& p : turned.points) p = {c * p[0] - s * p[2] + 3, p[1] - 2, s * p[0] + c * p[2] + 1};
+    const AutoConstraints again = auto_constraints(turned);
+    CHECK(again.min_vertex == pins.min_vertex);
+    CHECK(again.max_vertex == pins.max_vertex);
+  }
 }
