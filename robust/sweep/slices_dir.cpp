@@ -1,6 +1,7 @@
 #include "robust/sweep/slices_dir.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include "reference/core/input_error.hpp"
 
@@ -70,6 +72,18 @@ struct PlyElement {
   std::vector<std::vector<double>> rows;
 };
 
+// The next number of `rest`, past blanks, which is then advanced past it; false when there is none. from_chars, not
+// a stream: the tet mesh of a large solid has millions of numbers (rockerarm's took 0.4 s through istringstream).
+bool next_number(std::string_view& rest, double& x) {
+  std::size_t i = 0;
+  while (i < rest.size() && (rest[i] == ' ' || rest[i] == '\t' || rest[i] == '\r')) ++i;
+  if (i < rest.size() && rest[i] == '+') ++i;  // a stream takes a leading '+', from_chars does not
+  const auto [end, error] = std::from_chars(rest.data() + i, rest.data() + rest.size(), x);
+  if (error != std::errc()) return false;
+  rest.remove_prefix(static_cast<std::size_t>(end - rest.data()));
+  return true;
+}
+
 std::vector<PlyElement> read_ascii_ply(const std::string& path) {
   std::error_code ec;
   const auto size = fs::file_size(path, ec);
@@ -123,18 +137,18 @@ std::vector<PlyElement> read_ascii_ply(const std::string& path) {
     for (std::size_t r = 0; r < e.count; ++r) {
       ++line_number;
       if (!std::getline(in, line)) fail(path, "ends before element " + e.name + " row " + std::to_string(r));
-      std::istringstream words(line);
+      std::string_view words(line);
       std::vector<double> row;
       for (const auto& p : e.properties) {
         double x = 0;
-        if (!(words >> x) || !std::isfinite(x))
+        if (!next_number(words, x) || !std::isfinite(x))
           fail(path, "line " + std::to_string(line_number) + ": property " + p + " is not a finite number");
         if (p.rfind("list:", 0) == 0) {
           if (x < 0 || x > 64 || x != std::floor(x)) fail(path, "line " + std::to_string(line_number) + ": bad list length");
           row.push_back(x);
           for (int k = 0; k < static_cast<int>(x); ++k) {
             double y = 0;
-            if (!(words >> y) || !std::isfinite(y)) fail(path, "line " + std::to_string(line_number) + ": list entry missing");
+            if (!next_number(words, y) || !std::isfinite(y)) fail(path, "line " + std::to_string(line_number) + ": list entry missing");
             row.push_back(y);
           }
         } else {
