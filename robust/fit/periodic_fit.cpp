@@ -1,7 +1,9 @@
 #include "robust/fit/periodic_fit.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "reference/core/curve_eval.hpp"
@@ -100,23 +102,6 @@ double cross(const Vec2& a, const Vec2& b, const Vec2& c) {
 bool segments_cross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
   const double d1 = cross(a, b, c), d2 = cross(a, b, d), d3 = cross(c, d, a), d4 = cross(c, d, b);
   return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 && d4 != 0;
-}
-
-// Polygon self-intersection test between non-adjacent edges, sweeping edges sorted by their min x.
-bool polygon_is_simple(const std::vector<Vec2>& p) {
-  const int m = static_cast<int>(p.size());
-  std::vector<int> order(m);
-  for (int i = 0; i < m; ++i) order[i] = i;
-  auto lo = [&](int e) { return std::min(p[e][0], p[(e + 1) % m][0]); };
-  auto hi = [&](int e) { return std::max(p[e][0], p[(e + 1) % m][0]); };
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return lo(a) < lo(b); });
-  for (int a = 0; a < m; ++a)
-    for (int b = a + 1; b < m && lo(order[b]) <= hi(order[a]); ++b) {
-      const int e = order[a], f = order[b];
-      if ((e + 1) % m == f || (f + 1) % m == e) continue;
-      if (segments_cross(p[e], p[(e + 1) % m], p[f], p[(f + 1) % m])) return false;
-    }
-  return true;
 }
 
 // Distance from a point to the nearest of a set of segments, by a uniform grid listing each segment in every cell
@@ -306,6 +291,35 @@ Attempt fit_fixed(const std::vector<Vec2>& pts, std::vector<double> u, int n, do
 
 }  // namespace
 
+std::optional<std::array<PolylineEdge, 2>> first_crossing(const std::vector<std::vector<Vec2>>& loops) {
+  struct Edge {
+    PolylineEdge id;
+    double lo, hi;
+  };
+  std::vector<Edge> edges;
+  for (int l = 0; l < static_cast<int>(loops.size()); ++l) {
+    const auto& p = loops[l];
+    for (int i = 0; i < static_cast<int>(p.size()); ++i) {
+      const Vec2 &a = p[i], &b = p[(i + 1) % p.size()];
+      edges.push_back({{l, i}, std::min(a[0], b[0]), std::max(a[0], b[0])});
+    }
+  }
+  // Sweep in x: only edges whose x ranges overlap are compared.
+  std::sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) { return a.lo < b.lo; });
+  auto end = [&](const PolylineEdge& e, int k) -> const Vec2& {
+    const auto& p = loops[e.loop];
+    return p[(e.index + k) % p.size()];
+  };
+  for (std::size_t a = 0; a < edges.size(); ++a)
+    for (std::size_t b = a + 1; b < edges.size() && edges[b].lo <= edges[a].hi; ++b) {
+      const PolylineEdge &e = edges[a].id, &f = edges[b].id;
+      const int m = static_cast<int>(loops[e.loop].size());
+      if (e.loop == f.loop && ((e.index + 1) % m == f.index || (f.index + 1) % m == e.index)) continue;
+      if (segments_cross(end(e, 0), end(e, 1), end(f, 0), end(f, 1))) return std::array<PolylineEdge, 2>{e, f};
+    }
+  return std::nullopt;
+}
+
 FitResult fit_periodic_cubic(const std::vector<Vec2>& closed_polyline, const FitOptions& options) {
   std::vector<Vec2> pts;
   for (const auto& p : closed_polyline) {
@@ -357,7 +371,7 @@ FitResult fit_periodic_cubic(const std::vector<Vec2>& closed_polyline, const Fit
         samples[i] = jet.p;
         result.min_speed = std::min(result.min_speed, norm(jet.d1));
       }
-      result.simple = polygon_is_simple(samples);
+      result.simple = !first_crossing({std::move(samples)});
       result.converged = result.max_error <= result.tolerance && result.simple && result.min_speed > 1e-12 * length;
       if (result.converged) break;
       // Within tolerance but looped: more control points would wiggle more, so smooth harder at this count.
@@ -390,13 +404,18 @@ std::vector<Vec2> sample_curve_polygon(const BSplineCurve<double>& curve, double
   return curve_polygon(curve, spacing);
 }
 
-void write_curve_json(const std::string& path, const FitResult& fit) {
+nlohmann::json curve_json(const FitResult& fit) {
   nlohmann::json j;
-  j["schema"] = "gsm.curve/1";
   j["degree"] = fit.curve.degree;
   j["control_points"] = fit.curve.control_points;
   j["knots"] = fit.curve.knots;
   j["fit_error"] = fit.max_error;
+  return j;
+}
+
+void write_curve_json(const std::string& path, const FitResult& fit) {
+  nlohmann::json j = curve_json(fit);
+  j["schema"] = "gsm.curve/1";
   // nlohmann writes doubles in the shortest form that reads back to the same value.
   write_file_atomically(path, j.dump() + "\n");
 }

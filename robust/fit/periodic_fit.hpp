@@ -1,6 +1,9 @@
 #pragma once
 // Least-squares fit of a closed periodic cubic B-spline to a closed polyline (slice boundaries, silhouettes).
+#include <array>
 #include <cmath>
+#include <nlohmann/json_fwd.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -53,7 +56,18 @@ double hausdorff_distance(const BSplineCurve<double>& curve, const std::vector<V
 // 16 per span), as a closed polygon: what hausdorff_distance and the region layout check measure.
 std::vector<Vec2> sample_curve_polygon(const BSplineCurve<double>& curve, double spacing);
 
-// gsm.curve/1 JSON with an extra "fit_error" field, written atomically; IoError when it cannot be written.
+// An edge of one of several closed polylines: from point `index` of loop `loop` to the next.
+struct PolylineEdge {
+  int loop = 0, index = 0;
+};
+// The first two edges found crossing (in doubles) among the closed polylines, by a sweep in x; two edges next to each
+// other along one loop do not count. None when no edges cross: one polyline is then simple, several also disjoint.
+std::optional<std::array<PolylineEdge, 2>> first_crossing(const std::vector<std::vector<Vec2>>& loops);
+
+// The fields of gsm.curve/1 (degree, control_points, knots) and "fit_error", without the schema: a curve file's
+// body, and each curve of a gsm.region/1 file.
+nlohmann::json curve_json(const FitResult& fit);
+// gsm.curve/1 JSON with the extra "fit_error" field, written atomically; IoError when it cannot be written.
 void write_curve_json(const std::string& path, const FitResult& fit);
 
 }  // namespace gsm::fit

@@ -8,15 +8,6 @@
 namespace gsm::fit {
 namespace {
 
-double cross(const Vec2& a, const Vec2& b, const Vec2& c) {
-  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-}
-
-bool segments_cross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  const double d1 = cross(a, b, c), d2 = cross(a, b, d), d3 = cross(c, d, a), d4 = cross(c, d, b);
-  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 && d4 != 0;
-}
-
 // Crossing number of a horizontal ray from p.
 bool inside(const Vec2& p, const std::vector<Vec2>& loop) {
   bool in = false;
@@ -27,46 +18,15 @@ bool inside(const Vec2& p, const std::vector<Vec2>& loop) {
   return in;
 }
 
-nlohmann::json curve_json(const FitResult& fit) {
-  nlohmann::json j;
-  j["degree"] = fit.curve.degree;
-  j["control_points"] = fit.curve.control_points;
-  j["knots"] = fit.curve.knots;
-  j["fit_error"] = fit.max_error;
-  return j;
-}
-
 }  // namespace
 
 std::string region_layout_problem(const std::vector<std::vector<Vec2>>& loops, const std::vector<std::string>& names) {
-  struct Edge {
-    int loop, index;
-    double lo, hi;
-  };
-  std::vector<Edge> edges;
-  for (int l = 0; l < static_cast<int>(loops.size()); ++l) {
-    const auto& p = loops[l];
-    for (int i = 0; i < static_cast<int>(p.size()); ++i) {
-      const Vec2 &a = p[i], &b = p[(i + 1) % p.size()];
-      edges.push_back({l, i, std::min(a[0], b[0]), std::max(a[0], b[0])});
-    }
+  if (const auto crossing = first_crossing(loops)) {
+    const int e = (*crossing)[0].loop, f = (*crossing)[1].loop;
+    if (e == f) return names[e] + " crosses itself";
+    const auto [first, second] = std::minmax(e, f);
+    return names[first] + " and " + names[second] + " cross";
   }
-  // Sweep in x: only edges whose x ranges overlap are compared.
-  std::sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) { return a.lo < b.lo; });
-  auto end = [&](const Edge& e, int k) -> const Vec2& {
-    const auto& p = loops[e.loop];
-    return p[(e.index + k) % p.size()];
-  };
-  for (std::size_t a = 0; a < edges.size(); ++a)
-    for (std::size_t b = a + 1; b < edges.size() && edges[b].lo <= edges[a].hi; ++b) {
-      const Edge &e = edges[a], &f = edges[b];
-      const int m = static_cast<int>(loops[e.loop].size());
-      if (e.loop == f.loop && ((e.index + 1) % m == f.index || (f.index + 1) % m == e.index)) continue;
-      if (!segments_cross(end(e, 0), end(e, 1), end(f, 0), end(f, 1))) continue;
-      if (e.loop == f.loop) return names[e.loop] + " crosses itself";
-      const auto [first, second] = std::minmax(e.loop, f.loop);
-      return names[first] + " and " + names[second] + " cross";
-    }
   for (std::size_t k = 1; k < loops.size(); ++k) {
     if (!inside(loops[k][0], loops[0])) return names[k] + " lies outside " + names[0];
     for (std::size_t j = 1; j < loops.size(); ++j)
