@@ -24,7 +24,7 @@ MedialResult ResultMap::apply(const MedialResult& in) const {
 FastCurve FastCurve::unit_view() const {
   FastCurve u;
   u.origin = origin;
-  u.ccw = u.unit_ccw = unit_ccw;
+  u.oriented = u.unit_oriented = unit_oriented;
   u.reversed = reversed;
   u.reversal_sum = u.unit_reversal_sum = unit_reversal_sum;
   u.diagonal = u.unit_diagonal = unit_diagonal;

@@ -2,6 +2,7 @@
 // The fast path's input: a loaded curve as doubles only, so the fast path, tracing and the mid-structure need no
 // exact arithmetic. Built from the exact loader's LoadedCurve by its caller (LoadedCurve::fast_view).
 #include <string>
+#include <vector>
 
 #include "reference/core/curve.hpp"
 #include "reference/core/medial_result.hpp"
@@ -22,14 +23,16 @@ struct ResultMap {
 
 struct FastCurve {
   std::string origin;         // file name, for messages
-  BSplineCurve<double> ccw;   // counter-clockwise: reversed when the input was clockwise
+  // Counter-clockwise (a region's hole: clockwise, so the region lies on its left), reversed when the input ran the
+  // other way.
+  BSplineCurve<double> oriented;
   bool reversed = false;
-  double reversal_sum = 0;    // t_0 + t_n of `ccw`: its parameter u is (reversal_sum - u) in the input when reversed
+  double reversal_sum = 0;    // t_0 + t_n of `oriented`: its parameter u is (reversal_sum - u) in the input when reversed
   double diagonal = 0;        // bounding-box diagonal of the control polygon
 
-  // The unit frame (reference/input/unit_frame.hpp), where the fast path solves and traces: `ccw` there, and the
+  // The unit frame (reference/input/unit_frame.hpp), where the fast path solves and traces: `oriented` there, and the
   // frame's maps with coefficients rounded once from the exact ones.
-  BSplineCurve<double> unit_ccw;
+  BSplineCurve<double> unit_oriented;
   double unit_reversal_sum = 0, unit_diagonal = 0;
   ResultMap to_input, to_unit;
   double offset_ratio = 0;  // max |frame centre coordinate| / frame scale
@@ -37,6 +40,18 @@ struct FastCurve {
 
   // The curve in its unit frame as a curve of its own (identity maps).
   FastCurve unit_view() const;
+};
+
+// A region with holes as the fast path takes it: curves[0] the outer curve (counter-clockwise), curves[1 + i]
+// holes[i] (clockwise). Their unit_* fields share one unit frame, the outer curve's, so the region on the left of
+// every curve is one shape there; each curve keeps its own parameter map to its input (to_input.parameter_*,
+// reversal_sum). Built by LoadedRegion::fast_view. A Foot's `curve` indexes `curves`.
+struct FastRegion {
+  std::string origin;
+  std::vector<FastCurve> curves;
+
+  const FastCurve& outer() const { return curves.front(); }
+  std::size_t hole_count() const { return curves.size() - 1; }
 };
 
 }  // namespace gsm

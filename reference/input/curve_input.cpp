@@ -174,11 +174,11 @@ LoadedCurve LoadedCurve::unit_view() const {
 FastCurve LoadedCurve::fast_view() const {
   FastCurve f;
   f.origin = origin;
-  f.ccw = fast;
+  f.oriented = fast;
   f.reversed = reversed;
   f.reversal_sum = to_double(reversal_sum);
   f.diagonal = diagonal;
-  f.unit_ccw = unit_fast;
+  f.unit_oriented = unit_fast;
   f.unit_reversal_sum = to_double(unit_exact.knots.front() + unit_exact.knots.back());
   f.unit_diagonal = unit_diagonal;
   f.to_input = frame.input_map();

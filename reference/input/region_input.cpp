@@ -45,6 +45,13 @@ std::string LoadedRegion::curve_name(std::size_t k) {
   return k == 0 ? std::string("outer") : "holes[" + std::to_string(k - 1) + "]";
 }
 
+FastRegion LoadedRegion::fast_view() const {
+  FastRegion f;
+  f.origin = origin;
+  for (const LoadedCurve& c : curves) f.curves.push_back(c.fast_view());
+  return f;
+}
+
 LoadedRegion load_region(const JsonValue& doc, const std::string& origin) {
   if (!doc.is_object()) refuse(origin, "not a JSON object (expected a gsm.curve/1 or gsm.region/1 document)");
   LoadedRegion region;

@@ -19,6 +19,8 @@ struct LoadedRegion {
 
   const LoadedCurve& outer() const { return curves.front(); }
   std::size_t hole_count() const { return curves.size() - 1; }
+  // Its doubles, every curve in the shared unit frame: what the fast path is handed.
+  FastRegion fast_view() const;
   // "outer" or "holes[i]" for curve index k, as messages and the result name it.
   static std::string curve_name(std::size_t k);
 };

@@ -846,10 +846,10 @@ void require_fast_representable(const FastCurve& curve) {
 MedialResult solve_fast(const FastCurve& curve, const FastOptions& options) {
   require_fast_representable(curve);
   // Solved in the unit frame (see unit_frame.hpp): the same doubles whatever the curve's position and size.
-  MedialResult result = solve_fast(curve.unit_ccw, options);  // unit_ccw is counter-clockwise
+  MedialResult result = solve_fast(curve.unit_oriented, options);  // a plain curve is oriented counter-clockwise
   if (curve.reversed) {
     const double a = curve.unit_reversal_sum;
-    const double t0 = curve.unit_ccw.knots.front(), tn = curve.unit_ccw.knots.back();
+    const double t0 = curve.unit_oriented.knots.front(), tn = curve.unit_oriented.knots.back();
     for (auto& p : result.points)
       for (auto& f : p.feet) {
         f.u = a - f.u;  // input parameter; kept in [t_0, t_n)

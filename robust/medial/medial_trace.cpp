@@ -337,8 +337,8 @@ TraceReport trace_medial_edges(const FastCurve& curve, MedialResult& result, con
   std::vector<std::vector<double>> feet(result.points.size());
   for (std::size_t i = 0; i < result.points.size(); ++i)
     for (const auto& f : result.points[i].feet) feet[i].push_back(to_ccw(f.u));
-  const Tracer tracer(curve.ccw, result, feet, curve.diagonal, options);
-  CurveEvaluator eval(curve.ccw);
+  const Tracer tracer(curve.oriented, result, feet, curve.diagonal, options);
+  CurveEvaluator eval(curve.oriented);
 
   TraceReport report;
   std::map<std::pair<std::size_t, std::size_t>, MedialEdge> edges;
