@@ -11,7 +11,7 @@ void add_slicing_options(CLI::App& sub, mesh::SlicesOptions& o, std::string& sol
                  "vertices where f = 0: vertex ids or points x,y,z (nearest surface vertex); repeatable. "
                  "Write --min=-1,2,3 for a point with a negative first coordinate");
   sub.add_option("--max", o.max_specs, "vertices where f = 1, as --min");
-  sub.add_flag("--auto", o.automatic, "choose one --min and one --max vertex from the mean-curvature-flow skeleton");
+  sub.add_flag("--auto", o.automatic, "pin the two ends of a geodesic diameter: one --min and one --max vertex, farthest apart along the surface's edges");
   sub.add_option("--slices", o.slices, "number of levels, uniform in f over its range outside the pins' tets")
       ->check(CLI::PositiveNumber);
   sub.add_option("--epsilon", o.epsilon,
