@@ -14,6 +14,7 @@
 
 #include "reference/core/input_error.hpp"
 #include "reference/solvers/exact_medial.hpp"
+#include "reference/topology/walk_edges.hpp"
 #include "robust/cli/command.hpp"
 #include "robust/cli/medial_edges.hpp"
 #include "robust/cli/output_contract.hpp"
@@ -46,9 +47,16 @@ void prepare_output(const std::string& dir, bool force, const std::string& input
 
 // The sweep's options with the exact solver handed in: the CLI is the one place that composes the two paths.
 gsm::sweep::SweepOptions with_exact_solver(gsm::sweep::SweepOptions options) {
-  options.solve_exact = [](const gsm::LoadedCurve& curve) {
-    gsm::MedialResult exact = gsm::solve_exact(curve);
-    gsm::GraphReport graph = gsm::add_medial_edges(curve, exact);
+  options.solve_exact = [](const gsm::LoadedRegion& region) {
+    if (region.hole_count() == 0) {
+      gsm::MedialResult exact = gsm::solve_exact(region.outer());
+      gsm::GraphReport graph = gsm::add_medial_edges(region.outer(), exact);
+      return std::make_pair(std::move(exact), std::move(graph));
+    }
+    gsm::MedialResult exact = gsm::solve_exact(region);
+    gsm::GraphReport graph;
+    graph.topology_source = "boundary walk";
+    graph.notes = gsm::walk_region_edges(region, exact).notes;
     return std::make_pair(std::move(exact), std::move(graph));
   };
   return options;

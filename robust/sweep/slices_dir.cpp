@@ -244,6 +244,9 @@ Manifest read_manifest(const std::string& directory) {
       if (!curve.is_null()) e.curve = relative_file(curve, wc + ".curve");
       e.genus = integer(field(comps[c], "genus", wc), wc + ".genus");
       e.holes = integer(field(comps[c], "holes", wc), wc + ".holes");
+      // `region` is written for components with holes only (absent before gsm.slices/1 wrote regions).
+      if (const auto r = comps[c].find("region"); r != comps[c].end() && !r->is_null())
+        e.region = relative_file(*r, wc + ".region");
       if (comps[c].contains("note") && comps[c]["note"].is_string()) e.note = comps[c]["note"].get<std::string>();
       s.components.push_back(std::move(e));
     }
@@ -301,6 +304,14 @@ Manifest read_manifest(const std::string& directory) {
       e.above = id_list(field(events[k], "above", w), w + ".above");
       e.vertices = id_list(field(events[k], "vertices", w), w + ".vertices");
       m.events.push_back(std::move(e));
+    }
+  }
+  if (j.contains("critical")) {
+    const Json& critical = j["critical"];
+    if (!critical.is_array()) fail(where + ".critical", "expected an array");
+    for (std::size_t k = 0; k < critical.size(); ++k) {
+      const std::string w = where + ".critical[" + std::to_string(k) + "]";
+      m.critical_kinds[integer(field(critical[k], "vertex", w), w + ".vertex")] = text(field(critical[k], "kind", w), w + ".kind");
     }
   }
   return m;

@@ -3,6 +3,7 @@
 // each component's slice mesh (x y z, flattened u v, tet edge) and fitted curve. Every refusal is an InputError
 // naming the file and the field or value.
 #include <array>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@ struct ComponentEntry {
   std::vector<int> prev, next;  // linked component ids on the slices below and above
   std::string mesh;             // slice PLY, relative to the directory
   std::optional<std::string> curve;  // gsm.curve/1 in the uv plane; absent when the fit failed
+  std::optional<std::string> region;  // gsm.region/1 (outer curve and holes) of a component with holes, when fitted
   int genus = 0, holes = 0;
   std::string note;
 };
@@ -44,6 +46,8 @@ struct Manifest {
   std::string tet_mesh; // path of tet_mesh.ply
   std::vector<SliceEntry> slices;
   std::vector<EventEntry> events;
+  // Kind of each critical vertex gsm slices found (minimum, split, hole_born, ...), by tet mesh vertex id.
+  std::map<int, std::string> critical_kinds;
 };
 
 // Throws InputError for a missing directory, unreadable or non-JSON manifest, wrong schema, and every field of

@@ -18,7 +18,8 @@
 #include <tuple>
 #include <unistd.h>
 
-#include "reference/input/curve_input.hpp"
+#include "reference/core/curve_eval.hpp"
+#include "reference/input/region_input.hpp"
 #include "reference/core/input_error.hpp"
 #include "robust/medial/fast_medial.hpp"
 #include "robust/medial/medial_graph.hpp"
@@ -143,8 +144,8 @@ class UvMap {
   std::vector<std::vector<int>> grid_;
 };
 
-// The outer boundary of a slice component: the boundary cycle of largest uv area, with the triangle on the left of
-// each of its segments and the cumulative 3D arc length (the parameter feet are compared by, Sec. 6.2).
+// A boundary loop of a slice component, with the triangle on the left of each of its segments and the cumulative 3D
+// arc length (the parameter feet are compared by, Sec. 6.2).
 struct Loop {
   std::vector<int> vertices;   // cycle; segment k runs from vertices[k] to vertices[k + 1 mod n]
   std::vector<int> triangle;   // the slice triangle of segment k
@@ -152,7 +153,9 @@ struct Loop {
   double length() const { return arc.back(); }
 };
 
-Loop outer_loop(const SlicePly& ply, const std::string& path) {
+// Every boundary loop of a slice component, the outer one (largest uv area) first, the holes' after it in the order
+// of their smallest vertex id.
+std::vector<Loop> boundary_loops(const SlicePly& ply, const std::string& path) {
   std::map<std::pair<int, int>, int> half;  // directed edge -> triangle
   for (std::size_t t = 0; t < ply.triangles.size(); ++t)
     for (int e = 0; e < 3; ++e) half[{ply.triangles[t][e], ply.triangles[t][(e + 1) % 3]}] = static_cast<int>(t);
@@ -163,10 +166,10 @@ Loop outer_loop(const SlicePly& ply, const std::string& path) {
       next[edge.first] = {edge.second, t};
     }
   if (next.empty()) throw InputError(path + ": slice mesh has no boundary");
-  Loop best;
-  double best_area = -INFINITY;
+  std::vector<Loop> loops;
+  std::vector<double> areas;
   std::set<int> seen;
-  for (const auto& [start, unused] : next) {
+  for (const auto& [start, unused] : next) {  // ascending start: each loop found from its smallest vertex id
     if (seen.count(start)) continue;
     Loop loop;
     for (int v = start; !seen.count(v);) {
@@ -184,17 +187,21 @@ Loop outer_loop(const SlicePly& ply, const std::string& path) {
       area += ply.uv.empty() ? distance(ply.points[a], ply.points[b])
                              : ply.uv[a][0] * ply.uv[b][1] - ply.uv[b][0] * ply.uv[a][1];
     }
-    if (area > best_area) best_area = area, best = std::move(loop);
+    loop.arc.assign(1, 0.0);
+    for (std::size_t k = 0; k < n; ++k)
+      loop.arc.push_back(loop.arc.back() + distance(ply.points[loop.vertices[k]], ply.points[loop.vertices[(k + 1) % n]]));
+    loops.push_back(std::move(loop));
+    areas.push_back(std::fabs(area));
   }
-  best.arc.assign(1, 0.0);
-  const std::size_t n = best.vertices.size();
-  for (std::size_t k = 0; k < n; ++k)
-    best.arc.push_back(best.arc.back() + distance(ply.points[best.vertices[k]], ply.points[best.vertices[(k + 1) % n]]));
-  return best;
+  const std::size_t outer = std::max_element(areas.begin(), areas.end()) - areas.begin();
+  std::rotate(loops.begin(), loops.begin() + outer, loops.begin() + outer + 1);
+  return loops;
 }
 
-// A foot: where on the outer boundary (arc length), its 3D point, and a tet containing it (start of its flow line).
+// A foot: on which boundary loop and where on it (arc length), its 3D point, and a tet containing it (start of its
+// flow line).
 struct FootPosition {
+  int loop = 0;
   double arc = 0;
   Point3 point{};
   int tet = -1;
@@ -218,7 +225,8 @@ struct Component {
   ComponentStatus status;
   bool usable = false;  // has a mid-structure
   SlicePly ply;
-  Loop loop;
+  std::vector<Loop> loops;       // loops[0] the outer boundary
+  std::vector<int> curve_loop;   // the loop of each boundary curve of its region (curve 0, the outer one: loop 0)
   std::vector<Node> nodes;
   std::vector<Edge> edges;
   std::vector<GsmVertex> vertices;  // local; points in the unit frame
@@ -253,9 +261,9 @@ int containing_tet(const SlicePly& ply, int triangle, const mesh::TetMesh& m, co
   return stars.tets[stars.offset[ends[0]]];  // not a marching-tets triangle; the flow tracer recovers from a near tet
 }
 
-// uv point q on the outer loop: the closest point of the loop's uv polyline.
-FootPosition locate_on_loop(const Component& c, const Vec2& q, const mesh::TetMesh& m, const Stars& stars) {
-  const auto& L = c.loop;
+// uv point q on loop `loop`: the closest point of the loop's uv polyline.
+FootPosition locate_on_loop(const Component& c, int loop, const Vec2& q, const mesh::TetMesh& m, const Stars& stars) {
+  const auto& L = c.loops[loop];
   const std::size_t n = L.vertices.size();
   double best = INFINITY;
   std::size_t seg = 0;
@@ -267,24 +275,53 @@ FootPosition locate_on_loop(const Component& c, const Vec2& q, const mesh::TetMe
     if (d < best) best = d, seg = k, at = t;
   }
   FootPosition f;
+  f.loop = loop;
   f.arc = L.arc[seg] + at * (L.arc[seg + 1] - L.arc[seg]);
   f.point = lerp(c.ply.points[L.vertices[seg]], c.ply.points[L.vertices[(seg + 1) % n]], at);
   f.tet = containing_tet(c.ply, L.triangle[seg], m, stars);
   return f;
 }
 
-// Arc length of the point of c's outer loop closest to p (3D), and that distance.
-std::pair<double, double> project_on_loop(const Component& c, const Point3& p) {
-  const auto& L = c.loop;
-  const std::size_t n = L.vertices.size();
-  double best = INFINITY, arc = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const auto &a = c.ply.points[L.vertices[k]], &b = c.ply.points[L.vertices[(k + 1) % n]];
-    const double t = segment_parameter(a, b, p);
-    const double d = distance(lerp(a, b, t), p);
-    if (d < best) best = d, arc = L.arc[k] + t * (L.arc[k + 1] - L.arc[k]);
+// Mean uv distance from a curve's points to each loop of c: the loop the curve was fitted to is the nearest.
+int nearest_loop(const Component& c, const std::vector<Vec2>& curve_points) {
+  int best_loop = 0;
+  double best = INFINITY;
+  for (std::size_t l = 0; l < c.loops.size(); ++l) {
+    const auto& L = c.loops[l];
+    const std::size_t n = L.vertices.size();
+    double sum = 0;
+    for (const Vec2& q : curve_points) {
+      double d = INFINITY;
+      for (std::size_t k = 0; k < n; ++k) {
+        const auto &a = c.ply.uv[L.vertices[k]], &b = c.ply.uv[L.vertices[(k + 1) % n]];
+        const double t = segment_parameter(a, b, q);
+        d = std::min(d, distance2({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])}, q));
+      }
+      sum += d;
+    }
+    if (sum < best) best = sum, best_loop = static_cast<int>(l);
   }
-  return {arc, best};
+  return best_loop;
+}
+
+// Where on c's boundary the 3D point p is closest: (loop, arc length), and that distance.
+struct LoopProjection {
+  int loop = 0;
+  double arc = 0, distance = INFINITY;
+};
+LoopProjection project_on_loops(const Component& c, const Point3& p) {
+  LoopProjection best;
+  for (std::size_t l = 0; l < c.loops.size(); ++l) {
+    const auto& L = c.loops[l];
+    const std::size_t n = L.vertices.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto &a = c.ply.points[L.vertices[k]], &b = c.ply.points[L.vertices[(k + 1) % n]];
+      const double t = segment_parameter(a, b, p);
+      const double d = distance(lerp(a, b, t), p);
+      if (d < best.distance) best = {static_cast<int>(l), L.arc[k] + t * (L.arc[k + 1] - L.arc[k]), d};
+    }
+  }
+  return best;
 }
 
 std::vector<std::array<double, 5>> resample(const std::vector<std::array<double, 5>>& s, int segments) {
@@ -303,21 +340,24 @@ std::vector<std::array<double, 5>> resample(const std::vector<std::array<double,
   return out;
 }
 
-// The matching needs the medial graph to be a tree: as many edges as points less one, every edge joining two
-// different parts (so no cycle and one piece), end points as leaves. The tracer's own completeness counts edges only.
-bool medial_tree(const MedialResult& r) {
-  if (r.points.size() <= 1) return true;
-  if (r.edges.size() + 1 != r.points.size()) return false;
+// The matching needs the medial graph the region has: connected, with one independent cycle per hole (a tree
+// without holes), end points as leaves. The tracer's own completeness counts edges only.
+bool region_graph(const MedialResult& r, std::size_t holes) {
+  if (r.points.size() <= 1 && holes == 0) return true;
+  if (r.points.empty() || r.edges.size() + 1 != r.points.size() + holes) return false;
   std::map<std::string, int> index, degree;
   for (const auto& p : r.points) index[p.id] = static_cast<int>(index.size());
   UnionFind parts(r.points.size());
+  std::size_t cycles = 0;
   for (const auto& e : r.edges) {
     const auto a = index.find(e.from), b = index.find(e.to);
-    if (a == index.end() || b == index.end() || parts.find(a->second) == parts.find(b->second)) return false;
+    if (a == index.end() || b == index.end()) return false;
+    if (parts.find(a->second) == parts.find(b->second)) ++cycles;
     parts.join(a->second, b->second);
     ++degree[e.from];
     ++degree[e.to];
   }
+  if (cycles != holes) return false;  // with the edge count: connected
   for (const auto& p : r.points)
     if (p.type == PointType::end && degree[p.id] != 1) return false;
   return true;
@@ -327,7 +367,7 @@ bool medial_tree(const MedialResult& r) {
 struct Candidate {
   MedialResult result;
   GraphReport graph;
-  bool tree = false, solved = false;
+  bool tree = false, solved = false;  // tree: the graph the region has (region_graph), a tree without holes
   bool traced_tree() const { return graph.complete && tree; }
 };
 
@@ -364,7 +404,7 @@ void build_component(Component& c, const ComponentEntry& entry, const SliceEntry
     c.status.status = "gap_genus";
     return;
   }
-  if (entry.holes > 0) {
+  if (entry.holes > 0 && !entry.region) {
     c.status.status = "gap_holes";
     return;
   }
@@ -376,29 +416,52 @@ void build_component(Component& c, const ComponentEntry& entry, const SliceEntry
   c.ply = read_slice_ply(ply_path, m.points.size());
   if (c.ply.uv.empty()) throw InputError(ply_path + ": component has a curve but no u v (not flattened)");
   for (auto& p : c.ply.points) p = frame.to_frame(p);
-  c.loop = outer_loop(c.ply, ply_path);
-  const std::string curve_path = (fs::path(dir) / *entry.curve).string();
+  c.loops = boundary_loops(c.ply, ply_path);
+  // A component with holes is solved as its region (outer curve and holes); the curve file is its outer curve.
+  const std::string curve_path = (fs::path(dir) / (entry.region ? *entry.region : *entry.curve)).string();
   c.status.curve = curve_path;
-  const LoadedCurve curve = load_curve_file(curve_path);
+  const LoadedRegion region = load_region_file(curve_path);
+  const LoadedCurve& curve = region.outer();
+  if (region.hole_count() + 1 != c.loops.size()) {
+    c.status.status = "failed";
+    c.status.note = curve_path + ": " + std::to_string(region.hole_count()) + " holes, but the slice mesh has " +
+                    std::to_string(c.loops.size() - 1);
+    return;
+  }
+  // Curve k was fitted to one boundary loop of the slice mesh: the nearest one, in uv.
+  for (const LoadedCurve& k : region.curves) {
+    const CurveEvaluator g(k.fast);
+    std::vector<Vec2> points;
+    for (int j = 0; j < 64; ++j) points.push_back(g.point(k.fast.knots.front() + g.period() * j / 64));
+    c.curve_loop.push_back(nearest_loop(c, points));
+  }
+  if (std::set<int>(c.curve_loop.begin(), c.curve_loop.end()).size() != c.loops.size()) {
+    c.status.status = "failed";
+    c.status.note = curve_path + ": its curves do not lie on distinct boundary loops of the slice mesh";
+    return;
+  }
   MidStructure mid;
   try {
-    // The matching needs a tree. Preferred: the chosen path's traced tree; then the other path's; then the exact
-    // boundary walk's tree with the edges tracing did not confirm drawn straight (only centres and radii of edge
-    // samples are used downstream); failing all, the chosen path's graph as it is.
-    const bool exact_path = options.exact;
+    // The matching needs the graph the region has (a tree without holes). Preferred: the chosen path's traced
+    // graph; then the other path's; then the exact boundary walk's graph with the edges tracing did not confirm
+    // drawn straight (only centres and radii of edge samples are used downstream); failing all, the chosen path's
+    // graph as it is.
+    const bool exact_path = options.exact || region.hole_count() > 0;  // the fast path solves no holes yet
     Candidate fast, exact;
     auto solved = [&](Candidate& k, bool use_exact) -> Candidate& {
       if (!k.solved) {
         k.solved = true;
         if (use_exact) {
           if (!options.solve_exact) return k;  // no exact solver handed in: never a tree
-          std::tie(k.result, k.graph) = options.solve_exact(curve);
-        } else {
+          std::tie(k.result, k.graph) = options.solve_exact(region);
+        } else if (region.hole_count() == 0) {
           const FastCurve fast_curve = curve.fast_view();
           k.result = solve_fast(fast_curve);
           k.graph = add_medial_edges(fast_curve, k.result);
+        } else {
+          return k;  // the fast path does not solve regions with holes yet
         }
-        k.tree = medial_tree(k.result);
+        k.tree = region_graph(k.result, region.hole_count());
       }
       return k;
     };
@@ -446,7 +509,7 @@ void build_component(Component& c, const ComponentEntry& entry, const SliceEntry
     node.type = n.type;
     node.vertex = static_cast<int>(c.vertices.size());
     c.vertices.push_back({map(n.center), n.radius, slice.value, 0, slice.index});
-    for (const auto& f : n.feet) node.feet.push_back(locate_on_loop(c, f.point, m, stars));
+    for (const auto& f : n.feet) node.feet.push_back(locate_on_loop(c, c.curve_loop.at(f.curve), f.point, m, stars));
     index[n.id] = static_cast<int>(c.nodes.size());
     c.nodes.push_back(std::move(node));
   }
@@ -497,7 +560,16 @@ struct Strip {
 // components on slice i, B those on slice i + 1, every foot of A carried to B's outer loops.
 class BandMatcher {
  public:
-  BandMatcher(std::vector<Component>& comps, std::vector<int> A, std::vector<int> B) : comps_(comps), A_(A), B_(B) {}
+  // A foot's place on the boundary of a component of slice i + 1: the component, its loop, the arc length there.
+  struct Position {
+    int comp = -1, loop = 0;
+    double arc = 0;
+  };
+
+  // `pinches`: where the boundary pinched to make or close a hole in this band (the saddles of gsm slices' hole
+  // events), in the unit frame.
+  BandMatcher(std::vector<Component>& comps, std::vector<int> A, std::vector<int> B, std::vector<Point3> pinches)
+      : comps_(comps), A_(std::move(A)), B_(std::move(B)), pinches_(std::move(pinches)) {}
 
   // Carries A's feet along the flow to slice i + 1 and locates them on B's loops; counts feet and stalled lines.
   void carry(const mesh::FlowTracer& tracer, double target, double max_length, std::size_t& carried, std::size_t& stalled) {
@@ -511,13 +583,13 @@ class BandMatcher {
           ++carried;
           if (line.stalled || line.end_value < target) ++stalled;
           double best = INFINITY;
-          std::pair<int, double> at{-1, 0};
+          Position at;
           for (int b : B_) {
             if (!comps_[b].usable) continue;
-            const auto [arc, d] = project_on_loop(comps_[b], line.end);
-            if (d < best) best = d, at = {b, arc};
+            const LoopProjection q = project_on_loops(comps_[b], line.end);
+            if (q.distance < best) best = q.distance, at = {b, q.loop, q.arc};
           }
-          if (at.first >= 0) per_node[n].push_back(at);
+          if (at.comp >= 0) per_node[n].push_back(at);
         }
     }
   }
@@ -528,11 +600,14 @@ class BandMatcher {
     match_ends();
     match_leftover_leaves();
     match_junctions();
+    match_bare_cycles();
     match_clusters(transitions, slice);
     match_edges(strips);
     fill_clusters(strips);
     match_leaf_changes(strips, transitions, slice);
     match_bifurcation_edges(strips);
+    if (cap_new_cycles(strips)) match_edges(strips);  // edges between the cap's apex and matched nodes
+    open_bare_cycles(strips);
     single_nodes(strips, segments, transitions, slice);
     report_unmatched(unresolved, slice);
   }
@@ -559,7 +634,7 @@ class BandMatcher {
     home_.assign(refs_[0].size(), -1);
     for (std::size_t i = 0; i < refs_[0].size(); ++i) {
       std::map<int, int> votes;
-      for (const auto& [b, arc] : carried(static_cast<int>(i))) ++votes[b];
+      for (const Position& p : carried(static_cast<int>(i))) ++votes[p.comp];
       int best = 0;
       for (const auto& [b, count] : votes)
         if (count > best) best = count, home_[i] = b;
@@ -567,21 +642,21 @@ class BandMatcher {
   }
 
   // Positions (component, arc) of a node's feet on B's loops: carried for A, its own for B.
-  std::vector<std::pair<int, double>> positions(int side, int i) const {
+  std::vector<Position> positions(int side, int i) const {
     if (side == 0) return carried(i);
-    std::vector<std::pair<int, double>> out;
-    for (const auto& f : node(refs_[1][i]).feet) out.push_back({refs_[1][i].comp, f.arc});
+    std::vector<Position> out;
+    for (const auto& f : node(refs_[1][i]).feet) out.push_back({refs_[1][i].comp, f.loop, f.arc});
     return out;
   }
-  std::vector<std::pair<int, double>> carried(int i) const {
+  std::vector<Position> carried(int i) const {
     const auto it = carried_.find(refs_[0][i].comp);
     if (it == carried_.end()) return {};
     return it->second[refs_[0][i].node];
   }
   // Shorter arc between two positions on one loop; infinite across loops.
-  double gap(const std::pair<int, double>& x, const std::pair<int, double>& y) const {
-    if (x.first != y.first) return INFINITY;
-    const double L = comps_[x.first].loop.length(), d = std::fabs(x.second - y.second);
+  double gap(const Position& x, const Position& y) const {
+    if (x.comp != y.comp || x.loop != y.loop) return INFINITY;
+    const double L = comps_[x.comp].loops[x.loop].length(), d = std::fabs(x.arc - y.arc);
     return std::min(d, L - d);
   }
   double node_gap(int a, int b) const {
@@ -630,25 +705,27 @@ class BandMatcher {
       for (const Ref& r : refs_[side]) leaves[side] += is_leaf(r);
     if (leaves[0] != leaves[1]) return;
     // The position of node i on its component's loop (its first foot there), or none.
-    auto where = [&](int side, int i) -> std::optional<std::pair<int, double>> {
+    auto where = [&](int side, int i) -> std::optional<Position> {
       for (const auto& p : positions(side, i))
-        if (p.first == comp_of(side, i)) return p;
+        if (p.comp == comp_of(side, i)) return p;
       return std::nullopt;
     };
-    std::map<int, std::vector<double>> matched;  // per loop, the positions of B's matched leaves
+    using LoopKey = std::pair<int, int>;  // (component, loop)
+    std::map<LoopKey, std::vector<double>> matched;  // per loop, the positions of B's matched leaves
     for (std::size_t b = 0; b < refs_[1].size(); ++b)
       if (is_leaf(refs_[1][b]) && !related_[1][b].empty())
-        if (const auto p = where(1, static_cast<int>(b))) matched[p->first].push_back(p->second);
+        if (const auto p = where(1, static_cast<int>(b))) matched[{p->comp, p->loop}].push_back(p->arc);
     for (auto& [loop, arcs] : matched) std::sort(arcs.begin(), arcs.end());
     // Gap of a position: the index of the matched leaf before it along its loop (cyclically), -1 on a loop without.
-    auto gap_of = [&](const std::pair<int, double>& p) {
-      const auto it = matched.find(p.first);
-      if (it == matched.end()) return std::make_pair(p.first, -1);
+    auto gap_of = [&](const Position& p) {
+      const LoopKey key{p.comp, p.loop};
+      const auto it = matched.find(key);
+      if (it == matched.end()) return std::make_pair(key, -1);
       const auto& arcs = it->second;
-      const long k = std::upper_bound(arcs.begin(), arcs.end(), p.second) - arcs.begin();
-      return std::make_pair(p.first, static_cast<int>((k + static_cast<long>(arcs.size()) - 1) % arcs.size()));
+      const long k = std::upper_bound(arcs.begin(), arcs.end(), p.arc) - arcs.begin();
+      return std::make_pair(key, static_cast<int>((k + static_cast<long>(arcs.size()) - 1) % arcs.size()));
     };
-    std::map<std::pair<int, int>, std::array<std::vector<int>, 2>> alone;
+    std::map<std::pair<LoopKey, int>, std::array<std::vector<int>, 2>> alone;
     for (int side = 0; side < 2; ++side)
       for (std::size_t i = 0; i < refs_[side].size(); ++i)
         if (is_leaf(refs_[side][i]) && related_[side][i].empty())
@@ -693,10 +770,10 @@ class BandMatcher {
   // branches (at least three non-empty ones, which singles out one junction of a tree).
   void match_junctions() {
     std::vector<std::pair<int, int>> feet[2];  // (node, foot) of junction feet per side
-    std::vector<std::vector<std::pair<int, double>>> pos[2];
+    std::vector<std::vector<Position>> pos[2];
     for (int side = 0; side < 2; ++side)
       for (std::size_t i = 0; i < refs_[side].size(); ++i) pos[side].push_back(positions(side, static_cast<int>(i)));
-    auto nearest_owner = [&](int side, const std::pair<int, double>& x) {
+    auto nearest_owner = [&](int side, const Position& x) {
       int owner = -1;
       double d = INFINITY;
       for (std::size_t j = 0; j < refs_[side].size(); ++j) {
@@ -737,6 +814,29 @@ class BandMatcher {
           break;
         }
       }
+    }
+  }
+
+  // 2b. (ours) A node whose every edge is a loop is a bare cycle, the structure of an annulus-like region with no
+  // branch: no leaf or junction foot pins it, so the one of an A component and the one of the B component its feet
+  // went to are matched, when each component has exactly one.
+  void match_bare_cycles() {
+    auto bare = [&](int side) {
+      std::map<int, std::vector<int>> per_comp;
+      for (std::size_t i = 0; i < refs_[side].size(); ++i) {
+        const Ref r = refs_[side][i];
+        const Component& c = comps_[r.comp];
+        const auto& edges = c.nodes[r.node].edges;
+        if (!edges.empty() && std::all_of(edges.begin(), edges.end(), [&](int e) { return c.edges[e].from == c.edges[e].to; }))
+          per_comp[r.comp].push_back(static_cast<int>(i));
+      }
+      return per_comp;
+    };
+    const auto a_bare = bare(0), b_bare = bare(1);
+    for (const auto& [comp, nodes] : a_bare) {
+      if (nodes.size() != 1 || !related_[0][nodes[0]].empty()) continue;
+      const auto it = b_bare.find(home_[nodes[0]]);
+      if (it != b_bare.end() && it->second.size() == 1 && related_[1][it->second[0]].empty()) relate(nodes[0], it->second[0]);
     }
   }
 
@@ -945,14 +1045,51 @@ class BandMatcher {
         if (excluded_[0].count({a, static_cast<int>(e)})) continue;
         const Edge& E = comps_[a].edges[e];
         const int x = id_[0].at({a, E.from}), y = id_[0].at({a, E.to});
+        const Piece own = full(a, static_cast<int>(e), E.from);
         for (int bx : related_[0][x])
-          for (int by : related_[0][y]) {
-            const auto [bc, be] = edge_between(1, bx, by);
-            if (bc < 0 || excluded_[1].count({bc, be})) continue;
-            add_strip(strips, full(a, static_cast<int>(e), E.from), full(bc, be, refs_[1][bx].node));
-          }
+          for (int by : related_[0][y])
+            for (const Piece& other : continuations(own, bx, by))
+              if (add_strip(strips, own, other)) break;
       }
     }
+  }
+
+  // B's edges between nodes bx and by, each as the piece run from bx, nearest first to A's piece `own` (run from the
+  // node bx matched): in a tree there is at most one, but a cycle can join two nodes by two edges, and a cycle's
+  // edge from a node back to itself runs either way.
+  std::vector<Piece> continuations(const Piece& own, int bx, int by) const {
+    const Ref rx = refs_[1][bx], ry = refs_[1][by];
+    std::vector<Piece> out;
+    if (rx.comp != ry.comp) return out;
+    for (int e : comps_[rx.comp].nodes[rx.node].edges) {
+      if (excluded_[1].count({rx.comp, e})) continue;
+      const Edge& E = comps_[rx.comp].edges[e];
+      const int last = static_cast<int>(E.polyline.size()) - 1;
+      if (E.from == rx.node && E.to == ry.node) out.push_back({rx.comp, e, -1, 0, last});
+      if (E.to == rx.node && E.from == ry.node) out.push_back({rx.comp, e, -1, last, 0});
+    }
+    std::sort(out.begin(), out.end(), [](const Piece& p, const Piece& q) { return std::tie(p.edge, p.i0) < std::tie(q.edge, q.i0); });
+    out.erase(std::unique(out.begin(), out.end(), [](const Piece& p, const Piece& q) { return p.edge == q.edge && p.i0 == q.i0; }),
+              out.end());
+    if (out.size() < 2) return out;
+    std::vector<std::pair<double, Piece>> scored;
+    for (const Piece& p : out) scored.push_back({piece_distance(own, p), p});
+    std::stable_sort(scored.begin(), scored.end(), [](const auto& u, const auto& v) { return u.first < v.first; });
+    out.clear();
+    for (const auto& [d, p] : scored) out.push_back(p);
+    return out;
+  }
+  // Mean 3D distance between two pieces of edges, walked in step (at 9 fractions of their sample runs).
+  double piece_distance(const Piece& p, const Piece& q) const {
+    auto at = [&](const Piece& r, double t) -> const Point3& {
+      const Component& c = comps_[r.comp];
+      const auto& poly = c.edges[r.edge].polyline;
+      const int k = static_cast<int>(std::lround(r.i0 + t * (r.i1 - r.i0)));
+      return c.vertices[poly[k]].point;
+    };
+    double sum = 0;
+    for (int k = 0; k <= 8; ++k) sum += distance(at(p, k / 8.0), at(q, k / 8.0));
+    return sum / 9;
   }
 
   // Path from node x to node y of one side (same component), or empty.
@@ -1024,6 +1161,28 @@ class BandMatcher {
       }
   }
 
+  // Independent cycles of component c's structure (connected): one per hole of its region.
+  int cycles(int c) const {
+    return static_cast<int>(comps_[c].edges.size()) - static_cast<int>(comps_[c].nodes.size()) + 1;
+  }
+  // Whether edge e of component c lies on a cycle: its ends stay joined without it.
+  bool on_cycle(int c, int e) const {
+    const Component& k = comps_[c];
+    std::vector<bool> seen(k.nodes.size());
+    std::vector<int> stack{k.edges[e].from};
+    seen[k.edges[e].from] = true;
+    while (!stack.empty()) {
+      const int n = stack.back();
+      stack.pop_back();
+      for (int f : k.nodes[n].edges) {
+        if (f == e) continue;
+        const int m = k.edges[f].from == n ? k.edges[f].to : k.edges[f].from;
+        if (!seen[m]) seen[m] = true, stack.push_back(m);
+      }
+    }
+    return seen[k.edges[e].to];
+  }
+
   // Bifurcations (Sec. 6.3): an edge whose ends went to different components of the other slice. From each matched
   // end p (matched to q), the edge of q whose other end r is unmatched and closest to the edge is matched partially:
   // p to r', the sample of the edge nearest r.
@@ -1039,29 +1198,46 @@ class BandMatcher {
             if (side == 0) return home_[i];
             return related_[1][i].empty() ? -1 : refs_[0][related_[1][i][0]].comp;
           };
-          if (component_of(x) < 0 || component_of(y) < 0 || component_of(x) == component_of(y)) continue;
+          if (component_of(x) < 0 || component_of(y) < 0) continue;
+          // A cycle that the other side's component does not have (a hole born or closed at a pinch of the
+          // boundary): its edge through the pinch continues the two leaf edges that ended there, from each end.
+          const bool new_cycle = component_of(x) == component_of(y) && cycles(c) > cycles(component_of(x)) &&
+                                 on_cycle(c, static_cast<int>(e));
+          if (component_of(x) == component_of(y) && !new_cycle) continue;
           std::vector<std::pair<int, int>> parts;  // (sample reached from the end, far node r on the other side)
-          for (int p : {x, y})
+          // The edge's two ends, each with the edge run from it (a cycle's edge from a node back to itself: both ways).
+          const Piece forward = full(c, static_cast<int>(e), E.from);
+          const std::array<std::pair<int, Piece>, 2> ends{{{x, forward}, {y, Piece{c, static_cast<int>(e), -1, forward.i1, forward.i0}}}};
+          for (const auto& [p, run] : ends)
             for (int q : related_[side][p]) {
+              // The far node r: at a bifurcation the one closest to the edge; through a pinch the first one met
+              // walking the edge from this end whose edge from q is still free (the other end takes the other).
               int best_r = -1;
               double d = INFINITY;
               for (int r : neighbours(1 - side, q)) {
                 if (!related_[1 - side][r].empty()) continue;
                 const int k = nearest_sample(c, static_cast<int>(e), node_point(1 - side, r));
-                const double g = distance(comps_[c].vertices[E.polyline[k]].point, node_point(1 - side, r));
+                double g = distance(comps_[c].vertices[E.polyline[k]].point, node_point(1 - side, r));
+                if (new_cycle) {
+                  const auto [oc, oe] = edge_between(1 - side, q, r);
+                  if (used_[1 - side].count({oc, oe})) continue;
+                  g = std::abs(k - run.i0);
+                }
                 if (g < d) d = g, best_r = r;
               }
               if (best_r < 0) continue;
               const int k = nearest_sample(c, static_cast<int>(e), node_point(1 - side, best_r));
-              Piece own = full(c, static_cast<int>(e), refs_[side][p].node);
+              Piece own = run;
               own.i1 = k;
               const auto [oc, oe] = edge_between(1 - side, q, best_r);
               const Piece other = full(oc, oe, refs_[1 - side][q].node);
               if (side == 0 ? add_strip(strips, own, other) : add_strip(strips, other, own)) parts.push_back({k, best_r});
             }
           // Partial strips from both ends leave the middle of the edge uncovered; the next strip along the edge
-          // would then be glued on two arcs (a spurious hole). The middle goes to the first far node by a fan.
-          if (parts.size() == 2 && parts[0].first != parts[1].first) {
+          // would then be glued on two arcs (a spurious hole). The middle goes to the first far node by a fan. Not
+          // through a pinch: there the middle is where the boundary pinched, the open side of the sheet the leaf
+          // edges swept (closing it would cap the tube the cycle sweeps).
+          if (!new_cycle && parts.size() == 2 && parts[0].first != parts[1].first) {
             const Ref r = refs_[1 - side][parts[0].second];
             const Piece middle{c, static_cast<int>(e), -1, parts[0].first, parts[1].first}, apex{r.comp, -1, r.node, 0, 0};
             if (side == 0) add_strip(strips, middle, apex, true);
@@ -1069,6 +1245,129 @@ class BandMatcher {
           }
         }
       }
+  }
+
+  // A hole born from a point (or closing to one): the cycle around it on one side has nothing to continue on the other
+  // side, whose region has no hole there, and no pinch of the boundary (match_bifurcation_edges) joins it to leaves.
+  // Its edges left without a strip are fanned to the other side's node nearest to them, a disk that closes the tube
+  // the cycle sweeps (the medial sheet of the floor under a dent); that node then counts as matched to the cycle's.
+  // A bare cycle (one node, one loop edge) that a pinch of the boundary cuts into the single edge of the other side's
+  // component (the structure of the C-shaped region): the loop, opened at the segment nearest the pinch, is matched
+  // to that edge end to end, in two strips split at the loop's node.
+  void open_bare_cycles(std::vector<Strip>& strips) {
+    if (pinches_.empty()) return;
+    auto linked = [&](int a, int b) { return std::find(comps_[a].next.begin(), comps_[a].next.end(), comps_[b].id) != comps_[a].next.end(); };
+    for (int side = 0; side < 2; ++side)
+      for (int c : side ? B_ : A_) {
+        const Component& k = comps_[c];
+        if (!k.usable || k.nodes.size() != 1 || k.edges.size() != 1 || used_[side].count({c, 0})) continue;
+        for (int o : side ? A_ : B_) {
+          const Component& l = comps_[o];
+          if (!l.usable || l.nodes.size() != 2 || l.edges.size() != 1 || used_[1 - side].count({o, 0})) continue;
+          if (!(side ? linked(o, c) : linked(c, o))) continue;
+          const auto& P = k.edges[0].polyline;
+          const auto& Q = l.edges[0].polyline;
+          const int n = static_cast<int>(P.size()) - 1, m = static_cast<int>(Q.size()) - 1;
+          int cut = 0;
+          double best = INFINITY;
+          for (int j = 0; j < n; ++j)
+            for (const Point3& p : pinches_) {
+              const Point3 &a = k.vertices[P[j]].point, &b = k.vertices[P[j + 1]].point;
+              const double d = distance(lerp(a, b, segment_parameter(a, b, p)), p);
+              if (d < best) best = d, cut = j;
+            }
+          auto at = [&](const Component& x, const std::vector<int>& poly, int j) -> const Point3& { return x.vertices[poly[j]].point; };
+          // The opened loop runs from P[cut + 1] round to P[cut]: its first end meets Q's nearer end.
+          const bool same_way = distance(at(k, P, cut + 1), at(l, Q, 0)) + distance(at(k, P, cut), at(l, Q, m)) <=
+                                distance(at(k, P, cut + 1), at(l, Q, m)) + distance(at(k, P, cut), at(l, Q, 0));
+          int split = 1;
+          double near = INFINITY;
+          for (int j = 1; j < m; ++j)
+            if (distance(at(l, Q, j), at(k, P, 0)) < near) near = distance(at(l, Q, j), at(k, P, 0)), split = j;
+          const Piece first{c, 0, -1, cut + 1, n}, second{c, 0, -1, 0, cut};
+          const Piece to_split{o, 0, -1, same_way ? 0 : m, split}, from_split{o, 0, -1, split, same_way ? m : 0};
+          if (side == 0) add_strip(strips, first, to_split), add_strip(strips, second, from_split);
+          else add_strip(strips, to_split, first), add_strip(strips, from_split, second);
+          break;
+        }
+      }
+  }
+
+  // Returns whether it capped any.
+  bool cap_new_cycles(std::vector<Strip>& strips) {
+    bool capped = false;
+    if (!pinches_.empty()) return capped;
+    auto linked = [&](int a, int b) { return std::find(comps_[a].next.begin(), comps_[a].next.end(), comps_[b].id) != comps_[a].next.end(); };
+    for (int side = 0; side < 2; ++side)
+      for (int c : side ? B_ : A_) {
+        if (!comps_[c].usable || comps_[c].single()) continue;
+        int other_cycles = 0;
+        for (int o : side ? A_ : B_)
+          if (comps_[o].usable && !comps_[o].single() && (side ? linked(o, c) : linked(c, o)))
+            other_cycles = std::max(other_cycles, cycles(o));
+        if (cycles(c) <= other_cycles) continue;
+        std::vector<int> open;
+        Point3 centre{0, 0, 0};
+        std::size_t count = 0;
+        for (std::size_t e = 0; e < comps_[c].edges.size(); ++e) {
+          const std::pair<int, int> key{c, static_cast<int>(e)};
+          if (used_[side].count(key) || excluded_[side].count(key) || !on_cycle(c, static_cast<int>(e))) continue;
+          open.push_back(static_cast<int>(e));
+          for (int v : comps_[c].edges[e].polyline) {
+            for (int k = 0; k < 3; ++k) centre[k] += comps_[c].vertices[v].point[k];
+            ++count;
+          }
+        }
+        if (open.empty()) continue;
+        for (double& x : centre) x /= static_cast<double>(count);
+        int apex = -1;
+        double best = INFINITY;
+        for (std::size_t j = 0; j < refs_[1 - side].size(); ++j) {
+          const int o = refs_[1 - side][j].comp;
+          if (!(side ? linked(o, c) : linked(c, o))) continue;
+          const double d = distance(node_point(1 - side, static_cast<int>(j)), centre);
+          if (d < best) best = d, apex = static_cast<int>(j);
+        }
+        if (apex < 0) continue;
+        const Ref r = refs_[1 - side][apex];
+        const Piece point{r.comp, -1, r.node, 0, 0};
+        for (int e : open) {
+          const Edge& E = comps_[c].edges[e];
+          const Piece fan = full(c, e, E.from);
+          if (!(side ? add_strip(strips, point, fan, true) : add_strip(strips, fan, point, true))) continue;
+          capped = true;
+          for (int n : {E.from, E.to}) {
+            const int i = id_[side].at({c, n});
+            side ? relate(apex, i) : relate(i, apex);
+          }
+        }
+      }
+    return capped;
+  }
+
+  // The runs of edge e of component c a fan to a single node covers: the whole edge, except where the boundary
+  // pinched in this band (a hole born or closed at a saddle): the cycle segment nearest the pinch stays open, the cut
+  // the pinch makes in the tube the cycle sweeps (a fan over the whole cycle would cap it).
+  std::vector<Piece> fan_parts(int c, int e) const {
+    const Piece whole = full(c, e, comps_[c].edges[e].from);
+    int cut_edge = -1;
+    std::size_t cut = 0;
+    double best = INFINITY;
+    for (std::size_t f = 0; f < comps_[c].edges.size() && !pinches_.empty(); ++f) {
+      if (!on_cycle(c, static_cast<int>(f))) continue;
+      const auto& poly = comps_[c].edges[f].polyline;
+      for (std::size_t k = 0; k + 1 < poly.size(); ++k)
+        for (const Point3& p : pinches_) {
+          const Point3 &a = comps_[c].vertices[poly[k]].point, &b = comps_[c].vertices[poly[k + 1]].point;
+          const double d = distance(lerp(a, b, segment_parameter(a, b, p)), p);
+          if (d < best) best = d, cut_edge = static_cast<int>(f), cut = k;
+        }
+    }
+    if (cut_edge != e) return {whole};
+    std::vector<Piece> parts;
+    if (cut > 0) parts.push_back({c, e, -1, 0, static_cast<int>(cut)});
+    if (cut + 2 < comps_[c].edges[e].polyline.size()) parts.push_back({c, e, -1, static_cast<int>(cut + 1), whole.i1});
+    return parts;
   }
 
   // Single-node mid-structures (curve elements): a curve segment to a single node of the other slice, or a fan to
@@ -1085,18 +1384,16 @@ class BandMatcher {
           continue;
         }
         bool fanned = false;
-        if (ca.single()) {
-          for (std::size_t e = 0; e < cb.edges.size(); ++e)
-            if (!used_[1].count({b, static_cast<int>(e)})) {
-              add_strip(strips, Piece{a, -1, 0, 0, 0}, full(b, static_cast<int>(e), cb.edges[e].from));
-              fanned = true;
-            }
-        } else {
-          for (std::size_t e = 0; e < ca.edges.size(); ++e)
-            if (!used_[0].count({a, static_cast<int>(e)})) {
-              add_strip(strips, full(a, static_cast<int>(e), ca.edges[e].from), Piece{b, -1, 0, 0, 0});
-              fanned = true;
-            }
+        for (int side = 0; side < 2; ++side) {
+          const int fan_comp = side ? b : a, apex_comp = side ? a : b;
+          if (!(side ? ca.single() : cb.single())) continue;
+          for (std::size_t e = 0; e < comps_[fan_comp].edges.size(); ++e) {
+            if (used_[side].count({fan_comp, static_cast<int>(e)})) continue;
+            const Piece point{apex_comp, -1, 0, 0, 0};
+            for (const Piece& part : fan_parts(fan_comp, static_cast<int>(e)))
+              side ? add_strip(strips, point, part) : add_strip(strips, part, point);
+            fanned = true;
+          }
         }
         const char* kind = ca.single() ? "curve_to_sheet" : "sheet_to_curve";
         if (fanned) {
@@ -1140,7 +1437,8 @@ class BandMatcher {
 
   std::vector<Component>& comps_;
   std::vector<int> A_, B_;
-  std::map<int, std::vector<std::vector<std::pair<int, double>>>> carried_;  // A comp -> node -> (B comp, arc)
+  std::vector<Point3> pinches_;
+  std::map<int, std::vector<std::vector<Position>>> carried_;  // A comp -> node -> where its feet arrived
   std::vector<Ref> refs_[2];
   std::map<std::pair<int, int>, int> id_[2];
   std::vector<std::vector<int>> related_[2];
@@ -1219,6 +1517,12 @@ GsmResult run_sweep(const std::string& dir, const SweepOptions& options) {
   const Manifest manifest = read_manifest(dir);
   out.input = manifest.input;
   const TetMeshWithF tet = read_tet_mesh(manifest.tet_mesh);
+  for (std::size_t k = 0; k < manifest.events.size(); ++k)
+    for (int v : manifest.events[k].vertices)
+      if (v < 0 || static_cast<std::size_t>(v) >= tet.mesh.points.size())
+        throw InputError(manifest.directory + "/manifest.json: events[" + std::to_string(k) + "].vertices: vertex " +
+                         std::to_string(v) + " is not in tet_mesh.ply (" + std::to_string(tet.mesh.points.size()) +
+                         " vertices)");
   mesh::SurfaceMesh surface;
   {
     std::map<int, int> used;
@@ -1312,11 +1616,38 @@ GsmResult run_sweep(const std::string& dir, const SweepOptions& options) {
       std::map<int, std::pair<std::vector<int>, std::vector<int>>> band;
       for (int a : A) band[groups.find(slot[a])].first.push_back(a);
       for (int b : B) band[groups.find(slot[b])].second.push_back(b);
+      // Hole events of a band: a hole born from a point or closing to one is capped; one born or closed at a saddle,
+      // a pinch of the boundary (gsm slices' critical kinds), leaves the tube its cycle sweeps open there.
+      auto band_pinches = [&](const std::vector<int>& below, const std::vector<int>& above, int pair) {
+        std::vector<Point3> pinches;
+        auto ids_of = [&](const std::vector<int>& side) {
+          std::set<int> ids;
+          for (int c : side) ids.insert(comps[c].id);
+          return ids;
+        };
+        const std::set<int> below_ids = ids_of(below), above_ids = ids_of(above);
+        for (const auto& e : manifest.events) {
+          if (e.below_slice != pair || (e.kind != "hole_born" && e.kind != "hole_closed")) continue;
+          if (std::none_of(e.below.begin(), e.below.end(), [&](int id) { return below_ids.count(id); }) &&
+              std::none_of(e.above.begin(), e.above.end(), [&](int id) { return above_ids.count(id); }))
+            continue;
+          std::vector<Point3> saddles;
+          bool from_a_point = false;
+          for (int v : e.vertices) {
+            const auto kind = manifest.critical_kinds.find(v);
+            if (kind == manifest.critical_kinds.end()) continue;
+            if (kind->second == "hole_born" || kind->second == "hole_closed") from_a_point = true;
+            else saddles.push_back(unit.points[v]);
+          }
+          if (!from_a_point) pinches.insert(pinches.end(), saddles.begin(), saddles.end());
+        }
+        return pinches;
+      };
       const double target = manifest.slices[i + 1].value;
       const double budget = 50 * manifest.slices[i].epsilon / frame.scale;
       for (auto& [key, sides] : band) {
         if (sides.first.empty() || sides.second.empty()) continue;  // birth or death: sheets start or end
-        BandMatcher matcher(comps, sides.first, sides.second);
+        BandMatcher matcher(comps, sides.first, sides.second, band_pinches(sides.first, sides.second, static_cast<int>(i)));
         matcher.carry(tracer, target, budget, r.carried, r.stalled);
         matcher.match(r.strips, r.segments, r.transitions, r.unresolved, static_cast<int>(i));
       }

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "reference/core/medial_result.hpp"
-#include "reference/input/curve_input.hpp"
+#include "reference/input/region_input.hpp"
 #include "robust/medial/medial_graph.hpp"
 #include "robust/medial/midstructure.hpp"
 #include "robust/mesh/mesh_types.hpp"
@@ -102,10 +102,10 @@ struct SweepOptions {
   bool progress = false;
   bool exact = false;  // every mid-structure from the exact path (its degenerate points listed per component)
   LeafMeasure leaf_measure = LeafMeasure::erosion;  // how the mid-structures measure leaf edges against ε_i
-  // A slice curve's exact transition points with their edges, for the slices whose fast tree is incomplete (used
-  // when its graph is complete). Handed in by the CLI, the one place that composes the exact and fast paths;
+  // A slice region's (or curve's) exact transition points with their edges, for the slices whose fast graph is
+  // incomplete (used when its graph is complete). Handed in by the CLI, the one place that composes the exact and fast paths;
   // empty: no fallback.
-  std::function<std::pair<MedialResult, GraphReport>(const LoadedCurve&)> solve_exact;
+  std::function<std::pair<MedialResult, GraphReport>(const LoadedRegion&)> solve_exact;
 };
 
 struct GsmResult {
