@@ -487,3 +487,25 @@ TEST_CASE("region walk: ellipse-two-holes: two cycles, every edge between its po
 TEST_CASE("region walk: ellipse-three-holes: three cycles, every edge between its points' radii") { check_walk("ellipse-three-holes", 3); }
 TEST_CASE("region walk: plate-two-holes: two cycles, every edge between its points' radii") { check_walk("plate-two-holes", 2); }
 TEST_CASE("region walk: ring-concentric: one cycle, every edge between its points' radii") { check_walk("ring-concentric", 1); }
+TEST_CASE("region medial: circle-offset-hole: a source and a sink, certified, checked independently, one cycle") {
+  check_region("circle-offset-hole", 1, {});
+}
+TEST_CASE("region walk: circle-offset-hole: two points joined by two edges, each with one side on each curve") {
+  check_walk("circle-offset-hole", 1);
+  const Shape s = read_shape("circle-offset-hole");
+  const LoadedRegion region = load_region(parse_json_text(text(s), "region"), "region");
+  const MedialResult r = solve_exact(region);
+  REQUIRE(r.points.size() == 2);
+  for (const auto& p : r.points) CHECK(p.type == PointType::distance_critical);
+  const TourTopology walk = region_tour_topology(r, {region.curves[0].exact.period(), region.curves[1].exact.period()});
+  REQUIRE(walk.valid);
+  REQUIRE(walk.edges.size() == 2);
+  for (const auto& e : walk.edges) {
+    CHECK(e.from != e.to);
+    const int first = r.points[e.start[0].point].feet[e.start[0].foot].curve;
+    const int second = r.points[e.start[1].point].feet[e.start[1].foot].curve;
+    CHECK(first != second);  // one edge sweeps an arc of the outer curve and one of the hole, not two of one curve
+  }
+  // The two edges leave each point by its two feet, one each.
+  CHECK(walk.edges[0].start[0].foot != walk.edges[1].start[0].foot);
+}

@@ -1,6 +1,7 @@
 #include "reference/topology/medial_topology.hpp"
 
 #include <algorithm>
+#include <array>
 #include <map>
 
 namespace gsm {
@@ -120,8 +121,13 @@ TourTopology region_tour_topology(const MedialResult& exact, const std::vector<R
       walks[c].push_back({{i, k}, bound(p.enclosure->feet[k].u.lo), bound(p.enclosure->feet[k].u.hi)});
     }
   }
-  // Sides of edges: the ordered owner pairs of consecutive feet on each curve's walk.
-  std::map<std::pair<std::size_t, std::size_t>, std::vector<std::pair<FootRef, FootRef>>> sides;
+  // Sides of edges: the ordered owner pairs of consecutive feet on each curve's walk (the lower point's foot first),
+  // and whether the walk ran from the lower point to the higher.
+  struct Side {
+    FootRef low, high;
+    bool upward;
+  };
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<Side>> sides;
   for (std::size_t c = 0; c < walks.size(); ++c) {
     auto& feet = walks[c];
     if (feet.empty()) {
@@ -139,7 +145,7 @@ TourTopology region_tour_topology(const MedialResult& exact, const std::vector<R
       }
       t.tour.push_back(a.ref);
       const std::size_t x = a.ref.point, y = b.ref.point;
-      sides[{std::min(x, y), std::max(x, y)}].push_back(x <= y ? std::make_pair(a.ref, b.ref) : std::make_pair(b.ref, a.ref));
+      sides[{std::min(x, y), std::max(x, y)}].push_back(x <= y ? Side{a.ref, b.ref, true} : Side{b.ref, a.ref, false});
     }
   }
   std::vector<std::size_t> degree(exact.points.size(), 0), parent(exact.points.size());
@@ -149,23 +155,46 @@ TourTopology region_tour_topology(const MedialResult& exact, const std::vector<R
     return i;
   };
   for (const auto& [pair, at] : sides) {
-    if (at.size() != 2) {
+    // Two sides bound one edge. Two points joined by several edges (a cycle of two points around a hole) are met
+    // more often: the walk runs along the two sides of an edge in opposite directions, and leaves each end point
+    // by different feet on them (where it has more than one); a side pairs with the one side that does so.
+    std::vector<std::array<std::size_t, 2>> edge_sides;
+    if (at.size() == 2) {
+      edge_sides.push_back({0, 1});
+    } else if (pair.first != pair.second && at.size() % 2 == 0) {
+      const bool low_one = exact.points[pair.first].feet.size() == 1, high_one = exact.points[pair.second].feet.size() == 1;
+      std::vector<bool> taken(at.size(), false);
+      for (std::size_t i = 0; i < at.size(); ++i) {
+        if (taken[i] || !at[i].upward) continue;
+        std::vector<std::size_t> partners;
+        for (std::size_t j = 0; j < at.size(); ++j)
+          if (!taken[j] && !at[j].upward && (low_one || at[j].low.foot != at[i].low.foot) &&
+              (high_one || at[j].high.foot != at[i].high.foot))
+            partners.push_back(j);
+        if (partners.size() != 1) break;
+        taken[i] = taken[partners[0]] = true;
+        edge_sides.push_back({i, partners[0]});
+      }
+    }
+    if (edge_sides.size() * 2 != at.size()) {
       t.reason = "edge " + exact.points[pair.first].id + "-" + exact.points[pair.second].id + " met " +
                  std::to_string(at.size()) + " times on the boundary walks (an edge is met twice)";
       t.edges.clear();
       return t;
     }
-    TourEdge e;
-    e.from = pair.first;
-    e.to = pair.second;
-    for (int side = 0; side < 2; ++side) {
-      e.start[side] = at[static_cast<std::size_t>(side)].first;
-      e.end[side] = at[static_cast<std::size_t>(side)].second;
+    for (const auto& two : edge_sides) {
+      TourEdge e;
+      e.from = pair.first;
+      e.to = pair.second;
+      for (int side = 0; side < 2; ++side) {
+        e.start[side] = at[two[static_cast<std::size_t>(side)]].low;
+        e.end[side] = at[two[static_cast<std::size_t>(side)]].high;
+      }
+      t.edges.push_back(e);
+      ++degree[e.from];
+      ++degree[e.to];
+      parent[find(e.from)] = find(e.to);
     }
-    t.edges.push_back(e);
-    ++degree[e.from];
-    ++degree[e.to];
-    parent[find(e.from)] = find(e.to);
   }
   const std::size_t holes = periods.size() - 1;
   if (t.edges.size() + 1 != exact.points.size() + holes) {

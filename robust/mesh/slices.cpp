@@ -350,32 +350,50 @@ ProcessedComponent process_component(SliceComponent component, const fit::FitOpt
     return out;
   }
   // The outer boundary is the uv loop enclosing the largest area; the others bound holes.
-  const std::vector<int>* outer = nullptr;
-  double best = -1;
-  for (const auto& loop : comp.boundary_loops) {
-    double area = 0;
-    for (std::size_t i = 0; i < loop.size(); ++i) {
-      const auto &a = out.flat.uv[loop[i]], &b = out.flat.uv[loop[(i + 1) % loop.size()]];
-      area += a[0] * b[1] - a[1] * b[0];
+  std::vector<std::vector<Vec2>> loops;
+  std::vector<std::string> names;
+  auto uv_loops = [&] {
+    out.boundary.clear();
+    out.hole_boundaries.clear();
+    const std::vector<int>* outer = nullptr;
+    double best = -1;
+    for (const auto& loop : comp.boundary_loops) {
+      double area = 0;
+      for (std::size_t i = 0; i < loop.size(); ++i) {
+        const auto &a = out.flat.uv[loop[i]], &b = out.flat.uv[loop[(i + 1) % loop.size()]];
+        area += a[0] * b[1] - a[1] * b[0];
+      }
+      if (std::abs(area) > best) best = std::abs(area), outer = &loop;
     }
-    if (std::abs(area) > best) best = std::abs(area), outer = &loop;
-  }
-  for (int v : *outer) out.boundary.push_back(out.flat.uv[v]);
-  std::vector<std::vector<Vec2>> loops{out.boundary};
-  std::vector<std::string> names{"the outer boundary"};
-  for (const auto& loop : comp.boundary_loops) {
-    if (&loop == outer) continue;
-    names.push_back("holes[" + std::to_string(out.hole_boundaries.size()) + "]");
-    out.hole_boundaries.emplace_back();
-    for (int v : loop) out.hole_boundaries.back().push_back(out.flat.uv[v]);
-    loops.push_back(out.hole_boundaries.back());
-  }
-  // A map without flipped triangles can still overlap itself globally; loops that do are no region to fit.
-  if (loops.size() > 1)
-    if (const std::string problem = fit::region_layout_problem(loops, names); !problem.empty()) {
-      out.note = "no curve: the uv boundary loops are no region: " + problem;
-      return out;
+    for (int v : *outer) out.boundary.push_back(out.flat.uv[v]);
+    loops = {out.boundary};
+    names = {"the outer boundary"};
+    for (const auto& loop : comp.boundary_loops) {
+      if (&loop == outer) continue;
+      names.push_back("holes[" + std::to_string(out.hole_boundaries.size()) + "]");
+      out.hole_boundaries.emplace_back();
+      for (int v : loop) out.hole_boundaries.back().push_back(out.flat.uv[v]);
+      loops.push_back(out.hole_boundaries.back());
     }
+    return loops.size() > 1 ? fit::region_layout_problem(loops, names) : std::string();
+  };
+  // A map without flipped triangles can still overlap itself globally around a hole; then the convex-combination
+  // map, injective by construction, replaces it.
+  std::string layout = uv_loops();
+  if (!layout.empty() && out.flat.method == "lscm") {
+    start = Clock::now();
+    out.lscm_failure = "the uv boundary loops are no region: " + layout;
+    Flattening convex = flatten_convex(comp.mesh, comp.boundary_loops, nullptr);
+    out.flatten_seconds += seconds_since(start);
+    if (convex.failure.empty() && convex.flipped == 0) {
+      out.flat = std::move(convex);
+      layout = uv_loops();
+    }
+  }
+  if (!layout.empty()) {
+    out.note = "no curve: the uv boundary loops are no region: " + layout;
+    return out;
+  }
   start = Clock::now();
   try {
     fit::RegionFit region = fit::fit_region(loops, names, fit_options);
