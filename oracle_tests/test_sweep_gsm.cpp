@@ -367,3 +367,33 @@ TEST_CASE("rotated, scaled and translated copies give the same GSM") {
     check_same_gsm(name, moved_copy(name, generic, "generic"), "--auto");
   }
 }
+
+// A cup whose dent's tip is the first point of its inner surface the levels reach (a hole born from a point) and
+// whose tilted rim's lowest point cuts the ring (the hole closed at a saddle): the annular slices are solved as
+// regions, the hole's cycle sweeps a tube capped at the tip and cut open at the rim, so the complex is one piece
+// with the solid's Euler characteristic (genus 0: 1). Without regions those slices were gaps.
+TEST_CASE("cup: a hole born from a point is capped, one closed at a pinch is cut open") {
+  const fs::path mesh = bundled / "hole-events" / "cup-tilted-rim.off";
+  const fs::path out = fs::temp_directory_path() / ("gsm-sweep-test-" + std::to_string(::getpid()) + "-cup");
+  fs::remove_all(out);
+  const auto r = gsm::testing::run_cli("run " + mesh.string() + " --min 0,0,0 --max=-1,0,0.92 -o " + out.string());
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  const auto manifest = nlohmann::json::parse(std::ifstream(out / "slices" / "manifest.json"));
+  std::set<std::string> hole_events;
+  for (const auto& e : manifest.at("events")) hole_events.insert(e.at("kind").get<std::string>());
+  CHECK(hole_events.count("hole_born") == 1);
+  CHECK(hole_events.count("hole_closed") == 1);
+  const auto gsm_json = nlohmann::json::parse(std::ifstream(out / "gsm.json"));
+  int regions = 0;
+  for (const auto& s : gsm_json.at("slices"))
+    for (const auto& c : s.at("components"))
+      if (c.at("curve").get<std::string>().find(".region.json") != std::string::npos) {
+        ++regions;
+        CHECK(c.at("status") == "sheet");
+      }
+  CHECK(regions >= 10);
+  CHECK(gsm_json.at("gaps").empty());
+  CHECK(gsm_json.at("unresolved").empty());
+  check_gsm(mesh, out);  // with no gap and nothing unresolved: connected, Euler characteristic 1
+  fs::remove_all(out);
+}
