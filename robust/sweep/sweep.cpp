@@ -1161,6 +1161,17 @@ class BandMatcher {
       }
   }
 
+  // The most cycles a component of the other side linked to component c (of `side`) has.
+  int max_linked_cycles(int side, int c) const {
+    int most = 0;
+    for (int o : side ? A_ : B_) {
+      const auto& next = comps_[side ? o : c].next;
+      if (comps_[o].usable && std::find(next.begin(), next.end(), comps_[side ? c : o].id) != next.end())
+        most = std::max(most, cycles(o));
+    }
+    return most;
+  }
+
   // Independent cycles of component c's structure (connected): one per hole of its region.
   int cycles(int c) const {
     return static_cast<int>(comps_[c].edges.size()) - static_cast<int>(comps_[c].nodes.size()) + 1;
@@ -1268,14 +1279,7 @@ class BandMatcher {
           const auto& P = k.edges[0].polyline;
           const auto& Q = l.edges[0].polyline;
           const int n = static_cast<int>(P.size()) - 1, m = static_cast<int>(Q.size()) - 1;
-          int cut = 0;
-          double best = INFINITY;
-          for (int j = 0; j < n; ++j)
-            for (const Point3& p : pinches_) {
-              const Point3 &a = k.vertices[P[j]].point, &b = k.vertices[P[j + 1]].point;
-              const double d = distance(lerp(a, b, segment_parameter(a, b, p)), p);
-              if (d < best) best = d, cut = j;
-            }
+          const int cut = pinch_cut(c)->second;
           auto at = [&](const Component& x, const std::vector<int>& poly, int j) -> const Point3& { return x.vertices[poly[j]].point; };
           // The opened loop runs from P[cut + 1] round to P[cut]: its first end meets Q's nearer end.
           const bool same_way = distance(at(k, P, cut + 1), at(l, Q, 0)) + distance(at(k, P, cut), at(l, Q, m)) <=
@@ -1301,11 +1305,7 @@ class BandMatcher {
     for (int side = 0; side < 2; ++side)
       for (int c : side ? B_ : A_) {
         if (!comps_[c].usable || comps_[c].single()) continue;
-        int other_cycles = 0;
-        for (int o : side ? A_ : B_)
-          if (comps_[o].usable && !comps_[o].single() && (side ? linked(o, c) : linked(c, o)))
-            other_cycles = std::max(other_cycles, cycles(o));
-        if (cycles(c) <= other_cycles) continue;
+        if (cycles(c) <= max_linked_cycles(side, c)) continue;
         std::vector<int> open;
         Point3 centre{0, 0, 0};
         std::size_t count = 0;
@@ -1345,13 +1345,10 @@ class BandMatcher {
     return capped;
   }
 
-  // The runs of edge e of component c a fan to a single node covers: the whole edge, except where the boundary
-  // pinched in this band (a hole born or closed at a saddle): the cycle segment nearest the pinch stays open, the cut
-  // the pinch makes in the tube the cycle sweeps (a fan over the whole cycle would cap it).
-  std::vector<Piece> fan_parts(int c, int e) const {
-    const Piece whole = full(c, e, comps_[c].edges[e].from);
-    int cut_edge = -1;
-    std::size_t cut = 0;
+  // Where a pinch of the boundary in this band cuts component c's cycles: the (edge, segment) of a cycle edge nearest
+  // to a pinch point, or none (no pinch, no cycle).
+  std::optional<std::pair<int, int>> pinch_cut(int c) const {
+    std::optional<std::pair<int, int>> cut;
     double best = INFINITY;
     for (std::size_t f = 0; f < comps_[c].edges.size() && !pinches_.empty(); ++f) {
       if (!on_cycle(c, static_cast<int>(f))) continue;
@@ -1360,13 +1357,22 @@ class BandMatcher {
         for (const Point3& p : pinches_) {
           const Point3 &a = comps_[c].vertices[poly[k]].point, &b = comps_[c].vertices[poly[k + 1]].point;
           const double d = distance(lerp(a, b, segment_parameter(a, b, p)), p);
-          if (d < best) best = d, cut_edge = static_cast<int>(f), cut = k;
+          if (d < best) best = d, cut = {static_cast<int>(f), static_cast<int>(k)};
         }
     }
-    if (cut_edge != e) return {whole};
+    return cut;
+  }
+
+  // The runs of edge e of component c a fan to a single node covers: the whole edge, except where the boundary
+  // pinched in this band (a hole born or closed at a saddle): the cycle segment nearest the pinch stays open, the cut
+  // the pinch makes in the tube the cycle sweeps (a fan over the whole cycle would cap it).
+  std::vector<Piece> fan_parts(int c, int e) const {
+    const Piece whole = full(c, e, comps_[c].edges[e].from);
+    const auto cut = pinch_cut(c);
+    if (!cut || cut->first != e) return {whole};
     std::vector<Piece> parts;
-    if (cut > 0) parts.push_back({c, e, -1, 0, static_cast<int>(cut)});
-    if (cut + 2 < comps_[c].edges[e].polyline.size()) parts.push_back({c, e, -1, static_cast<int>(cut + 1), whole.i1});
+    if (cut->second > 0) parts.push_back({c, e, -1, 0, cut->second});
+    if (cut->second + 2 < static_cast<int>(comps_[c].edges[e].polyline.size())) parts.push_back({c, e, -1, cut->second + 1, whole.i1});
     return parts;
   }
 
@@ -1423,6 +1429,9 @@ class BandMatcher {
         for (std::size_t e = 0; e < comps_[c].edges.size(); ++e) {
           const std::pair<int, int> key{c, static_cast<int>(e)};
           if (used_[side].count(key) || excluded_[side].count(key) || born_or_gone_[side].count(key)) continue;
+          // The cycle edge a pinch cuts (the hole closed or born there) ends or starts its sheet at the cut.
+          const auto cut = pinch_cut(c);
+          if (cut && cut->first == static_cast<int>(e) && cycles(c) > max_linked_cycles(side, c)) continue;
           // A leaf edge whose leaf has no partner grew from (or shrank into) a matched junction: nothing to match.
           const Edge& E = comps_[c].edges[e];
           const int x = id_[side].at({c, E.from}), y = id_[side].at({c, E.to});
