@@ -601,6 +601,7 @@ class BandMatcher {
     match_leftover_leaves();
     match_junctions();
     match_bare_cycles();
+    match_cycle_junctions();
     match_clusters(transitions, slice);
     match_edges(strips);
     fill_clusters(strips);
@@ -837,6 +838,38 @@ class BandMatcher {
       if (nodes.size() != 1 || !related_[0][nodes[0]].empty()) continue;
       const auto it = b_bare.find(home_[nodes[0]]);
       if (it != b_bare.end() && it->second.size() == 1 && related_[1][it->second[0]].empty()) relate(nodes[0], it->second[0]);
+    }
+  }
+
+  // 2c. (ours) Junctions on a hole's cycle left unmatched: feet on the hole's loop rarely pair up one to one (the
+  // cycle gains and loses branches as the hole changes shape), and the branch partitions of a graph with a cycle do
+  // not single a junction out. The cycle is the hole's on both sides, so its junctions are matched by mutual 3D
+  // nearness, between A and B components whose structures have as many cycles; Type 1 then splits the cycle's edges
+  // at the junctions left over.
+  void match_cycle_junctions() {
+    auto on_a_cycle = [&](int side, int i) {
+      const Ref r = refs_[side][i];
+      const auto& edges = comps_[r.comp].nodes[r.node].edges;
+      return !is_leaf(r) && std::any_of(edges.begin(), edges.end(), [&](int e) { return on_cycle(r.comp, e); });
+    };
+    std::vector<int> free[2];
+    for (int side = 0; side < 2; ++side)
+      for (std::size_t i = 0; i < refs_[side].size(); ++i)
+        if (related_[side][i].empty() && on_a_cycle(side, static_cast<int>(i))) free[side].push_back(static_cast<int>(i));
+    auto nearest = [&](int side, int i) {
+      int best = -1;
+      double d = INFINITY;
+      for (int j : free[1 - side]) {
+        const int a = side == 0 ? i : j, b = side == 0 ? j : i;
+        if (refs_[1][b].comp != home_[a] || cycles(refs_[0][a].comp) != cycles(refs_[1][b].comp)) continue;
+        const double g = distance(node_point(side, i), node_point(1 - side, j));
+        if (g < d) d = g, best = j;
+      }
+      return best;
+    };
+    for (int a : free[0]) {
+      const int b = nearest(0, a);
+      if (b >= 0 && nearest(1, b) == a) relate(a, b);
     }
   }
 
