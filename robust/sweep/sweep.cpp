@@ -610,6 +610,7 @@ class BandMatcher {
     if (cap_new_cycles(strips)) match_edges(strips);  // edges between the cap's apex and matched nodes
     open_bare_cycles(strips);
     single_nodes(strips, segments, transitions, slice);
+    join_orphans(segments, transitions, slice);
     report_unmatched(unresolved, slice);
   }
 
@@ -1205,6 +1206,28 @@ class BandMatcher {
     return most;
   }
 
+  // At a bifurcation the other side's structure beyond the far node r (away from q, through which the partial strip
+  // reached it, up to matched nodes) grew from (or shrank into) the split or merge: its edges have no counterpart and
+  // are not unresolved.
+  void mark_beyond(int side, int r, int q) {
+    const Ref start = refs_[side][r];
+    const Component& c = comps_[start.comp];
+    std::set<int> seen{refs_[side][q].node, start.node};
+    std::vector<int> stack{start.node};
+    while (!stack.empty()) {
+      const int n = stack.back();
+      stack.pop_back();
+      for (int e : c.nodes[n].edges) {
+        const Edge& E = c.edges[e];
+        const int m = E.from == n ? E.to : E.from;
+        if (n == start.node && m == refs_[side][q].node) continue;
+        if (!related_[side][id_[side].at({start.comp, m})].empty()) continue;  // the matched structure: not grown
+        born_or_gone_[side].insert({start.comp, e});
+        if (seen.insert(m).second) stack.push_back(m);
+      }
+    }
+  }
+
   // Independent cycles of component c's structure (connected): one per hole of its region.
   int cycles(int c) const {
     return static_cast<int>(comps_[c].edges.size()) - static_cast<int>(comps_[c].nodes.size()) + 1;
@@ -1275,7 +1298,10 @@ class BandMatcher {
               own.i1 = k;
               const auto [oc, oe] = edge_between(1 - side, q, best_r);
               const Piece other = full(oc, oe, refs_[1 - side][q].node);
-              if (side == 0 ? add_strip(strips, own, other) : add_strip(strips, other, own)) parts.push_back({k, best_r});
+              if (side == 0 ? add_strip(strips, own, other) : add_strip(strips, other, own)) {
+                parts.push_back({k, best_r});
+                if (!new_cycle) mark_beyond(1 - side, best_r, q);
+              }
             }
           // Partial strips from both ends leave the middle of the edge uncovered; the next strip along the edge
           // would then be glued on two arcs (a spurious hole). The middle goes to the first far node by a fan. Not
@@ -1450,6 +1476,46 @@ class BandMatcher {
         transitions.push_back(
             {kind, slice, {ca.id}, {cb.id}, "at a split or merge: the curve joins the other branch's structure at its nearest point"});
       }
+  }
+
+  // At a split (merge), a component of the side with several whose structure nothing continues (no node matched, no
+  // strip: the region of a bump whose branch the other side's ε simplified away) starts (ends) its sheets there.
+  // A curve segment joins its node nearest to the other side's structure to that structure's nearest vertex, as for
+  // a curve element at a split, so the complex is not left in pieces.
+  void join_orphans(std::vector<std::array<int, 2>>& segments, std::vector<Transition>& transitions, int slice) {
+    for (int side = 0; side < 2; ++side) {
+      const auto& own = side ? B_ : A_;
+      const auto& other = side ? A_ : B_;
+      if (own.size() < 2) continue;
+      for (int c : own) {
+        const Component& k = comps_[c];
+        if (!k.usable || k.single()) continue;
+        bool touched = false;
+        for (std::size_t e = 0; e < k.edges.size(); ++e) touched = touched || used_[side].count({c, static_cast<int>(e)});
+        for (std::size_t n = 0; n < k.nodes.size(); ++n) touched = touched || !related_[side][id_[side].at({c, static_cast<int>(n)})].empty();
+        if (touched) continue;
+        int best_node = -1, best_vertex = -1;
+        double best = INFINITY;
+        for (std::size_t n = 0; n < k.nodes.size(); ++n)
+          for (int o : other) {
+            if (!comps_[o].usable) continue;
+            const Component& l = comps_[o];
+            for (std::size_t v = 0; v < l.vertices.size(); ++v) {
+              const double d = distance(k.vertices[k.nodes[n].vertex].point, l.vertices[v].point);
+              if (d < best) best = d, best_node = static_cast<int>(n), best_vertex = l.vertex_offset + static_cast<int>(v);
+            }
+          }
+        if (best_node < 0) continue;
+        segments.push_back(side ? std::array<int, 2>{best_vertex, k.vertex_offset + k.nodes[best_node].vertex}
+                                : std::array<int, 2>{k.vertex_offset + k.nodes[best_node].vertex, best_vertex});
+        for (std::size_t e = 0; e < k.edges.size(); ++e) born_or_gone_[side].insert({c, static_cast<int>(e)});
+        transitions.push_back({side ? "branch_born" : "branch_ended", slice, side ? std::vector<int>{} : std::vector<int>{k.id},
+                               side ? std::vector<int>{k.id} : std::vector<int>{},
+                               std::string("a component of a ") + (side ? "split" : "merge") +
+                                   " that nothing on the other side continues: its sheets " + (side ? "start" : "end") +
+                                   " here, joined by a curve segment to the nearest vertex of the other side's structure"});
+      }
+    }
   }
 
   void report_unmatched(std::vector<Unresolved>& unresolved, int slice) {
