@@ -3,6 +3,7 @@
 // literals (no dependency on ../shared).
 #include <doctest/doctest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -369,7 +370,7 @@ std::vector<MedialSample> analytic_samples(int n, double a, double b, double w, 
     const double ddy = -b * std::sin(t) - w * m * m * std::sin(m * t);
     const double speed = std::hypot(dx, dy);
     out.push_back({t, {x, y}, {dx / speed, dy / speed}, {-dy / speed, dx / speed},
-                   (dx * ddy - dy * ddx) / (speed * speed * speed)});
+                   (dx * ddy - dy * ddx) / (speed * speed * speed), 0});
   }
   return out;
 }
@@ -393,8 +394,9 @@ std::size_t scanned_partner(const std::vector<MedialSample>& s, const DiskFoot& 
   return best;
 }
 
-void check_queries_against_scans(const std::vector<MedialSample>& samples, double tiny2, std::mt19937& rng) {
-  const MedialSamples tree(samples, 2 * M_PI, tiny2);
+void check_queries_against_scans(const std::vector<MedialSample>& samples, double tiny2, std::mt19937& rng,
+                                 const std::vector<double>& periods = {2 * M_PI}) {
+  const MedialSamples tree(samples, periods, tiny2);
   const std::size_t n = samples.size();
   std::uniform_int_distribution<std::size_t> pick(0, n - 1);
   // Feet on samples (with hints near and far from the answer) and between them.
@@ -406,10 +408,11 @@ void check_queries_against_scans(const std::vector<MedialSample>& samples, doubl
     CHECK(tree.partner(f, expected) == expected);
     CHECK(tree.rho(f, expected) == scanned_rho(f, samples[expected], static_cast<long>(expected), tiny2));
     const MedialSample& a = samples[i];
-    const MedialSample& b = samples[(i + 1) % n];
+    const MedialSample& b = samples[i + 1 < n && samples[i + 1].curve == a.curve ? i + 1 : i];
     const Vec2 mid{0.5 * (a.c[0] + b.c[0]), 0.5 * (a.c[1] + b.c[1])};
     const double nl = std::hypot(a.n[0] + b.n[0], a.n[1] + b.n[1]);
-    const DiskFoot off{a.u, mid, {(a.n[0] + b.n[0]) / nl, (a.n[1] + b.n[1]) / nl}, 0.5 * (a.kappa + b.kappa), -1};
+    const DiskFoot off{a.u, mid, {(a.n[0] + b.n[0]) / nl, (a.n[1] + b.n[1]) / nl}, 0.5 * (a.kappa + b.kappa), -1,
+                       a.curve};
     CHECK(tree.partner(off, pick(rng)) == scanned_partner(samples, off, tiny2));
   }
   // Disks around random centres, with radii exactly at a sample's distance (the boundary case of < and <=).
@@ -449,6 +452,44 @@ TEST_CASE("sample tree: partner, disk emptiness and disk contents equal scans of
   }
   SUBCASE("samples within sqrt(tiny2) of a foot count as the foot") {
     check_queries_against_scans(analytic_samples(3000, 3, 1, 0.2, 3, 2, 0, rng), 1e-6, rng);
+  }
+  SUBCASE("a region: an ellipse and two clockwise holes, answers over the samples of all curves") {
+    // The holes are circles traversed clockwise (inward normal towards the region, curvature -1/radius); each curve
+    // carries its own parameter range and period.
+    auto outer = analytic_samples(1500, 4, 2, 0.05, 7, 5, 0, rng);
+    std::vector<MedialSample> all = outer;
+    const std::vector<std::array<double, 3>> holes{{-2, 0.3, 0.6}, {1.8, -0.2, 0.9}};
+    std::vector<double> periods{2 * M_PI};
+    for (std::size_t h = 0; h < holes.size(); ++h) {
+      const auto [cx, cy, radius] = holes[h];
+      const int m = 300 + 200 * static_cast<int>(h);
+      for (int i = 0; i < m; ++i) {
+        const double u = 10 + 3.0 * i / m, t = -2 * M_PI * i / m;  // parameter period 3, clockwise
+        const Vec2 c{cx + radius * std::cos(t), cy + radius * std::sin(t)}, tangent{std::sin(t), -std::cos(t)};
+        all.push_back({u, c, tangent, {-tangent[1], tangent[0]}, -1 / radius, h + 1});
+      }
+      periods.push_back(3);
+    }
+    check_queries_against_scans(all, 1e-20, rng, periods);
+    const MedialSamples tree(all, periods, 1e-20);
+    REQUIRE(tree.curve_count() == 3);
+    CHECK(tree.curve_begin(1) == 1500);
+    CHECK(tree.curve_size(1) == 300);
+    CHECK(tree.curve_size(2) == 500);
+    // Neighbours along a sample's own curve, cyclically, with its period.
+    CHECK(tree.step(1500, -1) == 1799);
+    CHECK(tree.step(1799, 1) == 1500);
+    CHECK(tree.step(1499, 1) == 0);
+    CHECK(tree.step(1800, 500) == 1800);
+    CHECK(tree.u_around(1500, -1) == all[1799].u - 3);
+    CHECK(tree.u_around(2299, 2) == all[1801].u + 3);
+    CHECK(tree.u_around(0, -1) == all[1499].u - 2 * M_PI);
+    // A downhill walk never leaves the curve it starts on.
+    for (std::size_t i = 0; i < all.size(); i += 37) {
+      const DiskFoot f = tree.foot(i);
+      for (const std::size_t j : {std::size_t{5}, std::size_t{1600}, std::size_t{2100}})
+        CHECK(all[tree.walk(f, j)].curve == all[j].curve);
+    }
   }
   SUBCASE("repeated points: exact ties go to the lowest index") {
     auto s = analytic_samples(600, 2, 1, 0, 1, 1, 0, rng);

@@ -167,7 +167,7 @@ TEST_CASE("region CLI: gsm medial, render, golden and explain take regions, chec
       {"check --curve " + region + " " + (dir / "golden" / "ellipse-two-holes.expected.json").string(),
        "a region with holes: not supported by the fast path yet"},
       {"midstructure " + region + " --epsilon 0.1", "a region with holes: not supported by the fast path yet"},
-      {"medial --mode fast " + region, "a region with holes: not supported by the fast path yet"},
+      {"medial --mode fast --edges " + region, "--edges on a region with holes: not supported yet by --mode fast"},
   };
   // gsm explain near a junction whose feet lie on all three curves: it is listed, with the candidates there.
   const TransitionPoint* junction = nullptr;

@@ -46,9 +46,16 @@ gsm::cli::Action setup_medial(CLI::App& sub) {
       throw gsm::InputError("--cross-check: compares two exact solvers; it needs --mode exact");
     const gsm::LoadedRegion region = gsm::load_region_file(args->curve);
     if (region.hole_count() > 0) {
-      if (args->mode == "fast" || args->cross_check)
-        throw gsm::InputError(args->curve + ": a region with holes: not supported by the fast path yet, nor by "
-                              "--cross-check (use the default --mode exact, without --cross-check)");
+      if (args->cross_check)
+        throw gsm::InputError(args->curve + ": a region with holes: not supported by --cross-check (use the default "
+                              "--mode exact, without --cross-check)");
+      if (args->mode == "fast") {
+        if (args->edges)
+          throw gsm::InputError(args->curve + ": --edges on a region with holes: not supported yet by --mode fast "
+                                "(use the default --mode exact)");
+        gsm::cli::write_output(args->output, gsm::to_json_text(gsm::solve_fast(region.fast_view())));
+        return 0;
+      }
       gsm::ExactOptions options;
       options.digits = args->digits;
       options.limits = gsm::cli::exact_limits(args->limits);

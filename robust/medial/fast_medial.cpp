@@ -17,11 +17,14 @@
 //  * Every candidate disk is checked against the curve (the samples through the same tree, then local minimization
 //    of the distance to the center near the close ones): rejected when a curve point is strictly inside, degenerate
 //    when a further contact (not a foot) touches it.
+//  * A region with holes is the same with several curves (a hole clockwise, so the region and N lie on the left of
+//    every curve): the samples of all curves in one tree, every foot's partner searched on all of them, every disk
+//    tested against all, each curve scanned along its own samples; a foot is (curve, u).
 //
 // One piece per job: base_parameters / refined_around_ends / make_samples (the samples), end_point_candidates,
 // AcceptedPoints (the disk test and the dedupe every candidate passes), refine_distance_critical and refine_junction
-// (Newton per kind), CandidateSearch (the shrinking-ball scan and what it seeds), assemble (the result); solve_ccw
-// runs them in that order.
+// (Newton per kind), CandidateSearch (the shrinking-ball scan and what it seeds), assemble (the result);
+// solve_oriented runs them in that order.
 #include "robust/medial/fast_medial.hpp"
 
 #include <algorithm>
@@ -212,12 +215,24 @@ bool solve_linear(std::array<std::array<double, n>, n> A, std::array<double, n> 
   return true;
 }
 
+// The boundary of the region: its curves' evaluators, [0] the outer curve (counter-clockwise), [1 + i] holes[i]
+// (clockwise), one frame; the region lies on the left of each, so N = rot90(C') points into it everywhere.
+using Boundary = std::vector<CurveEvaluator>;
+
+// A point of the boundary: the curve it lies on and its parameter there.
+struct CurveParam {
+  std::size_t curve;
+  double u;
+};
+CurveJet jet_at(const Boundary& g, CurveParam p) { return g[p.curve].jet(p.u); }
+Vec2 point_at(const Boundary& g, CurveParam p) { return g[p.curve].point(p.u); }
+
 struct Candidate {
   PointType type;
   std::optional<EndKind> kind;
   Vec2 center;
   double radius;
-  std::vector<double> feet;
+  std::vector<CurveParam> feet;
   bool degenerate = false;
   std::string reason;
   double role_s = 0;  // distance-critical: S = κ1/(1-rκ1) + κ2/(1-rκ2), > 0 sink
@@ -236,12 +251,12 @@ std::vector<double> base_parameters(const CurveEvaluator& g, const FastOptions& 
 }
 
 // Short medial branches ending at an end point have both feet close to its foot: sample densely there.
-std::vector<double> refined_around_ends(const CurveEvaluator& g, const FastOptions& opt, std::vector<double> us,
-                                        const std::vector<Candidate>& points) {
+std::vector<double> refined_around_ends(const CurveEvaluator& g, std::size_t curve, const FastOptions& opt,
+                                        std::vector<double> us, const std::vector<Candidate>& points) {
   const int m = std::max(opt.samples_per_span, 4 * g.degree());
   for (const auto& c : points) {
-    if (c.type != PointType::end) continue;
-    const double e = c.feet[0];
+    if (c.type != PointType::end || c.feet[0].curve != curve) continue;
+    const double e = c.feet[0].u;
     const auto& sp = g.span(g.span_of(e));
     double h = (sp.t1 - sp.t0) / m;
     // Capped at 1e-4 of the span: closer samples make rho near the foot cancellation noise.
@@ -254,24 +269,31 @@ std::vector<double> refined_around_ends(const CurveEvaluator& g, const FastOptio
   return us;
 }
 
-MedialSamples make_samples(const CurveEvaluator& g, std::vector<double> us, double diag) {
-  std::sort(us.begin(), us.end());
-  us.erase(std::unique(us.begin(), us.end()), us.end());
+// us[k]: the foot parameters on curve k.
+MedialSamples make_samples(const Boundary& g, std::vector<std::vector<double>> us, double diag) {
   std::vector<MedialSample> samples;
-  for (double u : us) {
-    const CurveJet jt = g.jet(u);
-    samples.push_back({u, jt.p, (1.0 / norm(jt.d1)) * jt.d1, unit_normal(jt), curvature(jt)});
+  std::vector<double> periods;
+  for (std::size_t k = 0; k < g.size(); ++k) {
+    std::sort(us[k].begin(), us[k].end());
+    us[k].erase(std::unique(us[k].begin(), us[k].end()), us[k].end());
+    for (double u : us[k]) {
+      const CurveJet jt = g[k].jet(u);
+      samples.push_back({u, jt.p, (1.0 / norm(jt.d1)) * jt.d1, unit_normal(jt), curvature(jt), k});
+    }
+    periods.push_back(g[k].period());
   }
-  return MedialSamples(std::move(samples), g.period(), (1e-9 * diag) * (1e-9 * diag));
+  return MedialSamples(std::move(samples), std::move(periods), (1e-9 * diag) * (1e-9 * diag));
 }
 
 // ---------------------------------------------------------------- end points
-// Osculating disks at the curvature maxima, inside spans (roots of the dκ/ds numerator) and at knots.
-std::vector<Candidate> end_point_candidates(const CurveEvaluator& g) {
+// Osculating disks at the curvature maxima, inside spans (roots of the dκ/ds numerator) and at knots, of boundary
+// curve `curve`. κ is signed towards N = rot90(C'), the region's side, on every curve (a hole runs clockwise): where a
+// hole is dented (the region reaches into it) κ > 0 and it carries end points; a convex hole has κ < 0 and none.
+std::vector<Candidate> end_point_candidates(const CurveEvaluator& g, std::size_t curve) {
   std::vector<Candidate> ends;
   auto add_end = [&](double u, const CurveJet& jt, double kappa, EndKind kind, bool degenerate, std::string reason) {
-    ends.push_back({PointType::end, kind, jt.p + (1.0 / kappa) * unit_normal(jt), 1.0 / kappa, {g.wrap(u)}, degenerate,
-                    std::move(reason)});
+    ends.push_back({PointType::end, kind, jt.p + (1.0 / kappa) * unit_normal(jt), 1.0 / kappa, {{curve, g.wrap(u)}},
+                    degenerate, std::move(reason)});
   };
   const int p = g.degree();
   const std::size_t n = g.span_count();
@@ -331,7 +353,7 @@ std::vector<Candidate> end_point_candidates(const CurveEvaluator& g) {
 // further contact makes it degenerate) and it is no duplicate of a kept point.
 class AcceptedPoints {
  public:
-  AcceptedPoints(const CurveEvaluator& g, const FastOptions& opt, double diag, const MedialSamples& samples)
+  AcceptedPoints(const Boundary& g, const FastOptions& opt, double diag, const MedialSamples& samples)
       : g_(g), opt_(opt), diag_(diag), samples_(samples) {}
   const std::vector<Candidate>& points() const { return found_; }
   std::vector<Candidate> take() { return std::move(found_); }
@@ -340,7 +362,7 @@ class AcceptedPoints {
   bool add(Candidate c) {
     for (const auto& f : found_)
       if (same_candidate(f, c)) return true;
-    std::vector<double> extra;
+    std::vector<CurveParam> extra;
     if (!inscribed(c.center, c.radius, c.feet, extra)) return false;
     if (!extra.empty()) {
       if (!c.degenerate) c.reason = "further contact of the disk besides the feet";
@@ -354,47 +376,46 @@ class AcceptedPoints {
   }
 
  private:
-  const CurveEvaluator& g_;
+  const Boundary& g_;
   const FastOptions& opt_;
   double diag_;
   const MedialSamples& samples_;
   std::vector<Candidate> found_;
 
-  double su(long i) const { return samples_.u_extended(i); }
-
-  // A disk is inscribed when no curve point is closer to the center than r - tol. Contacts within contact_tol
-  // of the circle that are not near a foot are returned in `extra` (a further contact: degenerate).
-  bool inscribed(Vec2 center, double r, const std::vector<double>& feet, std::vector<double>& extra) const {
+  // A disk is inscribed when no point of any boundary curve is closer to the center than r - tol. Contacts within
+  // contact_tol of the circle that are not near a foot are returned in `extra` (a further contact: degenerate).
+  bool inscribed(Vec2 center, double r, const std::vector<CurveParam>& feet, std::vector<CurveParam>& extra) const {
     const double tol = opt_.containment_tolerance * diag_;
     const double contact_tol = 10 * tol;
     const double max_chord = samples_.max_chord();
     const double in2 = (r - tol) * (r - tol), near2 = (r + max_chord) * (r + max_chord);
     if (samples_.any_inside(center, in2)) return false;
-    auto distance2 = [&](long i) {
-      const Vec2 q = samples_[samples_.wrap(i)].c - center;
+    auto distance2 = [&](std::size_t i, long d) {
+      const Vec2 q = samples_[samples_.step(i, d)].c - center;
       return dot(q, q);
     };
     std::vector<Vec2> foot_pts;
-    for (double f : feet) foot_pts.push_back(g_.point(f));
+    for (const CurveParam& f : feet) foot_pts.push_back(point_at(g_, f));
     for (const std::size_t i : samples_.within(center, near2)) {
-      const double di = distance2(static_cast<long>(i));
-      if (di > distance2(static_cast<long>(i) - 1) || di > distance2(static_cast<long>(i) + 1)) continue;
-      const double a = su(static_cast<long>(i) - 1), b = su(static_cast<long>(i) + 1);
+      const double di = distance2(i, 0);
+      if (di > distance2(i, -1) || di > distance2(i, 1)) continue;
+      const double a = samples_.u_around(i, -1), b = samples_.u_around(i, 1);
+      const CurveEvaluator& curve = g_[samples_[i].curve];
       auto f = [&](double u) {
-        const Vec2 q = g_.point(u) - center;
+        const Vec2 q = curve.point(u) - center;
         return dot(q, q);
       };
       const auto [um, dm2] = brent_min(f, a, b, samples_[i].u, 1e-12);
       const double dm = std::sqrt(dm2);
       if (dm < r - tol) return false;
       if (dm < r + contact_tol) {
-        const Vec2 q = g_.point(um);
+        const Vec2 q = curve.point(um);
         bool near_foot = false;
         for (const Vec2& fp : foot_pts)
           if (norm(q - fp) <= 2 * max_chord) near_foot = true;
-        for (double e : extra)
-          if (norm(q - g_.point(e)) <= 2 * max_chord) near_foot = true;
-        if (!near_foot) extra.push_back(g_.wrap(um));
+        for (const CurveParam& e : extra)
+          if (norm(q - point_at(g_, e)) <= 2 * max_chord) near_foot = true;
+        if (!near_foot) extra.push_back({samples_[i].curve, curve.wrap(um)});
       }
     }
     return true;
@@ -404,9 +425,12 @@ class AcceptedPoints {
     const double tol = 1e-7 * diag_;
     if (a.type != b.type || norm(a.center - b.center) > tol || std::fabs(a.radius - b.radius) > tol) return false;
     if (a.feet.size() != b.feet.size()) return false;
-    for (double u : a.feet) {
+    for (const CurveParam& u : a.feet) {
       bool hit = false;
-      for (double v : b.feet) hit = hit || std::fabs(g_.cyclic_diff(u, v)) < 1e-6 * g_.period();
+      for (const CurveParam& v : b.feet) {
+        const CurveEvaluator& curve = g_[u.curve];
+        hit = hit || (v.curve == u.curve && std::fabs(curve.cyclic_diff(u.u, v.u)) < 1e-6 * curve.period());
+      }
       if (!hit) return false;
     }
     return true;
@@ -414,49 +438,73 @@ class AcceptedPoints {
 };
 
 // ---------------------------------------------------------------- Newton, per kind
-// A distance-critical point from feet near (a, b): Newton on <C(a) - C(b), C'(a)> = <C(a) - C(b), C'(b)> = 0, then
-// kept when the chord is a diameter of a disk on the inward side of both feet.
-std::optional<Candidate> refine_distance_critical(const CurveEvaluator& g, double diag, double a, double b) {
+// A distance-critical point from feet near (a, b), on one boundary curve or two: Newton on
+// <C(a) - C(b), C'(a)> = <C(a) - C(b), C'(b)> = 0, then kept when the chord is a diameter of a disk on the inward
+// side of both feet.
+std::optional<Candidate> refine_distance_critical(const Boundary& boundary, double diag, CurveParam foot_a,
+                                                  CurveParam foot_b) {
+  const CurveEvaluator &ga = boundary[foot_a.curve], &gb = boundary[foot_b.curve];
+  const double period = std::min(ga.period(), gb.period());
+  double a = foot_a.u, b = foot_b.u;
   for (int it = 0; it < 40; ++it) {
-    const CurveJet A = g.jet(a), B = g.jet(b);
+    const CurveJet A = ga.jet(a), B = gb.jet(b);
     const Vec2 D = A.p - B.p;
     const std::array<double, 2> F{dot(D, A.d1), dot(D, B.d1)};
     const std::array<std::array<double, 2>, 2> J{{{dot(A.d1, A.d1) + dot(D, A.d2), -dot(B.d1, A.d1)},
                                                   {dot(A.d1, B.d1), -dot(B.d1, B.d1) + dot(D, B.d2)}}};
     std::array<double, 2> dx{};
     if (!solve_linear<2>(J, {-F[0], -F[1]}, dx)) return std::nullopt;
-    const double lim = 0.25 * g.period();
+    const double lim = 0.25 * period;
     const double m = std::max(std::fabs(dx[0]), std::fabs(dx[1]));
     if (m > lim) dx = {dx[0] * lim / m, dx[1] * lim / m};
     a += dx[0], b += dx[1];
-    if (m < 1e-15 * g.period()) break;
+    if (m < 1e-15 * period) break;
   }
-  a = g.wrap(a), b = g.wrap(b);
-  const CurveJet A = g.jet(a), B = g.jet(b);
+  a = ga.wrap(a), b = gb.wrap(b);
+  const CurveJet A = ga.jet(a), B = gb.jet(b);
   const Vec2 D = A.p - B.p;
   const double dl = norm(D);
-  if (dl < 1e-8 * diag || std::fabs(g.cyclic_diff(a, b)) < 1e-9 * g.period()) return std::nullopt;
+  if (dl < 1e-8 * diag) return std::nullopt;
+  if (foot_a.curve == foot_b.curve && std::fabs(ga.cyclic_diff(a, b)) < 1e-9 * period) return std::nullopt;
   if (std::fabs(dot(D, A.d1)) > 1e-12 * dl * norm(A.d1) || std::fabs(dot(D, B.d1)) > 1e-12 * dl * norm(B.d1))
     return std::nullopt;
   const double r = 0.5 * dl;
   const Vec2 c = 0.5 * (A.p + B.p);
   // Inside: the center lies on the inward side of both feet.
   if (dot(c - A.p, unit_normal(A)) <= 0 || dot(c - B.p, unit_normal(B)) <= 0) return std::nullopt;
-  const double k1 = curvature(A), k2 = curvature(B);
-  const double S = k1 / (1 - r * k1) + k2 / (1 - r * k2);
-  Candidate cand{PointType::distance_critical, std::nullopt, c, r, {a, b}, false, "", S};
-  if (!std::isfinite(S) || std::fabs(S) * r < 1e-9) {
+  auto role_sum = [r](double k1, double k2) { return k1 / (1 - r * k1) + k2 / (1 - r * k2); };
+  auto stationary = [r](double s) { return !std::isfinite(s) || std::fabs(s) * r < 1e-9; };
+  const double S = role_sum(curvature(A), curvature(B));
+  Candidate cand{PointType::distance_critical, std::nullopt, c, r, {{foot_a.curve, a}, {foot_b.curve, b}},
+                 false, "", S};
+  if (stationary(S)) {
     cand.degenerate = true;
     cand.reason = "radius is stationary to second order along the medial axis (role undecided)";
+    return cand;
+  }
+  // The end of a plateau (between parallel straight pieces every chord is perpendicular at both feet, the radius
+  // constant) looks isolated from its own feet: S vanishes just beside them, feet moved 1e-6 x diagonal along the
+  // medial axis (the feet move in opposite parameter directions).
+  const double h = 1e-6 * diag;
+  for (const double side : {-1.0, 1.0}) {
+    const CurveJet A1 = ga.jet(a + side * h / norm(A.d1)), B1 = gb.jet(b - side * h / norm(B.d1));
+    if (stationary(role_sum(curvature(A1), curvature(B1)))) {
+      cand.degenerate = true;
+      cand.reason = "radius constant along the medial axis beside the point (not isolated: parallel straight pieces)";
+    }
   }
   return cand;
 }
 
-// A junction from feet near (u1, u2, u3) and radius near r: Newton on C(u_i) + r N(u_i) equal for i = 1, 2, 3.
-std::optional<Candidate> refine_junction(const CurveEvaluator& g, double diag, double u1, double u2, double u3,
-                                         double r) {
+// A junction from feet near (u1, u2, u3), each on any boundary curve, and radius near r: Newton on C(u_i) + r N(u_i)
+// equal for i = 1, 2, 3.
+std::optional<Candidate> refine_junction(const Boundary& boundary, double diag, CurveParam f1, CurveParam f2,
+                                         CurveParam f3, double r) {
+  const CurveEvaluator &g1 = boundary[f1.curve], &g2 = boundary[f2.curve], &g3 = boundary[f3.curve];
+  const double period = std::min({g1.period(), g2.period(), g3.period()});
+  double u1 = f1.u, u2 = f2.u, u3 = f3.u;
   for (int it = 0; it < 40; ++it) {
-    const CurveJet J1 = g.jet(u1), J2 = g.jet(u2), J3 = g.jet(u3);
+    const CurveJet J1 = g1.jet(u1), J2 = g2.jet(u2), J3 = g3.jet(u3);
     const Vec2 n1 = unit_normal(J1), n2 = unit_normal(J2), n3 = unit_normal(J3);
     const Vec2 c1 = J1.p + r * n1, c2 = J2.p + r * n2, c3 = J3.p + r * n3;
     const Vec2 e1 = c1 - c2, e2 = c1 - c3;
@@ -470,24 +518,25 @@ std::optional<Candidate> refine_junction(const CurveEvaluator& g, double diag, d
                                             {a1[1], 0, -a3[1], dn13[1]}}};
     std::array<double, 4> dx{};
     if (!solve_linear<4>(M, {-e1[0], -e1[1], -e2[0], -e2[1]}, dx)) return std::nullopt;
-    const double lim = 0.25 * g.period();
+    const double lim = 0.25 * period;
     double m = std::max({std::fabs(dx[0]), std::fabs(dx[1]), std::fabs(dx[2])});
     if (m > lim) {
       for (auto& x : dx) x *= lim / m;
       m = lim;
     }
     u1 += dx[0], u2 += dx[1], u3 += dx[2], r += dx[3];
-    if (m < 1e-15 * g.period() && std::fabs(dx[3]) < 1e-15 * diag) break;
+    if (m < 1e-15 * period && std::fabs(dx[3]) < 1e-15 * diag) break;
   }
-  u1 = g.wrap(u1), u2 = g.wrap(u2), u3 = g.wrap(u3);
+  u1 = g1.wrap(u1), u2 = g2.wrap(u2), u3 = g3.wrap(u3);
   if (!(r > 0) || !std::isfinite(r)) return std::nullopt;
-  const CurveJet J1 = g.jet(u1), J2 = g.jet(u2), J3 = g.jet(u3);
+  const CurveJet J1 = g1.jet(u1), J2 = g2.jet(u2), J3 = g3.jet(u3);
   const Vec2 c1 = J1.p + r * unit_normal(J1), c2 = J2.p + r * unit_normal(J2), c3 = J3.p + r * unit_normal(J3);
   if (norm(c1 - c2) > 1e-12 * diag || norm(c1 - c3) > 1e-12 * diag) return std::nullopt;
   const double sep = 1e-7 * diag;
   if (norm(J1.p - J2.p) < sep || norm(J1.p - J3.p) < sep || norm(J2.p - J3.p) < sep) return std::nullopt;
   const Vec2 c = (1.0 / 3) * (c1 + c2 + c3);
-  return Candidate{PointType::junction, std::nullopt, c, r, {u1, u2, u3}, false, ""};
+  return Candidate{PointType::junction, std::nullopt, c, r, {{f1.curve, u1}, {f2.curve, u2}, {f3.curve, u3}},
+                   false, ""};
 }
 
 // ---------------------------------------------------------------- candidates from the samples
@@ -495,46 +544,54 @@ std::optional<Candidate> refine_junction(const CurveEvaluator& g, double diag, d
 // perpendicular, junctions where the partner jumps, and the branch scan for distance-critical points between samples.
 class CandidateSearch {
  public:
-  CandidateSearch(const CurveEvaluator& g, const FastOptions& opt, double diag, const MedialSamples& samples,
+  CandidateSearch(const Boundary& g, const FastOptions& opt, double diag, const MedialSamples& samples,
                   AcceptedPoints& accepted)
       : g_(g), opt_(opt), diag_(diag), samples_(samples), accepted_(accepted) {}
 
+  // Along each curve in turn, consecutive sample feet; their partners may lie on any curve (a jump between curves
+  // is a junction, a chord between curves perpendicular at both ends a distance-critical point).
   void shrinking_balls() {
-    const std::size_t n = samples_.size();
-    // A sample foot's maximal disk: its partner sample, the disk's radius, the refined partner parameter v and the
+    for (std::size_t curve = 0; curve < samples_.curve_count(); ++curve) shrinking_balls(curve);
+  }
+
+  void shrinking_balls(std::size_t curve) {
+    const std::size_t n = samples_.curve_size(curve), begin = samples_.curve_begin(curve);
+    // A sample foot's maximal disk: its partner sample, the disk's radius, the refined partner v and the
     // chord-vs-tangent sine there.
     struct Disk {
       Foot foot;
       std::size_t arg;
-      double radius, v, sine;
+      double radius;
+      CurveParam v;
+      double sine;
     };
     auto analyse = [&](std::size_t i, std::size_t hint) {
-      Disk disk{samples_.foot(i), 0, 0, 0, 0};
+      Disk disk{samples_.foot(i), 0, 0, {0, 0}, 0};
       disk.arg = samples_.partner(disk.foot, hint);
       disk.radius = samples_.rho(disk.foot, disk.arg);
       disk.v = parabolic_partner(disk.foot, disk.arg);
-      const Vec2 d = g_.point(disk.v) - disk.foot.c;
+      const Vec2 d = point_at(g_, disk.v) - disk.foot.c;
       const double dl = norm(d);
       disk.sine = dl > 0 ? dot(d, samples_[i].t) / dl : 0;
       return disk;
     };
-    const Disk first = analyse(0, 0);
+    const Disk first = analyse(begin, begin);
     Disk prev = first;
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t k = (i + 1) % n;
-      const Disk cur = k == 0 ? first : analyse(k, prev.arg);
+    for (std::size_t i = begin; i < begin + n; ++i) {
+      const std::size_t k = samples_.step(i, 1);
+      const Disk cur = k == begin ? first : analyse(k, prev.arg);
       const bool cont = samples_.same_basin(cur.foot, prev.arg, cur.arg) &&
                         samples_.same_basin(prev.foot, cur.arg, prev.arg);
-      const double uk = k == 0 ? samples_[0].u + g_.period() : samples_[k].u;
+      const double uk = samples_.u_around(i, 1);
       if (cont) {
         const bool both_disks = prev.radius < kBig && cur.radius < kBig;
         if (both_disks && prev.sine * cur.sine <= 0 && !(std::fabs(prev.sine) > 0.5 && std::fabs(cur.sine) > 0.5)) {
-          if (!try_dc(samples_[i].u, prev.v)) try_dc(samples_[k].u, cur.v);
+          if (!try_dc({curve, samples_[i].u}, prev.v)) try_dc({curve, samples_[k].u}, cur.v);
         } else if (both_disks && std::fabs(prev.sine) < near_parallel && std::fabs(cur.sine) < near_parallel) {
-          subdivide_distance_critical(samples_[i].u, prev.v, prev.sine, uk, cur.v, cur.sine, prev.arg);
+          subdivide_distance_critical(curve, samples_[i].u, prev.v, prev.sine, uk, cur.v, cur.sine, prev.arg);
         }
       } else {
-        locate_jump(samples_[i].u, uk, prev.arg, cur.arg, 0);
+        locate_jump(curve, samples_[i].u, uk, prev.arg, cur.arg, 0);
       }
       prev = cur;
     }
@@ -547,42 +604,67 @@ class CandidateSearch {
   // the two ends disagree (at an end point g -> +1); then Newton is seeded along the branch.
   void branch_distance_critical() {
     struct FootRef {
-      double u;
+      CurveParam at;
       std::size_t point;
     };
     const std::vector<Candidate> points = accepted_.points();
     std::vector<FootRef> feet;
     for (std::size_t i = 0; i < points.size(); ++i)
-      for (double u : points[i].feet) feet.push_back({u, i});
-    std::sort(feet.begin(), feet.end(), [](const FootRef& a, const FootRef& b) { return a.u < b.u; });
-    const double T = g_.period();
-    auto gsine = [&](double x, double y) {
-      const CurveJet jx = g_.jet(x);
-      const Vec2 d = g_.point(y) - jx.p;
+      for (const CurveParam& u : points[i].feet) feet.push_back({u, i});
+    std::sort(feet.begin(), feet.end(), [](const FootRef& a, const FootRef& b) {
+      return std::make_pair(a.at.curve, a.at.u) < std::make_pair(b.at.curve, b.at.u);
+    });
+    auto gsine = [&](CurveParam x, CurveParam y) {
+      const CurveJet jx = jet_at(g_, x);
+      const Vec2 d = point_at(g_, y) - jx.p;
       const double dl = norm(d);
       return dl > 0 ? dot(d, jx.d1) / (dl * norm(jx.d1)) : 1.0;
     };
     for (std::size_t i = 0; i < points.size(); ++i) {
       if (points[i].type != PointType::junction) continue;
-      std::vector<double> jf = points[i].feet;
-      std::sort(jf.begin(), jf.end());
+      const std::vector<CurveParam> jf = around_disk(points[i]);
+      // u of the junction's feet on one curve, ascending.
+      auto on_curve = [&](std::size_t curve) {
+        std::vector<double> us;
+        for (const CurveParam& f : jf)
+          if (f.curve == curve) us.push_back(f.u);
+        std::sort(us.begin(), us.end());
+        return us;
+      };
       for (std::size_t k = 0; k < jf.size(); ++k) {
-        const double x = jf[k], y = k + 1 < jf.size() ? jf[k + 1] : jf[0] + T;
-        // Nearest foot of another point after x and before y, in the arc (x, y).
+        // The branch between consecutive feet X and Y sweeps the arc after X on X's curve, up to the junction's next
+        // foot there (nx), and the arc before Y on Y's curve, from the junction's previous foot there (py); on one
+        // curve both are the arc (x, y).
+        const CurveParam X = jf[k], Y = jf[(k + 1) % jf.size()];
+        const CurveEvaluator &ga = g_[X.curve], &gb = g_[Y.curve];
+        const double Ta = ga.period(), Tb = gb.period();
+        const std::vector<double> own_a = on_curve(X.curve), own_b = on_curve(Y.curve);
+        const auto ia = static_cast<std::size_t>(std::find(own_a.begin(), own_a.end(), X.u) - own_a.begin());
+        const auto ib = static_cast<std::size_t>(std::find(own_b.begin(), own_b.end(), Y.u) - own_b.begin());
+        const double x = X.u, nx = ia + 1 < own_a.size() ? own_a[ia + 1] : own_a[0] + Ta;
+        const double py = ib > 0 ? own_b[ib - 1] : own_b.back(), y = ib > 0 ? Y.u : Y.u + Tb;
+        // Nearest foot of another point after x in (x, nx), and before y in (py, y).
         const FootRef* first = nullptr;
         const FootRef* last = nullptr;
         double first_off = kInf, last_off = kInf;
         for (const auto& f : feet) {
           if (f.point == i) continue;
-          double off = f.u - x;
-          off -= T * std::floor(off / T);
-          if (off <= 0 || off >= y - x) continue;
-          if (off < first_off) first_off = off, first = &f;
-          if (y - x - off < last_off) last_off = y - x - off, last = &f;
+          if (f.at.curve == X.curve) {
+            double off = f.at.u - x;
+            off -= Ta * std::floor(off / Ta);
+            if (off > 0 && off < nx - x && off < first_off) first_off = off, first = &f;
+          }
+          if (f.at.curve == Y.curve) {
+            double off = f.at.u - py;
+            off -= Tb * std::floor(off / Tb);
+            if (off > 0 && off < y - py && y - py - off < last_off) last_off = y - py - off, last = &f;
+          }
         }
-        if (!first || first->point != last->point) continue;
+        if (!first || !last || first->point != last->point) continue;
         const Candidate& other = points[first->point];
         const double x2 = x + first_off, y2 = y - last_off;
+        auto sine = [&](double a, double b) { return gsine({X.curve, a}, {Y.curve, b}); };
+        auto dc = [&](double a, double b) { return try_dc({X.curve, a}, {Y.curve, b}); };
         // Points of the branch itself: u1 walks the straight path, (u2, r) are projected onto the bitangent locus
         // C(u1) + r N(u1) = C(u2) + r N(u2) by Newton (the straight path alone can hide a pair of
         // distance-critical points, or meet g = 0 at the wrong angle).
@@ -590,30 +672,30 @@ class CandidateSearch {
         auto on_branch = [&](double t) -> std::pair<double, double> {
           const double a = x + t * (x2 - x);
           double b = y + t * (y2 - y), r = r_start + t * (r_end - r_start);
-          const CurveJet A = g_.jet(a);
+          const CurveJet A = ga.jet(a);
           const Vec2 na = unit_normal(A);
           for (int it = 0; it < 12; ++it) {
-            const CurveJet B = g_.jet(b);
+            const CurveJet B = gb.jet(b);
             const Vec2 nb = unit_normal(B);
             const Vec2 f = A.p + r * na - B.p - r * nb;
             const Vec2 c_b = (-(1 - r * curvature(B))) * B.d1, c_r = na - nb;
             const double det = cross(c_b, c_r);
             if (!(std::fabs(det) > 1e-300)) return {a, y + t * (y2 - y)};
             const double db = cross(-1.0 * f, c_r) / det, dr = cross(c_b, -1.0 * f) / det;
-            b += std::clamp(db, -0.05 * T, 0.05 * T);
+            b += std::clamp(db, -0.05 * Tb, 0.05 * Tb);
             r += dr;
-            if (std::fabs(db) < 1e-13 * T) return {a, b};
+            if (std::fabs(db) < 1e-13 * Tb) return {a, b};
           }
           return {a, y + t * (y2 - y)};
         };
         auto g_at = [&](double t) {
           const auto [a, b] = on_branch(t);
-          return gsine(a, b);
+          return sine(a, b);
         };
         // g vanishes at a distance-critical end, so that end is judged just off it along the medial branch towards
         // the junction: a further distance-critical point in between flips the sign.
         auto g_off_distance_critical = [&]() {
-          const CurveJet A = g_.jet(x2), B = g_.jet(y2);
+          const CurveJet A = ga.jet(x2), B = gb.jet(y2);
           const double r = other.radius;
           const Vec2 a1 = (1 - r * curvature(A)) * A.d1, a2 = (-(1 - r * curvature(B))) * B.d1;
           const Vec2 a3 = unit_normal(A) - unit_normal(B);
@@ -621,11 +703,11 @@ class CandidateSearch {
           double du1 = a2[0] * a3[1] - a3[0] * a2[1], du2 = a3[0] * a1[1] - a1[0] * a3[1];
           if (du1 * (x - x2) + du2 * (y - y2) < 0) du1 = -du1, du2 = -du2;
           const double m = std::hypot(du1, du2), step = 1e-7 * (std::fabs(x2 - x) + std::fabs(y2 - y));
-          return m > 0 ? gsine(x2 + step * du1 / m, y2 + step * du2 / m) : 0.0;
+          return m > 0 ? sine(x2 + step * du1 / m, y2 + step * du2 / m) : 0.0;
         };
         const bool dc_end = other.type == PointType::distance_critical;
         const double t_end = dc_end ? 1 - 1e-6 : 1;
-        const double g_start = gsine(x, y);
+        const double g_start = sine(x, y);
         const double g_end = other.type == PointType::end ? 1.0 : dc_end ? g_off_distance_critical() : g_at(1);
         // Every sign change of g along the branch is a distance-critical point (a pair cancels in the ends' signs,
         // so the whole branch is scanned), densest at both ends.
@@ -644,7 +726,7 @@ class CandidateSearch {
               else lo = mid, g_lo = g_mid;
             }
             const auto [a, b] = on_branch(0.5 * (lo + hi));
-            try_dc(a, b);  // may converge to a known point instead: then go on
+            dc(a, b);  // may converge to a known point instead: then go on
           }
           t_prev = t_next, g_prev = g_next;
         }
@@ -654,7 +736,7 @@ class CandidateSearch {
           for (double t : {1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.25, 0.5, 0.75, 0.9})
             if (accepted_.points().size() == before) {
               const auto [a, b] = on_branch(t);
-              try_dc(a, b);
+              dc(a, b);
             }
       }
     }
@@ -662,59 +744,81 @@ class CandidateSearch {
 
  private:
   using Foot = DiskFoot;
-  Foot foot_at(double u) const {
-    const CurveJet jt = g_.jet(u);
-    return {u, jt.p, unit_normal(jt), curvature(jt), -1};
+  // A junction's feet in counter-clockwise order around its disk: the order along the boundary (the region on the
+  // left of each curve, the disk too), so consecutive feet bound one branch. On one curve that is the order of u.
+  std::vector<CurveParam> around_disk(const Candidate& c) const {
+    std::vector<CurveParam> feet = c.feet;
+    bool one_curve = true;
+    for (const CurveParam& f : feet) one_curve = one_curve && f.curve == feet[0].curve;
+    if (one_curve) {
+      std::sort(feet.begin(), feet.end(), [](const CurveParam& a, const CurveParam& b) { return a.u < b.u; });
+      return feet;
+    }
+    auto angle = [&](const CurveParam& f) {
+      const Vec2 d = point_at(g_, f) - c.center;
+      return std::atan2(d[1], d[0]);
+    };
+    std::sort(feet.begin(), feet.end(), [&](const CurveParam& a, const CurveParam& b) { return angle(a) < angle(b); });
+    return feet;
+  }
+  Foot foot_at(std::size_t curve, double u) const {
+    const CurveJet jt = g_[curve].jet(u);
+    return {u, jt.p, unit_normal(jt), curvature(jt), -1, curve};
   }
   double rho(const Foot& f, Vec2 q) const { return tangent_disk_radius(f, q, samples_.tiny2()); }
-  // Refined partner in the basin of sample j: (v, rho).
-  std::pair<double, double> refine_partner(const Foot& f, std::size_t j) const {
-    const double a = su(static_cast<long>(j) - 1), b = su(static_cast<long>(j) + 1);
-    auto fun = [&](double v) { return rho(f, g_.point(v)); };
+  // Refined partner in the basin of sample j, on j's curve: (v, rho).
+  std::pair<CurveParam, double> refine_partner(const Foot& f, std::size_t j) const {
+    const double a = samples_.u_around(j, -1), b = samples_.u_around(j, 1);
+    const std::size_t curve = samples_[j].curve;
+    auto fun = [&](double v) { return rho(f, g_[curve].point(v)); };
     const auto r = brent_min(fun, a, b, samples_[j].u, 1e-11);
-    return {g_.wrap(r.first), r.second};
+    return {{curve, g_[curve].wrap(r.first)}, r.second};
   }
 
-  // Partner parameter from the parabola through rho(f, .) at samples j-1, j, j+1 (no curve evaluation).
-  double parabolic_partner(const Foot& f, std::size_t j) const {
-    const long jl = static_cast<long>(j);
-    const double a = su(jl - 1), b = su(jl), c = su(jl + 1);
-    const double fa = samples_.rho(f, samples_.wrap(jl - 1)), fb = samples_.rho(f, j),
-                 fc = samples_.rho(f, samples_.wrap(jl + 1));
-    if (fa >= kBig || fc >= kBig) return g_.wrap(b);
+  // Partner from the parabola through rho(f, .) at samples j-1, j, j+1 of j's curve (no curve evaluation).
+  CurveParam parabolic_partner(const Foot& f, std::size_t j) const {
+    const double a = samples_.u_around(j, -1), b = samples_.u_around(j, 0), c = samples_.u_around(j, 1);
+    const double fa = samples_.rho(f, samples_.step(j, -1)), fb = samples_.rho(f, j),
+                 fc = samples_.rho(f, samples_.step(j, 1));
+    const std::size_t curve = samples_[j].curve;
+    if (fa >= kBig || fc >= kBig) return {curve, g_[curve].wrap(b)};
     const double p = (b - a) * (fb - fc), q = (b - c) * (fb - fa), den = 2 * (p - q);
     double x = b;
     if (den != 0) x = b - ((b - a) * p - (b - c) * q) / den;
-    return g_.wrap(std::clamp(x, a, c));
+    return {curve, g_[curve].wrap(std::clamp(x, a, c))};
   }
 
   // Where the chord is nearly perpendicular at both samples (a tube of nearly constant width), a source and a sink
   // can fall between two samples and cancel in the sign test: look between them at finer spacing.
   static constexpr double near_parallel = 0.05;
   static constexpr int subdivisions = 8;
-  void subdivide_distance_critical(double ul, double vl, double gl, double ur, double vr, double gr,
-                                   std::size_t partner_sample) {
-    double u_prev = ul, v_prev = vl, g_prev = gl;
+  // Feet at u in (ul, ur) on `curve`, their partners near vl, vr.
+  void subdivide_distance_critical(std::size_t curve, double ul, CurveParam vl, double gl, double ur, CurveParam vr,
+                                   double gr, std::size_t partner_sample) {
+    double u_prev = ul, g_prev = gl;
+    CurveParam v_prev = vl;
     for (int m = 1; m <= subdivisions + 1; ++m) {
-      double u = ur, v = vr, g = gr;
+      double u = ur, g = gr;
+      CurveParam v = vr;
       if (m <= subdivisions) {
         u = ul + (ur - ul) * m / (subdivisions + 1);
-        const Foot f = foot_at(u);
+        const Foot f = foot_at(curve, u);
         v = refine_partner(f, partner_sample).first;
-        const Vec2 d = g_.point(v) - f.c;
+        const Vec2 d = point_at(g_, v) - f.c;
         const Vec2 t{f.n[1], -f.n[0]};  // n = rot90(t)
         g = norm(d) > 0 ? dot(d, t) / norm(d) : 1.0;
       }
-      if (g_prev * g <= 0 && !try_dc(u_prev, v_prev)) try_dc(u, v);
+      if (g_prev * g <= 0 && !try_dc({curve, u_prev}, v_prev)) try_dc({curve, u}, v);
       u_prev = u, v_prev = v, g_prev = g;
     }
   }
 
-  // A partner jump in (ul, ur): the left basin contains sample jl, the right one jr.
-  void locate_jump(double ul, double ur, std::size_t jl, std::size_t jr, int depth) {
+  // A partner jump for feet in (ul, ur) on `curve`: the left basin contains sample jl, the right one jr (each on any
+  // curve).
+  void locate_jump(std::size_t curve, double ul, double ur, std::size_t jl, std::size_t jr, int depth) {
     while (depth < opt_.junction_bisections) {
       const double um = 0.5 * (ul + ur);
-      const Foot fm = foot_at(um);
+      const Foot fm = foot_at(curve, um);
       ++depth;
       // The global partner at every step: a third basin winning inside the interval means two jumps (two junctions).
       const std::size_t jm = samples_.partner(fm, jl);
@@ -724,43 +828,42 @@ class CandidateSearch {
       } else if (from_right && !from_left) {
         ur = um, jr = samples_.walk(fm, jr);
       } else if (!from_left && !from_right) {
-        locate_jump(ul, um, jl, jm, depth);
-        locate_jump(um, ur, jm, jr, depth);
+        locate_jump(curve, ul, um, jl, jm, depth);
+        locate_jump(curve, um, ur, jm, jr, depth);
         return;
       } else {
         break;  // both basins merged: no clean jump here
       }
     }
     const double um = 0.5 * (ul + ur);
-    const Foot fm = foot_at(um);
+    const Foot fm = foot_at(curve, um);
     const std::size_t a = samples_.walk(fm, jl), b = samples_.walk(fm, jr);
     if (a == b) return;
     const auto [va, ra] = refine_partner(fm, a);
     const auto [vb, rb] = refine_partner(fm, b);
     if (ra >= kBig || rb >= kBig) return;
-    try_junction(um, va, vb, 0.5 * (ra + rb));
+    try_junction({curve, um}, va, vb, 0.5 * (ra + rb));
   }
 
-  const CurveEvaluator& g_;
+  const Boundary& g_;
   const FastOptions& opt_;
   double diag_;
   const MedialSamples& samples_;
   AcceptedPoints& accepted_;
 
-  double su(long i) const { return samples_.u_extended(i); }
   // True when Newton converged to an accepted (possibly already known) point.
-  bool try_dc(double a, double b) {
+  bool try_dc(CurveParam a, CurveParam b) {
     auto c = refine_distance_critical(g_, diag_, a, b);
     return c && accepted_.add(std::move(*c));
   }
-  bool try_junction(double u1, double u2, double u3, double r) {
+  bool try_junction(CurveParam u1, CurveParam u2, CurveParam u3, double r) {
     auto c = refine_junction(g_, diag_, u1, u2, u3, r);
     return c && accepted_.add(std::move(*c));
   }
 };
 
 // ---------------------------------------------------------------- result
-MedialResult assemble(const CurveEvaluator& g, const std::vector<Candidate>& cands, double diagonal) {
+MedialResult assemble(const Boundary& g, const std::vector<Candidate>& cands, double diagonal) {
   MedialResult result;
   result.mode = "fast";
   result.diagonal = diagonal;
@@ -771,7 +874,7 @@ MedialResult assemble(const CurveEvaluator& g, const std::vector<Candidate>& can
     if (c.type == PointType::distance_critical) p.role = c.role_s > 0 ? Role::sink : Role::source;
     p.center = c.center;
     p.radius = c.radius;
-    for (double u : c.feet) p.feet.push_back({u, g.point(u)});
+    for (const CurveParam& f : c.feet) p.feet.push_back({f.u, point_at(g, f), static_cast<int>(f.curve)});
     p.status = c.degenerate ? Status::degenerate : Status::converged;  // only the exact path certifies
     p.reason = c.reason;
     result.points.push_back(std::move(p));
@@ -779,17 +882,36 @@ MedialResult assemble(const CurveEvaluator& g, const std::vector<Candidate>& can
   return result;
 }
 
-MedialResult solve_ccw(const BSplineCurve<double>& curve, const FastOptions& options, double diagonal) {
-  const CurveEvaluator g(curve);
-  const std::vector<double> base = base_parameters(g, options);
+// The region bounded by `curves` (see Boundary), feet in their parameters; a single counter-clockwise curve is the
+// region without holes.
+MedialResult solve_oriented(const std::vector<BSplineCurve<double>>& curves, const FastOptions& options,
+                            double diagonal) {
+  const Boundary g(curves.begin(), curves.end());
+  std::vector<std::vector<double>> base;
+  for (const CurveEvaluator& curve : g) base.push_back(base_parameters(curve, options));
   MedialSamples samples = make_samples(g, base, diagonal);
   AcceptedPoints accepted(g, options, diagonal, samples);
-  for (auto& c : end_point_candidates(g)) accepted.add(std::move(c));
-  samples = make_samples(g, refined_around_ends(g, options, base, accepted.points()), diagonal);
+  for (std::size_t k = 0; k < g.size(); ++k)
+    for (auto& c : end_point_candidates(g[k], k)) accepted.add(std::move(c));
+  std::vector<std::vector<double>> refined;
+  for (std::size_t k = 0; k < g.size(); ++k)
+    refined.push_back(refined_around_ends(g[k], k, options, base[k], accepted.points()));
+  samples = make_samples(g, std::move(refined), diagonal);
   CandidateSearch search(g, options, diagonal, samples, accepted);
   search.shrinking_balls();
   search.branch_distance_critical();
   return assemble(g, accepted.take(), diagonal);
+}
+
+// A foot's parameter u on curve.unit_oriented as the unit-frame parameter of the curve as given (reversal_sum - u
+// when it was reversed), kept in [t_0, t_n).
+double unreversed(const FastCurve& curve, double u) {
+  if (!curve.reversed) return u;
+  const double t0 = curve.unit_oriented.knots.front(), tn = curve.unit_oriented.knots.back();
+  u = curve.unit_reversal_sum - u;
+  if (u >= tn) u -= tn - t0;
+  if (u < t0) u += tn - t0;
+  return u;
 }
 
 }  // namespace
@@ -799,32 +921,38 @@ MedialResult solve_fast(const BSplineCurve<double>& curve, const FastOptions& op
   const CurveEvaluator g(curve);
   MedialResult result;
   if (signed_area(g) < 0) {
-    result = solve_ccw(reversed_curve(curve), options, diagonal);
+    result = solve_oriented({reversed_curve(curve)}, options, diagonal);
     result.reversed = true;
     const double a = curve.knots.front() + curve.knots.back();
     for (auto& p : result.points)
       for (auto& f : p.feet) f.u = g.wrap(a - f.u);
   } else {
-    result = solve_ccw(curve, options, diagonal);
+    result = solve_oriented({curve}, options, diagonal);
   }
   canonicalize(result);
   return result;
 }
 
 // The medial axis of a region bounded by one simple curve is a tree; with degree-3 junctions it has exactly two more
-// ends than junctions. A fast result without degenerate points that breaks this has missed or added points (features
-// below the sampling or double precision: a sliver 1e-8 of its size thin gives no point at all); say so.
-void note_broken_tree_count(MedialResult& result) {
+// ends than junctions. With h holes it is a graph with h independent cycles: #end - #junction = 2 - 2h. A fast result
+// without degenerate points that breaks this has missed or added points (features below the sampling or double
+// precision: a sliver 1e-8 of its size thin gives no point at all); say so.
+void note_broken_tree_count(MedialResult& result, std::size_t holes) {
   long ends = 0, junctions = 0;
   for (const auto& p : result.points) {
     if (p.status == Status::degenerate) return;
     ends += p.type == PointType::end;
     junctions += p.type == PointType::junction;
   }
-  if (ends - junctions == 2) return;
+  const long h = static_cast<long>(holes);
+  if (ends - junctions == 2 - 2 * h) return;
+  const std::string expected =
+      h == 0 ? "the medial tree of a simple closed curve has two more ends than junctions"
+             : "the medial graph of a region with " + std::to_string(h) + (h == 1 ? " hole" : " holes") + " has " +
+                   std::to_string(h) + " independent cycles, #end - #junction = " + std::to_string(2 - 2 * h);
   result.notes.push_back("incomplete: " + std::to_string(ends) + " end points and " + std::to_string(junctions) +
-                         " junctions, but the medial tree of a simple closed curve has two more ends than junctions: "
-                         "the fast path missed or added points (features below its resolution); --mode exact decides");
+                         " junctions, but " + expected + ": the fast path missed or added points (features below "
+                         "its resolution); --mode exact decides");
 }
 
 void require_fast_representable(const FastCurve& curve) {
@@ -847,21 +975,40 @@ MedialResult solve_fast(const FastCurve& curve, const FastOptions& options) {
   require_fast_representable(curve);
   // Solved in the unit frame (see unit_frame.hpp): the same doubles whatever the curve's position and size.
   MedialResult result = solve_fast(curve.unit_oriented, options);  // a plain curve is oriented counter-clockwise
-  if (curve.reversed) {
-    const double a = curve.unit_reversal_sum;
-    const double t0 = curve.unit_oriented.knots.front(), tn = curve.unit_oriented.knots.back();
-    for (auto& p : result.points)
-      for (auto& f : p.feet) {
-        f.u = a - f.u;  // input parameter; kept in [t_0, t_n)
-        if (f.u >= tn) f.u -= tn - t0;
-        if (f.u < t0) f.u += tn - t0;
-      }
-  }
+  for (auto& p : result.points)
+    for (auto& f : p.feet) f.u = unreversed(curve, f.u);
   result = curve.to_input.apply(result);
   result.reversed = curve.reversed;
   result.diagonal = curve.diagonal;
   canonicalize(result);
-  note_broken_tree_count(result);
+  note_broken_tree_count(result, 0);
+  return result;
+}
+
+MedialResult solve_fast(const FastRegion& region, const FastOptions& options) {
+  if (region.hole_count() == 0) return solve_fast(region.outer(), options);
+  std::vector<BSplineCurve<double>> curves;
+  for (const FastCurve& curve : region.curves) {
+    require_fast_representable(curve);
+    curves.push_back(curve.unit_oriented);
+  }
+  // Solved in the shared unit frame, where the region lies on the left of every curve.
+  const FastCurve& outer = region.outer();
+  MedialResult result = solve_oriented(curves, options, control_diagonal(outer.unit_oriented));
+  for (auto& p : result.points) {
+    p.center = outer.to_input.point(p.center);
+    p.radius = outer.to_input.scale * p.radius;
+    for (auto& f : p.feet) {
+      const FastCurve& curve = region.curves[static_cast<std::size_t>(f.curve)];
+      f.u = curve.to_input.parameter(unreversed(curve, f.u));
+      f.point = curve.to_input.point(f.point);
+    }
+  }
+  result.reversed = outer.reversed;
+  for (std::size_t k = 1; k < region.curves.size(); ++k) result.holes_reversed.push_back(region.curves[k].reversed);
+  result.diagonal = outer.diagonal;
+  canonicalize(result);
+  note_broken_tree_count(result, region.hole_count());
   return result;
 }
 

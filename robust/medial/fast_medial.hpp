@@ -1,7 +1,8 @@
 #pragma once
-// Fast double-precision medial-axis transition points of a closed planar B-spline (GSM paper Sec. 5.2):
-// end points (curvature maxima), distance-critical points (bitangent chords perpendicular at both feet) and
-// junctions (three-contact maximal disks). No exact arithmetic, no enclosures; mode "fast".
+// Fast double-precision medial-axis transition points of a closed planar B-spline, or of a region with holes bounded
+// by several (GSM paper Sec. 5.2): end points (curvature maxima), distance-critical points (bitangent chords
+// perpendicular at both feet) and junctions (three-contact maximal disks). No exact arithmetic, no enclosures; mode
+// "fast".
 #include "reference/core/curve.hpp"
 #include "reference/core/fast_curve.hpp"
 #include "reference/core/medial_result.hpp"
@@ -30,6 +31,13 @@ MedialResult solve_fast(const BSplineCurve<double>& ccw_curve, const FastOptions
 // (reversal_sum - u when reversed). Refuses (InputError) curves whose results doubles cannot resolve in input
 // coordinates: farther from the origin than max_fast_offset_ratio times their size, or smaller than min_fast_size.
 MedialResult solve_fast(const FastCurve& curve, const FastOptions& options = {});
+// The region bounded by region.curves (outer counter-clockwise, holes clockwise, one unit frame): solved there with
+// the samples, partner searches and disk tests of all curves at once (a maximal disk may touch any curves: junctions
+// with feet on one, two or three curves, distance-critical points between two), then mapped to the input's
+// coordinates and each foot to its curve's parametrization (Foot::curve set; holes_reversed says which holes were
+// given counter-clockwise). Every curve must be fast-representable. A region without holes gives exactly what
+// solve_fast of its outer curve gives.
+MedialResult solve_fast(const FastRegion& region, const FastOptions& options = {});
 constexpr double max_fast_offset_ratio = 4e9;  // an ulp there is 1e-6 of the size
 constexpr double min_fast_size = 0x1p-968;     // 2^52 above the smallest normal double
 void require_fast_representable(const FastCurve& curve);

@@ -38,17 +38,19 @@ double box_max_along(const double lo[2], const double hi[2], Vec2 origin, Vec2 d
 
 }  // namespace
 
-MedialSamples::MedialSamples(std::vector<MedialSample> samples, double period, double tiny2)
-    : samples_(std::move(samples)), period_(period), tiny2_(tiny2) {
+MedialSamples::MedialSamples(std::vector<MedialSample> samples, std::vector<double> periods, double tiny2)
+    : samples_(std::move(samples)), periods_(std::move(periods)), tiny2_(tiny2) {
   const std::size_t n = samples_.size();
+  begin_.assign(periods_.size() + 1, n);
+  for (std::size_t i = n; i-- > 0;) begin_[samples_[i].curve] = i;
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 a = samples_[i].c, b = samples_[(i + 1) % n].c;
+    const Vec2 a = samples_[i].c, b = samples_[step(i, 1)].c;
     max_chord_ = std::max(max_chord_, std::hypot(b[0] - a[0], b[1] - a[1]));
     reach_ = std::max({reach_, std::fabs(a[0]), std::fabs(a[1])});
   }
   px_.resize(n), py_.resize(n);
   for (std::size_t i = 0; i < n; ++i) px_[i] = samples_[i].c[0], py_[i] = samples_[i].c[1];
-  nodes_.reserve(2 * n / leaf_size + 2);
+  nodes_.reserve(2 * n / leaf_size + 2 * periods_.size());
   if (n > 0) build(0, static_cast<std::uint32_t>(n));
 }
 
@@ -66,8 +68,18 @@ std::int32_t MedialSamples::build(std::uint32_t begin, std::uint32_t end) {
     for (int a = 0; a < 2; ++a) node.lo[a] = std::min(node.lo[a], p[a]), node.hi[a] = std::max(node.hi[a], p[a]);
     node.thickness = std::max(node.thickness, segment_distance(node.a, node.b, p));
   }
-  if (end - begin > leaf_size) {
-    const std::uint32_t mid = begin + (end - begin) / 2;
+  std::uint32_t mid = begin + (end - begin) / 2;
+  const bool several_curves = samples_[begin].curve != samples_[end - 1].curve;
+  if (several_curves) {
+    // The curve boundary nearest the middle.
+    std::uint32_t best = end;
+    for (std::size_t k = samples_[begin].curve + 1; k <= samples_[end - 1].curve; ++k) {
+      const auto b = static_cast<std::uint32_t>(begin_[k]);
+      if (best == end || (b > mid ? b - mid : mid - b) < (best > mid ? best - mid : mid - best)) best = b;
+    }
+    mid = best;
+  }
+  if (several_curves || end - begin > leaf_size) {
     node.left = build(begin, mid);
     node.right = build(mid, end);
   }
@@ -85,21 +97,23 @@ double MedialSamples::slack2(Vec2 centre, double r) const {
   return 1e-9 * m * m;
 }
 
-std::size_t MedialSamples::wrap(long i) const {
-  const long n = static_cast<long>(size());
-  return static_cast<std::size_t>(((i % n) + n) % n);
+std::size_t MedialSamples::step(std::size_t j, long d) const {
+  const std::size_t k = samples_[j].curve, b = begin_[k];
+  const long n = static_cast<long>(curve_size(k)), i = static_cast<long>(j - b) + d;
+  return b + static_cast<std::size_t>(((i % n) + n) % n);
 }
 
-double MedialSamples::u_extended(long i) const {
-  const long n = static_cast<long>(size());
+double MedialSamples::u_around(std::size_t j, long d) const {
+  const std::size_t k = samples_[j].curve, b = begin_[k];
+  const long n = static_cast<long>(curve_size(k)), i = static_cast<long>(j - b) + d;
   long q = i / n, r = i % n;
   if (r < 0) r += n, --q;
-  return samples_[static_cast<std::size_t>(r)].u + static_cast<double>(q) * period_;
+  return samples_[b + static_cast<std::size_t>(r)].u + static_cast<double>(q) * periods_[k];
 }
 
 DiskFoot MedialSamples::foot(std::size_t i) const {
   const auto& s = samples_[i];
-  return {s.u, s.c, s.n, s.kappa, static_cast<long>(i)};
+  return {s.u, s.c, s.n, s.kappa, static_cast<long>(i), s.curve};
 }
 
 double MedialSamples::rho(const DiskFoot& f, std::size_t j) const {
@@ -164,8 +178,8 @@ void MedialSamples::search_partner(std::int32_t id, const DiskFoot& f, double se
 
 std::size_t MedialSamples::walk(const DiskFoot& f, std::size_t j) const {
   double fj = rho(f, j);
-  for (int guard = 0; guard < static_cast<int>(size()); ++guard) {
-    const std::size_t l = wrap(static_cast<long>(j) - 1), r = wrap(static_cast<long>(j) + 1);
+  for (int guard = 0; guard < static_cast<int>(curve_size(samples_[j].curve)); ++guard) {
+    const std::size_t l = step(j, -1), r = step(j, 1);
     const double fl = rho(f, l), fr = rho(f, r);
     if (fl < fj && fl <= fr) j = l, fj = fl;
     else if (fr < fj) j = r, fj = fr;
@@ -177,10 +191,14 @@ std::size_t MedialSamples::walk(const DiskFoot& f, std::size_t j) const {
 bool MedialSamples::same_basin(const DiskFoot& f, std::size_t from, std::size_t target) const {
   if (rho(f, from) >= no_disk_radius) return false;
   const std::size_t w = walk(f, from);
-  const long n = static_cast<long>(size());
-  long d = std::labs(static_cast<long>(w) - static_cast<long>(target)) % n;
-  d = std::min(d, n - d);
-  return d <= 1 || rho(f, w) <= rho(f, target) * (1 + 1e-12);
+  bool adjacent = false;
+  if (samples_[w].curve == samples_[target].curve) {
+    const long n = static_cast<long>(curve_size(samples_[w].curve));
+    long d = std::labs(static_cast<long>(w) - static_cast<long>(target)) % n;
+    d = std::min(d, n - d);
+    adjacent = d <= 1;
+  }
+  return adjacent || rho(f, w) <= rho(f, target) * (1 + 1e-12);
 }
 
 bool MedialSamples::any_inside(Vec2 centre, double r2) const {
