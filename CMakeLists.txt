@@ -253,6 +253,7 @@ gsm_test(test_oracle_metamorphic "gsm_medial;gsm_reference")
 gsm_test(test_oracle_random "gsm_medial;gsm_reference")
 gsm_test(test_oracle_similarity "gsm_medial;gsm_reference")
 gsm_test(test_oracle_mpeg7 "gsm_medial;gsm_fit;gsm_reference")
+gsm_test(test_oracle_region_fast "gsm_medial;gsm_reference" CLI)
 
 # Corpus suites: one test per data item, listed here at configure time (a changed list file or folder reconfigures)
 # into BUILD/cases/SUITE.cases, which the suite includes (oracle_tests/corpus_cases.hpp).
