@@ -1,14 +1,16 @@
 // Real silhouettes: MPEG-7 CE-Shape-1 contours fitted by a periodic cubic, then exact and fast transition points;
-// shapes with holes above gsm fit's area threshold also as regions on the exact path.
+// shapes with holes above gsm fit's area threshold also as regions, on both paths.
 // Each shape is its own test: the five bundled in fixtures/shapes/mpeg7 always, the 400 of ../shared/shapes/mpeg7
 // when that folder is present (the test "shared corpus present" says plainly when it is not).
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 
 #include "oracle_tests/corpus_cases.hpp"
 #include "oracle_tests/oracle_compare.hpp"
+#include "oracle_tests/region_compare.hpp"
 #include "reference/input/curve_input.hpp"
 #include "reference/input/region_input.hpp"
 #include "reference/solvers/exact_medial.hpp"
@@ -24,13 +26,24 @@ namespace fs = std::filesystem;
 const fs::path bundled = fs::path(GSM_FIXTURES) / "shapes" / "mpeg7";
 const fs::path shared = fs::path(GSM_SHARED) / "shapes" / "mpeg7";
 
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 // A shape whose kept holes make it a region: the region gsm fit would write, on the exact path. Every point is
 // certified or degenerate with a reason; with none degenerate the graph has h independent cycles
-// (#end - #junction = 2 - 2h), and every hole is touched by some maximal disk.
+// (#end - #junction = 2 - 2h), and every hole is touched by some maximal disk. The fast path agrees with it
+// (check_region_fast_against_exact); both solvers' times are reported.
 void run_region(const ShapeFit& shape, const fs::path& file) {
   const std::string origin = file.string() + " (region)";
   const LoadedRegion region = load_region(parse_json_text(fit::region_json_text(shape.fit), origin), origin);
+  const auto exact_start = std::chrono::steady_clock::now();
   const MedialResult exact = solve_exact(region);
+  const double exact_seconds = seconds_since(exact_start);
+  const FastRegion fast_region = region.fast_view();
+  const auto fast_start = std::chrono::steady_clock::now();
+  const MedialResult fast = solve_fast(fast_region);
+  const double fast_seconds = seconds_since(fast_start);
   const int holes = static_cast<int>(region.hole_count());
   int ends = 0, junctions = 0, degenerate = 0;
   std::vector<bool> touched(region.curves.size(), false);
@@ -46,6 +59,10 @@ void run_region(const ShapeFit& shape, const fs::path& file) {
                                    << " junctions, " << exact.points.size() << " points, " << degenerate << " degenerate");
   if (degenerate == 0) CHECK(ends - junctions == 2 - 2 * holes);
   for (std::size_t k = 0; k < touched.size(); ++k) CHECK_MESSAGE(touched[k], "no maximal disk touches curve " << k);
+  const oracle::RegionAgreement agreement = oracle::check_region_fast_against_exact(fast, exact);
+  MESSAGE(file.filename().string() << ": region fast " << fast_seconds << " s, exact " << exact_seconds << " s; "
+                                   << fast.points.size() << " fast points, worst centre " << agreement.center
+                                   << ", foot " << agreement.foot << " x diagonal");
 }
 
 void run_shape(const fs::path& file) {
