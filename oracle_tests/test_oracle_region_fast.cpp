@@ -328,3 +328,32 @@ TEST_CASE("region fast: gsm medial --mode fast writes the region's fast result")
   CHECK(bad.err.find("holes[1]: lies inside holes[0]") != std::string::npos);
   CHECK(std::count(bad.err.begin(), bad.err.end(), '\n') == 1);
 }
+
+TEST_CASE("region fast: a result that breaks #end - #junction = 2 - 2h says it is incomplete") {
+  // ellipse-two-holes: no end points, two junctions (2 - 2 x 2 = -2); the fast result carries no note. Without one of
+  // its junctions, or with an extra end point, the count breaks; a degenerate point leaves the count undecided.
+  const MedialResult r = solve_fast(load_region_file(fixture("regions/ellipse-two-holes.region.json")).fast_view());
+  REQUIRE(r.holes_reversed.size() == 2);
+  CHECK(r.notes.empty());
+  MedialResult lost = r;
+  lost.notes.clear();
+  const auto junction = std::find_if(lost.points.begin(), lost.points.end(),
+                                     [](const TransitionPoint& p) { return p.type == PointType::junction; });
+  REQUIRE(junction != lost.points.end());
+  lost.points.erase(junction);
+  note_broken_tree_count(lost, 2);
+  REQUIRE(lost.notes.size() == 1);
+  CHECK(lost.notes[0] == "incomplete: 0 end points and 1 junctions, but the medial graph of a region with 2 holes has 2 "
+                         "independent cycles, #end - #junction = -2: the fast path missed or added points (features "
+                         "below its resolution); --mode exact decides");
+  MedialResult complete = r;
+  note_broken_tree_count(complete, 2);
+  CHECK(complete.notes.empty());
+  note_broken_tree_count(complete, 1);  // counted as a region with one hole it is broken
+  CHECK(complete.notes.size() == 1);
+  MedialResult undecided = lost;
+  undecided.notes.clear();
+  undecided.points.front().status = Status::degenerate;
+  note_broken_tree_count(undecided, 2);
+  CHECK(undecided.notes.empty());
+}

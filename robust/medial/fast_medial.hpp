@@ -38,6 +38,9 @@ MedialResult solve_fast(const FastCurve& curve, const FastOptions& options = {})
 // given counter-clockwise). Every curve must be fast-representable. A region without holes gives exactly what
 // solve_fast of its outer curve gives.
 MedialResult solve_fast(const FastRegion& region, const FastOptions& options = {});
+// Adds an "incomplete: ..." note to a fast result without degenerate points whose counts break the medial graph's
+// #end - #junction = 2 - 2 holes (it missed or added points). Both solve_fast entries call it.
+void note_broken_tree_count(MedialResult& result, std::size_t holes);
 constexpr double max_fast_offset_ratio = 4e9;  // an ulp there is 1e-6 of the size
 constexpr double min_fast_size = 0x1p-968;     // 2^52 above the smallest normal double
 void require_fast_representable(const FastCurve& curve);
