@@ -194,6 +194,9 @@ std::vector<std::string> region_fixtures() {
 TEST_CASE("region fast: every fixture of fixtures/regions agrees with the exact path, feet matched by curve") {
   const auto files = region_fixtures();
   CHECK(files.size() >= 9);
+  // How many distinct curves the feet of the fast junctions and distance-critical points lie on: both kinds of
+  // partner jump between curves occur, and each was matched against the exact point above.
+  std::vector<int> junction_spread(4, 0), critical_spread(3, 0);
   for (const auto& file : files) {
     INFO(file);
     const LoadedRegion region = load_region_file(file);
@@ -204,7 +207,19 @@ TEST_CASE("region fast: every fixture of fixtures/regions agrees with the exact 
                                                << " exact; worst centre " << a.center << ", radius " << a.radius
                                                << ", foot " << a.foot << " x diagonal");
     check_feet_on_input(read_shape(file), f);
+    for (const auto& p : f.points) {
+      std::vector<int> curves = oracle::foot_curves(p);
+      const auto distinct = static_cast<std::size_t>(std::unique(curves.begin(), curves.end()) - curves.begin());
+      if (p.type == PointType::junction) ++junction_spread.at(distinct);
+      if (p.type == PointType::distance_critical) ++critical_spread.at(distinct);
+    }
   }
+  MESSAGE("fast junctions with feet on 1, 2, 3 curves: " << junction_spread[1] << ", " << junction_spread[2] << ", "
+                                                         << junction_spread[3] << "; distance-critical points on 1, 2: "
+                                                         << critical_spread[1] << ", " << critical_spread[2]);
+  CHECK(junction_spread[2] > 0);
+  CHECK(junction_spread[3] > 0);
+  CHECK(critical_spread[2] > 0);
 }
 
 TEST_CASE("region fast: end points where a curve bends towards the region, on a dented hole too, none on convex holes") {
