@@ -483,8 +483,8 @@ std::optional<Candidate> refine_distance_critical(const Boundary& boundary, doub
     return cand;
   }
   // The end of a plateau (between parallel straight pieces every chord is perpendicular at both feet, the radius
-  // constant) looks isolated from its own feet: S vanishes just beside them, feet moved 1e-6 x diagonal along the
-  // medial axis (the feet move in opposite parameter directions).
+  // constant) looks isolated from its own feet: S vanishes just beside them, each foot moved 1e-6 x diagonal along
+  // its curve, in opposite parameter directions as the feet of a maximal disk move along the medial axis.
   const double h = 1e-6 * diag;
   for (const double side : {-1.0, 1.0}) {
     const CurveJet A1 = ga.jet(a + side * h / norm(A.d1)), B1 = gb.jet(b - side * h / norm(B.d1));
