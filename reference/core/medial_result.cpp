@@ -144,7 +144,10 @@ std::string to_json_text(const MedialResult& result) {
     for (const auto& e : result.edges) {
       ordered_json samples = ordered_json::array();
       for (const auto& s : e.samples) samples.push_back(s);
-      j["edges"].push_back({{"from", e.from}, {"to", e.to}, {"samples", samples}});
+      ordered_json edge = {{"from", e.from}, {"to", e.to}};
+      if (!result.holes_reversed.empty()) edge["curves"] = e.curves;
+      edge["samples"] = samples;
+      j["edges"].push_back(edge);
     }
   }
   return j.dump(1) + "\n";
@@ -304,6 +307,17 @@ MedialResult medial_result_from_json_text(const std::string& text, const std::st
       };
       if (!named(e.from)) bad(origin, where + "from", "no point has id \"" + e.from + "\"");
       if (!named(e.to)) bad(origin, where + "to", "no point has id \"" + e.to + "\"");
+      if (ej.contains("curves")) {
+        const auto& cj = ej["curves"];
+        const auto curve_index = [&](const nlohmann::json& c) {
+          return c.is_number_integer() && c.get<long long>() >= 0 &&
+                 c.get<long long>() <= static_cast<long long>(r.holes_reversed.size());
+        };
+        if (!cj.is_array() || cj.size() != 2 || !curve_index(cj[0]) || !curve_index(cj[1]))
+          bad(origin, where + "curves", "expected [c1, c2], the curves of u1 and u2: 0 (the outer curve) or 1 + i "
+                                        "(holes[i]) of this region");
+        e.curves = {cj[0].get<int>(), cj[1].get<int>()};
+      }
       if (ej.contains("samples")) {
         if (!ej["samples"].is_array()) bad(origin, where + "samples", "not an array");
         for (std::size_t k = 0; k < ej["samples"].size(); ++k) {

@@ -61,6 +61,9 @@ struct TransitionPoint {
 struct MedialEdge {
   std::string from, to;
   std::vector<std::array<double, 5>> samples;
+  // A region's: the curves u1 and u2 lie on (0 the outer curve, 1 + i holes[i]); an edge's feet never change curve.
+  // Written as "curves" only for regions, like a foot's "curve".
+  std::array<int, 2> curves{0, 0};
 };
 
 struct MedialResult {

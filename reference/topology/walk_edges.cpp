@@ -1,5 +1,7 @@
 #include "reference/topology/walk_edges.hpp"
 
+#include <array>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -52,19 +54,93 @@ WalkedEdges walk_medial_edges(const LoadedCurve& curve, MedialResult& result) {
   return report;
 }
 
+namespace {
+// u inside the arc from `lo` forward to `hi` on a curve of period T (the whole curve when they coincide).
+bool inside_arc(double u, double lo, double hi, double period) {
+  auto ahead = [&](double x) {
+    const double d = std::fmod(x - lo, period);
+    return d < 0 ? d + period : d;
+  };
+  const double length = ahead(hi);
+  return ahead(u) > 0 && ahead(u) < (length > 0 ? length : period);
+}
+}  // namespace
+
 WalkedEdges walk_region_edges(const LoadedRegion& region, MedialResult& result) {
   WalkedEdges report;
   std::vector<Rational> periods;
   for (const auto& c : region.curves) periods.push_back(c.exact.period());
   const TourTopology walk = region_tour_topology(result, periods);
-  result.edges.clear();
   if (!walk.valid) {
-    report.notes.push_back("boundary walk: " + walk.reason + "; no edges");
+    report.notes.push_back("boundary walk: " + walk.reason + "; edges are the traced ones");
     return report;
   }
-  for (const auto& w : walk.edges) result.edges.push_back({result.points[w.from].id, result.points[w.to].id, {}});
-  report.notes.push_back("edges from the boundary walks of the " + std::to_string(region.curves.size()) +
-                         " curves, not confirmed by tracing (the tracer follows a single curve) and without samples");
+  auto foot = [&](const FootRef& f) -> const Foot& { return result.points[f.point].feet[f.foot]; };
+  // Each foot's successor on its curve's walk (the tour is the walks one after the other, each cyclic).
+  std::map<std::pair<std::size_t, std::size_t>, FootRef> next;
+  for (std::size_t k = 0; k < walk.tour.size();) {
+    std::size_t end = k;
+    while (end < walk.tour.size() && foot(walk.tour[end]).curve == foot(walk.tour[k]).curve) ++end;
+    for (std::size_t q = k; q < end; ++q)
+      next[{walk.tour[q].point, walk.tour[q].foot}] = walk.tour[q + 1 < end ? q + 1 : k];
+    k = end;
+  }
+  struct Arc {
+    int curve;
+    double lo, hi;  // the arc from the foot at lo forward (in the input's parameter) to the one at hi
+  };
+  std::vector<MedialEdge> traced = std::move(result.edges);
+  std::vector<char> used(traced.size(), false);
+  std::vector<MedialEdge> edges;
+  bool confirmed = true;
+  for (const auto& w : walk.edges) {
+    const std::string& a = result.points[w.from].id;
+    const std::string& b = result.points[w.to].id;
+    std::array<Arc, 2> arcs;
+    for (int side = 0; side < 2; ++side) {
+      const FootRef& s = w.start[side];
+      const FootRef& e = w.end[side];
+      const FootRef& after = next.at({s.point, s.foot});
+      const bool forward = after.point == e.point && after.foot == e.foot;
+      arcs[static_cast<std::size_t>(side)] = {foot(s).curve, forward ? foot(s).u : foot(e).u,
+                                              forward ? foot(e).u : foot(s).u};
+    }
+    auto sweeps = [&](const Arc& arc, int curve, double u) {
+      return arc.curve == curve &&
+             (std::isnan(u) || inside_arc(u, arc.lo, arc.hi, to_double(periods[static_cast<std::size_t>(curve)])));
+    };
+    // A traced edge between the same points whose feet run on the walk edge's two arcs (judged at its middle
+    // sample; an edge of two samples has only its ends, the points themselves, and is judged by its curves).
+    int match = -1;
+    for (std::size_t t = 0; t < traced.size() && match < 0; ++t) {
+      const MedialEdge& e = traced[t];
+      if (used[t] || !((e.from == a && e.to == b) || (e.from == b && e.to == a))) continue;
+      const bool inner = e.samples.size() >= 3;
+      const double u1 = inner ? e.samples[e.samples.size() / 2][3] : std::nan("");
+      const double u2 = inner ? e.samples[e.samples.size() / 2][4] : std::nan("");
+      if ((sweeps(arcs[0], e.curves[0], u1) && sweeps(arcs[1], e.curves[1], u2)) ||
+          (sweeps(arcs[1], e.curves[0], u1) && sweeps(arcs[0], e.curves[1], u2)))
+        match = static_cast<int>(t);
+    }
+    if (match < 0) {
+      confirmed = false;
+      report.notes.push_back("edge " + a + " - " + b + " of the boundary walk was not confirmed by tracing");
+      MedialEdge e{a, b, {}};
+      e.curves = {arcs[0].curve, arcs[1].curve};
+      edges.push_back(e);
+      continue;
+    }
+    used[static_cast<std::size_t>(match)] = true;
+    edges.push_back(std::move(traced[static_cast<std::size_t>(match)]));
+  }
+  for (std::size_t t = 0; t < traced.size(); ++t)
+    if (!used[t]) {
+      confirmed = false;
+      report.notes.push_back("tracing found an edge " + traced[t].from + " - " + traced[t].to +
+                             " the boundary walk does not have");
+    }
+  result.edges = std::move(edges);
+  report.confirmed = confirmed;
   return report;
 }
 

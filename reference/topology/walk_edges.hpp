@@ -20,9 +20,11 @@ struct WalkedEdges {
 // each one's traced samples (none when tracing missed it); leaves the traced edges when the walk fails.
 WalkedEdges walk_medial_edges(const LoadedCurve& curve, MedialResult& result);
 
-// A region with holes (`result` its exact result, feet on their curves): the edges of the region's boundary walk
-// (medial_topology.hpp), without samples and unconfirmed (the tracer follows a single curve), a note saying so; or
-// notes saying why the walk gave no graph (then no edges).
+// A region with holes (`result` its exact result, feet on their curves, with the traced edges, each with its
+// `curves`, all in the input frame): the edges of the region's boundary walk (medial_topology.hpp), each keeping
+// the traced edge between its two points whose feet run on the two boundary arcs it sweeps (none when tracing
+// missed it). Samples stay as traced, in double precision (the refinement above takes one curve). Leaves the
+// traced edges when the walk fails.
 WalkedEdges walk_region_edges(const LoadedRegion& region, MedialResult& result);
 
 }  // namespace gsm

@@ -5,7 +5,6 @@
 
 #include "reference/input/curve_input.hpp"
 #include "reference/input/region_input.hpp"
-#include "reference/topology/walk_edges.hpp"
 #include "reference/solvers/exact_medial.hpp"
 #include "reference/core/input_error.hpp"
 #include "reference/core/json_exact.hpp"
@@ -87,11 +86,8 @@ gsm::cli::Action setup_golden(CLI::App& sub) {
       gsm::ExactOptions options;
       options.digits = args->digits;
       gsm::MedialResult result = gsm::solve_exact(region, options);
-      // Edges: the boundary walk's exact topology, each confirmed by tracing (one curve; a region's walk is not
-      // traced yet); samples traced in double.
-      const auto notes = region.hole_count() > 0 ? gsm::walk_region_edges(region, result).notes
-                                                 : gsm::add_medial_edges(region.outer(), result).notes;
-      for (const auto& note : notes) result.notes.push_back(note);
+      // Edges: the boundary walk's exact topology, each confirmed by tracing; samples traced in double.
+      for (const auto& note : gsm::add_medial_edges(region, result).notes) result.notes.push_back(note);
       const std::string name = stem(path);
       nlohmann::ordered_json meta;
       meta["schema"] = "gsm.golden/1";

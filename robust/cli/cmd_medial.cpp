@@ -12,7 +12,6 @@
 #include "robust/cli/output_contract.hpp"
 #include "robust/medial/fast_medial.hpp"
 #include "robust/cli/medial_edges.hpp"
-#include "reference/topology/walk_edges.hpp"
 
 namespace {
 
@@ -54,7 +53,7 @@ gsm::cli::Action setup_medial(CLI::App& sub) {
       options.limits = gsm::cli::exact_limits(args->limits);
       gsm::MedialResult result = gsm::solve_exact(region, options);
       if (args->edges)
-        for (const auto& note : gsm::walk_region_edges(region, result).notes) result.notes.push_back(note);
+        for (const auto& note : gsm::add_medial_edges(region, result).notes) result.notes.push_back(note);
       gsm::cli::write_output(args->output, gsm::to_json_text(result));
       return 0;
     }

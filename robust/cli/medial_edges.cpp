@@ -20,4 +20,19 @@ GraphReport add_medial_edges(const LoadedCurve& curve, MedialResult& result, con
   return report;
 }
 
+GraphReport add_medial_edges(const LoadedRegion& region, MedialResult& result, const TraceOptions& options) {
+  if (region.hole_count() == 0) return add_medial_edges(region.outer(), result, options);
+  const FastRegion fast = region.fast_view();
+  if (result.mode != "exact") return add_medial_edges(fast, result, options);
+  // Traced in the shared unit frame (trace_medial_edges maps back per curve); walked in the input's parameters.
+  const TraceReport traced = trace_medial_edges(fast, result, options);
+  GraphReport report;
+  report.topology_source = "boundary walk";
+  report.notes = traced.lost;
+  const WalkedEdges walked = walk_region_edges(region, result);
+  report.notes.insert(report.notes.end(), walked.notes.begin(), walked.notes.end());
+  report.complete = walked.confirmed && traced.complete();
+  return report;
+}
+
 }  // namespace gsm
