@@ -129,8 +129,9 @@ std::string where(const TransitionPoint& p) {
   if (!p.feet.empty()) {
     s += ", feet";
     for (std::size_t k = 0; k < p.feet.size(); ++k)
-      s += std::string(k ? "," : "") + " u " + number(p.feet[k].u) + " at (" + number(p.feet[k].point[0]) + ", " +
-           number(p.feet[k].point[1]) + ")";
+      s += std::string(k ? "," : "") + " u " + number(p.feet[k].u) +
+           (p.feet[k].curve ? " on curve " + std::to_string(p.feet[k].curve) : "") + " at (" +
+           number(p.feet[k].point[0]) + ", " + number(p.feet[k].point[1]) + ")";
   }
   return s;
 }
@@ -141,8 +142,9 @@ void add_problem(PointVerdict& v, PointVerdict::Kind kind, const std::string& wh
 }
 
 // Feet of a matched pair: the count the type demands, then each exact foot paired (optimal assignment) with a
-// candidate foot within T in space and in parameter (modulo the period).
-void compare_feet(const TransitionPoint& e, const TransitionPoint& k, const CheckReport& r, double period, PointVerdict& v) {
+// candidate foot on the same curve within T in space and in parameter (modulo that curve's period).
+void compare_feet(const TransitionPoint& e, const TransitionPoint& k, const CheckReport& r, const CheckOptions& options,
+                  PointVerdict& v) {
   if (k.feet.empty()) return;
   const std::size_t want = feet_of(e.type);
   if (k.feet.size() != want) {
@@ -150,21 +152,42 @@ void compare_feet(const TransitionPoint& e, const TransitionPoint& k, const Chec
                                                        " point has " + std::to_string(want));
     return;
   }
+  const std::size_t curves = 1 + options.hole_periods.size();
+  for (const Foot& f : k.feet)
+    if (f.curve < 0 || static_cast<std::size_t>(f.curve) >= curves) {
+      add_problem(v, PointVerdict::Kind::feet_error, "a foot on curve " + std::to_string(f.curve) + " of a region of " +
+                                                         std::to_string(curves) + " curves");
+      return;
+    }
+  auto parameter_tolerance = [&](int curve) {
+    return curve == 0 ? r.parameter_tolerance : r.hole_parameter_tolerances[static_cast<std::size_t>(curve - 1)];
+  };
+  // Feet on different curves never pair: far beyond any pair on the same curve.
+  constexpr double other_curve = 1e30;
   std::vector<std::vector<double>> cost(e.feet.size(), std::vector<double>(k.feet.size()));
   for (std::size_t a = 0; a < e.feet.size(); ++a)
     for (std::size_t b = 0; b < k.feet.size(); ++b)
-      cost[a][b] = std::max(distance(e.feet[a].point, k.feet[b].point) / r.tolerance,
-                            cyclic_distance(e.feet[a].u, k.feet[b].u, period) / r.parameter_tolerance);
+      cost[a][b] = e.feet[a].curve != k.feet[b].curve
+                       ? other_curve
+                       : std::max(distance(e.feet[a].point, k.feet[b].point) / r.tolerance,
+                                  cyclic_distance(e.feet[a].u, k.feet[b].u, options.curve_period(e.feet[a].curve)) /
+                                      parameter_tolerance(e.feet[a].curve));
   const auto pairing = optimal_assignment(cost);
   double worst_point = 0, worst_u = 0;
   for (std::size_t a = 0; a < e.feet.size(); ++a) {
     if (pairing[a] < 0) continue;
     const Foot& ef = e.feet[a];
     const Foot& kf = k.feet[pairing[a]];
-    const double dp = distance(ef.point, kf.point), du = cyclic_distance(ef.u, kf.u, period);
+    if (ef.curve != kf.curve) {
+      add_problem(v, PointVerdict::Kind::feet_error,
+                  "foot u " + number(kf.u) + " on curve " + std::to_string(kf.curve) + " vs exact u " + number(ef.u) +
+                      " on curve " + std::to_string(ef.curve) + ": no candidate foot on the exact foot's curve");
+      continue;
+    }
+    const double dp = distance(ef.point, kf.point), du = cyclic_distance(ef.u, kf.u, options.curve_period(ef.curve));
     worst_point = std::max(worst_point, dp);
     worst_u = std::max(worst_u, du);
-    if (dp > r.tolerance || du > r.parameter_tolerance)
+    if (dp > r.tolerance || du > parameter_tolerance(ef.curve))
       add_problem(v, PointVerdict::Kind::feet_error,
                   "foot u " + number(kf.u) + " at (" + number(kf.point[0]) + ", " + number(kf.point[1]) +
                       ") vs exact u " + number(ef.u) + " at (" + number(ef.point[0]) + ", " + number(ef.point[1]) +
@@ -253,6 +276,7 @@ CheckReport check_candidate(const MedialResult& all_exact, const TourTopology& t
   CheckReport report;
   report.tolerance = options.relative_tolerance * exact.diagonal;
   report.parameter_tolerance = options.relative_tolerance * options.period;
+  for (double period : options.hole_periods) report.hole_parameter_tolerances.push_back(options.relative_tolerance * period);
   const double tol = report.tolerance;
   std::vector<int> exact_to_candidate(exact.points.size(), -1), candidate_to_exact(candidate.points.size(), -1);
 
@@ -331,7 +355,7 @@ CheckReport check_candidate(const MedialResult& all_exact, const TourTopology& t
     if (v.radius_error > tol)
       add_problem(v, PointVerdict::Kind::radius_error,
                   "radius " + number(k.radius) + ", exact " + number(e.radius) + ": error " + number(v.radius_error));
-    compare_feet(e, k, report, options.period, v);
+    compare_feet(e, k, report, options, v);
     without_feet += k.feet.empty();
     report.points.push_back(v);
   }
@@ -420,6 +444,15 @@ CheckReport check_candidate(const MedialResult& all_exact, const TourTopology& t
             v.detail = "the polylines are " + number(best_distance.excess) + " apart beyond their chord error near (" +
                        number(v.worst_at[0]) + ", " + number(v.worst_at[1]) + ")";
           }
+          // A region's edge sweeps one arc on each of two curves: the candidate's feet must run on the same two.
+          const auto& ke = candidate.edges[best].curves;
+          const auto& ee = sampled->second->curves;
+          if (!options.hole_periods.empty() && std::minmax(ke[0], ke[1]) != std::minmax(ee[0], ee[1])) {
+            v.kind = EdgeVerdict::Kind::geometry_error;
+            v.detail += (v.detail.empty() ? "" : "; ") + std::string("feet on curves ") + std::to_string(ke[0]) +
+                        " and " + std::to_string(ke[1]) + ", exact " + std::to_string(ee[0]) + " and " +
+                        std::to_string(ee[1]);
+          }
         }
       }
       report.edges.push_back(v);
@@ -455,14 +488,20 @@ CheckReport check_candidate(const MedialResult& all_exact, const TourTopology& t
 
 namespace {
 
-nlohmann::ordered_json location(const TransitionPoint& p) {
+nlohmann::ordered_json location(const TransitionPoint& p, bool region) {
   nlohmann::ordered_json j;
   j["id"] = p.id;
   j["type"] = to_string(p.type);
   j["center"] = {p.center[0], p.center[1]};
   j["radius"] = p.radius;
   j["feet"] = nlohmann::ordered_json::array();
-  for (const auto& f : p.feet) j["feet"].push_back({{"u", f.u}, {"point", {f.point[0], f.point[1]}}});
+  for (const auto& f : p.feet) {
+    nlohmann::ordered_json foot;
+    if (region) foot["curve"] = f.curve;
+    foot["u"] = f.u;
+    foot["point"] = {f.point[0], f.point[1]};
+    j["feet"].push_back(foot);
+  }
   return j;
 }
 
@@ -474,13 +513,15 @@ std::string report_json_text(const CheckReport& r) {
   j["agree"] = r.agree;
   j["tolerance"] = r.tolerance;
   j["parameter_tolerance"] = r.parameter_tolerance;
+  const bool region = !r.hole_parameter_tolerances.empty();
+  if (region) j["hole_parameter_tolerances"] = r.hole_parameter_tolerances;
   j["points"] = nlohmann::ordered_json::array();
   for (const auto& v : r.points) {
     nlohmann::ordered_json p;
     p["verdict"] = to_string(v.kind);
     p["disagrees"] = v.disagrees();
-    if (v.exact) p["exact"] = location(*v.exact);
-    if (v.candidate) p["candidate"] = location(*v.candidate);
+    if (v.exact) p["exact"] = location(*v.exact, region);
+    if (v.candidate) p["candidate"] = location(*v.candidate, region);
     if (v.exact && v.candidate) {
       p["center_error"] = v.center_error;
       p["radius_error"] = v.radius_error;

@@ -2,7 +2,9 @@
 // The checker: any implementation's gsm.medial/1 result against the exact one. Certified exact points are matched
 // to candidate points per type by an optimal assignment on center distance (pairs farther apart than T broken up);
 // each matched pair is then compared on kind, role, radius and feet. Topology is compared under that matching, and
-// edges in geometry when both sides have samples (the exact side's come from add_medial_edges).
+// edges in geometry when both sides have samples (the exact side's come from add_medial_edges). A region's result
+// (with holes): feet are matched only within the same curve, their parameters modulo that curve's period; an
+// edge's feet must run on the same two curves as the exact edge's.
 #include <array>
 #include <optional>
 #include <string>
@@ -41,13 +43,16 @@ struct EdgeVerdict {
 struct CheckOptions {
   double relative_tolerance = 1e-9;  // T = relative_tolerance x diagonal in space, x period for foot parameters
   double period = 0;                 // the curve's parameter period t_n - t_0 (required: feet are compared modulo it)
+  std::vector<double> hole_periods;  // a region's: holes[i]'s period, for feet on curve 1 + i
+  double curve_period(int curve) const { return curve == 0 ? period : hole_periods.at(static_cast<std::size_t>(curve - 1)); }
   // The types the candidate computes: exact points of other types are neither required nor reported, candidate
   // points of other types are left out (the CLI refuses them unless told to ignore them), topology is skipped.
   std::array<bool, 3> types{true, true, true};  // indexed by PointType
 };
 
 struct CheckReport {
-  double tolerance = 0, parameter_tolerance = 0;  // absolute T in space and in the curve's parameter
+  double tolerance = 0, parameter_tolerance = 0;  // absolute T in space and in the (outer) curve's parameter
+  std::vector<double> hole_parameter_tolerances;   // a region's: T in holes[i]'s parameter
   std::vector<PointVerdict> points;
   std::vector<EdgeVerdict> edges;
   std::vector<std::string> degree_differences;

@@ -1,4 +1,4 @@
-// gsm check --curve CURVE.json CANDIDATE.json [--tol T] [--types LIST [--ignore-other-types]] [-o REPORT.json]
+// gsm check --curve CURVE.json|REGION.json CANDIDATE.json [--tol T] [--types LIST [--ignore-other-types]] [-o REPORT.json]
 // [--junit REPORT.xml] [--limit NAME=VALUE ...]: another implementation's gsm.medial/1 result against the exact one. Exit 0 agree,
 // 1 disagree, 2 bad input.
 #include <algorithm>
@@ -45,7 +45,7 @@ std::array<bool, 3> parse_types(const std::string& list) {
 
 gsm::cli::Action setup_check(CLI::App& sub) {
   auto args = std::make_shared<CheckArgs>();
-  sub.add_option("--curve", args->curve, "the curve the candidate was computed for (gsm.curve/1)")->required();
+  sub.add_option("--curve", args->curve, "the curve the candidate was computed for (gsm.curve/1), or the region (gsm.region/1)")->required();
   sub.add_option("candidate", args->candidate, "the result to check (gsm.medial/1; edges optional)")->required();
   sub.add_option("--tol", args->tolerance,
                  "allowed center/radius/foot error, relative to the bounding-box diagonal (foot parameters: to the period)")
@@ -68,11 +68,12 @@ gsm::cli::Action setup_check(CLI::App& sub) {
     options.relative_tolerance = args->tolerance;
     options.types = parse_types(args->types);
     const gsm::LoadedRegion region = gsm::load_region_file(args->curve);
-    if (region.hole_count() > 0)
-      throw gsm::InputError(args->curve + ": a region with holes: not supported by the fast path yet"
-                            " (gsm check holds a candidate to the exact path on single curves)");
-    const gsm::LoadedCurve& curve = region.outer();
     const gsm::MedialResult candidate = gsm::medial_result_from_json_text(gsm::read_text_file(args->candidate), args->candidate);
+    // A region's result says so (holes_reversed, one entry per hole): one for another region cannot be compared.
+    if (candidate.holes_reversed.size() != region.hole_count())
+      throw gsm::InputError(args->candidate + ": holes_reversed: a result for " +
+                            std::to_string(candidate.holes_reversed.size()) + " hole(s), but " + args->curve +
+                            " has " + std::to_string(region.hole_count()));
     // A point of a type the candidate says it does not compute is a contradiction, unless asked to ignore it.
     if (!args->ignore_other_types)
       for (std::size_t i = 0; i < candidate.points.size(); ++i)
@@ -82,14 +83,27 @@ gsm::cli::Action setup_check(CLI::App& sub) {
                                 args->types + " (--ignore-other-types leaves such points out)");
     gsm::ExactOptions exact_options;
     exact_options.limits = gsm::cli::exact_limits(args->limits);
-    gsm::MedialResult exact = gsm::solve_exact(curve, exact_options);
     // Sampled candidate edges are compared in geometry with the exact edges `gsm medial --edges` writes.
     const bool sampled = std::any_of(candidate.edges.begin(), candidate.edges.end(),
                                      [](const gsm::MedialEdge& e) { return e.samples.size() >= 2; });
-    const gsm::TourTopology topology = gsm::tour_topology(exact, curve.exact.period());
-    if (sampled && topology.valid && options.types == std::array<bool, 3>{true, true, true})
-      gsm::add_medial_edges(curve, exact);
-    options.period = gsm::to_double(curve.exact.period());
+    const bool every_type = options.types == std::array<bool, 3>{true, true, true};
+    gsm::MedialResult exact;
+    gsm::TourTopology topology;
+    if (region.hole_count() > 0) {
+      exact = gsm::solve_exact(region, exact_options);
+      std::vector<gsm::Rational> periods;
+      for (const auto& c : region.curves) periods.push_back(c.exact.period());
+      topology = gsm::region_tour_topology(exact, periods);
+      if (sampled && topology.valid && every_type) gsm::add_medial_edges(region, exact);
+      for (std::size_t k = 1; k < region.curves.size(); ++k)
+        options.hole_periods.push_back(gsm::to_double(region.curves[k].exact.period()));
+    } else {
+      const gsm::LoadedCurve& curve = region.outer();
+      exact = gsm::solve_exact(curve, exact_options);
+      topology = gsm::tour_topology(exact, curve.exact.period());
+      if (sampled && topology.valid && every_type) gsm::add_medial_edges(curve, exact);
+    }
+    options.period = gsm::to_double(region.outer().exact.period());
     const gsm::CheckReport report = gsm::check_candidate(exact, topology, candidate, options);
     if (!args->output.empty()) gsm::cli::write_output(args->output, gsm::report_json_text(report));
     if (!args->junit.empty()) gsm::cli::write_output(args->junit, gsm::report_junit_xml(report));

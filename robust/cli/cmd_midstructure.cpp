@@ -1,4 +1,5 @@
-// gsm midstructure CURVE.json --epsilon E [--mode exact|fast] [-o OUT.json]: the slice's mid-structure M_i.
+// gsm midstructure CURVE.json|REGION.json --epsilon E [--mode exact|fast] [-o OUT.json]: the slice's mid-structure
+// M_i (a region with holes: exact mode only until the fast path takes regions).
 #include "reference/input/curve_input.hpp"
 #include "reference/input/region_input.hpp"
 #include "reference/solvers/exact_medial.hpp"
@@ -18,7 +19,7 @@ struct MidArgs {
 
 gsm::cli::Action setup_midstructure(CLI::App& sub) {
   auto args = std::make_shared<MidArgs>();
-  sub.add_option("curve", args->curve, "closed B-spline in gsm.curve/1")->required();
+  sub.add_option("curve", args->curve, "closed B-spline in gsm.curve/1, or a region with holes in gsm.region/1")->required();
   sub.add_option("--epsilon", args->epsilon, "edges smaller than this are simplified away (curve units)")
       ->required()
       ->check(gsm::cli::finite_non_negative);
@@ -32,16 +33,22 @@ gsm::cli::Action setup_midstructure(CLI::App& sub) {
     files.input(args->curve, "the input curve");
     if (!args->output.empty()) files.output(args->output, "-o");
     const gsm::LoadedRegion region = gsm::load_region_file(args->curve);
-    if (region.hole_count() > 0)
-      throw gsm::InputError(args->curve + ": a region with holes: not supported by the fast path yet"
-                            " (the mid-structure takes a single curve)");
-    const gsm::LoadedCurve& curve = region.outer();
-    gsm::MedialResult result = args->mode == "fast" ? gsm::solve_fast(curve.fast_view()) : gsm::solve_exact(curve);
-    const gsm::GraphReport graph = gsm::add_medial_edges(curve, result);
+    gsm::MedialResult result;
+    gsm::Vec2 centroid;
+    if (region.hole_count() > 0) {
+      if (args->mode == "fast")
+        throw gsm::InputError(args->curve + ": a region with holes: not supported by the fast path yet (use --mode exact)");
+      result = gsm::solve_exact(region);
+      centroid = gsm::region_centroid(region.fast_view());
+    } else {
+      const gsm::LoadedCurve& curve = region.outer();
+      result = args->mode == "fast" ? gsm::solve_fast(curve.fast_view()) : gsm::solve_exact(curve);
+      centroid = gsm::region_centroid(curve.fast);
+    }
+    const gsm::GraphReport graph = gsm::add_medial_edges(region, result);
     if (!graph.complete && result.points.size() > 1 && result.edges.empty())
       throw gsm::InputError(args->curve + ": no medial curves could be traced (" +
                             (graph.notes.empty() ? std::string("no reason recorded") : graph.notes.front()) + ")");
-    const gsm::Vec2 centroid = gsm::region_centroid(curve.fast);
     // The centroid node's radius: the largest transition-point radius is a lower bound of the inradius.
     double radius = 0;
     for (const auto& p : result.points) radius = std::max(radius, p.radius);

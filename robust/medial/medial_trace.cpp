@@ -305,8 +305,9 @@ class Tracer {
     auto push = [&](const X& x, const Vec2& c) { out.samples.push_back({c[0], c[1], x[2], x[0], x[1]}); };
     push(b.x, c0);
     const double min_span = std::min(min_span_[on.a], min_span_[on.b]);
-    // A region's loop may come back to its start, once it has gone farther from it than a few steps or its radius.
-    const double leave = std::min(10 * options_.step * diagonal_, p0.radius);
+    // A region's loop may come back to its start (never an end point: it has one branch), once it has gone
+    // farther from it than its radius: a loop around a hole passes the hole's far side, farther away than that.
+    const bool may_loop = region_ && feet_[start].size() > 1;
     bool left = false;
     double h = options_.step * diagonal_;
     X x = b.x, t = b.t;
@@ -348,7 +349,7 @@ class Tracer {
       t = tn;
       const Local l = local(x, on);
       push(x, l.center);
-      left = left || (region_ && norm(l.center - c0) > leave);
+      left = left || (may_loop && norm(l.center - c0) > p0.radius);
       h = std::min(h * 1.5, options_.step * diagonal_);
       // Arrival: the distance to a matching point reaches its minimum.
       const double moved = std::max(norm(l.center - l0.center), 1e-9 * diagonal_);

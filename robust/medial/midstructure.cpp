@@ -219,6 +219,7 @@ MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, c
   m.epsilon = epsilon;
   m.leaf_measure = leaf_measure;
   m.mode = result.mode;
+  m.region = !result.holes_reversed.empty();
   if (to_centroid || result.points.size() <= 1) {
     MidNode c{"N0", "centroid", centroid, centroid_radius, {}, {}};
     for (const auto& p : result.points) {
@@ -234,7 +235,8 @@ MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, c
     MidNode node = g.nodes[n];
     node.type = g.degree(n) == 1 ? "end" : "junction";
     node.id = "N" + std::to_string(m.nodes.size());
-    std::sort(node.feet.begin(), node.feet.end(), [](const Foot& x, const Foot& y) { return x.u < y.u; });
+    std::sort(node.feet.begin(), node.feet.end(),
+              [](const Foot& x, const Foot& y) { return std::make_pair(x.curve, x.u) < std::make_pair(y.curve, y.u); });
     names[n] = node.id;
     m.nodes.push_back(std::move(node));
   }
@@ -248,25 +250,48 @@ MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, c
   return m;
 }
 
-Vec2 region_centroid(const BSplineCurve<double>& curve) {
+namespace {
+// Twice the area and the first moments (Green) of the region on the left of an oriented closed spline.
+struct Moments {
+  double area2 = 0, mx = 0, my = 0;
+};
+
+Moments moments(const BSplineCurve<double>& curve) {
   // Green: A = 1/2 ∮ x dy - y dx, Cx = 1/(2A) ∮ x^2 dy, Cy = -1/(2A) ∮ y^2 dx; Gauss-Legendre (5 points) is exact
   // for these polynomial integrands up to degree 9, i.e. p <= 3, and accurate beyond.
   static const double nodes[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640};
   static const double weights[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665,
                                     0.2369268850561891};
   const CurveEvaluator eval(curve);
-  double area2 = 0, mx = 0, my = 0;
+  Moments m;
   for (std::size_t j = 0; j < eval.span_count(); ++j) {
     const double h = eval.span(j).t1 - eval.span(j).t0;
     for (int q = 0; q < 5; ++q) {
       const double s = 0.5 * (nodes[q] + 1), w = 0.5 * weights[q] * h;
       const CurveJet c = eval.span_jet(j, s);
-      area2 += w * cross(c.p, c.d1);
-      mx += w * c.p[0] * c.p[0] * c.d1[1];
-      my -= w * c.p[1] * c.p[1] * c.d1[0];
+      m.area2 += w * cross(c.p, c.d1);
+      m.mx += w * c.p[0] * c.p[0] * c.d1[1];
+      m.my -= w * c.p[1] * c.p[1] * c.d1[0];
     }
   }
-  return {mx / area2, my / area2};
+  return m;
+}
+}  // namespace
+
+Vec2 region_centroid(const BSplineCurve<double>& curve) {
+  const Moments m = moments(curve);
+  return {m.mx / m.area2, m.my / m.area2};
+}
+
+Vec2 region_centroid(const FastRegion& region) {
+  Moments sum;
+  for (const FastCurve& c : region.curves) {
+    const Moments m = moments(c.oriented);
+    sum.area2 += m.area2;
+    sum.mx += m.mx;
+    sum.my += m.my;
+  }
+  return {sum.mx / sum.area2, sum.my / sum.area2};
 }
 
 std::string to_json_text(const MidStructure& m) {
@@ -278,7 +303,13 @@ std::string to_json_text(const MidStructure& m) {
   j["nodes"] = nlohmann::ordered_json::array();
   for (const auto& n : m.nodes) {
     nlohmann::ordered_json feet = nlohmann::ordered_json::array();
-    for (const auto& f : n.feet) feet.push_back({{"u", f.u}, {"point", {f.point[0], f.point[1]}}});
+    for (const auto& f : n.feet) {
+      nlohmann::ordered_json foot;
+      if (m.region) foot["curve"] = f.curve;
+      foot["u"] = f.u;
+      foot["point"] = {f.point[0], f.point[1]};
+      feet.push_back(foot);
+    }
     j["nodes"].push_back({{"id", n.id}, {"type", n.type}, {"center", {n.center[0], n.center[1]}}, {"radius", n.radius},
                           {"feet", feet}, {"merged", n.merged}});
   }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "reference/core/curve.hpp"
+#include "reference/core/fast_curve.hpp"
 #include "reference/core/medial_result.hpp"
 
 namespace gsm {
@@ -42,6 +43,7 @@ struct MidStructure {
   double epsilon = 0;
   LeafMeasure leaf_measure = LeafMeasure::erosion;
   std::string mode;  // of the medial result it came from
+  bool region = false;  // it came from a region's result: feet carry their curve (written as "curve")
   std::vector<MidNode> nodes;
   std::vector<MidEdge> edges;
 };
@@ -53,6 +55,9 @@ MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, c
 
 // Area centroid of the region a counter-clockwise (or clockwise) closed spline bounds.
 Vec2 region_centroid(const BSplineCurve<double>& curve);
+// Area centroid of a region with holes: the outer curve's region less the holes' (each curve oriented, the region on
+// its left, so the holes' areas and moments come out negative).
+Vec2 region_centroid(const FastRegion& region);
 
 std::string to_json_text(const MidStructure& m);
 
