@@ -91,26 +91,26 @@ ordered_json point_json(const TransitionPoint& p, bool region) {
   throw InputError(origin + ": " + field + ": " + what);
 }
 
-const nlohmann::json& require(const nlohmann::json& j, const char* key, const std::string& origin,
+const nlohmann::ordered_json& require(const nlohmann::ordered_json& j, const char* key, const std::string& origin,
                               const std::string& where) {
   if (!j.is_object() || !j.contains(key)) bad(origin, where + key, "missing");
   return j.at(key);
 }
 
-double number(const nlohmann::json& j, const std::string& origin, const std::string& field) {
+double number(const nlohmann::ordered_json& j, const std::string& origin, const std::string& field) {
   if (!j.is_number()) bad(origin, field, "not a number");
   const double v = j.get<double>();
   if (!std::isfinite(v)) bad(origin, field, "not finite");
   return v;
 }
 
-Vec2 pair(const nlohmann::json& j, const std::string& origin, const std::string& field) {
+Vec2 pair(const nlohmann::ordered_json& j, const std::string& origin, const std::string& field) {
   if (!j.is_array() || j.size() != 2) bad(origin, field, "not a pair [x, y]");
   return {number(j[0], origin, field + "[0]"), number(j[1], origin, field + "[1]")};
 }
 
 // An enclosure bound is a decimal string (the exact path rounds outward to decimals), lo <= hi.
-DecimalInterval interval(const nlohmann::json& j, const std::string& origin, const std::string& field) {
+DecimalInterval interval(const nlohmann::ordered_json& j, const std::string& origin, const std::string& field) {
   if (!j.is_array() || j.size() != 2 || !j[0].is_string() || !j[1].is_string())
     bad(origin, field, "not an interval [\"lo\", \"hi\"]");
   const DecimalInterval i{j[0].get<std::string>(), j[1].get<std::string>()};
@@ -155,10 +155,10 @@ std::string to_json_text(const MedialResult& result) {
 
 MedialResult medial_result_from_json_text(const std::string& text, const std::string& origin) {
   check_json_depth(text, origin);
-  nlohmann::json j;
+  nlohmann::ordered_json j;
   try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
+    j = nlohmann::ordered_json::parse(text);
+  } catch (const nlohmann::ordered_json::exception& e) {
     throw InputError(origin + ": not JSON (" + e.what() + ")");
   }
   if (!j.is_object()) throw InputError(origin + ": not a JSON object");
@@ -309,7 +309,7 @@ MedialResult medial_result_from_json_text(const std::string& text, const std::st
       if (!named(e.to)) bad(origin, where + "to", "no point has id \"" + e.to + "\"");
       if (ej.contains("curves")) {
         const auto& cj = ej["curves"];
-        const auto curve_index = [&](const nlohmann::json& c) {
+        const auto curve_index = [&](const nlohmann::ordered_json& c) {
           return c.is_number_integer() && c.get<long long>() >= 0 &&
                  c.get<long long>() <= static_cast<long long>(r.holes_reversed.size());
         };

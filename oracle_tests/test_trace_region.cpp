@@ -1,0 +1,380 @@
+// Tracing across a region's curves (trace_medial_edges(FastRegion), add_medial_edges(LoadedRegion)) on the exact
+// path's points: every edge of the boundary walk confirmed by a traced one; every traced sample checked here
+// independently of the tracer (its centre at distance r from its two feet, evaluated on the input curves the test
+// parses itself, and no point of a dense sampling of any curve closer than r); the graph connected with h
+// independent cycles; a region's result JSON round-trips; the one-curve region is the single-curve tracer's result.
+// Then the mid-structure of a region (cycles kept below ε, contracted above) and the 40 MPEG-7 shapes whose holes
+// gsm fit keeps.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <set>
+
+#include "reference/core/curve_eval.hpp"
+#include "reference/core/input_error.hpp"
+#include "reference/core/medial_result.hpp"
+#include "reference/input/curve_input.hpp"
+#include "reference/input/region_input.hpp"
+#include "reference/solvers/exact_medial.hpp"
+#include "reference/topology/medial_topology.hpp"
+#include "robust/cli/medial_edges.hpp"
+#include "robust/fit/region_fit.hpp"
+#include "robust/fit/shape_fit.hpp"
+#include "robust/medial/midstructure.hpp"
+
+using namespace gsm;
+namespace fs = std::filesystem;
+
+namespace {
+
+// The region's curves as the input gives them (not reversed, not moved): parsed here, evaluated by the project's
+// evaluator (itself tested against exact rationals in test_core_curve_eval).
+std::vector<CurveEvaluator> input_curves(const JsonValue& document) {
+  std::vector<const JsonValue*> curves{document.find("outer")};
+  for (const auto& h : document.find("holes")->items) curves.push_back(&h);
+  std::vector<CurveEvaluator> out;
+  for (const JsonValue* c : curves) {
+    const RationalCurve exact = parse_curve_fields(*c, "test");
+    BSplineCurve<double> d;
+    d.degree = exact.degree;
+    for (const auto& p : exact.control_points) d.control_points.push_back({to_double(p[0]), to_double(p[1])});
+    for (const auto& t : exact.knots) d.knots.push_back(to_double(t));
+    out.emplace_back(d);
+  }
+  return out;
+}
+
+struct Traced {
+  std::string name;
+  LoadedRegion region;
+  MedialResult result;  // exact points with the edges add_medial_edges gave them
+  GraphReport graph;
+  TourTopology walk;    // the boundary walk, computed here from the exact points alone
+  std::vector<CurveEvaluator> curves;
+};
+
+Traced trace(const std::string& name, const JsonValue& document) {
+  Traced t{name, load_region(document, name), {}, {}, {}, input_curves(document)};
+  t.result = solve_exact(t.region);
+  std::vector<Rational> periods;
+  for (const auto& c : t.region.curves) periods.push_back(c.exact.period());
+  t.walk = region_tour_topology(t.result, periods);
+  t.graph = add_medial_edges(t.region, t.result);
+  return t;
+}
+
+std::size_t index_of(const MedialResult& r, const std::string& id) {
+  for (std::size_t i = 0; i < r.points.size(); ++i)
+    if (r.points[i].id == id) return i;
+  FAIL("no point " << id);
+  return 0;
+}
+
+// Connected, with #edges - #points + 1 independent cycles (loops and parallel edges count).
+std::size_t independent_cycles(const MedialResult& r, bool& connected) {
+  std::vector<std::size_t> parent(r.points.size());
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  auto root = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  std::size_t components = r.points.size();
+  for (const auto& e : r.edges) {
+    const std::size_t a = root(index_of(r, e.from)), b = root(index_of(r, e.to));
+    if (a != b) parent[a] = b, --components;
+  }
+  connected = components == 1;
+  return r.edges.size() + 1 - r.points.size();
+}
+
+// The walk's edges are exactly the result's, as pairs of points (a multiset).
+bool edges_are_the_walks(const Traced& t) {
+  std::multiset<std::pair<std::string, std::string>> walk, edges;
+  auto pair = [](const std::string& a, const std::string& b) { return a < b ? std::make_pair(a, b) : std::make_pair(b, a); };
+  for (const auto& w : t.walk.edges) walk.insert(pair(t.result.points[w.from].id, t.result.points[w.to].id));
+  for (const auto& e : t.result.edges) edges.insert(pair(e.from, e.to));
+  return walk == edges;
+}
+
+struct SampleErrors {
+  double foot = 0;    // worst | |centre - C(u)| - r | over both feet of every sample
+  double inside = 0;  // worst r - (distance from the centre to the densely sampled boundary), when positive
+  std::size_t samples = 0;
+};
+
+// Every sample of every edge on the medial axis of the region, measured on the input curves. The end samples are
+// the transition points themselves (their centre and radius; u1, u2 those of the nearest traced disk; leaving an
+// end point, the stepped-off disk's radius), so they are compared with the points, the samples between them with
+// the curves.
+SampleErrors sample_errors(const Traced& t, int per_span) {
+  std::vector<Vec2> dense;
+  for (const auto& c : t.curves) {
+    const std::size_t n = c.span_count() * static_cast<std::size_t>(per_span);
+    for (std::size_t k = 0; k < n; ++k) dense.push_back(c.point(c.t0() + c.period() * static_cast<double>(k) / static_cast<double>(n)));
+  }
+  SampleErrors e;
+  for (const auto& edge : t.result.edges) {
+    REQUIRE(edge.curves[0] >= 0);
+    REQUIRE(edge.curves[1] >= 0);
+    REQUIRE(static_cast<std::size_t>(std::max(edge.curves[0], edge.curves[1])) < t.curves.size());
+    const auto& from = t.result.points[index_of(t.result, edge.from)];
+    const auto& to = t.result.points[index_of(t.result, edge.to)];
+    REQUIRE(edge.samples.size() >= 2);
+    const double rounding = 1e-12 * t.result.diagonal;  // the unit frame's map and back
+    CHECK(norm(Vec2{edge.samples.front()[0], edge.samples.front()[1]} - from.center) < rounding);
+    CHECK(norm(Vec2{edge.samples.back()[0], edge.samples.back()[1]} - to.center) < rounding);
+    // Leaving an end point, the first radius is the stepped-off bitangent disk's, a little larger.
+    if (from.type != PointType::end) CHECK(std::abs(edge.samples.front()[2] - from.radius) < rounding);
+    CHECK(std::abs(edge.samples.back()[2] - to.radius) < rounding);
+    for (std::size_t i = 1; i + 1 < edge.samples.size(); ++i) {
+      const auto& s = edge.samples[i];
+      const Vec2 c{s[0], s[1]};
+      for (int k = 0; k < 2; ++k) {
+        const Vec2 foot = t.curves[static_cast<std::size_t>(edge.curves[static_cast<std::size_t>(k)])].point(s[static_cast<std::size_t>(3 + k)]);
+        e.foot = std::max(e.foot, std::abs(norm(foot - c) - s[2]));
+      }
+      double nearest = 1e300;
+      for (const Vec2& q : dense) nearest = std::min(nearest, norm(q - c));
+      e.inside = std::max(e.inside, s[2] - nearest);
+      ++e.samples;
+    }
+  }
+  return e;
+}
+
+// What every traced region must show; returns whether tracing confirmed the walk.
+bool check_traced(const Traced& t) {
+  INFO(t.name);
+  for (const auto& n : t.graph.notes) INFO("note: " << n);
+  const double diagonal = t.result.diagonal;
+  const std::size_t holes = t.region.hole_count();
+  REQUIRE(!t.result.edges.empty());
+  // Tracing confirms the walk whenever the walk has a graph: the same edges, each with its traced samples.
+  if (t.walk.valid) {
+    CHECK(t.graph.complete);
+    CHECK(t.graph.topology_source == "boundary walk");
+    CHECK(edges_are_the_walks(t));
+    for (const auto& e : t.result.edges) CHECK(e.samples.size() >= 3);
+  }
+  bool connected = false;
+  if (t.graph.complete) {
+    CHECK(independent_cycles(t.result, connected) == holes);
+    CHECK(connected);
+  }
+  const SampleErrors e = sample_errors(t, 50);
+  MESSAGE(t.name << ": " << t.result.points.size() << " points, " << t.result.edges.size() << " edges, " << holes
+                 << " holes, walk " << std::string(t.walk.valid ? "valid" : "invalid (" + t.walk.reason + ")") << ", "
+                 << std::string(t.graph.complete ? "confirmed" : "not confirmed") << "; " << e.samples
+                 << " samples: worst foot distance error " << e.foot / diagonal << " x diagonal, worst boundary point inside "
+                 << std::max(0.0, e.inside) / diagonal << " x diagonal");
+  CHECK(e.foot < 1e-7 * diagonal);
+  CHECK(e.inside < 1e-7 * diagonal);
+  return t.walk.valid && t.graph.complete;
+}
+
+std::vector<fs::path> region_fixtures() {
+  std::vector<fs::path> out;
+  for (const auto& entry : fs::directory_iterator(fs::path(GSM_FIXTURES) / "regions"))
+    if (entry.path().string().ends_with(".region.json")) out.push_back(entry.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+Traced trace_fixture(const std::string& stem) {
+  const fs::path path = fs::path(GSM_FIXTURES) / "regions" / (stem + ".region.json");
+  return trace(stem, parse_json_file(path.string()));
+}
+
+}  // namespace
+
+TEST_CASE("region tracing: every fixture's walk edges confirmed where the walk has a graph, every sample on the medial axis") {
+  const auto files = region_fixtures();
+  REQUIRE(files.size() >= 9);
+  int valid = 0, confirmed = 0;
+  for (const auto& f : files) {
+    const std::string stem = f.filename().string().substr(0, f.filename().string().size() - std::string(".region.json").size());
+    const Traced t = trace(stem, parse_json_file(f.string()));
+    valid += t.walk.valid;
+    confirmed += check_traced(t);
+    // The walk fails only where the exact path left points degenerate (so no walk is claimed there).
+    if (!t.walk.valid)
+      CHECK(std::any_of(t.result.points.begin(), t.result.points.end(),
+                        [](const TransitionPoint& p) { return p.status == Status::degenerate; }));
+  }
+  MESSAGE(confirmed << " of " << files.size() << " fixtures confirmed by tracing; " << valid << " have a walk");
+  CHECK(confirmed == valid);
+  CHECK(valid >= 7);
+}
+
+TEST_CASE("region tracing: a region's result JSON round-trips, edges naming their curves, single-curve JSON without them") {
+  const Traced t = trace_fixture("ellipse-three-holes");
+  REQUIRE(t.graph.complete);
+  const std::string text = to_json_text(t.result);
+  const MedialResult back = medial_result_from_json_text(text, "round trip");
+  CHECK(to_json_text(back) == text);
+  REQUIRE(back.edges.size() == t.result.edges.size());
+  std::set<int> curves;
+  for (std::size_t k = 0; k < back.edges.size(); ++k) {
+    CHECK(back.edges[k].curves == t.result.edges[k].curves);
+    curves.insert(back.edges[k].curves[0]);
+    curves.insert(back.edges[k].curves[1]);
+  }
+  CHECK(curves.size() == 4);  // every curve is swept by some edge
+  // A curve index outside the region is refused, naming the field.
+  nlohmann::json bad = nlohmann::json::parse(text);
+  REQUIRE(bad["edges"][0]["curves"].size() == 2);
+  bad["edges"][0]["curves"][1] = 4;
+  CHECK_THROWS_WITH_AS(medial_result_from_json_text(bad.dump(), "bad"),
+                       doctest::Contains("edges[0].curves: expected [c1, c2]"), InputError);
+
+  const LoadedCurve curve = load_curve_file(std::string(GSM_FIXTURES) + "/curves/dumbbell-neck-source.curve.json");
+  MedialResult single = solve_exact(curve);
+  REQUIRE(add_medial_edges(curve, single).complete);
+  CHECK(to_json_text(single).find("\"curves\"") == std::string::npos);
+}
+
+TEST_CASE("region tracing: a region of one curve traces exactly as the single-curve tracer") {
+  for (const char* name : {"dumbbell-neck-source", "clockwise-ellipse-reversed"}) {
+    const std::string path = std::string(GSM_FIXTURES) + "/curves/" + name + ".curve.json";
+    const LoadedRegion region = load_region_file(path);
+    REQUIRE(region.hole_count() == 0);
+    const MedialResult exact = solve_exact(region.outer());
+    MedialResult by_curve = exact, by_region = exact;
+    add_medial_edges(region.outer().fast_view(), by_curve);
+    trace_medial_edges(region.fast_view(), by_region);
+    INFO(name);
+    CHECK(!by_curve.edges.empty());
+    CHECK(to_json_text(by_region) == to_json_text(by_curve));
+  }
+}
+
+TEST_CASE("region tracing: two edges between the same two points and a loop are told apart (fast-result tracing alone)") {
+  // The ring: 16 distance-critical points on one cycle, each joined to its two neighbours by two different edges.
+  Traced t = trace_fixture("ring-concentric");
+  MedialResult traced = t.result;
+  const GraphReport alone = add_medial_edges(t.region.fast_view(), traced);
+  CHECK(alone.topology_source == "tracing");
+  CHECK(alone.complete);
+  bool connected = false;
+  CHECK(independent_cycles(traced, connected) == 1);
+  CHECK(connected);
+  // Every point has degree 2, on two different edges sweeping the outer curve and the hole.
+  std::map<std::string, int> degree;
+  for (const auto& e : traced.edges) {
+    ++degree[e.from], ++degree[e.to];
+    CHECK(std::min(e.curves[0], e.curves[1]) == 0);
+    CHECK(std::max(e.curves[0], e.curves[1]) == 1);
+  }
+  for (const auto& p : traced.points) CHECK(degree[p.id] == 2);
+}
+
+long cycles(const MidStructure& m) { return static_cast<long>(m.edges.size()) - static_cast<long>(m.nodes.size()) + 1; }
+
+TEST_CASE("region mid-structure: a hole's cycle kept below its length, contracted above it") {
+  // One hole: its cycle a loop at the junction once the distance-critical points are merged away, beside the end
+  // point's leaf edge.
+  const Traced t = trace_fixture("ellipse-one-hole");
+  REQUIRE(t.graph.complete);
+  const Vec2 centroid = region_centroid(t.region.fast_view());
+  const MidStructure fine = simplify_medial_graph(t.result, 1e-3, centroid, 1.0);
+  REQUIRE(cycles(fine) == 1);
+  double loop = 0, leaf = 0;
+  for (const auto& e : fine.edges) (e.from == e.to ? loop : leaf) = e.length;
+  REQUIRE(loop > leaf);
+  REQUIRE(leaf > 0);
+  const MidStructure kept = simplify_medial_graph(t.result, 0.99 * loop, centroid, 1.0);
+  CHECK(cycles(kept) == 1);
+  CHECK(kept.nodes.size() == 1);  // the leaf edge is shorter than epsilon: gone, its end point with it
+  const MidStructure gone = simplify_medial_graph(t.result, 1.01 * loop, centroid, 1.0);
+  REQUIRE(gone.nodes.size() == 1);
+  CHECK(gone.edges.empty());
+  CHECK(gone.nodes[0].type == "centroid");
+}
+
+TEST_CASE("region mid-structure: two holes' cycles kept at small epsilon, the centroid of the region less its holes") {
+  const Traced t = trace_fixture("ellipse-two-holes");
+  REQUIRE(t.graph.complete);
+  const Vec2 centroid = region_centroid(t.region.fast_view());
+  const MidStructure fine = simplify_medial_graph(t.result, 1e-3, centroid, 1.0);
+  CHECK(cycles(fine) == 2);
+  double total = 0;
+  for (const auto& e : fine.edges) total += e.length;
+  const MidStructure none = simplify_medial_graph(t.result, 2 * total, centroid, 1.0);
+  REQUIRE(none.nodes.size() == 1);
+  CHECK(none.nodes[0].type == "centroid");
+  CHECK(none.edges.empty());
+
+  // The centroid of the outer region less the holes, by the shoelace formula on dense polygons of the input curves
+  // (holes subtracted whatever their input orientation).
+  double area = 0, mx = 0, my = 0;
+  for (std::size_t k = 0; k < t.curves.size(); ++k) {
+    const auto& c = t.curves[k];
+    const std::size_t n = c.span_count() * 400;
+    double a = 0, x = 0, y = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 p = c.point(c.t0() + c.period() * static_cast<double>(i) / static_cast<double>(n));
+      const Vec2 q = c.point(c.t0() + c.period() * static_cast<double>(i + 1) / static_cast<double>(n));
+      const double w = cross(p, q);
+      a += w, x += (p[0] + q[0]) * w, y += (p[1] + q[1]) * w;
+    }
+    const double sign = (a > 0) == (k == 0) ? 1 : -1;
+    area += sign * a / 2, mx += sign * x / 6, my += sign * y / 6;
+  }
+  CHECK(none.nodes[0].center[0] == doctest::Approx(mx / area).epsilon(1e-6));
+  CHECK(none.nodes[0].center[1] == doctest::Approx(my / area).epsilon(1e-6));
+  const Vec2 outer_only = region_centroid(t.region.outer().fast);
+  CHECK(norm(outer_only - centroid) > 1e-3);  // the holes move it
+
+  // The JSON names each foot's curve: the foot's point is that curve's point at its parameter.
+  const nlohmann::json j = nlohmann::json::parse(to_json_text(fine));
+  std::size_t feet = 0;
+  for (const auto& node : j["nodes"])
+    for (const auto& f : node["feet"]) {
+      REQUIRE(f.contains("curve"));
+      const Vec2 p = t.curves.at(f["curve"].get<std::size_t>()).point(f["u"].get<double>());
+      CHECK(std::hypot(p[0] - f["point"][0].get<double>(), p[1] - f["point"][1].get<double>()) < 1e-9 * t.result.diagonal);
+      ++feet;
+    }
+  CHECK(feet == 6);  // two junctions of three feet
+}
+
+// The 40 MPEG-7 shapes whose holes gsm fit keeps (../shared/shapes/mpeg7, listed by fitting all 400), as regions.
+namespace {
+const fs::path shared_shapes = fs::path(GSM_SHARED) / "shapes" / "mpeg7";
+
+void mpeg7_regions(const std::vector<std::string>& names) {
+  if (!fs::is_directory(shared_shapes)) {
+    MESSAGE("../shared/shapes/mpeg7 is not present: the MPEG-7 regions were not traced");
+    return;
+  }
+  int confirmed = 0;
+  for (const auto& name : names) {
+    const fs::path file = shared_shapes / (name + ".ctx");
+    const ShapeFit shape = fit_shape(file.string());
+    INFO(name);
+    REQUIRE_MESSAGE(!shape.fit.holes.empty(), name << " lost its holes in the fit");
+    const std::string origin = file.string() + " (region)";
+    const Traced t = trace(name, parse_json_text(fit::region_json_text(shape.fit), origin));
+    confirmed += check_traced(t);
+  }
+  MESSAGE(confirmed << " of " << names.size() << " regions fully confirmed by tracing");
+}
+}  // namespace
+
+TEST_CASE("region tracing: MPEG-7 birds, cups and horseshoes with holes") {
+  mpeg7_regions({"bird-9", "bird-10", "bird-11", "bird-12", "bird-14", "cup-7", "cup-8", "horseshoe-5", "horseshoe-11",
+                 "horseshoe-12", "horseshoe-18", "horseshoe-19"});
+}
+TEST_CASE("region tracing: MPEG-7 butterflies with holes") {
+  mpeg7_regions({"butterfly-1", "butterfly-2", "butterfly-3", "butterfly-4", "butterfly-7", "butterfly-8", "butterfly-9",
+                 "butterfly-10", "butterfly-11", "butterfly-16", "butterfly-17", "butterfly-20"});
+}
+TEST_CASE("region tracing: MPEG-7 deer with holes") {
+  mpeg7_regions({"deer-1", "deer-2", "deer-3", "deer-4", "deer-5", "deer-6", "deer-7", "deer-8", "deer-9", "deer-10",
+                 "deer-11", "deer-12", "deer-13", "deer-16", "deer-17", "deer-20"});
+}
