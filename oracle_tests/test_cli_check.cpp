@@ -483,3 +483,157 @@ TEST_CASE("a candidate inside an approximate degenerate point's box is unverifie
   CHECK(c.exit_code == 0);
   CHECK(c.err.find("unverified candidate J99") != std::string::npos);
 }
+
+namespace {
+
+const std::string two_holes = fixture("regions/ellipse-two-holes.region.json");
+
+// A region's exact result with its edges, as gsm medial --edges writes it.
+json region_exact(const fs::path& dir, const std::string& region) {
+  const fs::path out = dir / ("exact-" + fs::path(region).stem().string() + ".json");
+  const auto r = run_cli("medial --edges " + region + " -o " + out.string());
+  REQUIRE(r.exit_code == 0);
+  return json::parse(slurp(out));
+}
+
+// The first certified point with a foot on curve `curve`, and that foot's index.
+std::pair<std::size_t, std::size_t> point_with_foot_on(const json& doc, int curve) {
+  for (std::size_t i = 0; i < doc["points"].size(); ++i)
+    for (std::size_t k = 0; k < doc["points"][i]["feet"].size(); ++k)
+      if (doc["points"][i]["feet"][k]["curve"] == curve && doc["points"][i]["status"] == "certified") return {i, k};
+  FAIL("no point with a foot on curve " << curve);
+  return {0, 0};
+}
+
+int count_edges(const Checked& c, const std::string& verdict) {
+  int n = 0;
+  for (const auto& e : c.report["edges"]) n += e["verdict"] == verdict;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("regions: the exact result with its edges agrees with itself, feet matched per curve") {
+  const fs::path dir = scratch("region-self");
+  const json exact = region_exact(dir, two_holes);
+  REQUIRE(exact["holes_reversed"].size() == 2);
+  const auto same = check(dir, two_holes, exact);
+  INFO(same.err);
+  CHECK(same.exit_code == 0);
+  CHECK(same.err.rfind("agree: ", 0) == 0);
+  REQUIRE(same.report["points"].size() == exact["points"].size());
+  for (const auto& p : same.report["points"]) {
+    CHECK(p["verdict"] == "matched");
+    for (const auto& f : p["exact"]["feet"]) CHECK(f.contains("curve"));
+  }
+  REQUIRE(same.report["edges"].size() == exact["edges"].size());
+  for (const auto& e : same.report["edges"]) CHECK(e["verdict"] == "matched");
+  // One parameter tolerance per hole, each 1e-9 x that hole's period (the fixture's holes: 8 uniform spans).
+  REQUIRE(same.report["hole_parameter_tolerances"].size() == 2);
+  for (const auto& t : same.report["hole_parameter_tolerances"]) CHECK(t.get<double>() == doctest::Approx(8e-9));
+}
+
+TEST_CASE("regions: mutants are caught: a hole foot moved, a foot's curve changed, a point or an edge dropped or rewired") {
+  const fs::path dir = scratch("region-mutants");
+  const json exact = region_exact(dir, two_holes);
+
+  // A hole's foot moved along its hole by 1e-6 of a span: far beyond T in that hole's parameter.
+  {
+    json moved = exact;
+    const auto [i, k] = point_with_foot_on(moved, 2);
+    auto& foot = moved["points"][i]["feet"][k];
+    foot["u"] = foot["u"].get<double>() + 1e-6;
+    const auto c = check(dir, two_holes, moved);
+    expect(c, moved["points"][i]["id"], "feet_error", 1);
+    CHECK(entry_for(c, moved["points"][i]["id"])["foot_parameter_error"].get<double>() == doctest::Approx(1e-6).epsilon(1e-3));
+  }
+  // The same foot said to lie on the other hole, parameter and point unchanged.
+  {
+    json relabelled = exact;
+    const auto [i, k] = point_with_foot_on(relabelled, 2);
+    relabelled["points"][i]["feet"][k]["curve"] = 1;
+    const auto c = check(dir, two_holes, relabelled);
+    expect(c, relabelled["points"][i]["id"], "feet_error", 1);
+    CHECK(entry_for(c, relabelled["points"][i]["id"])["detail"].get<std::string>().find("on curve 1 vs exact") !=
+          std::string::npos);
+  }
+  // A point dropped, with its edges: the point and its edges missing.
+  {
+    json dropped = exact;
+    const auto [i, k] = point_with_foot_on(dropped, 1);
+    const std::string id = dropped["points"][i]["id"];
+    dropped["points"].erase(dropped["points"].begin() + static_cast<long>(i));
+    json kept = json::array();
+    int gone = 0;
+    for (const auto& e : dropped["edges"])
+      if (e["from"] != id && e["to"] != id) kept.push_back(e);
+      else ++gone;
+    dropped["edges"] = kept;
+    REQUIRE(gone >= 2);
+    const auto c = check(dir, two_holes, dropped);
+    expect(c, id, "missing", 1);
+    CHECK(count_edges(c, "missing") == gone);
+  }
+  // An edge dropped; another rewired to a point it does not reach; another said to sweep the wrong curves.
+  {
+    json lost = exact;
+    lost["edges"].erase(lost["edges"].begin());
+    const auto c = check(dir, two_holes, lost);
+    CHECK(c.exit_code == 1);
+    CHECK(count_edges(c, "missing") == 1);
+    CHECK(c.err.find("missing edge exact ") != std::string::npos);
+  }
+  {
+    json rewired = exact;
+    auto& e = rewired["edges"][0];
+    for (const auto& p : rewired["points"])
+      if (p["id"] != e["from"] && p["id"] != e["to"]) {
+        e["to"] = p["id"];
+        break;
+      }
+    const auto c = check(dir, two_holes, rewired);
+    CHECK(c.exit_code == 1);
+    CHECK(count_edges(c, "missing") == 1);
+    CHECK(count_edges(c, "extra") == 1);
+    CHECK_FALSE(c.report["degree_differences"].empty());
+  }
+  {
+    json swept = exact;
+    auto& curves = swept["edges"][0]["curves"];
+    REQUIRE(curves.size() == 2);
+    curves[0] = curves[0] == 0 ? 1 : 0;
+    curves[1] = curves[0];
+    const auto c = check(dir, two_holes, swept);
+    CHECK(c.exit_code == 1);
+    REQUIRE(count_edges(c, "geometry_error") == 1);
+    CHECK(c.err.find("feet on curves ") != std::string::npos);
+  }
+}
+
+TEST_CASE("regions: a candidate for another region is refused or disagrees") {
+  const fs::path dir = scratch("region-wrong");
+  const json exact = region_exact(dir, two_holes);
+  // Another region's hole count: refused, naming the field and both counts.
+  const auto refused = check(dir, fixture("regions/ellipse-one-hole.region.json"), exact);
+  CHECK(refused.exit_code == 2);
+  CHECK(refused.err.rfind("error: ", 0) == 0);
+  CHECK(std::count(refused.err.begin(), refused.err.end(), '\n') == 1);
+  CHECK(refused.err.find("holes_reversed: a result for 2 hole(s), but ") != std::string::npos);
+  CHECK(refused.report.is_null());
+  // A single curve's result for a region, and a region's for a single curve: refused the same way.
+  const auto single = run_cli("medial " + dumbbell + " -o " + (dir / "single.json").string());
+  REQUIRE(single.exit_code == 0);
+  const auto curve_for_region = check(dir, two_holes, json::parse(slurp(dir / "single.json")));
+  CHECK(curve_for_region.exit_code == 2);
+  CHECK(curve_for_region.err.find("a result for 0 hole(s), but ") != std::string::npos);
+  CHECK(check(dir, dumbbell, exact).exit_code == 2);
+  // A region of one hole against another of one hole: every point missing or extra, exit 1.
+  const json one = region_exact(dir, fixture("regions/ellipse-one-hole.region.json"));
+  const auto wrong = check(dir, fixture("regions/ring-concentric.region.json"), one);
+  INFO(wrong.err);
+  CHECK(wrong.exit_code == 1);
+  CHECK(wrong.err.rfind("disagree: ", 0) == 0);
+  int matched = 0;
+  for (const auto& p : wrong.report["points"]) matched += p["verdict"] == "matched";
+  CHECK(matched == 0);
+}

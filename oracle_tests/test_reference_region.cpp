@@ -163,9 +163,12 @@ TEST_CASE("region CLI: gsm medial, render, golden and explain take regions, chec
   const MedialResult expected =
       medial_result_from_json_text(gsm::testing::slurp(dir / "golden" / "ellipse-two-holes.expected.json"), "golden");
   CHECK(expected.points.size() == result.points.size());
+  // gsm check holds the golden result (with its edges) to the exact path on the region: it agrees.
+  const auto checked = run_cli("check --curve " + region + " " + (dir / "golden" / "ellipse-two-holes.expected.json").string());
+  INFO("gsm check: " << checked.err);
+  CHECK(checked.exit_code == 0);
+  CHECK(checked.err.rfind("agree: ", 0) == 0);
   const std::pair<std::string, const char*> refused[] = {
-      {"check --curve " + region + " " + (dir / "golden" / "ellipse-two-holes.expected.json").string(),
-       "a region with holes: not supported by the fast path yet"},
       {"midstructure " + region + " --epsilon 0.1", "a region with holes: not supported by the fast path yet"},
       {"medial --mode fast " + region, "a region with holes: not supported by the fast path yet"},
   };
