@@ -15,6 +15,7 @@
 #include <numeric>
 #include <set>
 
+#include "reference/checker/checker.hpp"
 #include "reference/core/curve_eval.hpp"
 #include "reference/core/input_error.hpp"
 #include "reference/core/medial_result.hpp"
@@ -271,6 +272,59 @@ TEST_CASE("region tracing: two edges between the same two points and a loop are 
     CHECK(std::max(e.curves[0], e.curves[1]) == 1);
   }
   for (const auto& p : traced.points) CHECK(degree[p.id] == 2);
+}
+
+TEST_CASE("region tracing: an eccentric annulus's two points joined by two edges, each its own, and the checker tells them apart") {
+  // O(4, 0, 0) with the hole O(1.5, 1, 0.5) (fixtures/regions/README.md): the narrowest and the widest gap, a source
+  // and a sink, joined by a medial curve on either side of the hole.
+  const std::string text =
+      R"({"schema": "gsm.region/1", "outer": {"degree": 3, "control_points": [[4, 0], [2.8, 2.8], [0, 4], [-2.8, 2.8],)"
+      R"( [-4, 0], [-2.8, -2.8], [0, -4], [2.8, -2.8]]}, "holes": [{"degree": 3, "control_points": [[2.05, -0.55],)"
+      R"( [1, -1], [-0.05, -0.55], [-0.5, 0.5], [-0.05, 1.55], [1, 2], [2.05, 1.55], [2.5, 0.5]]}]})";
+  const JsonValue document = parse_json_text(text, "eccentric annulus");
+  Traced t{"eccentric annulus", load_region(document, "eccentric annulus"), {}, {}, {}, input_curves(document)};
+  t.result = solve_exact(t.region);
+  REQUIRE(t.result.points.size() == 2);
+  t.graph = add_medial_edges(t.region.fast_view(), t.result);  // tracing alone, as for a fast result
+  t.walk.reason = "not used: the edges are traced alone";
+  CHECK(t.graph.complete);
+  REQUIRE(t.result.edges.size() == 2);
+  for (const auto& e : t.result.edges) CHECK(std::set<std::string>{e.from, e.to} == std::set<std::string>{"D0", "D1"});
+  check_traced(t);
+  // The two medial curves run on opposite sides of the hole: their middle samples lie on either side of the line
+  // through the two points.
+  const Vec2 a = t.result.points[0].center, b = t.result.points[1].center;
+  auto side = [&](const MedialEdge& e) {
+    const auto& m = e.samples[e.samples.size() / 2];
+    return cross(b - a, Vec2{m[0], m[1]} - a);
+  };
+  CHECK(side(t.result.edges[0]) * side(t.result.edges[1]) < 0);
+
+  // The checker on a topology of two edges between the same points: each exact edge compared with its own samples.
+  TourTopology two;
+  two.valid = true;
+  for (const auto& e : t.result.edges) {
+    TourEdge w;
+    w.from = index_of(t.result, e.from);
+    w.to = index_of(t.result, e.to);
+    two.edges.push_back(w);
+  }
+  CheckOptions options;
+  options.period = to_double(t.region.outer().exact.period());
+  options.hole_periods = {to_double(t.region.curves[1].exact.period())};
+  const CheckReport same = check_candidate(t.result, two, t.result, options);
+  CHECK(same.agree);
+  REQUIRE(same.edges.size() == 2);
+  for (const auto& v : same.edges) CHECK(v.kind == EdgeVerdict::Kind::matched);
+  MedialResult swapped = t.result;
+  std::swap(swapped.edges[0], swapped.edges[1]);
+  CHECK(check_candidate(t.result, two, swapped, options).agree);
+  MedialResult doubled = t.result;
+  doubled.edges[1] = doubled.edges[0];  // one side of the hole twice, the other not at all
+  const CheckReport wrong = check_candidate(t.result, two, doubled, options);
+  CHECK_FALSE(wrong.agree);
+  CHECK(std::count_if(wrong.edges.begin(), wrong.edges.end(),
+                      [](const EdgeVerdict& v) { return v.kind == EdgeVerdict::Kind::geometry_error; }) == 1);
 }
 
 long cycles(const MidStructure& m) { return static_cast<long>(m.edges.size()) - static_cast<long>(m.nodes.size()) + 1; }

@@ -399,19 +399,28 @@ CheckReport check_candidate(const MedialResult& all_exact, const TourTopology& t
       const int e = candidate_to_exact[it->second];
       return e >= 0 ? exact.points[e].id : "unmatched candidate " + candidate_id;
     };
-    std::map<std::pair<std::string, std::string>, const MedialEdge*> exact_samples;
-    for (const auto& e : exact.edges) exact_samples[edge_key(e.from, e.to)] = &e;
+    // The exact edges add_medial_edges gives are the walk's, in its order: a region's two points joined by two
+    // edges (around a hole) have each its own samples. Edges from elsewhere are found by their points.
+    std::map<std::pair<std::string, std::string>, const MedialEdge*> by_points;
+    for (const auto& e : exact.edges) by_points[edge_key(e.from, e.to)] = &e;
+    const bool in_walk_order =
+        exact.edges.size() == topology.edges.size() &&
+        std::equal(exact.edges.begin(), exact.edges.end(), topology.edges.begin(), [&](const MedialEdge& e, const TourEdge& t) {
+          return edge_key(e.from, e.to) == edge_key(exact.points[t.from].id, exact.points[t.to].id);
+        });
     // Each exact edge takes a candidate edge between the same (matched) points, the closest one when several are.
     std::vector<char> used(candidate.edges.size(), false);
     std::map<std::string, int> want_degree, have_degree;
     std::size_t unsampled = 0;
-    for (const auto& te : topology.edges) {
+    for (std::size_t t = 0; t < topology.edges.size(); ++t) {
+      const TourEdge& te = topology.edges[t];
       const std::string& from = exact.points[te.from].id;
       const std::string& to = exact.points[te.to].id;
       ++want_degree[from];
       ++want_degree[to];
       const auto key = edge_key(from, to);
-      const auto sampled = exact_samples.find(key);
+      const auto found = by_points.find(key);
+      const MedialEdge* sampled = in_walk_order ? &exact.edges[t] : found == by_points.end() ? nullptr : found->second;
       EdgeVerdict v;
       v.exact = key;
       int best = -1;
@@ -420,8 +429,7 @@ CheckReport check_candidate(const MedialResult& all_exact, const TourTopology& t
         const auto& k = candidate.edges[c];
         if (used[c] || edge_key(exact_name(k.from), exact_name(k.to)) != key) continue;
         EdgeDistance d;
-        if (sampled != exact_samples.end() && sampled->second->samples.size() >= 2 && k.samples.size() >= 2)
-          d = edge_distance(sampled->second->samples, k.samples);
+        if (sampled && sampled->samples.size() >= 2 && k.samples.size() >= 2) d = edge_distance(sampled->samples, k.samples);
         if (best < 0 || (d.compared && d.excess < best_distance.excess)) {
           best = static_cast<int>(c);
           best_distance = d;
@@ -446,7 +454,7 @@ CheckReport check_candidate(const MedialResult& all_exact, const TourTopology& t
           }
           // A region's edge sweeps one arc on each of two curves: the candidate's feet must run on the same two.
           const auto& ke = candidate.edges[best].curves;
-          const auto& ee = sampled->second->curves;
+          const auto& ee = sampled->curves;
           if (!options.hole_periods.empty() && std::minmax(ke[0], ke[1]) != std::minmax(ee[0], ee[1])) {
             v.kind = EdgeVerdict::Kind::geometry_error;
             v.detail += (v.detail.empty() ? "" : "; ") + std::string("feet on curves ") + std::to_string(ke[0]) +

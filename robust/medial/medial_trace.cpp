@@ -250,14 +250,13 @@ class Tracer {
     // feet). On one curve that is their cyclic parameter order; in a region the order of their directions from the
     // centre, since every curve runs counter-clockwise around an inscribed disk where it touches it.
     std::vector<std::size_t> order(us.size());
-    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-    std::vector<double> angle(us.size());
+    std::vector<double> key(us.size());
     for (std::size_t k = 0; k < us.size(); ++k) {
-      const Vec2 to = evals_[us[k].curve].jet(us[k].u).p - center;
-      angle[k] = std::atan2(to[1], to[0]);
+      const Vec2 to = region_ ? evals_[us[k].curve].jet(us[k].u).p - center : Vec2{0, 0};
+      order[k] = k;
+      key[k] = region_ ? std::atan2(to[1], to[0]) : us[k].u;
     }
-    std::sort(order.begin(), order.end(),
-              [&](std::size_t a, std::size_t b) { return region_ ? angle[a] < angle[b] : us[a].u < us[b].u; });
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
     const std::size_t m = order.size();
     for (std::size_t k = 0; k < (m == 2 ? 1 : m); ++k) {
       const OrientedFoot& f1 = us[order[k]];
