@@ -15,6 +15,7 @@
 #include <numeric>
 #include <set>
 
+#include "oracle_tests/cli_run.hpp"
 #include "reference/checker/checker.hpp"
 #include "reference/core/curve_eval.hpp"
 #include "reference/core/input_error.hpp"
@@ -431,4 +432,30 @@ TEST_CASE("region tracing: MPEG-7 butterflies with holes") {
 TEST_CASE("region tracing: MPEG-7 deer with holes") {
   mpeg7_regions({"deer-1", "deer-2", "deer-3", "deer-4", "deer-5", "deer-6", "deer-7", "deer-8", "deer-9", "deer-10",
                  "deer-11", "deer-12", "deer-13", "deer-16", "deer-17", "deer-20"});
+}
+
+TEST_CASE("region CLI: gsm medial --edges and gsm midstructure --mode exact on a region, --mode fast refused") {
+  const std::string region = std::string(GSM_FIXTURES) + "/regions/ellipse-two-holes.region.json";
+  const fs::path dir = gsm::testing::fresh_scratch("trace-region", "cli");
+  const auto medial = gsm::testing::run_cli("medial --edges " + region + " -o " + (dir / "medial.json").string());
+  REQUIRE(medial.exit_code == 0);
+  const nlohmann::json m = nlohmann::json::parse(gsm::testing::slurp(dir / "medial.json"));
+  CHECK_FALSE(m.contains("notes"));  // every walk edge confirmed: nothing to report
+  REQUIRE(m["edges"].size() == m["points"].size() + 1);  // 7 points, 2 holes
+  for (const auto& e : m["edges"]) {
+    CHECK(e["curves"].size() == 2);
+    CHECK(e["samples"].size() >= 3);
+  }
+  const auto mid = gsm::testing::run_cli("midstructure " + region + " --epsilon 0.001 --mode exact -o " +
+                                         (dir / "mid.json").string());
+  INFO(mid.err);
+  REQUIRE(mid.exit_code == 0);
+  const nlohmann::json s = nlohmann::json::parse(gsm::testing::slurp(dir / "mid.json"));
+  CHECK(s["edges"].size() + 1 == s["nodes"].size() + 2);
+  for (const auto& n : s["nodes"])
+    for (const auto& f : n["feet"]) CHECK(f.contains("curve"));
+  const auto fast = gsm::testing::run_cli("midstructure " + region + " --epsilon 0.001 --mode fast");
+  CHECK(fast.exit_code == 2);
+  CHECK(fast.err.rfind("error: " + region + ": a region with holes: not supported by the fast path yet", 0) == 0);
+  CHECK(std::count(fast.err.begin(), fast.err.end(), '\n') == 1);
 }
