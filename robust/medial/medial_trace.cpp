@@ -28,7 +28,7 @@ struct OrientedFoot {
 
 // A medial curve's end at a transition point: the point and the foot from which the curve's forward-moving foot
 // leaves it (the arc after that foot, in the oriented direction, is the one the medial curve sweeps). Tells apart
-// a region's medial curves between the same two points, and a loop's two ends.
+// a region's medial curves between the same two points (a cycle of two points around a hole).
 using Half = std::pair<std::size_t, std::size_t>;
 
 struct Local {
@@ -40,8 +40,7 @@ struct Local {
 
 class Tracer {
  public:
-  // `oriented`: the curves, each with the region on its left; a single curve's medial axis is a tree, a region's
-  // (more than one curve) has loops around its holes, so only there may a branch return to its own point.
+  // `oriented`: the curves, each with the region on its left (more than one: a region with holes).
   Tracer(const std::vector<const BSplineCurve<double>*>& oriented, const MedialResult& points,
          std::vector<std::vector<OrientedFoot>> feet, double diagonal, const TraceOptions& options)
       : points_(points), diagonal_(diagonal), options_(options), feet_(std::move(feet)), region_(oriented.size() > 1) {
@@ -166,14 +165,15 @@ class Tracer {
 
   // The transition point a branch in state x, moving along t, is heading into: its feet on the two current feet's
   // curves near them (foot_tolerance[0] for u1, [1] for u2). Returns its index, or -1.
-  // The start itself counts only once the branch has left it (`may_return`): on a single curve never, the medial
-  // axis is a tree; in a region a loop around a hole may return to where it began.
-  int arrival(const X& x, const Local& l, const On& on, std::size_t start, bool may_return, double step,
+  // The start itself never counts: on a single curve the medial axis is a tree, and in a region no cycle is a
+  // single curve from a point back to itself (the radius along it, back where it began, has an extremum between: a
+  // distance-critical point), so no curve returns to where it began.
+  int arrival(const X& x, const Local& l, const On& on, std::size_t start, double step,
               const std::array<double, 2>& foot_tolerance) const {
     int best = -1;
     double best_distance2 = 9 * step * step;
     for (std::size_t i = 0; i < points_.points.size(); ++i) {
-      if (i == start && !may_return) continue;
+      if (i == start) continue;
       const Vec2 to = l.center - Vec2{points_.points[i].center[0], points_.points[i].center[1]};
       const double d2 = dot(to, to);
       if (d2 >= best_distance2) continue;
@@ -304,10 +304,6 @@ class Tracer {
     auto push = [&](const X& x, const Vec2& c) { out.samples.push_back({c[0], c[1], x[2], x[0], x[1]}); };
     push(b.x, c0);
     const double min_span = std::min(min_span_[on.a], min_span_[on.b]);
-    // A region's loop may come back to its start (never an end point: it has one branch), once it has gone
-    // farther from it than its radius: a loop around a hole passes the hole's far side, farther away than that.
-    const bool may_loop = region_ && feet_[start].size() > 1;
-    bool left = false;
     double h = options_.step * diagonal_;
     X x = b.x, t = b.t;
     int candidate = -1;
@@ -319,7 +315,7 @@ class Tracer {
       // Never step past a transition point: short edges between close junctions must be resolved.
       double nearest2 = 1e300;
       for (std::size_t i = 0; i < points_.points.size(); ++i)
-        if (i != start || left) {
+        if (i != start) {
           const Vec2 to = l0.center - Vec2{points_.points[i].center[0], points_.points[i].center[1]};
           nearest2 = std::min(nearest2, dot(to, to));
         }
@@ -333,7 +329,7 @@ class Tracer {
         h /= 2;
         if (h < options_.min_step * diagonal_) {
           // Near an end point the bitangent locus folds: arriving feet close together end the branch there.
-          const int end = arrival(x, l0, on, start, left, 100 * options_.step * diagonal_,
+          const int end = arrival(x, l0, on, start, 100 * options_.step * diagonal_,
                                   {0.01 * period(on.a), 0.01 * period(on.b)});
           if (end >= 0 && points_.points[end].type == PointType::end) return finish(out, end, u1_forward);
           out.problem = "the corrector failed";
@@ -348,13 +344,12 @@ class Tracer {
       t = tn;
       const Local l = local(x, on);
       push(x, l.center);
-      left = left || (may_loop && norm(l.center - c0) > p0.radius);
       h = std::min(h * 1.5, options_.step * diagonal_);
       // Arrival: the distance to a matching point reaches its minimum.
       const double moved = std::max(norm(l.center - l0.center), 1e-9 * diagonal_);
       const double foot_moved = std::abs(x[0] - previous[0]) + std::abs(x[1] - previous[1]);
       const double foot_step = std::min(4 * foot_moved, 0.05 * min_span);
-      const int at = arrival(x, l, on, start, left, moved,
+      const int at = arrival(x, l, on, start, moved,
                              {foot_step + 1e-9 * period(on.a), foot_step + 1e-9 * period(on.b)});
       if (at >= 0) {
         const double d = norm(l.center - Vec2{points_.points[at].center[0], points_.points[at].center[1]});

@@ -2,8 +2,8 @@
 // Medial curves traced between transition points (paper Eqs. 6-8), in double precision: along the bitangent
 // locus F(u1, u2, r) = C_a(u1) + r N_a(u1) - C_b(u2) - r N_b(u2) = 0 (feet on curves a and b, the same curve or two
 // of a region's) by a pseudo-arclength predictor-corrector, from every branch of every transition point until it
-// arrives at another one (in a region, possibly itself: a loop around a hole). The topology so found is independent of the
-// exact path's boundary-walk construction, which is what lets the checker compare the two.
+// arrives at another one. The topology so found is independent of the exact path's boundary-walk construction,
+// which is what lets the checker compare the two.
 #include <string>
 #include <vector>
 
@@ -33,7 +33,7 @@ TraceReport trace_medial_edges(const FastCurve& curve, MedialResult& result, con
 // The same for a region with holes (`result` its points in the input frame, every foot on its `curve`): traced in
 // the shared unit frame, where N points into the region on every curve (the holes run clockwise), samples mapped
 // back per curve; each edge's `curves` names the curves of u1 and u2. Branches leave a point between feet
-// consecutive around its disk, so a region's medial curves between the same two points, and loops, are told
+// consecutive around its disk, so a region's medial curves between the same two points (around a hole) are told
 // apart by the feet they leave from. With one curve this is the overload above on the outer curve's unit view.
 TraceReport trace_medial_edges(const FastRegion& region, MedialResult& result, const TraceOptions& options = {});
 
