@@ -396,6 +396,28 @@ TEST_CASE("region mid-structure: two holes' cycles kept at small epsilon, the ce
       ++feet;
     }
   CHECK(feet == 6);  // two junctions of three feet
+  // Each edge names its samples' curves (three medial edges joined at merged distance-critical points): every
+  // sample's feet at distance r from its centre on the curves named. The joins and ends are transition points whose
+  // u1, u2 are the nearest traced disk's, hence the looser bound there.
+  double worst = 0, worst_inner = 0;
+  for (const auto& e : j["edges"]) {
+    REQUIRE(e["curves"].size() == e["samples"].size());
+    for (std::size_t i = 0; i < e["samples"].size(); ++i) {
+      const auto& s = e["samples"][i];
+      const Vec2 c{s[0].get<double>(), s[1].get<double>()};
+      bool at_point = false;
+      for (const auto& p : t.result.points) at_point = at_point || norm(p.center - c) < 1e-12 * t.result.diagonal;
+      for (int k = 0; k < 2; ++k) {
+        const Vec2 foot = t.curves.at(e["curves"][i][k].get<std::size_t>()).point(s[3 + k].get<double>());
+        const double error = std::abs(norm(foot - c) - s[2].get<double>());
+        (at_point ? worst : worst_inner) = std::max(at_point ? worst : worst_inner, error);
+      }
+    }
+  }
+  MESSAGE("mid-structure samples: worst foot distance error " << worst_inner / t.result.diagonal << " x diagonal, "
+                                                              << worst / t.result.diagonal << " at transition points");
+  CHECK(worst_inner < 1e-9 * t.result.diagonal);
+  CHECK(worst < 1e-6 * t.result.diagonal);
 }
 
 // The 40 MPEG-7 shapes whose holes gsm fit keeps (../shared/shapes/mpeg7, listed by fitting all 400), as regions.

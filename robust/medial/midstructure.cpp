@@ -14,6 +14,7 @@ namespace gsm {
 namespace {
 
 using Samples = std::vector<std::array<double, 5>>;
+using SampleCurves = std::vector<std::array<int, 2>>;
 
 double polyline_length(const Samples& s) {
   double l = 0;
@@ -34,11 +35,12 @@ struct Graph {
       if (alive_edge[e] && (ends[e].first == node || ends[e].second == node)) out.push_back(e);
     return out;
   }
-  // Samples of edge e oriented to start at `node`.
-  Samples oriented(std::size_t e, std::size_t node) const {
+  // Samples of edge e (and their feet's curves) oriented to start at `node`.
+  std::pair<Samples, SampleCurves> oriented(std::size_t e, std::size_t node) const {
     Samples s = edges[e].samples;
-    if (ends[e].first != node) std::reverse(s.begin(), s.end());
-    return s;
+    SampleCurves c = edges[e].curves;
+    if (ends[e].first != node) std::reverse(s.begin(), s.end()), std::reverse(c.begin(), c.end());
+    return {s, c};
   }
   std::size_t other(std::size_t e, std::size_t node) const { return ends[e].first == node ? ends[e].second : ends[e].first; }
   // Edge ends at the node: a loop (an edge from the node to itself, a cycle of one edge) counts twice.
@@ -82,10 +84,11 @@ struct Graph {
         if (f != e) dist[other(f, u)] = std::min(dist[other(f, u)], dist[u] + edges[f].length);
     }
   }
-  void add_edge(std::size_t a, std::size_t b, Samples s) {
+  void add_edge(std::size_t a, std::size_t b, Samples s, SampleCurves c) {
     MidEdge e;
     e.length = polyline_length(s);
     e.samples = std::move(s);
+    e.curves = std::move(c);
     edges.push_back(std::move(e));
     ends.push_back({a, b});
     alive_edge.push_back(true);
@@ -110,12 +113,13 @@ struct Graph {
         const auto inc = incident(n);
         if (inc.size() != 2 || other(inc[0], n) == n || other(inc[1], n) == n) continue;
         const std::size_t a = other(inc[0], n), b = other(inc[1], n);
-        Samples s = oriented(inc[0], a);
-        const Samples tail = oriented(inc[1], n);
+        auto [s, c] = oriented(inc[0], a);
+        const auto [tail, tail_curves] = oriented(inc[1], n);
         s.insert(s.end(), tail.begin() + (tail.empty() ? 0 : 1), tail.end());
+        c.insert(c.end(), tail_curves.begin() + (tail_curves.empty() ? 0 : 1), tail_curves.end());
         alive_edge[inc[0]] = alive_edge[inc[1]] = false;
         alive_node[n] = false;
-        add_edge(a, b, std::move(s));
+        add_edge(a, b, std::move(s), std::move(c));
         changed = true;
       }
     }
@@ -146,7 +150,7 @@ MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, c
   for (const auto& e : result.edges) {
     const auto a = index.find(e.from), b = index.find(e.to);
     if (a == index.end() || b == index.end()) throw InputError("medial edge " + e.from + "-" + e.to + " names an unknown point");
-    g.add_edge(a->second, b->second, e.samples);
+    g.add_edge(a->second, b->second, e.samples, SampleCurves(e.samples.size(), e.curves));
   }
   g.merge_degree_two();
 
@@ -317,7 +321,10 @@ std::string to_json_text(const MidStructure& m) {
   for (const auto& e : m.edges) {
     nlohmann::ordered_json samples = nlohmann::ordered_json::array();
     for (const auto& s : e.samples) samples.push_back(s);
-    j["edges"].push_back({{"from", e.from}, {"to", e.to}, {"length", e.length}, {"samples", samples}});
+    nlohmann::ordered_json edge = {{"from", e.from}, {"to", e.to}, {"length", e.length}};
+    if (m.region) edge["curves"] = e.curves;
+    edge["samples"] = samples;
+    j["edges"].push_back(edge);
   }
   return j.dump(1) + "\n";
 }

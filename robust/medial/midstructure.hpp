@@ -30,6 +30,9 @@ struct MidEdge {
   std::string from, to;
   double length = 0;
   std::vector<std::array<double, 5>> samples;  // [x, y, r, u1, u2] from `from` to `to`
+  // Per sample, the curves of its u1 and u2 (a region's, written as "curves"; they change where two medial edges
+  // were joined at a point merged away).
+  std::vector<std::array<int, 2>> curves;
 };
 
 // How a leaf edge is measured against ε. `erosion`: its length less the growth of the radius along it, from the leaf
