@@ -117,7 +117,8 @@ SampleErrors sample_errors(const Traced& t, int per_span) {
   std::vector<Vec2> dense;
   for (const auto& c : t.curves) {
     const std::size_t n = c.span_count() * static_cast<std::size_t>(per_span);
-    for (std::size_t k = 0; k < n; ++k) dense.push_back(c.point(c.t0() + c.period() * static_cast<double>(k) / static_cast<double>(n)));
+    for (std::size_t k = 0; k < n; ++k)
+      dense.push_back(c.point(c.t0() + c.period() * static_cast<double>(k) / static_cast<double>(n)));
   }
   SampleErrors e;
   for (const auto& edge : t.result.edges) {
@@ -137,7 +138,8 @@ SampleErrors sample_errors(const Traced& t, int per_span) {
       const auto& s = edge.samples[i];
       const Vec2 c{s[0], s[1]};
       for (int k = 0; k < 2; ++k) {
-        const Vec2 foot = t.curves[static_cast<std::size_t>(edge.curves[static_cast<std::size_t>(k)])].point(s[static_cast<std::size_t>(3 + k)]);
+        const auto curve = static_cast<std::size_t>(edge.curves[static_cast<std::size_t>(k)]);
+        const Vec2 foot = t.curves[curve].point(s[static_cast<std::size_t>(3 + k)]);
         e.foot = std::max(e.foot, std::abs(norm(foot - c) - s[2]));
       }
       double nearest = 1e300;
@@ -255,8 +257,9 @@ TEST_CASE("region tracing: a region of one curve traces exactly as the single-cu
   }
 }
 
-TEST_CASE("region tracing: two edges between the same two points and a loop are told apart (fast-result tracing alone)") {
-  // The ring: 16 distance-critical points on one cycle, each joined to its two neighbours by two different edges.
+TEST_CASE("region tracing: the ring traced alone: one cycle of 16 points, each joined to its two neighbours") {
+  // The ring: 16 distance-critical points on one cycle, each edge sweeping an arc of the outer curve and one of the
+  // hole, as a fast result's edges would come (no walk).
   Traced t = trace_fixture("ring-concentric");
   MedialResult traced = t.result;
   const GraphReport alone = add_medial_edges(t.region.fast_view(), traced);
@@ -275,8 +278,8 @@ TEST_CASE("region tracing: two edges between the same two points and a loop are 
   for (const auto& p : traced.points) CHECK(degree[p.id] == 2);
 }
 
-TEST_CASE("region tracing: an eccentric annulus's two points joined by two edges, each its own, and the checker tells them apart") {
-  // O(4, 0, 0) with the hole O(1.5, 1, 0.5) (fixtures/regions/README.md): the narrowest and the widest gap, a source
+TEST_CASE("region tracing: an eccentric annulus: two points joined by two edges, each its own, also to the checker") {
+  // O(4, 0, 0) with the hole O(1.5, 1, 0.5) (circle-offset-hole): the narrowest and the widest gap, a source
   // and a sink, joined by a medial curve on either side of the hole.
   const std::string text =
       R"({"schema": "gsm.region/1", "outer": {"degree": 3, "control_points": [[4, 0], [2.8, 2.8], [0, 4], [-2.8, 2.8],)"

@@ -45,7 +45,9 @@ std::array<bool, 3> parse_types(const std::string& list) {
 
 gsm::cli::Action setup_check(CLI::App& sub) {
   auto args = std::make_shared<CheckArgs>();
-  sub.add_option("--curve", args->curve, "the curve the candidate was computed for (gsm.curve/1), or the region (gsm.region/1)")->required();
+  sub.add_option("--curve", args->curve,
+                 "the curve the candidate was computed for (gsm.curve/1), or the region (gsm.region/1)")
+      ->required();
   sub.add_option("candidate", args->candidate, "the result to check (gsm.medial/1; edges optional)")->required();
   sub.add_option("--tol", args->tolerance,
                  "allowed center/radius/foot error, relative to the bounding-box diagonal (foot parameters: to the period)")
