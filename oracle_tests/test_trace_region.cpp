@@ -235,6 +235,10 @@ TEST_CASE("region tracing: a region's result JSON round-trips, edges naming thei
   bad["edges"][0]["curves"][1] = 4;
   CHECK_THROWS_WITH_AS(medial_result_from_json_text(bad.dump(), "bad"),
                        doctest::Contains("edges[0].curves: expected [c1, c2]"), InputError);
+  // Without them a region's samples could lie on any curve: refused too.
+  bad["edges"][0].erase("curves");
+  CHECK_THROWS_WITH_AS(medial_result_from_json_text(bad.dump(), "bad"), doctest::Contains("edges[0].curves: missing"),
+                       InputError);
 
   const LoadedCurve curve = load_curve_file(std::string(GSM_FIXTURES) + "/curves/dumbbell-neck-source.curve.json");
   MedialResult single = solve_exact(curve);

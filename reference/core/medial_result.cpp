@@ -317,6 +317,8 @@ MedialResult medial_result_from_json_text(const std::string& text, const std::st
           bad(origin, where + "curves", "expected [c1, c2], the curves of u1 and u2: 0 (the outer curve) or 1 + i "
                                         "(holes[i]) of this region");
         e.curves = {cj[0].get<int>(), cj[1].get<int>()};
+      } else if (!r.holes_reversed.empty() && ej.contains("samples") && !ej["samples"].empty()) {
+        bad(origin, where + "curves", "missing: a region's sampled edge names the curves of u1 and u2");
       }
       if (ej.contains("samples")) {
         if (!ej["samples"].is_array()) bad(origin, where + "samples", "not an array");
