@@ -358,7 +358,7 @@ TEST_CASE("region mid-structure: a hole's cycle kept below its length, contracte
   CHECK(gone.nodes[0].type == "centroid");
 }
 
-TEST_CASE("region mid-structure: two holes' cycles kept at small epsilon, the centroid of the region less its holes") {
+TEST_CASE("region mid-structure: two holes' cycles kept at small epsilon, one at the other's length, then the centroid") {
   const Traced t = trace_fixture("ellipse-two-holes");
   REQUIRE(t.graph.complete);
   const Vec2 centroid = region_centroid(t.region.fast_view());
@@ -366,6 +366,22 @@ TEST_CASE("region mid-structure: two holes' cycles kept at small epsilon, the ce
   CHECK(cycles(fine) == 2);
   double total = 0;
   for (const auto& e : fine.edges) total += e.length;
+  // Two junctions joined by three edges: each hole's cycle two of them, the two cycles sharing the shortest. Between
+  // the two cycles' lengths only the shorter goes; the longer stays, a loop, with the shared edge contracted.
+  REQUIRE(fine.edges.size() == 3);
+  std::vector<double> lengths;
+  for (const auto& e : fine.edges) lengths.push_back(e.length);
+  std::sort(lengths.begin(), lengths.end());
+  const double shorter = lengths[0] + lengths[1], longer = lengths[0] + lengths[2];
+  REQUIRE(shorter < longer);
+  const MidStructure one = simplify_medial_graph(t.result, 0.5 * (shorter + longer), centroid, 1.0);
+  CHECK(cycles(one) == 1);
+  REQUIRE(one.edges.size() == 1);
+  CHECK(one.edges[0].from == one.edges[0].to);
+  CHECK(one.edges[0].length == doctest::Approx(lengths[2]));
+  const MidStructure past = simplify_medial_graph(t.result, 1.01 * longer, centroid, 1.0);
+  CHECK(past.nodes.size() == 1);
+  CHECK(past.edges.empty());
   const MidStructure none = simplify_medial_graph(t.result, 2 * total, centroid, 1.0);
   REQUIRE(none.nodes.size() == 1);
   CHECK(none.nodes[0].type == "centroid");

@@ -28,6 +28,16 @@ struct Graph {
   std::vector<MidEdge> edges;
   std::vector<std::pair<std::size_t, std::size_t>> ends;  // node indices of each edge
   std::vector<bool> alive_edge;
+  // Cycles are measured on the graph before contraction: each edge's ends at the nodes it was first attached to
+  // (a node contracted into another keeps its place), and the contracted edges between theirs. So one hole's short
+  // cycle contracted leaves a neighbouring hole's long cycle, which shared an edge with it, its full length.
+  std::vector<std::pair<std::size_t, std::size_t>> attached;
+  std::vector<double> detour;  // per edge: the contracted edges it runs through where a node was merged away on it
+  struct Contracted {
+    std::size_t a, b;
+    double length;
+  };
+  std::vector<Contracted> contracted;
 
   std::vector<std::size_t> incident(std::size_t node) const {
     std::vector<std::size_t> out;
@@ -65,26 +75,37 @@ struct Graph {
     }
     return false;
   }
-  // Length of the shortest cycle through edge e (its length plus the shortest path between its ends without it),
-  // infinite when e is a bridge: in a tree every edge is one. Dijkstra on the alive edges.
-  double shortest_cycle_through(std::size_t e) const {
-    const auto [from, to] = ends[e];
-    if (from == to) return edges[e].length;
+  // Shortest path between two nodes (as attached) over the contracted edges and, when `alive_too`, the alive ones
+  // but `skip`; infinite when there is none.
+  double distance(std::size_t from, std::size_t to, bool alive_too, std::size_t skip) const {
     std::vector<double> dist(nodes.size(), INFINITY);
     std::vector<bool> done(nodes.size(), false);
     dist[from] = 0;
+    auto relax = [&](std::size_t u, std::size_t a, std::size_t b, double length) {
+      if (a == u || b == u) dist[a == u ? b : a] = std::min(dist[a == u ? b : a], dist[u] + length);
+    };
     for (;;) {
       std::size_t u = nodes.size();
       for (std::size_t n = 0; n < nodes.size(); ++n)
-        if (alive_node[n] && !done[n] && std::isfinite(dist[n]) && (u == nodes.size() || dist[n] < dist[u])) u = n;
-      if (u == nodes.size()) return INFINITY;
-      if (u == to) return dist[to] + edges[e].length;
+        if (!done[n] && std::isfinite(dist[n]) && (u == nodes.size() || dist[n] < dist[u])) u = n;
+      if (u == nodes.size() || u == to) return u == to ? dist[to] : INFINITY;
       done[u] = true;
-      for (std::size_t f : incident(u))
-        if (f != e) dist[other(f, u)] = std::min(dist[other(f, u)], dist[u] + edges[f].length);
+      for (std::size_t f = 0; alive_too && f < edges.size(); ++f)
+        if (alive_edge[f] && f != skip) relax(u, attached[f].first, attached[f].second, edges[f].length + detour[f]);
+      for (const Contracted& c : contracted) relax(u, c.a, c.b, c.length);
     }
   }
-  void add_edge(std::size_t a, std::size_t b, Samples s, SampleCurves c) {
+  // Length of the shortest cycle through edge e (its length plus the shortest path between its ends without it),
+  // infinite when e is a bridge: in a tree every edge is one.
+  double shortest_cycle_through(std::size_t e) const {
+    const auto [from, to] = attached[e];
+    return edges[e].length + detour[e] + (from == to ? 0 : distance(from, to, true, e));
+  }
+  // Where edge e is attached at its end on `node`.
+  std::size_t attached_at(std::size_t e, std::size_t node) const {
+    return ends[e].first == node ? attached[e].first : attached[e].second;
+  }
+  void add_edge(std::size_t a, std::size_t b, Samples s, SampleCurves c, std::pair<std::size_t, std::size_t> at) {
     MidEdge e;
     e.length = polyline_length(s);
     e.samples = std::move(s);
@@ -92,6 +113,8 @@ struct Graph {
     edges.push_back(std::move(e));
     ends.push_back({a, b});
     alive_edge.push_back(true);
+    attached.push_back(at);
+    detour.push_back(0);
   }
 
   // What is compared with ε: a leaf edge's erosion thickness (or length), any other edge's length.
@@ -119,7 +142,12 @@ struct Graph {
         c.insert(c.end(), tail_curves.begin() + (tail_curves.empty() ? 0 : 1), tail_curves.end());
         alive_edge[inc[0]] = alive_edge[inc[1]] = false;
         alive_node[n] = false;
-        add_edge(a, b, std::move(s), std::move(c));
+        // Through n, from where the one edge is attached to where the other is (n contracted from several nodes).
+        const std::size_t in = attached_at(inc[0], n), out = attached_at(inc[1], n);
+        const double through = in == out ? 0 : distance(in, out, false, edges.size());
+        const double carried = detour[inc[0]] + detour[inc[1]] + (std::isfinite(through) ? through : 0);
+        add_edge(a, b, std::move(s), std::move(c), {attached_at(inc[0], a), attached_at(inc[1], b)});
+        detour.back() = carried;
         changed = true;
       }
     }
@@ -150,7 +178,7 @@ MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, c
   for (const auto& e : result.edges) {
     const auto a = index.find(e.from), b = index.find(e.to);
     if (a == index.end() || b == index.end()) throw InputError("medial edge " + e.from + "-" + e.to + " names an unknown point");
-    g.add_edge(a->second, b->second, e.samples, SampleCurves(e.samples.size(), e.curves));
+    g.add_edge(a->second, b->second, e.samples, SampleCurves(e.samples.size(), e.curves), {a->second, b->second});
   }
   g.merge_degree_two();
 
@@ -196,6 +224,7 @@ MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, c
     if (a_leaf || b_leaf) {
       g.alive_node[a_leaf ? a : b] = false;
     } else {
+      g.contracted.push_back({g.attached[shortest].first, g.attached[shortest].second, g.edges[shortest].length});
       // Contract: the merged node sits at the middle sample and keeps the feet of both.
       const Samples& s = g.edges[shortest].samples;
       MidNode& keep = g.nodes[a];

@@ -4,8 +4,10 @@
 // > 3), nodes of degree 2 (distance-critical points, junctions left with two edges) merged away; when every edge is
 // shorter than ε the structure contracts to the region's centroid. The medial graph of a region with h holes has h
 // independent cycles: an edge on a cycle is contracted only when its shortest cycle is shorter than ε (the cycle
-// then goes as a whole; a long cycle of short edges stays, down to a single node with a loop edge), so the
-// centroid is reached only when no cycle of length ε or more is left. Works on either path's result, once it has
+// then goes as a whole; a long cycle of short edges stays, down to a single node with a loop edge; cycles are
+// measured with the edges contracted so far, so one hole's short cycle going leaves a neighbouring hole's long
+// cycle, which shared an edge with it, its length), so the centroid is reached only when no cycle of length ε or
+// more is left. Works on either path's result, once it has
 // edges.
 // A leaf edge's size is its erosion thickness by default (ours), its length as in the paper on request.
 #include <string>
