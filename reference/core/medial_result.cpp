@@ -91,26 +91,26 @@ ordered_json point_json(const TransitionPoint& p, bool region) {
   throw InputError(origin + ": " + field + ": " + what);
 }
 
-const nlohmann::json& require(const nlohmann::json& j, const char* key, const std::string& origin,
+const nlohmann::ordered_json& require(const nlohmann::ordered_json& j, const char* key, const std::string& origin,
                               const std::string& where) {
   if (!j.is_object() || !j.contains(key)) bad(origin, where + key, "missing");
   return j.at(key);
 }
 
-double number(const nlohmann::json& j, const std::string& origin, const std::string& field) {
+double number(const nlohmann::ordered_json& j, const std::string& origin, const std::string& field) {
   if (!j.is_number()) bad(origin, field, "not a number");
   const double v = j.get<double>();
   if (!std::isfinite(v)) bad(origin, field, "not finite");
   return v;
 }
 
-Vec2 pair(const nlohmann::json& j, const std::string& origin, const std::string& field) {
+Vec2 pair(const nlohmann::ordered_json& j, const std::string& origin, const std::string& field) {
   if (!j.is_array() || j.size() != 2) bad(origin, field, "not a pair [x, y]");
   return {number(j[0], origin, field + "[0]"), number(j[1], origin, field + "[1]")};
 }
 
 // An enclosure bound is a decimal string (the exact path rounds outward to decimals), lo <= hi.
-DecimalInterval interval(const nlohmann::json& j, const std::string& origin, const std::string& field) {
+DecimalInterval interval(const nlohmann::ordered_json& j, const std::string& origin, const std::string& field) {
   if (!j.is_array() || j.size() != 2 || !j[0].is_string() || !j[1].is_string())
     bad(origin, field, "not an interval [\"lo\", \"hi\"]");
   const DecimalInterval i{j[0].get<std::string>(), j[1].get<std::string>()};
@@ -144,7 +144,10 @@ std::string to_json_text(const MedialResult& result) {
     for (const auto& e : result.edges) {
       ordered_json samples = ordered_json::array();
       for (const auto& s : e.samples) samples.push_back(s);
-      j["edges"].push_back({{"from", e.from}, {"to", e.to}, {"samples", samples}});
+      ordered_json edge = {{"from", e.from}, {"to", e.to}};
+      if (!result.holes_reversed.empty()) edge["curves"] = e.curves;
+      edge["samples"] = samples;
+      j["edges"].push_back(edge);
     }
   }
   return j.dump(1) + "\n";
@@ -152,10 +155,10 @@ std::string to_json_text(const MedialResult& result) {
 
 MedialResult medial_result_from_json_text(const std::string& text, const std::string& origin) {
   check_json_depth(text, origin);
-  nlohmann::json j;
+  nlohmann::ordered_json j;
   try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
+    j = nlohmann::ordered_json::parse(text);
+  } catch (const nlohmann::ordered_json::exception& e) {
     throw InputError(origin + ": not JSON (" + e.what() + ")");
   }
   if (!j.is_object()) throw InputError(origin + ": not a JSON object");
@@ -304,6 +307,19 @@ MedialResult medial_result_from_json_text(const std::string& text, const std::st
       };
       if (!named(e.from)) bad(origin, where + "from", "no point has id \"" + e.from + "\"");
       if (!named(e.to)) bad(origin, where + "to", "no point has id \"" + e.to + "\"");
+      if (ej.contains("curves")) {
+        const auto& cj = ej["curves"];
+        const auto curve_index = [&](const nlohmann::ordered_json& c) {
+          return c.is_number_integer() && c.get<long long>() >= 0 &&
+                 c.get<long long>() <= static_cast<long long>(r.holes_reversed.size());
+        };
+        if (!cj.is_array() || cj.size() != 2 || !curve_index(cj[0]) || !curve_index(cj[1]))
+          bad(origin, where + "curves", "expected [c1, c2], the curves of u1 and u2: 0 (the outer curve) or 1 + i "
+                                        "(holes[i]) of this region");
+        e.curves = {cj[0].get<int>(), cj[1].get<int>()};
+      } else if (!r.holes_reversed.empty() && ej.contains("samples") && !ej["samples"].empty()) {
+        bad(origin, where + "curves", "missing: a region's sampled edge names the curves of u1 and u2");
+      }
       if (ej.contains("samples")) {
         if (!ej["samples"].is_array()) bad(origin, where + "samples", "not an array");
         for (std::size_t k = 0; k < ej["samples"].size(); ++k) {

@@ -14,6 +14,7 @@ namespace gsm {
 namespace {
 
 using Samples = std::vector<std::array<double, 5>>;
+using SampleCurves = std::vector<std::array<int, 2>>;
 
 double polyline_length(const Samples& s) {
   double l = 0;
@@ -27,6 +28,16 @@ struct Graph {
   std::vector<MidEdge> edges;
   std::vector<std::pair<std::size_t, std::size_t>> ends;  // node indices of each edge
   std::vector<bool> alive_edge;
+  // Cycles are measured on the graph before contraction: each edge's ends at the nodes it was first attached to
+  // (a node contracted into another keeps its place), and the contracted edges between theirs. So one hole's short
+  // cycle contracted leaves a neighbouring hole's long cycle, which shared an edge with it, its full length.
+  std::vector<std::pair<std::size_t, std::size_t>> attached;
+  std::vector<double> detour;  // per edge: the contracted edges it runs through where a node was merged away on it
+  struct Contracted {
+    std::size_t a, b;
+    double length;
+  };
+  std::vector<Contracted> contracted;
 
   std::vector<std::size_t> incident(std::size_t node) const {
     std::vector<std::size_t> out;
@@ -34,11 +45,12 @@ struct Graph {
       if (alive_edge[e] && (ends[e].first == node || ends[e].second == node)) out.push_back(e);
     return out;
   }
-  // Samples of edge e oriented to start at `node`.
-  Samples oriented(std::size_t e, std::size_t node) const {
+  // Samples of edge e (and their feet's curves) oriented to start at `node`.
+  std::pair<Samples, SampleCurves> oriented(std::size_t e, std::size_t node) const {
     Samples s = edges[e].samples;
-    if (ends[e].first != node) std::reverse(s.begin(), s.end());
-    return s;
+    SampleCurves c = edges[e].curves;
+    if (ends[e].first != node) std::reverse(s.begin(), s.end()), std::reverse(c.begin(), c.end());
+    return {s, c};
   }
   std::size_t other(std::size_t e, std::size_t node) const { return ends[e].first == node ? ends[e].second : ends[e].first; }
   // Edge ends at the node: a loop (an edge from the node to itself, a cycle of one edge) counts twice.
@@ -63,32 +75,46 @@ struct Graph {
     }
     return false;
   }
-  // Length of the shortest cycle through edge e (its length plus the shortest path between its ends without it),
-  // infinite when e is a bridge: in a tree every edge is one. Dijkstra on the alive edges.
-  double shortest_cycle_through(std::size_t e) const {
-    const auto [from, to] = ends[e];
-    if (from == to) return edges[e].length;
+  // Shortest path between two nodes (as attached) over the contracted edges and, when `alive_too`, the alive ones
+  // but `skip`; infinite when there is none.
+  double distance(std::size_t from, std::size_t to, bool alive_too, std::size_t skip) const {
     std::vector<double> dist(nodes.size(), INFINITY);
     std::vector<bool> done(nodes.size(), false);
     dist[from] = 0;
+    auto relax = [&](std::size_t u, std::size_t a, std::size_t b, double length) {
+      if (a == u || b == u) dist[a == u ? b : a] = std::min(dist[a == u ? b : a], dist[u] + length);
+    };
     for (;;) {
       std::size_t u = nodes.size();
       for (std::size_t n = 0; n < nodes.size(); ++n)
-        if (alive_node[n] && !done[n] && std::isfinite(dist[n]) && (u == nodes.size() || dist[n] < dist[u])) u = n;
-      if (u == nodes.size()) return INFINITY;
-      if (u == to) return dist[to] + edges[e].length;
+        if (!done[n] && std::isfinite(dist[n]) && (u == nodes.size() || dist[n] < dist[u])) u = n;
+      if (u == nodes.size() || u == to) return u == to ? dist[to] : INFINITY;
       done[u] = true;
-      for (std::size_t f : incident(u))
-        if (f != e) dist[other(f, u)] = std::min(dist[other(f, u)], dist[u] + edges[f].length);
+      for (std::size_t f = 0; alive_too && f < edges.size(); ++f)
+        if (alive_edge[f] && f != skip) relax(u, attached[f].first, attached[f].second, edges[f].length + detour[f]);
+      for (const Contracted& c : contracted) relax(u, c.a, c.b, c.length);
     }
   }
-  void add_edge(std::size_t a, std::size_t b, Samples s) {
+  // Length of the shortest cycle through edge e (its length plus the shortest path between its ends without it),
+  // infinite when e is a bridge: in a tree every edge is one.
+  double shortest_cycle_through(std::size_t e) const {
+    const auto [from, to] = attached[e];
+    return edges[e].length + detour[e] + (from == to ? 0 : distance(from, to, true, e));
+  }
+  // Where edge e is attached at its end on `node`.
+  std::size_t attached_at(std::size_t e, std::size_t node) const {
+    return ends[e].first == node ? attached[e].first : attached[e].second;
+  }
+  void add_edge(std::size_t a, std::size_t b, Samples s, SampleCurves c, std::pair<std::size_t, std::size_t> at) {
     MidEdge e;
     e.length = polyline_length(s);
     e.samples = std::move(s);
+    e.curves = std::move(c);
     edges.push_back(std::move(e));
     ends.push_back({a, b});
     alive_edge.push_back(true);
+    attached.push_back(at);
+    detour.push_back(0);
   }
 
   // What is compared with ε: a leaf edge's erosion thickness (or length), any other edge's length.
@@ -110,12 +136,18 @@ struct Graph {
         const auto inc = incident(n);
         if (inc.size() != 2 || other(inc[0], n) == n || other(inc[1], n) == n) continue;
         const std::size_t a = other(inc[0], n), b = other(inc[1], n);
-        Samples s = oriented(inc[0], a);
-        const Samples tail = oriented(inc[1], n);
+        auto [s, c] = oriented(inc[0], a);
+        const auto [tail, tail_curves] = oriented(inc[1], n);
         s.insert(s.end(), tail.begin() + (tail.empty() ? 0 : 1), tail.end());
+        c.insert(c.end(), tail_curves.begin() + (tail_curves.empty() ? 0 : 1), tail_curves.end());
         alive_edge[inc[0]] = alive_edge[inc[1]] = false;
         alive_node[n] = false;
-        add_edge(a, b, std::move(s));
+        // Through n, from where the one edge is attached to where the other is (n contracted from several nodes).
+        const std::size_t in = attached_at(inc[0], n), out = attached_at(inc[1], n);
+        const double through = in == out ? 0 : distance(in, out, false, edges.size());
+        const double carried = detour[inc[0]] + detour[inc[1]] + (std::isfinite(through) ? through : 0);
+        add_edge(a, b, std::move(s), std::move(c), {attached_at(inc[0], a), attached_at(inc[1], b)});
+        detour.back() = carried;
         changed = true;
       }
     }
@@ -146,7 +178,7 @@ MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, c
   for (const auto& e : result.edges) {
     const auto a = index.find(e.from), b = index.find(e.to);
     if (a == index.end() || b == index.end()) throw InputError("medial edge " + e.from + "-" + e.to + " names an unknown point");
-    g.add_edge(a->second, b->second, e.samples);
+    g.add_edge(a->second, b->second, e.samples, SampleCurves(e.samples.size(), e.curves), {a->second, b->second});
   }
   g.merge_degree_two();
 
@@ -192,6 +224,7 @@ MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, c
     if (a_leaf || b_leaf) {
       g.alive_node[a_leaf ? a : b] = false;
     } else {
+      g.contracted.push_back({g.attached[shortest].first, g.attached[shortest].second, g.edges[shortest].length});
       // Contract: the merged node sits at the middle sample and keeps the feet of both.
       const Samples& s = g.edges[shortest].samples;
       MidNode& keep = g.nodes[a];
@@ -219,6 +252,7 @@ MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, c
   m.epsilon = epsilon;
   m.leaf_measure = leaf_measure;
   m.mode = result.mode;
+  m.region = !result.holes_reversed.empty();
   if (to_centroid || result.points.size() <= 1) {
     MidNode c{"N0", "centroid", centroid, centroid_radius, {}, {}};
     for (const auto& p : result.points) {
@@ -234,7 +268,8 @@ MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, c
     MidNode node = g.nodes[n];
     node.type = g.degree(n) == 1 ? "end" : "junction";
     node.id = "N" + std::to_string(m.nodes.size());
-    std::sort(node.feet.begin(), node.feet.end(), [](const Foot& x, const Foot& y) { return x.u < y.u; });
+    std::sort(node.feet.begin(), node.feet.end(),
+              [](const Foot& x, const Foot& y) { return std::make_pair(x.curve, x.u) < std::make_pair(y.curve, y.u); });
     names[n] = node.id;
     m.nodes.push_back(std::move(node));
   }
@@ -248,25 +283,48 @@ MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, c
   return m;
 }
 
-Vec2 region_centroid(const BSplineCurve<double>& curve) {
+namespace {
+// Twice the area and the first moments (Green) of the region on the left of an oriented closed spline.
+struct Moments {
+  double area2 = 0, mx = 0, my = 0;
+};
+
+Moments moments(const BSplineCurve<double>& curve) {
   // Green: A = 1/2 ∮ x dy - y dx, Cx = 1/(2A) ∮ x^2 dy, Cy = -1/(2A) ∮ y^2 dx; Gauss-Legendre (5 points) is exact
   // for these polynomial integrands up to degree 9, i.e. p <= 3, and accurate beyond.
   static const double nodes[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640};
   static const double weights[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665,
                                     0.2369268850561891};
   const CurveEvaluator eval(curve);
-  double area2 = 0, mx = 0, my = 0;
+  Moments m;
   for (std::size_t j = 0; j < eval.span_count(); ++j) {
     const double h = eval.span(j).t1 - eval.span(j).t0;
     for (int q = 0; q < 5; ++q) {
       const double s = 0.5 * (nodes[q] + 1), w = 0.5 * weights[q] * h;
       const CurveJet c = eval.span_jet(j, s);
-      area2 += w * cross(c.p, c.d1);
-      mx += w * c.p[0] * c.p[0] * c.d1[1];
-      my -= w * c.p[1] * c.p[1] * c.d1[0];
+      m.area2 += w * cross(c.p, c.d1);
+      m.mx += w * c.p[0] * c.p[0] * c.d1[1];
+      m.my -= w * c.p[1] * c.p[1] * c.d1[0];
     }
   }
-  return {mx / area2, my / area2};
+  return m;
+}
+}  // namespace
+
+Vec2 region_centroid(const BSplineCurve<double>& curve) {
+  const Moments m = moments(curve);
+  return {m.mx / m.area2, m.my / m.area2};
+}
+
+Vec2 region_centroid(const FastRegion& region) {
+  Moments sum;
+  for (const FastCurve& c : region.curves) {
+    const Moments m = moments(c.oriented);
+    sum.area2 += m.area2;
+    sum.mx += m.mx;
+    sum.my += m.my;
+  }
+  return {sum.mx / sum.area2, sum.my / sum.area2};
 }
 
 std::string to_json_text(const MidStructure& m) {
@@ -278,7 +336,13 @@ std::string to_json_text(const MidStructure& m) {
   j["nodes"] = nlohmann::ordered_json::array();
   for (const auto& n : m.nodes) {
     nlohmann::ordered_json feet = nlohmann::ordered_json::array();
-    for (const auto& f : n.feet) feet.push_back({{"u", f.u}, {"point", {f.point[0], f.point[1]}}});
+    for (const auto& f : n.feet) {
+      nlohmann::ordered_json foot;
+      if (m.region) foot["curve"] = f.curve;
+      foot["u"] = f.u;
+      foot["point"] = {f.point[0], f.point[1]};
+      feet.push_back(foot);
+    }
     j["nodes"].push_back({{"id", n.id}, {"type", n.type}, {"center", {n.center[0], n.center[1]}}, {"radius", n.radius},
                           {"feet", feet}, {"merged", n.merged}});
   }
@@ -286,7 +350,10 @@ std::string to_json_text(const MidStructure& m) {
   for (const auto& e : m.edges) {
     nlohmann::ordered_json samples = nlohmann::ordered_json::array();
     for (const auto& s : e.samples) samples.push_back(s);
-    j["edges"].push_back({{"from", e.from}, {"to", e.to}, {"length", e.length}, {"samples", samples}});
+    nlohmann::ordered_json edge = {{"from", e.from}, {"to", e.to}, {"length", e.length}};
+    if (m.region) edge["curves"] = e.curves;
+    edge["samples"] = samples;
+    j["edges"].push_back(edge);
   }
   return j.dump(1) + "\n";
 }

@@ -4,14 +4,17 @@
 // > 3), nodes of degree 2 (distance-critical points, junctions left with two edges) merged away; when every edge is
 // shorter than ε the structure contracts to the region's centroid. The medial graph of a region with h holes has h
 // independent cycles: an edge on a cycle is contracted only when its shortest cycle is shorter than ε (the cycle
-// then goes as a whole; a long cycle of short edges stays, down to a single node with a loop edge), so the
-// centroid is reached only when no cycle of length ε or more is left. Works on either path's result, once it has
+// then goes as a whole; a long cycle of short edges stays, down to a single node with a loop edge; cycles are
+// measured with the edges contracted so far, so one hole's short cycle going leaves a neighbouring hole's long
+// cycle, which shared an edge with it, its length), so the centroid is reached only when no cycle of length ε or
+// more is left. Works on either path's result, once it has
 // edges.
 // A leaf edge's size is its erosion thickness by default (ours), its length as in the paper on request.
 #include <string>
 #include <vector>
 
 #include "reference/core/curve.hpp"
+#include "reference/core/fast_curve.hpp"
 #include "reference/core/medial_result.hpp"
 
 namespace gsm {
@@ -29,6 +32,9 @@ struct MidEdge {
   std::string from, to;
   double length = 0;
   std::vector<std::array<double, 5>> samples;  // [x, y, r, u1, u2] from `from` to `to`
+  // Per sample, the curves of its u1 and u2 (a region's, written as "curves"; they change where two medial edges
+  // were joined at a point merged away).
+  std::vector<std::array<int, 2>> curves;
 };
 
 // How a leaf edge is measured against ε. `erosion`: its length less the growth of the radius along it, from the leaf
@@ -42,6 +48,7 @@ struct MidStructure {
   double epsilon = 0;
   LeafMeasure leaf_measure = LeafMeasure::erosion;
   std::string mode;  // of the medial result it came from
+  bool region = false;  // it came from a region's result: feet carry their curve (written as "curve")
   std::vector<MidNode> nodes;
   std::vector<MidEdge> edges;
 };
@@ -53,6 +60,9 @@ MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, c
 
 // Area centroid of the region a counter-clockwise (or clockwise) closed spline bounds.
 Vec2 region_centroid(const BSplineCurve<double>& curve);
+// Area centroid of a region with holes: the outer curve's region less the holes' (each curve oriented, the region on
+// its left, so the holes' areas and moments come out negative).
+Vec2 region_centroid(const FastRegion& region);
 
 std::string to_json_text(const MidStructure& m);
 
