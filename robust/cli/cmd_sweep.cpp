@@ -14,7 +14,6 @@
 
 #include "reference/core/input_error.hpp"
 #include "reference/solvers/exact_medial.hpp"
-#include "reference/topology/walk_edges.hpp"
 #include "robust/cli/command.hpp"
 #include "robust/cli/medial_edges.hpp"
 #include "robust/cli/output_contract.hpp"
@@ -54,9 +53,7 @@ gsm::sweep::SweepOptions with_exact_solver(gsm::sweep::SweepOptions options) {
       return std::make_pair(std::move(exact), std::move(graph));
     }
     gsm::MedialResult exact = gsm::solve_exact(region);
-    gsm::GraphReport graph;
-    graph.topology_source = "boundary walk";
-    graph.notes = gsm::walk_region_edges(region, exact).notes;
+    gsm::GraphReport graph = gsm::add_medial_edges(region, exact);
     return std::make_pair(std::move(exact), std::move(graph));
   };
   return options;

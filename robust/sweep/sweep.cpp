@@ -446,7 +446,7 @@ void build_component(Component& c, const ComponentEntry& entry, const SliceEntry
     // graph; then the other path's; then the exact boundary walk's graph with the edges tracing did not confirm
     // drawn straight (only centres and radii of edge samples are used downstream); failing all, the chosen path's
     // graph as it is.
-    const bool exact_path = options.exact || region.hole_count() > 0;  // the fast path solves no holes yet
+    const bool exact_path = options.exact;
     Candidate fast, exact;
     auto solved = [&](Candidate& k, bool use_exact) -> Candidate& {
       if (!k.solved) {
@@ -459,7 +459,9 @@ void build_component(Component& c, const ComponentEntry& entry, const SliceEntry
           k.result = solve_fast(fast_curve);
           k.graph = add_medial_edges(fast_curve, k.result);
         } else {
-          return k;  // the fast path does not solve regions with holes yet
+          const FastRegion fast_region = region.fast_view();
+          k.result = solve_fast(fast_region);
+          k.graph = add_medial_edges(fast_region, k.result);
         }
         k.tree = region_graph(k.result, region.hole_count());
       }
@@ -496,7 +498,8 @@ void build_component(Component& c, const ComponentEntry& entry, const SliceEntry
     double radius = 0;
     for (const auto& p : result.points) radius = std::max(radius, p.radius);
     // ε_i is a 3D length; the flattening is scaled to the slice's 3D area, so uv lengths are comparable.
-    mid = simplify_medial_graph(result, slice.simplify_epsilon, region_centroid(curve.fast), radius, options.leaf_measure);
+    const Vec2 centroid = region.hole_count() == 0 ? region_centroid(curve.fast) : region_centroid(region.fast_view());
+    mid = simplify_medial_graph(result, slice.simplify_epsilon, centroid, radius, options.leaf_measure);
   } catch (const InputError& e) {
     c.status.status = "failed";
     c.status.note = e.what();
@@ -554,6 +557,10 @@ struct Piece {
 struct Strip {
   Piece below, above;
   bool own_sheet = false;  // a cell fill (cluster or bifurcation): a sheet of its own, so no sheet gets a third face on an edge
+  // A loop edge matched to a loop edge is zipped in two halves cut where each loop's node lies across the other (a
+  // zipper started at two far apart points of two closed loops goes round one of them first: a pinched annulus):
+  // 1 and 2 for the halves, which together match the whole loops one to one.
+  int loop_half = 0;
 };
 
 // Matching of the mid-structures of one band component between slices i and i + 1 (Sec. 6.2, 6.3): A the
@@ -1022,6 +1029,31 @@ class BandMatcher {
     return true;
   }
 
+  // A's loop `own` (run from its node) against B's loop `other` (run from its node, either way): two strips, cut at
+  // the sample of each loop nearest the other loop's node.
+  bool add_loop_strips(std::vector<Strip>& strips, const Piece& own, const Piece& other) {
+    const auto& P = comps_[own.comp].edges[own.edge].polyline;
+    const auto& Q = comps_[other.comp].edges[other.edge].polyline;
+    const int n = static_cast<int>(P.size()) - 1, m = static_cast<int>(Q.size()) - 1;
+    if (n < 2 || m < 2) return add_strip(strips, own, other);
+    const bool forward = other.i0 == 0;
+    auto q_at = [&](int t) { return forward ? t : m - t; };  // polyline index of step t along `other`
+    auto point = [&](const Piece& p, int k) -> const Point3& { return comps_[p.comp].vertices[comps_[p.comp].edges[p.edge].polyline[k]].point; };
+    int kq = 1, hp = 1;
+    for (int t = 1; t < m; ++t)
+      if (distance(point(other, q_at(t)), point(own, 0)) < distance(point(other, q_at(kq)), point(own, 0))) kq = t;
+    for (int i = 1; i < n; ++i)
+      if (distance(point(own, i), point(other, q_at(0))) < distance(point(own, hp), point(other, q_at(0)))) hp = i;
+    const Piece own_first{own.comp, own.edge, -1, 0, hp}, own_second{own.comp, own.edge, -1, hp, n};
+    const Piece other_first{other.comp, other.edge, -1, q_at(kq), q_at(m)}, other_second{other.comp, other.edge, -1, q_at(0), q_at(kq)};
+    if (overlaps(0, own) || overlaps(1, other)) return false;
+    add_strip(strips, own_first, other_first);
+    strips.back().loop_half = 1;
+    add_strip(strips, own_second, other_second);
+    strips.back().loop_half = 2;
+    return true;
+  }
+
   // The inner edges of matched clusters shrink to (or grow from) a point: a fan from each to the first junction of
   // the other cluster closes the cells the junction curves of the cluster bound.
   void fill_clusters(std::vector<Strip>& strips) {
@@ -1083,7 +1115,7 @@ class BandMatcher {
         for (int bx : related_[0][x])
           for (int by : related_[0][y])
             for (const Piece& other : continuations(own, bx, by))
-              if (add_strip(strips, own, other)) break;
+              if (E.from == E.to ? add_loop_strips(strips, own, other) : add_strip(strips, own, other)) break;
       }
     }
   }
@@ -1797,14 +1829,16 @@ GsmResult run_sweep(const std::string& dir, const SweepOptions& options) {
     const int last = static_cast<int>(comps[p.comp].edges[p.edge].polyline.size()) - 1;
     return (p.i0 == 0 && p.i1 == last) || (p.i0 == last && p.i1 == 0);
   };
+  // The two halves of a loop-to-loop match count as the one full strip they are.
   std::vector<int> forward(edge_count, 0), backward(edge_count, 0);
   for (const auto& s : strips) {
+    if (s.loop_half == 2) continue;
     if (s.below.edge >= 0) ++forward[instance(s.below)];
     if (s.above.edge >= 0) ++backward[instance(s.above)];
   }
   UnionFind sheet_of(edge_count);
   for (const auto& s : strips)
-    if (s.below.edge >= 0 && s.above.edge >= 0 && is_full(s.below) && is_full(s.above) &&
+    if (s.below.edge >= 0 && s.above.edge >= 0 && (s.loop_half != 0 || (is_full(s.below) && is_full(s.above))) &&
         forward[instance(s.below)] == 1 && backward[instance(s.above)] == 1)
       sheet_of.join(instance(s.below), instance(s.above));
   std::map<int, int> sheet_id;  // union-find root -> compact id, in order of first strip
