@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "reference/topology/edge_refinement.hpp"
@@ -76,6 +77,9 @@ WalkedEdges walk_region_edges(const LoadedRegion& region, MedialResult& result) 
     return report;
   }
   auto foot = [&](const FootRef& f) -> const Foot& { return result.points[f.point].feet[f.foot]; };
+  auto reversed = [&](int curve) {
+    return curve == 0 ? result.reversed : static_cast<bool>(result.holes_reversed.at(static_cast<std::size_t>(curve - 1)));
+  };
   // Each foot's successor on its curve's walk (the tour is the walks one after the other, each cyclic).
   std::map<std::pair<std::size_t, std::size_t>, FootRef> next;
   for (std::size_t k = 0; k < walk.tour.size();) {
@@ -96,14 +100,27 @@ WalkedEdges walk_region_edges(const LoadedRegion& region, MedialResult& result) 
   for (const auto& w : walk.edges) {
     const std::string& a = result.points[w.from].id;
     const std::string& b = result.points[w.to].id;
-    std::array<Arc, 2> arcs;
-    for (int side = 0; side < 2; ++side) {
+    // Each side's arc runs between two feet consecutive on its curve, from `from`'s foot on to `to`'s in the input's
+    // parameter (up) or back (down); the two sides of an edge run opposite ways with the region on their left, so
+    // in the input's parameters the same way when one of the two curves was reversed. Where a curve holds just
+    // those two feet both arcs are consecutive, so both ways are tried (two points joined by two edges around a
+    // hole).
+    std::array<std::array<std::optional<Arc>, 2>, 2> side_arcs;  // [side][up, down]
+    for (std::size_t side = 0; side < 2; ++side) {
       const FootRef& s = w.start[side];
       const FootRef& e = w.end[side];
-      const FootRef& after = next.at({s.point, s.foot});
-      const bool forward = after.point == e.point && after.foot == e.foot;
-      arcs[static_cast<std::size_t>(side)] = {foot(s).curve, forward ? foot(s).u : foot(e).u,
-                                              forward ? foot(e).u : foot(s).u};
+      auto follows = [&](const FootRef& x, const FootRef& y) {
+        const FootRef& after = next.at({x.point, x.foot});
+        return after.point == y.point && after.foot == y.foot;
+      };
+      if (follows(s, e)) side_arcs[side][0] = Arc{foot(s).curve, foot(s).u, foot(e).u};
+      if (follows(e, s)) side_arcs[side][1] = Arc{foot(s).curve, foot(e).u, foot(s).u};
+    }
+    const bool same_way = reversed(foot(w.start[0]).curve) != reversed(foot(w.start[1]).curve);
+    std::vector<std::array<Arc, 2>> ways;
+    for (std::size_t up = 0; up < 2; ++up) {
+      const std::size_t other = same_way ? up : 1 - up;
+      if (side_arcs[0][up] && side_arcs[1][other]) ways.push_back({*side_arcs[0][up], *side_arcs[1][other]});
     }
     auto sweeps = [&](const Arc& arc, int curve, double u) {
       return arc.curve == curve &&
@@ -118,15 +135,16 @@ WalkedEdges walk_region_edges(const LoadedRegion& region, MedialResult& result) 
       const bool inner = e.samples.size() >= 3;
       const double u1 = inner ? e.samples[e.samples.size() / 2][3] : std::nan("");
       const double u2 = inner ? e.samples[e.samples.size() / 2][4] : std::nan("");
-      if ((sweeps(arcs[0], e.curves[0], u1) && sweeps(arcs[1], e.curves[1], u2)) ||
-          (sweeps(arcs[1], e.curves[0], u1) && sweeps(arcs[0], e.curves[1], u2)))
-        match = static_cast<int>(t);
+      for (const auto& arcs : ways)
+        if ((sweeps(arcs[0], e.curves[0], u1) && sweeps(arcs[1], e.curves[1], u2)) ||
+            (sweeps(arcs[1], e.curves[0], u1) && sweeps(arcs[0], e.curves[1], u2)))
+          match = static_cast<int>(t);
     }
     if (match < 0) {
       confirmed = false;
       report.notes.push_back("edge " + a + " - " + b + " of the boundary walk was not confirmed by tracing");
       MedialEdge e{a, b, {}};
-      e.curves = {arcs[0].curve, arcs[1].curve};
+      e.curves = {foot(w.start[0]).curve, foot(w.start[1]).curve};
       edges.push_back(e);
       continue;
     }
