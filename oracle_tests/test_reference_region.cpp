@@ -169,8 +169,7 @@ TEST_CASE("region CLI: gsm medial, render, golden and explain take regions, chec
   CHECK(checked.exit_code == 0);
   CHECK(checked.err.rfind("agree: ", 0) == 0);
   const std::pair<std::string, const char*> refused[] = {
-      {"midstructure " + region + " --epsilon 0.1", "a region with holes: not supported by the fast path yet"},
-      {"medial --mode fast --edges " + region, "--edges on a region with holes: not supported yet by --mode fast"},
+      {"medial --cross-check " + region, "a region with holes: not supported by --cross-check"},
   };
   // gsm explain near a junction whose feet lie on all three curves: it is listed, with the candidates there.
   const TransitionPoint* junction = nullptr;

@@ -479,7 +479,7 @@ TEST_CASE("region tracing: MPEG-7 deer with holes") {
                  "deer-11", "deer-12", "deer-13", "deer-16", "deer-17", "deer-20"});
 }
 
-TEST_CASE("region CLI: gsm medial --edges and gsm midstructure --mode exact on a region, --mode fast refused") {
+TEST_CASE("region CLI: gsm medial --edges and gsm midstructure on a region, exact and fast") {
   const std::string region = std::string(GSM_FIXTURES) + "/regions/ellipse-two-holes.region.json";
   const fs::path dir = gsm::testing::fresh_scratch("trace-region", "cli");
   const auto medial = gsm::testing::run_cli("medial --edges " + region + " -o " + (dir / "medial.json").string());
@@ -499,8 +499,35 @@ TEST_CASE("region CLI: gsm medial --edges and gsm midstructure --mode exact on a
   CHECK(s["edges"].size() + 1 == s["nodes"].size() + 2);
   for (const auto& n : s["nodes"])
     for (const auto& f : n["feet"]) CHECK(f.contains("curve"));
-  const auto fast = gsm::testing::run_cli("midstructure " + region + " --epsilon 0.001 --mode fast");
-  CHECK(fast.exit_code == 2);
-  CHECK(fast.err.rfind("error: " + region + ": a region with holes: not supported by the fast path yet", 0) == 0);
-  CHECK(std::count(fast.err.begin(), fast.err.end(), '\n') == 1);
+  // gsm medial --mode fast --edges: the traced graph of the fast points, h = 2 cycles, every edge on named curves.
+  const auto fast_medial = gsm::testing::run_cli("medial --mode fast --edges " + region + " -o " + (dir / "fast.json").string());
+  INFO(fast_medial.err);
+  REQUIRE(fast_medial.exit_code == 0);
+  const nlohmann::json fm = nlohmann::json::parse(gsm::testing::slurp(dir / "fast.json"));
+  CHECK_FALSE(fm.contains("notes"));
+  CHECK(fm["points"].size() == m["points"].size());
+  CHECK(fm["edges"].size() == fm["points"].size() + 1);
+  for (const auto& e : fm["edges"]) CHECK(e["curves"].size() == 2);
+  // gsm check holds that fast result, points, topology and edge geometry, to the exact path: it agrees.
+  const auto checked = gsm::testing::run_cli("check --curve " + region + " " + (dir / "fast.json").string());
+  INFO(checked.err);
+  CHECK(checked.exit_code == 0);
+  // The fast path gives the same structure: as many nodes and edges, every node within 1e-6 of the diagonal of the
+  // exact one nearest it, and the region's cycle.
+  const auto fast = gsm::testing::run_cli("midstructure " + region + " --epsilon 0.001 --mode fast -o " +
+                                          (dir / "mid-fast.json").string());
+  INFO(fast.err);
+  REQUIRE(fast.exit_code == 0);
+  const nlohmann::json f = nlohmann::json::parse(gsm::testing::slurp(dir / "mid-fast.json"));
+  CHECK(f["nodes"].size() == s["nodes"].size());
+  CHECK(f["edges"].size() == s["edges"].size());
+  double size = 0;
+  for (const auto& n : s["nodes"]) size = std::max({size, std::fabs(n["center"][0].get<double>()), std::fabs(n["center"][1].get<double>())});
+  for (const auto& n : f["nodes"]) {
+    double nearest = INFINITY;
+    for (const auto& m : s["nodes"])
+      nearest = std::min(nearest, std::hypot(n["center"][0].get<double>() - m["center"][0].get<double>(),
+                                             n["center"][1].get<double>() - m["center"][1].get<double>()));
+    CHECK(nearest <= 1e-6 * (1 + size));
+  }
 }

@@ -49,10 +49,11 @@ gsm::cli::Action setup_medial(CLI::App& sub) {
         throw gsm::InputError(args->curve + ": a region with holes: not supported by --cross-check (use the default "
                               "--mode exact, without --cross-check)");
       if (args->mode == "fast") {
+        const gsm::FastRegion fast = region.fast_view();
+        gsm::MedialResult result = gsm::solve_fast(fast);
         if (args->edges)
-          throw gsm::InputError(args->curve + ": --edges on a region with holes: not supported yet by --mode fast "
-                                "(use the default --mode exact)");
-        gsm::cli::write_output(args->output, gsm::to_json_text(gsm::solve_fast(region.fast_view())));
+          for (const auto& note : gsm::add_medial_edges(fast, result).notes) result.notes.push_back(note);
+        gsm::cli::write_output(args->output, gsm::to_json_text(result));
         return 0;
       }
       gsm::ExactOptions options;

@@ -36,9 +36,7 @@ gsm::cli::Action setup_midstructure(CLI::App& sub) {
     gsm::MedialResult result;
     gsm::Vec2 centroid;
     if (region.hole_count() > 0) {
-      if (args->mode == "fast")
-        throw gsm::InputError(args->curve + ": a region with holes: not supported by the fast path yet (use --mode exact)");
-      result = gsm::solve_exact(region);
+      result = args->mode == "fast" ? gsm::solve_fast(region.fast_view()) : gsm::solve_exact(region);
       centroid = gsm::region_centroid(region.fast_view());
     } else {
       const gsm::LoadedCurve& curve = region.outer();
