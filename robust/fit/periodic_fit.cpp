@@ -38,6 +38,45 @@ BSplineCurve<double> uniform_cubic(const std::vector<Vec2>& control) {
   return curve;
 }
 
+// A degree-3 periodic curve on the given knots t_0..t_n and control points.
+BSplineCurve<double> cubic_on_knots(const std::vector<Vec2>& control, const std::vector<double>& knots) {
+  BSplineCurve<double> curve;
+  curve.degree = 3;
+  curve.control_points = control;
+  curve.knots = knots;
+  return curve;
+}
+
+// The parameter at position v in [0, n] counted in spans (span k covers [k, k + 1)): v itself on knots 0, 1, ..., n,
+// bit for bit, so the uniform fits sample where they always did.
+double parameter_at_span_position(const std::vector<double>& knots, double v) {
+  const int k = std::min(static_cast<int>(v), static_cast<int>(knots.size()) - 2);
+  return knots[k] + (v - k) * (knots[k + 1] - knots[k]);
+}
+
+// Span k of the periodic knots holding u, and the weights of P_{k-3..k} there (Cox-de Boor on the periodic
+// extension of the knots).
+void locate_on_knots(const BSplineCurve<double>& shape, double u, int& k, double b[4]) {
+  const int n = static_cast<int>(shape.span_count());
+  const double t0 = shape.knots.front(), period = shape.period();
+  const double w = u - period * std::floor((u - t0) / period);
+  k = std::clamp(static_cast<int>(std::upper_bound(shape.knots.begin(), shape.knots.end(), w) - shape.knots.begin()) - 1, 0,
+                 n - 1);
+  double left[4], right[4];
+  b[0] = 1;
+  for (int j = 1; j <= 3; ++j) {
+    left[j] = w - shape.knot(k + 1 - j);
+    right[j] = shape.knot(k + j) - w;
+    double saved = 0;
+    for (int r = 0; r < j; ++r) {
+      const double temp = b[r] / (right[r + 1] + left[j - r]);
+      b[r] = saved + right[r + 1] * temp;
+      saved = left[j - r] * temp;
+    }
+    b[j] = saved;
+  }
+}
+
 // Cholesky solve of a symmetric positive definite cyclic-banded matrix (half-bandwidth 3) with two right-hand
 // sides. Stored as a skyline: row i keeps columns first(i)..i, first(i) = 0 for the last three rows (the wrap),
 // so the factor has no fill outside this profile and the cost is O(n).
@@ -218,9 +257,10 @@ std::vector<Vec2> curve_polygon(const BSplineCurve<double>& curve, double spacin
   std::vector<Vec2> samples;
   for (int round = 0;; ++round) {
     samples.resize(std::size_t(per_span) * n);
-    for (std::size_t i = 0; i < samples.size(); ++i) samples[i] = eval.point(double(i) / per_span);
+    for (std::size_t i = 0; i < samples.size(); ++i)
+      samples[i] = eval.point(parameter_at_span_position(curve.knots, double(i) / per_span));
     if (round == 2) break;
-    const Vec2 end = eval.point(double(samples.size()) / per_span);
+    const Vec2 end = eval.point(curve.knots.back());
     double longest = 0;
     for (std::size_t i = 0; i < samples.size(); ++i) {
       const Vec2& c = i + 1 < samples.size() ? samples[i + 1] : end;
@@ -236,9 +276,21 @@ struct Attempt {
   std::vector<Vec2> control;
 };
 
-// Least squares with bending penalty at a fixed control count, alternating with reparameterization.
-Attempt fit_fixed(const std::vector<Vec2>& pts, std::vector<double> u, int n, double smoothing, int iterations) {
-  const int m = static_cast<int>(pts.size());
+// Least squares with bending penalty at a fixed control count, alternating with reparameterization, on the knots
+// of `shape` (its control points are not used). The bending term is on the control polygon, P_{i-1} - 2 P_i + P_{i+1}:
+// with refined spans it weighs each span alike rather than penalizing the small ones' tight turns.
+Attempt fit_fixed(const std::vector<Vec2>& pts, std::vector<double> u, const BSplineCurve<double>& shape, double smoothing,
+                  int iterations) {
+  const int m = static_cast<int>(pts.size()), n = static_cast<int>(shape.span_count());
+  bool uniform = true;
+  for (int i = 0; i <= n; ++i) uniform = uniform && shape.knots[i] == i;
+  // The uniform basis of the first fits, as it always was; any other knots by Cox-de Boor.
+  auto rows = [&](double uj, int& k, double b[4]) {
+    if (!uniform) return locate_on_knots(shape, uj, k, b);
+    double s;
+    locate(uj, n, k, s);
+    basis(s, b);
+  };
   Attempt at;
   for (int iter = 0; iter <= iterations; ++iter) {
     CyclicBandCholesky A(n);
@@ -246,9 +298,7 @@ Attempt fit_fixed(const std::vector<Vec2>& pts, std::vector<double> u, int n, do
     double b[4];
     for (int j = 0; j < m; ++j) {
       int k;
-      double s;
-      locate(u[j], n, k, s);
-      basis(s, b);
+      rows(u[j], k, b);
       for (int a = 0; a < 4; ++a) {
         for (int c = 0; c <= a; ++c) A.add(k - 3 + a, k - 3 + c, b[a] * b[c] / m);
         for (int x = 0; x < 2; ++x) rhs[((k - 3 + a) % n + n) % n][x] += b[a] * pts[j][x] / m;
@@ -266,7 +316,7 @@ Attempt fit_fixed(const std::vector<Vec2>& pts, std::vector<double> u, int n, do
     at.control = rhs;
     if (iter == iterations) break;
     // Project every point onto the curve by Newton on (C(u) - p) . C'(u), starting at its current parameter.
-    const CurveEvaluator eval(uniform_cubic(at.control));
+    const CurveEvaluator eval(cubic_on_knots(at.control, shape.knots));
     for (int j = 0; j < m; ++j) {
       double best_u = u[j];
       CurveJet jet = eval.jet(best_u);
@@ -287,6 +337,191 @@ Attempt fit_fixed(const std::vector<Vec2>& pts, std::vector<double> u, int n, do
     }
   }
   return at;
+}
+
+// Fills in the measures of fit.curve against the polygon and whether they make it converged.
+void assess(FitResult& fit, const std::vector<Vec2>& pts, double length) {
+  const int n = static_cast<int>(fit.curve.span_count());
+  fit.control_points = n;
+  // Beyond the tolerance the exact figure matters only for the last attempt (recomputed by the caller).
+  fit.max_error = hausdorff_distance(fit.curve, pts, fit.tolerance / 4, fit.tolerance);
+  // Dense sampling: 16 points per span for the simplicity and speed checks.
+  const CurveEvaluator eval(fit.curve);
+  std::vector<Vec2> samples(16 * n);
+  fit.min_speed = INFINITY;
+  for (int i = 0; i < 16 * n; ++i) {
+    const CurveJet jet = eval.jet(parameter_at_span_position(fit.curve.knots, i / 16.0));
+    samples[i] = jet.p;
+    fit.min_speed = std::min(fit.min_speed, norm(jet.d1));
+  }
+  fit.simple = !first_crossing({std::move(samples)});
+  fit.converged = fit.max_error <= fit.tolerance && fit.simple && fit.min_speed > 1e-12 * length;
+}
+
+// The spans of `curve` where it fails: samples farther than the tolerance from the polygon, the spans nearest to
+// polygon points farther than it from the curve, spans of (almost) zero speed and the two spans of the first
+// self-crossing found.
+std::vector<int> failing_spans(const BSplineCurve<double>& curve, const std::vector<Vec2>& pts, double tolerance,
+                               double min_speed) {
+  const int n = static_cast<int>(curve.span_count());
+  const std::vector<Vec2> samples = curve_polygon(curve, tolerance / 4);
+  const int per_span = static_cast<int>(samples.size()) / n;
+  Vec2 lo = samples[0], hi = samples[0];
+  for (const auto* set : {&samples, &pts})
+    for (const auto& p : *set)
+      for (int x = 0; x < 2; ++x) lo[x] = std::min(lo[x], p[x]), hi[x] = std::max(hi[x], p[x]);
+  std::vector<char> failing(n, 0);
+  const SegmentGrid to_polygon(closed_segments(pts), lo, hi);
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    if (to_polygon.distance(samples[i], tolerance) > tolerance) failing[i / per_span] = 1;
+  const SegmentGrid to_curve(closed_segments(samples), lo, hi);
+  for (const Vec2& q : densify(pts, tolerance / 4))
+    if (to_curve.distance(q, tolerance) > tolerance) {
+      std::size_t nearest = 0;
+      for (std::size_t i = 1; i < samples.size(); ++i)
+        if (norm(samples[i] - q) < norm(samples[nearest] - q)) nearest = i;
+      failing[nearest / per_span] = 1;
+    }
+  const CurveEvaluator eval(curve);
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    if (!(norm(eval.jet(parameter_at_span_position(curve.knots, double(i) / per_span)).d1) > min_speed))
+      failing[i / per_span] = 1;
+  if (const auto crossing = first_crossing({samples}))
+    for (const PolylineEdge& e : *crossing) failing[e.index / per_span] = 1;
+  // A cubic span's shape depends on its neighbours' control points: refine them along.
+  std::vector<int> spans;
+  for (int k = 0; k < n; ++k)
+    if (failing[(k + n - 1) % n] || failing[k] || failing[(k + 1) % n]) spans.push_back(k);
+  return spans;
+}
+
+// The data points (on the polygon, at arc positions `arc`) moved apart where two parts of the polygon more than the
+// tolerance apart along it come nearer than half the tolerance to each other (the sides of a needle, a part next
+// to a split): each moves away from the nearest point of the other part by half the shortfall, at most a quarter of
+// the tolerance. A curve fitted to them keeps its sides apart where the polygon's almost touch.
+std::vector<Vec2> separate_close_parts(const std::vector<Vec2>& data, const std::vector<double>& arc,
+                                       const std::vector<Vec2>& pts, double length, double tolerance) {
+  const int m = static_cast<int>(pts.size());
+  std::vector<double> vertex_arc(m + 1, 0.0);
+  for (int i = 0; i < m; ++i) vertex_arc[i + 1] = vertex_arc[i] + norm(pts[(i + 1) % m] - pts[i]);
+  const double wanted = tolerance / 2;
+  std::vector<Vec2> out = data;
+  for (std::size_t j = 0; j < data.size(); ++j) {
+    const Vec2& q = data[j];
+    double nearest = wanted;
+    Vec2 from{0, 0};
+    for (int i = 0; i < m; ++i) {
+      const Vec2 &a = pts[i], d = pts[(i + 1) % m] - pts[i];
+      const double len2 = d[0] * d[0] + d[1] * d[1];
+      const double t = len2 > 0 ? std::clamp(((q[0] - a[0]) * d[0] + (q[1] - a[1]) * d[1]) / len2, 0.0, 1.0) : 0.0;
+      const Vec2 p{a[0] + t * d[0], a[1] + t * d[1]};
+      const double along = std::abs(vertex_arc[i] + t * (vertex_arc[i + 1] - vertex_arc[i]) - arc[j]);
+      if (std::min(along, length - along) <= tolerance) continue;
+      const double dist = norm(q - p);
+      if (dist < nearest && dist > 0) nearest = dist, from = p;
+    }
+    if (nearest < wanted) {
+      const double push = (wanted - nearest) / 2 / nearest;
+      out[j] = {q[0] + (q[0] - from[0]) * push, q[1] + (q[1] - from[1]) * push};
+    }
+  }
+  return out;
+}
+
+// Twice the signed area of a closed polygon: positive when counter-clockwise.
+double signed_area2(const std::vector<Vec2>& p) {
+  double area = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) area += cross({0, 0}, p[i], p[(i + 1) % p.size()]);
+  return area;
+}
+
+// The polygon with its self-crossings resolved the one way that keeps it one loop, counter-clockwise: at a crossing X
+// of edges i and j the part between them is run backwards, so the polygon passes X twice, turning once from edge i to
+// edge j and once from edge i + 1 to edge j + 1; each of these two corners is cut `cut` along its edges (at most half
+// of them), which parts them. The result has the polygon's points up to `cut` (a figure eight becomes a loop with a
+// waist). Empty when it still crosses after as many resolutions as the polygon has vertices.
+std::vector<Vec2> uncrossed(std::vector<Vec2> p, double cut) {
+  const std::size_t budget = p.size();
+  for (std::size_t resolved = 0;; ++resolved) {
+    const auto crossing = first_crossing({p});
+    if (!crossing) break;
+    if (resolved == budget) return {};
+    const int i = std::min((*crossing)[0].index, (*crossing)[1].index), j = std::max((*crossing)[0].index, (*crossing)[1].index);
+    const int m = static_cast<int>(p.size());
+    const Vec2 &a = p[i], &b = p[i + 1], &c = p[j], &d = p[(j + 1) % m];
+    const double t = cross(c, d, a) / (cross(c, d, a) - cross(c, d, b));
+    const Vec2 x{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])};
+    auto toward = [&](const Vec2& q) {
+      const double len = norm(q - x), step = std::min(cut, len / 2) / len;
+      return Vec2{x[0] + (q[0] - x[0]) * step, x[1] + (q[1] - x[1]) * step};
+    };
+    std::vector<Vec2> out(p.begin(), p.begin() + i + 1);
+    out.push_back(toward(a));
+    out.push_back(toward(c));
+    for (int k = j; k > i; --k) out.push_back(p[k]);
+    out.push_back(toward(b));
+    out.push_back(toward(d));
+    out.insert(out.end(), p.begin() + j + 1, p.end());
+    p = std::move(out);
+  }
+  if (signed_area2(p) < 0) std::reverse(p.begin(), p.end());
+  return p;
+}
+
+// The fallback when no uniform fit converges (a needle narrower than the tolerance, parts of the polygon nearer to
+// each other than it): from uniform knots, halve the spans where the fit fails and fit again on the refined knots,
+// until it converges or the spans would exceed `cap`. Knots stay dyadic rationals of small denominator, cheap for
+// the exact path.
+std::optional<FitResult> fit_refining_knots(const std::vector<Vec2>& pts, double length, double tolerance,
+                                            const FitOptions& options, int cap) {
+  const double cut = tolerance / 4;
+  const std::vector<Vec2> target = uncrossed(pts, cut);
+  if (target.empty()) return std::nullopt;
+  double target_length = 0;
+  for (std::size_t i = 0; i < target.size(); ++i) target_length += norm(target[(i + 1) % target.size()] - target[i]);
+  // The target is within `cut` of the polygon: a curve within the rest of the tolerance of it is within the
+  // tolerance of the polygon, which is what assess measures.
+  const double target_tolerance = tolerance - cut;
+  FitResult fit;
+  fit.tolerance = tolerance;
+  std::vector<double> knots;
+  const int start = std::max(8, cap / 4);
+  for (int i = 0; i <= start; ++i) knots.push_back(i);
+  // Spans down to 1/64 of the first: the data, 4 points on the shortest span all around, stay below 26k points.
+  constexpr double max_halvings = 64;
+  for (;;) {
+    const int n = static_cast<int>(knots.size()) - 1;
+    double shortest = INFINITY;
+    for (int k = 0; k < n; ++k) shortest = std::min(shortest, knots[k + 1] - knots[k]);
+    // Arc length per knot unit is length / start: at least 4 data points on the shortest span.
+    const std::vector<Vec2> data = densify(target, target_length / start * shortest / 4);
+    std::vector<double> u(data.size()), arc(data.size(), 0.0);
+    for (std::size_t j = 0; j < data.size(); ++j) {
+      u[j] = start * arc[j] / target_length;
+      if (j + 1 < data.size()) arc[j + 1] = arc[j] + norm(data[j + 1] - data[j]);
+    }
+    const std::vector<Vec2> targets = separate_close_parts(data, arc, target, target_length, target_tolerance);
+    const BSplineCurve<double> shape = cubic_on_knots(std::vector<Vec2>(n), knots);
+    const Attempt at = fit_fixed(targets, u, shape, options.smoothing, options.parameter_iterations);
+    if (at.control.empty()) return std::nullopt;
+    fit.curve = cubic_on_knots(at.control, knots);
+    assess(fit, pts, length);
+    if (fit.converged) return fit;
+    std::vector<int> spans;
+    for (int k : failing_spans(fit.curve, target, target_tolerance, 1e-12 * length))
+      if (knots[k + 1] - knots[k] > 1.0 / max_halvings) spans.push_back(k);
+    if (spans.empty() || n + static_cast<int>(spans.size()) > cap) return std::nullopt;
+    std::vector<double> refined;
+    for (int k = 0, next = 0; k < n; ++k) {
+      refined.push_back(knots[k]);
+      if (next < static_cast<int>(spans.size()) && spans[next] == k) {
+        refined.push_back((knots[k] + knots[k + 1]) / 2);
+        ++next;
+      }
+    }
+    refined.push_back(knots[n]);
+    knots = std::move(refined);
+  }
 }
 
 }  // namespace
@@ -356,23 +591,10 @@ FitResult fit_periodic_cubic(const std::vector<Vec2>& closed_polyline, const Fit
       const Vec2& next = data[(j + 1) % data.size()];
       arc += std::hypot(next[0] - data[j][0], next[1] - data[j][1]);
     }
-    const Attempt at = fit_fixed(data, u, n, smoothing, options.parameter_iterations);
+    const Attempt at = fit_fixed(data, u, uniform_cubic(std::vector<Vec2>(n)), smoothing, options.parameter_iterations);
     if (!at.control.empty()) {
       result.curve = uniform_cubic(at.control);
-      result.control_points = n;
-      // Beyond the tolerance the exact figure matters only for the last attempt (recomputed below).
-      result.max_error = hausdorff_distance(result.curve, pts, result.tolerance / 4, result.tolerance);
-      // Dense sampling: 16 points per span for the simplicity and speed checks.
-      const CurveEvaluator eval(result.curve);
-      std::vector<Vec2> samples(16 * n);
-      result.min_speed = INFINITY;
-      for (int i = 0; i < 16 * n; ++i) {
-        const CurveJet jet = eval.jet(i / 16.0);
-        samples[i] = jet.p;
-        result.min_speed = std::min(result.min_speed, norm(jet.d1));
-      }
-      result.simple = !first_crossing({std::move(samples)});
-      result.converged = result.max_error <= result.tolerance && result.simple && result.min_speed > 1e-12 * length;
+      assess(result, pts, length);
       if (result.converged) break;
       // Within tolerance but looped: more control points would wiggle more, so smooth harder at this count.
       if (result.max_error <= result.tolerance && smoothing < 1e3 * options.smoothing + 1e-6) {
@@ -383,6 +605,8 @@ FitResult fit_periodic_cubic(const std::vector<Vec2>& closed_polyline, const Fit
     if (n >= cap) break;
     n = std::min(cap, static_cast<int>(std::ceil(n * 1.5)));
   }
+  if (!result.converged)
+    if (std::optional<FitResult> refined = fit_refining_knots(pts, length, result.tolerance, options, cap)) return *refined;
   if (!result.converged && !result.curve.control_points.empty())
     result.max_error = hausdorff_distance(result.curve, pts, result.tolerance / 4);
   return result;

@@ -18,6 +18,15 @@ bool inside(const Vec2& p, const std::vector<Vec2>& loop) {
   return in;
 }
 
+// The same cubic curve run backwards over the same [t_0, t_n]: the control points reversed, the knots mirrored and
+// shifted by the three spans that puts P_{n-1} first (on uniform knots 0, 1, ..., n they stay what they were).
+void run_clockwise(BSplineCurve<double>& curve) {
+  const BSplineCurve<double> forward = curve;
+  const long n = static_cast<long>(forward.span_count());
+  std::reverse(curve.control_points.begin(), curve.control_points.end());
+  for (long k = 0; k <= n; ++k) curve.knots[k] = forward.knots[0] + (forward.knot(n + 3) - forward.knot(n + 3 - k));
+}
+
 }  // namespace
 
 std::string region_layout_problem(const std::vector<std::vector<Vec2>>& loops, const std::vector<std::string>& names) {
@@ -51,8 +60,7 @@ RegionFit fit_region(const std::vector<std::vector<Vec2>>& loops, const std::vec
   hole_options.tolerance = region.outer.tolerance;
   for (std::size_t k = 1; k < loops.size(); ++k) {
     region.holes.push_back(fit_loop(k, hole_options));
-    auto& control = region.holes.back().curve.control_points;
-    std::reverse(control.begin(), control.end());  // uniform knots: the same curve, run clockwise
+    run_clockwise(region.holes.back().curve);
   }
   auto unconverged = [&](const FitResult& fit, std::size_t k) {
     return names[k] + ": no simple fit within tolerance " + std::to_string(fit.tolerance) + " up to " +
