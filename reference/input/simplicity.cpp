@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "reference/core/input_error.hpp"
@@ -16,7 +17,7 @@ namespace {
 // Why a curve is refused: a proven crossing, or two pieces not separated at the precision cap; u1, u2 are the
 // unit-frame parameters of the two places.
 struct Refusal {
-  enum Kind { none, crossing, touching } kind = none;
+  enum Kind { none, crossing, touching, undecided } kind = none;
   double u1 = 0, u2 = 0;
 };
 
@@ -27,6 +28,10 @@ struct PairBox {
 };
 
 constexpr int depth_cap = 44;  // boxes of width 2^-44 in w per axis: a curve 1e-12 of its size thin is still told apart
+// Two pieces that run within far less than their length of each other (a thin spike whose sides nearly touch) need
+// boxes all along the gap, as many as its length over its width: over a thousand million for a spike 1e-5 wide, at
+// about five million a second. The search gives up after this many, a few seconds; real fits need a few thousand.
+constexpr long box_budget = 1L << 24;
 
 // The curve parameter (unit frame) at the middle of w; under upward rounding (interval evaluation).
 double parameter_at(const ExactTable& ex, const Ivl& w) {
@@ -78,11 +83,13 @@ Refusal find_refusal(const ExactTable& ex) {
   std::sort(pairs.begin(), pairs.end());  // the order of the full double loop: the same first refusal
 
   std::vector<PairBox> stack;
+  long boxes = 0;
   for (const auto& [a, b] : pairs) {
       stack.push_back({Ivl(a, a + 1), Ivl(b, b + 1), 0});
       while (!stack.empty()) {
         const PairBox box = stack.back();
         stack.pop_back();
+        if (++boxes > box_budget) return {Refusal::undecided, parameter_at(ex, box.w1), parameter_at(ex, box.w2)};
         // Same-span boxes: keep only w1 <= w2 (the other half is the mirror image).
         if (box.w1.inf() >= box.w2.sup()) continue;
         const Ivl H = cyclic_hull(box.w1, box.w2, n);
@@ -129,6 +136,10 @@ void require_simple(const std::vector<RationalSpan>& spans, const std::string& o
   if (r.kind == Refusal::touching)
     throw InputError(origin + ": curve self-touches or nearly does near u = " + parameter_text(frame, r.u1) +
                      " and u = " + parameter_text(frame, r.u2));
+  if (r.kind == Refusal::undecided)
+    throw InputError(origin + ": curve comes so near itself near u = " + parameter_text(frame, r.u1) + " and u = " +
+                     parameter_text(frame, r.u2) + " that its simplicity was not decided within " +
+                     std::to_string(box_budget) + " parameter boxes");
 }
 
 }  // namespace gsm
