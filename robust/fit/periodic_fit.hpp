@@ -23,7 +23,7 @@ struct FitOptions {
 };
 
 struct FitResult {
-  BSplineCurve<double> curve;  // degree 3, uniform knots t_i = i, counter-clockwise
+  BSplineCurve<double> curve;  // degree 3, counter-clockwise; knots t_i = i, or halved spans from the fallback
   double max_error = 0;        // two-sided Hausdorff distance between the curve and the polyline's segments (hausdorff_distance)
   double tolerance = 0;        // the absolute tolerance that was used
   int control_points = 0;
@@ -37,6 +37,12 @@ struct FitResult {
 // converged or max_control_points is reached, and returns the last fit tried. The data are the polyline's vertices
 // plus points resampled by arc length, at least 4 per span, so the least-squares system stays determined at any
 // control-point count.
+// When none of these uniform fits converges (a needle narrower than the tolerance, parts nearer to each other than
+// it, a polyline crossing itself), a fallback fits on refined knots instead: the polyline's self-crossings resolved
+// into one loop within a quarter of the tolerance (a loop it closes is run the other way), parts nearer than half the
+// tolerance pushed apart in the data, and spans halved where the fit fails (down to 1/64), up to
+// max_control_points. It is measured like the uniform fits, against the polyline as given; when it does not
+// converge either, the last uniform fit is returned. Fits that converge with uniform knots are unchanged by it.
 // A polyline no closed curve can be fitted to; what() says why, the caller names the file or component.
 struct UnfittablePolyline : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -52,8 +58,8 @@ FitResult fit_periodic_cubic(const std::vector<Vec2>& closed_polyline, const Fit
 double hausdorff_distance(const BSplineCurve<double>& curve, const std::vector<Vec2>& closed_polyline,
                           double spacing, double cutoff = INFINITY);
 
-// Samples of a fit's curve (knots 0, 1, ..., n) at uniform parameter steps with chords <= `spacing` (and at least
-// 16 per span), as a closed polygon: what hausdorff_distance and the region layout check measure.
+// Samples of a fit's curve at equal parameter steps within each span, as many in each, with chords <= `spacing`
+// (and at least 16 per span), as a closed polygon: what hausdorff_distance and the region layout check measure.
 std::vector<Vec2> sample_curve_polygon(const BSplineCurve<double>& curve, double spacing);
 
 // An edge of one of several closed polylines: from point `index` of loop `loop` to the next.
