@@ -1,5 +1,6 @@
 // Slice boundaries with needles, near-touching and self-crossing parts (fixtures/shapes/slices): `gsm fit` writes a
-// curve for each, and this test measures the written curves with its own evaluation, crossing test and distances.
+// curve for each, and this test measures the written curves with its own evaluation, crossing test and distances;
+// the exact loader then accepts them.
 // Also: a curve whose simplicity the exact loader cannot decide quickly is refused, and the refusal comes (no hang).
 #include <doctest/doctest.h>
 
@@ -161,6 +162,10 @@ TEST_CASE("slice boundaries with needles and self-crossings fit as simple curves
       CHECK(m.polygon_to_curve <= tolerance);
       CHECK(m.min_speed > 0);
     }
+    // The exact loader certifies the written curves simple (and the hole inside the outer curve) on their knots.
+    const auto exact = run_cli("medial " + out.string() + " -o " + (dir / (std::string(name) + ".medial.json")).string());
+    INFO("gsm medial stderr: " << exact.err);
+    CHECK(exact.exit_code == 0);
   }
 }
 

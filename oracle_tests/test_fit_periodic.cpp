@@ -1,6 +1,7 @@
 // Periodic cubic B-spline fit: tolerance, orientation, simplicity, the knot convention, JSON, invariance.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +9,7 @@
 
 #include "reference/core/curve_eval.hpp"
 #include "robust/fit/periodic_fit.hpp"
+#include "robust/fit/region_fit.hpp"
 #include "robust/fit/shape_input.hpp"
 
 using gsm::fit::FitOptions;
@@ -132,5 +134,40 @@ TEST_CASE("max_vertex_deviation (grid search) equals the brute-force nearest-ver
       brute = std::max(brute, best);
     }
     CHECK(gsm::max_vertex_deviation(a, b) == brute);
+  }
+}
+
+TEST_CASE("a needle narrower than the tolerance fits on refined knots, also as a hole run clockwise") {
+  // A unit square with a needle 0.4 long and 1e-4 wide (the tolerance is 3.4e-3): no uniform fit up to 400 control
+  // points follows it without looping.
+  const Poly needle{{0, 0}, {1, 0}, {1, 0.5 - 0.5e-4}, {1.4, 0.5}, {1, 0.5 + 0.5e-4}, {1, 1}, {0, 1}};
+  const auto r = fit_periodic_cubic(needle, {});
+  CHECK(r.converged);
+  CHECK(r.simple);
+  CHECK(r.max_error <= r.tolerance);
+  CHECK(r.control_points <= FitOptions{}.max_control_points);
+  std::vector<double> spans;
+  for (std::size_t k = 0; k + 1 < r.curve.knots.size(); ++k) spans.push_back(r.curve.knots[k + 1] - r.curve.knots[k]);
+  CHECK(*std::min_element(spans.begin(), spans.end()) < *std::max_element(spans.begin(), spans.end()));
+  CHECK(sampled_area(r.curve) > 0);
+
+  const Poly outer{{-1, -1}, {3, -1}, {3, 3}, {-1, 3}};
+  FitOptions options;
+  options.tolerance = r.tolerance;
+  const auto region = gsm::fit::fit_region({outer, needle}, {"outer", "holes[0]"}, options);
+  CHECK(region.problem.empty());
+  REQUIRE(region.holes.size() == 1);
+  const auto& hole = region.holes[0].curve;
+  CHECK(sampled_area(hole) < 0);
+  CHECK(sampled_area(hole) == doctest::Approx(-sampled_area(r.curve)).epsilon(1e-9));
+  // Run backwards over the same parameter range: the clockwise hole passes the counter-clockwise fit's points.
+  const gsm::CurveEvaluator forward(r.curve), backward(hole);
+  std::vector<gsm::Vec2> dense;
+  for (int j = 0; j < 100000; ++j) dense.push_back(forward.point(r.curve.knots.front() + r.curve.period() * j / 100000));
+  for (int i = 0; i < 50; ++i) {
+    const auto p = backward.point(hole.knots.front() + hole.period() * i / 50);
+    double nearest = INFINITY;
+    for (const auto& q : dense) nearest = std::min(nearest, std::hypot(p[0] - q[0], p[1] - q[1]));
+    CHECK(nearest < 1e-4);
   }
 }
