@@ -127,9 +127,23 @@ std::vector<P> loop_of(const nlohmann::json& points) {
 
 }  // namespace
 
-TEST_CASE("slice boundaries with needles and self-crossings fit as simple curves within tolerance") {
+// The four outlines LSCM maps gave that cross themselves bound no region: gsm fit refuses them, naming it (gsm slices
+// now replaces such a map by the convex-combination one, injective by construction).
+TEST_CASE("slice outlines that cross themselves are refused, naming the crossing") {
+  for (const char* name : {"kitten5", "fertility15", "fertility21", "elephant22"}) {
+    CAPTURE(name);
+    const std::string input = fixture(std::string("shapes/slices/") + name + ".json");
+    const auto r = run_cli("fit " + input + " -o " + (gsm::testing::fresh_scratch("fit-needles", name) / "out.json").string());
+    INFO("stderr: " << r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.rfind("error: " + input + ": points crosses itself", 0) == 0);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  }
+}
+
+TEST_CASE("a slice hole with a slit narrower than the tolerance fits as a simple curve within tolerance") {
   const auto dir = gsm::testing::fresh_scratch("fit-needles", "fits");
-  for (const char* name : {"kitten5", "fertility15", "fertility21", "coupling90", "elephant22"}) {
+  for (const char* name : {"coupling90"}) {
     CAPTURE(name);
     const std::string input = fixture(std::string("shapes/slices/") + name + ".json");
     const auto out = dir / (std::string(name) + ".json");

@@ -428,60 +428,19 @@ std::vector<Vec2> separate_close_parts(const std::vector<Vec2>& data, const std:
   return out;
 }
 
-// Twice the signed area of a closed polygon: positive when counter-clockwise.
-double signed_area2(const std::vector<Vec2>& p) {
-  double area = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) area += cross({0, 0}, p[i], p[(i + 1) % p.size()]);
-  return area;
-}
-
-// The polygon with its self-crossings resolved the one way that keeps it one loop, counter-clockwise: at a crossing X
-// of edges i and j the part between them is run backwards, so the polygon passes X twice, turning once from edge i to
-// edge j and once from edge i + 1 to edge j + 1; each of these two corners is cut `cut` along its edges (at most half
-// of them), which parts them. The result has the polygon's points up to `cut` (a figure eight becomes a loop with a
-// waist). Empty when it still crosses after as many resolutions as the polygon has vertices.
-std::vector<Vec2> uncrossed(std::vector<Vec2> p, double cut) {
-  const std::size_t budget = p.size();
-  for (std::size_t resolved = 0;; ++resolved) {
-    const auto crossing = first_crossing({p});
-    if (!crossing) break;
-    if (resolved == budget) return {};
-    const int i = std::min((*crossing)[0].index, (*crossing)[1].index), j = std::max((*crossing)[0].index, (*crossing)[1].index);
-    const int m = static_cast<int>(p.size());
-    const Vec2 &a = p[i], &b = p[i + 1], &c = p[j], &d = p[(j + 1) % m];
-    const double t = cross(c, d, a) / (cross(c, d, a) - cross(c, d, b));
-    const Vec2 x{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])};
-    auto toward = [&](const Vec2& q) {
-      const double len = norm(q - x), step = std::min(cut, len / 2) / len;
-      return Vec2{x[0] + (q[0] - x[0]) * step, x[1] + (q[1] - x[1]) * step};
-    };
-    std::vector<Vec2> out(p.begin(), p.begin() + i + 1);
-    out.push_back(toward(a));
-    out.push_back(toward(c));
-    for (int k = j; k > i; --k) out.push_back(p[k]);
-    out.push_back(toward(b));
-    out.push_back(toward(d));
-    out.insert(out.end(), p.begin() + j + 1, p.end());
-    p = std::move(out);
-  }
-  if (signed_area2(p) < 0) std::reverse(p.begin(), p.end());
-  return p;
-}
-
 // The fallback when no uniform fit converges (a needle narrower than the tolerance, parts of the polygon nearer to
 // each other than it): from uniform knots, halve the spans where the fit fails and fit again on the refined knots,
 // until it converges or the spans would exceed `cap`. Knots stay dyadic rationals of small denominator, cheap for
 // the exact path.
 std::optional<FitResult> fit_refining_knots(const std::vector<Vec2>& pts, double length, double tolerance,
                                             const FitOptions& options, int cap) {
-  const double cut = tolerance / 4;
-  const std::vector<Vec2> target = uncrossed(pts, cut);
-  if (target.empty()) return std::nullopt;
-  double target_length = 0;
-  for (std::size_t i = 0; i < target.size(); ++i) target_length += norm(target[(i + 1) % target.size()] - target[i]);
-  // The target is within `cut` of the polygon: a curve within the rest of the tolerance of it is within the
-  // tolerance of the polygon, which is what assess measures.
-  const double target_tolerance = tolerance - cut;
+  // An outline that crosses itself bounds no region: resolving its crossings would fit another shape.
+  if (first_crossing({pts})) return std::nullopt;
+  const std::vector<Vec2>& target = pts;
+  const double target_length = length;
+  // separate_close_parts moves data points by at most a quarter of the tolerance it is given; a curve within this
+  // tolerance of them is within the whole of the polygon, which is what assess measures.
+  const double target_tolerance = tolerance * 3 / 4;
   FitResult fit;
   fit.tolerance = tolerance;
   std::vector<double> knots;

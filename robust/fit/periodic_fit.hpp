@@ -38,11 +38,11 @@ struct FitResult {
 // plus points resampled by arc length, at least 4 per span, so the least-squares system stays determined at any
 // control-point count.
 // When none of these uniform fits converges (a needle narrower than the tolerance, parts nearer to each other than
-// it, a polyline crossing itself), a fallback fits on refined knots instead: the polyline's self-crossings resolved
-// into one loop within a quarter of the tolerance (a loop it closes is run the other way), parts nearer than half the
-// tolerance pushed apart in the data, and spans halved where the fit fails (down to 1/64), up to
-// max_control_points. It is measured like the uniform fits, against the polyline as given; when it does not
-// converge either, the last uniform fit is returned. Fits that converge with uniform knots are unchanged by it.
+// it), a fallback fits on refined knots instead: parts nearer than half the tolerance pushed apart in the data (by at
+// most a quarter of it), and spans halved where the fit fails (down to 1/64), up to max_control_points. It is
+// measured like the uniform fits, against the polyline as given; when it does not converge either, the last uniform
+// fit is returned. Fits that converge with uniform knots are unchanged by it. A polyline that crosses itself bounds
+// no region and gets no fallback (resolving its crossings would fit another shape): its fit does not converge.
 // A polyline no closed curve can be fitted to; what() says why, the caller names the file or component.
 struct UnfittablePolyline : std::runtime_error {
   using std::runtime_error::runtime_error;

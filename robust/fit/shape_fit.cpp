@@ -36,9 +36,9 @@ ShapeFit fit_shape(const std::string& path, const ShapeFitOptions& options) {
     names.push_back(hole.name);
     out.hole_names.push_back(hole.name);
   }
-  // Holes a polygon lists must form a region before anything is fitted (pixel contours may touch at a pixel,
-  // which smoothing resolves, so for them only the fitted curves are checked).
-  if (!pixels && loops.size() > 1)
+  // A polygon must bound a region before anything is fitted: simple, its holes disjoint and inside (pixel contours
+  // may touch at a pixel, which smoothing resolves, so for them only the fitted curves are checked).
+  if (!pixels)
     if (const std::string problem = fit::region_layout_problem(loops, names); !problem.empty())
       throw InputError(path + ": " + problem);
   for (auto& loop : loops) {

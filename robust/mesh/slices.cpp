@@ -375,10 +375,10 @@ ProcessedComponent process_component(SliceComponent component, const fit::FitOpt
       for (int v : loop) out.hole_boundaries.back().push_back(out.flat.uv[v]);
       loops.push_back(out.hole_boundaries.back());
     }
-    return loops.size() > 1 ? fit::region_layout_problem(loops, names) : std::string();
+    return fit::region_layout_problem(loops, names);
   };
-  // A map without flipped triangles can still overlap itself globally around a hole; then the convex-combination
-  // map, injective by construction, replaces it.
+  // A map without flipped triangles can still overlap itself globally (the boundary crossing itself, a hole crossing
+  // the outer boundary); then the convex-combination map, injective by construction, replaces it.
   std::string layout = uv_loops();
   if (!layout.empty() && out.flat.method == "lscm") {
     start = Clock::now();
