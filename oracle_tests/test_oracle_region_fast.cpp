@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "oracle_tests/cli_run.hpp"
+#include "oracle_tests/region_shape.hpp"
 #include "oracle_tests/region_compare.hpp"
 #include "reference/core/curve_eval.hpp"
 #include "reference/core/input_error.hpp"
@@ -24,79 +25,21 @@
 
 using namespace gsm;
 using gsm::testing::fixture;
+using gsm::testing::Point;
+using gsm::testing::Shape;
+using gsm::testing::evaluators;
+using gsm::testing::shape_size;
+using gsm::testing::text;
 namespace fs = std::filesystem;
 
 namespace {
 
-using Point = std::array<Rational, 2>;
-// A region as control polygons (degree 3): [0] the outer curve, then the holes; knots per curve (empty: 0, 1, ..., n).
-struct Shape {
-  std::vector<std::vector<Point>> curves;
-  std::vector<std::vector<Rational>> knots;
-};
 
-Shape read_shape(const std::string& path) {
-  const JsonValue doc = parse_json_file(path);
-  Shape s;
-  auto read = [&](const JsonValue& curve) {
-    REQUIRE(curve.find("degree")->text == "3");
-    REQUIRE(curve.find("knots") == nullptr);
-    std::vector<Point> pts;
-    for (const auto& p : curve.find("control_points")->items) {
-      Point q;
-      for (std::size_t a = 0; a < 2; ++a) REQUIRE(parse_rational(p.items[a].text, false, q[a]));
-      pts.push_back(q);
-    }
-    s.curves.push_back(pts);
-  };
-  read(*doc.find("outer"));
-  for (const auto& h : doc.find("holes")->items) read(h);
-  s.knots.resize(s.curves.size());
-  return s;
-}
-
-std::string text(const Shape& s) {
-  auto curve = [&](std::size_t k) {
-    std::string t = R"({"degree": 3, "control_points": [)";
-    for (std::size_t i = 0; i < s.curves[k].size(); ++i)
-      t += (i ? ", " : "") + std::string("[\"") + s.curves[k][i][0].get_str() + "\", \"" + s.curves[k][i][1].get_str() +
-           "\"]";
-    t += "]";
-    if (!s.knots[k].empty()) {
-      t += R"(, "knots": [)";
-      for (std::size_t i = 0; i < s.knots[k].size(); ++i) t += (i ? ", \"" : "\"") + s.knots[k][i].get_str() + "\"";
-      t += "]";
-    }
-    return t + "}";
-  };
-  std::string t = R"({"schema": "gsm.region/1", "outer": )" + curve(0) + R"(, "holes": [)";
-  for (std::size_t k = 1; k < s.curves.size(); ++k) t += (k > 1 ? ", " : "") + curve(k);
-  return t + "]}";
-}
 
 LoadedRegion load(const Shape& s) { return load_region(parse_json_text(text(s), "region"), "region"); }
 MedialResult fast(const Shape& s) { return solve_fast(load(s).fast_view()); }
 
-// The input curves as doubles, evaluated here, not through the solver's frames.
-std::vector<CurveEvaluator> evaluators(const Shape& s) {
-  std::vector<CurveEvaluator> out;
-  for (std::size_t k = 0; k < s.curves.size(); ++k) {
-    BSplineCurve<double> c;
-    c.degree = 3;
-    for (const auto& p : s.curves[k]) c.control_points.push_back({to_double(p[0]), to_double(p[1])});
-    for (std::size_t i = 0; i <= s.curves[k].size(); ++i)
-      c.knots.push_back(s.knots[k].empty() ? static_cast<double>(i) : to_double(s.knots[k][i]));
-    out.emplace_back(c);
-  }
-  return out;
-}
 
-double shape_size(const Shape& s) {
-  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
-  for (const auto& p : s.curves[0])
-    for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], to_double(p[a])), hi[a] = std::max(hi[a], to_double(p[a]));
-  return std::hypot(hi[0] - lo[0], hi[1] - lo[1]);
-}
 
 // Every foot lies on its curve of the input at its parameter, at the disk's radius from the centre, with the centre
 // on the region's side (left of the curve as solved: right of an input that was reversed). An end point's disk is the
@@ -206,7 +149,7 @@ TEST_CASE("region fast: every fixture of fixtures/regions agrees with the exact 
     MESSAGE(fs::path(file).filename().string() << ": " << f.points.size() << " fast points, " << exact.points.size()
                                                << " exact; worst centre " << a.center << ", radius " << a.radius
                                                << ", foot " << a.foot << " x diagonal");
-    check_feet_on_input(read_shape(file), f);
+    check_feet_on_input(gsm::testing::read_shape_file(file), f);
     for (const auto& p : f.points) {
       std::vector<int> curves = oracle::foot_curves(p);
       const auto distinct = static_cast<std::size_t>(std::unique(curves.begin(), curves.end()) - curves.begin());
@@ -234,7 +177,7 @@ TEST_CASE("region fast: end points where a curve bends towards the region, on a 
   };
   for (const auto& [name, ends_on] : cases) {
     INFO(name);
-    const Shape s = read_shape(fixture(std::string("regions/") + name + ".region.json"));
+    const Shape s = gsm::testing::read_shape_file(fixture(std::string("regions/") + name + ".region.json"));
     const MedialResult r = fast(s);
     CHECK(curves_with_ends(r) == ends_on);
     check_feet_on_input(s, r);
@@ -244,7 +187,7 @@ TEST_CASE("region fast: end points where a curve bends towards the region, on a 
 TEST_CASE("region fast: translation, scaling, reversed curves, a re-knotted hole and permuted holes change nothing") {
   for (const char* name : {"ellipse-dumbbell-hole", "ellipse-three-holes", "plate-two-holes"}) {
     INFO(name);
-    const Shape s = read_shape(fixture(std::string("regions/") + name + ".region.json"));
+    const Shape s = gsm::testing::read_shape_file(fixture(std::string("regions/") + name + ".region.json"));
     const MedialResult r = fast(s);
     const double size = shape_size(s);
     std::vector<int> identity;
@@ -312,7 +255,7 @@ TEST_CASE("region fast: a region without holes is its outer curve, byte for byte
 
 TEST_CASE("region fast: every curve must be representable in doubles") {
   // ellipse-one-hole moved 1e11 away: 3e10 times its size from the origin, beyond max_fast_offset_ratio.
-  Shape s = read_shape(fixture("regions/ellipse-one-hole.region.json"));
+  Shape s = gsm::testing::read_shape_file(fixture("regions/ellipse-one-hole.region.json"));
   for (auto& c : s.curves)
     for (auto& p : c) p[0] += Rational(100000000000L);
   try {

@@ -11,6 +11,7 @@
 #include <map>
 
 #include "oracle_tests/cli_run.hpp"
+#include "oracle_tests/region_shape.hpp"
 #include "reference/core/curve_eval.hpp"
 #include "reference/core/input_error.hpp"
 #include "reference/input/region_input.hpp"
@@ -20,67 +21,20 @@
 
 using namespace gsm;
 using gsm::testing::fixture;
+using gsm::testing::Point;
+using gsm::testing::Shape;
+using gsm::testing::evaluators;
+using gsm::testing::shape_size;
+using gsm::testing::text;
 
 namespace {
 
-using Point = std::array<Rational, 2>;
-// A region as control polygons (degree 3): [0] the outer curve, then the holes; knots per curve (empty: 0, 1, ..., n).
-struct Shape {
-  std::vector<std::vector<Point>> curves;
-  std::vector<std::vector<Rational>> knots;
-};
+Shape read_shape(const std::string& name) { return gsm::testing::read_shape_file(fixture("regions/" + name + ".region.json")); }
 
-Shape read_shape(const std::string& name) {
-  const JsonValue doc = parse_json_file(fixture("regions/" + name + ".region.json"));
-  Shape s;
-  auto read = [&](const JsonValue& curve) {
-    std::vector<Point> pts;
-    for (const auto& p : curve.find("control_points")->items) {
-      Point q;
-      for (int a = 0; a < 2; ++a) REQUIRE(parse_rational(p.items[static_cast<std::size_t>(a)].text, false, q[static_cast<std::size_t>(a)]));
-      pts.push_back(q);
-    }
-    s.curves.push_back(pts);
-  };
-  read(*doc.find("outer"));
-  for (const auto& h : doc.find("holes")->items) read(h);
-  s.knots.resize(s.curves.size());
-  return s;
-}
 
-std::string text(const Shape& s) {
-  auto curve = [&](std::size_t k) {
-    const std::vector<Point>& pts = s.curves[k];
-    std::string t = R"({"degree": 3, "control_points": [)";
-    for (std::size_t i = 0; i < pts.size(); ++i)
-      t += (i ? ", " : "") + std::string("[\"") + pts[i][0].get_str() + "\", \"" + pts[i][1].get_str() + "\"]";
-    t += "]";
-    if (!s.knots[k].empty()) {
-      t += R"(, "knots": [)";
-      for (std::size_t i = 0; i < s.knots[k].size(); ++i) t += (i ? ", \"" : "\"") + s.knots[k][i].get_str() + "\"";
-      t += "]";
-    }
-    return t + "}";
-  };
-  std::string t = R"({"schema": "gsm.region/1", "outer": )" + curve(0) + R"(, "holes": [)";
-  for (std::size_t k = 1; k < s.curves.size(); ++k) t += (k > 1 ? ", " : "") + curve(k);
-  return t + "]}";
-}
 
 MedialResult solve(const Shape& s) { return solve_exact(load_region(parse_json_text(text(s), "region"), "region")); }
 
-std::vector<CurveEvaluator> evaluators(const Shape& s) {
-  std::vector<CurveEvaluator> out;
-  for (std::size_t k = 0; k < s.curves.size(); ++k) {
-    BSplineCurve<double> c;
-    c.degree = 3;
-    for (const auto& p : s.curves[k]) c.control_points.push_back({to_double(p[0]), to_double(p[1])});
-    for (std::size_t i = 0; i <= s.curves[k].size(); ++i)
-      c.knots.push_back(s.knots[k].empty() ? static_cast<double>(i) : to_double(s.knots[k][i]));
-    out.emplace_back(c);
-  }
-  return out;
-}
 
 // Winding number of a closed polyline around p (doubles; p well away from it).
 int winding(const std::vector<Vec2>& poly, const Vec2& p) {
@@ -201,12 +155,6 @@ void check_same_points(const MedialResult& a, const MedialResult& b, const Simil
   }
 }
 
-double shape_size(const Shape& s) {
-  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
-  for (const auto& p : s.curves[0])
-    for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], to_double(p[a])), hi[a] = std::max(hi[a], to_double(p[a]));
-  return std::hypot(hi[0] - lo[0], hi[1] - lo[1]);
-}
 
 // `ends_on`: the curves that carry end points (a convex hole has none: its curvature towards the region is < 0).
 void check_region(const std::string& name, int holes, const std::vector<int>& ends_on = {0}) {
