@@ -165,7 +165,7 @@ LeafMeasure leaf_measure_from_string(const std::string& text) {
 }
 
 MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, const Vec2& centroid,
-                                   double centroid_radius, LeafMeasure leaf_measure) {
+                                   double centroid_radius, LeafMeasure leaf_measure, bool keep_holes) {
   if (result.points.size() > 1 && result.edges.empty())
     throw InputError("medial result has no edges: the mid-structure needs traced medial curves");
   Graph g;
@@ -202,6 +202,7 @@ MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, c
     std::size_t shortest = g.edges.size();
     const bool cycles = g.has_cycle();
     for (const auto& [size, e] : small) {
+      if (keep_holes && g.ends[e].first == g.ends[e].second) continue;  // a hole's last edge stays
       const double cycle = cycles ? g.shortest_cycle_through(e) : INFINITY;  // a bridge's is infinite
       if (std::isinf(cycle) || cycle < epsilon) {
         shortest = e;

@@ -499,7 +499,9 @@ void build_component(Component& c, const ComponentEntry& entry, const SliceEntry
     for (const auto& p : result.points) radius = std::max(radius, p.radius);
     // ε_i is a 3D length; the flattening is scaled to the slice's 3D area, so uv lengths are comparable.
     const Vec2 centroid = region.hole_count() == 0 ? region_centroid(curve.fast) : region_centroid(region.fast_view());
-    mid = simplify_medial_graph(result, slice.simplify_epsilon, centroid, radius, options.leaf_measure);
+    // Every hole keeps its cycle (down to a loop): one contracted on one slice and kept on the next would cap the
+    // tube it sweeps (elephant at --auto: chi -3 for -2).
+    mid = simplify_medial_graph(result, slice.simplify_epsilon, centroid, radius, options.leaf_measure, true);
   } catch (const InputError& e) {
     c.status.status = "failed";
     c.status.note = e.what();
@@ -1029,27 +1031,41 @@ class BandMatcher {
     return true;
   }
 
-  // A's loop `own` (run from its node) against B's loop `other` (run from its node, either way): two strips, cut at
-  // the sample of each loop nearest the other loop's node.
+  // A's loop `own` (run from its node) against B's loop `other`: two strips, cut at the sample of each loop nearest the
+  // other loop's node, B's loop walked the way (of the two) whose halves lie nearer to A's.
   bool add_loop_strips(std::vector<Strip>& strips, const Piece& own, const Piece& other) {
     const auto& P = comps_[own.comp].edges[own.edge].polyline;
     const auto& Q = comps_[other.comp].edges[other.edge].polyline;
     const int n = static_cast<int>(P.size()) - 1, m = static_cast<int>(Q.size()) - 1;
     if (n < 2 || m < 2) return add_strip(strips, own, other);
-    const bool forward = other.i0 == 0;
-    auto q_at = [&](int t) { return forward ? t : m - t; };  // polyline index of step t along `other`
-    auto point = [&](const Piece& p, int k) -> const Point3& { return comps_[p.comp].vertices[comps_[p.comp].edges[p.edge].polyline[k]].point; };
-    int kq = 1, hp = 1;
-    for (int t = 1; t < m; ++t)
-      if (distance(point(other, q_at(t)), point(own, 0)) < distance(point(other, q_at(kq)), point(own, 0))) kq = t;
-    for (int i = 1; i < n; ++i)
-      if (distance(point(own, i), point(other, q_at(0))) < distance(point(own, hp), point(other, q_at(0)))) hp = i;
-    const Piece own_first{own.comp, own.edge, -1, 0, hp}, own_second{own.comp, own.edge, -1, hp, n};
-    const Piece other_first{other.comp, other.edge, -1, q_at(kq), q_at(m)}, other_second{other.comp, other.edge, -1, q_at(0), q_at(kq)};
     if (overlaps(0, own) || overlaps(1, other)) return false;
-    add_strip(strips, own_first, other_first);
+    auto point = [&](const Piece& p, int k) -> const Point3& { return comps_[p.comp].vertices[comps_[p.comp].edges[p.edge].polyline[k]].point; };
+    struct Halves {
+      Piece own_first, own_second, other_first, other_second;
+      bool aligned = false;  // the nodes lie across each other: one strip, node to node
+      double cost = INFINITY;
+    };
+    auto halves = [&](bool forward) {
+      auto q_at = [&](int t) { return forward ? t : m - t; };  // polyline index of step t along B's loop
+      int kq = 0, hp = 0;
+      for (int t = 1; t <= m; ++t)
+        if (distance(point(other, q_at(t)), point(own, 0)) < distance(point(other, q_at(kq)), point(own, 0))) kq = t;
+      for (int i = 1; i <= n; ++i)
+        if (distance(point(own, i), point(other, q_at(0))) < distance(point(own, hp), point(other, q_at(0)))) hp = i;
+      Halves h{{own.comp, own.edge, -1, 0, hp}, {own.comp, own.edge, -1, hp, n},
+               {other.comp, other.edge, -1, q_at(kq), q_at(m)}, {other.comp, other.edge, -1, q_at(0), q_at(kq)}};
+      h.aligned = kq == 0 || kq == m || hp == 0 || hp == n;
+      if (h.aligned) h.other_first = {other.comp, other.edge, -1, q_at(0), q_at(m)};
+      h.cost = h.aligned ? piece_distance(own, h.other_first)
+                         : piece_distance(h.own_first, h.other_first) + piece_distance(h.own_second, h.other_second);
+      return h;
+    };
+    const Halves a = halves(true), b = halves(false);
+    const Halves& h = a.cost <= b.cost ? a : b;
+    if (h.aligned) return add_strip(strips, own, h.other_first);
+    add_strip(strips, h.own_first, h.other_first);
     strips.back().loop_half = 1;
-    add_strip(strips, own_second, other_second);
+    add_strip(strips, h.own_second, h.other_second);
     strips.back().loop_half = 2;
     return true;
   }
