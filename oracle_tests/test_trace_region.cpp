@@ -356,6 +356,11 @@ TEST_CASE("region mid-structure: a hole's cycle kept below its length, contracte
   REQUIRE(gone.nodes.size() == 1);
   CHECK(gone.edges.empty());
   CHECK(gone.nodes[0].type == "centroid");
+  // keep_holes (the sweep's): the cycle shorter than epsilon stays a loop at one node.
+  const MidStructure held = simplify_medial_graph(t.result, 1.01 * loop, centroid, 1.0, LeafMeasure::erosion, true);
+  REQUIRE(held.nodes.size() == 1);
+  CHECK(cycles(held) == 1);
+  CHECK(held.edges.size() == 1);
 }
 
 TEST_CASE("region mid-structure: two holes' cycles kept at small epsilon, one at the other's length, then the centroid") {

@@ -261,23 +261,34 @@ int containing_tet(const SlicePly& ply, int triangle, const mesh::TetMesh& m, co
   return stars.tets[stars.offset[ends[0]]];  // not a marching-tets triangle; the flow tracer recovers from a near tet
 }
 
-// uv point q on loop `loop`: the closest point of the loop's uv polyline.
-FootPosition locate_on_loop(const Component& c, int loop, const Vec2& q, const mesh::TetMesh& m, const Stars& stars) {
+// The point of loop `loop`'s uv polyline closest to q: segment, parameter on it, distance.
+struct UvClosest {
+  std::size_t segment = 0;
+  double t = 0, distance = INFINITY;
+};
+UvClosest closest_on_uv_loop(const Component& c, int loop, const Vec2& q) {
   const auto& L = c.loops[loop];
   const std::size_t n = L.vertices.size();
-  double best = INFINITY;
-  std::size_t seg = 0;
-  double at = 0;
+  UvClosest best;
   for (std::size_t k = 0; k < n; ++k) {
     const auto &a = c.ply.uv[L.vertices[k]], &b = c.ply.uv[L.vertices[(k + 1) % n]];
     const double t = segment_parameter(a, b, q);
     const double d = distance2({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])}, q);
-    if (d < best) best = d, seg = k, at = t;
+    if (d < best.distance) best = {k, t, d};
   }
+  return best;
+}
+
+// uv point q on loop `loop`: the closest point of the loop's uv polyline.
+FootPosition locate_on_loop(const Component& c, int loop, const Vec2& q, const mesh::TetMesh& m, const Stars& stars) {
+  const auto& L = c.loops[loop];
+  const std::size_t n = L.vertices.size();
+  const UvClosest at = closest_on_uv_loop(c, loop, q);
+  const std::size_t seg = at.segment;
   FootPosition f;
   f.loop = loop;
-  f.arc = L.arc[seg] + at * (L.arc[seg + 1] - L.arc[seg]);
-  f.point = lerp(c.ply.points[L.vertices[seg]], c.ply.points[L.vertices[(seg + 1) % n]], at);
+  f.arc = L.arc[seg] + at.t * (L.arc[seg + 1] - L.arc[seg]);
+  f.point = lerp(c.ply.points[L.vertices[seg]], c.ply.points[L.vertices[(seg + 1) % n]], at.t);
   f.tet = containing_tet(c.ply, L.triangle[seg], m, stars);
   return f;
 }
@@ -287,18 +298,8 @@ int nearest_loop(const Component& c, const std::vector<Vec2>& curve_points) {
   int best_loop = 0;
   double best = INFINITY;
   for (std::size_t l = 0; l < c.loops.size(); ++l) {
-    const auto& L = c.loops[l];
-    const std::size_t n = L.vertices.size();
     double sum = 0;
-    for (const Vec2& q : curve_points) {
-      double d = INFINITY;
-      for (std::size_t k = 0; k < n; ++k) {
-        const auto &a = c.ply.uv[L.vertices[k]], &b = c.ply.uv[L.vertices[(k + 1) % n]];
-        const double t = segment_parameter(a, b, q);
-        d = std::min(d, distance2({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])}, q));
-      }
-      sum += d;
-    }
+    for (const Vec2& q : curve_points) sum += closest_on_uv_loop(c, static_cast<int>(l), q).distance;
     if (sum < best) best = sum, best_loop = static_cast<int>(l);
   }
   return best_loop;
@@ -1243,14 +1244,16 @@ class BandMatcher {
       }
   }
 
+  // Whether A's component a is linked by the manifest to B's component b.
+  bool linked(int a, int b) const {
+    return std::find(comps_[a].next.begin(), comps_[a].next.end(), comps_[b].id) != comps_[a].next.end();
+  }
+
   // The most cycles a component of the other side linked to component c (of `side`) has.
   int max_linked_cycles(int side, int c) const {
     int most = 0;
-    for (int o : side ? A_ : B_) {
-      const auto& next = comps_[side ? o : c].next;
-      if (comps_[o].usable && std::find(next.begin(), next.end(), comps_[side ? c : o].id) != next.end())
-        most = std::max(most, cycles(o));
-    }
+    for (int o : side ? A_ : B_)
+      if (comps_[o].usable && (side ? linked(o, c) : linked(c, o))) most = std::max(most, cycles(o));
     return most;
   }
 
@@ -1374,7 +1377,6 @@ class BandMatcher {
   // to that edge end to end, in two strips split at the loop's node.
   void open_bare_cycles(std::vector<Strip>& strips) {
     if (pinches_.empty()) return;
-    auto linked = [&](int a, int b) { return std::find(comps_[a].next.begin(), comps_[a].next.end(), comps_[b].id) != comps_[a].next.end(); };
     for (int side = 0; side < 2; ++side)
       for (int c : side ? B_ : A_) {
         const Component& k = comps_[c];
@@ -1408,7 +1410,6 @@ class BandMatcher {
   bool cap_new_cycles(std::vector<Strip>& strips) {
     bool capped = false;
     if (!pinches_.empty()) return capped;
-    auto linked = [&](int a, int b) { return std::find(comps_[a].next.begin(), comps_[a].next.end(), comps_[b].id) != comps_[a].next.end(); };
     for (int side = 0; side < 2; ++side)
       for (int c : side ? B_ : A_) {
         if (!comps_[c].usable || comps_[c].single()) continue;
@@ -1473,9 +1474,9 @@ class BandMatcher {
   // The runs of edge e of component c a fan to a single node covers: the whole edge, except where the boundary
   // pinched in this band (a hole born or closed at a saddle): the cycle segment nearest the pinch stays open, the cut
   // the pinch makes in the tube the cycle sweeps (a fan over the whole cycle would cap it).
-  std::vector<Piece> fan_parts(int c, int e) const {
+  // `cut`: pinch_cut(c).
+  std::vector<Piece> fan_parts(int c, int e, const std::optional<std::pair<int, int>>& cut) const {
     const Piece whole = full(c, e, comps_[c].edges[e].from);
-    const auto cut = pinch_cut(c);
     if (!cut || cut->first != e) return {whole};
     std::vector<Piece> parts;
     if (cut->second > 0) parts.push_back({c, e, -1, 0, cut->second});
@@ -1491,7 +1492,7 @@ class BandMatcher {
       for (int b : B_) {
         Component &ca = comps_[a], &cb = comps_[b];
         if (!ca.usable || !cb.usable || !(ca.single() || cb.single())) continue;
-        if (std::find(ca.next.begin(), ca.next.end(), cb.id) == ca.next.end()) continue;
+        if (!linked(a, b)) continue;
         if (ca.single() && cb.single()) {
           segments.push_back({ca.vertex_offset + ca.nodes[0].vertex, cb.vertex_offset + cb.nodes[0].vertex});
           continue;
@@ -1500,10 +1501,11 @@ class BandMatcher {
         for (int side = 0; side < 2; ++side) {
           const int fan_comp = side ? b : a, apex_comp = side ? a : b;
           if (!(side ? ca.single() : cb.single())) continue;
+          const auto cut = pinch_cut(fan_comp);
           for (std::size_t e = 0; e < comps_[fan_comp].edges.size(); ++e) {
             if (used_[side].count({fan_comp, static_cast<int>(e)})) continue;
             const Piece point{apex_comp, -1, 0, 0, 0};
-            for (const Piece& part : fan_parts(fan_comp, static_cast<int>(e)))
+            for (const Piece& part : fan_parts(fan_comp, static_cast<int>(e), cut))
               side ? add_strip(strips, point, part) : add_strip(strips, part, point);
             fanned = true;
           }
@@ -1573,12 +1575,13 @@ class BandMatcher {
       for (int c : side ? B_ : A_) {
         if (!comps_[c].usable) continue;
         (side ? u.above : u.below).push_back(comps_[c].id);
+        // The cycle edge a pinch cuts (the hole closed or born there) ends or starts its sheet at the cut.
+        const auto cut = pinch_cut(c);
+        const int cut_edge = cut && cycles(c) > max_linked_cycles(side, c) ? cut->first : -1;
         for (std::size_t e = 0; e < comps_[c].edges.size(); ++e) {
           const std::pair<int, int> key{c, static_cast<int>(e)};
           if (used_[side].count(key) || excluded_[side].count(key) || born_or_gone_[side].count(key)) continue;
-          // The cycle edge a pinch cuts (the hole closed or born there) ends or starts its sheet at the cut.
-          const auto cut = pinch_cut(c);
-          if (cut && cut->first == static_cast<int>(e) && cycles(c) > max_linked_cycles(side, c)) continue;
+          if (static_cast<int>(e) == cut_edge) continue;
           // A leaf edge whose leaf has no partner grew from (or shrank into) a matched junction: nothing to match.
           const Edge& E = comps_[c].edges[e];
           const int x = id_[side].at({c, E.from}), y = id_[side].at({c, E.to});
