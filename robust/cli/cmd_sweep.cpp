@@ -47,11 +47,7 @@ void prepare_output(const std::string& dir, bool force, const std::string& input
 // The sweep's options with the exact solver handed in: the CLI is the one place that composes the two paths.
 gsm::sweep::SweepOptions with_exact_solver(gsm::sweep::SweepOptions options) {
   options.solve_exact = [](const gsm::LoadedRegion& region) {
-    if (region.hole_count() == 0) {
-      gsm::MedialResult exact = gsm::solve_exact(region.outer());
-      gsm::GraphReport graph = gsm::add_medial_edges(region.outer(), exact);
-      return std::make_pair(std::move(exact), std::move(graph));
-    }
+    // Both take a region without holes as its outer curve.
     gsm::MedialResult exact = gsm::solve_exact(region);
     gsm::GraphReport graph = gsm::add_medial_edges(region, exact);
     return std::make_pair(std::move(exact), std::move(graph));
