@@ -245,6 +245,15 @@ void check_gsm(const fs::path& mesh_path, const fs::path& dir) {
                                         << pieces.size() << " connected piece(s), " << gaps << " gap components, "
                                         << unresolved << " unresolved slice pairs, reconstruction error "
                                         << g.json.at("reconstruction_error").get<double>());
+  // The corpus meshes the sweep resolves completely at these settings stay resolved: a regression in matching shows
+  // here as a failure, not as a message.
+  static const std::set<std::string> resolved_corpus{"armadillo", "bunny",     "dolphin", "eight",  "elephant",
+                                                     "fandisk",   "fertility", "hand",    "kitten", "kitten-2500",
+                                                     "rockerarm", "sphere",    "spot",    "torus"};
+  if (resolved_corpus.count(mesh_path.stem().string())) {
+    CHECK(gaps == 0);
+    CHECK(unresolved == 0);
+  }
   // The sweep never gets the topology wrong silently: where it resolved every slice pair and every component has a
   // mid-structure, the complex is connected with the solid's Euler characteristic; otherwise it says where it did not.
   if (gaps == 0 && unresolved == 0) {

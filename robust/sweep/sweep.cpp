@@ -616,14 +616,15 @@ class BandMatcher {
     match_edges(strips);
     fill_clusters(strips);
     match_leaf_changes(strips, transitions, slice);
+    match_cycle_leaf_changes(strips, transitions, slice);
     match_bifurcation_edges(strips);
+    match_opened_cycles(strips, transitions, slice);
     if (cap_new_cycles(strips)) match_edges(strips);  // edges between the cap's apex and matched nodes
     open_bare_cycles(strips);
     single_nodes(strips, segments, transitions, slice);
     join_orphans(segments, transitions, slice);
     report_unmatched(unresolved, slice);
   }
-
  private:
   struct Ref {
     int comp, node;
@@ -1235,11 +1236,218 @@ class BandMatcher {
           // The branches leaving the path at its inner junctions are what grew (B) or shrank away (A).
           for (std::size_t k = 1; k + 1 < path.size(); ++k)
             for (int n : neighbours(other, path[k]))
-              if (n != path[k - 1] && n != path[k + 1]) born_or_gone_[other].insert(edge_between(other, path[k], n));
+              if (n != path[k - 1] && n != path[k + 1]) mark_branch(other, path[k], n);
           transitions.push_back({host == 0 ? "leaf_creation" : "leaf_annihilation", slice,
                                  {comps_[host == 0 ? c : refs_[other][xo].comp].id},
                                  {comps_[host == 0 ? refs_[other][xo].comp : c].id},
                                  std::to_string(path.size() - 2) + " junction(s) on one host edge"});
+        }
+      }
+  }
+
+  // The branch leaving node p through its neighbour n grew from (or shrank into) p: its edges, as far as matched
+  // nodes, have no counterpart.
+  void mark_branch(int side, int p, int n) {
+    born_or_gone_[side].insert(edge_between(side, p, n));
+    if (related_[side][n].empty()) mark_beyond(side, n, p);
+  }
+
+  // A walk along component c's structure: the nodes met (ids of `side`) and the edge taken from each to the next,
+  // as pieces run from the node it leaves.
+  struct Walk {
+    std::vector<int> nodes;
+    std::vector<Piece> steps;
+  };
+  // The shortest walk (in edges) from node x to node y of one component, not using edge `avoid`; empty when none.
+  Walk walk_between(int side, int x, int y, int avoid) const {
+    const Ref rx = refs_[side][x];
+    const Component& c = comps_[rx.comp];
+    std::map<int, std::pair<int, int>> came;  // node -> (previous node, edge)
+    came[rx.node] = {-1, -1};
+    std::vector<int> queue{rx.node};
+    const int target = refs_[side][y].node;
+    for (std::size_t k = 0; k < queue.size() && !came.count(target); ++k)
+      for (int e : c.nodes[queue[k]].edges) {
+        if (e == avoid) continue;
+        const int m = c.edges[e].from == queue[k] ? c.edges[e].to : c.edges[e].from;
+        if (came.emplace(m, std::pair<int, int>{queue[k], e}).second) queue.push_back(m);
+      }
+    Walk w;
+    if (refs_[side][y].comp != rx.comp || !came.count(target)) return w;
+    for (int n = target; n != -1; n = came[n].first) {
+      w.nodes.push_back(id_[side].at({rx.comp, n}));
+      if (came[n].first >= 0) w.steps.push_back(full(rx.comp, came[n].second, came[n].first));
+    }
+    std::reverse(w.nodes.begin(), w.nodes.end());
+    std::reverse(w.steps.begin(), w.steps.end());
+    return w;
+  }
+  // Both walks once round the single cycle of component c from node x on it back to x, or none when x is not on it.
+  std::vector<Walk> walks_round(int side, int x) const {
+    const Ref r = refs_[side][x];
+    const Component& c = comps_[r.comp];
+    std::vector<Walk> out;
+    for (int first : c.nodes[r.node].edges) {
+      if (!on_cycle(r.comp, first)) continue;
+      Walk w{{x}, {}};
+      int n = r.node, e = first;
+      for (std::size_t guard = 0; guard <= c.edges.size(); ++guard) {
+        w.steps.push_back(full(r.comp, e, n));
+        n = c.edges[e].from == n ? c.edges[e].to : c.edges[e].from;
+        w.nodes.push_back(id_[side].at({r.comp, n}));
+        if (n == r.node) break;
+        int next = -1;
+        for (int f : c.nodes[n].edges)
+          if (f != e && on_cycle(r.comp, f)) next = f;
+        if (next < 0) break;
+        e = next;
+      }
+      if (w.nodes.back() == x) out.push_back(std::move(w));
+      // A loop edge runs round either way.
+      if (c.edges[first].from == c.edges[first].to) {
+        Walk back = out.back();
+        std::swap(back.steps[0].i0, back.steps[0].i1);
+        out.push_back(std::move(back));
+      }
+    }
+    return out;
+  }
+
+  // Host piece `whole` split at the samples nearest to the walk's nodes after the first (and before the last when
+  // `to_end` is false: the host's last part then meets `tail`, the walk continued past its last node), each part
+  // matched to one step of the walk; the parts in strips, side `host` first. Returns the mean piece distance, or
+  // infinity when the cuts do not run in walk order along the host.
+  struct Split {
+    std::vector<std::pair<Piece, Piece>> parts;  // (host part, other side's step)
+    double cost = INFINITY;
+  };
+  Split split_along(const Piece& whole, const Walk& w, int other, const std::optional<Piece>& tail) const {
+    Split out;
+    const int step = whole.i1 > whole.i0 ? 1 : -1;
+    std::vector<int> cuts{whole.i0};
+    const std::size_t inner_end = tail ? w.nodes.size() : w.nodes.size() - 1;
+    for (std::size_t k = 1; k < inner_end; ++k) {
+      const int at = nearest_sample(whole.comp, whole.edge, node_point(other, w.nodes[k]));
+      if ((at - cuts.back()) * step <= 0) return out;
+      cuts.push_back(at);
+    }
+    if ((whole.i1 - cuts.back()) * step <= 0) return out;
+    cuts.push_back(whole.i1);
+    std::vector<Piece> along = w.steps;
+    if (tail) along.push_back(*tail);
+    double sum = 0;
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+      Piece part = whole;
+      part.i0 = cuts[k];
+      part.i1 = cuts[k + 1];
+      out.parts.push_back({part, along[k]});
+      sum += piece_distance(part, along[k]);
+    }
+    out.cost = sum / static_cast<double>(out.parts.size());
+    return out;
+  }
+  void add_split(std::vector<Strip>& strips, int host, const Split& split) {
+    for (const auto& [part, along] : split.parts) host == 0 ? add_strip(strips, part, along) : add_strip(strips, along, part);
+  }
+
+  // Type 1 on a hole's cycle: a loop edge (a bare cycle's, from its node x back to x) left without a strip while x
+  // matches x' on a cycle of the other side that runs through unmatched junctions only: the loop is split at the
+  // samples nearest those junctions (the way round that lies nearer), and the branches leaving the cycle there (and
+  // at x', which the loop's node does not have) grew out of it or shrank into it.
+  void match_cycle_leaf_changes(std::vector<Strip>& strips, std::vector<Transition>& transitions, int slice) {
+    for (int host = 0; host < 2; ++host)
+      for (int c : host ? B_ : A_) {
+        if (!comps_[c].usable || comps_[c].single() || cycles(c) != 1) continue;
+        for (std::size_t e = 0; e < comps_[c].edges.size(); ++e) {
+          const Edge& E = comps_[c].edges[e];
+          if (E.from != E.to || used_[host].count({c, static_cast<int>(e)}) || excluded_[host].count({c, static_cast<int>(e)}))
+            continue;
+          const int x = id_[host].at({c, E.from});
+          if (related_[host][x].size() != 1) continue;
+          const int other = 1 - host, xo = related_[host][x][0];
+          if (cycles(refs_[other][xo].comp) != 1) continue;
+          Split best;
+          Walk best_walk;
+          for (const Walk& w : walks_round(other, xo)) {
+            if (w.nodes.size() < 3) continue;
+            bool inner_free = true;
+            for (std::size_t k = 1; k + 1 < w.nodes.size(); ++k)
+              inner_free = inner_free && !is_leaf(refs_[other][w.nodes[k]]) && related_[other][w.nodes[k]].empty();
+            if (!inner_free) continue;
+            Split s = split_along(full(c, static_cast<int>(e), E.from), w, other, std::nullopt);
+            if (s.cost < best.cost) best = std::move(s), best_walk = w;
+          }
+          if (best.parts.empty()) continue;
+          add_split(strips, host, best);
+          std::set<int> on_walk(best_walk.nodes.begin(), best_walk.nodes.end());
+          for (int p : on_walk)
+            for (int n : neighbours(other, p))
+              if (!on_walk.count(n) && related_[other][n].empty()) mark_branch(other, p, n);
+          transitions.push_back({host == 0 ? "leaf_creation" : "leaf_annihilation", slice,
+                                 {comps_[host == 0 ? c : refs_[other][xo].comp].id},
+                                 {comps_[host == 0 ? refs_[other][xo].comp : c].id},
+                                 std::to_string(best_walk.nodes.size() - 2) + " junction(s) on a hole's cycle"});
+        }
+      }
+  }
+
+  // A hole closed (born) at a pinch opens the cycle of the side that has it at the cut nearest the pinch: its cycle
+  // edge becomes two tails, from its ends to the cut. An edge of the other side from a matched node x to an unmatched
+  // leaf y (an end of the C the ring became) is the walk from x's partner through unmatched junctions to one tail,
+  // split at the junctions as in Type 1 (the tail and walk that lie nearer); the other tail shrank into (grew from)
+  // its junction, and the segment at the cut stays open.
+  void match_opened_cycles(std::vector<Strip>& strips, std::vector<Transition>& transitions, int slice) {
+    if (pinches_.empty()) return;
+    for (int ring = 0; ring < 2; ++ring)
+      for (int c : ring ? B_ : A_) {
+        if (!comps_[c].usable || comps_[c].single() || cycles(c) <= max_linked_cycles(ring, c)) continue;
+        const auto cut = pinch_cut(c);
+        if (!cut || used_[ring].count({c, cut->first})) continue;
+        const Edge& E = comps_[c].edges[cut->first];
+        const int last = static_cast<int>(E.polyline.size()) - 1;
+        const std::array<std::pair<int, Piece>, 2> tails{{{E.from, {c, cut->first, -1, 0, cut->second}},
+                                                         {E.to, {c, cut->first, -1, last, cut->second + 1}}}};
+        const int other = 1 - ring;
+        for (int o : ring ? A_ : B_) {
+          if (!comps_[o].usable || comps_[o].single() || !(ring ? linked(o, c) : linked(c, o))) continue;
+          for (std::size_t h = 0; h < comps_[o].edges.size(); ++h) {
+            if (used_[other].count({o, static_cast<int>(h)}) || excluded_[other].count({o, static_cast<int>(h)})) continue;
+            const Edge& H = comps_[o].edges[h];
+            const int from = id_[other].at({o, H.from}), to = id_[other].at({o, H.to});
+            const bool from_matched = related_[other][from].size() == 1 && related_[other][to].empty() && is_leaf(refs_[other][to]);
+            const bool to_matched = related_[other][to].size() == 1 && related_[other][from].empty() && is_leaf(refs_[other][from]);
+            if (from_matched == to_matched) continue;
+            const int x = from_matched ? from : to;
+            const int xo = related_[other][x][0];
+            if (refs_[ring][xo].comp != c) continue;
+            const Piece whole = full(o, static_cast<int>(h), refs_[other][x].node);
+            Split best;
+            int best_tail = -1;
+            Walk best_walk;
+            for (int t = 0; t < 2; ++t) {
+              const Walk w = walk_between(ring, xo, id_[ring].at({c, tails[t].first}), cut->first);
+              if (w.nodes.empty()) continue;
+              bool inner_free = true;
+              for (std::size_t k = 1; k < w.nodes.size(); ++k)
+                inner_free = inner_free && !is_leaf(refs_[ring][w.nodes[k]]) && related_[ring][w.nodes[k]].empty();
+              if (!inner_free) continue;
+              Split s = split_along(whole, w, ring, tails[t].second);
+              if (s.cost < best.cost) best = std::move(s), best_tail = t, best_walk = w;
+            }
+            if (best_tail < 0) continue;
+            add_split(strips, other, best);
+            std::set<int> on_walk(best_walk.nodes.begin(), best_walk.nodes.end());
+            for (std::size_t k = 1; k < best_walk.nodes.size(); ++k)
+              for (int n : neighbours(ring, best_walk.nodes[k]))
+                if (!on_walk.count(n) && related_[ring][n].empty() && edge_between(ring, best_walk.nodes[k], n).second != cut->first)
+                  mark_branch(ring, best_walk.nodes[k], n);
+            transitions.push_back({ring == 0 ? "leaf_annihilation" : "leaf_creation", slice, {comps_[ring == 0 ? c : o].id},
+                                   {comps_[ring == 0 ? o : c].id},
+                                   std::string("at the pinch that ") + (ring == 0 ? "closed" : "made") +
+                                       " the hole: the cycle opened there, one tail continues the other side's edge, the other " +
+                                       (ring == 0 ? "shrank into" : "grew from") + " its junction"});
+            break;
+          }
         }
       }
   }
@@ -1368,10 +1576,6 @@ class BandMatcher {
       }
   }
 
-  // A hole born from a point (or closing to one): the cycle around it on one side has nothing to continue on the other
-  // side, whose region has no hole there, and no pinch of the boundary (match_bifurcation_edges) joins it to leaves.
-  // Its edges left without a strip are fanned to the other side's node nearest to them, a disk that closes the tube
-  // the cycle sweeps (the medial sheet of the floor under a dent); that node then counts as matched to the cycle's.
   // A bare cycle (one node, one loop edge) that a pinch of the boundary cuts into the single edge of the other side's
   // component (the structure of the C-shaped region): the loop, opened at the segment nearest the pinch, is matched
   // to that edge end to end, in two strips split at the loop's node.
@@ -1406,6 +1610,12 @@ class BandMatcher {
       }
   }
 
+  // A hole born from a point (or closing to one): the cycle around it on one side has nothing to continue on the other
+  // side, whose region has no hole there, and no pinch of the boundary (match_bifurcation_edges) joins it to leaves.
+  // Its edges left without a strip are fanned to the other side's node nearest to them, a disk that closes the tube
+  // the cycle sweeps (the medial sheet of the floor under a dent); that node then counts as matched to the cycle's.
+  // An edge of the cycle parallel to one already matched (both join the same two nodes: Type 1 took one into a path of
+  // the other side) collapses onto the same stretch there, a sheet of its own: the two close the tube over it.
   // Returns whether it capped any.
   bool cap_new_cycles(std::vector<Strip>& strips) {
     bool capped = false;
@@ -1414,6 +1624,7 @@ class BandMatcher {
       for (int c : side ? B_ : A_) {
         if (!comps_[c].usable || comps_[c].single()) continue;
         if (cycles(c) <= max_linked_cycles(side, c)) continue;
+        collapse_parallel_edges(strips, side, c);
         std::vector<int> open;
         Point3 centre{0, 0, 0};
         std::size_t count = 0;
@@ -1451,6 +1662,31 @@ class BandMatcher {
         }
       }
     return capped;
+  }
+
+  void collapse_parallel_edges(std::vector<Strip>& strips, int side, int c) {
+    const Component& k = comps_[c];
+    const std::size_t existing = strips.size();
+    for (std::size_t e = 0; e < k.edges.size(); ++e) {
+      const Edge& E = k.edges[e];
+      if (E.from == E.to || used_[side].count({c, static_cast<int>(e)}) || excluded_[side].count({c, static_cast<int>(e)}))
+        continue;
+      for (std::size_t s = 0; s < existing; ++s) {
+        const Piece& own = side ? strips[s].above : strips[s].below;
+        if (own.comp != c || own.edge < 0 || own.edge == static_cast<int>(e)) continue;
+        const Edge& F = k.edges[own.edge];
+        const int last = static_cast<int>(F.polyline.size()) - 1;
+        if (std::min(own.i0, own.i1) != 0 || std::max(own.i0, own.i1) != last) continue;  // the whole edge
+        const int start = own.i0 == 0 ? F.from : F.to, end = own.i0 == 0 ? F.to : F.from;
+        if (!((E.from == start && E.to == end) || (E.from == end && E.to == start))) continue;
+        const Piece parallel = full(c, static_cast<int>(e), start);
+        const Piece& other = side ? strips[s].below : strips[s].above;
+        strips.push_back(side ? Strip{other, parallel, true} : Strip{parallel, other, true});
+        used_[side].insert({c, static_cast<int>(e)});
+        covered_[side][{c, static_cast<int>(e)}].push_back({0, static_cast<int>(E.polyline.size()) - 1});
+        break;
+      }
+    }
   }
 
   // Where a pinch of the boundary in this band cuts component c's cycles: the (edge, segment) of a cycle edge nearest
@@ -1862,6 +2098,8 @@ GsmResult run_sweep(const std::string& dir, const SweepOptions& options) {
       sheet_of.join(instance(s.below), instance(s.above));
   std::map<int, int> sheet_id;  // union-find root -> compact id, in order of first strip
   std::vector<std::array<int, 3>> triangles;
+  // Two strips collapsing onto one stretch (a cycle closing over it) share the fans at its ends: one face each.
+  std::set<std::array<int, 3>> made;
   int fills = 0;
   for (const auto& s : strips) {
     // Union-find roots are >= 0; each cell fill gets a key of its own below them.
@@ -1873,7 +2111,11 @@ GsmResult run_sweep(const std::string& dir, const SweepOptions& options) {
     sheet.last_slice = std::max(sheet.last_slice, comps[s.above.comp].slice);
     triangles.clear();
     zipper(run(s.below), run(s.above), vertices, triangles);
-    for (const auto& t : triangles) out.faces.push_back({t, it->second});
+    for (const auto& t : triangles) {
+      std::array<int, 3> key = t;
+      std::sort(key.begin(), key.end());
+      if (made.insert(key).second) out.faces.push_back({t, it->second});
+    }
   }
   // A sheet is connected through its edges: strips of one edge track that touch only at a vertex (partial matches
   // from both ends of an edge) are separate sheets.
