@@ -619,6 +619,8 @@ class BandMatcher {
     match_cycle_leaf_changes(strips, transitions, slice);
     match_bifurcation_edges(strips);
     match_opened_cycles(strips, transitions, slice);
+    match_merging_branches(strips);
+    fan_bridges(strips);
     if (cap_new_cycles(strips)) match_edges(strips);  // edges between the cap's apex and matched nodes
     open_bare_cycles(strips);
     single_nodes(strips, segments, transitions, slice);
@@ -868,6 +870,31 @@ class BandMatcher {
     for (int side = 0; side < 2; ++side)
       for (std::size_t i = 0; i < refs_[side].size(); ++i)
         if (related_[side][i].empty() && on_a_cycle(side, static_cast<int>(i))) free[side].push_back(static_cast<int>(i));
+    // First by the matched leaves beyond their branches off the cycle (as B ids): a junction where a matched leaf
+    // joins the cycle is that leaf's junction on the other side too, however near a new junction lies to it.
+    std::vector<std::set<int>> beyond[2];
+    for (int side = 0; side < 2; ++side)
+      for (int i : free[side]) beyond[side].push_back(leaves_off_cycle(side, i));
+    auto sole_partner = [&](int side, std::size_t k) {
+      int found = -1;
+      for (std::size_t l = 0; l < free[1 - side].size(); ++l) {
+        const int i = free[side][k], j = free[1 - side][l];
+        const int a = side == 0 ? i : j, b = side == 0 ? j : i;
+        if (refs_[1][b].comp != home_[a] || cycles(refs_[0][a].comp) != cycles(refs_[1][b].comp)) continue;
+        if (beyond[1 - side][l] != beyond[side][k]) continue;
+        if (found >= 0) return -1;
+        found = static_cast<int>(l);
+      }
+      return found;
+    };
+    for (std::size_t k = 0; k < free[0].size(); ++k) {
+      if (beyond[0][k].empty()) continue;
+      const int l = sole_partner(0, k);
+      if (l >= 0 && sole_partner(1, static_cast<std::size_t>(l)) == static_cast<int>(k)) relate(free[0][k], free[1][l]);
+    }
+    for (int side = 0; side < 2; ++side)
+      free[side].erase(std::remove_if(free[side].begin(), free[side].end(), [&](int i) { return !related_[side][i].empty(); }),
+                       free[side].end());
     auto nearest = [&](int side, int i) {
       int best = -1;
       double d = INFINITY;
@@ -883,6 +910,28 @@ class BandMatcher {
       const int b = nearest(0, a);
       if (b >= 0 && nearest(1, b) == a) relate(a, b);
     }
+  }
+
+  // The matched leaves reached from node i without crossing a cycle edge, as B ids.
+  std::set<int> leaves_off_cycle(int side, int i) const {
+    std::set<int> out;
+    std::set<int> seen{i};
+    std::vector<int> stack{i};
+    while (!stack.empty()) {
+      const int n = stack.back();
+      stack.pop_back();
+      const Ref r = refs_[side][n];
+      if (n != i && is_leaf(r))
+        for (int m : side == 0 ? related_[0][n] : std::vector<int>{n})
+          if (side == 0 || !related_[1][n].empty()) out.insert(m);
+      for (int e : comps_[r.comp].nodes[r.node].edges) {
+        if (on_cycle(r.comp, e)) continue;
+        const Edge& E = comps_[r.comp].edges[e];
+        const int m = id_[side].at({r.comp, E.from == r.node ? E.to : E.from});
+        if (seen.insert(m).second) stack.push_back(m);
+      }
+    }
+    return out;
   }
 
   std::vector<int> neighbours(int side, int i) const {
@@ -1191,11 +1240,12 @@ class BandMatcher {
   }
 
   // Type 1 (Sec. 6.1), leaf creation and annihilation: an edge (x, y) left without a strip whose ends match x', y'
-  // on the other side, where the path x' ... y' runs through unmatched junctions only: each of those junctions is
-  // where a branch grew out of (or shrank into) the host edge, so the host edge is split at the samples nearest the
-  // junctions, in order, and each part matched to one edge of the path. One junction is the paper's case; several
-  // on one edge is the case it avoids by adding slices, handled here without new slices when the junctions project
-  // onto the host edge in path order.
+  // on the other side, where the path x' ... y' (shortest, round edges already matched) runs through unmatched
+  // junctions only: each of those junctions is where a branch grew out of (or shrank into) the host edge, so the host
+  // edge is split at the samples nearest the junctions, in order, and each part matched to one edge of the path; the
+  // branches there, as far as matched nodes, grew (or shrank) with them. One junction is the paper's case; several on
+  // one edge is the case it avoids by adding slices, handled here without new slices when the junctions project onto
+  // the host edge in path order.
   void match_leaf_changes(std::vector<Strip>& strips, std::vector<Transition>& transitions, int slice) {
     for (int host = 0; host < 2; ++host)
       for (int c : host ? B_ : A_) {
@@ -1206,33 +1256,17 @@ class BandMatcher {
           const int x = id_[host].at({c, E.from}), y = id_[host].at({c, E.to});
           if (related_[host][x].size() != 1 || related_[host][y].size() != 1) continue;
           const int other = 1 - host, xo = related_[host][x][0], yo = related_[host][y][0];
-          const std::vector<int> path = tree_path(other, xo, yo);
+          // Round the edges already matched: on a cycle the path the other way round (in a tree the only one).
+          const Walk walk = walk_between(other, xo, yo, -1, true);
+          const std::vector<int>& path = walk.nodes;
           if (path.size() < 3) continue;
           bool inner_free = true;
           for (std::size_t k = 1; k + 1 < path.size(); ++k)
             inner_free = inner_free && !is_leaf(refs_[other][path[k]]) && related_[other][path[k]].empty();
           if (!inner_free) continue;
-          // Split samples along the host edge from x, strictly increasing.
-          const Piece whole = full(c, static_cast<int>(e), E.from);
-          const int step = whole.i1 > whole.i0 ? 1 : -1;
-          std::vector<int> cuts{whole.i0};
-          bool monotone = true;
-          for (std::size_t k = 1; k + 1 < path.size(); ++k) {
-            const int at = nearest_sample(c, static_cast<int>(e), node_point(other, path[k]));
-            monotone = monotone && (at - cuts.back()) * step > 0;
-            cuts.push_back(at);
-          }
-          cuts.push_back(whole.i1);
-          if (!monotone || (cuts[cuts.size() - 1] - cuts[cuts.size() - 2]) * step <= 0) continue;
-          for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-            Piece part = whole;
-            part.i0 = cuts[k];
-            part.i1 = cuts[k + 1];
-            const auto [oc, oe] = edge_between(other, path[k], path[k + 1]);
-            const Piece along = full(oc, oe, refs_[other][path[k]].node);
-            if (host == 0) add_strip(strips, part, along);
-            else add_strip(strips, along, part);
-          }
+          const Split split = split_along(full(c, static_cast<int>(e), E.from), walk, other, std::nullopt);
+          if (split.parts.empty()) continue;
+          add_split(strips, host, split);
           // The branches leaving the path at its inner junctions are what grew (B) or shrank away (A).
           for (std::size_t k = 1; k + 1 < path.size(); ++k)
             for (int n : neighbours(other, path[k]))
@@ -1245,11 +1279,102 @@ class BandMatcher {
       }
   }
 
+  // At a merge (split), an edge of the side with one component between two nodes already in the matched structure,
+  // left without a strip: the bridge the merge made between the branches' structures (at a split, the one it broke).
+  // It is swept from (to) the saddle: a fan to the partner of its end nearer its middle, a sheet of its own, so the
+  // slice's structure stays whole in the complex.
+  void fan_bridges(std::vector<Strip>& strips) {
+    for (int side = 0; side < 2; ++side) {
+      if ((side ? A_ : B_).size() < 2) continue;
+      for (int c : side ? B_ : A_) {
+        if (!comps_[c].usable || comps_[c].single()) continue;
+        const Component& k = comps_[c];
+        for (std::size_t e = 0; e < k.edges.size(); ++e) {
+          const std::pair<int, int> key{c, static_cast<int>(e)};
+          if (used_[side].count(key) || excluded_[side].count(key) || born_or_gone_[side].count(key)) continue;
+          const Edge& E = k.edges[e];
+          if (E.from == E.to) continue;
+          const int ends[2] = {id_[side].at({c, E.from}), id_[side].at({c, E.to})};
+          if (!in_structure(side, ends[0]) || !in_structure(side, ends[1])) continue;
+          const Point3& middle = k.vertices[E.polyline[E.polyline.size() / 2]].point;
+          int apex = -1;
+          double best = INFINITY;
+          for (int n : ends)
+            for (int o : related_[side][n])
+              if (distance(node_point(1 - side, o), middle) < best) best = distance(node_point(1 - side, o), middle), apex = o;
+          if (apex < 0) continue;
+          const Ref r = refs_[1 - side][apex];
+          const Piece point{r.comp, -1, r.node, 0, 0}, bridge = full(c, static_cast<int>(e), E.from);
+          side ? add_strip(strips, point, bridge, true) : add_strip(strips, bridge, point, true);
+        }
+      }
+    }
+  }
+  // Whether node i of `side` is part of the matched structure: matched, or an end of an edge with a strip.
+  bool in_structure(int side, int i) const {
+    if (!related_[side][i].empty()) return true;
+    const Ref r = refs_[side][i];
+    for (int e : comps_[r.comp].nodes[r.node].edges)
+      if (used_[side].count({r.comp, e})) return true;
+    return false;
+  }
+
   // The branch leaving node p through its neighbour n grew from (or shrank into) p: its edges, as far as matched
-  // nodes, have no counterpart.
+  // nodes, have no counterpart. A branch to a matched node is not new (at a merge: the other branch's edge).
   void mark_branch(int side, int p, int n) {
+    if (!related_[side][n].empty()) return;
     born_or_gone_[side].insert(edge_between(side, p, n));
-    if (related_[side][n].empty()) mark_beyond(side, n, p);
+    mark_beyond(side, n, p);
+  }
+
+  // At a split or merge, an edge of a component of the side with several, from a matched node x to an unmatched leaf
+  // y (the end where its branch meets the other branch's), left without a strip: the walk from x's partner along
+  // edges without a strip, through junctions not yet in the matched structure, to the first node that is (matched or
+  // with a strip), split as in Type 1. The leaf end meets the structure the other branch continues, so the sheets
+  // of the two branches join there.
+  void match_merging_branches(std::vector<Strip>& strips) {
+    for (int side = 0; side < 2; ++side) {
+      if ((side ? B_ : A_).size() < 2) continue;
+      const int other = 1 - side;
+      for (int c : side ? B_ : A_) {
+        if (!comps_[c].usable || comps_[c].single()) continue;
+        for (std::size_t h = 0; h < comps_[c].edges.size(); ++h) {
+          if (used_[side].count({c, static_cast<int>(h)}) || excluded_[side].count({c, static_cast<int>(h)})) continue;
+          const Edge& H = comps_[c].edges[h];
+          const int from = id_[side].at({c, H.from}), to = id_[side].at({c, H.to});
+          const bool from_matched = related_[side][from].size() == 1 && related_[side][to].empty() && is_leaf(refs_[side][to]);
+          const bool to_matched = related_[side][to].size() == 1 && related_[side][from].empty() && is_leaf(refs_[side][from]);
+          if (from_matched == to_matched) continue;
+          const int x = from_matched ? from : to, xo = related_[side][x][0];
+          Walk walk{{xo}, {}};
+          // A chain: each node on the way has one edge without a strip to go on by.
+          for (std::size_t guard = 0; guard <= comps_[refs_[other][xo].comp].edges.size(); ++guard) {
+            const int n = walk.nodes.back();
+            if (n != xo && in_structure(other, n)) break;
+            const Ref r = refs_[other][n];
+            std::vector<int> free_edges;
+            for (int e : comps_[r.comp].nodes[r.node].edges)
+              if (!used_[other].count({r.comp, e}) && !excluded_[other].count({r.comp, e}) &&
+                  (walk.steps.empty() || e != walk.steps.back().edge))
+                free_edges.push_back(e);
+            if (free_edges.size() != 1 || (n != xo && is_leaf(r))) {
+              walk.steps.clear();
+              break;
+            }
+            const Edge& E = comps_[r.comp].edges[free_edges[0]];
+            walk.steps.push_back(full(r.comp, free_edges[0], r.node));
+            walk.nodes.push_back(id_[other].at({r.comp, E.from == r.node ? E.to : E.from}));
+          }
+          if (walk.steps.empty() || !in_structure(other, walk.nodes.back())) continue;
+          const Split split = split_along(full(c, static_cast<int>(h), refs_[side][x].node), walk, other, std::nullopt);
+          if (split.parts.empty()) continue;
+          add_split(strips, side, split);
+          for (std::size_t k = 1; k + 1 < walk.nodes.size(); ++k)
+            for (int n : neighbours(other, walk.nodes[k]))
+              if (n != walk.nodes[k - 1] && n != walk.nodes[k + 1]) mark_branch(other, walk.nodes[k], n);
+        }
+      }
+    }
   }
 
   // A walk along component c's structure: the nodes met (ids of `side`) and the edge taken from each to the next,
@@ -1258,8 +1383,9 @@ class BandMatcher {
     std::vector<int> nodes;
     std::vector<Piece> steps;
   };
-  // The shortest walk (in edges) from node x to node y of one component, not using edge `avoid`; empty when none.
-  Walk walk_between(int side, int x, int y, int avoid) const {
+  // The shortest walk (in edges) from node x to node y of one component, not using edge `avoid` (nor edges with a
+  // strip, when `around_used`); empty when none.
+  Walk walk_between(int side, int x, int y, int avoid, bool around_used = false) const {
     const Ref rx = refs_[side][x];
     const Component& c = comps_[rx.comp];
     std::map<int, std::pair<int, int>> came;  // node -> (previous node, edge)
@@ -1268,7 +1394,7 @@ class BandMatcher {
     const int target = refs_[side][y].node;
     for (std::size_t k = 0; k < queue.size() && !came.count(target); ++k)
       for (int e : c.nodes[queue[k]].edges) {
-        if (e == avoid) continue;
+        if (e == avoid || (around_used && used_[side].count({rx.comp, e}))) continue;
         const int m = c.edges[e].from == queue[k] ? c.edges[e].to : c.edges[e].from;
         if (came.emplace(m, std::pair<int, int>{queue[k], e}).second) queue.push_back(m);
       }
@@ -1649,6 +1775,11 @@ class BandMatcher {
         }
         if (apex < 0) continue;
         const Ref r = refs_[1 - side][apex];
+        const auto& apex_edges = comps_[r.comp].nodes[r.node].edges;
+        if (std::any_of(apex_edges.begin(), apex_edges.end(), [&](int e) { return on_cycle(r.comp, e); })) {
+          capped = cap_flat(strips, side, c, open) || capped;
+          continue;
+        }
         const Piece point{r.comp, -1, r.node, 0, 0};
         for (int e : open) {
           const Edge& E = comps_[c].edges[e];
@@ -1661,6 +1792,28 @@ class BandMatcher {
           }
         }
       }
+    return capped;
+  }
+
+  // A cycle closing to (born from) a point whose nearest node on the other side lies on a cycle that one of this
+  // side's other cycles continues: a fan to that node would join the cap to the other tube there and leave a loop.
+  // The cap is a fan from the cycle's first node over its open edges instead, in its own slice (the hole closes just
+  // beyond it), joined to the rest along the cycle only.
+  bool cap_flat(std::vector<Strip>& strips, int side, int c, const std::vector<int>& open) {
+    const int apex_node = comps_[c].edges[open[0]].from;
+    const Piece point{c, -1, apex_node, 0, 0};
+    bool capped = false;
+    for (int e : open) {
+      const Edge& E = comps_[c].edges[e];
+      Piece fan = full(c, e, E.from);
+      if (E.from == apex_node) ++fan.i0;  // no triangle with the apex twice
+      if (E.to == apex_node) --fan.i1;
+      if (fan.i1 - fan.i0 < 1) continue;
+      strips.push_back(side ? Strip{point, fan, true} : Strip{fan, point, true});
+      used_[side].insert({c, e});
+      covered_[side][{c, e}].push_back({fan.i0, fan.i1});
+      capped = true;
+    }
     return capped;
   }
 
