@@ -621,7 +621,9 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   // split can lie there (the eight with --auto: 0.1758 where the free range starts at 0.1775), and without its
   // levels the sweep saw no handle and reported a GSM of the wrong Euler characteristic as complete; but the caps
   // rising from several f = 0 pin points merge and close rings there (8 points on a circle of the torus), which is
-  // the pins' doing. Next to the f = 1 pins it is the other way round.
+  // the pins' doing. Next to the f = 1 pins it is the other way round. A hole born from or closed to a point (a local
+  // minimum or maximum of f on the surface) is no pin's doing at either end: couplingdown's last two holes close at
+  // 0.783 and 0.787, above its free range, and without their levels its GSM ended in an open tube.
   const std::vector<CriticalVertex> all_critical = critical_vertices(mesh, harmonic.values);
   std::vector<CriticalVertex> critical;  // free vertices only: the pinned sets are the ends of the range
   for (const auto& c : all_critical)
@@ -641,8 +643,9 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   }
   for (const auto& c : critical) {
     if (!changes_components_or_holes(c.kind)) continue;
-    if (c.value <= f_low && c.kind != "split" && c.kind != "merge_split" && c.kind != "hole_closed") continue;
-    if (c.value >= f_high && c.kind != "merge" && c.kind != "merge_split" && c.kind != "hole_born") continue;
+    const bool surface_extremum = c.kind == "hole_born" || c.kind == "hole_closed";
+    if (c.value <= f_low && c.kind != "split" && c.kind != "merge_split" && !surface_extremum) continue;
+    if (c.value >= f_high && c.kind != "merge" && c.kind != "merge_split" && !surface_extremum) continue;
     const auto at = std::lower_bound(sorted_f.begin(), sorted_f.end(), c.value);
     const auto past = std::upper_bound(sorted_f.begin(), sorted_f.end(), c.value);
     const double lower = at == sorted_f.begin() ? 0 : *(at - 1), upper = past == sorted_f.end() ? 1 : *past;
