@@ -13,6 +13,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -229,6 +230,22 @@ nlohmann::json link_components(const TetMesh& mesh, const std::vector<double>& f
     }
   }
   return events;
+}
+
+// Whether the band lo <= f <= hi around `vertex` holds one component of each level, with as many holes: whatever
+// happened inside (a hole born and closed again) left the level's topology as it was.
+bool band_keeps_topology(const TetMesh& mesh, const std::vector<double>& f, int vertex, double lo, double hi) {
+  const std::vector<int> id = band_components(mesh, f, face_neighbours(mesh), lo, hi);
+  int tet = -1;
+  for (std::size_t t = 0; t < mesh.tets.size() && tet < 0; ++t)
+    for (int v : mesh.tets[t])
+      if (v == vertex) tet = static_cast<int>(t);
+  if (tet < 0 || id[tet] < 0) return false;
+  std::vector<int> holes[2];
+  for (int side = 0; side < 2; ++side)
+    for (const SliceComponent& c : split_components(level_set(mesh, f, side == 0 ? lo : hi)))
+      if (id[c.mesh.tets.front()] == id[tet]) holes[side].push_back(c.holes());
+  return holes[0].size() == 1 && holes[1].size() == 1 && holes[0][0] == holes[1][0];
 }
 
 // The files of an output directory that a run (re)writes, and so --force replaces.
@@ -652,6 +669,26 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   std::stable_sort(placed.begin(), placed.end(), [](const Placed& a, const Placed& b) { return a.value < b.value; });
   placed.erase(std::unique(placed.begin(), placed.end(), [](const Placed& a, const Placed& b) { return a.value == b.value; }),
                placed.end());
+  // A hole born at a vertex and closed again by the next critical vertex, with no regular level between them, is a
+  // dent of the surface thinner than the regular spacing, which no mid-structure could follow: where the level's
+  // topology is the same across the levels enclosing the pair, the pair gets no levels of its own (kitten-2500: a
+  // hole at its tail living 0.02 epsilon gave 5 sheets each within f 0.00003 and an unresolved pair, and the level just
+  // past the saddle closing it, a C whose lips touch, flattened onto a circle: a curve element between sheets).
+  // Only the levels of the pair's own two vertices go: a level of a third change between them keeps them.
+  std::map<int, std::string> kind_of;
+  for (const auto& c : critical) kind_of[c.vertex] = c.kind;
+  std::size_t dents_dropped = 0;
+  for (std::size_t k = 1; k + 4 < placed.size(); ++k) {
+    const int born = placed[k].critical_vertex, closer = placed[k + 2].critical_vertex;
+    if (born < 0 || kind_of[born] != "hole_born" || closer < 0 || closer == born) continue;
+    if (!placed[k].below || placed[k + 1].critical_vertex != born || !placed[k + 2].below ||
+        placed[k + 3].critical_vertex != closer)
+      continue;
+    if (!band_keeps_topology(mesh, harmonic.values, born, placed[k - 1].value, placed[k + 4].value)) continue;
+    placed.erase(placed.begin() + static_cast<std::ptrdiff_t>(k), placed.begin() + static_cast<std::ptrdiff_t>(k + 4));
+    ++dents_dropped;
+    --k;  // the level after the pair may open the next one
+  }
   levels.clear();
   for (const auto& p : placed) levels.push_back(p.value);
   if (static_cast<int>(levels.size()) > o.max_slices)
@@ -842,7 +879,8 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
                          {"epsilon_first", first_gap.epsilon},
                          {"epsilon_min", eps_min},
                          {"epsilon_max", eps_max},
-                         {"stalled_lines", stalled}};
+                         {"stalled_lines", stalled},
+                         {"dents_dropped", dents_dropped}};
   if (o.slices > 0) manifest["spacing"]["count"] = o.slices;
   else manifest["spacing"]["target"] = epsilon;
   manifest["critical"] = critical_json;
@@ -857,7 +895,8 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   std::size_t critical_levels = 0;
   for (const auto& c : critical) critical_levels += changes_components_or_holes(c.kind);
   report << "critical: " << critical.size() << " free critical vertices, " << critical_levels
-         << " where components or holes can change (a level just below and above each); " << events.size() << " events\n";
+         << " where components or holes can change (a level just below and above each), " << dents_dropped
+         << " dents (a hole born and closed within a regular gap) without levels of their own; " << events.size() << " events\n";
   report << "slices: " << n << " levels, " << components << " components, " << problems << " without a fitted curve or with a note\n";
   if (o.timings) {
     auto sum = [](const std::vector<double>& v) { double s = 0; for (double x : v) s += x; return s; };
