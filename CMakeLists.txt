@@ -318,6 +318,7 @@ if(GSM_BUILD_MESH)
   gsm_test(test_mesh_validate gsm_mesh)
   gsm_test(test_sweep_cli gsm_sweep CLI)
   gsm_test(test_sweep_gsm gsm_sweep CLI)
+  gsm_test(test_sweep_kitten gsm_sweep CLI)
 
   # Every bundled mesh, then the shared meshes not bundled (by file name).
   file(GLOB bundled_meshes CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/fixtures/meshes/*.off)

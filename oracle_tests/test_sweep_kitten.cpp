@@ -1,0 +1,100 @@
+// Two triangulations of one shape give corresponding GSMs (the paper's Figure 9): ../shared/meshes/kitten.off
+// (67224 faces) and kitten-2500.off (5000, decimated), each through `gsm run MESH --auto` at the defaults, checked from
+// the written files. --auto pins the two ends of a geodesic diameter; on these two meshes they are the same two points
+// of the shape with f reversed (kitten-2500's f = 0 pin lies where kitten's f = 1 pin does), so only what does not
+// depend on the direction of f is compared: both complete (nothing unresolved, no gap, chi 0 as the genus-1 solid),
+// the slices' events the handle alone (one split, one merge, no hole event: kitten-2500's tail has a dent thinner
+// than the slice spacing, which gsm slices no longer gives levels of its own), the handle as long in f, its thinner
+// branch a curve element over most of it, and the sheets' total area (relative to the diagonal) alike. The number of
+// sheets is compared as a warning only: it is not met yet (README, "Where it stands").
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "oracle_tests/cli_run.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using gsm::testing::fresh_scratch;
+using gsm::testing::run_cli;
+using Json = nlohmann::json;
+
+const fs::path shared = fs::path(GSM_SHARED) / "meshes";
+
+Json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  REQUIRE_MESSAGE(in, "cannot read " << p.string());
+  return Json::parse(in);
+}
+
+struct KittenRun {
+  Json gsm, manifest;
+  double handle_begin = 0, handle_end = 0;  // levels of the handle's split and merge
+};
+
+KittenRun run_kitten(const std::string& file) {
+  const fs::path out = fresh_scratch("sweep-kitten", file);
+  const std::string cmd = "run " + (shared / file).string() + " --auto -o " + (out / "run").string();
+  const auto run = run_cli(cmd);
+  REQUIRE_MESSAGE(run.exit_code == 0, "gsm " << cmd << " failed: " << run.err);
+  KittenRun k;
+  k.gsm = read_json(out / "run" / "gsm.json");
+  k.manifest = read_json(out / "run" / "slices" / "manifest.json");
+  std::map<std::string, int> events;
+  for (const auto& e : k.manifest["events"]) {
+    ++events[e["kind"].get<std::string>()];
+    const double level = k.manifest["slices"][e["between"][0].get<int>()]["value"].get<double>();
+    (e["kind"] == "split" ? k.handle_begin : k.handle_end) = level;
+  }
+  INFO(file << " events: " << k.manifest["events"].dump());
+  CHECK(events == std::map<std::string, int>{{"merge", 1}, {"split", 1}});
+  if (k.handle_begin > k.handle_end) std::swap(k.handle_begin, k.handle_end);
+  return k;
+}
+
+double total_sheet_area(const Json& gsm) {
+  double area = 0;
+  for (const auto& s : gsm["sheets"]) area += s["area"].get<double>();
+  return area / std::pow(gsm["diagonal"].get<double>(), 2);
+}
+
+// The f range covered by curve elements inside [lo, hi], over hi - lo.
+double curve_cover(const Json& gsm, double lo, double hi) {
+  double covered = 0;
+  for (const auto& c : gsm["curves"]) {
+    const double a = std::max(lo, c["levels"][0].get<double>()), b = std::min(hi, c["levels"][1].get<double>());
+    covered += std::max(0.0, b - a);
+  }
+  return covered / (hi - lo);
+}
+
+}  // namespace
+
+TEST_CASE("kitten and kitten-2500 give corresponding GSMs") {
+  if (!fs::exists(shared / "kitten.off") || !fs::exists(shared / "kitten-2500.off")) {
+    MESSAGE("../shared/meshes/kitten.off or kitten-2500.off NOT found (" << shared.string() << "): nothing compared");
+    return;
+  }
+  const KittenRun fine = run_kitten("kitten.off"), coarse = run_kitten("kitten-2500.off");
+  for (const KittenRun* k : {&fine, &coarse}) {
+    INFO(k->gsm["input"].get<std::string>() << " counts " << k->gsm["counts"].dump());
+    CHECK(k->gsm["unresolved"].empty());
+    CHECK(k->gsm["gaps"].empty());
+    CHECK(k->gsm["counts"]["euler_characteristic"].get<int>() == 0);
+    CHECK(k->gsm["counts"]["sheets"].get<int>() <= 10);  // kitten-2500 gave 15, 5 of them each within f 0.00003
+    // The handle's thinner branch (the tail) is a curve element over most of the handle.
+    CHECK(curve_cover(k->gsm, k->handle_begin, k->handle_end) > 0.75);
+  }
+  // The handle spans as much of f on both (0.179 and 0.178: f is the same function up to the pins' regions).
+  CHECK(std::abs((fine.handle_end - fine.handle_begin) - (coarse.handle_end - coarse.handle_begin)) < 0.03);
+  const double fine_area = total_sheet_area(fine.gsm), coarse_area = total_sheet_area(coarse.gsm);
+  INFO("total sheet area / diagonal^2: kitten " << fine_area << ", kitten-2500 " << coarse_area);
+  CHECK(std::abs(fine_area - coarse_area) < 0.2 * std::max(fine_area, coarse_area));
+  WARN_EQ(fine.gsm["counts"]["sheets"].get<int>(), coarse.gsm["counts"]["sheets"].get<int>());
+}
