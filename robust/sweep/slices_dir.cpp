@@ -332,20 +332,26 @@ TetMeshWithF read_tet_mesh(const std::string& path) {
   for (std::size_t r = 0; r < t.rows.size(); ++r)
     out.mesh.tets.push_back(index_row<4>(t.rows[r], out.mesh.points.size(), path, r, "tetrahedron"));
   if (out.mesh.tets.empty()) fail(path, "no tetrahedra");
-  // Boundary faces: faces of exactly one tet, oriented outward (opposite corner k of a positive tet).
-  std::map<std::array<int, 3>, std::pair<int, std::array<int, 3>>> faces;
+  // Boundary faces: faces of exactly one tet, oriented outward (opposite corner k of a positive tet), in the order
+  // of their sorted corners. One sort of all faces, not a map: a map of rockerarm's 200k faces took 0.1 s.
+  struct TetFace {
+    std::array<int, 3> key, face;  // key: the corners sorted
+  };
+  std::vector<TetFace> faces;
+  faces.reserve(4 * out.mesh.tets.size());
   static const int opposite[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
   for (const auto& tet : out.mesh.tets)
     for (int k = 0; k < 4; ++k) {
-      std::array<int, 3> face{tet[opposite[k][0]], tet[opposite[k][1]], tet[opposite[k][2]]};
-      std::array<int, 3> key = face;
-      std::sort(key.begin(), key.end());
-      auto& slot = faces[key];
-      if (++slot.first == 1) slot.second = face;
+      TetFace f{{}, {tet[opposite[k][0]], tet[opposite[k][1]], tet[opposite[k][2]]}};
+      f.key = f.face;
+      std::sort(f.key.begin(), f.key.end());
+      faces.push_back(f);
     }
-  for (const auto& [key, entry] : faces) {
-    if (entry.first > 2) fail(path, "a face is shared by more than two tetrahedra");
-    if (entry.first == 1) out.mesh.boundary_faces.push_back(entry.second);
+  std::sort(faces.begin(), faces.end(), [](const TetFace& a, const TetFace& b) { return a.key < b.key; });
+  for (std::size_t i = 0, j; i < faces.size(); i = j) {
+    for (j = i + 1; j < faces.size() && faces[j].key == faces[i].key;) ++j;
+    if (j - i > 2) fail(path, "a face is shared by more than two tetrahedra");
+    if (j - i == 1) out.mesh.boundary_faces.push_back(faces[i].face);
   }
   return out;
 }
