@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <future>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -13,6 +14,7 @@
 #include <utility>
 
 #include "reference/core/input_error.hpp"
+#include "reference/core/output_file.hpp"
 #include "reference/solvers/exact_medial.hpp"
 #include "robust/cli/command.hpp"
 #include "robust/cli/medial_edges.hpp"
@@ -57,20 +59,28 @@ gsm::sweep::SweepOptions with_exact_solver(gsm::sweep::SweepOptions options) {
 
 int write_and_report(const gsm::sweep::GsmResult& gsm, const std::string& output, const gsm::sweep::SweepOptions& options,
                      bool timings) {
-  // Writing and the picture are timed here: gsm.json, written first, holds the sweep's own stages only.
-  const auto clock = std::chrono::steady_clock::now();
+  // Writing and the picture are timed here: gsm.json holds the sweep's own stages only.
   auto since = [](std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   };
+  // The picture on a thread of its own while the other files are written: rsvg-convert, one process on one core, is
+  // the longest of the writing (rockerarm: 0.6 s against 0.1 s for the rest), and nothing else waits for it.
+  double picture_seconds = 0;
+  std::future<bool> picture_made = std::async(std::launch::async, [&] {
+    const auto clock = std::chrono::steady_clock::now();
+    // gsm.png from gsm.svg by rsvg-convert (librsvg2-bin, in scripts/setup), as gsm render's pictures; without it
+    // the SVG is still there and the run says so.
+    const std::string svg = (fs::path(output) / "gsm.svg").string(), png = (fs::path(output) / "gsm.png").string();
+    gsm::write_file_atomically(svg, gsm::sweep::gsm_svg(gsm));
+    const std::string convert = "rsvg-convert -o '" + png + "' '" + svg + "' 2>/dev/null";
+    const bool made = output.find('\'') == std::string::npos && std::system(convert.c_str()) == 0;
+    picture_seconds = since(clock);
+    return made;
+  });
+  const auto clock = std::chrono::steady_clock::now();
   gsm::sweep::write_gsm(output, gsm);
   const double write_seconds = since(clock);
-  const auto picture_clock = std::chrono::steady_clock::now();
-  // gsm.png from gsm.svg by rsvg-convert (librsvg2-bin, in scripts/setup), as gsm render's pictures; without it the
-  // SVG is still there and the run says so.
-  const std::string svg = (fs::path(output) / "gsm.svg").string(), png = (fs::path(output) / "gsm.png").string();
-  const std::string convert = "rsvg-convert -o '" + png + "' '" + svg + "' 2>/dev/null";
-  const bool picture = output.find('\'') == std::string::npos && std::system(convert.c_str()) == 0;
-  const double picture_seconds = since(picture_clock);
+  const bool picture = picture_made.get();
   std::size_t gaps = 0;
   for (const auto& s : gsm.slices)
     for (const auto& c : s.components) gaps += c.status != "sheet" && c.status != "curve";

@@ -307,7 +307,6 @@ void write_gsm(const std::string& directory, const GsmResult& gsm) {
   write_file_atomically((fs::path(directory) / "gsm.ply").string(), gsm_ply(gsm));
   write_file_atomically((fs::path(directory) / "gsm.obj").string(), gsm_obj(gsm));
   write_file_atomically((fs::path(directory) / "gsm.ma").string(), gsm_ma(gsm));
-  write_file_atomically((fs::path(directory) / "gsm.svg").string(), gsm_svg(gsm));
   write_file_atomically((fs::path(directory) / "gsm.json").string(), gsm_json(gsm));
 }
 

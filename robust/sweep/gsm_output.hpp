@@ -19,7 +19,8 @@ std::string gsm_ma(const GsmResult& gsm);
 constexpr std::size_t max_picture_faces = 40000;
 std::string gsm_svg(const GsmResult& gsm);
 
-// Writes the four files into `directory` (which must exist).
+// Writes gsm.json, gsm.ply, gsm.obj and gsm.ma into `directory` (which must exist); gsm.svg (gsm_svg) is the
+// caller's, which draws the picture alongside.
 void write_gsm(const std::string& directory, const GsmResult& gsm);
 
 // The RGB colour a sheet is drawn with (golden-ratio hues, so neighbouring ids differ).
