@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 
 #include "oracle_tests/cli_run.hpp"
@@ -189,6 +190,34 @@ TEST_CASE("region CLI: gsm medial, render, golden and explain take regions, chec
     CHECK(r.err.find(expected_error) != std::string::npos);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   }
+}
+
+TEST_CASE("region: a kept region is handed to the next load of its file once, and only while the file is unchanged") {
+  const auto dir = gsm::testing::fresh_scratch("region", "kept");
+  const std::string path = (dir / "c.curve.json").string();
+  auto write = [&](const std::string& text) { std::ofstream(path) << text; };
+  const std::string curve = gsm::testing::slurp(fixture("curves/dumbbell-neck-source.curve.json"));
+  write(curve);
+  const std::vector<RationalSpan> fresh = load_region_file(path).outer().unit_spans;
+  {
+    const KeptRegions kept;
+    CHECK_THROWS_AS(KeptRegions(), std::logic_error);  // one at a time
+    load_and_keep_region_file(path);
+    CHECK(same_spans(load_region_file(path).outer().unit_spans, fresh));  // handed over
+    CHECK(same_spans(load_region_file(path).outer().unit_spans, fresh));  // loaded again
+    // Kept, then the file replaced: the new text is loaded, not the kept region.
+    load_and_keep_region_file(path);
+    write(R"({"schema": "gsm.curve/1", )" + std::string(ellipse).substr(1));
+    CHECK(load_region_file(path).outer().unit_spans.size() == 8);
+    CHECK_FALSE(same_spans(load_region_file(path).outer().unit_spans, fresh));
+    // A refused file is refused, and nothing is kept.
+    write("{}");
+    CHECK_THROWS_AS(load_and_keep_region_file(path), InputError);
+    CHECK_THROWS_AS(load_region_file(path), InputError);
+  }
+  write(curve);
+  load_and_keep_region_file(path);  // without a KeptRegions: a check only
+  CHECK(same_spans(load_region_file(path).outer().unit_spans, fresh));
 }
 
 TEST_CASE("region CLI: a region without holes gives its curve's output byte for byte") {

@@ -1,7 +1,10 @@
 #include "reference/input/region_input.hpp"
 
 #include <cstdio>
+#include <map>
+#include <mutex>
 #include <optional>
+#include <stdexcept>
 
 #include "reference/core/input_error.hpp"
 #include "reference/input/region_checks.hpp"
@@ -103,6 +106,48 @@ LoadedRegion load_region(const JsonValue& doc, const std::string& origin) {
   return region;
 }
 
-LoadedRegion load_region_file(const std::string& path) { return load_region(parse_json_file(path), path); }
+namespace {
+
+struct KeptRegion {
+  std::string text;  // the file's text it was loaded from
+  LoadedRegion region;
+};
+std::mutex kept_mutex;
+std::map<std::string, KeptRegion>* kept = nullptr;  // by path, while a KeptRegions exists
+
+}  // namespace
+
+KeptRegions::KeptRegions() {
+  std::lock_guard lock(kept_mutex);
+  if (kept) throw std::logic_error("KeptRegions: one exists already");
+  kept = new std::map<std::string, KeptRegion>;
+}
+
+KeptRegions::~KeptRegions() {
+  std::lock_guard lock(kept_mutex);
+  delete kept;
+  kept = nullptr;
+}
+
+LoadedRegion load_region_file(const std::string& path) {
+  std::string text = read_text_file(path);
+  {
+    std::lock_guard lock(kept_mutex);
+    if (kept)
+      if (const auto it = kept->find(path); it != kept->end() && it->second.text == text) {
+        LoadedRegion region = std::move(it->second.region);
+        kept->erase(it);
+        return region;
+      }
+  }
+  return load_region(parse_json_text(text, path), path);
+}
+
+void load_and_keep_region_file(const std::string& path) {
+  std::string text = read_text_file(path);
+  LoadedRegion region = load_region(parse_json_text(text, path), path);
+  std::lock_guard lock(kept_mutex);
+  if (kept) (*kept)[path] = {std::move(text), std::move(region)};
+}
 
 }  // namespace gsm

@@ -28,7 +28,23 @@ struct LoadedRegion {
 // Each curve as load_curve checks it (zero speed, zero area, simplicity), then, certified: no two curves meet,
 // every hole lies inside the outer curve and outside every other hole.
 LoadedRegion load_region(const JsonValue& document, const std::string& origin);
-// gsm.region/1, or gsm.curve/1 as a region without holes (loaded exactly as load_curve_file does).
+// gsm.region/1, or gsm.curve/1 as a region without holes (loaded exactly as load_curve_file does). While a
+// KeptRegions exists, a region load_and_keep_region_file kept for `path` is handed over instead when the file still
+// holds the text it was loaded from.
 LoadedRegion load_region_file(const std::string& path);
+
+// Regions loaded once and handed to the next load of the same file in the same process: gsm run's slicing loads
+// every curve it writes to check it, and its sweep loads each one again (about a fifth of the sweep's mid-structure
+// time on rockerarm). The loader is a function of the file's text, so the region handed over is the one a fresh
+// load would give. One at a time; its methods and the loads are thread-safe.
+class KeptRegions {
+ public:
+  KeptRegions();
+  ~KeptRegions();
+  KeptRegions(const KeptRegions&) = delete;
+  KeptRegions& operator=(const KeptRegions&) = delete;
+};
+// load_region_file, keeping the region for the next load_region_file of `path` while a KeptRegions exists.
+void load_and_keep_region_file(const std::string& path);
 
 }  // namespace gsm

@@ -15,6 +15,7 @@
 
 #include "reference/core/input_error.hpp"
 #include "reference/core/output_file.hpp"
+#include "reference/input/region_input.hpp"
 #include "reference/solvers/exact_medial.hpp"
 #include "robust/cli/command.hpp"
 #include "robust/cli/medial_edges.hpp"
@@ -171,6 +172,7 @@ gsm::cli::Action setup_run(CLI::App& sub) {
       ->capture_default_str()->check(CLI::Range(0, 8));
   return [a, o, solver]() {
     prepare_output(a->output, a->force, o->input, "the mesh");
+    const gsm::KeptRegions curves_checked_by_slicing;  // loaded once: checked by the slicing, solved by the sweep
     gsm::cli::apply_solver(*o, *solver);
     o->output_dir = (fs::path(a->output) / "slices").string();
     o->force = a->force;

@@ -17,7 +17,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "reference/input/curve_input.hpp"
 #include "reference/input/region_input.hpp"
 #include "reference/core/input_error.hpp"
 #include "reference/core/output_file.hpp"
@@ -744,18 +743,18 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
       if (pc.has_curve) {
         // The manifest names only curves gsm medial accepts: the written file goes through its loader (exact
         // checks, certified simplicity), and a refused curve is removed. A region goes through the region loader
-        // before it is written (every curve simple, the holes disjoint and inside the outer curve, certified); its
-        // outer curve is the curve file's, number for number, so that one load covers the curve file too.
+        // (every curve simple, the holes disjoint and inside the outer curve, certified); its outer curve is the
+        // curve file's, number for number, so that one load covers the curve file too. The sweep loads the same
+        // file: under gsm run the loaded region is kept for it (KeptRegions).
         const std::string curve_path = (fs::path(o.output_dir) / (std::string(stem) + ".json")).string();
         const std::string region_path = (fs::path(o.output_dir) / region_file).string();
         fit::write_curve_json(curve_path, pc.fit);
         try {
           if (pc.hole_fits.empty()) {
-            load_curve_file(curve_path);
+            load_and_keep_region_file(curve_path);
           } else {
-            const std::string text = fit::region_json_text({pc.fit, pc.hole_fits, ""});
-            load_region(parse_json_text(text, region_path), region_path);
-            write_file_atomically(region_path, text);
+            write_file_atomically(region_path, fit::region_json_text({pc.fit, pc.hole_fits, ""}));
+            load_and_keep_region_file(region_path);
           }
         } catch (const InputError& e) {
           std::error_code ignored;
