@@ -14,6 +14,8 @@
 #include "reference/solvers/exact_medial.hpp"
 #include "reference/solvers/junctions.hpp"
 #include "reference/certification/maximality.hpp"
+#include "oracle_tests/oracle_compare.hpp"
+#include "robust/medial/fast_medial.hpp"
 
 using namespace gsm;
 
@@ -203,6 +205,33 @@ TEST_CASE("rounded square: the degenerate clusters of the one central disk merge
     CHECK(std::hypot(p.center[0], p.center[1]) < 1e-6);
   }
   CHECK(degenerate == 1);
+}
+
+// The junction search once ran for minutes on this curve (hundreds of non-maximal roots on its nearly circular rest).
+TEST_CASE("near-circle with a thin spike: the junction search stops at its work budget and names the triples left") {
+  const LoadedCurve c =
+      load_curve_file(std::string(GSM_FIXTURES) + "/bad-curves/near-circle-thin-spike-junctions-undecided.curve.json");
+  ExactStats st;
+  const MedialResult exact = solve_exact(c, {}, &st);
+  CHECK(all_finite(exact));
+  // The work budget (2^25 box tests) bounds the boxes of the junction search, and the pair pass and the
+  // distance-critical search take far fewer.
+  CHECK(st.boxes < (1L << 25));
+  int stopped = 0;
+  for (const auto& p : exact.points) {
+    if (p.status != Status::degenerate) continue;
+    CHECK(!p.reason.empty());
+    if (p.reason.find("junction search work budget spent") == std::string::npos) continue;
+    ++stopped;
+    INFO(p.reason);
+    CHECK(p.type == PointType::junction);
+    CHECK(p.reason.find("junctions with feet on the span triple w in [") != std::string::npos);
+    CHECK(p.reason.find(" span triples searched after it are not decided") != std::string::npos);
+  }
+  CHECK(stopped == 1);
+  // What it certifies, the fast path finds too (and the fast path finds nothing it neither certifies nor leaves
+  // degenerate nearby).
+  oracle::check_fast_against_exact(solve_fast(c.fast_view()), exact);
 }
 
 TEST_CASE("radius caps: every cell's cap bounds the inscribed radius and the ellipse's ends are capped tightly") {

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <type_traits>
 
 namespace gsm {
@@ -822,6 +824,27 @@ const char* const degenerate_reason =
     "junction not isolated at the precision cap (a fourth contact point, non-isolated roots or two solutions not "
     "separable)";
 
+// The work of the whole junction search: each box examined counts once for itself and once for every junction root
+// known then (the driver compares each undecided box with all of them). A nearly circular stretch beside a thin spike
+// (fixtures/bad-curves/near-circle-thin-spike-junctions-undecided.curve.json) certifies hundreds of non-maximal
+// roots, so its boxes grow dearer as the search goes: 4.9 million boxes and 630 roots after 160 s, far from done.
+// Measured on the corpus (fixtures/curves, fixtures/slice-curves, 45 MPEG-7 fits), the most any curve needs is
+// 2.9 million (butterfly-1); the search gives up after over ten times that, in seconds, and reports every span
+// triple it has not finished undecided.
+constexpr long work_budget = 1L << 25;
+constexpr const char* work_budget_name = "junction search work budget";
+const std::string work_budget_spent = "junction search work budget spent (" + std::to_string(work_budget) +
+                                      " box tests, a box counting 1 + the junction roots then known)";
+
+// Where the work budget left junctions undecided: the first span triple not finished and how many followed it.
+std::string work_budget_reason(const std::vector<Ivl>& first, std::size_t later) {
+  char where[160];
+  std::snprintf(where, sizeof where, "w in [%.9g, %.9g] x [%.9g, %.9g] x [%.9g, %.9g]", first[0].inf(), first[0].sup(),
+                first[1].inf(), first[1].sup(), first[2].inf(), first[2].sup());
+  return work_budget_spent + ": junctions with feet on the span triple " + where + " and on the " +
+         std::to_string(later) + " span triples searched after it are not decided";
+}
+
 // The junction search as a problem of the subdivision driver: three feet, the junction system in the feet and the
 // radius; an undecided Krawczyk step that shrinks the box to below 0.7 of its width is searched on the shrunk box.
 struct Junctions {
@@ -951,36 +974,68 @@ SearchResult find_junctions(SolverContext& ctx, const PairPass& pairs) {
   const SubdivisionLimits limits{named(l, l.junction_double_cap), named(l, l.junction_mpfi_cap),
                                  named(l, l.fallback_bits), named(l, l.junction_degenerate_boxes)};
   Subdivision<Junctions> driver(problem, limits, ctx.ex.layout, ctx.stats, ctx.explain, out);
+  const char* const triple_budget_reason = problem.budget_reason;
+  long work = 0;
+  std::vector<std::size_t> unfinished;  // the whole span triples the work budget left undecided, in out.degenerate
   for (int a = 0; a < n; ++a)
     for (int b = a; b < n; ++b)
       for (int c = b; c < n; ++c) {
         ++ctx.stats.triples_total;
         if (!pairs.admits(a, b) || !pairs.admits(b, c) || !pairs.admits(a, c)) continue;
         ++ctx.stats.triples_considered;
+        const double wa = ctx.ex.layout.w_of_span(a), wb = ctx.ex.layout.w_of_span(b), wc = ctx.ex.layout.w_of_span(c);
+        const DegenerateBox whole_triple{{Ivl(wa, wa + 1), Ivl(wb, wb + 1), Ivl(wc, wc + 1)}, "", work_budget_name};
+        if (work >= work_budget) {
+          unfinished.push_back(out.degenerate.size());
+          out.degenerate.push_back(whole_triple);
+          continue;
+        }
         // Per-triple budget; once the whole search has spent a lot, later triples get a small one (an undecided
         // triple is reported degenerate, never dropped).
         const long spent = ctx.stats.boxes - boxes_at_start;
         Budget budget = named_budget(l, spent < l.junction_boxes_early ? l.junction_boxes_per_triple
                                                                        : l.junction_boxes_per_late_triple);
         const std::size_t degenerate_before = out.degenerate.size();
-        bool stopped = false;
+        bool stopped = false, out_of_work = false;
         // Seeds: cell triples whose three cell pairs all survived the pair pass.
         for (int c1 = 0; c1 < cells && !stopped; ++c1)
           for (int c2 = 0; c2 < cells && !stopped; ++c2) {
             if (!pairs.cell_live(a, c1, b, c2)) continue;
             for (int c3 = 0; c3 < cells && !stopped; ++c3) {
               if (!pairs.cell_live(a, c1, c, c3) || !pairs.cell_live(b, c2, c, c3)) continue;
-              const double wa = ctx.ex.layout.w_of_span(a), wb = ctx.ex.layout.w_of_span(b),
-                           wc = ctx.ex.layout.w_of_span(c);
               const Box<Ivl, 3> start{Ivl(wa + c1 * size, wa + (c1 + 1) * size), Ivl(wb + c2 * size, wb + (c2 + 1) * size),
                                       Ivl(wc + c3 * size, wc + (c3 + 1) * size)};
-              stopped = driver.search(start, PairPass::depth, {a == b, b == c}, budget).stopped_by != nullptr;
+              // The boxes the work left affords at the present number of roots (an upper bound on what they cost:
+              // roots only accumulate), when fewer than the triple's own budget has left.
+              const long weight = 1 + static_cast<long>(out.roots.size());
+              const long affordable = (work_budget - work + weight - 1) / weight;
+              const bool work_binds = affordable < budget.left;
+              Budget seed_budget = work_binds ? Budget{work_budget_name, affordable} : budget;
+              problem.budget_reason = work_binds ? work_budget_spent.c_str() : triple_budget_reason;
+              const long boxes_before = ctx.stats.boxes;
+              stopped = driver.search(start, PairPass::depth, {a == b, b == c}, seed_budget).stopped_by != nullptr;
+              const long examined = ctx.stats.boxes - boxes_before;
+              work += examined * (1 + static_cast<long>(out.roots.size()));
+              if (work_binds) budget.left -= examined;
+              else budget = seed_budget;
+              out_of_work = stopped && work >= work_budget;
             }
           }
         // Keep a bounded number of degenerate boxes per span triple (solve_exact merges connected ones).
         const std::size_t kept = degenerate_before + static_cast<std::size_t>(l.junction_degenerate_per_triple);
         if (out.degenerate.size() > kept) out.degenerate.resize(kept);
+        // The work ran out inside this triple: the whole triple is undecided (its certified roots stand), recorded
+        // in place of the seed box the driver recorded.
+        if (out_of_work) {
+          if (!out.degenerate.empty() && out.degenerate.back().limit == work_budget_name) out.degenerate.pop_back();
+          unfinished.push_back(out.degenerate.size());
+          out.degenerate.push_back(whole_triple);
+        }
       }
+  if (!unfinished.empty()) {
+    const std::string reason = work_budget_reason(out.degenerate[unfinished.front()].w, unfinished.size() - 1);
+    for (const std::size_t k : unfinished) out.degenerate[k].reason = reason;
+  }
   return out;
 }
 
