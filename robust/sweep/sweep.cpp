@@ -1133,9 +1133,12 @@ class BandMatcher {
             if (x >= y) continue;
             const auto [c, e] = edge_between(side, x, y);
             if (c < 0) continue;
-            const Piece fan = full(c, e, refs_[side][x].node), point{apex.comp, -1, apex.node, 0, 0};
-            if (side == 0) add_strip(strips, fan, point, true);
-            else add_strip(strips, point, fan, true);
+            const Piece point{apex.comp, -1, apex.node, 0, 0};
+            // Where the boundary pinched in this band the fan leaves the cycle's segment at the pinch open.
+            for (const Piece& fan : fan_parts(c, e, pinch_cut(c))) {
+              if (side == 0) add_strip(strips, fan, point, true);
+              else add_strip(strips, point, fan, true);
+            }
           }
       }
     // The apex fans close the cells of the rungs a-b0 and a0-b. Every other rung a-b that the outer strips formed
