@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 #include <optional>
@@ -392,4 +393,51 @@ TEST_CASE("nearest_samples: the tree finds the same k nearest samples as a scan 
       }
     }
   }
+}
+
+// A junction the search does not certify must lie in a box it reports undecided: with a per-triple budget far below
+// the default, the triples the budget stops hold junctions the default search certifies (the seeds after the stopped
+// one were once neither searched nor reported).
+TEST_CASE("junction search under a starved per-triple budget: every junction it does not certify lies in a reported box") {
+  const LoadedCurve c = load_curve_file(std::string(GSM_FIXTURES) + "/curves/heart10-sink-beside-junction.curve.json");
+  auto search = [&](long per_triple) {
+    SolverContext ctx(c.spans, c.diagonal);
+    ctx.limits.junction_boxes_per_triple = per_triple;
+    const PairPass pairs = bitangent_pairs(ctx);
+    return find_junctions(ctx, pairs);
+  };
+  const SearchResult truth = search(ExactLimits{}.junction_boxes_per_triple), starved = search(100);
+  REQUIRE(truth.degenerate.empty());
+  REQUIRE(truth.roots.size() >= 3);
+  const double period = static_cast<double>(c.spans.size());
+  // Feet w of the junction (its three first unknowns) inside three intervals, in some order, up to the period.
+  auto inside = [&](const std::array<double, 3>& w, const std::array<Ivl, 3>& box) {
+    std::array<int, 3> order{0, 1, 2};
+    do {
+      bool all = true;
+      for (int k = 0; k < 3 && all; ++k) {
+        bool in = false;
+        for (double shift : {-period, 0.0, period})
+          in = in || (box[order[k]].inf() <= w[k] + shift && w[k] + shift <= box[order[k]].sup());
+        all = in;
+      }
+      if (all) return true;
+    } while (std::next_permutation(order.begin(), order.end()));
+    return false;
+  };
+  int certified_again = 0, in_undecided = 0;
+  for (const RootRecord& r : truth.roots) {
+    auto mid = [](const Ivl& x) { return (x.inf() + x.sup()) / 2; };
+    const std::array<double, 3> w{mid(r.K_out[0]), mid(r.K_out[1]), mid(r.K_out[2])};
+    bool found = false;
+    for (const RootRecord& s : starved.roots)
+      if (inside(w, {s.K_out[0], s.K_out[1], s.K_out[2]})) found = true, ++certified_again;
+    for (const DegenerateBox& d : starved.degenerate)
+      if (!found && inside(w, {d.w[0], d.w[1], d.w[2]})) found = true, ++in_undecided;
+    INFO("junction with feet w = " << w[0] << ", " << w[1] << ", " << w[2]);
+    CHECK(found);
+  }
+  CHECK(in_undecided > 0);  // the budget does bind on this curve
+  MESSAGE(truth.roots.size() << " junctions: " << certified_again << " certified under the starved budget, "
+                             << in_undecided << " in its undecided boxes");
 }

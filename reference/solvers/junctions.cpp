@@ -1021,9 +1021,18 @@ SearchResult find_junctions(SolverContext& ctx, const PairPass& pairs) {
               out_of_work = stopped && work >= work_budget;
             }
           }
-        // Keep a bounded number of degenerate boxes per span triple (solve_exact merges connected ones).
+        // A triple left undecided beyond what its boxes say is undecided as a whole, the whole triple in place of its
+        // boxes (its certified roots stand): its own budget stopped a seed, so the seeds after it were not searched, or
+        // it left more undecided boxes than are kept (solve_exact merges connected ones). Dropping either had lost
+        // junctions without a word.
         const std::size_t kept = degenerate_before + static_cast<std::size_t>(l.junction_degenerate_per_triple);
-        if (out.degenerate.size() > kept) out.degenerate.resize(kept);
+        if (!out_of_work && (stopped || out.degenerate.size() > kept)) {
+          // The stopping seed's box (recorded last) names the limit that stopped it.
+          const DegenerateBox cause = stopped ? out.degenerate.back() : out.degenerate[degenerate_before];
+          out.degenerate.resize(degenerate_before);
+          out.degenerate.push_back({whole_triple.w, cause.reason,
+                                    stopped ? cause.limit : l.name_of(l.junction_degenerate_per_triple)});
+        }
         // The work ran out inside this triple: the whole triple is undecided (its certified roots stand), recorded
         // in place of the seed box the driver recorded.
         if (out_of_work) {
