@@ -1332,9 +1332,8 @@ class BandMatcher {
 
   // At a split or merge, an edge of a component of the side with several, from a matched node x to an unmatched leaf
   // y (the end where its branch meets the other branch's), left without a strip: the walk from x's partner along
-  // edges without a strip, through junctions not yet in the matched structure, to the first node that is (matched or
-  // with a strip), split as in Type 1. The leaf end meets the structure the other branch continues, so the sheets
-  // of the two branches join there.
+  // edges without a strip to the first junction (in the matched structure, or where two merging branches meet), split
+  // as in Type 1, and y matched to that junction. The sheets of the branches join there.
   void match_merging_branches(std::vector<Strip>& strips) {
     for (int side = 0; side < 2; ++side) {
       if ((side ? B_ : A_).size() < 2) continue;
@@ -1350,11 +1349,12 @@ class BandMatcher {
           if (from_matched == to_matched) continue;
           const int x = from_matched ? from : to, xo = related_[side][x][0];
           Walk walk{{xo}, {}};
-          // A chain: each node on the way has one edge without a strip to go on by.
+          // Along a chain of nodes with one edge without a strip to go on by, to the first junction: where the
+          // branch meets the structure (matched, or with a strip), or where two merging branches meet.
           for (std::size_t guard = 0; guard <= comps_[refs_[other][xo].comp].edges.size(); ++guard) {
             const int n = walk.nodes.back();
-            if (n != xo && in_structure(other, n)) break;
             const Ref r = refs_[other][n];
+            if (n != xo && (in_structure(other, n) || comps_[r.comp].nodes[r.node].edges.size() >= 3)) break;
             std::vector<int> free_edges;
             for (int e : comps_[r.comp].nodes[r.node].edges)
               if (!used_[other].count({r.comp, e}) && !excluded_[other].count({r.comp, e}) &&
@@ -1368,10 +1368,15 @@ class BandMatcher {
             walk.steps.push_back(full(r.comp, free_edges[0], r.node));
             walk.nodes.push_back(id_[other].at({r.comp, E.from == r.node ? E.to : E.from}));
           }
-          if (walk.steps.empty() || !in_structure(other, walk.nodes.back())) continue;
+          const int end = walk.nodes.back();
+          if (walk.steps.empty() || is_leaf(refs_[other][end])) continue;
           const Split split = split_along(full(c, static_cast<int>(h), refs_[side][x].node), walk, other, std::nullopt);
           if (split.parts.empty()) continue;
           add_split(strips, side, split);
+          // The leaf end is where the branch joins: its partner is the walk's end (so a branch the merge grew there,
+          // to an unmatched leaf, is born of a matched junction).
+          const int y = from_matched ? to : from;
+          side ? relate(end, y) : relate(y, end);
           for (std::size_t k = 1; k + 1 < walk.nodes.size(); ++k)
             for (int n : neighbours(other, walk.nodes[k]))
               if (n != walk.nodes[k - 1] && n != walk.nodes[k + 1]) mark_branch(other, walk.nodes[k], n);
