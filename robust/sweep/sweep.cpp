@@ -1341,13 +1341,10 @@ class BandMatcher {
       for (int c : side ? B_ : A_) {
         if (!comps_[c].usable || comps_[c].single()) continue;
         for (std::size_t h = 0; h < comps_[c].edges.size(); ++h) {
-          if (used_[side].count({c, static_cast<int>(h)}) || excluded_[side].count({c, static_cast<int>(h)})) continue;
-          const Edge& H = comps_[c].edges[h];
-          const int from = id_[side].at({c, H.from}), to = id_[side].at({c, H.to});
-          const bool from_matched = related_[side][from].size() == 1 && related_[side][to].empty() && is_leaf(refs_[side][to]);
-          const bool to_matched = related_[side][to].size() == 1 && related_[side][from].empty() && is_leaf(refs_[side][from]);
-          if (from_matched == to_matched) continue;
-          const int x = from_matched ? from : to, xo = related_[side][x][0];
+          const auto ends = matched_to_loose_leaf(side, c, static_cast<int>(h));
+          if (!ends) continue;
+          const auto [x, y] = *ends;
+          const int xo = related_[side][x][0];
           Walk walk{{xo}, {}};
           // Along a chain of nodes with one edge without a strip to go on by, to the first junction: where the
           // branch meets the structure (matched, or with a strip), or where two merging branches meet.
@@ -1375,7 +1372,6 @@ class BandMatcher {
           add_split(strips, side, split);
           // The leaf end is where the branch joins: its partner is the walk's end (so a branch the merge grew there,
           // to an unmatched leaf, is born of a matched junction).
-          const int y = from_matched ? to : from;
           side ? relate(end, y) : relate(y, end);
           for (std::size_t k = 1; k + 1 < walk.nodes.size(); ++k)
             for (int n : neighbours(other, walk.nodes[k]))
@@ -1525,6 +1521,18 @@ class BandMatcher {
       }
   }
 
+  // Edge h of component c without a strip from a node matched to exactly one node to an unmatched leaf: its ends as
+  // (matched, leaf) ids, or none.
+  std::optional<std::pair<int, int>> matched_to_loose_leaf(int side, int c, int h) const {
+    if (used_[side].count({c, h}) || excluded_[side].count({c, h})) return std::nullopt;
+    const Edge& H = comps_[c].edges[h];
+    const int from = id_[side].at({c, H.from}), to = id_[side].at({c, H.to});
+    auto loose_leaf = [&](int i) { return related_[side][i].empty() && is_leaf(refs_[side][i]); };
+    if (related_[side][from].size() == 1 && loose_leaf(to)) return std::pair{from, to};
+    if (related_[side][to].size() == 1 && loose_leaf(from)) return std::pair{to, from};
+    return std::nullopt;
+  }
+
   // A hole closed (born) at a pinch opens the cycle of the side that has it at the cut nearest the pinch: its cycle
   // edge becomes two tails, from its ends to the cut. An edge of the other side from a matched node x to an unmatched
   // leaf y (an end of the C the ring became) is the walk from x's partner through unmatched junctions to one tail,
@@ -1545,14 +1553,9 @@ class BandMatcher {
         for (int o : ring ? A_ : B_) {
           if (!comps_[o].usable || comps_[o].single() || !(ring ? linked(o, c) : linked(c, o))) continue;
           for (std::size_t h = 0; h < comps_[o].edges.size(); ++h) {
-            if (used_[other].count({o, static_cast<int>(h)}) || excluded_[other].count({o, static_cast<int>(h)})) continue;
-            const Edge& H = comps_[o].edges[h];
-            const int from = id_[other].at({o, H.from}), to = id_[other].at({o, H.to});
-            const bool from_matched = related_[other][from].size() == 1 && related_[other][to].empty() && is_leaf(refs_[other][to]);
-            const bool to_matched = related_[other][to].size() == 1 && related_[other][from].empty() && is_leaf(refs_[other][from]);
-            if (from_matched == to_matched) continue;
-            const int x = from_matched ? from : to;
-            const int xo = related_[other][x][0];
+            const auto ends = matched_to_loose_leaf(other, o, static_cast<int>(h));
+            if (!ends) continue;
+            const int x = ends->first, xo = related_[other][x][0];
             if (refs_[ring][xo].comp != c) continue;
             const Piece whole = full(o, static_cast<int>(h), refs_[other][x].node);
             Split best;
