@@ -567,7 +567,7 @@ struct Strip {
 };
 
 // Matching of the mid-structures of one band component between slices i and i + 1 (Sec. 6.2, 6.3): A the
-// components on slice i, B those on slice i + 1, every foot of A carried to B's outer loops.
+// components on slice i, B those on slice i + 1, every foot of A carried to B's boundary loops.
 class BandMatcher {
  public:
   // A foot's place on the boundary of a component of slice i + 1: the component, its loop, the arc length there.
@@ -627,6 +627,7 @@ class BandMatcher {
     join_orphans(segments, transitions, slice);
     report_unmatched(unresolved, slice);
   }
+
  private:
   struct Ref {
     int comp, node;
@@ -656,7 +657,7 @@ class BandMatcher {
     }
   }
 
-  // Positions (component, arc) of a node's feet on B's loops: carried for A, its own for B.
+  // Positions (component, loop, arc) of a node's feet on B's loops: carried for A, its own for B.
   std::vector<Position> positions(int side, int i) const {
     if (side == 0) return carried(i);
     std::vector<Position> out;
@@ -1262,18 +1263,11 @@ class BandMatcher {
           // Round the edges already matched: on a cycle the path the other way round (in a tree the only one).
           const Walk walk = walk_between(other, xo, yo, -1, true);
           const std::vector<int>& path = walk.nodes;
-          if (path.size() < 3) continue;
-          bool inner_free = true;
-          for (std::size_t k = 1; k + 1 < path.size(); ++k)
-            inner_free = inner_free && !is_leaf(refs_[other][path[k]]) && related_[other][path[k]].empty();
-          if (!inner_free) continue;
+          if (path.size() < 3 || !unmatched_junctions(other, path, 1, path.size() - 1)) continue;
           const Split split = split_along(full(c, static_cast<int>(e), E.from), walk, other, std::nullopt);
           if (split.parts.empty()) continue;
           add_split(strips, host, split);
-          // The branches leaving the path at its inner junctions are what grew (B) or shrank away (A).
-          for (std::size_t k = 1; k + 1 < path.size(); ++k)
-            for (int n : neighbours(other, path[k]))
-              if (n != path[k - 1] && n != path[k + 1]) mark_branch(other, path[k], n);
+          mark_branches_off_path(other, path);  // what grew (B) or shrank away (A)
           transitions.push_back({host == 0 ? "leaf_creation" : "leaf_annihilation", slice,
                                  {comps_[host == 0 ? c : refs_[other][xo].comp].id},
                                  {comps_[host == 0 ? refs_[other][xo].comp : c].id},
@@ -1320,6 +1314,19 @@ class BandMatcher {
     for (int e : comps_[r.comp].nodes[r.node].edges)
       if (used_[side].count({r.comp, e})) return true;
     return false;
+  }
+
+  // Whether nodes[k], first <= k < last, are all junctions not yet matched (where branches can have grown or shrunk).
+  bool unmatched_junctions(int side, const std::vector<int>& nodes, std::size_t first, std::size_t last) const {
+    for (std::size_t k = first; k < last; ++k)
+      if (is_leaf(refs_[side][nodes[k]]) || !related_[side][nodes[k]].empty()) return false;
+    return true;
+  }
+  // The branches leaving a path at its inner nodes grew from (or shrank into) them.
+  void mark_branches_off_path(int side, const std::vector<int>& path) {
+    for (std::size_t k = 1; k + 1 < path.size(); ++k)
+      for (int n : neighbours(side, path[k]))
+        if (n != path[k - 1] && n != path[k + 1]) mark_branch(side, path[k], n);
   }
 
   // The branch leaving node p through its neighbour n grew from (or shrank into) p: its edges, as far as matched
@@ -1373,9 +1380,7 @@ class BandMatcher {
           // The leaf end is where the branch joins: its partner is the walk's end (so a branch the merge grew there,
           // to an unmatched leaf, is born of a matched junction).
           side ? relate(end, y) : relate(y, end);
-          for (std::size_t k = 1; k + 1 < walk.nodes.size(); ++k)
-            for (int n : neighbours(other, walk.nodes[k]))
-              if (n != walk.nodes[k - 1] && n != walk.nodes[k + 1]) mark_branch(other, walk.nodes[k], n);
+          mark_branches_off_path(other, walk.nodes);
         }
       }
     }
@@ -1443,10 +1448,10 @@ class BandMatcher {
     return out;
   }
 
-  // Host piece `whole` split at the samples nearest to the walk's nodes after the first (and before the last when
-  // `to_end` is false: the host's last part then meets `tail`, the walk continued past its last node), each part
-  // matched to one step of the walk; the parts in strips, side `host` first. Returns the mean piece distance, or
-  // infinity when the cuts do not run in walk order along the host.
+  // Host piece `whole` split at the samples nearest to the walk's inner nodes, each part matched to one step of the
+  // walk; with a `tail` (the walk continued past its last node) also at its last node, the host's last part meeting
+  // the tail. The split's cost is the mean piece distance; no parts (cost infinite) when the cuts do not run in walk
+  // order along the host.
   struct Split {
     std::vector<std::pair<Piece, Piece>> parts;  // (host part, other side's step)
     double cost = INFINITY;
@@ -1499,11 +1504,7 @@ class BandMatcher {
           Split best;
           Walk best_walk;
           for (const Walk& w : walks_round(other, xo)) {
-            if (w.nodes.size() < 3) continue;
-            bool inner_free = true;
-            for (std::size_t k = 1; k + 1 < w.nodes.size(); ++k)
-              inner_free = inner_free && !is_leaf(refs_[other][w.nodes[k]]) && related_[other][w.nodes[k]].empty();
-            if (!inner_free) continue;
+            if (w.nodes.size() < 3 || !unmatched_junctions(other, w.nodes, 1, w.nodes.size() - 1)) continue;
             Split s = split_along(full(c, static_cast<int>(e), E.from), w, other, std::nullopt);
             if (s.cost < best.cost) best = std::move(s), best_walk = w;
           }
@@ -1512,7 +1513,7 @@ class BandMatcher {
           std::set<int> on_walk(best_walk.nodes.begin(), best_walk.nodes.end());
           for (int p : on_walk)
             for (int n : neighbours(other, p))
-              if (!on_walk.count(n) && related_[other][n].empty()) mark_branch(other, p, n);
+              if (!on_walk.count(n)) mark_branch(other, p, n);
           transitions.push_back({host == 0 ? "leaf_creation" : "leaf_annihilation", slice,
                                  {comps_[host == 0 ? c : refs_[other][xo].comp].id},
                                  {comps_[host == 0 ? refs_[other][xo].comp : c].id},
@@ -1563,11 +1564,7 @@ class BandMatcher {
             Walk best_walk;
             for (int t = 0; t < 2; ++t) {
               const Walk w = walk_between(ring, xo, id_[ring].at({c, tails[t].first}), cut->first);
-              if (w.nodes.empty()) continue;
-              bool inner_free = true;
-              for (std::size_t k = 1; k < w.nodes.size(); ++k)
-                inner_free = inner_free && !is_leaf(refs_[ring][w.nodes[k]]) && related_[ring][w.nodes[k]].empty();
-              if (!inner_free) continue;
+              if (w.nodes.empty() || !unmatched_junctions(ring, w.nodes, 1, w.nodes.size())) continue;
               Split s = split_along(whole, w, ring, tails[t].second);
               if (s.cost < best.cost) best = std::move(s), best_tail = t, best_walk = w;
             }
@@ -1576,7 +1573,7 @@ class BandMatcher {
             std::set<int> on_walk(best_walk.nodes.begin(), best_walk.nodes.end());
             for (std::size_t k = 1; k < best_walk.nodes.size(); ++k)
               for (int n : neighbours(ring, best_walk.nodes[k]))
-                if (!on_walk.count(n) && related_[ring][n].empty() && edge_between(ring, best_walk.nodes[k], n).second != cut->first)
+                if (!on_walk.count(n) && edge_between(ring, best_walk.nodes[k], n).second != cut->first)
                   mark_branch(ring, best_walk.nodes[k], n);
             transitions.push_back({ring == 0 ? "leaf_annihilation" : "leaf_creation", slice, {comps_[ring == 0 ? c : o].id},
                                    {comps_[ring == 0 ? o : c].id},
