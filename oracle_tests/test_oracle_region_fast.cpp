@@ -34,8 +34,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-
-
 LoadedRegion load(const Shape& s) { return load_region(parse_json_text(text(s), "region"), "region"); }
 MedialResult fast(const Shape& s) { return solve_fast(load(s).fast_view()); }
 
