@@ -94,6 +94,34 @@ TEST_CASE("a leaf whose disks grow as fast as they move is thin by erosion thick
   CHECK_THROWS_AS(leaf_measure_from_string("depth"), InputError);
 }
 
+TEST_CASE("edges are measured against epsilon through the length scale, point by point; lengths stay in curve units") {
+  // The H of 2.83-long leaves and a 5-long bridge, with ε = 4: in the curve's units every leaf is short. A scale of
+  // 2 on the half x < 2.5 makes J0's leaves 5.66 long and leaves J1's at 2.83.
+  const MedialResult r = h_shape(5);
+  const LengthScale left_doubled = [](const Vec2& q) { return q[0] < 2.5 ? 2.0 : 1.0; };
+  const MidStructure plain = simplify_medial_graph(r, 4, {0, 0}, 1, LeafMeasure::length);
+  CHECK(plain.edges.size() == 1);  // one leaf of each junction goes; both junctions are merged away
+  const MidStructure scaled = simplify_medial_graph(r, 4, {0, 0}, 1, LeafMeasure::length, false, left_doubled);
+  // One of J1's leaves goes and J1 is merged away; J0 keeps its two leaves and the bridge, now running on to E3.
+  REQUIRE(scaled.nodes.size() == 4);
+  REQUIRE(scaled.edges.size() == 3);
+  for (const auto& e : scaled.edges) {
+    double length = 0;
+    for (std::size_t k = 1; k < e.samples.size(); ++k)
+      length += std::hypot(e.samples[k][0] - e.samples[k - 1][0], e.samples[k][1] - e.samples[k - 1][1]);
+    CHECK(e.length == doctest::Approx(length));  // written in the curve's units, not scaled
+  }
+  // Radii are scaled too: a leaf whose radius grows as fast as it moves stays thin at any scale.
+  MedialResult blunt = h_shape(5);
+  blunt.points[0].center = {-3, 0};
+  blunt.edges[0] = straight("J0", {0, 0}, "E0", {-3, 0});
+  for (std::size_t k = 0; k < blunt.edges[0].samples.size(); ++k) blunt.edges[0].samples[k][2] = 3.9 - 0.29 * double(k);
+  const LengthScale doubled = [](const Vec2&) { return 2.0; };
+  const MidStructure eroded = simplify_medial_graph(blunt, 0.5, {0, 0}, 1, LeafMeasure::erosion, false, doubled);
+  CHECK(std::none_of(eroded.nodes.begin(), eroded.nodes.end(), [](const MidNode& n) { return n.merged == std::vector<std::string>{"E0"}; }));
+  CHECK(eroded.edges.size() == 3);
+}
+
 TEST_CASE("a distance-critical point between two edges is merged into one edge") {
   MedialResult r;
   r.mode = "exact";

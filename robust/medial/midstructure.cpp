@@ -23,6 +23,7 @@ double polyline_length(const Samples& s) {
 }
 
 struct Graph {
+  LengthScale length_scale;
   std::vector<MidNode> nodes;
   std::vector<bool> alive_node;
   std::vector<MidEdge> edges;
@@ -105,9 +106,21 @@ struct Graph {
   std::size_t attached_at(std::size_t e, std::size_t node) const {
     return ends[e].first == node ? attached[e].first : attached[e].second;
   }
+  // At a sample: the radius in ε's units.
+  double scaled_radius(const std::array<double, 5>& s) const { return length_scale ? s[2] * length_scale({s[0], s[1]}) : s[2]; }
+  // An edge's length in ε's units (each segment scaled at its middle).
+  double measured_length(const Samples& s) const {
+    if (!length_scale) return polyline_length(s);
+    double l = 0;
+    for (std::size_t i = 1; i < s.size(); ++i)
+      l += std::hypot(s[i][0] - s[i - 1][0], s[i][1] - s[i - 1][1]) *
+           length_scale({(s[i][0] + s[i - 1][0]) / 2, (s[i][1] + s[i - 1][1]) / 2});
+    return l;
+  }
+  // Edge lengths are kept in ε's units while simplifying.
   void add_edge(std::size_t a, std::size_t b, Samples s, SampleCurves c, std::pair<std::size_t, std::size_t> at) {
     MidEdge e;
-    e.length = polyline_length(s);
+    e.length = measured_length(s);
     e.samples = std::move(s);
     e.curves = std::move(c);
     edges.push_back(std::move(e));
@@ -122,8 +135,8 @@ struct Graph {
     const MidEdge& edge = edges[e];
     const bool first_leaf = degree(ends[e].first) == 1, second_leaf = degree(ends[e].second) == 1;
     if (measure == LeafMeasure::length || first_leaf == second_leaf || edge.samples.empty()) return edge.length;
-    const double r_leaf = (first_leaf ? edge.samples.front() : edge.samples.back())[2];
-    const double r_inner = (first_leaf ? edge.samples.back() : edge.samples.front())[2];
+    const double r_leaf = scaled_radius(first_leaf ? edge.samples.front() : edge.samples.back());
+    const double r_inner = scaled_radius(first_leaf ? edge.samples.back() : edge.samples.front());
     return std::max(0.0, edge.length - (r_inner - r_leaf));
   }
 
@@ -165,10 +178,12 @@ LeafMeasure leaf_measure_from_string(const std::string& text) {
 }
 
 MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, const Vec2& centroid,
-                                   double centroid_radius, LeafMeasure leaf_measure, bool keep_holes) {
+                                   double centroid_radius, LeafMeasure leaf_measure, bool keep_holes,
+                                   const LengthScale& length_scale) {
   if (result.points.size() > 1 && result.edges.empty())
     throw InputError("medial result has no edges: the mid-structure needs traced medial curves");
   Graph g;
+  g.length_scale = length_scale;
   std::map<std::string, std::size_t> index;
   for (const auto& p : result.points) {
     index[p.id] = g.nodes.size();
@@ -277,6 +292,7 @@ MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, c
   for (std::size_t e = 0; e < g.edges.size(); ++e) {
     if (!g.alive_edge[e]) continue;
     MidEdge edge = g.edges[e];
+    edge.length = polyline_length(edge.samples);
     edge.from = names.at(g.ends[e].first);
     edge.to = names.at(g.ends[e].second);
     m.edges.push_back(std::move(edge));

@@ -10,6 +10,7 @@
 // more is left. Works on either path's result, once it has
 // edges.
 // A leaf edge's size is its erosion thickness by default (ours), its length as in the paper on request.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -53,13 +54,19 @@ struct MidStructure {
   std::vector<MidEdge> edges;
 };
 
+// Length in ε's units per length in the curve's at a point of the plane (a slice's flattening is conformal, not
+// isometric: ε is a 3D length).
+using LengthScale = std::function<double(const Vec2&)>;
+
 // `result` must carry edges (a single point needs none). `centroid` and `centroid_radius` place the node a
 // structure with only short edges contracts to. Throws InputError when the result has no edges to simplify.
 // `keep_holes`: a hole's cycle shorter than ε contracts down to a loop at one node but no further (the sweep: the
-// solid's topology must not change with ε from one slice to the next).
+// solid's topology must not change with ε from one slice to the next). `length_scale`: what an edge's length, a
+// cycle's and a leaf's radius growth are multiplied by, point by point, before they are compared with ε (none: 1);
+// the written edge lengths stay in the curve's units.
 MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, const Vec2& centroid,
                                    double centroid_radius, LeafMeasure leaf_measure = LeafMeasure::erosion,
-                                   bool keep_holes = false);
+                                   bool keep_holes = false, const LengthScale& length_scale = {});
 
 // Area centroid of the region a counter-clockwise (or clockwise) closed spline bounds.
 Vec2 region_centroid(const BSplineCurve<double>& curve);
