@@ -52,6 +52,10 @@ Point3 lerp(const Point3& a, const Point3& b, double t) {
 }
 double distance(const Point3& a, const Point3& b) { return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]); }
 double distance2(const Vec2& a, const Vec2& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
+double triangle_area(const Point3& a, const Point3& b, const Point3& c) {
+  const Point3 u{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  return 0.5 * std::hypot(u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]);
+}
 
 // Closest point to q on segment ab: the parameter t in [0, 1].
 template <class P>
@@ -63,7 +67,10 @@ double segment_parameter(const P& a, const P& b, const P& q) {
 
 // The slice's 2D -> 3D map (docs/slices.md): a uv point maps by the barycentric coordinates of the uv triangle
 // containing it; a point just outside the flattened boundary (a foot on the fitted curve) by the closest point of
-// the nearest triangle. A uniform grid over the triangles' boxes keeps lookups local.
+// the nearest triangle. A uniform grid over the triangles' boxes keeps lookups local. The flattening is conformal, not
+// isometric: near a neck (a slice just short of a split) lengths shrink by a factor of 3 and more on one side of it,
+// so the map also gives the local 3D length per uv length, per vertex sqrt(3D area / uv area) of its triangles,
+// interpolated as the position is.
 class UvMap {
  public:
   UvMap(const std::vector<Vec2>& uv, const std::vector<Point3>& xyz, const std::vector<std::array<int, 3>>& triangles)
@@ -75,6 +82,7 @@ class UvMap {
     n_ = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(triangles.size()) / 2)));
     cell_ = std::max(hi[0] - lo_[0], hi[1] - lo_[1]) / n_ + 1e-300;
     grid_.resize(static_cast<std::size_t>(n_) * n_);
+    std::vector<double> area3(uv.size(), 0), area_uv(uv.size(), 0);
     for (std::size_t t = 0; t < triangles.size(); ++t) {
       int i0 = n_, i1 = -1, j0 = n_, j1 = -1;
       for (int c : triangles[t]) {
@@ -83,13 +91,40 @@ class UvMap {
       }
       for (int i = i0; i <= i1; ++i)
         for (int j = j0; j <= j1; ++j) grid_[i * n_ + j].push_back(static_cast<int>(t));
+      const auto& T = triangles[t];
+      const double a3 = triangle_area(xyz[T[0]], xyz[T[1]], xyz[T[2]]), a2 = std::abs(uv_area(T));
+      for (int c : T) area3[c] += a3, area_uv[c] += a2;
     }
+    scale_.resize(uv.size());
+    for (std::size_t v = 0; v < uv.size(); ++v) scale_[v] = area_uv[v] > 0 ? std::sqrt(area3[v] / area_uv[v]) : 1;
   }
 
   Point3 operator()(const Vec2& q) const {
+    const Place p = locate(q);
+    const Point3 &A = xyz_[p.vertex[0]], &B = xyz_[p.vertex[1]], &C = xyz_[p.vertex[2]];
+    Point3 image;
+    for (int k = 0; k < 3; ++k) image[k] = A[k] + p.l1 * (B[k] - A[k]) + p.l2 * (C[k] - A[k]);
+    return image;
+  }
+
+  // 3D length per uv length at q.
+  double length_scale(const Vec2& q) const {
+    const Place p = locate(q);
+    const double a = scale_[p.vertex[0]], b = scale_[p.vertex[1]], c = scale_[p.vertex[2]];
+    return a + p.l1 * (b - a) + p.l2 * (c - a);
+  }
+
+ private:
+  // The point of the slice mesh nearest to a uv point: a + l1 (b - a) + l2 (c - a) over the vertices a, b, c.
+  struct Place {
+    std::array<int, 3> vertex{0, 0, 0};
+    double l1 = 0, l2 = 0;
+  };
+
+  Place locate(const Vec2& q) const {
     const int ci = cell(0, q[0]), cj = cell(1, q[1]);
     double best = INFINITY;
-    Point3 result{};
+    Place result;
     // Rings of cells until a triangle at distance 0 is found or the ring is farther than the best distance.
     for (int ring = 0; ring <= n_; ++ring) {
       if (ring > 1 && (ring - 1) * cell_ > best) break;
@@ -97,7 +132,7 @@ class UvMap {
         for (int j = cj - ring; j <= cj + ring; ++j) {
           if (i < 0 || j < 0 || i >= n_ || j >= n_ || std::max(std::abs(i - ci), std::abs(j - cj)) != ring) continue;
           for (int t : grid_[i * n_ + j]) {
-            Point3 p;
+            Place p;
             const double d = triangle_distance(t, q, p);
             if (d < best) best = d, result = p;
           }
@@ -107,11 +142,15 @@ class UvMap {
     return result;
   }
 
- private:
   int cell(int axis, double x) const { return std::clamp(static_cast<int>((x - lo_[axis]) / cell_), 0, n_ - 1); }
 
-  // Distance from q to uv triangle t, and the 3D image of the closest point.
-  double triangle_distance(int t, const Vec2& q, Point3& image) const {
+  double uv_area(const std::array<int, 3>& T) const {
+    const Vec2 &a = uv_[T[0]], &b = uv_[T[1]], &c = uv_[T[2]];
+    return 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+  }
+
+  // Distance from q to uv triangle t, and the closest point of it.
+  double triangle_distance(int t, const Vec2& q, Place& place) const {
     const auto& T = tri_[t];
     const Vec2 &a = uv_[T[0]], &b = uv_[T[1]], &c = uv_[T[2]];
     const double det = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
@@ -119,8 +158,7 @@ class UvMap {
       const double l1 = ((q[0] - a[0]) * (c[1] - a[1]) - (q[1] - a[1]) * (c[0] - a[0])) / det;
       const double l2 = ((b[0] - a[0]) * (q[1] - a[1]) - (b[1] - a[1]) * (q[0] - a[0])) / det;
       if (l1 >= 0 && l2 >= 0 && l1 + l2 <= 1) {
-        const Point3 &A = xyz_[T[0]], &B = xyz_[T[1]], &C = xyz_[T[2]];
-        for (int k = 0; k < 3; ++k) image[k] = A[k] + l1 * (B[k] - A[k]) + l2 * (C[k] - A[k]);
+        place = {T, l1, l2};
         return 0;
       }
     }
@@ -130,7 +168,7 @@ class UvMap {
       const double s = segment_parameter(uv_[i], uv_[j], q);
       const Vec2 p{uv_[i][0] + s * (uv_[j][0] - uv_[i][0]), uv_[i][1] + s * (uv_[j][1] - uv_[i][1])};
       const double d = distance2(p, q);
-      if (d < best) best = d, image = lerp(xyz_[i], xyz_[j], s);
+      if (d < best) best = d, place = {{i, j, j}, s, 0};
     }
     return best;
   }
@@ -142,6 +180,7 @@ class UvMap {
   int n_ = 1;
   double cell_ = 1;
   std::vector<std::vector<int>> grid_;
+  std::vector<double> scale_;  // per vertex: 3D length per uv length
 };
 
 // A boundary loop of a slice component, with the triangle on the left of each of its segments and the cumulative 3D
@@ -441,6 +480,7 @@ void build_component(Component& c, const ComponentEntry& entry, const SliceEntry
     c.status.note = curve_path + ": its curves do not lie on distinct boundary loops of the slice mesh";
     return;
   }
+  const UvMap map(c.ply.uv, c.ply.points, c.ply.triangles);  // points in the frame: ×frame.scale to mesh units
   MidStructure mid;
   try {
     // The matching needs the graph the region has (a tree without holes). Preferred: the chosen path's traced
@@ -498,17 +538,16 @@ void build_component(Component& c, const ComponentEntry& entry, const SliceEntry
     }
     double radius = 0;
     for (const auto& p : result.points) radius = std::max(radius, p.radius);
-    // ε_i is a 3D length; the flattening is scaled to the slice's 3D area, so uv lengths are comparable.
     const Vec2 centroid = region.hole_count() == 0 ? region_centroid(curve.fast) : region_centroid(region.fast_view());
     // Every hole keeps its cycle (down to a loop): one contracted on one slice and kept on the next would cap the
     // tube it sweeps (elephant at --auto: chi -3 for -2).
-    mid = simplify_medial_graph(result, slice.simplify_epsilon, centroid, radius, options.leaf_measure, true);
+    mid = simplify_medial_graph(result, slice.simplify_epsilon, centroid, radius, options.leaf_measure, true,
+                                [&](const Vec2& q) { return map.length_scale(q) * frame.scale; });
   } catch (const InputError& e) {
     c.status.status = "failed";
     c.status.note = e.what();
     return;
   }
-  const UvMap map(c.ply.uv, c.ply.points, c.ply.triangles);
   std::map<std::string, int> index;
   for (const auto& n : mid.nodes) {
     Node node;
@@ -750,7 +789,54 @@ class BandMatcher {
       if (sides[0].size() == 1 && sides[1].size() == 1) relate(sides[0][0], sides[1][0]);
   }
 
-  // Leaves (as B ids) reachable through each edge of node i of `side`; A leaves count through their matches.
+  // A split cuts an edge at the neck and leaves a leaf on each new component, facing each other; a merge, read
+  // downwards, does the same. Such a cut leaf is taken as the closest pair of nodes of two components of one side
+  // linked to one component of the other, both leaves and neither matched. In a junction's branches it stands for the
+  // matched leaves of the component it faces (couplingdown 28->29: the junction above has its two old leaves and the
+  // cut; the junction below reaches the other component's leaves through the edge the split cut).
+  void find_cut_leaves() {
+    for (int side = 0; side < 2; ++side) {
+      const std::vector<int>& here = side ? B_ : A_;
+      const std::vector<int>& there = side ? A_ : B_;
+      for (std::size_t x = 0; x < here.size(); ++x)
+        for (std::size_t y = x + 1; y < here.size(); ++y) {
+          const int c = here[x], o = here[y];
+          if (!comps_[c].usable || comps_[c].single() || !comps_[o].usable || comps_[o].single()) continue;
+          const bool siblings = std::any_of(there.begin(), there.end(), [&](int t) {
+            return side ? linked(t, c) && linked(t, o) : linked(c, t) && linked(o, t);
+          });
+          if (!siblings) continue;
+          double best = INFINITY;
+          std::pair<int, int> pair{-1, -1};
+          for (std::size_t n = 0; n < comps_[c].nodes.size(); ++n)
+            for (std::size_t m = 0; m < comps_[o].nodes.size(); ++m) {
+              const double d = distance(comps_[c].vertices[comps_[c].nodes[n].vertex].point,
+                                        comps_[o].vertices[comps_[o].nodes[m].vertex].point);
+              if (d < best) best = d, pair = {id_[side].at({c, static_cast<int>(n)}), id_[side].at({o, static_cast<int>(m)})};
+            }
+          const auto cut = [&](int i) { return is_leaf(refs_[side][i]) && related_[side][i].empty(); };
+          if (pair.first >= 0 && cut(pair.first) && cut(pair.second)) {
+            cut_faces_[side][pair.first] = o;
+            cut_faces_[side][pair.second] = c;
+          }
+        }
+    }
+  }
+
+  // The matched leaves (as B ids) of component c of `side`.
+  std::set<int> matched_leaves(int side, int c) const {
+    std::set<int> out;
+    for (std::size_t n = 0; n < comps_[c].nodes.size(); ++n) {
+      if (comps_[c].nodes[n].edges.size() != 1) continue;
+      const int id = id_[side].at({c, static_cast<int>(n)});
+      if (side == 1 && !related_[1][id].empty()) out.insert(id);
+      if (side == 0) out.insert(related_[0][id].begin(), related_[0][id].end());
+    }
+    return out;
+  }
+
+  // Leaves (as B ids) reachable through each edge of node i of `side`; A leaves count through their matches, cut
+  // leaves for the component they face.
   std::vector<std::set<int>> branches(int side, int i) const {
     const Ref r = refs_[side][i];
     const Component& c = comps_[r.comp];
@@ -766,7 +852,10 @@ class BandMatcher {
         if (!visited.insert(n).second) continue;
         if (c.nodes[n].edges.size() == 1) {
           const int id = id_[side].at({r.comp, n});
-          if (side == 1) {
+          if (const auto cut = cut_faces_[side].find(id); cut != cut_faces_[side].end()) {
+            const std::set<int> faced = matched_leaves(side, cut->second);
+            leaves.insert(faced.begin(), faced.end());
+          } else if (side == 1) {
             if (!related_[1][id].empty()) leaves.insert(id);
           } else {
             leaves.insert(related_[0][id].begin(), related_[0][id].end());
@@ -785,6 +874,7 @@ class BandMatcher {
   // 2. Junctions: feet pairwise adjacent along the loop, else the same partition of the matched leaves into
   // branches (at least three non-empty ones, which singles out one junction of a tree).
   void match_junctions() {
+    find_cut_leaves();
     std::vector<std::pair<int, int>> feet[2];  // (node, foot) of junction feet per side
     std::vector<std::vector<Position>> pos[2];
     for (int side = 0; side < 2; ++side)
@@ -1174,8 +1264,25 @@ class BandMatcher {
     }
   }
 
-  // 3. Edges whose end nodes are matched pairwise.
+  // 3. Edges whose end nodes are matched pairwise. Loop edges first, the nearest pair first: two cycles at one node,
+  // one a hole about to close, both reach the other side's one loop through their node, and the cycle that goes on is
+  // the closer one (couplingdown 90->91: in edge order the closing one took it and the zipper pinched the annulus).
   void match_edges(std::vector<Strip>& strips) {
+    std::vector<std::tuple<double, Piece, Piece>> loops;
+    for (int a : A_) {
+      if (!comps_[a].usable || comps_[a].single()) continue;
+      for (std::size_t e = 0; e < comps_[a].edges.size(); ++e) {
+        const Edge& E = comps_[a].edges[e];
+        if (E.from != E.to || excluded_[0].count({a, static_cast<int>(e)})) continue;
+        const Piece own = full(a, static_cast<int>(e), E.from);
+        for (int b : related_[0][id_[0].at({a, E.from})])
+          for (const Piece& other : continuations(own, b, b))
+            if (comps_[other.comp].edges[other.edge].from == comps_[other.comp].edges[other.edge].to)
+              loops.emplace_back(piece_distance(own, other), own, other);
+      }
+    }
+    std::stable_sort(loops.begin(), loops.end(), [](const auto& x, const auto& y) { return std::get<0>(x) < std::get<0>(y); });
+    for (const auto& [d, own, other] : loops) add_loop_strips(strips, own, other);
     for (int a : A_) {
       if (!comps_[a].usable || comps_[a].single()) continue;
       for (std::size_t e = 0; e < comps_[a].edges.size(); ++e) {
@@ -1686,7 +1793,11 @@ class BandMatcher {
                 if (g < d) d = g, best_r = r;
               }
               if (best_r < 0) continue;
-              const int k = nearest_sample(c, static_cast<int>(e), node_point(1 - side, best_r));
+              int k = nearest_sample(c, static_cast<int>(e), node_point(1 - side, best_r));
+              // The two far nodes face each other across the cut (kitten-2500 9->10): their nearest samples may
+              // cross, and the runs from the two ends then meet where the first one stopped.
+              if (!parts.empty() && !new_cycle)
+                k = std::clamp(k, std::min(parts[0].first, run.i0), std::max(parts[0].first, run.i0));
               Piece own = run;
               own.i1 = k;
               const auto [oc, oe] = edge_between(1 - side, q, best_r);
@@ -1999,6 +2110,7 @@ class BandMatcher {
   std::map<std::pair<int, int>, int> id_[2];
   std::vector<std::vector<int>> related_[2];
   std::vector<int> home_;
+  std::map<int, int> cut_faces_[2];  // per side: cut leaf -> the component it faces (find_cut_leaves)
   std::set<std::pair<int, int>> excluded_[2], used_[2], born_or_gone_[2];
   std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> covered_[2];
   struct ClusterPair {
@@ -2019,11 +2131,6 @@ void zipper(const std::vector<int>& P, const std::vector<int>& Q, const std::vec
     if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) out.push_back(t);
     (advance_p ? i : j)++;
   }
-}
-
-double triangle_area(const Point3& a, const Point3& b, const Point3& c) {
-  const Point3 u{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  return 0.5 * std::hypot(u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]);
 }
 
 class Stopwatch {
