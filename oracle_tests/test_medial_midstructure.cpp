@@ -1,6 +1,6 @@
 // Mid-structure simplification on hand-made medial graphs: leaf deletion, internal contraction (degree > 3),
-// degree-2 merging, contraction to the centroid, the cycles of regions with holes (kept unless shorter than ε,
-// counted independently by union-find); and the region centroid of a symmetric curve.
+// degree-2 merging, contraction to the centroid (or to one edge, keep_one_edge), the cycles of regions with holes
+// (kept unless shorter than ε, counted independently by union-find); and the region centroid of a symmetric curve.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -113,6 +113,26 @@ TEST_CASE("when every edge is shorter than epsilon the structure contracts to th
   CHECK(m.nodes[0].center[0] == 0.5);
   CHECK(m.nodes[0].feet.size() == 10);
   CHECK(m.edges.empty());
+}
+
+TEST_CASE("keep_one_edge: a structure with every edge shorter than epsilon stops at one edge between two end points") {
+  // H of d = 1: the bar contracts first (1 < 2.83), then two of the four leaves go; the junction left with two edges
+  // is merged away, so the edge runs leaf to leaf over two leaves of the H: 2 sqrt(8).
+  const MidStructure m = simplify_medial_graph(h_shape(1), 10, {0.5, 0}, 2.5, LeafMeasure::erosion, false, true);
+  REQUIRE(m.edges.size() == 1);
+  REQUIRE(m.nodes.size() == 2);
+  for (const auto& n : m.nodes) CHECK(n.type == "end");
+  CHECK(m.edges[0].from != m.edges[0].to);
+  CHECK(m.edges[0].length == doctest::Approx(2 * std::sqrt(8.0)));
+  // A structure that is one short edge already keeps it.
+  MedialResult bar;
+  bar.mode = "fast";
+  bar.points = {node("E0", PointType::end, {0, 0}, 1), node("E1", PointType::end, {0.3, 0}, 1)};
+  bar.edges = {straight("E0", {0, 0}, "E1", {0.3, 0})};
+  const MidStructure kept = simplify_medial_graph(bar, 10, {0.15, 0}, 1, LeafMeasure::erosion, false, true);
+  REQUIRE(kept.edges.size() == 1);
+  CHECK(kept.edges[0].length == doctest::Approx(0.3));
+  CHECK(simplify_medial_graph(bar, 10, {0.15, 0}, 1).edges.empty());
 }
 
 TEST_CASE("a result without edges is refused") {

@@ -165,7 +165,8 @@ LeafMeasure leaf_measure_from_string(const std::string& text) {
 }
 
 MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, const Vec2& centroid,
-                                   double centroid_radius, LeafMeasure leaf_measure, bool keep_holes) {
+                                   double centroid_radius, LeafMeasure leaf_measure, bool keep_holes,
+                                   bool keep_one_edge) {
   if (result.points.size() > 1 && result.edges.empty())
     throw InputError("medial result has no edges: the mid-structure needs traced medial curves");
   Graph g;
@@ -189,7 +190,7 @@ MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, c
       if (g.alive_edge[e] && g.edges[e].length >= epsilon) return false;
     return !g.has_cycle();
   };
-  bool to_centroid = all_short();
+  bool to_centroid = !keep_one_edge && all_short();
   while (!to_centroid) {
     // The smallest edge below ε that may go: a bridge, or an edge whose shortest cycle is shorter than ε.
     std::vector<std::pair<double, std::size_t>> small;
@@ -218,7 +219,7 @@ MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, c
     }
     const bool a_leaf = g.degree(a) == 1, b_leaf = g.degree(b) == 1;
     if (a_leaf && b_leaf) {
-      to_centroid = true;  // one short edge is all that is left
+      to_centroid = !keep_one_edge;  // one short edge is all that is left
       break;
     }
     g.alive_edge[shortest] = false;

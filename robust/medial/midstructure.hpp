@@ -56,10 +56,12 @@ struct MidStructure {
 // `result` must carry edges (a single point needs none). `centroid` and `centroid_radius` place the node a
 // structure with only short edges contracts to. Throws InputError when the result has no edges to simplify.
 // `keep_holes`: a hole's cycle shorter than ε contracts down to a loop at one node but no further (the sweep: the
-// solid's topology must not change with ε from one slice to the next).
+// solid's topology must not change with ε from one slice to the next). `keep_one_edge`: simplification stops at
+// one edge between two end points instead of contracting to the centroid (the sweep's near_circle_axis rule: a
+// near-circular slice in a run of one-edge slices keeps its axis).
 MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, const Vec2& centroid,
                                    double centroid_radius, LeafMeasure leaf_measure = LeafMeasure::erosion,
-                                   bool keep_holes = false);
+                                   bool keep_holes = false, bool keep_one_edge = false);
 
 // Area centroid of the region a counter-clockwise (or clockwise) closed spline bounds.
 Vec2 region_centroid(const BSplineCurve<double>& curve);
