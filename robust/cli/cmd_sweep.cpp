@@ -88,7 +88,9 @@ int write_and_report(const gsm::sweep::GsmResult& gsm, const std::string& output
   std::cout << "gsm: " << gsm.sheets.size() << " sheets, " << gsm.curves.size() << " curve elements, " << gsm.vertices.size()
             << " vertices, " << gsm.faces.size() << " faces, Euler characteristic " << gsm::sweep::euler_characteristic(gsm)
             << "\ntransitions: " << gsm.transitions.size() << ", unresolved slice pairs: " << gsm.unresolved.size()
-            << ", components without a mid-structure (gaps): " << gaps << "\nfeet carried: " << gsm.feet_carried
+            << ", components without a mid-structure (gaps): " << gaps
+            << "\nnear-circular single nodes given their axis (near_circle_axis): " << gsm.near_circle_axes
+            << "\nfeet carried: " << gsm.feet_carried
             << " (" << gsm.feet_stalled << " flow lines stalled)\nreconstruction error: " << gsm.reconstruction_error
             << " of the diagonal\nwritten: " << output << "/gsm.json gsm.ply gsm.obj gsm.ma gsm.svg"
             << (picture ? " gsm.png" : " (no gsm.png: rsvg-convert failed or is not installed)") << "\n";

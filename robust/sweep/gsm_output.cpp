@@ -55,7 +55,8 @@ std::string gsm_json(const GsmResult& gsm) {
                  {"curves", gsm.curves.size()},
                  {"euler_characteristic", euler_characteristic(gsm)},
                  {"transitions", gsm.transitions.size()},
-                 {"unresolved", gsm.unresolved.size()}};
+                 {"unresolved", gsm.unresolved.size()},
+                 {"near_circle_axes", gsm.near_circle_axes}};
   j["diagonal"] = gsm.diagonal;
   j["reconstruction_error"] = gsm.reconstruction_error;
   j["reconstruction_error_definition"] =

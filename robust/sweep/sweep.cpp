@@ -232,6 +232,9 @@ struct Component {
   std::vector<GsmVertex> vertices;  // local; points in the unit frame
   int vertex_offset = 0;
   int edge_offset = 0;              // index of edges[0] among all edges of all components
+  // A single node only by ε (its medial graph has edges): the structure simplified down to one edge instead, for the
+  // near_circle_axis rule.
+  std::optional<MidStructure> axis;
   bool single() const { return usable && edges.empty(); }
 };
 
@@ -393,6 +396,9 @@ std::size_t straighten_unconfirmed_edges(MedialResult& r) {
   return straightened;
 }
 
+void place_midstructure(Component& c, const MidStructure& mid, const SliceEntry& slice, const mesh::TetMesh& m,
+                        const Stars& stars, const mesh::Similarity& frame);
+
 // Per-slice mid-structure (Sec. 5.4) on the fast path (or the exact one, --exact) with ε_i the regular spacing
 // around the slice (SliceEntry::simplify_epsilon), mapped to 3D.
 void build_component(Component& c, const ComponentEntry& entry, const SliceEntry& slice, const std::string& dir,
@@ -503,11 +509,23 @@ void build_component(Component& c, const ComponentEntry& entry, const SliceEntry
     // Every hole keeps its cycle (down to a loop): one contracted on one slice and kept on the next would cap the
     // tube it sweeps (elephant at --auto: chi -3 for -2).
     mid = simplify_medial_graph(result, slice.simplify_epsilon, centroid, radius, options.leaf_measure, true);
+    if (mid.edges.empty() && !result.edges.empty() && region.hole_count() == 0)
+      c.axis = simplify_medial_graph(result, slice.simplify_epsilon, centroid, radius, options.leaf_measure, true, true);
   } catch (const InputError& e) {
     c.status.status = "failed";
     c.status.note = e.what();
     return;
   }
+  place_midstructure(c, mid, slice, m, stars, frame);
+}
+
+// The mid-structure's nodes and edges on c, mapped to 3D: its vertices, node feet on the boundary loops, and edge
+// polylines. Replaces whatever structure c had.
+void place_midstructure(Component& c, const MidStructure& mid, const SliceEntry& slice, const mesh::TetMesh& m,
+                        const Stars& stars, const mesh::Similarity& frame) {
+  c.nodes.clear();
+  c.edges.clear();
+  c.vertices.clear();
   const UvMap map(c.ply.uv, c.ply.points, c.ply.triangles);
   std::map<std::string, int> index;
   for (const auto& n : mid.nodes) {
@@ -549,6 +567,47 @@ void build_component(Component& c, const ComponentEntry& entry, const SliceEntry
   c.status.status = c.edges.empty() ? "curve" : "sheet";
   c.status.nodes = static_cast<int>(c.nodes.size());
   c.status.edges = static_cast<int>(c.edges.size());
+}
+
+// The near_circle_axis rule (ours): a slice's section passing through a near-circle (its long axis turning, kitten
+// slice 7) has a medial axis shorter than ε for that one slice, and contracting it to a node would cut the sheet its
+// neighbours' edge sweeps into three (sheet, curve_to_sheet, sheet). Where a component is a single node only by ε,
+// linked one to one to a component on each neighbouring slice (no split, merge or other event) that has exactly one
+// edge, it keeps its own medial axis simplified down to one edge instead. Decided on the structures as built, so two
+// near-circles in a row stay a curve element. Returns how many components kept their axis.
+std::size_t keep_near_circle_axes(std::vector<Component>& comps, const Manifest& manifest, const mesh::TetMesh& m,
+                                  const Stars& stars, const mesh::Similarity& frame) {
+  std::map<std::pair<int, int>, std::size_t> by_id;  // (slice, component id) -> index
+  for (std::size_t k = 0; k < comps.size(); ++k) by_id[{comps[k].slice, comps[k].id}] = k;
+  std::set<std::array<int, 3>> in_event;  // (slice pair, slice, component id) of every manifest event
+  for (const auto& e : manifest.events) {
+    for (int id : e.below) in_event.insert({e.below_slice, e.below_slice, id});
+    for (int id : e.above) in_event.insert({e.below_slice, e.below_slice + 1, id});
+  }
+  // The one component c is linked to on the slice `step` away, linked back to c alone and with one edge (not a loop).
+  auto one_edge_neighbour = [&](const Component& c, int step) {
+    const auto& links = step < 0 ? c.prev : c.next;
+    if (links.size() != 1) return false;
+    const auto it = by_id.find({c.slice + step, links[0]});
+    if (it == by_id.end()) return false;
+    const Component& n = comps[it->second];
+    const auto& back = step < 0 ? n.next : n.prev;
+    const int pair = std::min(c.slice, n.slice);
+    return back == std::vector<int>{c.id} && n.usable && n.edges.size() == 1 && n.edges[0].from != n.edges[0].to &&
+           !in_event.count({pair, c.slice, c.id}) && !in_event.count({pair, n.slice, n.id});
+  };
+  std::vector<std::size_t> keep;
+  for (std::size_t k = 0; k < comps.size(); ++k)
+    if (comps[k].single() && comps[k].axis && comps[k].axis->edges.size() == 1 && one_edge_neighbour(comps[k], -1) &&
+        one_edge_neighbour(comps[k], +1))
+      keep.push_back(k);
+  for (std::size_t k : keep) {
+    Component& c = comps[k];
+    place_midstructure(c, *c.axis, manifest.slices[c.slice], m, stars, frame);
+    const std::string why = "near_circle_axis: a single node at this epsilon between one-edge slices; its axis kept";
+    c.status.note = c.status.note.empty() ? why : c.status.note + "; " + why;
+  }
+  return keep.size();
 }
 
 // One side of a strip: a node (a single vertex) or a run of an edge's polyline from sample i0 to i1 (i0 > i1 runs
@@ -2132,6 +2191,7 @@ GsmResult run_sweep(const std::string& dir, const SweepOptions& options) {
     });
     if (!error.empty()) throw InputError(error);
   }
+  out.near_circle_axes = keep_near_circle_axes(comps, manifest, unit, stars, frame);
   out.timings.push_back({"midstructures", clock.lap()});
 
   int vertex_count = 0, edge_count = 0;
