@@ -5,8 +5,8 @@
 // depend on the direction of f is compared: both complete (nothing unresolved, no gap, chi 0 as the genus-1 solid),
 // the slices' events the handle alone (one split, one merge, no hole event: kitten-2500's tail has a dent thinner
 // than the slice spacing, which gsm slices no longer gives levels of its own), the handle as long in f, its thinner
-// branch a curve element over most of it, and the sheets' total area (relative to the diagonal) alike. The number of
-// sheets is compared as a warning only: it is not met yet (README, "Where it stands").
+// branch a curve element over most of it, the body (the longer stretch of f beyond the handle) swept by one sheet, the
+// sheets' total area (relative to the diagonal) alike, and as many sheets on both.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -74,6 +74,31 @@ double curve_cover(const Json& gsm, double lo, double hi) {
   return covered / (hi - lo);
 }
 
+// The body: the slices beyond the handle on the side where f runs longer (on both meshes the body is longer than the
+// head along the diameter), those with edges. Whether one sheet spans all of them (kitten's slice 7, a near-circle
+// between one-edge slices, cut it into three: sheet, curve element, sheet).
+bool body_is_one_sheet(const KittenRun& k) {
+  const auto& slices = k.manifest["slices"];
+  const double lo = slices.front()["value"].get<double>(), hi = slices.back()["value"].get<double>();
+  const bool body_below = k.handle_begin - lo > hi - k.handle_end;
+  int first = -1, last = -1;
+  for (const auto& s : k.gsm["slices"]) {
+    const double v = s["value"].get<double>();
+    if (body_below ? v > k.handle_begin : v <= k.handle_end) continue;
+    bool edges = false;
+    for (const auto& c : s["components"]) edges = edges || c["edges"].get<int>() > 0;
+    if (!edges) continue;
+    const int index = s["index"].get<int>();
+    if (first < 0) first = index;
+    last = index;
+  }
+  INFO("body slices with edges " << first << " to " << last);
+  REQUIRE(first >= 0);
+  for (const auto& sheet : k.gsm["sheets"])
+    if (sheet["slices"][0].get<int>() <= first && sheet["slices"][1].get<int>() >= last) return true;
+  return false;
+}
+
 }  // namespace
 
 TEST_CASE("kitten and kitten-2500 give corresponding GSMs") {
@@ -90,11 +115,12 @@ TEST_CASE("kitten and kitten-2500 give corresponding GSMs") {
     CHECK(k->gsm["counts"]["sheets"].get<int>() <= 10);  // kitten-2500 gave 15, 5 of them each within f 0.00003
     // The handle's thinner branch (the tail) is a curve element over most of the handle.
     CHECK(curve_cover(k->gsm, k->handle_begin, k->handle_end) > 0.75);
+    CHECK(body_is_one_sheet(*k));
   }
   // The handle spans as much of f on both (0.179 and 0.178: f is the same function up to the pins' regions).
   CHECK(std::abs((fine.handle_end - fine.handle_begin) - (coarse.handle_end - coarse.handle_begin)) < 0.03);
   const double fine_area = total_sheet_area(fine.gsm), coarse_area = total_sheet_area(coarse.gsm);
   INFO("total sheet area / diagonal^2: kitten " << fine_area << ", kitten-2500 " << coarse_area);
   CHECK(std::abs(fine_area - coarse_area) < 0.2 * std::max(fine_area, coarse_area));
-  WARN_EQ(fine.gsm["counts"]["sheets"].get<int>(), coarse.gsm["counts"]["sheets"].get<int>());
+  CHECK_EQ(fine.gsm["counts"]["sheets"].get<int>(), coarse.gsm["counts"]["sheets"].get<int>());
 }
