@@ -571,7 +571,7 @@ void place_midstructure(Component& c, const MidStructure& mid, const SliceEntry&
 
 // The near_circle_axis rule (ours): a slice's section passing through a near-circle (its long axis turning, kitten
 // slice 7) has a medial axis shorter than ε for that one slice, and contracting it to a node would cut the sheet its
-// neighbours' edge sweeps into three (sheet, curve_to_sheet, sheet). Where a component is a single node only by ε,
+// neighbours' edge sweeps in two (sheet_to_curve, then curve_to_sheet). Where a component is a single node only by ε,
 // linked one to one to a component on each neighbouring slice (no split, merge or other event) that has exactly one
 // edge, it keeps its own medial axis simplified down to one edge instead. Decided on the structures as built, so two
 // near-circles in a row stay a curve element. Returns how many components kept their axis.
