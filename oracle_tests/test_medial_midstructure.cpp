@@ -1,6 +1,6 @@
 // Mid-structure simplification on hand-made medial graphs: leaf deletion, internal contraction (degree > 3),
-// degree-2 merging, contraction to the centroid, the cycles of regions with holes (kept unless shorter than ε,
-// counted independently by union-find); and the region centroid of a symmetric curve.
+// degree-2 merging, contraction to the centroid (or to one edge, keep_one_edge), the cycles of regions with holes
+// (kept unless shorter than ε, counted independently by union-find); and the region centroid of a symmetric curve.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -101,7 +101,7 @@ TEST_CASE("edges are measured against epsilon through the length scale, point by
   const LengthScale left_doubled = [](const Vec2& q) { return q[0] < 2.5 ? 2.0 : 1.0; };
   const MidStructure plain = simplify_medial_graph(r, 4, {0, 0}, 1, LeafMeasure::length);
   CHECK(plain.edges.size() == 1);  // one leaf of each junction goes; both junctions are merged away
-  const MidStructure scaled = simplify_medial_graph(r, 4, {0, 0}, 1, LeafMeasure::length, false, left_doubled);
+  const MidStructure scaled = simplify_medial_graph(r, 4, {0, 0}, 1, LeafMeasure::length, false, false, left_doubled);
   // One of J1's leaves goes and J1 is merged away; J0 keeps its two leaves and the bridge, now running on to E3.
   REQUIRE(scaled.nodes.size() == 4);
   REQUIRE(scaled.edges.size() == 3);
@@ -117,7 +117,7 @@ TEST_CASE("edges are measured against epsilon through the length scale, point by
   blunt.edges[0] = straight("J0", {0, 0}, "E0", {-3, 0});
   for (std::size_t k = 0; k < blunt.edges[0].samples.size(); ++k) blunt.edges[0].samples[k][2] = 3.9 - 0.29 * double(k);
   const LengthScale doubled = [](const Vec2&) { return 2.0; };
-  const MidStructure eroded = simplify_medial_graph(blunt, 0.5, {0, 0}, 1, LeafMeasure::erosion, false, doubled);
+  const MidStructure eroded = simplify_medial_graph(blunt, 0.5, {0, 0}, 1, LeafMeasure::erosion, false, false, doubled);
   CHECK(std::none_of(eroded.nodes.begin(), eroded.nodes.end(), [](const MidNode& n) { return n.merged == std::vector<std::string>{"E0"}; }));
   CHECK(eroded.edges.size() == 3);
 }
@@ -141,6 +141,26 @@ TEST_CASE("when every edge is shorter than epsilon the structure contracts to th
   CHECK(m.nodes[0].center[0] == 0.5);
   CHECK(m.nodes[0].feet.size() == 10);
   CHECK(m.edges.empty());
+}
+
+TEST_CASE("keep_one_edge: a structure with every edge shorter than epsilon stops at one edge between two end points") {
+  // H of d = 1: the bar contracts first (1 < 2.83), then two of the four leaves go; the junction left with two edges
+  // is merged away, so the edge runs leaf to leaf over two leaves of the H: 2 sqrt(8).
+  const MidStructure m = simplify_medial_graph(h_shape(1), 10, {0.5, 0}, 2.5, LeafMeasure::erosion, false, true);
+  REQUIRE(m.edges.size() == 1);
+  REQUIRE(m.nodes.size() == 2);
+  for (const auto& n : m.nodes) CHECK(n.type == "end");
+  CHECK(m.edges[0].from != m.edges[0].to);
+  CHECK(m.edges[0].length == doctest::Approx(2 * std::sqrt(8.0)));
+  // A structure that is one short edge already keeps it.
+  MedialResult bar;
+  bar.mode = "fast";
+  bar.points = {node("E0", PointType::end, {0, 0}, 1), node("E1", PointType::end, {0.3, 0}, 1)};
+  bar.edges = {straight("E0", {0, 0}, "E1", {0.3, 0})};
+  const MidStructure kept = simplify_medial_graph(bar, 10, {0.15, 0}, 1, LeafMeasure::erosion, false, true);
+  REQUIRE(kept.edges.size() == 1);
+  CHECK(kept.edges[0].length == doctest::Approx(0.3));
+  CHECK(simplify_medial_graph(bar, 10, {0.15, 0}, 1).edges.empty());
 }
 
 TEST_CASE("a result without edges is refused") {
