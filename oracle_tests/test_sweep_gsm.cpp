@@ -247,9 +247,10 @@ void check_gsm(const fs::path& mesh_path, const fs::path& dir) {
                                         << g.json.at("reconstruction_error").get<double>());
   // The corpus meshes the sweep resolves completely at these settings stay resolved: a regression in matching shows
   // here as a failure, not as a message.
-  static const std::set<std::string> resolved_corpus{"armadillo", "bunny",     "dolphin", "eight",  "elephant",
-                                                     "fandisk",   "fertility", "hand",    "kitten", "kitten-2500",
-                                                     "rockerarm", "sphere",    "spot",    "torus"};
+  static const std::set<std::string> resolved_corpus{"armadillo", "bunny",       "couplingdown", "dolphin",
+                                                     "eight",     "elephant",    "fandisk",      "fertility",
+                                                     "hand",      "kitten",      "kitten-2500",  "rockerarm",
+                                                     "sphere",    "spot",        "torus"};
   if (resolved_corpus.count(mesh_path.stem().string())) {
     CHECK(gaps == 0);
     CHECK(unresolved == 0);

@@ -131,7 +131,7 @@ std::set<int> refinable_pairs(const gsm::sweep::GsmResult& gsm) {
 struct SweepArgs {
   std::string slices_dir, output;
   bool force = false, timings = false;
-  int max_refine = 0;
+  int max_refine = 2;  // on by default: more than one change between two slices is what a level in between separates
   gsm::sweep::SweepOptions options;
 };
 
