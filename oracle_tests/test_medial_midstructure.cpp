@@ -94,7 +94,7 @@ TEST_CASE("a leaf whose disks grow as fast as they move is thin by erosion thick
   CHECK_THROWS_AS(leaf_measure_from_string("depth"), InputError);
 }
 
-TEST_CASE("edges are measured against epsilon through the length scale, point by point; lengths stay in curve units") {
+TEST_CASE("edges are measured against epsilon through the length scale, point by point, lengths staying in curve units") {
   // The H of 2.83-long leaves and a 5-long bridge, with ε = 4: in the curve's units every leaf is short. A scale of
   // 2 on the half x < 2.5 makes J0's leaves 5.66 long and leaves J1's at 2.83.
   const MedialResult r = h_shape(5);
