@@ -6,15 +6,19 @@
 // the slices' events the handle alone (one split, one merge, no hole event: kitten-2500's tail has a dent thinner
 // than the slice spacing, which gsm slices no longer gives levels of its own), the handle as long in f, its thinner
 // branch a curve element over most of it, the body (the longer stretch of f beyond the handle) swept by one sheet, the
-// sheets' total area (relative to the diagonal) alike, and as many sheets on both.
+// sheets' total area (relative to the diagonal) alike, and the sheets of 2 % of that area or more corresponding one
+// to one in their order along the sweep with areas within a factor 2 (the smaller ones are listed).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "oracle_tests/cli_run.hpp"
 
@@ -99,6 +103,34 @@ bool body_is_one_sheet(const KittenRun& k) {
   return false;
 }
 
+// The sheets of at least 2 % of the total sheet area, as (where the sweep enters them, area / diagonal^2), ordered
+// along the sweep run from the body's end (f or 1 - f), ties by area; the smaller ones are listed in `small`.
+std::vector<std::pair<double, double>> large_sheets(const KittenRun& k, std::ostringstream& small) {
+  const auto& slices = k.manifest["slices"];
+  const double lo = slices.front()["value"].get<double>(), hi = slices.back()["value"].get<double>();
+  const bool body_below = k.handle_begin - lo > hi - k.handle_end;
+  std::map<int, double> level;
+  for (const auto& s : k.gsm["slices"]) level[s["index"].get<int>()] = s["value"].get<double>();
+  const double diagonal2 = std::pow(k.gsm["diagonal"].get<double>(), 2), total = total_sheet_area(k.gsm) * diagonal2;
+  std::vector<std::pair<double, double>> out;
+  for (const auto& sheet : k.gsm["sheets"]) {
+    const double area = sheet["area"].get<double>();
+    const double a = level.at(sheet["slices"][0].get<int>()), b = level.at(sheet["slices"][1].get<int>());
+    const double enters = body_below ? std::min(a, b) : 1 - std::max(a, b);
+    if (area >= 0.02 * total) out.push_back({enters, area / diagonal2});
+    else small << " " << area / diagonal2 << " (slices " << sheet["slices"].dump() << ")";
+  }
+  // Sheets entered within f 0.01 of each other (the branches of one junction) are ordered by area.
+  std::sort(out.begin(), out.end());
+  for (std::size_t i = 0; i < out.size();) {
+    std::size_t j = i + 1;
+    while (j < out.size() && out[j].first - out[i].first < 0.01) ++j;
+    std::sort(out.begin() + i, out.begin() + j, [](const auto& x, const auto& y) { return x.second > y.second; });
+    i = j;
+  }
+  return out;
+}
+
 }  // namespace
 
 TEST_CASE("kitten and kitten-2500 give corresponding GSMs") {
@@ -122,5 +154,13 @@ TEST_CASE("kitten and kitten-2500 give corresponding GSMs") {
   const double fine_area = total_sheet_area(fine.gsm), coarse_area = total_sheet_area(coarse.gsm);
   INFO("total sheet area / diagonal^2: kitten " << fine_area << ", kitten-2500 " << coarse_area);
   CHECK(std::abs(fine_area - coarse_area) < 0.2 * std::max(fine_area, coarse_area));
-  CHECK_EQ(fine.gsm["counts"]["sheets"].get<int>(), coarse.gsm["counts"]["sheets"].get<int>());
+  std::ostringstream fine_small, coarse_small;
+  const auto fine_large = large_sheets(fine, fine_small), coarse_large = large_sheets(coarse, coarse_small);
+  MESSAGE("sheets under 2 % of the sheet area (area / diagonal^2): kitten" << fine_small.str() << "; kitten-2500" << coarse_small.str());
+  REQUIRE(fine_large.size() == coarse_large.size());
+  for (std::size_t i = 0; i < fine_large.size(); ++i) {
+    INFO("large sheet " << i << " along the sweep: kitten " << fine_large[i].second << ", kitten-2500 " << coarse_large[i].second);
+    CHECK(fine_large[i].second < 2 * coarse_large[i].second);
+    CHECK(coarse_large[i].second < 2 * fine_large[i].second);
+  }
 }

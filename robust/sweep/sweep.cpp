@@ -2420,9 +2420,13 @@ GsmResult run_sweep(const std::string& dir, const SweepOptions& options) {
     if (s.below.edge >= 0) ++forward[instance(s.below)];
     if (s.above.edge >= 0) ++backward[instance(s.above)];
   }
+  // Each edge's only strip, full on one side at least: at a split an edge runs on as the full edge of one new
+  // component, its far part left where the other component, a curve element, begins (kitten 25 -> 26); the same
+  // event read the other way (kitten-2500's merge 28 -> 29) matches the two edges whole. Both are one sheet running
+  // through.
   UnionFind sheet_of(edge_count);
   for (const auto& s : strips)
-    if (s.below.edge >= 0 && s.above.edge >= 0 && (s.loop_half != 0 || (is_full(s.below) && is_full(s.above))) &&
+    if (s.below.edge >= 0 && s.above.edge >= 0 && (s.loop_half != 0 || is_full(s.below) || is_full(s.above)) &&
         forward[instance(s.below)] == 1 && backward[instance(s.above)] == 1)
       sheet_of.join(instance(s.below), instance(s.above));
   std::map<int, int> sheet_id;  // union-find root -> compact id, in order of first strip
