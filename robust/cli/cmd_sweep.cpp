@@ -90,6 +90,7 @@ int write_and_report(const gsm::sweep::GsmResult& gsm, const std::string& output
             << "\ntransitions: " << gsm.transitions.size() << ", unresolved slice pairs: " << gsm.unresolved.size()
             << ", components without a mid-structure (gaps): " << gaps
             << "\nnear-circular single nodes given their axis (near_circle_axis): " << gsm.near_circle_axes
+            << ", one-slice edges between single nodes contracted (near_circle_point): " << gsm.near_circle_points
             << "\nfeet carried: " << gsm.feet_carried
             << " (" << gsm.feet_stalled << " flow lines stalled)\nreconstruction error: " << gsm.reconstruction_error
             << " of the diagonal\nwritten: " << output << "/gsm.json gsm.ply gsm.obj gsm.ma gsm.svg"

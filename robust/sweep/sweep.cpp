@@ -272,8 +272,8 @@ struct Component {
   int vertex_offset = 0;
   int edge_offset = 0;              // index of edges[0] among all edges of all components
   // A single node only by ε (its medial graph has edges): the structure simplified down to one edge instead, for the
-  // near_circle_axis rule.
-  std::optional<MidStructure> axis;
+  // near_circle_axis rule; a single edge: the structure contracted to its centroid, for the near_circle_point rule.
+  std::optional<MidStructure> axis, point;
   bool single() const { return usable && edges.empty(); }
 };
 
@@ -551,6 +551,8 @@ void build_component(Component& c, const ComponentEntry& entry, const SliceEntry
     mid = simplify_medial_graph(result, slice.simplify_epsilon, centroid, radius, options.leaf_measure, true, false, in_3d);
     if (mid.edges.empty() && !result.edges.empty() && region.hole_count() == 0)
       c.axis = simplify_medial_graph(result, slice.simplify_epsilon, centroid, radius, options.leaf_measure, true, true, in_3d);
+    if (mid.edges.size() == 1 && mid.edges[0].from != mid.edges[0].to && region.hole_count() == 0)
+      c.point = simplify_medial_graph(result, INFINITY, centroid, radius, options.leaf_measure, true, false, in_3d);
   } catch (const InputError& e) {
     c.status.status = "failed";
     c.status.note = e.what();
@@ -613,10 +615,14 @@ void place_midstructure(Component& c, const MidStructure& mid, const SliceEntry&
 // slice 7) has a medial axis shorter than ε for that one slice, and contracting it to a node would cut the sheet its
 // neighbours' edge sweeps in two (sheet_to_curve, then curve_to_sheet). Where a component is a single node only by ε,
 // linked one to one to a component on each neighbouring slice (no split, merge or other event) that has exactly one
-// edge, it keeps its own medial axis simplified down to one edge instead. Decided on the structures as built, so two
-// near-circles in a row stay a curve element. Returns how many components kept their axis.
-std::size_t keep_near_circle_axes(std::vector<Component>& comps, const Manifest& manifest, const mesh::TetMesh& m,
-                                  const Stars& stars, const mesh::Similarity& frame) {
+// edge, it keeps its own medial axis simplified down to one edge instead. The near_circle_point rule is the reverse:
+// one edge for one slice between single nodes (kitten slice 39 on the tail's near-circular tube, a sheet of 12 faces
+// that also cut the tail's curve element in two) is contracted to the region's centroid. Decided on the structures
+// as built, so two near-circles (or two edges) in a row stay as they are. Returns how many components kept their
+// axis and how many were contracted.
+std::pair<std::size_t, std::size_t> smooth_near_circles(std::vector<Component>& comps, const Manifest& manifest,
+                                                        const mesh::TetMesh& m, const Stars& stars,
+                                                        const mesh::Similarity& frame) {
   std::map<std::pair<int, int>, std::size_t> by_id;  // (slice, component id) -> index
   for (std::size_t k = 0; k < comps.size(); ++k) by_id[{comps[k].slice, comps[k].id}] = k;
   std::set<std::array<int, 3>> in_event;  // (slice pair, slice, component id) of every manifest event
@@ -636,18 +642,38 @@ std::size_t keep_near_circle_axes(std::vector<Component>& comps, const Manifest&
     return back == std::vector<int>{c.id} && n.usable && n.edges.size() == 1 && n.edges[0].from != n.edges[0].to &&
            !in_event.count({pair, c.slice, c.id}) && !in_event.count({pair, n.slice, n.id});
   };
-  std::vector<std::size_t> keep;
-  for (std::size_t k = 0; k < comps.size(); ++k)
+  // The reverse: one edge for one slice between single nodes (kitten slice 39, on the tail's near-circular tube).
+  auto single_neighbour = [&](const Component& c, int step) {
+    const auto& links = step < 0 ? c.prev : c.next;
+    if (links.size() != 1) return false;
+    const auto it = by_id.find({c.slice + step, links[0]});
+    if (it == by_id.end()) return false;
+    const Component& n = comps[it->second];
+    const auto& back = step < 0 ? n.next : n.prev;
+    const int pair = std::min(c.slice, n.slice);
+    return back == std::vector<int>{c.id} && n.single() && !in_event.count({pair, c.slice, c.id}) &&
+           !in_event.count({pair, n.slice, n.id});
+  };
+  std::vector<std::size_t> keep, drop;
+  for (std::size_t k = 0; k < comps.size(); ++k) {
     if (comps[k].single() && comps[k].axis && comps[k].axis->edges.size() == 1 && one_edge_neighbour(comps[k], -1) &&
         one_edge_neighbour(comps[k], +1))
       keep.push_back(k);
+    if (comps[k].point && single_neighbour(comps[k], -1) && single_neighbour(comps[k], +1)) drop.push_back(k);
+  }
   for (std::size_t k : keep) {
     Component& c = comps[k];
     place_midstructure(c, *c.axis, manifest.slices[c.slice], m, stars, frame);
     const std::string why = "near_circle_axis: a single node at this epsilon between one-edge slices; its axis kept";
     c.status.note = c.status.note.empty() ? why : c.status.note + "; " + why;
   }
-  return keep.size();
+  for (std::size_t k : drop) {
+    Component& c = comps[k];
+    place_midstructure(c, *c.point, manifest.slices[c.slice], m, stars, frame);
+    const std::string why = "near_circle_point: one edge between single-node slices; contracted to its centroid";
+    c.status.note = c.status.note.empty() ? why : c.status.note + "; " + why;
+  }
+  return {keep.size(), drop.size()};
 }
 
 // One side of a strip: a node (a single vertex) or a run of an edge's polyline from sample i0 to i1 (i0 > i1 runs
@@ -2299,7 +2325,7 @@ GsmResult run_sweep(const std::string& dir, const SweepOptions& options) {
     });
     if (!error.empty()) throw InputError(error);
   }
-  out.near_circle_axes = keep_near_circle_axes(comps, manifest, unit, stars, frame);
+  std::tie(out.near_circle_axes, out.near_circle_points) = smooth_near_circles(comps, manifest, unit, stars, frame);
   out.timings.push_back({"midstructures", clock.lap()});
 
   int vertex_count = 0, edge_count = 0;
