@@ -5,7 +5,7 @@
 // depend on the direction of f is compared: both complete (nothing unresolved, no gap, chi 0 as the genus-1 solid),
 // the slices' events the handle alone (one split, one merge, no hole event: kitten-2500's tail has a dent thinner
 // than the slice spacing, which gsm slices no longer gives levels of its own), the handle as long in f, its thinner
-// branch a curve element over most of it, the body (the longer stretch of f beyond the handle) swept by one sheet, the
+// branch one curve element over most of it, the body (the longer stretch of f beyond the handle) swept by one sheet, the
 // sheets' total area (relative to the diagonal) alike, and the sheets of 2 % of that area or more corresponding one
 // to one in their order along the sweep with areas within a factor 2 (the smaller ones are listed).
 #include <doctest/doctest.h>
@@ -147,6 +147,11 @@ TEST_CASE("kitten and kitten-2500 give corresponding GSMs") {
     CHECK(k->gsm["counts"]["sheets"].get<int>() <= 10);  // kitten-2500 gave 15, 5 of them each within f 0.00003
     // The handle's thinner branch (the tail) is a curve element over most of the handle.
     CHECK(curve_cover(k->gsm, k->handle_begin, k->handle_end) > 0.75);
+    // One curve element, not cut by a one-slice sheet (kitten's slice 39 before near_circle_point).
+    int tail_curves = 0;
+    for (const auto& c : k->gsm["curves"])
+      tail_curves += c["levels"][0].get<double>() < k->handle_end && c["levels"][1].get<double>() > k->handle_begin;
+    CHECK(tail_curves == 1);
     CHECK(body_is_one_sheet(*k));
   }
   // The handle spans as much of f on both (0.179 and 0.178: f is the same function up to the pins' regions).
