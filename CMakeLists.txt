@@ -162,10 +162,12 @@ if(GSM_BUILD_MESH)
   # The sweep (issue 10): per-slice mid-structures matched slice to slice into the GSM (gsm sweep, gsm run).
   gsm_library(gsm_sweep
     robust/sweep/gsm_output.cpp
+    robust/sweep/png_canvas.cpp
     robust/sweep/slices_dir.cpp
     robust/sweep/surface_distance.cpp
     robust/sweep/sweep.cpp)
-  target_link_libraries(gsm_sweep PUBLIC gsm_mesh)
+  find_package(ZLIB REQUIRED)  # gsm.png
+  target_link_libraries(gsm_sweep PUBLIC gsm_mesh PRIVATE ZLIB::ZLIB)
   list(APPEND cli_sources robust/cli/cmd_slices.cpp robust/cli/cmd_sweep.cpp robust/cli/slicing_options.cpp)
 endif()
 
@@ -317,6 +319,7 @@ if(GSM_BUILD_MESH)
   gsm_test(test_mesh_slices gsm_mesh)
   gsm_test(test_mesh_validate gsm_mesh)
   gsm_test(test_sweep_cli gsm_sweep CLI)
+  target_link_libraries(test_sweep_cli PRIVATE ZLIB::ZLIB)  # reads gsm.png back
   gsm_test(test_sweep_gsm gsm_sweep CLI)
   gsm_test(test_sweep_kitten gsm_sweep CLI)
 

@@ -11,6 +11,7 @@
 #include <map>
 #include <set>
 #include <nlohmann/json.hpp>
+#include <zlib.h>
 
 #include "oracle_tests/cli_run.hpp"
 #include "robust/sweep/gsm_output.hpp"
@@ -298,11 +299,67 @@ std::pair<std::size_t, std::size_t> drawn(const std::string& svg) {
 
 TEST_CASE("gsm.svg draws every face: one polygon each up to max_picture_faces, beyond that as many in fewer shapes") {
   using gsm::sweep::max_picture_faces;
-  const auto [small_triangles, small_shapes] = drawn(gsm::sweep::gsm_svg(strip(1000)));
+  const auto [small_triangles, small_shapes] = drawn(gsm::sweep::picture_svg(gsm::sweep::gsm_picture(strip(1000))));
   CHECK(small_triangles == 1000 + 4);  // the surface's 4 triangles too
   CHECK(small_shapes == 1000 + 4);
   const std::size_t faces = 3 * max_picture_faces + 7;
-  const auto [triangles, shapes] = drawn(gsm::sweep::gsm_svg(strip(faces)));
+  const auto [triangles, shapes] = drawn(gsm::sweep::picture_svg(gsm::sweep::gsm_picture(strip(faces))));
   CHECK(triangles == faces + 4);
   CHECK(shapes <= max_picture_faces + 2 + 4);  // a run ends at a sheet change too
+}
+
+namespace {
+// gsm.png's pixels, undoing the compression and the per-row filter PngCanvas writes (type 1: less the pixel before).
+std::vector<std::array<int, 3>> pixels(const std::string& png, int size) {
+  REQUIRE(png.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0);
+  const std::size_t idat = png.find("IDAT");
+  REQUIRE(idat != std::string::npos);
+  const auto be32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (int k = 0; k < 4; ++k) v = v << 8 | static_cast<unsigned char>(png[at + k]);
+    return v;
+  };
+  std::vector<unsigned char> raw(static_cast<std::size_t>(size) * (3 * size + 1));
+  uLongf raw_size = raw.size();
+  REQUIRE(uncompress(raw.data(), &raw_size, reinterpret_cast<const Bytef*>(png.data() + idat + 4), be32(idat - 4)) == Z_OK);
+  REQUIRE(raw_size == raw.size());
+  std::vector<std::array<int, 3>> out;
+  for (int y = 0; y < size; ++y) {
+    const unsigned char* row = &raw[static_cast<std::size_t>(y) * (3 * size + 1)];
+    REQUIRE(row[0] == 1);
+    std::array<int, 3> before{0, 0, 0};
+    for (int x = 0; x < size; ++x) {
+      for (int c = 0; c < 3; ++c) before[c] = (before[c] + row[1 + 3 * x + c]) & 0xff;
+      out.push_back(before);
+    }
+  }
+  return out;
+}
+}  // namespace
+
+TEST_CASE("gsm.png: each pixel painted by the area of it a shape covers, a path's overlapping triangles once") {
+  using gsm::sweep::PngCanvas;
+  const int size = 4;
+  auto at = [&](const std::vector<std::array<int, 3>>& image, int x, int y) { return image[static_cast<std::size_t>(y * size + x)]; };
+  PngCanvas canvas(size);
+  // The left half as two triangles of one path overlapping along a diagonal: black, painted once.
+  canvas.fill({{0, 0}, {2, 0}, {2, 4}, {0, 0}, {2, 4}, {0, 4}, {0, 0}, {2, 0}, {0, 4}}, {0, 0, 0}, 1);
+  // Pixel (3, 0) cut in half by its diagonal, red at half opacity: a quarter of the way to red.
+  canvas.fill({{3, 0}, {4, 0}, {4, 1}}, {255, 0, 0}, 0.5);
+  // A line 1 wide along the middle of row 2 from x = 2 to 4, butt ends: green over exactly those two pixels.
+  canvas.line({2, 2.5}, {4, 2.5}, 1, {0, 255, 0});
+  const auto image = pixels(canvas.png(), size);
+  CHECK(at(image, 0, 0) == std::array<int, 3>{0, 0, 0});
+  CHECK(at(image, 1, 3) == std::array<int, 3>{0, 0, 0});
+  CHECK(at(image, 2, 0) == std::array<int, 3>{255, 255, 255});
+  CHECK(at(image, 3, 0) == std::array<int, 3>{255, 191, 191});
+  CHECK(at(image, 2, 2) == std::array<int, 3>{0, 255, 0});
+  CHECK(at(image, 3, 2) == std::array<int, 3>{0, 255, 0});
+  CHECK(at(image, 3, 1) == std::array<int, 3>{255, 255, 255});
+  // An outline grows a shape: a triangle of no area, widened by 0.5 on either side, covers its row of pixels.
+  PngCanvas outlined(size);
+  outlined.fill({{0, 1.5}, {2, 1.5}, {4, 1.5}}, {0, 0, 255}, 1, 0.5);
+  const auto lined = pixels(outlined.png(), size);
+  for (int x = 0; x < size; ++x) CHECK(at(lined, x, 1) == std::array<int, 3>{0, 0, 255});
+  CHECK(at(lined, 0, 0) == std::array<int, 3>{255, 255, 255});
 }

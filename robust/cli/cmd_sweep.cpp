@@ -1,7 +1,6 @@
 // gsm sweep SLICES_DIR -o DIR, and gsm run MESH (--min ... --max ... | --auto) [slicing options] -o DIR (slices into
 // DIR/slices, then the sweep): the Generalized Swept Mid-structure (docs/gsm.md).
 #include <chrono>
-#include <cstdlib>
 #include <filesystem>
 #include <future>
 #include <iomanip>
@@ -64,24 +63,23 @@ int write_and_report(const gsm::sweep::GsmResult& gsm, const std::string& output
   auto since = [](std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   };
-  // The picture on a thread of its own while the other files are written: rsvg-convert, one process on one core, is
-  // the longest of the writing (rockerarm: 0.6 s against 0.1 s for the rest), and nothing else waits for it.
+  // The picture on threads of their own while the other files are written: gsm.svg's text and gsm.png's pixels,
+  // each from the same projected shapes.
   double picture_seconds = 0;
-  std::future<bool> picture_made = std::async(std::launch::async, [&] {
+  std::future<void> picture_made = std::async(std::launch::async, [&] {
     const auto clock = std::chrono::steady_clock::now();
-    // gsm.png from gsm.svg by rsvg-convert (librsvg2-bin, in scripts/setup), as gsm render's pictures; without it
-    // the SVG is still there and the run says so.
-    const std::string svg = (fs::path(output) / "gsm.svg").string(), png = (fs::path(output) / "gsm.png").string();
-    gsm::write_file_atomically(svg, gsm::sweep::gsm_svg(gsm));
-    const std::string convert = "rsvg-convert -o '" + png + "' '" + svg + "' 2>/dev/null";
-    const bool made = output.find('\'') == std::string::npos && std::system(convert.c_str()) == 0;
+    const std::vector<gsm::sweep::PictureShape> shapes = gsm::sweep::gsm_picture(gsm);
+    std::future<void> png = std::async(std::launch::async, [&] {
+      gsm::write_file_atomically((fs::path(output) / "gsm.png").string(), gsm::sweep::picture_png(shapes));
+    });
+    gsm::write_file_atomically((fs::path(output) / "gsm.svg").string(), gsm::sweep::picture_svg(shapes));
+    png.get();
     picture_seconds = since(clock);
-    return made;
   });
   const auto clock = std::chrono::steady_clock::now();
   gsm::sweep::write_gsm(output, gsm);
   const double write_seconds = since(clock);
-  const bool picture = picture_made.get();
+  picture_made.get();
   std::size_t gaps = 0;
   for (const auto& s : gsm.slices)
     for (const auto& c : s.components) gaps += c.status != "sheet" && c.status != "curve";
@@ -90,8 +88,7 @@ int write_and_report(const gsm::sweep::GsmResult& gsm, const std::string& output
             << "\ntransitions: " << gsm.transitions.size() << ", unresolved slice pairs: " << gsm.unresolved.size()
             << ", components without a mid-structure (gaps): " << gaps << "\nfeet carried: " << gsm.feet_carried
             << " (" << gsm.feet_stalled << " flow lines stalled)\nreconstruction error: " << gsm.reconstruction_error
-            << " of the diagonal\nwritten: " << output << "/gsm.json gsm.ply gsm.obj gsm.ma gsm.svg"
-            << (picture ? " gsm.png" : " (no gsm.png: rsvg-convert failed or is not installed)") << "\n";
+            << " of the diagonal\nwritten: " << output << "/gsm.json gsm.ply gsm.obj gsm.ma gsm.svg gsm.png\n";
   if (options.exact) {
     std::size_t points = 0, slices = 0;
     for (const auto& s : gsm.slices) {

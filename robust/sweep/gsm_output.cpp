@@ -11,6 +11,7 @@
 
 #include "reference/core/input_error.hpp"
 #include "reference/core/output_file.hpp"
+#include "robust/sweep/png_canvas.hpp"
 
 namespace gsm::sweep {
 namespace {
@@ -198,7 +199,7 @@ std::string gsm_ma(const GsmResult& gsm) {
   return s.str();
 }
 
-std::string gsm_svg(const GsmResult& gsm) {
+std::vector<PictureShape> gsm_picture(const GsmResult& gsm) {
   using P = std::array<double, 3>;
   const auto& S = gsm.surface;
   P lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
@@ -224,41 +225,31 @@ std::string gsm_svg(const GsmResult& gsm) {
   const P right = normalize(cross(up, view));
   up = cross(view, right);
   const P centre{(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
-  const double half = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]) / 2, size = 900;
+  const double half = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]) / 2, size = picture_size;
   auto screen = [&](const P& p) {
     const P d{p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]};
     return std::array<double, 3>{size / 2 + size / 2.1 * dot(d, right) / half, size / 2 - size / 2.1 * dot(d, up) / half,
                                  dot(d, view)};
   };
-  struct Item {
-    double depth;
-    std::string svg;
-  };
-  std::vector<Item> items;
-  auto polygon = [&](const P& a, const P& b, const P& c, const std::string& style) {
-    const auto A = screen(a), B = screen(b), C = screen(c);
-    std::ostringstream o;
-    o << std::fixed << std::setprecision(1) << "<polygon points=\"" << A[0] << ',' << A[1] << ' ' << B[0] << ',' << B[1]
-      << ' ' << C[0] << ',' << C[1] << "\" " << style << "/>\n";
-    items.push_back({-(A[2] + B[2] + C[2]) / 3, o.str()});
-  };
+  auto flat = [](const std::array<double, 3>& q) { return ScreenPoint{q[0], q[1]}; };
+  std::vector<PictureShape> shapes;
   // At most 40000 surface triangles (strided): the surface is only a faint context.
   const std::size_t stride = std::max<std::size_t>(1, S.triangles.size() / 40000);
   for (std::size_t k = 0; k < S.triangles.size(); k += stride) {
     const auto& t = S.triangles[k];
-    polygon(S.points[t[0]], S.points[t[1]], S.points[t[2]], "fill=\"#7a7a7a\" fill-opacity=\"0.035\"");
+    const auto A = screen(S.points[t[0]]), B = screen(S.points[t[1]]), C = screen(S.points[t[2]]);
+    shapes.push_back({-(A[2] + B[2] + C[2]) / 3, PictureShape::surface, {flat(A), flat(B), flat(C)}, {}});
   }
   // At most max_picture_faces elements for the sheets: runs of consecutive faces of one sheet (neighbours in their
-  // strip) become one path, shaded by their area-weighted mean and sorted by their mean depth. rsvg-convert's time
-  // grows faster than the element count (armadillo's 352k faces: 53 s; a ninth of them: 2 s).
+  // strip) become one path, shaded by their area-weighted mean and sorted by their mean depth. An SVG renderer's time
+  // grows faster than the element count (rsvg-convert on armadillo's 352k faces: 53 s; on a ninth of them: 2 s).
   const std::size_t group = std::max<std::size_t>(1, (gsm.faces.size() + max_picture_faces - 1) / max_picture_faces);
   for (std::size_t first = 0; first < gsm.faces.size();) {
     const int sheet = gsm.faces[first].sheet;
     std::size_t end = first + 1;
     while (end < gsm.faces.size() && end - first < group && gsm.faces[end].sheet == sheet) ++end;
     double lit = 0, area = 0, depth = 0;
-    std::ostringstream path;
-    path << std::fixed << std::setprecision(1);
+    PictureShape shape{0, PictureShape::sheet, {}, {}};
     for (std::size_t k = first; k < end; ++k) {
       const auto& f = gsm.faces[k];
       const P &a = gsm.vertices[f.vertices[0]].point, &b = gsm.vertices[f.vertices[1]].point, &c = gsm.vertices[f.vertices[2]].point;
@@ -270,36 +261,69 @@ std::string gsm_svg(const GsmResult& gsm) {
       depth += -(A[2] + B[2] + C[2]) / 3;
       // One winding for every triangle of a path: under the nonzero rule overlapping opposite ones would cancel.
       if (end - first > 1 && (B[0] - A[0]) * (C[1] - A[1]) - (B[1] - A[1]) * (C[0] - A[0]) < 0) std::swap(B, C);
-      if (end - first == 1)
-        path << "<polygon points=\"" << A[0] << ',' << A[1] << ' ' << B[0] << ',' << B[1] << ' ' << C[0] << ',' << C[1] << '"';
-      else
-        path << (k == first ? "<path d=\"" : " ") << 'M' << A[0] << ',' << A[1] << 'L' << B[0] << ',' << B[1] << 'L' << C[0]
-             << ',' << C[1] << 'Z';
+      shape.points.insert(shape.points.end(), {flat(A), flat(B), flat(C)});
     }
-    if (end - first > 1) path << '"';
     const double shade = 0.45 + 0.55 * (area > 0 ? lit / area : 0);
     const auto col = sheet_colour(sheet);
-    const int r = static_cast<int>(col[0] * shade), g = static_cast<int>(col[1] * shade), b = static_cast<int>(col[2] * shade);
-    path << " fill=\"rgb(" << r << ',' << g << ',' << b << ")\" stroke=\"rgb(" << r << ',' << g << ',' << b
-         << ")\" stroke-width=\"0.3\"/>\n";
-    items.push_back({depth / static_cast<double>(end - first), path.str()});
+    shape.rgb = {static_cast<int>(col[0] * shade), static_cast<int>(col[1] * shade), static_cast<int>(col[2] * shade)};
+    shape.depth = depth / static_cast<double>(end - first);
+    shapes.push_back(std::move(shape));
     first = end;
   }
   for (const auto& curve : gsm.curves)
     for (const auto& e : curve.segments) {
       const auto A = screen(gsm.vertices[e[0]].point), B = screen(gsm.vertices[e[1]].point);
-      std::ostringstream o;
-      o << std::fixed << std::setprecision(1) << "<line x1=\"" << A[0] << "\" y1=\"" << A[1] << "\" x2=\"" << B[0] << "\" y2=\""
-        << B[1] << "\" stroke=\"#202020\" stroke-width=\"3\"/>\n";
-      items.push_back({-(A[2] + B[2]) / 2, o.str()});
+      shapes.push_back({-(A[2] + B[2]) / 2, PictureShape::curve, {flat(A), flat(B)}, {}});
     }
-  std::stable_sort(items.begin(), items.end(), [](const Item& x, const Item& y) { return x.depth < y.depth; });
-  std::ostringstream svg;
-  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << size << "\" height=\"" << size << "\" viewBox=\"0 0 " << size
-      << ' ' << size << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  for (const auto& item : items) svg << item.svg;
-  svg << "</svg>\n";
-  return svg.str();
+  std::stable_sort(shapes.begin(), shapes.end(), [](const PictureShape& x, const PictureShape& y) { return x.depth < y.depth; });
+  return shapes;
+}
+
+std::string picture_svg(const std::vector<PictureShape>& shapes) {
+  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(picture_size) + "\" height=\"" +
+                    std::to_string(picture_size) + "\" viewBox=\"0 0 " + std::to_string(picture_size) + ' ' +
+                    std::to_string(picture_size) + "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  char text[160];
+  auto put = [&](const char* format, auto... values) {
+    const int n = std::snprintf(text, sizeof text, format, values...);
+    svg.append(text, static_cast<std::size_t>(n));
+  };
+  auto triangle = [&](const ScreenPoint* p) { put("%.1f,%.1f %.1f,%.1f %.1f,%.1f", p[0][0], p[0][1], p[1][0], p[1][1], p[2][0], p[2][1]); };
+  for (const auto& shape : shapes) {
+    const auto& q = shape.points;
+    if (shape.kind == PictureShape::surface) {
+      svg += "<polygon points=\"";
+      triangle(q.data());
+      svg += "\" fill=\"#7a7a7a\" fill-opacity=\"0.035\"/>\n";
+    } else if (shape.kind == PictureShape::curve) {
+      put("<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#202020\" stroke-width=\"3\"/>\n", q[0][0], q[0][1],
+          q[1][0], q[1][1]);
+    } else {
+      if (q.size() == 3) {
+        svg += "<polygon points=\"";
+        triangle(q.data());
+      } else {
+        svg += "<path d=\"";
+        for (std::size_t k = 0; k < q.size(); k += 3)
+          put("%sM%.1f,%.1fL%.1f,%.1fL%.1f,%.1fZ", k == 0 ? "" : " ", q[k][0], q[k][1], q[k + 1][0], q[k + 1][1], q[k + 2][0],
+              q[k + 2][1]);
+      }
+      const auto& c = shape.rgb;
+      put("\" fill=\"rgb(%d,%d,%d)\" stroke=\"rgb(%d,%d,%d)\" stroke-width=\"0.3\"/>\n", c[0], c[1], c[2], c[0], c[1], c[2]);
+    }
+  }
+  svg += "</svg>\n";
+  return svg;
+}
+
+std::string picture_png(const std::vector<PictureShape>& shapes) {
+  PngCanvas canvas(picture_size);
+  for (const auto& shape : shapes) {
+    if (shape.kind == PictureShape::surface) canvas.fill(shape.points, {0x7a, 0x7a, 0x7a}, 0.035);
+    else if (shape.kind == PictureShape::curve) canvas.line(shape.points[0], shape.points[1], 3, {0x20, 0x20, 0x20});
+    else canvas.fill(shape.points, shape.rgb, 1, 0.15);  // the SVG's stroke 0.3 wide in the fill's colour
+  }
+  return canvas.png();
 }
 
 void write_gsm(const std::string& directory, const GsmResult& gsm) {
