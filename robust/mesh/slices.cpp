@@ -640,7 +640,9 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   // the pins' doing. Next to the f = 1 pins it is the other way round. A hole born from or closed to a point (a local
   // minimum or maximum of f on the surface) is no pin's doing at either end: couplingdown's last two holes close at
   // 0.783 and 0.787, above its free range, and without their levels its GSM ended in an open tube.
-  const std::vector<CriticalVertex> all_critical = critical_vertices(mesh, harmonic.values);
+  tbb::task_arena flow_arena(o.threads > 0 ? o.threads : tbb::task_arena::automatic);
+  std::vector<CriticalVertex> all_critical;
+  flow_arena.execute([&] { all_critical = critical_vertices(mesh, harmonic.values); });
   std::vector<CriticalVertex> critical;  // free vertices only: the pinned sets are the ends of the range
   for (const auto& c : all_critical)
     if (c.value > 0 && c.value < 1) critical.push_back(c);
@@ -701,7 +703,6 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   // bottom to the first.
   const int n = static_cast<int>(levels.size());
   std::vector<FlowGap> gaps(n);
-  tbb::task_arena flow_arena(o.threads > 0 ? o.threads : tbb::task_arena::automatic);
   flow_arena.execute([&] {
     // The top of the range: f_high, or halfway to 1 when a critical level lies above it.
     const double top = levels[n - 1] < f_high ? f_high : levels[n - 1] / 2 + 0.5;

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <numeric>
 #include <sstream>
 #include <unordered_map>
 
@@ -155,53 +156,47 @@ void finish_tet_mesh(TetMesh& mesh, const std::string& origin) {
     if (!used[i]) throw InputError(origin + ": vertex " + std::to_string(i) + " belongs to no tet");
   // A face of a positive tet (v0..v3) opposite v_k, listed so its normal points away from v_k.
   static constexpr int face_of[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-  struct Key {
-    std::array<int, 3> s;
-    bool operator==(const Key&) const = default;
-  };
-  struct Hash {
-    std::size_t operator()(const Key& k) const {
-      return (std::size_t(k.s[0]) * 73856093u) ^ (std::size_t(k.s[1]) * 19349663u) ^ (std::size_t(k.s[2]) * 83492791u);
-    }
-  };
-  std::unordered_map<Key, std::pair<int, std::array<int, 3>>, Hash> faces;
-  faces.reserve(mesh.tets.size() * 3);
-  for (const auto& v : mesh.tets)
-    for (const auto& f : face_of) {
-      std::array<int, 3> tri{v[f[0]], v[f[1]], v[f[2]]};
-      Key key{tri};
-      std::sort(key.s.begin(), key.s.end());
-      auto& entry = faces[key];
-      if (++entry.first == 1) entry.second = tri;
-      if (entry.first > 2) throw InputError(origin + ": a triangle is shared by more than two tets");
-    }
+  const std::vector<TetFace> faces = faces_by_corners(mesh);
   mesh.boundary_faces.clear();
-  for (const auto& [key, entry] : faces)
-    if (entry.first == 1) mesh.boundary_faces.push_back(entry.second);
+  for (std::size_t i = 0, j; i < faces.size(); i = j) {
+    for (j = i + 1; j < faces.size() && faces[j].key == faces[i].key;) ++j;
+    if (j - i > 2) throw InputError(origin + ": a triangle is shared by more than two tets");
+    if (j - i > 1) continue;
+    const auto& v = mesh.tets[faces[i].tet];
+    const int* f = face_of[faces[i].corner];
+    mesh.boundary_faces.push_back({v[f[0]], v[f[1]], v[f[2]]});
+  }
   std::sort(mesh.boundary_faces.begin(), mesh.boundary_faces.end());
 }
 
 SurfaceMesh boundary_surface(const TetMesh& mesh) { return {mesh.points, mesh.boundary_faces}; }
 
-std::vector<std::array<int, 4>> face_neighbours(const TetMesh& mesh) {
-  // Sort (face key, tet, corner) and pair equal keys.
-  std::vector<std::array<int, 4>> neighbour(mesh.tets.size());
-  struct Entry {
-    std::array<int, 3> key;
-    int tet, corner;
-  };
-  std::vector<Entry> faces;
-  faces.reserve(4 * mesh.tets.size());
+std::vector<TetFace> faces_by_corners(const TetMesh& mesh) {
+  std::vector<TetFace> unsorted;
+  unsorted.reserve(4 * mesh.tets.size());
+  std::vector<std::size_t> bucket_end(mesh.points.size() + 1, 0);
   for (std::size_t t = 0; t < mesh.tets.size(); ++t)
     for (int k = 0; k < 4; ++k) {
       std::array<int, 3> key;
       for (int j = 0, m = 0; j < 4; ++j)
         if (j != k) key[m++] = mesh.tets[t][j];
       std::sort(key.begin(), key.end());
-      faces.push_back({key, static_cast<int>(t), k});
+      unsorted.push_back({key, static_cast<int>(t), k});
+      ++bucket_end[key[0] + 1];
     }
-  std::sort(faces.begin(), faces.end(), [](const Entry& x, const Entry& y) { return x.key < y.key; });
-  for (auto& nb : neighbour) nb = {-1, -1, -1, -1};
+  std::partial_sum(bucket_end.begin(), bucket_end.end(), bucket_end.begin());
+  std::vector<TetFace> faces(unsorted.size());
+  for (const TetFace& f : unsorted) faces[bucket_end[f.key[0]]++] = f;  // each bucket's start moves to its end
+  std::size_t begin = 0;
+  for (std::size_t v = 0; v < mesh.points.size(); begin = bucket_end[v++])
+    std::sort(faces.begin() + static_cast<std::ptrdiff_t>(begin), faces.begin() + static_cast<std::ptrdiff_t>(bucket_end[v]),
+              [](const TetFace& x, const TetFace& y) { return x.key < y.key; });
+  return faces;
+}
+
+std::vector<std::array<int, 4>> face_neighbours(const TetMesh& mesh) {
+  std::vector<std::array<int, 4>> neighbour(mesh.tets.size(), {-1, -1, -1, -1});
+  const std::vector<TetFace> faces = faces_by_corners(mesh);
   for (std::size_t i = 0; i + 1 < faces.size(); ++i)
     if (faces[i].key == faces[i + 1].key) {
       neighbour[faces[i].tet][faces[i].corner] = faces[i + 1].tet;

@@ -23,6 +23,16 @@ TetMesh read_medit(const std::string& path);
 // Orients every tet positively (throws on a flat tet) and fills boundary_faces, oriented outward.
 void finish_tet_mesh(TetMesh& mesh, const std::string& origin);
 
+// Every face of every tet: its corners sorted (key), the tet and the corner opposite it.
+struct TetFace {
+  std::array<int, 3> key;
+  int tet, corner;
+};
+// All 4 x tets faces ordered by key, so the faces a tet shares with another are next to each other (in no particular
+// order). A counting sort on the smallest corner, then a sort of each small bucket: a few times faster than one sort
+// of them all (rockerarm: 200k faces), for the several users of face adjacency.
+std::vector<TetFace> faces_by_corners(const TetMesh& mesh);
+
 // For each tet, the tet across the face opposite corner k (-1 on the boundary).
 std::vector<std::array<int, 4>> face_neighbours(const TetMesh& mesh);
 

@@ -12,6 +12,7 @@
 #include <string_view>
 
 #include "reference/core/input_error.hpp"
+#include "robust/mesh/tet.hpp"
 
 namespace gsm::sweep {
 namespace {
@@ -333,25 +334,15 @@ TetMeshWithF read_tet_mesh(const std::string& path) {
     out.mesh.tets.push_back(index_row<4>(t.rows[r], out.mesh.points.size(), path, r, "tetrahedron"));
   if (out.mesh.tets.empty()) fail(path, "no tetrahedra");
   // Boundary faces: faces of exactly one tet, oriented outward (opposite corner k of a positive tet), in the order
-  // of their sorted corners. One sort of all faces, not a map: a map of rockerarm's 200k faces took 0.1 s.
-  struct TetFace {
-    std::array<int, 3> key, face;  // key: the corners sorted
-  };
-  std::vector<TetFace> faces;
-  faces.reserve(4 * out.mesh.tets.size());
+  // of their sorted corners.
   static const int opposite[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
-  for (const auto& tet : out.mesh.tets)
-    for (int k = 0; k < 4; ++k) {
-      TetFace f{{}, {tet[opposite[k][0]], tet[opposite[k][1]], tet[opposite[k][2]]}};
-      f.key = f.face;
-      std::sort(f.key.begin(), f.key.end());
-      faces.push_back(f);
-    }
-  std::sort(faces.begin(), faces.end(), [](const TetFace& a, const TetFace& b) { return a.key < b.key; });
+  const std::vector<mesh::TetFace> faces = mesh::faces_by_corners(out.mesh);
   for (std::size_t i = 0, j; i < faces.size(); i = j) {
     for (j = i + 1; j < faces.size() && faces[j].key == faces[i].key;) ++j;
     if (j - i > 2) fail(path, "a face is shared by more than two tetrahedra");
-    if (j - i == 1) out.mesh.boundary_faces.push_back(faces[i].face);
+    const auto& tet = out.mesh.tets[faces[i].tet];
+    const int* corner = opposite[faces[i].corner];
+    if (j - i == 1) out.mesh.boundary_faces.push_back({tet[corner[0]], tet[corner[1]], tet[corner[2]]});
   }
   return out;
 }
