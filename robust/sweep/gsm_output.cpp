@@ -1,5 +1,6 @@
 #include "robust/sweep/gsm_output.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -280,15 +281,26 @@ std::vector<PictureShape> gsm_picture(const GsmResult& gsm) {
 }
 
 std::string picture_svg(const std::vector<PictureShape>& shapes) {
-  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(picture_size) + "\" height=\"" +
-                    std::to_string(picture_size) + "\" viewBox=\"0 0 " + std::to_string(picture_size) + ' ' +
-                    std::to_string(picture_size) + "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  char text[160];
-  auto put = [&](const char* format, auto... values) {
-    const int n = std::snprintf(text, sizeof text, format, values...);
-    svg.append(text, static_cast<std::size_t>(n));
+  const std::string size = std::to_string(picture_size);
+  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + size + "\" height=\"" + size +
+                    "\" viewBox=\"0 0 " + size + ' ' + size + "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  // Coordinates to a tenth of a pixel, as printf's %.1f writes them, by to_chars: printf took most of the text's time.
+  auto put = [&](double v) {
+    char text[32];
+    svg.append(text, std::to_chars(text, text + sizeof text, v, std::chars_format::fixed, 1).ptr);
   };
-  auto triangle = [&](const ScreenPoint* p) { put("%.1f,%.1f %.1f,%.1f %.1f,%.1f", p[0][0], p[0][1], p[1][0], p[1][1], p[2][0], p[2][1]); };
+  auto point = [&](const ScreenPoint& p) {
+    put(p[0]);
+    svg += ',';
+    put(p[1]);
+  };
+  auto triangle = [&](const ScreenPoint* p) {
+    point(p[0]);
+    svg += ' ';
+    point(p[1]);
+    svg += ' ';
+    point(p[2]);
+  };
   for (const auto& shape : shapes) {
     const auto& q = shape.points;
     if (shape.kind == PictureShape::surface) {
@@ -296,20 +308,34 @@ std::string picture_svg(const std::vector<PictureShape>& shapes) {
       triangle(q.data());
       svg += "\" fill=\"#7a7a7a\" fill-opacity=\"0.035\"/>\n";
     } else if (shape.kind == PictureShape::curve) {
-      put("<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#202020\" stroke-width=\"3\"/>\n", q[0][0], q[0][1],
-          q[1][0], q[1][1]);
+      svg += "<line x1=\"";
+      put(q[0][0]);
+      svg += "\" y1=\"";
+      put(q[0][1]);
+      svg += "\" x2=\"";
+      put(q[1][0]);
+      svg += "\" y2=\"";
+      put(q[1][1]);
+      svg += "\" stroke=\"#202020\" stroke-width=\"3\"/>\n";
     } else {
       if (q.size() == 3) {
         svg += "<polygon points=\"";
         triangle(q.data());
       } else {
         svg += "<path d=\"";
-        for (std::size_t k = 0; k < q.size(); k += 3)
-          put("%sM%.1f,%.1fL%.1f,%.1fL%.1f,%.1fZ", k == 0 ? "" : " ", q[k][0], q[k][1], q[k + 1][0], q[k + 1][1], q[k + 2][0],
-              q[k + 2][1]);
+        for (std::size_t k = 0; k < q.size(); k += 3) {
+          svg += k == 0 ? "M" : " M";
+          point(q[k]);
+          svg += 'L';
+          point(q[k + 1]);
+          svg += 'L';
+          point(q[k + 2]);
+          svg += 'Z';
+        }
       }
-      const auto& c = shape.rgb;
-      put("\" fill=\"rgb(%d,%d,%d)\" stroke=\"rgb(%d,%d,%d)\" stroke-width=\"0.3\"/>\n", c[0], c[1], c[2], c[0], c[1], c[2]);
+      const std::string rgb = "rgb(" + std::to_string(shape.rgb[0]) + ',' + std::to_string(shape.rgb[1]) + ',' +
+                              std::to_string(shape.rgb[2]) + ')';
+      svg += "\" fill=\"" + rgb + "\" stroke=\"" + rgb + "\" stroke-width=\"0.3\"/>\n";
     }
   }
   svg += "</svg>\n";
