@@ -72,15 +72,15 @@ Convex grown_triangle(const ScreenPoint& a, ScreenPoint b, ScreenPoint c, double
   return out;
 }
 
-// The part of a convex polygon on one side of an axis-parallel line: coordinate `axis` >= bound (keep_above) or <=.
-int clip(const ScreenPoint* in, int n, ScreenPoint* out, int axis, double bound, bool keep_above) {
-  auto inside = [&](const ScreenPoint& q) { return keep_above ? q[axis] >= bound : q[axis] <= bound; };
+// The part of a convex polygon where nx u + ny v + d >= 0.
+int clip(const ScreenPoint* in, int n, ScreenPoint* out, double nx, double ny, double d) {
   int m = 0;
   for (int k = 0; k < n; ++k) {
     const ScreenPoint &p = in[k], &q = in[(k + 1) % n];
-    if (inside(p)) out[m++] = p;
-    if (inside(p) != inside(q)) {
-      const double t = (bound - p[axis]) / (q[axis] - p[axis]);
+    const double dp = nx * p[0] + ny * p[1] + d, dq = nx * q[0] + ny * q[1] + d;
+    if (dp >= 0) out[m++] = p;
+    if ((dp >= 0) != (dq >= 0)) {
+      const double t = dp / (dp - dq);
       out[m++] = {p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])};
     }
   }
@@ -105,21 +105,27 @@ void cover(const Convex& shape, int x0, int x1, int y0, std::vector<float>& cove
   constexpr double half_diagonal = 0.7072;  // from a pixel's centre to its corners, rounded up
   for (int y = ya; y < yb; ++y)
     for (int x = xa; x < xb; ++x) {
-      double nearest = INFINITY;
-      for (int k = 0; k < shape.n; ++k) nearest = std::min(nearest, nx[k] * (x + 0.5) + ny[k] * (y + 0.5) + c[k]);
+      double centre[6], nearest = INFINITY;
+      for (int k = 0; k < shape.n; ++k) {
+        centre[k] = nx[k] * (x + 0.5) + ny[k] * (y + 0.5) + c[k];
+        nearest = std::min(nearest, centre[k]);
+      }
       if (nearest < -half_diagonal) continue;
       float& into = coverage[static_cast<std::size_t>(y - y0) * width + (x - x0)];
       if (nearest >= half_diagonal) {
         into += 1;
         continue;
       }
-      ScreenPoint a[10], b[10];
-      int n = clip(shape.p.data(), shape.n, a, 0, x, true);
-      n = clip(a, n, b, 0, x + 1, false);
-      n = clip(b, n, a, 1, y, true);
-      n = clip(a, n, b, 1, y + 1, false);
+      // The pixel, in coordinates from its corner, cut by the sides that pass through it.
+      ScreenPoint a[12] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, b[12];
+      int n = 4;
+      for (int k = 0; k < shape.n && n > 0; ++k)
+        if (centre[k] < half_diagonal) {
+          n = clip(a, n, b, nx[k], ny[k], centre[k] - (nx[k] + ny[k]) / 2);
+          std::copy(b, b + n, a);
+        }
       double area = 0;
-      for (int k = 0; k < n; ++k) area += b[k][0] * b[(k + 1) % n][1] - b[(k + 1) % n][0] * b[k][1];
+      for (int k = 0; k < n; ++k) area += a[k][0] * a[(k + 1) % n][1] - a[(k + 1) % n][0] * a[k][1];
       into += static_cast<float>(std::fabs(area) / 2);
     }
 }
