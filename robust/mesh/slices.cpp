@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -44,6 +45,17 @@ double dist2(const Point3& a, const Point3& b) {
   return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
 }
 
+// Numbers as printf's %.17g and %d write them, by std::to_chars (specified to match, and several times faster: the
+// slices' PLY files hold about half a million coordinates on rockerarm).
+void append_number(std::string& out, double v) {
+  char text[32];
+  out.append(text, std::to_chars(text, text + sizeof text, v, std::chars_format::general, 17).ptr);
+}
+void append_number(std::string& out, int v) {
+  char text[16];
+  out.append(text, std::to_chars(text, text + sizeof text, v).ptr);
+}
+
 void write_ply(const std::string& path, const SliceMesh& m, const std::vector<Vec2>& uv) {
   AtomicFile file(path);
   std::FILE* f = file.file();
@@ -54,13 +66,31 @@ void write_ply(const std::string& path, const SliceMesh& m, const std::vector<Ve
   if (!uv.empty()) std::fprintf(f, "property double u\nproperty double v\n");
   std::fprintf(f, "property int edge_below\nproperty int edge_above\n");
   std::fprintf(f, "element face %zu\nproperty list uchar int vertex_indices\nend_header\n", m.triangles.size());
+  std::string body;
   for (std::size_t i = 0; i < m.points.size(); ++i) {
-    const auto& p = m.points[i];
-    if (uv.empty()) std::fprintf(f, "%.17g %.17g %.17g", p[0], p[1], p[2]);
-    else std::fprintf(f, "%.17g %.17g %.17g %.17g %.17g", p[0], p[1], p[2], uv[i][0], uv[i][1]);
-    std::fprintf(f, " %d %d\n", m.edges[i][0], m.edges[i][1]);
+    for (double x : m.points[i]) {
+      append_number(body, x);
+      body += ' ';
+    }
+    if (!uv.empty())
+      for (double x : uv[i]) {
+        append_number(body, x);
+        body += ' ';
+      }
+    append_number(body, m.edges[i][0]);
+    body += ' ';
+    append_number(body, m.edges[i][1]);
+    body += '\n';
   }
-  for (const auto& t : m.triangles) std::fprintf(f, "3 %d %d %d\n", t[0], t[1], t[2]);
+  for (const auto& t : m.triangles) {
+    body += '3';
+    for (int v : t) {
+      body += ' ';
+      append_number(body, v);
+    }
+    body += '\n';
+  }
+  std::fwrite(body.data(), 1, body.size(), f);
   file.commit();
 }
 
@@ -74,11 +104,24 @@ void write_tet_mesh(const std::string& path, const TetMesh& mesh, const std::vec
   std::fprintf(out, "element vertex %zu\nproperty double x\nproperty double y\nproperty double z\nproperty double f\n",
                mesh.points.size());
   std::fprintf(out, "element tetrahedron %zu\nproperty list uchar int vertex_indices\nend_header\n", mesh.tets.size());
+  std::string body;
   for (std::size_t v = 0; v < mesh.points.size(); ++v) {
-    const Point3 p = mesh_point(static_cast<int>(v));
-    std::fprintf(out, "%.17g %.17g %.17g %.17g\n", p[0], p[1], p[2], f[v]);
+    for (double x : mesh_point(static_cast<int>(v))) {
+      append_number(body, x);
+      body += ' ';
+    }
+    append_number(body, f[v]);
+    body += '\n';
   }
-  for (const auto& t : mesh.tets) std::fprintf(out, "4 %d %d %d %d\n", t[0], t[1], t[2], t[3]);
+  for (const auto& t : mesh.tets) {
+    body += '4';
+    for (int v : t) {
+      body += ' ';
+      append_number(body, v);
+    }
+    body += '\n';
+  }
+  std::fwrite(body.data(), 1, body.size(), out);
   file.commit();
 }
 
