@@ -42,7 +42,9 @@ Convex grown_triangle(const ScreenPoint& a, ScreenPoint b, ScreenPoint c, double
   if (area < 0) std::swap(b, c), area = -area;
   const ScreenPoint v[3] = {a, b, c};
   if (area < 1e-12) {
-    auto length2 = [](const ScreenPoint& p, const ScreenPoint& q) { return std::pow(q[0] - p[0], 2) + std::pow(q[1] - p[1], 2); };
+    auto length2 = [](const ScreenPoint& p, const ScreenPoint& q) {
+      return std::pow(q[0] - p[0], 2) + std::pow(q[1] - p[1], 2);
+    };
     int longest = 0;
     for (int k = 1; k < 3; ++k)
       if (length2(v[k], v[(k + 1) % 3]) > length2(v[longest], v[(longest + 1) % 3])) longest = k;
@@ -93,15 +95,18 @@ void cover(const Convex& shape, int x0, int x1, int y0, std::vector<float>& cove
   double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
   double nx[6], ny[6], c[6];  // inward unit normals: nx x + ny y + c is the distance inside side k
   for (int k = 0; k < shape.n; ++k) {
-    const ScreenPoint &p = shape.p[static_cast<std::size_t>(k)], &q = shape.p[static_cast<std::size_t>((k + 1) % shape.n)];
+    const ScreenPoint& p = shape.p[static_cast<std::size_t>(k)];
+    const ScreenPoint& q = shape.p[static_cast<std::size_t>((k + 1) % shape.n)];
     for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
     const double dx = q[0] - p[0], dy = q[1] - p[1], length = std::hypot(dx, dy);
     nx[k] = length > 0 ? -dy / length : 0, ny[k] = length > 0 ? dx / length : 0;
     c[k] = -(nx[k] * p[0] + ny[k] * p[1]);
   }
   const int width = x1 - x0, rows = static_cast<int>(coverage.size()) / width;
-  const int xa = std::max(x0, static_cast<int>(std::floor(lo[0]))), xb = std::min(x1, static_cast<int>(std::floor(hi[0])) + 1);
-  const int ya = std::max(y0, static_cast<int>(std::floor(lo[1]))), yb = std::min(y0 + rows, static_cast<int>(std::floor(hi[1])) + 1);
+  const int xa = std::max(x0, static_cast<int>(std::floor(lo[0])));
+  const int xb = std::min(x1, static_cast<int>(std::floor(hi[0])) + 1);
+  const int ya = std::max(y0, static_cast<int>(std::floor(lo[1])));
+  const int yb = std::min(y0 + rows, static_cast<int>(std::floor(hi[1])) + 1);
   constexpr double half_diagonal = 0.7072;  // from a pixel's centre to its corners, rounded up
   for (int y = ya; y < yb; ++y)
     for (int x = xa; x < xb; ++x) {
@@ -142,8 +147,9 @@ void composite(std::vector<float>& image, int size, const std::vector<Convex>& p
         lo[a] = std::min(lo[a], q), hi[a] = std::max(hi[a], q);
       }
   if (!(lo[0] <= hi[0])) return;
-  const int x0 = std::clamp(static_cast<int>(std::floor(lo[0])), 0, size), x1 = std::clamp(static_cast<int>(std::floor(hi[0])) + 1, 0, size);
-  const int y0 = std::clamp(static_cast<int>(std::floor(lo[1])), 0, size), y1 = std::clamp(static_cast<int>(std::floor(hi[1])) + 1, 0, size);
+  auto first = [&](double v) { return std::clamp(static_cast<int>(std::floor(v)), 0, size); };
+  auto past = [&](double v) { return std::clamp(static_cast<int>(std::floor(v)) + 1, 0, size); };
+  const int x0 = first(lo[0]), x1 = past(hi[0]), y0 = first(lo[1]), y1 = past(hi[1]);
   if (x0 >= x1 || y0 >= y1) return;
   std::vector<float> coverage(static_cast<std::size_t>(x1 - x0) * (y1 - y0), 0.0f);
   for (const auto& piece : pieces) cover(piece, x0, x1, y0, coverage);
@@ -165,14 +171,16 @@ void put_chunk(std::string& out, const char* type, const std::string& data) {
   put_u32(out, static_cast<std::uint32_t>(data.size()));
   const std::string body = type + data;
   out += body;
-  put_u32(out, static_cast<std::uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()))));
+  const uLong crc = crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()));
+  put_u32(out, static_cast<std::uint32_t>(crc));
 }
 
 }  // namespace
 
 PngCanvas::PngCanvas(int size) : size_(size), rgb_(static_cast<std::size_t>(size) * size * 3, 255.0f) {}
 
-void PngCanvas::fill(const std::vector<ScreenPoint>& triangles, const std::array<int, 3>& rgb, double opacity, double outline) {
+void PngCanvas::fill(const std::vector<ScreenPoint>& triangles, const std::array<int, 3>& rgb, double opacity,
+                     double outline) {
   std::vector<Convex> pieces;
   for (std::size_t k = 0; k + 2 < triangles.size(); k += 3)
     pieces.push_back(grown_triangle(triangles[k], triangles[k + 1], triangles[k + 2], outline));

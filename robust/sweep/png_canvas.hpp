@@ -16,7 +16,8 @@ class PngCanvas {
 
   // The union of `triangles` (three points each) in `rgb` at `opacity`, each grown by `outline` pixels on every side:
   // the SVG stroke of width 2 * outline in the fill's own colour.
-  void fill(const std::vector<ScreenPoint>& triangles, const std::array<int, 3>& rgb, double opacity, double outline = 0);
+  void fill(const std::vector<ScreenPoint>& triangles, const std::array<int, 3>& rgb, double opacity,
+            double outline = 0);
   // A segment `width` pixels wide with butt ends.
   void line(const ScreenPoint& a, const ScreenPoint& b, double width, const std::array<int, 3>& rgb);
 
