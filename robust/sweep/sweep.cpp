@@ -630,29 +630,28 @@ std::pair<std::size_t, std::size_t> smooth_near_circles(std::vector<Component>& 
     for (int id : e.below) in_event.insert({e.below_slice, e.below_slice, id});
     for (int id : e.above) in_event.insert({e.below_slice, e.below_slice + 1, id});
   }
-  // The one component c is linked to on the slice `step` away, linked back to c alone and with one edge (not a loop).
-  auto one_edge_neighbour = [&](const Component& c, int step) {
+  // The one component c is linked to on the slice `step` away, linked back to c alone with no event on the pair;
+  // null when there is none.
+  auto regular_neighbour = [&](const Component& c, int step) -> const Component* {
     const auto& links = step < 0 ? c.prev : c.next;
-    if (links.size() != 1) return false;
+    if (links.size() != 1) return nullptr;
     const auto it = by_id.find({c.slice + step, links[0]});
-    if (it == by_id.end()) return false;
+    if (it == by_id.end()) return nullptr;
     const Component& n = comps[it->second];
     const auto& back = step < 0 ? n.next : n.prev;
     const int pair = std::min(c.slice, n.slice);
-    return back == std::vector<int>{c.id} && n.usable && n.edges.size() == 1 && n.edges[0].from != n.edges[0].to &&
-           !in_event.count({pair, c.slice, c.id}) && !in_event.count({pair, n.slice, n.id});
+    const bool regular = back == std::vector<int>{c.id} && n.usable && !in_event.count({pair, c.slice, c.id}) &&
+                         !in_event.count({pair, n.slice, n.id});
+    return regular ? &n : nullptr;
+  };
+  auto one_edge_neighbour = [&](const Component& c, int step) {  // one edge, not a loop
+    const Component* n = regular_neighbour(c, step);
+    return n && n->edges.size() == 1 && n->edges[0].from != n->edges[0].to;
   };
   // The reverse: one edge for one slice between single nodes (kitten slice 39, on the tail's near-circular tube).
   auto single_neighbour = [&](const Component& c, int step) {
-    const auto& links = step < 0 ? c.prev : c.next;
-    if (links.size() != 1) return false;
-    const auto it = by_id.find({c.slice + step, links[0]});
-    if (it == by_id.end()) return false;
-    const Component& n = comps[it->second];
-    const auto& back = step < 0 ? n.next : n.prev;
-    const int pair = std::min(c.slice, n.slice);
-    return back == std::vector<int>{c.id} && n.single() && !in_event.count({pair, c.slice, c.id}) &&
-           !in_event.count({pair, n.slice, n.id});
+    const Component* n = regular_neighbour(c, step);
+    return n && n->single();
   };
   std::vector<std::size_t> keep, drop;
   for (std::size_t k = 0; k < comps.size(); ++k) {
