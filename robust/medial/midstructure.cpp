@@ -108,19 +108,28 @@ struct Graph {
   }
   // At a sample: the radius in ε's units.
   double scaled_radius(const std::array<double, 5>& s) const { return length_scale ? s[2] * length_scale({s[0], s[1]}) : s[2]; }
-  // An edge's length in ε's units (each segment scaled at its middle).
+  // An edge's length in ε's units: its samples in 32 runs of about equal length, each scaled at its middle sample
+  // (the scale varies over the slice, not from sample to sample; a traced edge has a thousand samples).
   double measured_length(const Samples& s) const {
-    if (!length_scale) return polyline_length(s);
-    double l = 0;
-    for (std::size_t i = 1; i < s.size(); ++i)
-      l += std::hypot(s[i][0] - s[i - 1][0], s[i][1] - s[i - 1][1]) *
-           length_scale({(s[i][0] + s[i - 1][0]) / 2, (s[i][1] + s[i - 1][1]) / 2});
+    const double total = polyline_length(s);
+    if (!length_scale || s.size() < 2) return total;
+    double l = 0, run = 0;
+    std::size_t start = 0;
+    for (std::size_t i = 1; i < s.size(); ++i) {
+      run += std::hypot(s[i][0] - s[i - 1][0], s[i][1] - s[i - 1][1]);
+      if (run < total / 32 && i + 1 < s.size()) continue;
+      const auto& middle = s[(start + i) / 2];
+      l += run * length_scale({middle[0], middle[1]});
+      run = 0;
+      start = i;
+    }
     return l;
   }
-  // Edge lengths are kept in ε's units while simplifying.
-  void add_edge(std::size_t a, std::size_t b, Samples s, SampleCurves c, std::pair<std::size_t, std::size_t> at) {
+  // Edge lengths are kept in ε's units while simplifying; `length` when already known (two edges joined).
+  void add_edge(std::size_t a, std::size_t b, Samples s, SampleCurves c, std::pair<std::size_t, std::size_t> at,
+                double length = -1) {
     MidEdge e;
-    e.length = measured_length(s);
+    e.length = length >= 0 ? length : measured_length(s);
     e.samples = std::move(s);
     e.curves = std::move(c);
     edges.push_back(std::move(e));
@@ -159,7 +168,8 @@ struct Graph {
         const std::size_t in = attached_at(inc[0], n), out = attached_at(inc[1], n);
         const double through = in == out ? 0 : distance(in, out, false, edges.size());
         const double carried = detour[inc[0]] + detour[inc[1]] + (std::isfinite(through) ? through : 0);
-        add_edge(a, b, std::move(s), std::move(c), {attached_at(inc[0], a), attached_at(inc[1], b)});
+        add_edge(a, b, std::move(s), std::move(c), {attached_at(inc[0], a), attached_at(inc[1], b)},
+                 edges[inc[0]].length + edges[inc[1]].length);
         detour.back() = carried;
         changed = true;
       }
