@@ -123,21 +123,21 @@ class UvMap {
 
   Place locate(const Vec2& q) const {
     const int ci = cell(0, q[0]), cj = cell(1, q[1]);
-    double best = INFINITY;
+    double best = INFINITY;  // squared
     Place result;
-    // Rings of cells until a triangle at distance 0 is found or the ring is farther than the best distance.
+    // Rings of cells until a triangle containing q is found or the ring is farther than the best distance.
     for (int ring = 0; ring <= n_; ++ring) {
-      if (ring > 1 && (ring - 1) * cell_ > best) break;
+      if (ring > 1 && (ring - 1) * cell_ * (ring - 1) * cell_ > best) break;
       for (int i = ci - ring; i <= ci + ring; ++i)
         for (int j = cj - ring; j <= cj + ring; ++j) {
           if (i < 0 || j < 0 || i >= n_ || j >= n_ || std::max(std::abs(i - ci), std::abs(j - cj)) != ring) continue;
           for (int t : grid_[i * n_ + j]) {
             Place p;
-            const double d = triangle_distance(t, q, p);
+            const double d = triangle_distance2(t, q, p);
+            if (d == 0) return p;
             if (d < best) best = d, result = p;
           }
         }
-      if (best == 0) break;
     }
     return result;
   }
@@ -149,8 +149,8 @@ class UvMap {
     return 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
   }
 
-  // Distance from q to uv triangle t, and the closest point of it.
-  double triangle_distance(int t, const Vec2& q, Place& place) const {
+  // Squared distance from q to uv triangle t, and the closest point of it.
+  double triangle_distance2(int t, const Vec2& q, Place& place) const {
     const auto& T = tri_[t];
     const Vec2 &a = uv_[T[0]], &b = uv_[T[1]], &c = uv_[T[2]];
     const double det = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
@@ -166,8 +166,8 @@ class UvMap {
     for (int e = 0; e < 3; ++e) {
       const int i = T[e], j = T[(e + 1) % 3];
       const double s = segment_parameter(uv_[i], uv_[j], q);
-      const Vec2 p{uv_[i][0] + s * (uv_[j][0] - uv_[i][0]), uv_[i][1] + s * (uv_[j][1] - uv_[i][1])};
-      const double d = distance2(p, q);
+      const double dx = uv_[i][0] + s * (uv_[j][0] - uv_[i][0]) - q[0], dy = uv_[i][1] + s * (uv_[j][1] - uv_[i][1]) - q[1];
+      const double d = dx * dx + dy * dy;
       if (d < best) best = d, place = {{i, j, j}, s, 0};
     }
     return best;
