@@ -156,14 +156,12 @@ void finish_tet_mesh(TetMesh& mesh, const std::string& origin) {
     if (!used[i]) throw InputError(origin + ": vertex " + std::to_string(i) + " belongs to no tet");
   // A face of a positive tet (v0..v3) opposite v_k, listed so its normal points away from v_k.
   static constexpr int face_of[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-  const std::vector<TetFace> faces = faces_by_corners(mesh);
+  const auto boundary = unshared_faces(mesh);
+  if (!boundary) throw InputError(origin + ": a triangle is shared by more than two tets");
   mesh.boundary_faces.clear();
-  for (std::size_t i = 0, j; i < faces.size(); i = j) {
-    for (j = i + 1; j < faces.size() && faces[j].key == faces[i].key;) ++j;
-    if (j - i > 2) throw InputError(origin + ": a triangle is shared by more than two tets");
-    if (j - i > 1) continue;
-    const auto& v = mesh.tets[faces[i].tet];
-    const int* f = face_of[faces[i].corner];
+  for (const TetFace& face : *boundary) {
+    const auto& v = mesh.tets[face.tet];
+    const int* f = face_of[face.corner];
     mesh.boundary_faces.push_back({v[f[0]], v[f[1]], v[f[2]]});
   }
   std::sort(mesh.boundary_faces.begin(), mesh.boundary_faces.end());
@@ -192,6 +190,17 @@ std::vector<TetFace> faces_by_corners(const TetMesh& mesh) {
     std::sort(faces.begin() + static_cast<std::ptrdiff_t>(begin), faces.begin() + static_cast<std::ptrdiff_t>(bucket_end[v]),
               [](const TetFace& x, const TetFace& y) { return x.key < y.key; });
   return faces;
+}
+
+std::optional<std::vector<TetFace>> unshared_faces(const TetMesh& mesh) {
+  const std::vector<TetFace> faces = faces_by_corners(mesh);
+  std::vector<TetFace> out;
+  for (std::size_t i = 0, j; i < faces.size(); i = j) {
+    for (j = i + 1; j < faces.size() && faces[j].key == faces[i].key;) ++j;
+    if (j - i > 2) return std::nullopt;
+    if (j - i == 1) out.push_back(faces[i]);
+  }
+  return out;
 }
 
 std::vector<std::array<int, 4>> face_neighbours(const TetMesh& mesh) {

@@ -1,6 +1,7 @@
 #pragma once
 // Tetrahedral meshes: TetGen on a validated surface, or a Medit .mesh file.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,8 @@ struct TetFace {
 // order). A counting sort on the smallest corner, then a sort of each small bucket: a few times faster than one sort
 // of them all (rockerarm: 200k faces), for the several users of face adjacency.
 std::vector<TetFace> faces_by_corners(const TetMesh& mesh);
+// The faces of exactly one tet (the boundary), in key order; none when a face is shared by more than two tets.
+std::optional<std::vector<TetFace>> unshared_faces(const TetMesh& mesh);
 
 // For each tet, the tet across the face opposite corner k (-1 on the boundary).
 std::vector<std::array<int, 4>> face_neighbours(const TetMesh& mesh);

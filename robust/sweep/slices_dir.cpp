@@ -336,13 +336,12 @@ TetMeshWithF read_tet_mesh(const std::string& path) {
   // Boundary faces: faces of exactly one tet, oriented outward (opposite corner k of a positive tet), in the order
   // of their sorted corners.
   static const int opposite[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
-  const std::vector<mesh::TetFace> faces = mesh::faces_by_corners(out.mesh);
-  for (std::size_t i = 0, j; i < faces.size(); i = j) {
-    for (j = i + 1; j < faces.size() && faces[j].key == faces[i].key;) ++j;
-    if (j - i > 2) fail(path, "a face is shared by more than two tetrahedra");
-    const auto& tet = out.mesh.tets[faces[i].tet];
-    const int* corner = opposite[faces[i].corner];
-    if (j - i == 1) out.mesh.boundary_faces.push_back({tet[corner[0]], tet[corner[1]], tet[corner[2]]});
+  const auto boundary = mesh::unshared_faces(out.mesh);
+  if (!boundary) fail(path, "a face is shared by more than two tetrahedra");
+  for (const mesh::TetFace& face : *boundary) {
+    const auto& tet = out.mesh.tets[face.tet];
+    const int* corner = opposite[face.corner];
+    out.mesh.boundary_faces.push_back({tet[corner[0]], tet[corner[1]], tet[corner[2]]});
   }
   return out;
 }
