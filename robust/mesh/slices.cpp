@@ -55,6 +55,16 @@ void append_number(std::string& out, int v) {
   char text[16];
   out.append(text, std::to_chars(text, text + sizeof text, v).ptr);
 }
+// A PLY list row: the count, then the indices.
+template <std::size_t N>
+void append_list(std::string& out, const std::array<int, N>& indices) {
+  append_number(out, static_cast<int>(N));
+  for (int v : indices) {
+    out += ' ';
+    append_number(out, v);
+  }
+  out += '\n';
+}
 
 void write_ply(const std::string& path, const SliceMesh& m, const std::vector<Vec2>& uv) {
   AtomicFile file(path);
@@ -82,14 +92,7 @@ void write_ply(const std::string& path, const SliceMesh& m, const std::vector<Ve
     append_number(body, m.edges[i][1]);
     body += '\n';
   }
-  for (const auto& t : m.triangles) {
-    body += '3';
-    for (int v : t) {
-      body += ' ';
-      append_number(body, v);
-    }
-    body += '\n';
-  }
+  for (const auto& t : m.triangles) append_list(body, t);
   std::fwrite(body.data(), 1, body.size(), f);
   file.commit();
 }
@@ -113,14 +116,7 @@ void write_tet_mesh(const std::string& path, const TetMesh& mesh, const std::vec
     append_number(body, f[v]);
     body += '\n';
   }
-  for (const auto& t : mesh.tets) {
-    body += '4';
-    for (int v : t) {
-      body += ' ';
-      append_number(body, v);
-    }
-    body += '\n';
-  }
+  for (const auto& t : mesh.tets) append_list(body, t);
   std::fwrite(body.data(), 1, body.size(), out);
   file.commit();
 }
