@@ -435,8 +435,8 @@ std::size_t straighten_unconfirmed_edges(MedialResult& r) {
   return straightened;
 }
 
-void place_midstructure(Component& c, const MidStructure& mid, const SliceEntry& slice, const mesh::TetMesh& m,
-                        const Stars& stars, const mesh::Similarity& frame);
+void place_midstructure(Component& c, const MidStructure& mid, const UvMap& map, const SliceEntry& slice,
+                        const mesh::TetMesh& m, const Stars& stars, const mesh::Similarity& frame);
 
 // Per-slice mid-structure (Sec. 5.4) on the fast path (or the exact one, --exact) with ε_i the regular spacing
 // around the slice (SliceEntry::simplify_epsilon), mapped to 3D.
@@ -558,17 +558,16 @@ void build_component(Component& c, const ComponentEntry& entry, const SliceEntry
     c.status.note = e.what();
     return;
   }
-  place_midstructure(c, mid, slice, m, stars, frame);
+  place_midstructure(c, mid, map, slice, m, stars, frame);
 }
 
-// The mid-structure's nodes and edges on c, mapped to 3D: its vertices, node feet on the boundary loops, and edge
-// polylines. Replaces whatever structure c had.
-void place_midstructure(Component& c, const MidStructure& mid, const SliceEntry& slice, const mesh::TetMesh& m,
-                        const Stars& stars, const mesh::Similarity& frame) {
+// The mid-structure's nodes and edges on c, mapped to 3D by `map` (c's slice mesh): its vertices, node feet on the
+// boundary loops, and edge polylines. Replaces whatever structure c had.
+void place_midstructure(Component& c, const MidStructure& mid, const UvMap& map, const SliceEntry& slice,
+                        const mesh::TetMesh& m, const Stars& stars, const mesh::Similarity& frame) {
   c.nodes.clear();
   c.edges.clear();
   c.vertices.clear();
-  const UvMap map(c.ply.uv, c.ply.points, c.ply.triangles);
   std::map<std::string, int> index;
   for (const auto& n : mid.nodes) {
     Node node;
@@ -662,13 +661,15 @@ std::pair<std::size_t, std::size_t> smooth_near_circles(std::vector<Component>& 
   }
   for (std::size_t k : keep) {
     Component& c = comps[k];
-    place_midstructure(c, *c.axis, manifest.slices[c.slice], m, stars, frame);
+    place_midstructure(c, *c.axis, UvMap(c.ply.uv, c.ply.points, c.ply.triangles), manifest.slices[c.slice], m, stars,
+                       frame);
     const std::string why = "near_circle_axis: a single node at this epsilon between one-edge slices; its axis kept";
     c.status.note = c.status.note.empty() ? why : c.status.note + "; " + why;
   }
   for (std::size_t k : drop) {
     Component& c = comps[k];
-    place_midstructure(c, *c.point, manifest.slices[c.slice], m, stars, frame);
+    place_midstructure(c, *c.point, UvMap(c.ply.uv, c.ply.points, c.ply.triangles), manifest.slices[c.slice], m, stars,
+                       frame);
     const std::string why = "near_circle_point: one edge between single-node slices; contracted to its centroid";
     c.status.note = c.status.note.empty() ? why : c.status.note + "; " + why;
   }
@@ -908,15 +909,20 @@ class BandMatcher {
     }
   }
 
+  // Leaf `id` of `side` as B ids: a B leaf itself when it is matched, an A leaf its partners.
+  void insert_as_b_ids(int side, int id, std::set<int>& out) const {
+    if (side == 1) {
+      if (!related_[1][id].empty()) out.insert(id);
+    } else {
+      out.insert(related_[0][id].begin(), related_[0][id].end());
+    }
+  }
+
   // The matched leaves (as B ids) of component c of `side`.
   std::set<int> matched_leaves(int side, int c) const {
     std::set<int> out;
-    for (std::size_t n = 0; n < comps_[c].nodes.size(); ++n) {
-      if (comps_[c].nodes[n].edges.size() != 1) continue;
-      const int id = id_[side].at({c, static_cast<int>(n)});
-      if (side == 1 && !related_[1][id].empty()) out.insert(id);
-      if (side == 0) out.insert(related_[0][id].begin(), related_[0][id].end());
-    }
+    for (std::size_t n = 0; n < comps_[c].nodes.size(); ++n)
+      if (comps_[c].nodes[n].edges.size() == 1) insert_as_b_ids(side, id_[side].at({c, static_cast<int>(n)}), out);
     return out;
   }
 
@@ -940,10 +946,8 @@ class BandMatcher {
           if (const auto cut = cut_faces_[side].find(id); cut != cut_faces_[side].end()) {
             const std::set<int> faced = matched_leaves(side, cut->second);
             leaves.insert(faced.begin(), faced.end());
-          } else if (side == 1) {
-            if (!related_[1][id].empty()) leaves.insert(id);
           } else {
-            leaves.insert(related_[0][id].begin(), related_[0][id].end());
+            insert_as_b_ids(side, id, leaves);
           }
         }
         for (int f : c.nodes[n].edges) {
@@ -1097,9 +1101,7 @@ class BandMatcher {
       const int n = stack.back();
       stack.pop_back();
       const Ref r = refs_[side][n];
-      if (n != i && is_leaf(r))
-        for (int m : side == 0 ? related_[0][n] : std::vector<int>{n})
-          if (side == 0 || !related_[1][n].empty()) out.insert(m);
+      if (n != i && is_leaf(r)) insert_as_b_ids(side, n, out);
       for (int e : comps_[r.comp].nodes[r.node].edges) {
         if (on_cycle(r.comp, e)) continue;
         const Edge& E = comps_[r.comp].edges[e];
@@ -1250,12 +1252,14 @@ class BandMatcher {
   bool add_strip(std::vector<Strip>& strips, const Piece& a, const Piece& b, bool own_sheet = false) {
     if (overlaps(0, a) || overlaps(1, b)) return false;
     strips.push_back({a, b, own_sheet});
-    for (int side = 0; side < 2; ++side) {
-      const Piece& p = side ? b : a;
-      used_[side].insert({p.comp, p.edge});
-      if (p.edge >= 0) covered_[side][{p.comp, p.edge}].push_back({std::min(p.i0, p.i1), std::max(p.i0, p.i1)});
-    }
+    cover(0, a);
+    cover(1, b);
     return true;
+  }
+  // Piece p of `side` has a strip: its edge is used, its samples covered.
+  void cover(int side, const Piece& p) {
+    used_[side].insert({p.comp, p.edge});
+    if (p.edge >= 0) covered_[side][{p.comp, p.edge}].push_back({std::min(p.i0, p.i1), std::max(p.i0, p.i1)});
   }
 
   // A's loop `own` (run from its node) against B's loop `other`: two strips, cut at the sample of each loop nearest the
@@ -2014,8 +2018,7 @@ class BandMatcher {
       if (E.to == apex_node) --fan.i1;
       if (fan.i1 - fan.i0 < 1) continue;
       strips.push_back(side ? Strip{point, fan, true} : Strip{fan, point, true});
-      used_[side].insert({c, e});
-      covered_[side][{c, e}].push_back({fan.i0, fan.i1});
+      cover(side, fan);
       capped = true;
     }
     return capped;
@@ -2039,8 +2042,7 @@ class BandMatcher {
         const Piece parallel = full(c, static_cast<int>(e), start);
         const Piece& other = side ? strips[s].below : strips[s].above;
         strips.push_back(side ? Strip{other, parallel, true} : Strip{parallel, other, true});
-        used_[side].insert({c, static_cast<int>(e)});
-        covered_[side][{c, static_cast<int>(e)}].push_back({0, static_cast<int>(E.polyline.size()) - 1});
+        cover(side, parallel);
         break;
       }
     }
