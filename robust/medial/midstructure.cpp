@@ -111,12 +111,14 @@ struct Graph {
   // An edge's length in ε's units: its samples in 32 runs of about equal length, each scaled at its middle sample
   // (the scale varies over the slice, not from sample to sample; a traced edge has a thousand samples).
   double measured_length(const Samples& s) const {
-    const double total = polyline_length(s);
-    if (!length_scale || s.size() < 2) return total;
+    if (!length_scale || s.size() < 2) return polyline_length(s);
+    std::vector<double> segment(s.size());
+    double total = 0;  // as polyline_length sums it
+    for (std::size_t i = 1; i < s.size(); ++i) total += segment[i] = std::hypot(s[i][0] - s[i - 1][0], s[i][1] - s[i - 1][1]);
     double l = 0, run = 0;
     std::size_t start = 0;
     for (std::size_t i = 1; i < s.size(); ++i) {
-      run += std::hypot(s[i][0] - s[i - 1][0], s[i][1] - s[i - 1][1]);
+      run += segment[i];
       if (run < total / 32 && i + 1 < s.size()) continue;
       const auto& middle = s[(start + i) / 2];
       l += run * length_scale({middle[0], middle[1]});
