@@ -659,20 +659,17 @@ std::pair<std::size_t, std::size_t> smooth_near_circles(std::vector<Component>& 
       keep.push_back(k);
     if (comps[k].point && single_neighbour(comps[k], -1) && single_neighbour(comps[k], +1)) drop.push_back(k);
   }
-  for (std::size_t k : keep) {
+  // Decided on every component first, then applied: a component's structure in place of the one built, noted why.
+  auto replace = [&](std::size_t k, const MidStructure& structure, const std::string& why) {
     Component& c = comps[k];
-    place_midstructure(c, *c.axis, UvMap(c.ply.uv, c.ply.points, c.ply.triangles), manifest.slices[c.slice], m, stars,
+    place_midstructure(c, structure, UvMap(c.ply.uv, c.ply.points, c.ply.triangles), manifest.slices[c.slice], m, stars,
                        frame);
-    const std::string why = "near_circle_axis: a single node at this epsilon between one-edge slices; its axis kept";
     c.status.note = c.status.note.empty() ? why : c.status.note + "; " + why;
-  }
-  for (std::size_t k : drop) {
-    Component& c = comps[k];
-    place_midstructure(c, *c.point, UvMap(c.ply.uv, c.ply.points, c.ply.triangles), manifest.slices[c.slice], m, stars,
-                       frame);
-    const std::string why = "near_circle_point: one edge between single-node slices; contracted to its centroid";
-    c.status.note = c.status.note.empty() ? why : c.status.note + "; " + why;
-  }
+  };
+  for (std::size_t k : keep)
+    replace(k, *comps[k].axis, "near_circle_axis: a single node at this epsilon between one-edge slices; its axis kept");
+  for (std::size_t k : drop)
+    replace(k, *comps[k].point, "near_circle_point: one edge between single-node slices; contracted to its centroid");
   return {keep.size(), drop.size()};
 }
 
