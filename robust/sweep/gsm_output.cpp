@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "reference/core/input_error.hpp"
 #include "reference/core/output_file.hpp"
@@ -346,11 +347,17 @@ std::string picture_svg(const std::vector<PictureShape>& shapes) {
 
 std::string picture_png(const std::vector<PictureShape>& shapes) {
   PngCanvas canvas(picture_size);
-  for (const auto& shape : shapes) {
-    if (shape.kind == PictureShape::surface) canvas.fill(shape.points, {0x7a, 0x7a, 0x7a}, 0.035);
-    else if (shape.kind == PictureShape::curve) canvas.line(shape.points[0], shape.points[1], 3, {0x20, 0x20, 0x20});
-    else canvas.fill(shape.points, shape.rgb, 1, 0.15);  // the SVG's stroke 0.3 wide in the fill's colour
-  }
+  auto draw = [&](PixelRows rows) {
+    for (const auto& shape : shapes) {
+      if (shape.kind == PictureShape::surface) canvas.fill(shape.points, {0x7a, 0x7a, 0x7a}, 0.035, 0, rows);
+      else if (shape.kind == PictureShape::curve) canvas.line(shape.points[0], shape.points[1], 3, {0x20, 0x20, 0x20}, rows);
+      else canvas.fill(shape.points, shape.rgb, 1, 0.15, rows);  // the SVG's stroke 0.3 wide in the fill's colour
+    }
+  };
+  // The top and bottom halves on two threads: the picture is drawn after the sweep, on the run's critical path.
+  std::thread top(draw, PixelRows{0, picture_size / 2});
+  draw(PixelRows{picture_size / 2, picture_size});
+  top.join();
   return canvas.png();
 }
 

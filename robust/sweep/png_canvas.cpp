@@ -138,7 +138,7 @@ void cover(const Convex& shape, int x0, int x1, int y0, std::vector<float>& cove
 // Paints the union of `pieces` over `image` (size x size, RGB) in `rgb` at `opacity`, each pixel by the area of it
 // they cover, summed and capped at the whole pixel: the pieces of one SVG path overlap without painting twice.
 void composite(std::vector<float>& image, int size, const std::vector<Convex>& pieces, const std::array<int, 3>& rgb,
-               double opacity) {
+               double opacity, PixelRows rows) {
   double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
   for (const auto& piece : pieces)
     for (int v = 0; v < piece.n; ++v)
@@ -149,7 +149,8 @@ void composite(std::vector<float>& image, int size, const std::vector<Convex>& p
   if (!(lo[0] <= hi[0])) return;
   auto first = [&](double v) { return std::clamp(static_cast<int>(std::floor(v)), 0, size); };
   auto past = [&](double v) { return std::clamp(static_cast<int>(std::floor(v)) + 1, 0, size); };
-  const int x0 = first(lo[0]), x1 = past(hi[0]), y0 = first(lo[1]), y1 = past(hi[1]);
+  const int x0 = first(lo[0]), x1 = past(hi[0]);
+  const int y0 = std::max(first(lo[1]), rows.begin), y1 = std::min(past(hi[1]), rows.end);
   if (x0 >= x1 || y0 >= y1) return;
   std::vector<float> coverage(static_cast<std::size_t>(x1 - x0) * (y1 - y0), 0.0f);
   for (const auto& piece : pieces) cover(piece, x0, x1, y0, coverage);
@@ -180,15 +181,16 @@ void put_chunk(std::string& out, const char* type, const std::string& data) {
 PngCanvas::PngCanvas(int size) : size_(size), rgb_(static_cast<std::size_t>(size) * size * 3, 255.0f) {}
 
 void PngCanvas::fill(const std::vector<ScreenPoint>& triangles, const std::array<int, 3>& rgb, double opacity,
-                     double outline) {
+                     double outline, PixelRows rows) {
   std::vector<Convex> pieces;
   for (std::size_t k = 0; k + 2 < triangles.size(); k += 3)
     pieces.push_back(grown_triangle(triangles[k], triangles[k + 1], triangles[k + 2], outline));
-  composite(rgb_, size_, pieces, rgb, opacity);
+  composite(rgb_, size_, pieces, rgb, opacity, rows);
 }
 
-void PngCanvas::line(const ScreenPoint& a, const ScreenPoint& b, double width, const std::array<int, 3>& rgb) {
-  composite(rgb_, size_, {band(a, b, width / 2)}, rgb, 1);
+void PngCanvas::line(const ScreenPoint& a, const ScreenPoint& b, double width, const std::array<int, 3>& rgb,
+                     PixelRows rows) {
+  composite(rgb_, size_, {band(a, b, width / 2)}, rgb, 1, rows);
 }
 
 std::string PngCanvas::png() const {
@@ -199,7 +201,7 @@ std::string PngCanvas::png() const {
   std::vector<unsigned char> bytes(row);
   for (int y = 0; y < size_; ++y) {
     for (std::size_t i = 0; i < row; ++i)
-      bytes[i] = static_cast<unsigned char>(std::clamp(std::lround(rgb_[y * row + i]), 0L, 255L));
+      bytes[i] = static_cast<unsigned char>(std::clamp<double>(rgb_[y * row + i], 0, 255) + 0.5);  // lround (exact: a float + 0.5 in double)
     raw.push_back(1);
     for (std::size_t i = 0; i < row; ++i) raw.push_back(static_cast<char>(bytes[i] - (i >= 3 ? bytes[i - 3] : 0)));
   }
