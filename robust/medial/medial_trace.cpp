@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <utility>
 
 #include "reference/core/curve_eval.hpp"
 #include "reference/core/input_error.hpp"
@@ -95,11 +96,20 @@ class Tracer {
     return {t[0] / m, t[1] / m, t[2] / m};
   }
 
-  // Newton on F = 0 with the pseudo-arclength condition t . (x - pred) = 0.
-  std::optional<X> correct(X x, const X& t, const On& on) const {
+  // Newton on F = 0 with the pseudo-arclength condition t . (x - pred) = 0. Returns the solution with its local
+  // frame, which the caller steps on from: local() is most of the tracer's time.
+  std::optional<std::pair<X, Local>> correct(X x, const X& t, const On& on) const {
     const X pred = x;
-    for (int it = 0; it < 12; ++it) {
-      const Local l = local(x, on);
+    X d{};
+    for (int it = 0;; ++it) {
+      Local l = local(x, on);
+      if (it > 0 && norm(l.f) < 1e-12 * diagonal_ &&
+          std::abs(d[0]) + std::abs(d[1]) < 1e-10 * std::max(period(on.a), period(on.b)))
+        return std::make_pair(x, std::move(l));
+      if (it == 12) {
+        if (norm(l.f) < 1e-10 * diagonal_) return std::make_pair(x, std::move(l));
+        return std::nullopt;
+      }
       const double g = t[0] * (x[0] - pred[0]) + t[1] * (x[1] - pred[1]) + t[2] * (x[2] - pred[2]);
       const double A[3][3] = {{l.a1[0], l.a2[0], l.a3[0]}, {l.a1[1], l.a2[1], l.a3[1]}, {t[0], t[1], t[2]}};
       const double b[3] = {-l.f[0], -l.f[1], -g};
@@ -107,7 +117,6 @@ class Tracer {
                          A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
                          A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]);
       if (!(std::abs(det) > 1e-300)) return std::nullopt;
-      X d{};
       for (int c = 0; c < 3; ++c) {
         double M[3][3];
         for (int r = 0; r < 3; ++r)
@@ -118,13 +127,7 @@ class Tracer {
       }
       for (int c = 0; c < 3; ++c) x[c] += d[c];
       if (!(std::abs(x[2]) < 1e3 * diagonal_)) return std::nullopt;
-      if (norm(local(x, on).f) < 1e-12 * diagonal_ &&
-          std::abs(d[0]) + std::abs(d[1]) < 1e-10 * std::max(period(on.a), period(on.b)))
-        return x;
     }
-    const Local l = local(x, on);
-    if (norm(l.f) < 1e-10 * diagonal_) return x;
-    return std::nullopt;
   }
 
   double cyclic(double a, double b, std::size_t curve) const {
@@ -308,8 +311,8 @@ class Tracer {
     X x = b.x, t = b.t;
     int candidate = -1;
     double candidate_distance = 1e300;
+    Local l0 = local(x, on);
     for (int step = 0; step < options_.max_steps; ++step) {
-      const Local l0 = local(x, on);
       const Vec2 dc = t[0] * l0.a1 + t[2] * l0.n1;
       const double speed = std::max(norm(dc), 1e-12);
       // Never step past a transition point: short edges between close junctions must be resolved.
@@ -324,8 +327,8 @@ class Tracer {
       // Near an end point the center barely moves while the feet race apart: bound the feet's step too.
       alpha = std::min(alpha, 0.05 * min_span / std::max(std::abs(t[0]) + std::abs(t[1]), 1e-12));
       const X pred{x[0] + alpha * t[0], x[1] + alpha * t[1], x[2] + alpha * t[2]};
-      const auto next = correct(pred, t, on);
-      if (!next || (*next)[2] <= 0) {
+      auto next = correct(pred, t, on);
+      if (!next || next->first[2] <= 0) {
         h /= 2;
         if (h < options_.min_step * diagonal_) {
           // Near an end point the bitangent locus folds: arriving feet close together end the branch there.
@@ -337,12 +340,12 @@ class Tracer {
         }
         continue;
       }
-      X tn = tangent(local(*next, on));
+      const Local& l = next->second;
+      X tn = tangent(l);
       if (tn[0] * t[0] + tn[1] * t[1] + tn[2] * t[2] < 0) tn = {-tn[0], -tn[1], -tn[2]};
       const X previous = x;
-      x = *next;
+      x = next->first;
       t = tn;
-      const Local l = local(x, on);
       push(x, l.center);
       h = std::min(h * 1.5, options_.step * diagonal_);
       // Arrival: the distance to a matching point reaches its minimum.
@@ -364,6 +367,7 @@ class Tracer {
                       std::to_string(l.center[1]) + ") with no transition point there";
         return out;
       }
+      l0 = l;
     }
     out.problem = "no transition point reached within the step limit";
     return out;
