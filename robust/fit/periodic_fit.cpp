@@ -321,7 +321,8 @@ Attempt fit_fixed(const std::vector<Vec2>& pts, std::vector<double> u, const BSp
       double best_u = u[j];
       CurveJet jet = eval.jet(best_u);
       Vec2 c = jet.p, d = jet.d1;
-      double best = std::hypot(c[0] - pts[j][0], c[1] - pts[j][1]);
+      // Squared distances: hypot was a fifth of the fit's time.
+      double best = (c[0] - pts[j][0]) * (c[0] - pts[j][0]) + (c[1] - pts[j][1]) * (c[1] - pts[j][1]);
       double uu = best_u;
       for (int it = 0; it < 6; ++it) {
         const Vec2 e{c[0] - pts[j][0], c[1] - pts[j][1]};
@@ -330,7 +331,7 @@ Attempt fit_fixed(const std::vector<Vec2>& pts, std::vector<double> u, const BSp
         uu -= std::clamp(g / h, -0.5, 0.5);
         jet = eval.jet(uu);
         c = jet.p, d = jet.d1;
-        const double dd = std::hypot(c[0] - pts[j][0], c[1] - pts[j][1]);
+        const double dd = (c[0] - pts[j][0]) * (c[0] - pts[j][0]) + (c[1] - pts[j][1]) * (c[1] - pts[j][1]);
         if (dd < best) best = dd, best_u = uu;
       }
       u[j] = best_u;
