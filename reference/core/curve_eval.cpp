@@ -9,7 +9,9 @@ namespace gsm {
 
 CurveEvaluator::CurveEvaluator(const BSplineCurve<double>& curve)
     : degree_(curve.degree), spans_(power_spans(curve)), knots_(curve.knots), t0_(curve.knots.front()),
-      period_(curve.period()) {}
+      period_(curve.period()), unit_knots_(true) {
+  for (std::size_t j = 0; j < knots_.size(); ++j) unit_knots_ = unit_knots_ && knots_[j] == t0_ + static_cast<double>(j);
+}
 
 double CurveEvaluator::wrap(double u) const {
   double w = u - period_ * std::floor((u - t0_) / period_);
@@ -17,6 +19,14 @@ double CurveEvaluator::wrap(double u) const {
 }
 
 std::size_t CurveEvaluator::span_of(double w) const {
+  const double from_t0 = w - t0_;
+  if (unit_knots_ && from_t0 >= 0 && from_t0 < static_cast<double>(spans_.size())) {
+    // The floor may be one off where w - t0 rounds; the knots decide, as the search below would.
+    std::size_t j = static_cast<std::size_t>(from_t0);
+    while (j > 0 && knots_[j] > w) --j;
+    while (j + 1 < spans_.size() && knots_[j + 1] <= w) ++j;
+    return j;
+  }
   const auto it = std::upper_bound(knots_.begin(), knots_.end(), w);
   return std::min<std::size_t>(std::max<std::ptrdiff_t>(it - knots_.begin() - 1, 0), spans_.size() - 1);
 }

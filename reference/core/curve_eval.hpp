@@ -41,6 +41,7 @@ class CurveEvaluator {
   std::vector<PowerSpan<double>> spans_;
   std::vector<double> knots_;
   double t0_, period_;
+  bool unit_knots_;  // knots t_0 + j (fitted curves): the span is found by a floor, not a search
 };
 
 }  // namespace gsm
