@@ -8,6 +8,7 @@
 #include <limits>
 #include <numeric>
 #include <string>
+#include <utility>
 
 #include "reference/core/input_error.hpp"
 #include "robust/mesh/tet.hpp"
@@ -26,8 +27,10 @@ constexpr int max_steps = 20000;     // per line; a line crossing the kitten (18
 
 }  // namespace
 
-FlowTracer::FlowTracer(const TetMesh& mesh, const std::vector<double>& f)
-    : mesh_(mesh), f_(f), bary_(mesh.tets.size()), grad_(mesh.tets.size()), neighbour_(mesh.tets.size()) {
+FlowTracer::FlowTracer(const TetMesh& mesh, const std::vector<double>& f) : FlowTracer(mesh, f, face_neighbours(mesh)) {}
+
+FlowTracer::FlowTracer(const TetMesh& mesh, const std::vector<double>& f, std::vector<std::array<int, 4>> neighbours)
+    : mesh_(mesh), f_(f), bary_(mesh.tets.size()), grad_(mesh.tets.size()), neighbour_(std::move(neighbours)) {
   const auto& X = mesh.points;
   for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
     const auto& v = mesh.tets[t];
@@ -55,7 +58,6 @@ FlowTracer::FlowTracer(const TetMesh& mesh, const std::vector<double>& f)
     for (std::size_t t = 0; t < mesh.tets.size(); ++t)
       for (int i : mesh.tets[t]) star_[fill[i]++] = static_cast<int>(t);
   }
-  neighbour_ = face_neighbours(mesh);
 }
 
 double FlowTracer::gradient_norm(int tet) const { return norm(grad_[tet]); }

@@ -1,6 +1,7 @@
 #pragma once
 // Gradient-flow lines of the P1 harmonic function on a tet mesh, and the slice spacing eps_i they define
 // (paper Sec. 4.1: eps_i is the longest gradient-flow path from slice i to slice i+1). See docs/slices.md.
+#include <array>
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -36,6 +37,10 @@ class FlowTracer {
  public:
   // Keeps a reference to `mesh` (which must outlive the tracer) and a copy of f.
   FlowTracer(const TetMesh& mesh, const std::vector<double>& f);
+  // The same with the mesh's face_neighbours computed by the caller (gsm slices does it while f is being solved).
+  FlowTracer(const TetMesh& mesh, const std::vector<double>& f, std::vector<std::array<int, 4>> neighbours);
+  // For each tet, the tet across the face opposite corner k (face_neighbours), for other users of the adjacency.
+  const std::vector<std::array<int, 4>>& neighbours() const { return neighbour_; }
 
   // Follows the flow from point p inside (or on) tet `tet` until f >= target, length >= max_length, or a stall.
   FlowLine trace(int tet, const Point3& p, double target, double max_length) const;

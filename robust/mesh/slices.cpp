@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <future>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -195,11 +196,11 @@ struct LinkedComponent {
 
 // Ids, prev/next and events from the bands between consecutive levels (band_components). A component keeps the id
 // of its only predecessor when that band component holds exactly one component on each side with the same holes.
-nlohmann::json link_components(const TetMesh& mesh, const std::vector<double>& f, const std::vector<double>& levels,
+nlohmann::json link_components(const TetMesh& mesh, const std::vector<std::array<int, 4>>& neighbours,
+                               const std::vector<double>& f, const std::vector<double>& levels,
                                const std::vector<CriticalVertex>& critical,
                                std::vector<std::vector<LinkedComponent>>& linked, tbb::task_arena& arena) {
   const int n = static_cast<int>(levels.size());
-  const auto neighbours = face_neighbours(mesh);
   std::vector<int> tet_of_vertex(mesh.points.size(), -1);
   for (std::size_t t = 0; t < mesh.tets.size(); ++t)
     for (int v : mesh.tets[t]) tet_of_vertex[v] = static_cast<int>(t);
@@ -587,6 +588,10 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   constraints["pinned_max"] = one.size();
   report << "pins: radius " << pin_radius << ", " << zero.size() << " vertices at f = 0, " << one.size() << " at f = 1\n";
 
+  // The tet adjacency, for the flow tracer and the links between components, on another core while f is solved.
+  const auto adjacency_policy = o.threads == 1 ? std::launch::deferred : std::launch::async;
+  std::future<std::vector<std::array<int, 4>>> adjacency =
+      std::async(adjacency_policy, [&mesh] { return face_neighbours(mesh); });
   auto start = Clock::now();
   HarmonicOptions hopt;
   hopt.solver = o.solver;
@@ -624,7 +629,9 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     std::ostringstream refined;
     refined << default_tetgen_switches << "a" << std::pow(diagonal / frame.scale, 3) / 5000;
     tetgen_used = refined.str();
+    adjacency.wait();  // it reads the mesh replaced here
     mesh = tetrahedralize(surface, tetgen_used);
+    adjacency = std::async(adjacency_policy, [&mesh] { return face_neighbours(mesh); });
     load.tetrahedralize += seconds_since(t0);
     report << "tet mesh refined (no level outside the pins' tets; TetGen " << refined.str() << "): " << mesh.points.size()
            << " vertices, " << mesh.tets.size() << " tets\n";
@@ -643,7 +650,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   report << "free range: levels in (" << f_low << ", " << f_high << "), outside the tets around pinned vertices\n";
 
   start = Clock::now();
-  const FlowTracer tracer(mesh, harmonic.values);
+  const FlowTracer tracer(mesh, harmonic.values, adjacency.get());
   const std::size_t seeds = std::max<std::size_t>(1, o.flow_seeds);
   const double epsilon = o.slices > 0 ? 0 : o.epsilon > 0 ? o.epsilon : diagonal / default_epsilon_divisor;
   EpsilonSpacing spacing;
@@ -882,7 +889,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
   const double parallel_seconds = seconds_since(start);
 
   start = Clock::now();
-  const nlohmann::json events = link_components(mesh, harmonic.values, levels, critical, linked, arena);
+  const nlohmann::json events = link_components(mesh, tracer.neighbours(), harmonic.values, levels, critical, linked, arena);
   for (int i = 0; i < n; ++i)
     for (std::size_t j = 0; j < linked[i].size(); ++j) {
       auto& cj = slice_json[i]["components"][j];
