@@ -333,16 +333,8 @@ TetMeshWithF read_tet_mesh(const std::string& path) {
   for (std::size_t r = 0; r < t.rows.size(); ++r)
     out.mesh.tets.push_back(index_row<4>(t.rows[r], out.mesh.points.size(), path, r, "tetrahedron"));
   if (out.mesh.tets.empty()) fail(path, "no tetrahedra");
-  // Boundary faces: faces of exactly one tet, oriented outward (opposite corner k of a positive tet), in the order
-  // of their sorted corners.
-  static const int opposite[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
-  const auto boundary = mesh::unshared_faces(out.mesh);
-  if (!boundary) fail(path, "a face is shared by more than two tetrahedra");
-  for (const mesh::TetFace& face : *boundary) {
-    const auto& tet = out.mesh.tets[face.tet];
-    const int* corner = opposite[face.corner];
-    out.mesh.boundary_faces.push_back({tet[corner[0]], tet[corner[1]], tet[corner[2]]});
-  }
+  // Tets oriented positively and the boundary faces outward, sorted: as gsm slices made them.
+  mesh::finish_tet_mesh(out.mesh, path);
   return out;
 }
 
