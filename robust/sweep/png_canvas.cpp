@@ -195,6 +195,8 @@ void PngCanvas::line(const ScreenPoint& a, const ScreenPoint& b, double width, c
 
 std::string PngCanvas::png() const {
   // Each row behind filter type 1 (each byte less the one a pixel before): the picture's flat areas become zeros.
+  // Compressed at zlib's fastest level: half the time of the default for a file 15 % larger (rockerarm: 215 KB), and
+  // the picture is the last thing gsm run waits for.
   const std::size_t row = static_cast<std::size_t>(size_) * 3;
   std::string raw;
   raw.reserve((row + 1) * size_);
@@ -208,7 +210,7 @@ std::string PngCanvas::png() const {
   uLongf packed_size = compressBound(static_cast<uLong>(raw.size()));
   std::string packed(packed_size, '\0');
   if (compress2(reinterpret_cast<Bytef*>(packed.data()), &packed_size, reinterpret_cast<const Bytef*>(raw.data()),
-                static_cast<uLong>(raw.size()), Z_DEFAULT_COMPRESSION) != Z_OK)
+                static_cast<uLong>(raw.size()), Z_BEST_SPEED) != Z_OK)
     throw std::runtime_error("gsm.png: zlib could not compress the picture");
   packed.resize(packed_size);
   std::string header;
