@@ -89,6 +89,7 @@ int write_and_report(const gsm::sweep::GsmResult& gsm, const std::string& output
             << ", components without a mid-structure (gaps): " << gaps
             << "\nnear-circular single nodes given their axis (near_circle_axis): " << gsm.near_circle_axes
             << ", one-slice edges between single nodes contracted (near_circle_point): " << gsm.near_circle_points
+            << ", eroded edges next to single nodes contracted (near_circle_run): " << gsm.near_circle_runs
             << "\nfeet carried: " << gsm.feet_carried
             << " (" << gsm.feet_stalled << " flow lines stalled)\nreconstruction error: " << gsm.reconstruction_error
             << " of the diagonal\nwritten: " << output << "/gsm.json gsm.ply gsm.obj gsm.ma gsm.svg gsm.png\n";

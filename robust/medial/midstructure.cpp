@@ -189,6 +189,16 @@ LeafMeasure leaf_measure_from_string(const std::string& text) {
   throw InputError("leaf measure \"" + text + "\": expected erosion or length");
 }
 
+double eroded_length(const MidEdge& edge, const LengthScale& length_scale) {
+  if (edge.samples.empty()) return edge.length;
+  Graph g;
+  g.length_scale = length_scale;
+  double widest = 0;
+  for (const auto& s : edge.samples) widest = std::max(widest, g.scaled_radius(s));
+  const double growth = 2 * widest - g.scaled_radius(edge.samples.front()) - g.scaled_radius(edge.samples.back());
+  return std::max(0.0, g.measured_length(edge.samples) - growth);
+}
+
 MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, const Vec2& centroid,
                                    double centroid_radius, LeafMeasure leaf_measure, bool keep_holes,
                                    bool keep_one_edge, const LengthScale& length_scale) {

@@ -71,6 +71,11 @@ MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, c
                                    bool keep_holes = false, bool keep_one_edge = false,
                                    const LengthScale& length_scale = {});
 
+// An edge between two end points eroded from both: its length less the growth of the radius from each end to its
+// widest disk, in ε's units (`length_scale` as above). A near-circle's axis erodes to about its long extent less its
+// short one, however long the axis between its two flattest spots is.
+double eroded_length(const MidEdge& edge, const LengthScale& length_scale = {});
+
 // Area centroid of the region a counter-clockwise (or clockwise) closed spline bounds.
 Vec2 region_centroid(const BSplineCurve<double>& curve);
 // Area centroid of a region with holes: the outer curve's region less the holes' (each curve oriented, the region on

@@ -59,7 +59,8 @@ std::string gsm_json(const GsmResult& gsm) {
                  {"transitions", gsm.transitions.size()},
                  {"unresolved", gsm.unresolved.size()},
                  {"near_circle_axes", gsm.near_circle_axes},
-                 {"near_circle_points", gsm.near_circle_points}};
+                 {"near_circle_points", gsm.near_circle_points},
+                 {"near_circle_runs", gsm.near_circle_runs}};
   j["diagonal"] = gsm.diagonal;
   j["reconstruction_error"] = gsm.reconstruction_error;
   j["reconstruction_error_definition"] =

@@ -274,6 +274,7 @@ struct Component {
   // A single node only by ε (its medial graph has edges): the structure simplified down to one edge instead, for the
   // near_circle_axis rule; a single edge: the structure contracted to its centroid, for the near_circle_point rule.
   std::optional<MidStructure> axis, point;
+  double eroded = INFINITY;  // a single edge's eroded_length (ε's units), for the near_circle_run rule
   bool single() const { return usable && edges.empty(); }
 };
 
@@ -551,8 +552,10 @@ void build_component(Component& c, const ComponentEntry& entry, const SliceEntry
     mid = simplify_medial_graph(result, slice.simplify_epsilon, centroid, radius, options.leaf_measure, true, false, in_3d);
     if (mid.edges.empty() && !result.edges.empty() && region.hole_count() == 0)
       c.axis = simplify_medial_graph(result, slice.simplify_epsilon, centroid, radius, options.leaf_measure, true, true, in_3d);
-    if (mid.edges.size() == 1 && mid.edges[0].from != mid.edges[0].to && region.hole_count() == 0)
+    if (mid.edges.size() == 1 && mid.edges[0].from != mid.edges[0].to && region.hole_count() == 0) {
       c.point = simplify_medial_graph(result, INFINITY, centroid, radius, options.leaf_measure, true, false, in_3d);
+      c.eroded = eroded_length(mid.edges[0], in_3d);
+    }
   } catch (const InputError& e) {
     c.status.status = "failed";
     c.status.note = e.what();
@@ -610,6 +613,10 @@ void place_midstructure(Component& c, const MidStructure& mid, const UvMap& map,
   c.status.edges = static_cast<int>(c.edges.size());
 }
 
+struct NearCircleCounts {
+  std::size_t axes = 0, points = 0, runs = 0;
+};
+
 // The near_circle_axis rule (ours): a slice's section passing through a near-circle (its long axis turning, kitten
 // slice 7) has a medial axis shorter than ε for that one slice, and contracting it to a node would cut the sheet its
 // neighbours' edge sweeps in two (sheet_to_curve, then curve_to_sheet). Where a component is a single node only by ε,
@@ -617,11 +624,17 @@ void place_midstructure(Component& c, const MidStructure& mid, const UvMap& map,
 // edge, it keeps its own medial axis simplified down to one edge instead. The near_circle_point rule is the reverse:
 // one edge for one slice between single nodes (kitten slice 39 on the tail's near-circular tube, a sheet of 12 faces
 // that also cut the tail's curve element in two) is contracted to the region's centroid. Decided on the structures
-// as built, so two near-circles (or two edges) in a row stay as they are. Returns how many components kept their
-// axis and how many were contracted.
-std::pair<std::size_t, std::size_t> smooth_near_circles(std::vector<Component>& comps, const Manifest& manifest,
-                                                        const mesh::TetMesh& m, const Stars& stars,
-                                                        const mesh::Similarity& frame) {
+// as built, so two near-circles (or two edges) in a row stay as they are. Then the near_circle_run rule, on the
+// structures those two left: a run of one-edge components linked one to one, each edge shorter than ε once eroded
+// from both ends (eroded_length: a near-circle's axis between its two flattest spots), bounded by a single node on
+// one side and by a single node or the end of its one-to-one links (a split, merge or the solid's end) on the other,
+// is contracted to centroids. The tube the single nodes sweep then reaches the event: kitten-2500's tail was one
+// edge for slices 10-14 after the handle's split (eroded 0.47-0.71 ε, lengths 2.8-3.4 ε) where kitten's, read the
+// other way, is a single node up to the merge. The simplification contracts a near-circle whose raw medial edges are
+// all shorter than ε, but prunes the corner branches of one with a longer raw edge (kitten-2500's there: 1.07-1.38 ε;
+// kitten's: 0.53-0.89 ε) and keeps the joined spine by its length. Returns the three rules' counts.
+NearCircleCounts smooth_near_circles(std::vector<Component>& comps, const Manifest& manifest, const mesh::TetMesh& m,
+                                     const Stars& stars, const mesh::Similarity& frame) {
   std::map<std::pair<int, int>, std::size_t> by_id;  // (slice, component id) -> index
   for (std::size_t k = 0; k < comps.size(); ++k) by_id[{comps[k].slice, comps[k].id}] = k;
   std::set<std::array<int, 3>> in_event;  // (slice pair, slice, component id) of every manifest event
@@ -670,7 +683,28 @@ std::pair<std::size_t, std::size_t> smooth_near_circles(std::vector<Component>& 
     replace(k, *comps[k].axis, "near_circle_axis: a single node at this epsilon between one-edge slices; its axis kept");
   for (std::size_t k : drop)
     replace(k, *comps[k].point, "near_circle_point: one edge between single-node slices; contracted to its centroid");
-  return {keep.size(), drop.size()};
+  auto eroded_away = [](const Component& c) { return c.point && c.edges.size() == 1 && c.eroded < c.status.epsilon; };
+  auto chain_ends = [&](const Component& c, int step) {  // no link that way, or the pair's link is a manifest event
+    const auto& links = step < 0 ? c.prev : c.next;
+    return links.empty() || in_event.count({step < 0 ? c.slice - 1 : c.slice, c.slice, c.id}) > 0;
+  };
+  std::vector<std::size_t> runs;
+  for (std::size_t k = 0; k < comps.size(); ++k) {
+    const Component* before = regular_neighbour(comps[k], -1);
+    if (!eroded_away(comps[k]) || (before && eroded_away(*before))) continue;  // not where a run starts
+    std::vector<std::size_t> run{k};
+    for (const Component* n; (n = regular_neighbour(comps[run.back()], +1)) && eroded_away(*n);)
+      run.push_back(static_cast<std::size_t>(n - comps.data()));
+    const Component &first = comps[run.front()], &last = comps[run.back()];
+    const bool single_below = single_neighbour(first, -1), single_above = single_neighbour(last, +1);
+    if ((single_below || single_above) && (single_below || chain_ends(first, -1)) &&
+        (single_above || chain_ends(last, +1)))
+      runs.insert(runs.end(), run.begin(), run.end());
+  }
+  for (std::size_t k : runs)
+    replace(k, *comps[k].point, "near_circle_run: one edge eroded below epsilon from both ends, in a run next to a "
+                                "single node; contracted to its centroid");
+  return {keep.size(), drop.size(), runs.size()};
 }
 
 // One side of a strip: a node (a single vertex) or a run of an edge's polyline from sample i0 to i1 (i0 > i1 runs
@@ -2323,7 +2357,10 @@ GsmResult run_sweep(const std::string& dir, const SweepOptions& options) {
     });
     if (!error.empty()) throw InputError(error);
   }
-  std::tie(out.near_circle_axes, out.near_circle_points) = smooth_near_circles(comps, manifest, unit, stars, frame);
+  const NearCircleCounts near_circles = smooth_near_circles(comps, manifest, unit, stars, frame);
+  out.near_circle_axes = near_circles.axes;
+  out.near_circle_points = near_circles.points;
+  out.near_circle_runs = near_circles.runs;
   out.timings.push_back({"midstructures", clock.lap()});
 
   int vertex_count = 0, edge_count = 0;

@@ -124,6 +124,7 @@ struct GsmResult {
   std::size_t feet_carried = 0, feet_stalled = 0;
   std::size_t near_circle_axes = 0;  // single-node components given their one-edge axis (near_circle_axis rule)
   std::size_t near_circle_points = 0;  // one-edge components contracted to a node (near_circle_point rule)
+  std::size_t near_circle_runs = 0;    // one-edge components contracted in runs next to single nodes (near_circle_run)
   double diagonal = 0;                 // of the surface's bounding box (mesh space)
   double reconstruction_error = 0;     // one-sided Hausdorff, surface vertices to the union of balls, / diagonal
   std::size_t reconstruction_samples = 0;  // surface vertices it was measured on
