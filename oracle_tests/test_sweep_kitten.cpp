@@ -6,8 +6,9 @@
 // the slices' events the handle alone (one split, one merge, no hole event: kitten-2500's tail has a dent thinner
 // than the slice spacing, which gsm slices no longer gives levels of its own), the handle as long in f, its thinner
 // branch one curve element over most of it, the body (the longer stretch of f beyond the handle) swept by one sheet, the
-// sheets' total area (relative to the diagonal) alike, and the sheets of 2 % of that area or more corresponding one
-// to one in their order along the sweep with areas within a factor 2 (the smaller ones are listed).
+// sheets' total area (relative to the diagonal) alike, and every sheet corresponding one to one in their order along
+// the sweep with areas within a factor 2 (kitten-2500's tail was one edge for five slices after the handle's split,
+// two small sheets more, before the near_circle_run rule).
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -16,7 +17,6 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -40,6 +40,7 @@ Json read_json(const fs::path& p) {
 struct KittenRun {
   Json gsm, manifest;
   double handle_begin = 0, handle_end = 0;  // levels of the handle's split and merge
+  int begin_above = 0, end_above = 0;        // the slices just above them
 };
 
 KittenRun run_kitten(const std::string& file) {
@@ -55,10 +56,11 @@ KittenRun run_kitten(const std::string& file) {
     ++events[e["kind"].get<std::string>()];
     const double level = k.manifest["slices"][e["between"][0].get<int>()]["value"].get<double>();
     (e["kind"] == "split" ? k.handle_begin : k.handle_end) = level;
+    (e["kind"] == "split" ? k.begin_above : k.end_above) = e["between"][1].get<int>();
   }
   INFO(file << " events: " << k.manifest["events"].dump());
   CHECK(events == std::map<std::string, int>{{"merge", 1}, {"split", 1}});
-  if (k.handle_begin > k.handle_end) std::swap(k.handle_begin, k.handle_end);
+  if (k.handle_begin > k.handle_end) std::swap(k.handle_begin, k.handle_end), std::swap(k.begin_above, k.end_above);
   return k;
 }
 
@@ -103,22 +105,21 @@ bool body_is_one_sheet(const KittenRun& k) {
   return false;
 }
 
-// The sheets of at least 2 % of the total sheet area, as (where the sweep enters them, area / diagonal^2), ordered
-// along the sweep run from the body's end (f or 1 - f), ties by area; the smaller ones are listed in `small`.
-std::vector<std::pair<double, double>> large_sheets(const KittenRun& k, std::ostringstream& small) {
+// The sheets as (where the sweep enters them, area / diagonal^2), ordered along the sweep run from the body's end (f or
+// 1 - f), ties by area.
+std::vector<std::pair<double, double>> sheets_along_sweep(const KittenRun& k) {
   const auto& slices = k.manifest["slices"];
   const double lo = slices.front()["value"].get<double>(), hi = slices.back()["value"].get<double>();
   const bool body_below = k.handle_begin - lo > hi - k.handle_end;
   std::map<int, double> level;
   for (const auto& s : k.gsm["slices"]) level[s["index"].get<int>()] = s["value"].get<double>();
-  const double diagonal2 = std::pow(k.gsm["diagonal"].get<double>(), 2), total = total_sheet_area(k.gsm) * diagonal2;
+  const double diagonal2 = std::pow(k.gsm["diagonal"].get<double>(), 2);
   std::vector<std::pair<double, double>> out;
   for (const auto& sheet : k.gsm["sheets"]) {
     const double area = sheet["area"].get<double>();
     const double a = level.at(sheet["slices"][0].get<int>()), b = level.at(sheet["slices"][1].get<int>());
     const double enters = body_below ? std::min(a, b) : 1 - std::max(a, b);
-    if (area >= 0.02 * total) out.push_back({enters, area / diagonal2});
-    else small << " " << area / diagonal2 << " (slices " << sheet["slices"].dump() << ")";
+    out.push_back({enters, area / diagonal2});
   }
   // Sheets entered within f 0.01 of each other (the branches of one junction) are ordered by area.
   std::sort(out.begin(), out.end());
@@ -148,9 +149,14 @@ TEST_CASE("kitten and kitten-2500 give corresponding GSMs") {
     // The handle's thinner branch (the tail) is a curve element over most of the handle.
     CHECK(curve_cover(k->gsm, k->handle_begin, k->handle_end) > 0.75);
     // One curve element, not cut by a one-slice sheet (kitten's slice 39 before near_circle_point).
+    // It runs from one event to the other, no one-edge stub at either end (kitten-2500's after the split, before
+    // near_circle_run): from the slice above the handle's lower event to the one above its upper event.
     int tail_curves = 0;
     for (const auto& c : k->gsm["curves"])
-      tail_curves += c["levels"][0].get<double>() < k->handle_end && c["levels"][1].get<double>() > k->handle_begin;
+      if (c["levels"][0].get<double>() < k->handle_end && c["levels"][1].get<double>() > k->handle_begin) {
+        ++tail_curves;
+        CHECK(c["slices"] == Json::array({k->begin_above, k->end_above}));
+      }
     CHECK(tail_curves == 1);
     CHECK(body_is_one_sheet(*k));
   }
@@ -159,13 +165,13 @@ TEST_CASE("kitten and kitten-2500 give corresponding GSMs") {
   const double fine_area = total_sheet_area(fine.gsm), coarse_area = total_sheet_area(coarse.gsm);
   INFO("total sheet area / diagonal^2: kitten " << fine_area << ", kitten-2500 " << coarse_area);
   CHECK(std::abs(fine_area - coarse_area) < 0.2 * std::max(fine_area, coarse_area));
-  std::ostringstream fine_small, coarse_small;
-  const auto fine_large = large_sheets(fine, fine_small), coarse_large = large_sheets(coarse, coarse_small);
-  MESSAGE("sheets under 2 % of the sheet area (area / diagonal^2): kitten" << fine_small.str() << "; kitten-2500" << coarse_small.str());
-  REQUIRE(fine_large.size() == coarse_large.size());
-  for (std::size_t i = 0; i < fine_large.size(); ++i) {
-    INFO("large sheet " << i << " along the sweep: kitten " << fine_large[i].second << ", kitten-2500 " << coarse_large[i].second);
-    CHECK(fine_large[i].second < 2 * coarse_large[i].second);
-    CHECK(coarse_large[i].second < 2 * fine_large[i].second);
+  INFO("sheets: kitten " << fine.gsm["sheets"].dump() << "; kitten-2500 " << coarse.gsm["sheets"].dump());
+  CHECK(fine.gsm["curves"].size() == coarse.gsm["curves"].size());
+  const auto fine_sheets = sheets_along_sweep(fine), coarse_sheets = sheets_along_sweep(coarse);
+  REQUIRE(fine_sheets.size() == coarse_sheets.size());
+  for (std::size_t i = 0; i < fine_sheets.size(); ++i) {
+    INFO("sheet " << i << " along the sweep: kitten " << fine_sheets[i].second << ", kitten-2500 " << coarse_sheets[i].second);
+    CHECK(fine_sheets[i].second < 2 * coarse_sheets[i].second);
+    CHECK(coarse_sheets[i].second < 2 * fine_sheets[i].second);
   }
 }
