@@ -1,6 +1,7 @@
 // Mid-structure simplification on hand-made medial graphs: leaf deletion, internal contraction (degree > 3),
 // degree-2 merging, contraction to the centroid (or to one edge, keep_one_edge), the cycles of regions with holes
-// (kept unless shorter than ε, counted independently by union-find); and the region centroid of a symmetric curve.
+// (kept unless shorter than ε, counted independently by union-find); an edge's erosion from both ends (eroded_length);
+// and the region centroid of a symmetric curve.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -278,4 +279,17 @@ TEST_CASE("a short cycle edge is not contracted while an equally short bridge is
   }
   CHECK(degrees == std::map<int, int>{{1, 8}, {3, 6}, {6, 1}});
   CHECK(m.edges.size() == 16);
+}
+
+TEST_CASE("eroded_length takes from an edge's length the growth of its radius from both ends to its widest disk") {
+  // 10 long, radius 1 at one end, 4 at x = 6, 2 at the other end: 10 - 3 - 2. Through a length scale of 2: 20 - 6 - 4.
+  MidEdge e;
+  for (int k = 0; k <= 10; ++k)
+    e.samples.push_back({double(k), 0, k <= 6 ? 1 + 0.5 * k : 4 - 0.5 * (k - 6), 0, 0});
+  e.length = 10;
+  CHECK(eroded_length(e) == doctest::Approx(5));
+  CHECK(eroded_length(e, [](const Vec2&) { return 2.0; }) == doctest::Approx(10));
+  // An edge whose disks grow faster than they move erodes away entirely.
+  for (auto& s : e.samples) s[2] *= 4;
+  CHECK(eroded_length(e) == 0);
 }
