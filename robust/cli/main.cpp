@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <malloc.h>
 #include <map>
 
 #include "reference/core/input_error.hpp"
@@ -43,6 +44,11 @@ ExactLimits exact_limits(const std::vector<std::string>& values) {
 }  // namespace gsm::cli
 
 int main(int argc, char** argv) {
+  // Freed memory stays with the process for reuse instead of going back to the system: glibc's defaults map every
+  // large vector afresh and the kernel zeroes its pages on first touch (gsm run on rockerarm: 0.1 s of 2.3, for
+  // 97 MB of peak memory instead of 79).
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{"gsm: Generalized Swept Mid-structure of closed meshes; exact reference and fast paths"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(GSM_VERSION));
