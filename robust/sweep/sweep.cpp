@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -2322,7 +2323,9 @@ GsmResult run_sweep(const std::string& dir, const SweepOptions& options) {
   mesh::TetMesh unit = tet.mesh;
   for (auto& p : unit.points) p = frame.to_frame(p);
   const Stars stars(unit);
-  const mesh::FlowTracer tracer(unit, tet.f);
+  // The flow tracer is needed only once the mid-structures are built: it is made beside them.
+  std::future<mesh::FlowTracer> tracer_made = std::async(
+      options.threads == 1 ? std::launch::deferred : std::launch::async, [&] { return mesh::FlowTracer(unit, tet.f); });
   out.timings.push_back({"read", clock.lap()});
 
   std::optional<tbb::global_control> limit;
@@ -2361,6 +2364,7 @@ GsmResult run_sweep(const std::string& dir, const SweepOptions& options) {
   out.near_circle_axes = near_circles.axes;
   out.near_circle_points = near_circles.points;
   out.near_circle_runs = near_circles.runs;
+  const mesh::FlowTracer tracer = tracer_made.get();
   out.timings.push_back({"midstructures", clock.lap()});
 
   int vertex_count = 0, edge_count = 0;
