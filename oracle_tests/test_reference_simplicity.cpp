@@ -2,11 +2,13 @@
 #include <doctest/doctest.h>
 
 #include <string>
+#include <utility>
 
 #include "reference/core/bspline_spans.hpp"
 #include "reference/input/curve_input.hpp"
 #include "reference/core/input_error.hpp"
 #include "reference/input/simplicity.hpp"
+#include "reference/numbers/qpoly.hpp"
 
 using namespace gsm;
 
@@ -68,4 +70,21 @@ TEST_CASE("simplicity refuses a self-touching curve") {
       "[[4, 0], [3.5, 2], [1.5, 2], [0, -1], [-1.5, 2], [-3.5, 2], [-4, 0], [-3.5, -2], [-1.5, -2], [0, 1], "
       "[1.5, -2], [3.5, -2]]"));
   CHECK(r.find("test.json: curve self-touches or nearly does near u = ") == 0);
+}
+
+TEST_CASE("the area's sign from intervals is the exact area's sign, and undecided intervals fall back to it") {
+  const char* clockwise = "[[4, 0], [2.8, -1.6], [0, -2], [-2.8, -1.6], [-4, 0], [-2.8, 1.6], [0, 2], [2.8, 1.6]]";
+  const char* squeezed = "[[4, 0], [2.8, 1.6e-300], [0, 2e-300], [-2.8, 1.6e-300], [-4, 0], [-2.8, -1.6e-300], "
+                         "[0, -2e-300], [2.8, -1.6e-300]]";
+  const char* flat = "[[0, 0], [1, 0], [2, 0], [1, 0]]";                   // along a line: zero area
+  // A figure-eight its mirror image maps onto itself half a period on: the lobes' areas cancel exactly.
+  const char* eight = "[[1, 1], [2, 0], [1, -1], [0, 0], [-1, 1], [-2, 0], [-1, -1], [0, 0]]";
+  const std::pair<const char*, int> cases[] = {{ellipse, 1}, {dumbbell, 1}, {clockwise, -1}, {squeezed, 1}, {flat, 0},
+                                               {eight, 0}};
+  for (const auto& [points, expected] : cases) {
+    INFO(std::string(points));
+    const auto spans = spans_of(points);
+    CHECK(sign(signed_area(spans)) == expected);
+    CHECK(signed_area_sign(spans) == expected);
+  }
 }

@@ -1,9 +1,11 @@
 #include "reference/input/curve_input.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "reference/core/bspline_spans.hpp"
 #include "reference/core/input_error.hpp"
+#include "reference/numbers/interval.hpp"
 #include "reference/numbers/qpoly.hpp"
 #include "reference/input/simplicity.hpp"
 
@@ -94,6 +96,35 @@ Rational signed_area(const std::vector<RationalSpan>& spans) {
   return twice_area / 2;
 }
 
+int signed_area_sign(const std::vector<RationalSpan>& spans) {
+  // Each coefficient within an ulp of mpq_get_d's truncation, on either side.
+  std::vector<std::array<std::vector<double>, 2>> near(spans.size());
+  bool finite = true;
+  for (std::size_t k = 0; k < spans.size() && finite; ++k)
+    for (int a = 0; a < 2; ++a)
+      for (const Rational& q : spans[k].coeff[a]) {
+        near[k][a].push_back(q.get_d());
+        finite = finite && std::isfinite(near[k][a].back());
+      }
+  if (finite) {
+    const UpwardRounding upward;
+    auto enclose = [](double d) { return Ivl(std::nextafter(d, -INFINITY), std::nextafter(d, INFINITY)); };
+    Ivl twice(0);
+    // The integral over s in [0, 1] of x y' - y x', term by term: j (x_i y_j - y_i x_j) / (i + j).
+    for (const auto& c : near)
+      for (int a = 0; a < 2; ++a)
+        for (std::size_t i = 0; i < c[a].size(); ++i)
+          for (std::size_t j = 1; j < c[1 - a].size(); ++j) {
+            const Ivl term = Ivl(static_cast<double>(j)) * enclose(c[a][i]) * enclose(c[1 - a][j]) /
+                             Ivl(static_cast<double>(i + j));
+            twice += a == 0 ? term : -term;
+          }
+    if (twice.inf() > 0) return 1;
+    if (twice.sup() < 0) return -1;
+  }
+  return sign(signed_area(spans));
+}
+
 LoadedCurve load_curve(const JsonValue& doc, const std::string& origin) { return load_curve(parse_curve(doc, origin), origin); }
 
 namespace {
@@ -120,8 +151,8 @@ LoadedCurve load_curve(RationalCurve input, const std::string& origin, const Cur
   RationalCurve unit = loaded.frame.to_unit(input);
   std::vector<RationalSpan> spans = power_spans(input);
   // Zero area first: a curve along a line also stops where it turns, but "zero area" says more.
-  loaded.area = signed_area(spans);
-  if (loaded.area == 0) refuse(origin, "the curve encloses zero area");
+  loaded.area_sign = signed_area_sign(spans);
+  if (loaded.area_sign == 0) refuse(origin, "the curve encloses zero area");
 
   for (std::size_t j = 0; j < spans.size(); ++j) {
     const QPoly dx = poly(spans[j].coeff[0]).derivative(), dy = poly(spans[j].coeff[1]).derivative();
@@ -135,7 +166,7 @@ LoadedCurve load_curve(RationalCurve input, const std::string& origin, const Cur
   std::vector<RationalSpan> unit_spans = loaded.frame.to_unit(spans);
   require_simple(unit_spans, origin, loaded.frame);
 
-  loaded.reversed = placement.clockwise ? loaded.area > 0 : loaded.area < 0;
+  loaded.reversed = placement.clockwise ? loaded.area_sign > 0 : loaded.area_sign < 0;
   loaded.reversal_sum = input.knots.front() + input.knots.back();
   if (loaded.reversed) {
     input = reversed_curve(input);
@@ -166,7 +197,7 @@ LoadedCurve LoadedCurve::unit_view() const {
   u.spans = u.unit_spans = unit_spans;
   u.reversed = reversed;
   u.reversal_sum = unit_exact.knots.front() + unit_exact.knots.back();
-  u.area = area;  // the input's: only its sign (the orientation) is used
+  u.area_sign = area_sign;  // the input's orientation
   u.diagonal = u.unit_diagonal = unit_diagonal;
   return u;
 }

@@ -18,7 +18,7 @@ struct LoadedCurve {
   std::vector<RationalSpan> spans;  // power forms of `exact`
   bool reversed = false;
   Rational reversal_sum;  // t_0 + t_n: a parameter u of `exact` is (reversal_sum - u) in the input when reversed
-  Rational area;          // signed area of the input (negative when clockwise)
+  int area_sign = 0;      // sign of the input's signed area (-1: clockwise)
   double diagonal = 0;    // bounding-box diagonal of the control polygon
 
   // The same curve in the unit frame (see unit_frame.hpp), where both solvers work: `exact`, `spans` and `fast`
@@ -57,5 +57,7 @@ LoadedCurve load_curve(RationalCurve input, const std::string& origin, const Cur
 LoadedCurve load_curve_file(const std::string& path);
 
 Rational signed_area(const std::vector<RationalSpan>& spans);
+// Its sign, certified: by interval arithmetic when the enclosure excludes zero (every curve of real area), else exact.
+int signed_area_sign(const std::vector<RationalSpan>& spans);
 
 }  // namespace gsm
