@@ -30,7 +30,8 @@ constexpr int max_steps = 20000;     // per line; a line crossing the kitten (18
 FlowTracer::FlowTracer(const TetMesh& mesh, const std::vector<double>& f) : FlowTracer(mesh, f, face_neighbours(mesh)) {}
 
 FlowTracer::FlowTracer(const TetMesh& mesh, const std::vector<double>& f, std::vector<std::array<int, 4>> neighbours)
-    : mesh_(mesh), f_(f), bary_(mesh.tets.size()), grad_(mesh.tets.size()), neighbour_(std::move(neighbours)) {
+    : mesh_(mesh), f_(f), range_(mesh.tets.size()), bary_(mesh.tets.size()), grad_(mesh.tets.size()),
+      neighbour_(std::move(neighbours)) {
   const auto& X = mesh.points;
   for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
     const auto& v = mesh.tets[t];
@@ -46,6 +47,9 @@ FlowTracer::FlowTracer(const TetMesh& mesh, const std::vector<double>& f, std::v
     for (int k = 0; k < 3; ++k)
       for (int c3 = 0; c3 < 3; ++c3) g[c3] += (f[v[k + 1]] - f[v[0]]) * B[3 * k + c3];
     grad_[t] = g;
+    double lo = 2, hi = -1;
+    for (int i : v) lo = std::min(lo, f[i]), hi = std::max(hi, f[i]);
+    range_[t] = {lo, hi};
   }
   // Tets around each vertex (compressed rows).
   star_offset_.assign(mesh.points.size() + 1, 0);
@@ -196,11 +200,8 @@ FlowLine FlowTracer::trace(int t, const Point3& start, double target, double max
 
 std::vector<std::pair<int, Point3>> FlowTracer::seeds(double c, std::size_t max_seeds) const {
   std::vector<int> crossed;
-  for (std::size_t t = 0; t < mesh_.tets.size(); ++t) {
-    double lo = 2, hi = -1;
-    for (int v : mesh_.tets[t]) lo = std::min(lo, f_[v]), hi = std::max(hi, f_[v]);
-    if (lo < c && c <= hi) crossed.push_back(static_cast<int>(t));
-  }
+  for (std::size_t t = 0; t < mesh_.tets.size(); ++t)
+    if (range_[t][0] < c && c <= range_[t][1]) crossed.push_back(static_cast<int>(t));
   std::vector<int> chosen;
   if (crossed.size() <= max_seeds) {
     chosen = crossed;

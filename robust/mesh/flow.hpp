@@ -76,6 +76,7 @@ class FlowTracer {
 
   const TetMesh& mesh_;
   std::vector<double> f_;  // a copy; the mesh must outlive the tracer
+  std::vector<std::array<double, 2>> range_;  // per tet, the least and greatest f of its corners (seeds scans them)
   std::vector<std::array<double, 12>> bary_;  // gradients of barycentrics 1..3 (rows), barycentric 0 is minus their sum
   std::vector<Point3> grad_;
   std::vector<std::array<int, 4>> neighbour_;  // across the face opposite corner k; -1 on the boundary
