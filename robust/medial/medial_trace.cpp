@@ -73,8 +73,7 @@ class Tracer {
   Local local(const X& x, const On& on) const {
     Local l;
     const CurveJet j1 = evals_[on.a].jet(x[0]), j2 = evals_[on.b].jet(x[1]);
-    // sqrt, not hypot (norm): the unit frame rules out overflow, and this is the tracer's innermost evaluation.
-    const double s1 = std::sqrt(dot(j1.d1, j1.d1)), s2 = std::sqrt(dot(j2.d1, j2.d1));
+    const double s1 = norm(j1.d1), s2 = norm(j2.d1);
     const Vec2 t1 = (1 / s1) * j1.d1, t2 = (1 / s2) * j2.d1;
     const double k1 = cross(j1.d1, j1.d2) / (s1 * s1 * s1), k2 = cross(j2.d1, j2.d2) / (s2 * s2 * s2);
     l.c1 = j1.p;
