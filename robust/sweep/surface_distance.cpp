@@ -48,8 +48,11 @@ double distance_to_ball_union(const std::vector<mesh::Point3>& samples, const st
   for (std::size_t k = 0; k < centres.size(); ++k)
     grid[(index(0, centres[k][0]) * n + index(1, centres[k][1])) * n + index(2, centres[k][2])].push_back(static_cast<int>(k));
   const double r_max = *std::max_element(radii.begin(), radii.end());
-  double worst = 0;
-  for (const auto& s : samples) {
+  // Each sample's distance on its own (in parallel: the sweep's last serial stage before the picture), then the
+  // largest.
+  std::vector<double> nearest(samples.size());
+  tbb::parallel_for(std::size_t(0), samples.size(), [&](std::size_t q) {
+    const mesh::Point3& s = samples[q];
     // Visit shells of cells around the sample's (clamped) cell; stop once every unvisited centre is farther than
     // the best value found plus the largest radius.
     const int c0 = index(0, s[0]), c1 = index(1, s[1]), c2 = index(2, s[2]);
@@ -69,9 +72,9 @@ double distance_to_ball_union(const std::vector<mesh::Point3>& samples, const st
             }
           }
     }
-    worst = std::max(worst, best);
-  }
-  return worst;
+    nearest[q] = best;
+  });
+  return *std::max_element(nearest.begin(), nearest.end());
 }
 
 }  // namespace gsm::sweep
