@@ -16,20 +16,32 @@ namespace {
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Triangles = std::vector<K::Triangle_3>;
 using Primitive = CGAL::AABB_triangle_primitive<K, Triangles::const_iterator>;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+using AabbTree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 }  // namespace
 
-std::vector<double> surface_distances(const mesh::SurfaceMesh& surface, const std::vector<mesh::Point3>& points) {
+struct SurfaceDistance::Tree {
   Triangles triangles;
-  triangles.reserve(surface.triangles.size());
+  AabbTree tree;
+};
+
+SurfaceDistance::SurfaceDistance(const mesh::SurfaceMesh& surface) : tree_(std::make_unique<Tree>()) {
+  tree_->triangles.reserve(surface.triangles.size());
   auto P = [&](int i) { return K::Point_3(surface.points[i][0], surface.points[i][1], surface.points[i][2]); };
-  for (const auto& t : surface.triangles) triangles.emplace_back(P(t[0]), P(t[1]), P(t[2]));
-  Tree tree(triangles.begin(), triangles.end());
-  tree.accelerate_distance_queries();
+  for (const auto& t : surface.triangles) tree_->triangles.emplace_back(P(t[0]), P(t[1]), P(t[2]));
+  tree_->tree.insert(tree_->triangles.begin(), tree_->triangles.end());
+  tree_->tree.build();
+  tree_->tree.accelerate_distance_queries();
+}
+
+SurfaceDistance::~SurfaceDistance() = default;
+SurfaceDistance::SurfaceDistance(SurfaceDistance&&) noexcept = default;
+SurfaceDistance& SurfaceDistance::operator=(SurfaceDistance&&) noexcept = default;
+
+std::vector<double> SurfaceDistance::distances(const std::vector<mesh::Point3>& points) const {
   std::vector<double> out(points.size());
   // Queries only read the tree, so they run in parallel.
   tbb::parallel_for(std::size_t(0), points.size(), [&](std::size_t k) {
-    out[k] = std::sqrt(tree.squared_distance(K::Point_3(points[k][0], points[k][1], points[k][2])));
+    out[k] = std::sqrt(tree_->tree.squared_distance(K::Point_3(points[k][0], points[k][1], points[k][2])));
   });
   return out;
 }

@@ -2323,9 +2323,11 @@ GsmResult run_sweep(const std::string& dir, const SweepOptions& options) {
   mesh::TetMesh unit = tet.mesh;
   for (auto& p : unit.points) p = frame.to_frame(p);
   const Stars stars(unit);
-  // The flow tracer is needed only once the mid-structures are built: it is made beside them.
-  std::future<mesh::FlowTracer> tracer_made = std::async(
-      options.threads == 1 ? std::launch::deferred : std::launch::async, [&] { return mesh::FlowTracer(unit, tet.f); });
+  // The flow tracer and the surface's distance tree are needed only once the mid-structures are built: they are made
+  // beside them.
+  const auto beside = options.threads == 1 ? std::launch::deferred : std::launch::async;
+  std::future<mesh::FlowTracer> tracer_made = std::async(beside, [&] { return mesh::FlowTracer(unit, tet.f); });
+  std::future<SurfaceDistance> distance_made = std::async(beside, [&] { return SurfaceDistance(surface); });
   out.timings.push_back({"read", clock.lap()});
 
   std::optional<tbb::global_control> limit;
@@ -2584,7 +2586,7 @@ GsmResult run_sweep(const std::string& dir, const SweepOptions& options) {
 
   std::vector<Point3> points;
   for (const auto& v : out.vertices) points.push_back(v.point);
-  const std::vector<double> radii = surface_distances(surface, points);
+  const std::vector<double> radii = distance_made.get().distances(points);
   for (std::size_t k = 0; k < radii.size(); ++k) out.vertices[k].radius = radii[k];
   out.timings.push_back({"radius", clock.lap()});
   for (auto& f : out.faces) {
