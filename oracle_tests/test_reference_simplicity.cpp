@@ -88,3 +88,17 @@ TEST_CASE("the area's sign from intervals is the exact area's sign, and undecide
     CHECK(signed_area_sign(spans) == expected);
   }
 }
+
+TEST_CASE("zero speed: refused where the curve stops, accepted where it only slows down") {
+  auto load = [](const std::string& points) {
+    const std::string doc = R"({"schema": "gsm.curve/1", "degree": 3, "control_points": )" + points + "}";
+    return load_curve(parse_json_text(doc, "test"), "test");
+  };
+  // Three equal control points stop a cubic B-spline at one parameter: the interval filter cannot prove it moves
+  // there, and the exact gcd of x' and y' has the root.
+  CHECK_THROWS_WITH_AS(load("[[4, 0], [0, 2], [0, 2], [0, 2], [-4, 0], [0, -2]]"), doctest::Contains("zero speed"),
+                       InputError);
+  // Two equal ones only slow it down: accepted.
+  CHECK_NOTHROW(load("[[4, 0], [0, 2], [0, 2], [-4, 0], [0, -2]]"));
+  CHECK_NOTHROW(load(ellipse));
+}

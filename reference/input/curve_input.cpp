@@ -29,6 +29,32 @@ Rational coordinate(const JsonValue& v, const std::string& origin, const std::st
 
 QPoly poly(const std::vector<Rational>& c) { return QPoly(c); }
 
+// Whether the span provably moves on all of [0, 1]: on each of 8 parts, the interval enclosure of x' or of y'
+// (coefficients within an ulp of mpq_get_d, Horner under upward rounding) excludes zero. Else the exact test decides.
+bool moves_throughout(const RationalSpan& span) {
+  std::array<std::vector<double>, 2> near;
+  for (int a = 0; a < 2; ++a)
+    for (const Rational& q : span.coeff[a]) {
+      near[a].push_back(q.get_d());
+      if (!std::isfinite(near[a].back())) return false;
+    }
+  const UpwardRounding upward;
+  auto enclose = [](double d) { return Ivl(std::nextafter(d, -INFINITY), std::nextafter(d, INFINITY)); };
+  constexpr int parts = 8;
+  for (int k = 0; k < parts; ++k) {
+    const Ivl s(static_cast<double>(k) / parts, static_cast<double>(k + 1) / parts);
+    bool moving = false;
+    for (int a = 0; a < 2 && !moving; ++a) {
+      Ivl derivative(0);
+      for (std::size_t i = near[a].size(); i-- > 1;)
+        derivative = derivative * s + Ivl(static_cast<double>(i)) * enclose(near[a][i]);
+      moving = derivative.inf() > 0 || derivative.sup() < 0;
+    }
+    if (!moving) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 RationalCurve parse_curve(const JsonValue& doc, const std::string& origin) {
@@ -155,6 +181,7 @@ LoadedCurve load_curve(RationalCurve input, const std::string& origin, const Cur
   if (loaded.area_sign == 0) refuse(origin, "the curve encloses zero area");
 
   for (std::size_t j = 0; j < spans.size(); ++j) {
+    if (moves_throughout(spans[j])) continue;
     const QPoly dx = poly(spans[j].coeff[0]).derivative(), dy = poly(spans[j].coeff[1]).derivative();
     const QPoly common = monic_gcd(dx, dy);
     if (common.is_zero() || (common.degree() >= 1 && count_roots(common, 0, 1) > 0))
