@@ -574,6 +574,22 @@ FitResult fit_periodic_cubic(const std::vector<Vec2>& closed_polyline, const Fit
 
 double hausdorff_distance(const BSplineCurve<double>& curve, const std::vector<Vec2>& closed_polyline,
                           double spacing, double cutoff) {
+  if (std::isfinite(cutoff)) {
+    // A rejected fit is usually off by far more than the cutoff: 16 points of the curve per span find that before the
+    // dense polygon is sampled (most of the fit's attempts; each point's distance is a lower bound, as the dense
+    // pass's first samples would be).
+    const CurveEvaluator eval(curve);
+    std::vector<Vec2> coarse(16 * curve.span_count());
+    for (std::size_t i = 0; i < coarse.size(); ++i)
+      coarse[i] = eval.point(parameter_at_span_position(curve.knots, static_cast<double>(i) / 16));
+    Vec2 lo = coarse[0], hi = coarse[0];
+    for (const std::vector<Vec2>* set : {static_cast<const std::vector<Vec2>*>(&coarse), &closed_polyline})
+      for (const auto& p : *set)
+        for (int x = 0; x < 2; ++x) lo[x] = std::min(lo[x], p[x]), hi[x] = std::max(hi[x], p[x]);
+    const SegmentGrid grid(closed_segments(closed_polyline), lo, hi);
+    for (const Vec2& q : coarse)
+      if (const double d = grid.distance(q, cutoff); d > cutoff) return d;
+  }
   const std::vector<Vec2> polygon = curve_polygon(curve, spacing);
   Vec2 lo = polygon[0], hi = polygon[0];
   for (const auto* set : {&polygon, &closed_polyline})
