@@ -10,15 +10,14 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <map>
 #include <numeric>
-#include <unordered_map>
 
 #include "reference/core/input_error.hpp"
 
@@ -63,13 +62,31 @@ void validate_surface(SurfaceMesh& mesh, const std::string& origin) {
   for (std::size_t i = 0; i < P.size(); ++i)
     if (!used[i]) fail(origin, "vertex " + std::to_string(i) + " is not used by any face");
 
-  // Edge manifoldness, closedness and orientation from directed-edge counts.
-  std::map<std::pair<int, int>, std::array<int, 2>> edges;  // (min,max) -> {count a<b direction, count b<a}
+  // Edge manifoldness, closedness and orientation from directed-edge counts: the edges sorted by (min, max) corner,
+  // each with its direction, so every test below meets them in the order of their corners.
+  struct DirectedEdge {
+    std::pair<int, int> key;  // (min, max)
+    int forward;              // 1 when it runs from min to max
+    bool operator<(const DirectedEdge& o) const { return key < o.key; }
+  };
+  std::vector<DirectedEdge> directed;
+  directed.reserve(3 * T.size());
   for (const auto& t : T)
     for (int k = 0; k < 3; ++k) {
       const int a = t[k], b = t[(k + 1) % 3];
-      ++edges[{std::min(a, b), std::max(a, b)}][a < b ? 0 : 1];
+      directed.push_back({{std::min(a, b), std::max(a, b)}, a < b ? 1 : 0});
     }
+  std::sort(directed.begin(), directed.end());
+  struct EdgeCount {
+    std::pair<int, int> key;
+    std::array<int, 2> count;  // {runs a < b, runs b < a}
+  };
+  std::vector<EdgeCount> edges;
+  for (std::size_t i = 0, j; i < directed.size(); i = j) {
+    EdgeCount e{directed[i].key, {0, 0}};
+    for (j = i; j < directed.size() && directed[j].key == e.key; ++j) ++e.count[directed[j].forward ? 0 : 1];
+    edges.push_back(e);
+  }
   std::size_t boundary = 0;
   std::pair<int, int> first_boundary{};
   for (const auto& [e, c] : edges) {
@@ -83,16 +100,21 @@ void validate_surface(SurfaceMesh& mesh, const std::string& origin) {
   for (const auto& [e, c] : edges)
     if (c[0] != 1 || c[1] != 1) fail(origin, "inconsistently oriented faces at edge " + edge_name(e.first, e.second));
 
-  // Vertex manifoldness: the link of every vertex (opposite edges of its faces) is one cycle.
+  // Vertex manifoldness: the link of every vertex (opposite edges of its faces) is one cycle. Each of its edges
+  // starts at a distinct vertex here (every directed edge is in one face), so a short list is the map.
   std::vector<std::vector<std::pair<int, int>>> link(P.size());
   for (const auto& t : T)
     for (int k = 0; k < 3; ++k) link[t[k]].push_back({t[(k + 1) % 3], t[(k + 2) % 3]});
   for (std::size_t v = 0; v < P.size(); ++v) {
-    std::unordered_map<int, int> next;
-    for (auto [a, b] : link[v]) next[a] = b;
-    int steps = 0, x = link[v][0].first;
-    do { x = next[x]; ++steps; } while (x != link[v][0].first && steps <= static_cast<int>(link[v].size()));
-    if (steps != static_cast<int>(link[v].size()))
+    const auto& around = link[v];
+    auto next = [&](int a) {
+      for (const auto& [from, to] : around)
+        if (from == a) return to;
+      return -1;
+    };
+    int steps = 0, x = around[0].first;
+    do { x = next(x); ++steps; } while (x != around[0].first && x >= 0 && steps <= static_cast<int>(around.size()));
+    if (steps != static_cast<int>(around.size()))
       fail(origin, "non-manifold vertex " + std::to_string(v) + " (its faces form more than one fan)");
   }
 
