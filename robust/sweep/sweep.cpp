@@ -196,29 +196,46 @@ struct Loop {
 // Every boundary loop of a slice component, the outer one (largest uv area) first, the holes' after it in the order
 // of their smallest vertex id.
 std::vector<Loop> boundary_loops(const SlicePly& ply, const std::string& path) {
-  std::map<std::pair<int, int>, int> half;  // directed edge -> triangle
+  // Directed edges sorted by (from, to), the last triangle of a repeated one kept: a sorted list, not a map (this ran
+  // for every component of every slice).
+  struct Half {
+    int from, to, triangle;
+  };
+  std::vector<Half> half;
+  half.reserve(3 * ply.triangles.size());
   for (std::size_t t = 0; t < ply.triangles.size(); ++t)
-    for (int e = 0; e < 3; ++e) half[{ply.triangles[t][e], ply.triangles[t][(e + 1) % 3]}] = static_cast<int>(t);
-  std::map<int, std::pair<int, int>> next;  // boundary: start vertex -> (end vertex, triangle)
-  for (const auto& [edge, t] : half)
-    if (!half.count({edge.second, edge.first})) {
-      if (next.count(edge.first)) throw InputError(path + ": boundary is not a set of simple loops");
-      next[edge.first] = {edge.second, t};
+    for (int e = 0; e < 3; ++e) half.push_back({ply.triangles[t][e], ply.triangles[t][(e + 1) % 3], static_cast<int>(t)});
+  auto key = [](const Half& h) { return std::make_pair(h.from, h.to); };
+  std::stable_sort(half.begin(), half.end(), [&](const Half& a, const Half& b) { return key(a) < key(b); });
+  std::vector<Half> unique;
+  for (std::size_t i = 0; i < half.size(); ++i)
+    if (i + 1 == half.size() || key(half[i + 1]) != key(half[i])) unique.push_back(half[i]);
+  auto present = [&](int from, int to) {
+    return std::binary_search(unique.begin(), unique.end(), Half{from, to, 0},
+                              [&](const Half& a, const Half& b) { return key(a) < key(b); });
+  };
+  const std::size_t vertex_count = ply.points.size();
+  std::vector<std::pair<int, int>> next(vertex_count, {-1, -1});  // boundary: start vertex -> (end vertex, triangle)
+  bool any = false;
+  for (const Half& h : unique)
+    if (!present(h.to, h.from)) {
+      if (next[h.from].first >= 0) throw InputError(path + ": boundary is not a set of simple loops");
+      next[h.from] = {h.to, h.triangle};
+      any = true;
     }
-  if (next.empty()) throw InputError(path + ": slice mesh has no boundary");
+  if (!any) throw InputError(path + ": slice mesh has no boundary");
   std::vector<Loop> loops;
   std::vector<double> areas;
-  std::set<int> seen;
-  for (const auto& [start, unused] : next) {  // ascending start: each loop found from its smallest vertex id
-    if (seen.count(start)) continue;
+  std::vector<char> seen(vertex_count, 0);
+  for (std::size_t start = 0; start < vertex_count; ++start) {  // ascending: each loop found from its smallest vertex id
+    if (next[start].first < 0 || seen[start]) continue;
     Loop loop;
-    for (int v = start; !seen.count(v);) {
-      seen.insert(v);
-      const auto it = next.find(v);
-      if (it == next.end()) throw InputError(path + ": boundary loop is not closed");
+    for (int v = static_cast<int>(start); !seen[v];) {
+      seen[v] = 1;
+      if (next[v].first < 0) throw InputError(path + ": boundary loop is not closed");
       loop.vertices.push_back(v);
-      loop.triangle.push_back(it->second.second);
-      v = it->second.first;
+      loop.triangle.push_back(next[v].second);
+      v = next[v].first;
     }
     double area = 0;
     const std::size_t n = loop.vertices.size();
