@@ -140,6 +140,7 @@ std::vector<PlyElement> read_ascii_ply(const std::string& path) {
       if (!std::getline(in, line)) fail(path, "ends before element " + e.name + " row " + std::to_string(r));
       std::string_view words(line);
       std::vector<double> row;
+      row.reserve(e.properties.size() + 3);  // one allocation per row (a triangle's list is 1 + 3 numbers)
       for (const auto& p : e.properties) {
         double x = 0;
         if (!next_number(words, x) || !std::isfinite(x))
