@@ -73,9 +73,10 @@ TEST_CASE("fast results get a complete tree by tracing, with dense samples endin
 }
 
 // Nearly circular slice curves of the bundled torus and sphere (fixtures/slice-curves/SOURCES.md), each of which
-// once left the fast tree incomplete; the checker compares against the exact points and the boundary walk.
+// once left the fast tree incomplete; the checker compares against the exact points and the boundary walk. Every
+// branch leaves its own point: near their end points the step off the osculating disk used to be lost when F did not
+// round to exactly 0 (accepted now at F's own rounding), and was then only accounted for from the other end.
 TEST_CASE("nearly circular slice curves: the fast path's traced tree is complete and the checker accepts it") {
-  int accounted = 0;
   for (const char* name : {"torus-slice0-c0", "torus-slice1-c0", "torus-slice22-c1", "sphere-slice0-c0"}) {
     INFO(name);
     const LoadedCurve curve = load_curve_file(std::string(GSM_FIXTURES) + "/slice-curves/" + name + ".curve.json");
@@ -87,13 +88,26 @@ TEST_CASE("nearly circular slice curves: the fast path's traced tree is complete
     CHECK(fast.notes.empty());
     const GraphReport graph = add_medial_edges(curve, fast);
     CHECK_MESSAGE(graph.complete, (graph.notes.empty() ? "" : graph.notes.front()));
-    for (const auto& note : graph.notes) accounted += note.find("accounted for by the curve traced from") != std::string::npos;
+    CHECK_MESSAGE(graph.notes.empty(), (graph.notes.empty() ? "" : graph.notes.front()));
     CheckOptions options;
     options.period = to_double(curve.exact.period());
     const CheckReport report = check_candidate(exact, walk, fast, options);
     CHECK_MESSAGE(report.agree, report_summary(report));
   }
-  CHECK(accounted >= 1);  // a branch lost from its own point and traced from the other end is among them
+}
+
+TEST_CASE("a branch lost from its own point is accounted for by the medial curve traced into it from the other end") {
+  // On this degree-2 curve with curvature jumps the corrector fails on the first step from two end points; the
+  // junctions' branches reach them, so the tree is complete and the notes say from where.
+  const LoadedCurve curve = fixture_curve("degree2-nonuniform-curvature-jumps");
+  MedialResult fast = solve_fast(curve.fast_view());
+  const GraphReport graph = add_medial_edges(curve, fast);
+  CHECK(graph.complete);
+  REQUIRE_FALSE(graph.notes.empty());
+  for (const auto& note : graph.notes) {
+    INFO(note);
+    CHECK(note.find("accounted for by the curve traced from") != std::string::npos);
+  }
 }
 
 TEST_CASE("a lost branch that no curve from its other end accounts for leaves the traced graph incomplete") {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <optional>
 #include <utility>
@@ -221,9 +222,15 @@ class Tracer {
       x[free] += du;
       x[2] += dr;
       if (!(x[free] > lo && x[free] < hi) || !(std::abs(x[2] - r0) < 0.5 * r0)) return std::nullopt;
-      // Relative to the chord: near the end point F itself is tiny before Newton has done anything.
+      // Relative to the chord: near the end point F itself is tiny before Newton has done anything. Or F at its own
+      // rounding (a few ulps of the points and the radius it is made of), where no step can improve it: the system
+      // is ill-conditioned near an end point, so dr then jitters by far more than 1e-12 (torus-slice0-c0's E1: F at
+      // 3e-17, dr 1e-9 for 25 steps), and a start was found or not by whether F happened to round to 0.
       const Local now = local(x, on);
-      if (norm(now.f) < 1e-11 * norm(now.c1 - now.c2) && std::abs(dr) < 1e-12 * diagonal_) return x;
+      const double rounding = 16 * std::numeric_limits<double>::epsilon() *
+                              (norm(now.c1) + norm(now.c2) + 2 * std::abs(x[2]));
+      if (norm(now.f) <= rounding || (norm(now.f) < 1e-11 * norm(now.c1 - now.c2) && std::abs(dr) < 1e-12 * diagonal_))
+        return x;
     }
     return std::nullopt;
   }
