@@ -29,17 +29,25 @@ Rational coordinate(const JsonValue& v, const std::string& origin, const std::st
 
 QPoly poly(const std::vector<Rational>& c) { return QPoly(c); }
 
-// Whether the span provably moves on all of [0, 1]: on each of 8 parts, the interval enclosure of x' or of y'
-// (coefficients within an ulp of mpq_get_d, Horner under upward rounding) excludes zero. Else the exact test decides.
-bool moves_throughout(const RationalSpan& span) {
-  std::array<std::vector<double>, 2> near;
+// A span's coefficients as mpq_get_d gives them (truncated: each value lies within an ulp of it on either side, see
+// within_an_ulp); false when one is not finite.
+bool near_coefficients(const RationalSpan& span, std::array<std::vector<double>, 2>& near) {
   for (int a = 0; a < 2; ++a)
     for (const Rational& q : span.coeff[a]) {
       near[a].push_back(q.get_d());
       if (!std::isfinite(near[a].back())) return false;
     }
+  return true;
+}
+// Under upward rounding.
+Ivl within_an_ulp(double d) { return Ivl(std::nextafter(d, -INFINITY), std::nextafter(d, INFINITY)); }
+
+// Whether the span provably moves on all of [0, 1]: on each of 8 parts, the interval enclosure of x' or of y'
+// (Horner under upward rounding) excludes zero. Else the exact test decides.
+bool moves_throughout(const RationalSpan& span) {
+  std::array<std::vector<double>, 2> near;
+  if (!near_coefficients(span, near)) return false;
   const UpwardRounding upward;
-  auto enclose = [](double d) { return Ivl(std::nextafter(d, -INFINITY), std::nextafter(d, INFINITY)); };
   constexpr int parts = 8;
   for (int k = 0; k < parts; ++k) {
     const Ivl s(static_cast<double>(k) / parts, static_cast<double>(k + 1) / parts);
@@ -47,7 +55,7 @@ bool moves_throughout(const RationalSpan& span) {
     for (int a = 0; a < 2 && !moving; ++a) {
       Ivl derivative(0);
       for (std::size_t i = near[a].size(); i-- > 1;)
-        derivative = derivative * s + Ivl(static_cast<double>(i)) * enclose(near[a][i]);
+        derivative = derivative * s + Ivl(static_cast<double>(i)) * within_an_ulp(near[a][i]);
       moving = derivative.inf() > 0 || derivative.sup() < 0;
     }
     if (!moving) return false;
@@ -123,25 +131,18 @@ Rational signed_area(const std::vector<RationalSpan>& spans) {
 }
 
 int signed_area_sign(const std::vector<RationalSpan>& spans) {
-  // Each coefficient within an ulp of mpq_get_d's truncation, on either side.
   std::vector<std::array<std::vector<double>, 2>> near(spans.size());
   bool finite = true;
-  for (std::size_t k = 0; k < spans.size() && finite; ++k)
-    for (int a = 0; a < 2; ++a)
-      for (const Rational& q : spans[k].coeff[a]) {
-        near[k][a].push_back(q.get_d());
-        finite = finite && std::isfinite(near[k][a].back());
-      }
+  for (std::size_t k = 0; k < spans.size() && finite; ++k) finite = near_coefficients(spans[k], near[k]);
   if (finite) {
     const UpwardRounding upward;
-    auto enclose = [](double d) { return Ivl(std::nextafter(d, -INFINITY), std::nextafter(d, INFINITY)); };
     Ivl twice(0);
     // The integral over s in [0, 1] of x y' - y x', term by term: j (x_i y_j - y_i x_j) / (i + j).
     for (const auto& c : near)
       for (int a = 0; a < 2; ++a)
         for (std::size_t i = 0; i < c[a].size(); ++i)
           for (std::size_t j = 1; j < c[1 - a].size(); ++j) {
-            const Ivl term = Ivl(static_cast<double>(j)) * enclose(c[a][i]) * enclose(c[1 - a][j]) /
+            const Ivl term = Ivl(static_cast<double>(j)) * within_an_ulp(c[a][i]) * within_an_ulp(c[1 - a][j]) /
                              Ivl(static_cast<double>(i + j));
             twice += a == 0 ? term : -term;
           }
