@@ -22,6 +22,30 @@ double polyline_length(const Samples& s) {
   return l;
 }
 
+// At a sample: the radius in ε's units.
+double scaled_radius(const std::array<double, 5>& s, const LengthScale& scale) {
+  return scale ? s[2] * scale({s[0], s[1]}) : s[2];
+}
+// An edge's length in ε's units: its samples in 32 runs of about equal length, each scaled at its middle sample
+// (the scale varies over the slice, not from sample to sample; a traced edge has a thousand samples).
+double measured_length(const Samples& s, const LengthScale& scale) {
+  if (!scale || s.size() < 2) return polyline_length(s);
+  std::vector<double> segment(s.size());
+  double total = 0;  // as polyline_length sums it
+  for (std::size_t i = 1; i < s.size(); ++i) total += segment[i] = std::hypot(s[i][0] - s[i - 1][0], s[i][1] - s[i - 1][1]);
+  double l = 0, run = 0;
+  std::size_t start = 0;
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    run += segment[i];
+    if (run < total / 32 && i + 1 < s.size()) continue;
+    const auto& middle = s[(start + i) / 2];
+    l += run * scale({middle[0], middle[1]});
+    run = 0;
+    start = i;
+  }
+  return l;
+}
+
 struct Graph {
   LengthScale length_scale;
   std::vector<MidNode> nodes;
@@ -106,32 +130,11 @@ struct Graph {
   std::size_t attached_at(std::size_t e, std::size_t node) const {
     return ends[e].first == node ? attached[e].first : attached[e].second;
   }
-  // At a sample: the radius in ε's units.
-  double scaled_radius(const std::array<double, 5>& s) const { return length_scale ? s[2] * length_scale({s[0], s[1]}) : s[2]; }
-  // An edge's length in ε's units: its samples in 32 runs of about equal length, each scaled at its middle sample
-  // (the scale varies over the slice, not from sample to sample; a traced edge has a thousand samples).
-  double measured_length(const Samples& s) const {
-    if (!length_scale || s.size() < 2) return polyline_length(s);
-    std::vector<double> segment(s.size());
-    double total = 0;  // as polyline_length sums it
-    for (std::size_t i = 1; i < s.size(); ++i) total += segment[i] = std::hypot(s[i][0] - s[i - 1][0], s[i][1] - s[i - 1][1]);
-    double l = 0, run = 0;
-    std::size_t start = 0;
-    for (std::size_t i = 1; i < s.size(); ++i) {
-      run += segment[i];
-      if (run < total / 32 && i + 1 < s.size()) continue;
-      const auto& middle = s[(start + i) / 2];
-      l += run * length_scale({middle[0], middle[1]});
-      run = 0;
-      start = i;
-    }
-    return l;
-  }
   // Edge lengths are kept in ε's units while simplifying; `length` when already known (two edges joined).
   void add_edge(std::size_t a, std::size_t b, Samples s, SampleCurves c, std::pair<std::size_t, std::size_t> at,
                 double length = -1) {
     MidEdge e;
-    e.length = length >= 0 ? length : measured_length(s);
+    e.length = length >= 0 ? length : measured_length(s, length_scale);
     e.samples = std::move(s);
     e.curves = std::move(c);
     edges.push_back(std::move(e));
@@ -146,8 +149,8 @@ struct Graph {
     const MidEdge& edge = edges[e];
     const bool first_leaf = degree(ends[e].first) == 1, second_leaf = degree(ends[e].second) == 1;
     if (measure == LeafMeasure::length || first_leaf == second_leaf || edge.samples.empty()) return edge.length;
-    const double r_leaf = scaled_radius(first_leaf ? edge.samples.front() : edge.samples.back());
-    const double r_inner = scaled_radius(first_leaf ? edge.samples.back() : edge.samples.front());
+    const double r_leaf = scaled_radius(first_leaf ? edge.samples.front() : edge.samples.back(), length_scale);
+    const double r_inner = scaled_radius(first_leaf ? edge.samples.back() : edge.samples.front(), length_scale);
     return std::max(0.0, edge.length - (r_inner - r_leaf));
   }
 
@@ -191,12 +194,11 @@ LeafMeasure leaf_measure_from_string(const std::string& text) {
 
 double eroded_length(const MidEdge& edge, const LengthScale& length_scale) {
   if (edge.samples.empty()) return edge.length;
-  Graph g;
-  g.length_scale = length_scale;
   double widest = 0;
-  for (const auto& s : edge.samples) widest = std::max(widest, g.scaled_radius(s));
-  const double growth = 2 * widest - g.scaled_radius(edge.samples.front()) - g.scaled_radius(edge.samples.back());
-  return std::max(0.0, g.measured_length(edge.samples) - growth);
+  for (const auto& s : edge.samples) widest = std::max(widest, scaled_radius(s, length_scale));
+  const double growth =
+      2 * widest - scaled_radius(edge.samples.front(), length_scale) - scaled_radius(edge.samples.back(), length_scale);
+  return std::max(0.0, measured_length(edge.samples, length_scale) - growth);
 }
 
 MidStructure simplify_medial_graph(const MedialResult& result, double epsilon, const Vec2& centroid,
