@@ -341,21 +341,58 @@ Attempt fit_fixed(const std::vector<Vec2>& pts, std::vector<double> u, const BSp
 }
 
 // Fills in the measures of fit.curve against the polygon and whether they make it converged.
-void assess(FitResult& fit, const std::vector<Vec2>& pts, double length) {
-  const int n = static_cast<int>(fit.curve.span_count());
-  fit.control_points = n;
-  // Beyond the tolerance the exact figure matters only for the last attempt (recomputed by the caller).
-  fit.max_error = hausdorff_distance(fit.curve, pts, fit.tolerance / 4, fit.tolerance);
-  // Dense sampling: 16 points per span for the simplicity and speed checks.
-  const CurveEvaluator eval(fit.curve);
-  std::vector<Vec2> samples(16 * n);
-  fit.min_speed = INFINITY;
-  for (int i = 0; i < 16 * n; ++i) {
-    const CurveJet jet = eval.jet(parameter_at_span_position(fit.curve.knots, i / 16.0));
-    samples[i] = jet.p;
-    fit.min_speed = std::min(fit.min_speed, norm(jet.d1));
+// The box around two point sets, for a grid that measures one against the other.
+std::array<Vec2, 2> bounding_box(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  Vec2 lo = a.empty() ? b[0] : a[0], hi = lo;
+  for (const std::vector<Vec2>* set : {&a, &b})
+    for (const auto& p : *set)
+      for (int x = 0; x < 2; ++x) lo[x] = std::min(lo[x], p[x]), hi[x] = std::max(hi[x], p[x]);
+  return {lo, hi};
+}
+
+// 16 points per span at equal parameter steps, and the smallest speed among them.
+struct SpanSamples {
+  std::vector<Vec2> points;
+  double min_speed = INFINITY;
+};
+SpanSamples span_samples(const BSplineCurve<double>& curve) {
+  const CurveEvaluator eval(curve);
+  SpanSamples out;
+  out.points.resize(16 * curve.span_count());
+  for (std::size_t i = 0; i < out.points.size(); ++i) {
+    const CurveJet jet = eval.jet(parameter_at_span_position(curve.knots, static_cast<double>(i) / 16));
+    out.points[i] = jet.p;
+    out.min_speed = std::min(out.min_speed, norm(jet.d1));
   }
-  fit.simple = !first_crossing({std::move(samples)});
+  return out;
+}
+
+// hausdorff_distance, with `coarse` (points of the curve) measured first when the cutoff is finite: a rejected fit is
+// usually off by far more than the cutoff, which they find before the dense polygon is sampled (most of the fit's
+// attempts; each point's distance is a lower bound, as the dense pass's first samples would be).
+double hausdorff_after(const BSplineCurve<double>& curve, const std::vector<Vec2>& closed_polyline, double spacing,
+                       double cutoff, const std::vector<Vec2>& coarse) {
+  if (std::isfinite(cutoff) && !coarse.empty()) {
+    const auto [lo, hi] = bounding_box(coarse, closed_polyline);
+    const SegmentGrid grid(closed_segments(closed_polyline), lo, hi);
+    for (const Vec2& q : coarse)
+      if (const double d = grid.distance(q, cutoff); d > cutoff) return d;
+  }
+  const std::vector<Vec2> polygon = curve_polygon(curve, spacing);
+  const auto [lo, hi] = bounding_box(polygon, closed_polyline);
+  const double there = directed_distance(polygon, closed_polyline, lo, hi, cutoff);
+  if (there > cutoff) return there;
+  return std::max(there, directed_distance(densify(closed_polyline, spacing), polygon, lo, hi, cutoff));
+}
+
+void assess(FitResult& fit, const std::vector<Vec2>& pts, double length) {
+  fit.control_points = static_cast<int>(fit.curve.span_count());
+  // 16 points per span for the simplicity and speed checks, and the distance check's first pass.
+  SpanSamples samples = span_samples(fit.curve);
+  fit.min_speed = samples.min_speed;
+  // Beyond the tolerance the exact figure matters only for the last attempt (recomputed by the caller).
+  fit.max_error = hausdorff_after(fit.curve, pts, fit.tolerance / 4, fit.tolerance, samples.points);
+  fit.simple = !first_crossing({std::move(samples.points)});
   fit.converged = fit.max_error <= fit.tolerance && fit.simple && fit.min_speed > 1e-12 * length;
 }
 
@@ -367,10 +404,7 @@ std::vector<int> failing_spans(const BSplineCurve<double>& curve, const std::vec
   const int n = static_cast<int>(curve.span_count());
   const std::vector<Vec2> samples = curve_polygon(curve, tolerance / 4);
   const int per_span = static_cast<int>(samples.size()) / n;
-  Vec2 lo = samples[0], hi = samples[0];
-  for (const auto* set : {&samples, &pts})
-    for (const auto& p : *set)
-      for (int x = 0; x < 2; ++x) lo[x] = std::min(lo[x], p[x]), hi[x] = std::max(hi[x], p[x]);
+  const auto [lo, hi] = bounding_box(samples, pts);
   std::vector<char> failing(n, 0);
   const SegmentGrid to_polygon(closed_segments(pts), lo, hi);
   for (std::size_t i = 0; i < samples.size(); ++i)
@@ -574,30 +608,8 @@ FitResult fit_periodic_cubic(const std::vector<Vec2>& closed_polyline, const Fit
 
 double hausdorff_distance(const BSplineCurve<double>& curve, const std::vector<Vec2>& closed_polyline,
                           double spacing, double cutoff) {
-  if (std::isfinite(cutoff)) {
-    // A rejected fit is usually off by far more than the cutoff: 16 points of the curve per span find that before the
-    // dense polygon is sampled (most of the fit's attempts; each point's distance is a lower bound, as the dense
-    // pass's first samples would be).
-    const CurveEvaluator eval(curve);
-    std::vector<Vec2> coarse(16 * curve.span_count());
-    for (std::size_t i = 0; i < coarse.size(); ++i)
-      coarse[i] = eval.point(parameter_at_span_position(curve.knots, static_cast<double>(i) / 16));
-    Vec2 lo = coarse[0], hi = coarse[0];
-    for (const std::vector<Vec2>* set : {static_cast<const std::vector<Vec2>*>(&coarse), &closed_polyline})
-      for (const auto& p : *set)
-        for (int x = 0; x < 2; ++x) lo[x] = std::min(lo[x], p[x]), hi[x] = std::max(hi[x], p[x]);
-    const SegmentGrid grid(closed_segments(closed_polyline), lo, hi);
-    for (const Vec2& q : coarse)
-      if (const double d = grid.distance(q, cutoff); d > cutoff) return d;
-  }
-  const std::vector<Vec2> polygon = curve_polygon(curve, spacing);
-  Vec2 lo = polygon[0], hi = polygon[0];
-  for (const auto* set : {&polygon, &closed_polyline})
-    for (const auto& p : *set)
-      for (int x = 0; x < 2; ++x) lo[x] = std::min(lo[x], p[x]), hi[x] = std::max(hi[x], p[x]);
-  const double there = directed_distance(polygon, closed_polyline, lo, hi, cutoff);
-  if (there > cutoff) return there;
-  return std::max(there, directed_distance(densify(closed_polyline, spacing), polygon, lo, hi, cutoff));
+  return std::isfinite(cutoff) ? hausdorff_after(curve, closed_polyline, spacing, cutoff, span_samples(curve).points)
+                               : hausdorff_after(curve, closed_polyline, spacing, cutoff, {});
 }
 
 std::vector<Vec2> sample_curve_polygon(const BSplineCurve<double>& curve, double spacing) {
