@@ -266,6 +266,40 @@ TEST_CASE("gsm run --max-refine inserts a level between unresolved slice pairs, 
   }
 }
 
+// gsm run hands the sweep the curves its slicing checked and the fast solves it began while slicing (SolvesAhead);
+// with one thread it begins none. Both must give what the two stages give run one after the other, file for file:
+// the cup's annular slices take the region path, its others the curve path.
+TEST_CASE("gsm run gives what gsm slices then gsm sweep give, with its solves begun ahead or not") {
+  const std::string mesh = fixture("meshes/hole-events/cup-tilted-rim.off"), levels = " --min 0,0,0 --max=-1,0,0.92";
+  const fs::path ahead = scratch("ahead"), serial = scratch("serial"), staged = scratch("staged"), sliced = scratch("sliced");
+  for (const auto& d : {ahead, serial, staged, sliced}) fs::remove_all(d);
+  auto ok = [](const gsm::testing::CliRun& r) { REQUIRE_MESSAGE(r.exit_code == 0, r.err); };
+  ok(run_cli("run " + mesh + levels + " -o " + ahead.string()));
+  ok(run_cli("run " + mesh + levels + " --threads 1 -o " + serial.string()));
+  ok(run_cli("slices " + mesh + levels + " -o " + sliced.string()));
+  ok(run_cli("sweep " + sliced.string() + " -o " + staged.string()));
+  const auto regions = nlohmann::json::parse(slurp(ahead / "gsm.json"));
+  int region_components = 0;
+  for (const auto& s : regions["slices"])
+    for (const auto& c : s["components"])
+      region_components += c["curve"].is_string() && c["curve"].get<std::string>().find(".region.json") != std::string::npos;
+  CHECK(region_components >= 10);
+  for (const fs::path& other : {serial, staged}) {
+    INFO(other.string());
+    for (const char* file : {"gsm.ply", "gsm.obj", "gsm.ma", "gsm.svg"}) CHECK_MESSAGE(slurp(ahead / file) == slurp(other / file), file);
+    auto comparable = [](const fs::path& dir) {
+      nlohmann::json j = nlohmann::json::parse(slurp(dir / "gsm.json"));
+      for (const char* varies : {"timings", "input", "slices_dir"}) j.erase(varies);
+      for (auto& s : j["slices"])
+        for (auto& c : s["components"])
+          if (c["curve"].is_string()) c["curve"] = fs::path(c["curve"].get<std::string>()).filename().string();
+      return j;
+    };
+    CHECK(comparable(ahead) == comparable(other));
+  }
+  for (const auto& d : {ahead, serial, staged, sliced}) fs::remove_all(d);
+}
+
 namespace {
 // A zigzag strip of `faces` triangles, the first half in sheet 0, the rest in sheet 1, inside a tetrahedron.
 gsm::sweep::GsmResult strip(std::size_t faces) {

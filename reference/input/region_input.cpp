@@ -129,8 +129,9 @@ KeptRegions::~KeptRegions() {
   kept = nullptr;
 }
 
-LoadedRegion load_region_file(const std::string& path) {
-  std::string text = read_text_file(path);
+LoadedRegion load_region_file(const std::string& path) { return load_region_text(read_text_file(path), path); }
+
+LoadedRegion load_region_text(const std::string& text, const std::string& path) {
   {
     std::lock_guard lock(kept_mutex);
     if (kept)

@@ -32,6 +32,8 @@ LoadedRegion load_region(const JsonValue& document, const std::string& origin);
 // KeptRegions exists, a region load_and_keep_region_file kept for `path` is handed over instead when the file still
 // holds the text it was loaded from.
 LoadedRegion load_region_file(const std::string& path);
+// load_region_file on `text`, read from `path` already.
+LoadedRegion load_region_text(const std::string& text, const std::string& path);
 
 // Regions loaded once and handed to the next load of the same file in the same process: gsm run's slicing loads
 // every curve it writes to check it, and its sweep loads each one again (about a fifth of the sweep's mid-structure

@@ -174,17 +174,24 @@ gsm::cli::Action setup_run(CLI::App& sub) {
   return [a, o, solver]() {
     prepare_output(a->output, a->force, o->input, "the mesh");
     const gsm::KeptRegions curves_checked_by_slicing;  // loaded once: checked by the slicing, solved by the sweep
-    gsm::cli::apply_solver(*o, *solver);
-    o->output_dir = (fs::path(a->output) / "slices").string();
-    o->force = a->force;
-    o->threads = a->options.threads;
-    o->progress = a->options.progress;
-    o->timings = a->timings;
+    gsm::sweep::SolvesAhead solved_ahead(a->options.threads);
+    gsm::sweep::SweepOptions sweep_options = with_exact_solver(a->options);
+    gsm::mesh::SlicesOptions slicing = *o;
+    if (!a->options.exact) {
+      sweep_options.solved_ahead = &solved_ahead;
+      slicing.curve_checked = [&solved_ahead](const std::string& path) { solved_ahead.start(path); };
+    }
+    gsm::cli::apply_solver(slicing, *solver);
+    slicing.output_dir = (fs::path(a->output) / "slices").string();
+    slicing.force = a->force;
+    slicing.threads = a->options.threads;
+    slicing.progress = a->options.progress;
+    slicing.timings = a->timings;
     std::vector<gsm::sweep::Refinement> refinements;
     std::size_t unresolved_before = std::numeric_limits<std::size_t>::max();
     for (int round = 1;; ++round) {
-      gsm::mesh::run_slices(*o, std::cout);
-      gsm::sweep::GsmResult gsm = gsm::sweep::run_sweep(o->output_dir, with_exact_solver(a->options));
+      gsm::mesh::run_slices(slicing, std::cout);
+      gsm::sweep::GsmResult gsm = gsm::sweep::run_sweep(slicing.output_dir, sweep_options);
       const std::set<int> pairs = refinable_pairs(gsm);
       // Stop when out of rounds, or when the last round left as many unresolved pairs as before it: the change there
       // is not one a level in between separates.
@@ -202,11 +209,11 @@ gsm::cli::Action setup_run(CLI::App& sub) {
       for (int slice : pairs) {
         const double below = level_of.at(slice), above = level_of.at(slice + 1);
         refinements.push_back({round, below, above, below / 2 + above / 2});
-        o->refine_levels.push_back(below / 2 + above / 2);
+        slicing.refine_levels.push_back(below / 2 + above / 2);
       }
       std::cout << "refine round " << round << ": " << pairs.size()
                 << " unresolved slice pairs, a level inserted halfway between each; slicing and sweeping again\n";
-      o->force = true;  // DIR/slices is the previous round's, written by gsm slices
+      slicing.force = true;  // DIR/slices is the previous round's, written by gsm slices
     }
   };
 }

@@ -837,12 +837,10 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
         const std::string region_path = (fs::path(o.output_dir) / region_file).string();
         fit::write_curve_json(curve_path, pc.fit);
         try {
-          if (pc.hole_fits.empty()) {
-            load_and_keep_region_file(curve_path);
-          } else {
-            write_file_atomically(region_path, fit::region_json_text({pc.fit, pc.hole_fits, ""}));
-            load_and_keep_region_file(region_path);
-          }
+          const std::string& checked = pc.hole_fits.empty() ? curve_path : region_path;
+          if (!pc.hole_fits.empty()) write_file_atomically(region_path, fit::region_json_text({pc.fit, pc.hole_fits, ""}));
+          load_and_keep_region_file(checked);
+          if (o.curve_checked) o.curve_checked(checked);
         } catch (const InputError& e) {
           std::error_code ignored;
           fs::remove(curve_path, ignored);

@@ -1,6 +1,7 @@
 #pragma once
 // The `gsm slices` pipeline: closed mesh -> tet mesh -> harmonic function -> level-set slices -> LSCM -> fitted
 // boundary curves, written as a gsm.slices/1 directory (see docs/slices.md).
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -75,6 +76,9 @@ struct SlicesOptions {
   // Levels added on top of the planned ones (gsm run --max-refine: between two slices the sweep could not match),
   // each moved off vertex values as the regular levels are; "placed": "refined" in the manifest.
   std::vector<double> refine_levels;
+  // Called from the slicing's threads with each curve or region file the manifest will name, once it is written and
+  // checked: gsm run starts the sweep's solve of it there.
+  std::function<void(const std::string& path)> curve_checked;
 };
 
 // Runs everything and writes DIR; a human-readable report goes to `report`. Throws InputError for bad input,

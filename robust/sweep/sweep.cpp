@@ -2,6 +2,8 @@
 
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <atomic>
@@ -20,6 +22,7 @@
 #include <unistd.h>
 
 #include "reference/core/curve_eval.hpp"
+#include "reference/core/json_exact.hpp"
 #include "reference/input/region_input.hpp"
 #include "reference/core/input_error.hpp"
 #include "robust/medial/fast_medial.hpp"
@@ -433,6 +436,33 @@ struct Candidate {
   bool traced_tree() const { return graph.complete && tree; }
 };
 
+// The fast path's graph of a region.
+Candidate solve_fast_candidate(const LoadedRegion& region) {
+  Candidate k;
+  k.solved = true;
+  if (region.hole_count() == 0) {
+    const FastCurve fast_curve = region.outer().fast_view();
+    k.result = solve_fast(fast_curve);
+    k.graph = add_medial_edges(fast_curve, k.result);
+  } else {
+    const FastRegion fast_region = region.fast_view();
+    k.result = solve_fast(fast_region);
+    k.graph = add_medial_edges(fast_region, k.result);
+  }
+  k.tree = region_graph(k.result, region.hole_count());
+  return k;
+}
+
+}  // namespace
+
+struct SolvesAhead::Solved {
+  std::string text;  // the file's, when it was solved
+  LoadedRegion region;
+  std::optional<Candidate> fast;  // none when the fast solve refused the region (the sweep's own solve says why)
+};
+
+namespace {
+
 // Edges of the exact boundary walk that tracing did not confirm have no samples: a straight segment between the two
 // points' centres and radii instead (feet parameters interpolated between the points' first feet).
 std::size_t straighten_unconfirmed_edges(MedialResult& r) {
@@ -485,7 +515,9 @@ void build_component(Component& c, const ComponentEntry& entry, const SliceEntry
   // A component with holes is solved as its region (outer curve and holes); the curve file is its outer curve.
   const std::string curve_path = (fs::path(dir) / (entry.region ? *entry.region : *entry.curve)).string();
   c.status.curve = curve_path;
-  const LoadedRegion region = load_region_file(curve_path);
+  std::unique_ptr<SolvesAhead::Solved> ahead;
+  if (options.solved_ahead && !options.exact) ahead = options.solved_ahead->take(curve_path);
+  const LoadedRegion region = ahead ? std::move(ahead->region) : load_region_file(curve_path);
   const LoadedCurve& curve = region.outer();
   if (region.hole_count() + 1 != c.loops.size()) {
     c.status.status = "failed";
@@ -514,23 +546,14 @@ void build_component(Component& c, const ComponentEntry& entry, const SliceEntry
     // graph as it is.
     const bool exact_path = options.exact;
     Candidate fast, exact;
+    if (ahead && ahead->fast) fast = std::move(*ahead->fast);
     auto solved = [&](Candidate& k, bool use_exact) -> Candidate& {
-      if (!k.solved) {
-        k.solved = true;
-        if (use_exact) {
-          if (!options.solve_exact) return k;  // no exact solver handed in: never a tree
-          std::tie(k.result, k.graph) = options.solve_exact(region);
-        } else if (region.hole_count() == 0) {
-          const FastCurve fast_curve = curve.fast_view();
-          k.result = solve_fast(fast_curve);
-          k.graph = add_medial_edges(fast_curve, k.result);
-        } else {
-          const FastRegion fast_region = region.fast_view();
-          k.result = solve_fast(fast_region);
-          k.graph = add_medial_edges(fast_region, k.result);
-        }
-        k.tree = region_graph(k.result, region.hole_count());
-      }
+      if (k.solved) return k;
+      if (!use_exact) return k = solve_fast_candidate(region);
+      k.solved = true;
+      if (!options.solve_exact) return k;  // no exact solver handed in: never a tree
+      std::tie(k.result, k.graph) = options.solve_exact(region);
+      k.tree = region_graph(k.result, region.hole_count());
       return k;
     };
     if (exact_path)
@@ -2305,6 +2328,67 @@ class Progress {
 
 }  // namespace
 
+struct SolvesAhead::Impl {
+  explicit Impl(int threads)
+      : threads(threads), arena(threads > 0 ? threads : tbb::task_arena::automatic) {}
+  void solve(const std::string& path) {
+    if (closing) return;
+    auto solved = std::make_unique<Solved>();
+    try {
+      solved->text = read_text_file(path);
+      solved->region = load_region_text(solved->text, path);
+    } catch (const InputError&) {
+      return;  // the sweep's own load reports it
+    }
+    try {
+      solved->fast = solve_fast_candidate(solved->region);
+    } catch (const InputError&) {
+    }
+    std::lock_guard lock(mutex);
+    done[path] = std::move(solved);
+  }
+  const int threads;
+  tbb::task_arena arena;
+  tbb::task_group group;
+  std::atomic<bool> closing{false};
+  std::mutex mutex;
+  std::map<std::string, std::unique_ptr<Solved>> done;  // by path
+};
+
+SolvesAhead::SolvesAhead(int threads) : impl_(std::make_unique<Impl>(threads)) {}
+
+SolvesAhead::~SolvesAhead() {
+  impl_->closing = true;
+  impl_->arena.execute([&] {
+    impl_->group.cancel();
+    try {
+      impl_->group.wait();
+    } catch (...) {  // a solve's failure matters only to a sweep that takes it
+    }
+  });
+}
+
+void SolvesAhead::start(const std::string& path) {
+  if (impl_->threads == 1) return;
+  impl_->arena.execute([&] { impl_->group.run([impl = impl_.get(), path] { impl->solve(path); }); });
+}
+
+void SolvesAhead::finish() {
+  impl_->arena.execute([&] { impl_->group.wait(); });
+}
+
+std::unique_ptr<SolvesAhead::Solved> SolvesAhead::take(const std::string& path) {
+  std::unique_ptr<Solved> solved;
+  {
+    std::lock_guard lock(impl_->mutex);
+    const auto it = impl_->done.find(path);
+    if (it == impl_->done.end()) return nullptr;
+    solved = std::move(it->second);
+    impl_->done.erase(it);
+  }
+  return read_text_file(path) == solved->text ? std::move(solved) : nullptr;
+}
+
 GsmResult run_sweep(const std::string& dir, const SweepOptions& options) {
   Stopwatch clock;
   if (options.exact && !options.solve_exact)
@@ -2363,6 +2447,7 @@ GsmResult run_sweep(const std::string& dir, const SweepOptions& options) {
       comps.push_back(std::move(c));
       entry_of.push_back({s.index, static_cast<int>(k)});
     }
+  if (options.solved_ahead && !options.exact) options.solved_ahead->finish();
   {
     Progress progress(bar, "mid-structures", comps.size());
     std::mutex error_mutex;

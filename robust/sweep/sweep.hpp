@@ -4,6 +4,7 @@
 // Type 2 transitions, curve elements and bifurcations, and the welded complex of sheets and curves.
 #include <array>
 #include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -97,6 +98,27 @@ struct SliceStatus {
 // Surface vertices (evenly strided) the reconstruction error is measured on.
 inline constexpr std::size_t reconstruction_samples = 4000;
 
+// Fast-path solves of slice curves begun before the sweep needs them: gsm run starts one as its slicing writes and
+// checks each curve, on the cores the slicing leaves idle (its last slices, linking, the tet mesh, the sweep's reading).
+// A solve is what the sweep's mid-structure would compute from the file's text (the region and its fast graph), and
+// the sweep takes it only while the file still holds that text, so outputs are the same with or without one.
+class SolvesAhead {
+ public:
+  explicit SolvesAhead(int threads);  // 0: all cores; 1: none is begun early (no core to spare)
+  ~SolvesAhead();                     // drops the solves not begun, waits for those under way
+  SolvesAhead(const SolvesAhead&) = delete;
+  SolvesAhead& operator=(const SolvesAhead&) = delete;
+  void start(const std::string& path);  // thread-safe
+  void finish();                        // the calling thread helps until every solve begun is done
+  struct Solved;
+  // The solve of `path` if one was begun for its current text (then removed), else null.
+  std::unique_ptr<Solved> take(const std::string& path);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 struct SweepOptions {
   int threads = 0;  // 0: all cores
   bool progress = false;
@@ -106,6 +128,7 @@ struct SweepOptions {
   // incomplete (used when its graph is complete). Handed in by the CLI, the one place that composes the exact and fast paths;
   // empty: no fallback.
   std::function<std::pair<MedialResult, GraphReport>(const LoadedRegion&)> solve_exact;
+  SolvesAhead* solved_ahead = nullptr;  // gsm run's early fast solves; used unless `exact`
 };
 
 struct GsmResult {
