@@ -6,6 +6,9 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <malloc.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include "reference/core/input_error.hpp"
 #include "robust/mesh/auto_pins.hpp"
@@ -67,6 +70,32 @@ TEST_CASE("TetGen keeps the input vertices and the boundary") {
   for (std::size_t i = 0; i < surface.points.size(); ++i) CHECK(m.points[i] == surface.points[i]);
   CHECK(m.boundary_faces.size() == surface.triangles.size());
   CHECK(m.tets.size() > surface.triangles.size() / 2);
+}
+
+// Measured by the page faults of this thread touching a fresh block afterwards, not by anything PrefaultedHeap reports.
+TEST_CASE("PrefaultedHeap leaves its blocks in this thread's heap faulted in") {
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);  // as gsm's main: blocks from the heap, and freed memory kept there
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  SurfaceMesh surface;
+  surface.triangles.resize(8192);  // 16 MB of blocks
+  auto faults = [](int who) {
+    rusage r{};
+    getrusage(who, &r);
+    return r.ru_minflt;
+  };
+  const std::size_t bytes = std::size_t(12) << 20, pages = bytes / 4096;
+  {
+    const long before = faults(RUSAGE_SELF);
+    const PrefaultedHeap heap(surface);
+    // The helper's faults show in the process's count; wait for most of them (at most 30 s).
+    for (int waited = 0; faults(RUSAGE_SELF) - before < 4000 && waited < 3000; ++waited) usleep(10000);
+  }
+  const long before = faults(RUSAGE_THREAD);
+  char* block = static_cast<char*>(std::malloc(bytes));
+  for (std::size_t i = 0; i < bytes; i += 4096) static_cast<volatile char*>(block)[i] = 1;
+  const long touched = faults(RUSAGE_THREAD) - before;
+  std::free(block);
+  CHECK_MESSAGE(touched < static_cast<long>(pages / 10), touched << " faults touching " << pages << " pages");
 }
 
 TEST_CASE("TetGen switches outside the allowed set are an input error") {

@@ -328,7 +328,10 @@ Attempt fit_fixed(const std::vector<Vec2>& pts, std::vector<double> u, const BSp
         const Vec2 e{c[0] - pts[j][0], c[1] - pts[j][1]};
         const double g = e[0] * d[0] + e[1] * d[1], h = d[0] * d[0] + d[1] * d[1];
         if (!(h > 0)) break;
+        const double before = uu;
         uu -= std::clamp(g / h, -0.5, 0.5);
+        // At a fixed point every later step repeats this one: nothing would change.
+        if (uu == before) break;
         jet = eval.jet(uu);
         c = jet.p, d = jet.d1;
         const double dd = (c[0] - pts[j][0]) * (c[0] - pts[j][0]) + (c[1] - pts[j][1]) * (c[1] - pts[j][1]);

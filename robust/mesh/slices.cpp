@@ -307,6 +307,7 @@ TetMesh load_tet_mesh(const std::string& path, const std::string& tetgen_switche
   surface = parse_surface(path);
   t.read = seconds_since(start);
   start = Clock::now();
+  const PrefaultedHeap for_tetgen(surface);
   validate_surface(surface, path);
   t.validate = seconds_since(start);
   start = Clock::now();
@@ -509,6 +510,7 @@ int run_slices(const SlicesOptions& o, std::ostream& report) {
     surface = parse_surface(o.input);
     load.read = seconds_since(t0);
     t0 = Clock::now();
+    const PrefaultedHeap for_tetgen(surface);
     validate_surface(surface, o.input);
     load.validate = seconds_since(t0);
     input_points = surface.points;

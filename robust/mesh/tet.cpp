@@ -4,17 +4,47 @@
 #include <tetgen.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
 #include <sstream>
+#include <thread>
 #include <unordered_map>
 
 #include "reference/core/input_error.hpp"
 
 namespace gsm::mesh {
+
+struct PrefaultedHeap::Helper {
+  static constexpr std::size_t block = std::size_t(1) << 20;
+  std::vector<char*> blocks;
+  std::atomic<bool> stop{false};
+  std::thread toucher;
+};
+
+PrefaultedHeap::PrefaultedHeap(const SurfaceMesh& surface) : helper_(std::make_unique<Helper>()) {
+  const std::size_t bytes = std::min<std::size_t>(2048 * surface.triangles.size(), std::size_t(1) << 30);
+  // Reserved first, so the blocks are contiguous and merge as they are freed: one free run, not holes between lists.
+  helper_->blocks.reserve(bytes / Helper::block);
+  for (std::size_t k = 0; k < bytes / Helper::block; ++k)
+    if (char* b = static_cast<char*>(std::malloc(Helper::block))) helper_->blocks.push_back(b);
+  helper_->toucher = std::thread([h = helper_.get()] {
+    for (char* b : h->blocks) {
+      // volatile: stores into memory freed right after are otherwise dead and may be dropped.
+      if (!h->stop)
+        for (std::size_t i = 0; i < Helper::block; i += 4096) static_cast<volatile char*>(b)[i] = 0;
+      std::free(b);
+    }
+  });
+}
+
+PrefaultedHeap::~PrefaultedHeap() {
+  helper_->stop = true;
+  helper_->toucher.join();
+}
 
 TetMesh tetrahedralize(const SurfaceMesh& surface, const std::string& switches) {
   for (char c : switches)

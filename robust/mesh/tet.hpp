@@ -1,6 +1,7 @@
 #pragma once
 // Tetrahedral meshes: TetGen on a validated surface, or a Medit .mesh file.
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,23 @@ inline constexpr const char* default_tetgen_switches = "pq2Y";
 // (zero-based) are added. The surface must have passed validate_surface (TetGen aborts the process on some
 // invalid surfaces). Throws InputError when TetGen reports an error.
 TetMesh tetrahedralize(const SurfaceMesh& surface, const std::string& switches);
+
+// Heap pages TetGen will need, faulted in on another core while this thread checks the surface and runs TetGen.
+// TetGen allocates its pools as it grows, and each first touch of a fresh page is a page fault, which on the virtual
+// machines measured costs 10-20 µs: rockerarm's 10k faults inside TetGen were a third of its time. The blocks are
+// allocated by this thread, so from its heap, and a helper touches and frees them one by one, so TetGen's allocations
+// find them faulted in (freed memory stays in the heap under main's mallopt). The destructor stops the helper.
+class PrefaultedHeap {
+ public:
+  explicit PrefaultedHeap(const SurfaceMesh& surface);  // about 2 KB per triangle, TetGen's pq2Y use on the corpus
+  ~PrefaultedHeap();
+  PrefaultedHeap(const PrefaultedHeap&) = delete;
+  PrefaultedHeap& operator=(const PrefaultedHeap&) = delete;
+
+ private:
+  struct Helper;
+  std::unique_ptr<Helper> helper_;
+};
 
 // Medit ASCII .mesh: Vertices and Tetrahedra blocks (1-based); other blocks are skipped.
 TetMesh read_medit(const std::string& path);
