@@ -63,23 +63,24 @@ int write_and_report(const gsm::sweep::GsmResult& gsm, const std::string& output
   auto since = [](std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   };
-  // The picture on threads of their own while the other files are written: gsm.svg's text and gsm.png's pixels,
-  // each from the same projected shapes.
-  double picture_seconds = 0;
-  std::future<void> picture_made = std::async(std::launch::async, [&] {
+  // The other files on a thread of their own while the picture is drawn: gsm.svg's text on another, gsm.png's pixels
+  // here, each from the same projected shapes. The png's canvas (10 MB on rockerarm) comes from this thread's heap,
+  // which the sweep has left warm: on a fresh thread its first touch was 2k page faults at the end of the run.
+  double write_seconds = 0;
+  std::future<void> files_written = std::async(std::launch::async, [&] {
     const auto clock = std::chrono::steady_clock::now();
-    const std::vector<gsm::sweep::PictureShape> shapes = gsm::sweep::gsm_picture(gsm);
-    std::future<void> png = std::async(std::launch::async, [&] {
-      gsm::write_file_atomically((fs::path(output) / "gsm.png").string(), gsm::sweep::picture_png(shapes));
-    });
-    gsm::write_file_atomically((fs::path(output) / "gsm.svg").string(), gsm::sweep::picture_svg(shapes));
-    png.get();
-    picture_seconds = since(clock);
+    gsm::sweep::write_gsm(output, gsm);
+    write_seconds = since(clock);
   });
   const auto clock = std::chrono::steady_clock::now();
-  gsm::sweep::write_gsm(output, gsm);
-  const double write_seconds = since(clock);
-  picture_made.get();
+  const std::vector<gsm::sweep::PictureShape> shapes = gsm::sweep::gsm_picture(gsm);
+  std::future<void> svg_written = std::async(std::launch::async, [&] {
+    gsm::write_file_atomically((fs::path(output) / "gsm.svg").string(), gsm::sweep::picture_svg(shapes));
+  });
+  gsm::write_file_atomically((fs::path(output) / "gsm.png").string(), gsm::sweep::picture_png(shapes));
+  svg_written.get();
+  const double picture_seconds = since(clock);
+  files_written.get();
   std::size_t gaps = 0;
   for (const auto& s : gsm.slices)
     for (const auto& c : s.components) gaps += c.status != "sheet" && c.status != "curve";
