@@ -11,6 +11,15 @@ CurveEvaluator::CurveEvaluator(const BSplineCurve<double>& curve)
     : degree_(curve.degree), spans_(power_spans(curve)), knots_(curve.knots), t0_(curve.knots.front()),
       period_(curve.period()), unit_knots_(true) {
   for (std::size_t j = 0; j < knots_.size(); ++j) unit_knots_ = unit_knots_ && knots_[j] == t0_ + static_cast<double>(j);
+  bool all_cubic = true;
+  for (const auto& span : spans_) all_cubic = all_cubic && span.coeff[0].size() == 4 && span.coeff[1].size() == 4;
+  if (!all_cubic) return;
+  for (const auto& span : spans_) {
+    const double h = span.t1 - span.t0;
+    Cubic c{span.t0, h, h * h, {}};
+    for (int a = 0; a < 2; ++a) std::copy(span.coeff[a].begin(), span.coeff[a].end(), c.c[a]);
+    cubics_.push_back(c);
+  }
 }
 
 double CurveEvaluator::wrap(double u) const {
@@ -39,21 +48,23 @@ double CurveEvaluator::cyclic_diff(double a, double b) const {
 }
 
 CurveJet CurveEvaluator::span_jet(std::size_t j, double s) const {
+  if (!cubics_.empty()) {
+    // Cubic spans (every fitted curve) unrolled: the loops' own operations below in their order, so the same numbers.
+    const Cubic& k = cubics_[j];
+    CurveJet out{};
+    for (int a = 0; a < 2; ++a) {
+      const double* c = k.c[a];
+      out.p[a] = ((((0 * s + c[3]) * s + c[2]) * s + c[1]) * s + c[0]);
+      out.d1[a] = (((0 * s + 3.0 * c[3]) * s + 2.0 * c[2]) * s + 1.0 * c[1]) / k.h;
+      out.d2[a] = ((0 * s + 3.0 * 2.0 * c[3]) * s + 2.0 * 1.0 * c[2]) / k.h2;
+    }
+    return out;
+  }
   const auto& span = spans_[j];
   const double h = span.t1 - span.t0;
   CurveJet out{};
   for (int a = 0; a < 2; ++a) {
     const auto& c = span.coeff[a];
-    if (c.size() == 4) {
-      // The cubic spans (nearly all) unrolled: the loops' own operations in their order, so the same numbers, at a
-      // fraction of the time this evaluator takes (a sixth of gsm run's CPU on rockerarm).
-      out.p[a] = ((((0 * s + c[3]) * s + c[2]) * s + c[1]) * s + c[0]);
-      out.d1[a] = ((0 * s + 3.0 * c[3]) * s + 2.0 * c[2]) * s + 1.0 * c[1];
-      out.d2[a] = (0 * s + 3.0 * 2.0 * c[3]) * s + 2.0 * 1.0 * c[2];
-      out.d1[a] /= h;
-      out.d2[a] /= h * h;
-      continue;
-    }
     for (std::size_t k = c.size(); k-- > 0;) out.p[a] = out.p[a] * s + c[k];
     for (std::size_t k = c.size(); k-- > 1;) out.d1[a] = out.d1[a] * s + double(k) * c[k];
     for (std::size_t k = c.size(); k-- > 2;) out.d2[a] = out.d2[a] * s + double(k) * double(k - 1) * c[k];
@@ -66,6 +77,7 @@ CurveJet CurveEvaluator::span_jet(std::size_t j, double s) const {
 CurveJet CurveEvaluator::jet(double u) const {
   const double w = wrap(u);
   const std::size_t j = span_of(w);
+  if (!cubics_.empty()) return span_jet(j, (w - cubics_[j].t0) / cubics_[j].h);
   return span_jet(j, (w - spans_[j].t0) / (spans_[j].t1 - spans_[j].t0));
 }
 

@@ -37,8 +37,15 @@ class CurveEvaluator {
   double cyclic_diff(double a, double b) const;   // b - a taken modulo the period, in (-period/2, period/2]
 
  private:
+  // A cubic span's start, width, squared width and power coefficients in one place: the evaluator's hot path (a
+  // sixth of gsm run's CPU) reads one record instead of a span and two vectors on the heap.
+  struct Cubic {
+    double t0, h, h2;
+    double c[2][4];
+  };
   int degree_;
   std::vector<PowerSpan<double>> spans_;
+  std::vector<Cubic> cubics_;  // empty unless every span is cubic
   std::vector<double> knots_;
   double t0_, period_;
   bool unit_knots_;  // knots t_0 + j (fitted curves): the span is found by a floor, not a search
