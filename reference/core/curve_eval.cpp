@@ -23,6 +23,8 @@ CurveEvaluator::CurveEvaluator(const BSplineCurve<double>& curve)
 }
 
 double CurveEvaluator::wrap(double u) const {
+  // Inside [t0, t0 + period) the floor below is 0 (u - t0 < period rounds below 1 after division): u as it is.
+  if (const double d = u - t0_; d >= 0 && d < period_) return u >= t0_ + period_ ? t0_ : u;
   double w = u - period_ * std::floor((u - t0_) / period_);
   return w >= t0_ + period_ ? t0_ : w;
 }
