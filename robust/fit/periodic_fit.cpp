@@ -24,7 +24,8 @@ void basis(double s, double b[4]) {
 
 // Splits u into span k in [0, n) and local s, by CurveEvaluator's period rule on knots 0, 1, ..., n.
 void locate(double u, int n, int& k, double& s) {
-  const double w = u - n * std::floor(u / n);
+  // In [0, n) the floor is 0 (CurveEvaluator::wrap's argument): u as it is.
+  const double w = u >= 0 && u < n ? u : u - n * std::floor(u / n);
   k = std::min(static_cast<int>(w), n - 1);
   s = w - k;
 }
