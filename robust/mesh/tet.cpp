@@ -26,7 +26,7 @@ struct PrefaultedHeap::Helper {
 };
 
 PrefaultedHeap::PrefaultedHeap(const SurfaceMesh& surface) : helper_(std::make_unique<Helper>()) {
-  const std::size_t bytes = std::min<std::size_t>(2048 * surface.triangles.size(), std::size_t(1) << 30);
+  const std::size_t bytes = std::min<std::size_t>(2560 * surface.triangles.size(), std::size_t(1) << 30);
   // Reserved first, so the blocks are contiguous and merge as they are freed: one free run, not holes between lists.
   helper_->blocks.reserve(bytes / Helper::block);
   for (std::size_t k = 0; k < bytes / Helper::block; ++k)

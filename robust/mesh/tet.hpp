@@ -26,7 +26,7 @@ TetMesh tetrahedralize(const SurfaceMesh& surface, const std::string& switches);
 // find them faulted in (freed memory stays in the heap under main's mallopt). The destructor stops the helper.
 class PrefaultedHeap {
  public:
-  explicit PrefaultedHeap(const SurfaceMesh& surface);  // about 2 KB per triangle, TetGen's pq2Y use on the corpus
+  explicit PrefaultedHeap(const SurfaceMesh& surface);  // about 2.5 KB per triangle, TetGen's pq2Y use on rockerarm
   ~PrefaultedHeap();
   PrefaultedHeap(const PrefaultedHeap&) = delete;
   PrefaultedHeap& operator=(const PrefaultedHeap&) = delete;
