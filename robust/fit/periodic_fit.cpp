@@ -78,6 +78,13 @@ void locate_on_knots(const BSplineCurve<double>& shape, double u, int& k, double
   }
 }
 
+// i modulo n in [0, n); the fit's indices are at most a few off the range, where a division is not needed.
+int cyclic_index(int i, int n) {
+  if (i < 0 && i >= -n) return i + n;
+  if (i >= n && i < 2 * n) return i - n;
+  return i >= 0 && i < n ? i : ((i % n) + n) % n;
+}
+
 // Cholesky solve of a symmetric positive definite cyclic-banded matrix (half-bandwidth 3) with two right-hand
 // sides. Stored as a skyline: row i keeps columns first(i)..i, first(i) = 0 for the last three rows (the wrap),
 // so the factor has no fill outside this profile and the cost is O(n).
@@ -91,7 +98,7 @@ class CyclicBandCholesky {
   }
   // Adds v to A(i, j) for cyclic indices; the symmetric entry is implied.
   void add(int i, int j, double v) {
-    i = ((i % n_) + n_) % n_, j = ((j % n_) + n_) % n_;
+    i = cyclic_index(i, n_), j = cyclic_index(j, n_);
     if (j > i) std::swap(i, j);
     rows_[i][j - first_[i]] += v;
   }
@@ -302,7 +309,7 @@ Attempt fit_fixed(const std::vector<Vec2>& pts, std::vector<double> u, const BSp
       rows(u[j], k, b);
       for (int a = 0; a < 4; ++a) {
         for (int c = 0; c <= a; ++c) A.add(k - 3 + a, k - 3 + c, b[a] * b[c] / m);
-        for (int x = 0; x < 2; ++x) rhs[((k - 3 + a) % n + n) % n][x] += b[a] * pts[j][x] / m;
+        for (int x = 0; x < 2; ++x) rhs[cyclic_index(k - 3 + a, n)][x] += b[a] * pts[j][x] / m;
       }
     }
     // Bending: w * sum_i |P_{i-1} - 2 P_i + P_{i+1}|^2, with w relative to the mean diagonal of the data term so
