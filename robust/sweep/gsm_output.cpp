@@ -5,11 +5,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iomanip>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
+#include <string_view>
 #include <thread>
+#include <type_traits>
 
 #include "reference/core/input_error.hpp"
 #include "reference/core/output_file.hpp"
@@ -31,11 +31,34 @@ std::vector<std::array<int, 2>> complex_edges(const GsmResult& gsm) {
   return {edges.begin(), edges.end()};
 }
 
-std::ostringstream precise() {
-  std::ostringstream s;
-  s << std::setprecision(17);
-  return s;
-}
+// Text with numbers as an ostream at precision 17 writes them (printf's %.17g and %d), by std::to_chars, which is
+// specified to match and several times faster: the four files hold some 150k numbers on rockerarm.
+class PreciseText {
+ public:
+  PreciseText& operator<<(double v) {
+    char text[32];
+    text_.append(text, std::to_chars(text, text + sizeof text, v, std::chars_format::general, 17).ptr);
+    return *this;
+  }
+  template <class Int, class = std::enable_if_t<std::is_integral_v<Int> && !std::is_same_v<Int, char>>>
+  PreciseText& operator<<(Int v) {
+    char text[24];
+    text_.append(text, std::to_chars(text, text + sizeof text, v).ptr);
+    return *this;
+  }
+  PreciseText& operator<<(char c) {
+    text_ += c;
+    return *this;
+  }
+  PreciseText& operator<<(std::string_view text) {
+    text_ += text;
+    return *this;
+  }
+  std::string str() && { return std::move(text_); }
+
+ private:
+  std::string text_;
+};
 
 }  // namespace
 
@@ -76,7 +99,7 @@ std::string gsm_json(const GsmResult& gsm) {
   for (const auto& s : gsm.slices)
     for (const auto& c : s.components)
       for (const auto& p : c.degenerate) {
-        auto at = precise();
+        PreciseText at;
         at << p.center[0] << "," << p.center[1];
         j["degenerate_points"].push_back({{"slice", s.index},
                                           {"component", c.id},
@@ -85,7 +108,7 @@ std::string gsm_json(const GsmResult& gsm) {
                                           {"type", p.type},
                                           {"center", {p.center[0], p.center[1]}},
                                           {"reason", p.reason},
-                                          {"explain", "gsm explain " + c.curve + " --at " + at.str()}});
+                                          {"explain", "gsm explain " + c.curve + " --at " + std::move(at).str()}});
       }
   auto level = [&](int slice) { return gsm.slices[slice].value; };
   j["sheets"] = Json::array();
@@ -150,7 +173,7 @@ std::string gsm_json(const GsmResult& gsm) {
 }
 
 std::string gsm_ply(const GsmResult& gsm) {
-  auto s = precise();
+  PreciseText s;
   std::vector<std::array<int, 2>> segments;
   for (const auto& c : gsm.curves) segments.insert(segments.end(), c.segments.begin(), c.segments.end());
   s << "ply\nformat ascii 1.0\ncomment gsm GSM: the welded complex of sheets (faces) and curve elements (edges)\n"
@@ -171,11 +194,11 @@ std::string gsm_ply(const GsmResult& gsm) {
   }
   for (const auto& c : gsm.curves)
     for (const auto& e : c.segments) s << e[0] << ' ' << e[1] << ' ' << c.id << '\n';
-  return s.str();
+  return std::move(s).str();
 }
 
 std::string gsm_obj(const GsmResult& gsm) {
-  auto s = precise();
+  PreciseText s;
   s << "# gsm GSM: one group per sheet, curve elements as lines\n";
   for (const auto& v : gsm.vertices) s << "v " << v.point[0] << ' ' << v.point[1] << ' ' << v.point[2] << '\n';
   std::vector<std::vector<std::size_t>> by_sheet(gsm.sheets.size());
@@ -191,17 +214,17 @@ std::string gsm_obj(const GsmResult& gsm) {
     s << "g curve_" << c.id << '\n';
     for (const auto& e : c.segments) s << "l " << e[0] + 1 << ' ' << e[1] + 1 << '\n';
   }
-  return s.str();
+  return std::move(s).str();
 }
 
 std::string gsm_ma(const GsmResult& gsm) {
-  auto s = precise();
+  PreciseText s;
   const auto edges = complex_edges(gsm);
   s << gsm.vertices.size() << ' ' << edges.size() << ' ' << gsm.faces.size() << '\n';
   for (const auto& v : gsm.vertices) s << "v " << v.point[0] << ' ' << v.point[1] << ' ' << v.point[2] << ' ' << v.radius << '\n';
   for (const auto& e : edges) s << "e " << e[0] << ' ' << e[1] << '\n';
   for (const auto& f : gsm.faces) s << "f " << f.vertices[0] << ' ' << f.vertices[1] << ' ' << f.vertices[2] << '\n';
-  return s.str();
+  return std::move(s).str();
 }
 
 std::vector<PictureShape> gsm_picture(const GsmResult& gsm) {
