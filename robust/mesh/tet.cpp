@@ -6,11 +6,13 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
 #include <sstream>
+#include <system_error>
 #include <thread>
 #include <unordered_map>
 
@@ -31,19 +33,25 @@ PrefaultedHeap::PrefaultedHeap(const SurfaceMesh& surface) : helper_(std::make_u
   helper_->blocks.reserve(bytes / Helper::block);
   for (std::size_t k = 0; k < bytes / Helper::block; ++k)
     if (char* b = static_cast<char*>(std::malloc(Helper::block))) helper_->blocks.push_back(b);
-  helper_->toucher = std::thread([h = helper_.get()] {
+  auto touch_and_free = [h = helper_.get()] {
     for (char* b : h->blocks) {
       // volatile: stores into memory freed right after are otherwise dead and may be dropped.
       if (!h->stop)
         for (std::size_t i = 0; i < Helper::block; i += 4096) static_cast<volatile char*>(b)[i] = 0;
       std::free(b);
     }
-  });
+  };
+  try {
+    helper_->toucher = std::thread(touch_and_free);
+  } catch (const std::system_error&) {  // no thread to be had: only freed, untouched
+    helper_->stop = true;
+    touch_and_free();
+  }
 }
 
 PrefaultedHeap::~PrefaultedHeap() {
   helper_->stop = true;
-  helper_->toucher.join();
+  if (helper_->toucher.joinable()) helper_->toucher.join();
 }
 
 TetMesh tetrahedralize(const SurfaceMesh& surface, const std::string& switches) {
