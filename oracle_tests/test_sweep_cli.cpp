@@ -15,6 +15,7 @@
 
 #include "oracle_tests/cli_run.hpp"
 #include "robust/sweep/gsm_output.hpp"
+#include "robust/sweep/sweep.hpp"
 
 namespace {
 
@@ -298,6 +299,25 @@ TEST_CASE("gsm run gives what gsm slices then gsm sweep give, with its solves be
     CHECK(comparable(ahead) == comparable(other));
   }
   for (const auto& d : {ahead, serial, staged, sliced}) fs::remove_all(d);
+}
+
+TEST_CASE("SolvesAhead hands a solve over once, and only while the file holds the text it was solved from") {
+  const fs::path curve = scratch("ahead-curve.json");
+  fs::copy_file(fixture("curves/clockwise-ellipse-reversed.curve.json"), curve, fs::copy_options::overwrite_existing);
+  gsm::sweep::SolvesAhead ahead(2);
+  ahead.start(curve.string());
+  ahead.finish();
+  CHECK(ahead.take(curve.string()) != nullptr);
+  CHECK(ahead.take(curve.string()) == nullptr);  // taken already
+  ahead.start(curve.string());
+  ahead.finish();
+  fs::copy_file(fixture("curves/degree5-ellipse.curve.json"), curve, fs::copy_options::overwrite_existing);
+  CHECK(ahead.take(curve.string()) == nullptr);  // solved from another text
+  gsm::sweep::SolvesAhead none(1);  // one thread: nothing is begun early
+  none.start(curve.string());
+  none.finish();
+  CHECK(none.take(curve.string()) == nullptr);
+  fs::remove(curve);
 }
 
 namespace {

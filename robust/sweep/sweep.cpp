@@ -515,7 +515,7 @@ void build_component(Component& c, const ComponentEntry& entry, const SliceEntry
   // A component with holes is solved as its region (outer curve and holes); the curve file is its outer curve.
   const std::string curve_path = (fs::path(dir) / (entry.region ? *entry.region : *entry.curve)).string();
   c.status.curve = curve_path;
-  std::unique_ptr<SolvesAhead::Solved> ahead;
+  SolvesAhead::SolvedPtr ahead;
   if (options.solved_ahead && !options.exact) ahead = options.solved_ahead->take(curve_path);
   const LoadedRegion region = ahead ? std::move(ahead->region) : load_region_file(curve_path);
   const LoadedCurve& curve = region.outer();
@@ -2333,7 +2333,7 @@ struct SolvesAhead::Impl {
       : threads(threads), arena(threads > 0 ? threads : tbb::task_arena::automatic) {}
   void solve(const std::string& path) {
     if (closing) return;
-    auto solved = std::make_unique<Solved>();
+    SolvedPtr solved(new Solved);
     try {
       solved->text = read_text_file(path);
       solved->region = load_region_text(solved->text, path);
@@ -2352,7 +2352,7 @@ struct SolvesAhead::Impl {
   tbb::task_group group;
   std::atomic<bool> closing{false};
   std::mutex mutex;
-  std::map<std::string, std::unique_ptr<Solved>> done;  // by path
+  std::map<std::string, SolvedPtr> done;  // by path
 };
 
 SolvesAhead::SolvesAhead(int threads) : impl_(std::make_unique<Impl>(threads)) {}
@@ -2377,8 +2377,10 @@ void SolvesAhead::finish() {
   impl_->arena.execute([&] { impl_->group.wait(); });
 }
 
-std::unique_ptr<SolvesAhead::Solved> SolvesAhead::take(const std::string& path) {
-  std::unique_ptr<Solved> solved;
+void SolvesAhead::SolvedDeleter::operator()(Solved* solved) const { delete solved; }
+
+SolvesAhead::SolvedPtr SolvesAhead::take(const std::string& path) {
+  SolvedPtr solved;
   {
     std::lock_guard lock(impl_->mutex);
     const auto it = impl_->done.find(path);

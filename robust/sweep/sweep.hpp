@@ -111,8 +111,12 @@ class SolvesAhead {
   void start(const std::string& path);  // thread-safe
   void finish();                        // the calling thread helps until every solve begun is done
   struct Solved;
+  struct SolvedDeleter {
+    void operator()(Solved* solved) const;
+  };
+  using SolvedPtr = std::unique_ptr<Solved, SolvedDeleter>;
   // The solve of `path` if one was begun for its current text (then removed), else null.
-  std::unique_ptr<Solved> take(const std::string& path);
+  SolvedPtr take(const std::string& path);
 
  private:
   struct Impl;
