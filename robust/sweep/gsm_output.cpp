@@ -32,7 +32,7 @@ std::vector<std::array<int, 2>> complex_edges(const GsmResult& gsm) {
 }
 
 // Text with numbers as an ostream at precision 17 writes them (printf's %.17g and %d), by std::to_chars, which is
-// specified to match and several times faster: the four files hold some 150k numbers on rockerarm.
+// specified to match and several times faster: gsm.ply, .obj and .ma hold some 250k numbers on rockerarm.
 class PreciseText {
  public:
   PreciseText& operator<<(double v) {
