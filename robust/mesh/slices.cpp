@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -46,16 +45,6 @@ double dist2(const Point3& a, const Point3& b) {
   return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
 }
 
-// Numbers as printf's %.17g and %d write them, by std::to_chars (specified to match, and several times faster: the
-// slices' PLY files hold about half a million coordinates on rockerarm).
-void append_number(std::string& out, double v) {
-  char text[32];
-  out.append(text, std::to_chars(text, text + sizeof text, v, std::chars_format::general, 17).ptr);
-}
-void append_number(std::string& out, int v) {
-  char text[16];
-  out.append(text, std::to_chars(text, text + sizeof text, v).ptr);
-}
 // A PLY list row: the count, then the indices.
 template <std::size_t N>
 void append_list(std::string& out, const std::array<int, N>& indices) {

@@ -31,19 +31,17 @@ std::vector<std::array<int, 2>> complex_edges(const GsmResult& gsm) {
   return {edges.begin(), edges.end()};
 }
 
-// Text with numbers as an ostream at precision 17 writes them (printf's %.17g and %d), by std::to_chars, which is
-// specified to match and several times faster: gsm.ply, .obj and .ma hold some 250k numbers on rockerarm.
+// Text with numbers as an ostream at precision 17 writes them (append_number: gsm.ply, .obj and .ma hold some 250k
+// numbers on rockerarm, and the ostream took most of their time).
 class PreciseText {
  public:
   PreciseText& operator<<(double v) {
-    char text[32];
-    text_.append(text, std::to_chars(text, text + sizeof text, v, std::chars_format::general, 17).ptr);
+    append_number(text_, v);
     return *this;
   }
   template <class Int, class = std::enable_if_t<std::is_integral_v<Int> && !std::is_same_v<Int, char>>>
   PreciseText& operator<<(Int v) {
-    char text[24];
-    text_.append(text, std::to_chars(text, text + sizeof text, v).ptr);
+    append_number(text_, v);
     return *this;
   }
   PreciseText& operator<<(char c) {
